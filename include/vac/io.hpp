@@ -1,0 +1,42 @@
+// One entry point for every encoding: the format is detected from the content, never from
+// the file name (spec 7.1, 10.1). Writing is atomic: a failure never leaves a partial file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vac/read.hpp"
+
+namespace vac {
+
+enum class Format : std::uint8_t { Unknown, Xml, Binary, Vec };
+const char* formatName(Format f);
+
+/// Looks at the first bytes: the binary signature, or an XML document whose root element is
+/// <vac> (Xml) or <vec> (VPaint). Anything else is Unknown.
+Format detectFormat(const char* data, std::size_t size);
+
+/// Reads any supported encoding. An Unknown format is a Fatal diagnostic.
+ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags,
+                        Format* detected = nullptr);
+ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
+                            Format* detected = nullptr);
+
+struct WriteOptions {
+    Format format = Format::Xml;
+    bool compress = false;   ///< binary only: zlib
+    int level = -1;          ///< zlib level 0-9, -1 = the encoding's default
+};
+
+/// Encodes a document. Returns false with a message when the format cannot hold it or is
+/// not built into this library.
+bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error);
+
+/// Encodes and writes atomically: a temporary file beside `path`, flushed, then renamed over
+/// it. On failure `path` is untouched and `error` says why.
+bool writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
+                       std::string& error);
+/// Writes bytes atomically (same guarantees).
+bool writeFileAtomic(const std::string& path, const std::string& bytes, std::string& error);
+
+}  // namespace vac

@@ -1,0 +1,66 @@
+// Queries a tool needs on a layer: cell by id, time span, boundary, star, cells at time t.
+#pragma once
+
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "vac/document.hpp"
+
+namespace vac {
+
+/// Resolves ids of one layer to handles in O(1). Build it once per layer; it is
+/// invalidated by any change to the layer's arrays.
+class IdIndex {
+public:
+    IdIndex() = default;
+    explicit IdIndex(const Layer& layer);
+    /// The cell with this id, if any (the first one when the id is duplicated).
+    std::optional<CellRef> find(Id id) const;
+    /// Ids used by more than one cell, with the handles of the later uses.
+    const std::vector<std::pair<Id, CellRef>>& duplicates() const { return duplicates_; }
+
+private:
+    static constexpr std::uint32_t kEmpty = 0xFFFFFFFFu;
+    bool dense_ = true;
+    std::vector<std::uint64_t> table_;  // dense: id -> packed ref + 1; sparse: open addressing
+    std::vector<Id> keys_;
+    std::vector<std::pair<Id, CellRef>> duplicates_;
+    void insert(Id id, CellRef ref);
+};
+
+/// Closed time interval [first, last]; key cells have first == last.
+struct TimeSpan {
+    double first = 0.0;
+    double last = 0.0;
+};
+
+/// Time of a key cell, or the (before, after) times of an inbetween cell derived from its
+/// boundary (spec 4.2). Empty when a reference needed for it does not resolve.
+std::optional<TimeSpan> timeSpan(const Layer& layer, const IdIndex& index, CellRef ref);
+
+/// Does the cell exist at t? Key cells exactly at their time, inbetween cells on the open
+/// interval between their before and after times (spec 4.1).
+bool existsAt(const Layer& layer, const IdIndex& index, CellRef ref, double t);
+
+/// The cells a cell's definition references (its boundary, spec 3.3), each once, in the
+/// order they are first referenced. Unresolved ids are skipped.
+std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef ref);
+
+/// Inverse of boundary(): for every cell, the cells whose boundary contains it.
+class StarIndex {
+public:
+    StarIndex(const Layer& layer, const IdIndex& index);
+    const std::vector<CellRef>& star(CellRef ref) const;
+
+private:
+    std::vector<std::vector<CellRef>> star_[7];
+};
+
+/// Sorted distinct times of all key cells of the layer.
+std::vector<double> keyTimes(const Layer& layer);
+
+/// Cells alive at time t, in depth order. O(n) scan; the evaluator has an interval index.
+std::vector<CellRef> cellsAt(const Layer& layer, const IdIndex& index, double t);
+
+}  // namespace vac

@@ -1,0 +1,43 @@
+// Reports of vac-validate: one text line per diagnostic, statistics, and the JSON report
+// whose schema is spec/report.schema.json (spec 9.4).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vac/diagnostics.hpp"
+#include "vac/document.hpp"
+
+namespace vac {
+
+/// Counts and times of a document, for reports and `vac-info`.
+struct Statistics {
+    std::size_t layers = 0;
+    std::array<std::size_t, 8> cells{};  ///< indexed by CellType
+    std::size_t samples = 0;
+    std::size_t animatedCycleNodes = 0;
+    std::optional<double> firstTime;  ///< earliest key time
+    std::optional<double> lastTime;   ///< latest key time
+    std::vector<double> keyTimes;     ///< distinct key times, sorted
+};
+Statistics computeStatistics(const Document& doc);
+
+/// "file:line:col: error CODE: message (cell 12, t=7) [x20]"
+std::string formatDiagnostic(const std::string& file, const Diagnostic& d);
+
+/// One file's entry of the JSON report.
+struct FileReport {
+    std::string file;
+    std::string format;       ///< "xml", "binary", "vec" or "unknown"
+    bool readable = false;    ///< a document was read
+    const Diagnostics* diagnostics = nullptr;
+    std::optional<Statistics> statistics;
+};
+std::string reportJson(const std::vector<FileReport>& files);
+
+/// JSON string literal of s (quotes included).
+std::string jsonString(const std::string& s);
+
+}  // namespace vac

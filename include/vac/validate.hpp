@@ -1,0 +1,28 @@
+// The validator: checks a document against every invariant of the catalogue (spec 9,
+// spec/invariants.md) and reports into a Diagnostics sink.
+#pragma once
+
+#include "vac/diagnostics.hpp"
+#include "vac/document.hpp"
+#include "vac/read.hpp"
+
+namespace vac {
+
+struct ValidateOptions {
+    /// Check the geometric invariants (ends of open key edges on their vertices, closed
+    /// curves closed, ...). Tolerance in scene units (spec 5.4).
+    bool geometry = true;
+    double tolerance = 1e-6;
+};
+
+struct ValidateSummary {
+    std::uint64_t errors = 0;
+    std::uint64_t warnings = 0;
+    bool valid() const { return errors == 0; }
+};
+
+/// Checks `doc`; `sourceMap` (may be null) gives diagnostics their line:column.
+ValidateSummary validate(const Document& doc, const ValidateOptions& options, Diagnostics& diags,
+                         const SourceMap* sourceMap = nullptr);
+
+}  // namespace vac

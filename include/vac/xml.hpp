@@ -1,0 +1,29 @@
+// The XML encoding of .vac (spec/vac-format.md, chapter 7).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vac/read.hpp"
+
+namespace vac {
+
+/// Reads a .vac XML document. Never throws for bad input: syntax errors are a Fatal
+/// XML_SYNTAX diagnostic with line:column; every semantic problem is a diagnostic with
+/// line:column, and reading goes on. Unknown content is kept in Extras (options.keepExtras).
+ReadResult readXml(std::string_view bytes, const ReadOptions& options, Diagnostics& diags);
+/// Same, parsing in place in `buffer` (no copy); the buffer is consumed.
+ReadResult readXml(std::vector<char>&& buffer, const ReadOptions& options, Diagnostics& diags);
+ReadResult readXmlFile(const std::string& path, const ReadOptions& options, Diagnostics& diags);
+
+/// Writes the canonical XML form (spec 7.10): the same document always gives the same
+/// bytes, and readXml() of the result gives back an identical document (every double bit
+/// for bit). Appends to `out`.
+void writeXml(const Document& doc, std::string& out);
+std::string writeXml(const Document& doc);
+
+/// Shortest decimal form that reads back as the same double (spec 7.6). Appends to `out`.
+void formatNumber(double value, std::string& out);
+
+}  // namespace vac

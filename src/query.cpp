@@ -1,0 +1,308 @@
+#include "vac/query.hpp"
+
+#include <algorithm>
+
+namespace vac {
+
+namespace {
+
+std::uint64_t pack(CellRef r) {
+    return (static_cast<std::uint64_t>(r.kind) << 32) | r.index;
+}
+CellRef unpack(std::uint64_t v) {
+    return CellRef{static_cast<CellKind>(v >> 32), static_cast<std::uint32_t>(v & 0xFFFFFFFFu)};
+}
+std::uint64_t mix(Id id) {
+    std::uint64_t x = id * 0x9E3779B97F4A7C15ull;
+    return x ^ (x >> 29);
+}
+
+std::optional<double> keyTime(const Layer& layer, const IdIndex& index, Id id, CellKind kind) {
+    auto r = index.find(id);
+    if (!r || r->kind != kind) return std::nullopt;
+    switch (kind) {
+        case CellKind::KeyVertex: return layer.keyVertices[r->index].time;
+        case CellKind::KeyEdge: return layer.keyEdges[r->index].time;
+        case CellKind::KeyFace: return layer.keyFaces[r->index].time;
+        default: return std::nullopt;
+    }
+}
+
+template <class P>
+std::optional<double> chainTime(const Layer& layer, const IdIndex& index, const P& p) {
+    if (p.isVertex()) return keyTime(layer, index, p.vertex, CellKind::KeyVertex);
+    return keyTime(layer, index, p.halfedges.front().edge, CellKind::KeyEdge);
+}
+
+// Start (or end) time of a node's cell, used to derive an inbetween face's span.
+std::optional<TimeSpan> nodeSpan(const Layer& layer, const IdIndex& index, Id cell) {
+    auto r = index.find(cell);
+    if (!r) return std::nullopt;
+    if (r->kind == CellKind::KeyFace || r->kind == CellKind::InbetweenFace) return std::nullopt;
+    return timeSpan(layer, index, *r);
+}
+
+// Follows before (or after) links from the starting node to the end of the chain; returns
+// that node's span. Bounded by the node count, so malformed links cannot loop.
+std::optional<double> animatedCycleEnd(const Layer& layer, const IdIndex& index,
+                                       const AnimatedCycle& cycle, bool before) {
+    if (cycle.nodes.empty()) return std::nullopt;
+    const AnimatedCycleNode* n = &cycle.nodes.front();
+    for (std::size_t steps = 0; steps <= cycle.nodes.size(); ++steps) {
+        NodeLabel link = before ? n->before : n->after;
+        if (link == kNullLabel) {
+            auto s = nodeSpan(layer, index, n->cell);
+            if (!s) return std::nullopt;
+            return before ? s->first : s->last;
+        }
+        const AnimatedCycleNode* m = nullptr;
+        for (const auto& c : cycle.nodes)
+            if (c.label == link) {
+                m = &c;
+                break;
+            }
+        if (!m) return std::nullopt;
+        n = m;
+    }
+    return std::nullopt;
+}
+
+}  // namespace
+
+IdIndex::IdIndex(const Layer& layer) {
+    // Handles that name no cell are skipped (the validator reports them as BAD_DEPTH_ORDER).
+    Id maxId = 0;
+    for (CellRef r : layer.order)
+        if (layer.contains(r)) maxId = std::max(maxId, layer.idOf(r));
+    std::size_t n = layer.order.size();
+    dense_ = static_cast<std::uint64_t>(maxId) < 4 * static_cast<std::uint64_t>(n) + 1024;
+    if (dense_) {
+        table_.assign(static_cast<std::size_t>(maxId) + 1, 0);
+    } else {
+        std::size_t cap = 16;
+        while (cap < 2 * n) cap <<= 1;
+        table_.assign(cap, 0);
+        keys_.assign(cap, 0);
+    }
+    for (CellRef r : layer.order)
+        if (layer.contains(r)) insert(layer.idOf(r), r);
+}
+
+void IdIndex::insert(Id id, CellRef ref) {
+    if (dense_) {
+        if (table_[id] != 0) {
+            duplicates_.emplace_back(id, ref);
+            return;
+        }
+        table_[id] = pack(ref) + 1;
+        return;
+    }
+    std::size_t mask = table_.size() - 1;
+    for (std::size_t i = mix(id) & mask;; i = (i + 1) & mask) {
+        if (table_[i] == 0) {
+            table_[i] = pack(ref) + 1;
+            keys_[i] = id;
+            return;
+        }
+        if (keys_[i] == id) {
+            duplicates_.emplace_back(id, ref);
+            return;
+        }
+    }
+}
+
+std::optional<CellRef> IdIndex::find(Id id) const {
+    if (table_.empty()) return std::nullopt;
+    if (dense_) {
+        if (id >= table_.size() || table_[id] == 0) return std::nullopt;
+        return unpack(table_[id] - 1);
+    }
+    std::size_t mask = table_.size() - 1;
+    for (std::size_t i = mix(id) & mask;; i = (i + 1) & mask) {
+        if (table_[i] == 0) return std::nullopt;
+        if (keys_[i] == id) return unpack(table_[i] - 1);
+    }
+}
+
+std::optional<TimeSpan> timeSpan(const Layer& layer, const IdIndex& index, CellRef ref) {
+    switch (ref.kind) {
+        case CellKind::KeyVertex: {
+            double t = layer.keyVertices[ref.index].time;
+            return TimeSpan{t, t};
+        }
+        case CellKind::KeyEdge: {
+            double t = layer.keyEdges[ref.index].time;
+            return TimeSpan{t, t};
+        }
+        case CellKind::KeyFace: {
+            double t = layer.keyFaces[ref.index].time;
+            return TimeSpan{t, t};
+        }
+        case CellKind::InbetweenVertex: {
+            const auto& c = layer.inbetweenVertices[ref.index];
+            auto a = keyTime(layer, index, c.before, CellKind::KeyVertex);
+            auto b = keyTime(layer, index, c.after, CellKind::KeyVertex);
+            if (!a || !b) return std::nullopt;
+            return TimeSpan{*a, *b};
+        }
+        case CellKind::InbetweenEdge: {
+            const auto& c = layer.inbetweenEdges[ref.index];
+            auto a = c.closed ? chainTime(layer, index, c.beforeCycle)
+                              : chainTime(layer, index, c.beforePath);
+            auto b = c.closed ? chainTime(layer, index, c.afterCycle)
+                              : chainTime(layer, index, c.afterPath);
+            if (!a || !b) return std::nullopt;
+            return TimeSpan{*a, *b};
+        }
+        case CellKind::InbetweenFace: {
+            const auto& c = layer.inbetweenFaces[ref.index];
+            std::optional<double> a, b;
+            if (!c.beforeFaces.empty())
+                a = keyTime(layer, index, c.beforeFaces.front(), CellKind::KeyFace);
+            else if (!c.cycles.empty())
+                a = animatedCycleEnd(layer, index, c.cycles.front(), true);
+            if (!c.afterFaces.empty())
+                b = keyTime(layer, index, c.afterFaces.front(), CellKind::KeyFace);
+            else if (!c.cycles.empty())
+                b = animatedCycleEnd(layer, index, c.cycles.front(), false);
+            if (!a || !b) return std::nullopt;
+            return TimeSpan{*a, *b};
+        }
+    }
+    return std::nullopt;
+}
+
+bool existsAt(const Layer& layer, const IdIndex& index, CellRef ref, double t) {
+    auto s = timeSpan(layer, index, ref);
+    if (!s) return false;
+    if (isKey(ref.kind)) return t == s->first;
+    return s->first < t && t < s->last;
+}
+
+namespace {
+
+// Direct references of a cell that resolve to a cell of an allowed kind.
+void directRefs(const Layer& layer, const IdIndex& index, CellRef ref, std::vector<CellRef>& out) {
+    auto want = [&](Id id, std::initializer_list<CellKind> kinds) {
+        auto r = index.find(id);
+        if (!r) return;
+        for (CellKind k : kinds)
+            if (r->kind == k) {
+                out.push_back(*r);
+                return;
+            }
+    };
+    auto chain = [&](const std::vector<Halfedge>& hs, Id vertex) {
+        if (hs.empty()) want(vertex, {CellKind::KeyVertex});
+        for (const Halfedge& h : hs) want(h.edge, {CellKind::KeyEdge});
+    };
+    switch (ref.kind) {
+        case CellKind::KeyVertex: break;
+        case CellKind::KeyEdge: {
+            const auto& c = layer.keyEdges[ref.index];
+            if (!c.closed) {
+                want(c.start, {CellKind::KeyVertex});
+                want(c.end, {CellKind::KeyVertex});
+            }
+            break;
+        }
+        case CellKind::KeyFace:
+            for (const Cycle& cy : layer.keyFaces[ref.index].cycles) chain(cy.halfedges, cy.vertex);
+            break;
+        case CellKind::InbetweenVertex: {
+            const auto& c = layer.inbetweenVertices[ref.index];
+            want(c.before, {CellKind::KeyVertex});
+            want(c.after, {CellKind::KeyVertex});
+            break;
+        }
+        case CellKind::InbetweenEdge: {
+            const auto& c = layer.inbetweenEdges[ref.index];
+            if (c.closed) {
+                chain(c.beforeCycle.halfedges, c.beforeCycle.vertex);
+                chain(c.afterCycle.halfedges, c.afterCycle.vertex);
+            } else {
+                chain(c.beforePath.halfedges, c.beforePath.vertex);
+                chain(c.afterPath.halfedges, c.afterPath.vertex);
+                for (Id v : c.start.vertices) want(v, {CellKind::InbetweenVertex});
+                for (Id v : c.end.vertices) want(v, {CellKind::InbetweenVertex});
+            }
+            break;
+        }
+        case CellKind::InbetweenFace: {
+            const auto& c = layer.inbetweenFaces[ref.index];
+            for (Id f : c.beforeFaces) want(f, {CellKind::KeyFace});
+            for (Id f : c.afterFaces) want(f, {CellKind::KeyFace});
+            for (const AnimatedCycle& ac : c.cycles)
+                for (const AnimatedCycleNode& n : ac.nodes)
+                    want(n.cell, {CellKind::KeyVertex, CellKind::KeyEdge,
+                                  CellKind::InbetweenVertex, CellKind::InbetweenEdge});
+            break;
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef ref) {
+    std::vector<CellRef> result, stack, refs;
+    std::vector<bool> seen[7];
+    auto mark = [&](CellRef r) {
+        auto& s = seen[static_cast<int>(r.kind)];
+        if (s.empty()) s.resize(layer.order.size() + 1, false);
+        if (r.index >= s.size()) s.resize(r.index + 1, false);
+        if (s[r.index]) return false;
+        s[r.index] = true;
+        return true;
+    };
+    mark(ref);
+    stack.push_back(ref);
+    while (!stack.empty()) {
+        CellRef c = stack.back();
+        stack.pop_back();
+        refs.clear();
+        directRefs(layer, index, c, refs);
+        for (auto it = refs.rbegin(); it != refs.rend(); ++it) {
+            if (!mark(*it)) continue;
+            result.push_back(*it);
+            stack.push_back(*it);
+        }
+    }
+    return result;
+}
+
+StarIndex::StarIndex(const Layer& layer, const IdIndex& index) {
+    star_[0].resize(layer.keyVertices.size());
+    star_[1].resize(layer.keyEdges.size());
+    star_[2].resize(layer.keyFaces.size());
+    star_[4].resize(layer.inbetweenVertices.size());
+    star_[5].resize(layer.inbetweenEdges.size());
+    star_[6].resize(layer.inbetweenFaces.size());
+    for (CellRef r : layer.order)
+        for (CellRef b : boundary(layer, index, r))
+            star_[static_cast<int>(b.kind)][b.index].push_back(r);
+}
+
+const std::vector<CellRef>& StarIndex::star(CellRef ref) const {
+    static const std::vector<CellRef> none;
+    const auto& v = star_[static_cast<int>(ref.kind)];
+    return ref.index < v.size() ? v[ref.index] : none;
+}
+
+std::vector<double> keyTimes(const Layer& layer) {
+    std::vector<double> t;
+    for (const auto& c : layer.keyVertices) t.push_back(c.time);
+    for (const auto& c : layer.keyEdges) t.push_back(c.time);
+    for (const auto& c : layer.keyFaces) t.push_back(c.time);
+    std::sort(t.begin(), t.end());
+    t.erase(std::unique(t.begin(), t.end()), t.end());
+    return t;
+}
+
+std::vector<CellRef> cellsAt(const Layer& layer, const IdIndex& index, double t) {
+    std::vector<CellRef> out;
+    for (CellRef r : layer.order)
+        if (existsAt(layer, index, r, t)) out.push_back(r);
+    return out;
+}
+
+}  // namespace vac

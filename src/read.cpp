@@ -1,0 +1,105 @@
+// Shared reader support: line index, source map, reading a file into memory.
+#include "vac/read.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace vac {
+
+LineIndex::LineIndex(const char* data, std::size_t size) {
+    starts_.push_back(0);
+    const char* p = data;
+    const char* end = data + size;
+    while (p < end) {
+        const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(end - p));
+        if (!nl) break;
+        p = static_cast<const char*>(nl) + 1;
+        starts_.push_back(static_cast<std::uint64_t>(p - data));
+    }
+}
+
+void LineIndex::locate(std::uint64_t offset, std::uint32_t& line, std::uint32_t& column) const {
+    if (starts_.empty() || offset == kNoOffset) {
+        line = column = 0;
+        return;
+    }
+    auto it = std::upper_bound(starts_.begin(), starts_.end(), offset);
+    std::size_t i = static_cast<std::size_t>(it - starts_.begin()) - 1;
+    line = static_cast<std::uint32_t>(i + 1);
+    column = static_cast<std::uint32_t>(offset - starts_[i] + 1);
+}
+
+Location SourceMap::locateOffset(std::uint64_t offset) const {
+    Location loc;
+    loc.offset = offset;
+    if (!binary) lines.locate(offset, loc.line, loc.column);
+    return loc;
+}
+
+Location SourceMap::locate(int layer, CellRef ref) const {
+    if (layer < 0 || static_cast<std::size_t>(layer) >= layers.size()) return {};
+    const auto& v = layers[static_cast<std::size_t>(layer)].cells[static_cast<int>(ref.kind)];
+    if (ref.index >= v.size()) return {};
+    return locateOffset(v[ref.index]);
+}
+
+const char* readStatusName(ReadStatus s) {
+    switch (s) {
+        case ReadStatus::Ok: return "ok";
+        case ReadStatus::IoError: return "io-error";
+        case ReadStatus::SyntaxError: return "syntax-error";
+        case ReadStatus::NotVac: return "not-vac";
+        case ReadStatus::UnsupportedVersion: return "unsupported-version";
+        case ReadStatus::LimitExceeded: return "limit-exceeded";
+    }
+    return "?";
+}
+
+bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
+                   Diagnostics& diags) {
+    out.clear();
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) {
+        diags.report(Code::IoError, "cannot open '" + path + "': " + std::strerror(errno));
+        return false;
+    }
+    bool ok = true;
+    if (std::fseek(f, 0, SEEK_END) == 0) {
+        long size = std::ftell(f);
+        if (size >= 0 && static_cast<std::uint64_t>(size) > maxBytes) {
+            diags.report(Code::LimitBytes, "'" + path + "' has " + std::to_string(size) +
+                                               " bytes, more than the limit of " +
+                                               std::to_string(maxBytes));
+            std::fclose(f);
+            return false;
+        }
+        if (size > 0) out.reserve(static_cast<std::size_t>(size));
+        std::fseek(f, 0, SEEK_SET);
+    }
+    char chunk[1 << 16];
+    for (;;) {
+        std::size_t n = std::fread(chunk, 1, sizeof chunk, f);
+        if (n > 0) {
+            if (out.size() + n > maxBytes) {
+                diags.report(Code::LimitBytes, "'" + path + "' is larger than the limit of " +
+                                                   std::to_string(maxBytes) + " bytes");
+                ok = false;
+                break;
+            }
+            out.insert(out.end(), chunk, chunk + n);
+        }
+        if (n < sizeof chunk) {
+            if (std::ferror(f)) {
+                diags.report(Code::IoError, "error reading '" + path + "': " + std::strerror(errno));
+                ok = false;
+            }
+            break;
+        }
+    }
+    std::fclose(f);
+    return ok;
+}
+
+}  // namespace vac

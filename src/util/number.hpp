@@ -1,0 +1,33 @@
+// Locale-independent number scanning and formatting shared by every text reader and writer
+// (spec 7.6). Never use strtod/atof/pugixml as_double: they depend on the locale.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace vac::detail {
+
+enum class NumberStatus : std::uint8_t { Ok, Bad, NonFinite };
+
+/// Scans one number at p (no leading whitespace) following the grammar
+///   ["-"] digit+ ["." digit+] [("e" | "E") ["+" | "-"] digit+]
+/// and converts it to the nearest double (underflow gives a signed zero). On success p is
+/// moved past the number.
+NumberStatus scanNumber(const char*& p, const char* end, double& value);
+
+/// Scans an unsigned decimal integer no larger than maxValue.
+bool scanUnsigned(const char*& p, const char* end, std::uint64_t maxValue, std::uint64_t& value);
+
+/// Shortest representation that reads back bit for bit (std::to_chars).
+void appendNumber(std::string& out, double value);
+void appendUnsigned(std::string& out, std::uint64_t value);
+
+inline bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+inline void skipSpace(const char*& p, const char* end) {
+    while (p < end && isSpace(*p)) ++p;
+}
+
+/// Checks UTF-8 well-formedness and that every character is one XML 1.0 can carry.
+bool isValidXmlString(const char* p, std::size_t n);
+
+}  // namespace vac::detail

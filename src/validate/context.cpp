@@ -1,0 +1,91 @@
+#include "validate/context.hpp"
+
+namespace vac::detail {
+
+namespace {
+const char* kindList(std::initializer_list<CellKind> kinds) {
+    // Names used in WRONG_CELL_TYPE messages.
+    static thread_local std::string s;
+    s.clear();
+    for (CellKind k : kinds) {
+        if (!s.empty()) s += " or ";
+        switch (k) {
+            case CellKind::KeyVertex: s += "key vertex"; break;
+            case CellKind::KeyEdge: s += "key edge"; break;
+            case CellKind::KeyFace: s += "key face"; break;
+            case CellKind::InbetweenVertex: s += "inbetween vertex"; break;
+            case CellKind::InbetweenEdge: s += "inbetween edge"; break;
+            case CellKind::InbetweenFace: s += "inbetween face"; break;
+        }
+    }
+    return s.c_str();
+}
+}  // namespace
+
+LayerContext::LayerContext(const Document& d, int li, const ValidateOptions& o, Diagnostics& sink,
+                           const SourceMap* m)
+    : doc(d), layerIndex(li), layer(d.layers[static_cast<std::size_t>(li)]), options(o), diags(sink),
+      map(m), index(layer) {
+    broken_[0].resize(layer.keyVertices.size());
+    broken_[1].resize(layer.keyEdges.size());
+    broken_[2].resize(layer.keyFaces.size());
+    broken_[4].resize(layer.inbetweenVertices.size());
+    broken_[5].resize(layer.inbetweenEdges.size());
+    broken_[6].resize(layer.inbetweenFaces.size());
+}
+
+void LayerContext::report(Code code, CellRef cell, std::string message, std::vector<Id> related,
+                          std::optional<double> time) {
+    std::vector<Id> cells;
+    cells.reserve(1 + related.size());
+    cells.push_back(layer.idOf(cell));
+    cells.insert(cells.end(), related.begin(), related.end());
+    Location loc = map ? map->locate(layerIndex, cell) : Location{};
+    loc.path = "layer[" + std::to_string(layerIndex) + "]/" + cellTypeName(layer.typeOf(cell)) +
+               "[@id=" + std::to_string(layer.idOf(cell)) + "]";
+    diags.report(code, describe(cell) + ": " + message, std::move(loc), layerIndex, std::move(cells), time);
+}
+
+void LayerContext::reportLayer(Code code, std::string message) {
+    Location loc;
+    if (map && static_cast<std::size_t>(layerIndex) < map->layers.size())
+        loc = map->locateOffset(map->layers[static_cast<std::size_t>(layerIndex)].offset);
+    loc.path = "layer[" + std::to_string(layerIndex) + "]";
+    diags.report(code, "layer " + std::to_string(layerIndex) + ": " + message, std::move(loc), layerIndex);
+}
+
+std::optional<CellRef> LayerContext::lookup(Id id, std::initializer_list<CellKind> allowed) const {
+    auto r = index.find(id);
+    if (!r) return std::nullopt;
+    for (CellKind k : allowed)
+        if (r->kind == k) return r;
+    return std::nullopt;
+}
+
+std::optional<CellRef> LayerContext::resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
+                                             const char* what) {
+    auto r = index.find(id);
+    if (!r) {
+        report(Code::UnresolvedReference, from,
+               std::string(what) + " refers to id " + std::to_string(id) + ", which is no cell of this layer",
+               {id});
+        markBroken(from);
+        return std::nullopt;
+    }
+    for (CellKind k : allowed)
+        if (r->kind == k) return r;
+    report(Code::WrongCellType, from,
+           std::string(what) + " must be a " + kindList(allowed) + ", but " + describe(*r) + " is not",
+           {id});
+    markBroken(from);
+    return std::nullopt;
+}
+
+void LayerContext::markBroken(CellRef c) { broken_[static_cast<int>(c.kind)][c.index] = 1; }
+bool LayerContext::broken(CellRef c) const { return broken_[static_cast<int>(c.kind)][c.index] != 0; }
+
+std::string LayerContext::describe(CellRef c) const {
+    return std::string(cellTypeName(layer.typeOf(c))) + " " + std::to_string(layer.idOf(c));
+}
+
+}  // namespace vac::detail

@@ -1,0 +1,55 @@
+// Shared state of one validation pass over one layer: id resolution, reporting with source
+// locations, and cascade suppression (a cell already blamed for a broken reference is not
+// blamed again by later checks that depend on it).
+#pragma once
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "vac/query.hpp"
+#include "vac/validate.hpp"
+
+namespace vac::detail {
+
+struct LayerContext {
+    LayerContext(const Document& d, int layerIndex, const ValidateOptions& o, Diagnostics& sink,
+                 const SourceMap* m);
+
+    const Document& doc;
+    int layerIndex;
+    const Layer& layer;
+    const ValidateOptions& options;
+    Diagnostics& diags;
+    const SourceMap* map;
+    IdIndex index;
+
+    /// Reports an issue about `cell` (first subject), with optional related cells.
+    void report(Code code, CellRef cell, std::string message, std::vector<Id> related = {},
+                std::optional<double> time = std::nullopt);
+    /// Reports an issue about the layer as a whole.
+    void reportLayer(Code code, std::string message);
+
+    /// Resolves a reference made by `from`. Reports UNRESOLVED_REFERENCE or WRONG_CELL_TYPE
+    /// (and marks `from` broken) when it fails. `what` names the attribute, e.g. "start".
+    std::optional<CellRef> resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
+                                   const char* what);
+    /// Like resolve() but silent: for checks that run after the references were reported.
+    std::optional<CellRef> lookup(Id id, std::initializer_list<CellKind> allowed) const;
+
+    /// Cascade suppression: a broken cell's dependent checks are skipped.
+    void markBroken(CellRef c);
+    bool broken(CellRef c) const;
+
+    /// Human-readable name of a cell for messages: "key-open-edge 12".
+    std::string describe(CellRef c) const;
+
+private:
+    std::vector<std::uint8_t> broken_[7];
+};
+
+/// Rule families, run in this order for each layer.
+void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order, numbers
+
+}  // namespace vac::detail

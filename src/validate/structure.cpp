@@ -1,0 +1,193 @@
+// Structural rules (spec 3.2, 3.8, 3.10): depth order, unique ids, references that resolve
+// to a cell of an allowed type, animated-cycle node labels, finite numbers and valid strings
+// (the last two matter for documents built in code; the readers reject them at the source).
+#include <cmath>
+#include <unordered_map>
+
+#include "util/number.hpp"
+#include "validate/context.hpp"
+
+namespace vac::detail {
+
+namespace {
+
+constexpr std::initializer_list<CellKind> kVertex = {CellKind::KeyVertex};
+constexpr std::initializer_list<CellKind> kEdge = {CellKind::KeyEdge};
+constexpr std::initializer_list<CellKind> kFace = {CellKind::KeyFace};
+constexpr std::initializer_list<CellKind> kInbetweenVertex = {CellKind::InbetweenVertex};
+constexpr std::initializer_list<CellKind> kNodeCell = {CellKind::KeyVertex, CellKind::KeyEdge,
+                                                       CellKind::InbetweenVertex, CellKind::InbetweenEdge};
+
+void chainRefs(LayerContext& ctx, CellRef c, const std::vector<Halfedge>& hs, Id vertex, const char* what) {
+    if (hs.empty()) {
+        ctx.resolve(c, vertex, kVertex, what);
+        return;
+    }
+    for (const Halfedge& h : hs) ctx.resolve(c, h.edge, kEdge, what);
+}
+
+void finite(LayerContext& ctx, CellRef c, double v, const char* what) {
+    if (!std::isfinite(v)) {
+        ctx.report(Code::NonFiniteNumber, c, std::string(what) + " is not a finite number");
+        ctx.markBroken(c);
+    }
+}
+
+void colorRange(LayerContext& ctx, CellRef c, const Color& col) {
+    bool ok = col.r >= 0 && col.r <= 255 && col.g >= 0 && col.g <= 255 && col.b >= 0 && col.b <= 255 &&
+              col.a >= 0 && col.a <= 1;
+    if (!ok) ctx.report(Code::ColorOutOfRange, c, "colour channels must be r, g, b in [0,255] and a in [0,1]");
+}
+
+bool goodString(const std::string& s) { return isValidXmlString(s.data(), s.size()); }
+
+void extrasStrings(LayerContext& ctx, CellRef c, const Extras& e) {
+    for (const ExtraAttribute& a : e.attributes)
+        if (!goodString(a.name) || !goodString(a.value))
+            ctx.report(Code::BadString, c, "kept attribute '" + a.name + "' is not valid UTF-8 XML text");
+    for (const std::string& s : e.elements)
+        if (!goodString(s)) ctx.report(Code::BadString, c, "kept element is not valid UTF-8 XML text");
+}
+
+void nodeLabels(LayerContext& ctx, CellRef c, const AnimatedCycle& cycle, std::size_t which) {
+    std::unordered_map<NodeLabel, std::size_t> labels;
+    labels.reserve(cycle.nodes.size());
+    std::string where = "animated cycle " + std::to_string(which);
+    for (const AnimatedCycleNode& n : cycle.nodes) {
+        if (n.label == kNullLabel || !labels.emplace(n.label, 0).second) {
+            ctx.report(Code::DuplicateNodeLabel, c,
+                       where + ": node label " + std::to_string(n.label) + " is used twice");
+            ctx.markBroken(c);
+        }
+    }
+    auto link = [&](NodeLabel l, const char* name, NodeLabel from) {
+        if (l == kNullLabel || labels.count(l)) return;
+        ctx.report(Code::UnresolvedNodeLabel, c,
+                   where + ": node " + std::to_string(from) + " has " + name + " = " + std::to_string(l) +
+                       ", which is no node of this animated cycle");
+        ctx.markBroken(c);
+    };
+    for (const AnimatedCycleNode& n : cycle.nodes) {
+        link(n.previous, "previous", n.label);
+        link(n.next, "next", n.label);
+        link(n.before, "before", n.label);
+        link(n.after, "after", n.label);
+        ctx.resolve(c, n.cell, kNodeCell, "an animated-cycle node");
+    }
+}
+
+bool depthOrder(LayerContext& ctx) {
+    const Layer& l = ctx.layer;
+    std::size_t sizes[7] = {l.keyVertices.size(), l.keyEdges.size(), l.keyFaces.size(), 0,
+                            l.inbetweenVertices.size(), l.inbetweenEdges.size(), l.inbetweenFaces.size()};
+    std::vector<std::uint8_t> seen[7];
+    for (int k = 0; k < 7; ++k) seen[k].assign(sizes[k], 0);
+    std::size_t total = 0;
+    for (std::size_t s : sizes) total += s;
+    for (CellRef r : l.order) {
+        int k = static_cast<int>(r.kind);
+        if (k < 0 || k > 6 || k == 3 || r.index >= sizes[k] || seen[k][r.index]) {
+            ctx.reportLayer(Code::BadDepthOrder, "the depth order names a cell twice or a cell that does not exist");
+            return false;
+        }
+        seen[k][r.index] = 1;
+    }
+    if (l.order.size() != total) {
+        ctx.reportLayer(Code::BadDepthOrder, "the depth order lists " + std::to_string(l.order.size()) +
+                                                 " cells, but the layer has " + std::to_string(total));
+        return false;
+    }
+    return true;
+}
+
+}  // namespace
+
+void checkStructure(LayerContext& ctx) {
+    const Layer& l = ctx.layer;
+    for (const auto& [id, ref] : ctx.index.duplicates()) {
+        auto first = ctx.index.find(id);
+        ctx.report(Code::DuplicateId, ref,
+                   "id " + std::to_string(id) + " is already used by " + ctx.describe(*first),
+                   {});
+        ctx.markBroken(ref);
+    }
+    if (!goodString(l.name)) ctx.reportLayer(Code::BadString, "the layer name is not valid UTF-8 XML text");
+
+    for (std::uint32_t i = 0; i < l.keyVertices.size(); ++i) {
+        CellRef c{CellKind::KeyVertex, i};
+        const KeyVertex& v = l.keyVertices[i];
+        finite(ctx, c, v.time, "time");
+        finite(ctx, c, v.position.x, "position x");
+        finite(ctx, c, v.position.y, "position y");
+        colorRange(ctx, c, v.color);
+        extrasStrings(ctx, c, v.extras);
+    }
+    for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
+        CellRef c{CellKind::KeyEdge, i};
+        const KeyEdge& e = l.keyEdges[i];
+        finite(ctx, c, e.time, "time");
+        if (!e.closed) {
+            ctx.resolve(c, e.start, kVertex, "start");
+            ctx.resolve(c, e.end, kVertex, "end");
+        }
+        bool nonFinite = false;
+        for (const Sample& s : e.curve)
+            nonFinite |= !std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.width);
+        if (nonFinite) {
+            ctx.report(Code::NonFiniteNumber, c, "the curve holds a number that is not finite");
+            ctx.markBroken(c);
+        }
+        colorRange(ctx, c, e.color);
+        extrasStrings(ctx, c, e.extras);
+    }
+    for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
+        CellRef c{CellKind::KeyFace, i};
+        const KeyFace& f = l.keyFaces[i];
+        finite(ctx, c, f.time, "time");
+        for (const Cycle& cy : f.cycles) {
+            chainRefs(ctx, c, cy.halfedges, cy.vertex, "a cycle");
+            finite(ctx, c, cy.s0, "a cycle's starting point");
+        }
+        colorRange(ctx, c, f.color);
+        extrasStrings(ctx, c, f.extras);
+    }
+    for (std::uint32_t i = 0; i < l.inbetweenVertices.size(); ++i) {
+        CellRef c{CellKind::InbetweenVertex, i};
+        const InbetweenVertex& v = l.inbetweenVertices[i];
+        ctx.resolve(c, v.before, kVertex, "before");
+        ctx.resolve(c, v.after, kVertex, "after");
+        colorRange(ctx, c, v.color);
+        extrasStrings(ctx, c, v.extras);
+    }
+    for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
+        CellRef c{CellKind::InbetweenEdge, i};
+        const InbetweenEdge& e = l.inbetweenEdges[i];
+        if (e.closed) {
+            chainRefs(ctx, c, e.beforeCycle.halfedges, e.beforeCycle.vertex, "before");
+            chainRefs(ctx, c, e.afterCycle.halfedges, e.afterCycle.vertex, "after");
+            finite(ctx, c, e.beforeCycle.s0, "the before cycle's starting point");
+            finite(ctx, c, e.afterCycle.s0, "the after cycle's starting point");
+        } else {
+            chainRefs(ctx, c, e.beforePath.halfedges, e.beforePath.vertex, "before");
+            chainRefs(ctx, c, e.afterPath.halfedges, e.afterPath.vertex, "after");
+            for (Id v : e.start.vertices) ctx.resolve(c, v, kInbetweenVertex, "start");
+            for (Id v : e.end.vertices) ctx.resolve(c, v, kInbetweenVertex, "end");
+        }
+        colorRange(ctx, c, e.color);
+        extrasStrings(ctx, c, e.extras);
+    }
+    for (std::uint32_t i = 0; i < l.inbetweenFaces.size(); ++i) {
+        CellRef c{CellKind::InbetweenFace, i};
+        const InbetweenFace& f = l.inbetweenFaces[i];
+        for (Id b : f.beforeFaces) ctx.resolve(c, b, kFace, "before");
+        for (Id a : f.afterFaces) ctx.resolve(c, a, kFace, "after");
+        for (std::size_t k = 0; k < f.cycles.size(); ++k) nodeLabels(ctx, c, f.cycles[k], k);
+        colorRange(ctx, c, f.color);
+        extrasStrings(ctx, c, f.extras);
+    }
+}
+
+// Runs before the per-layer families: a layer whose depth order is broken cannot be checked.
+bool checkDepthOrder(LayerContext& ctx) { return depthOrder(ctx); }
+
+}  // namespace vac::detail

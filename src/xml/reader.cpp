@@ -1,0 +1,814 @@
+// The XML reader (spec 7): pugixml parses in place; we walk the DOM once, converting every
+// attribute with our own locale-independent parsers and reporting each problem with its
+// line:column. Nothing here throws for bad input.
+#include <cstring>
+#include <sstream>
+
+#include <pugixml.hpp>
+
+#include "util/number.hpp"
+#include "vac/version.hpp"
+#include "vac/xml.hpp"
+#include "xml/syntax.hpp"
+
+namespace vac {
+
+namespace {
+
+enum class Stage { Meta, Playback, Canvas, Layers };
+
+class Reader {
+public:
+    Reader(const char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags,
+           ReadResult& result)
+        : base_(base), size_(size), opt_(options), diags_(diags), res_(result) {}
+
+    void run(pugi::xml_document& dom);
+
+private:
+    const char* base_;
+    std::size_t size_;
+    const ReadOptions& opt_;
+    Diagnostics& diags_;
+    ReadResult& res_;
+    bool newerMinor_ = false;
+    bool stopped_ = false;  // a limit was exceeded: stop reading
+    int layer_ = -1;
+    std::string path_;      // element path of the element being read, for diagnostics
+
+    // --- locations ---------------------------------------------------------------------
+    std::uint64_t nodeOffset(pugi::xml_node n) const {
+        std::ptrdiff_t o = n.offset_debug();
+        if (o <= 0) return kNoOffset;
+        return static_cast<std::uint64_t>(o - 1);  // point at '<'
+    }
+    std::uint64_t attrOffset(pugi::xml_node n, pugi::xml_attribute a, std::size_t within = 0) const {
+        const char* v = a.value();
+        if (v >= base_ && v <= base_ + size_) return static_cast<std::uint64_t>(v - base_) + within;
+        return nodeOffset(n);
+    }
+    Location at(std::uint64_t offset, std::string path) const {
+        Location l = res_.sourceMap.locateOffset(offset);
+        l.path = std::move(path);
+        return l;
+    }
+    Location atNode(pugi::xml_node n) const { return at(nodeOffset(n), path_); }
+    Location atAttr(pugi::xml_node n, pugi::xml_attribute a, std::size_t within = 0) const {
+        return at(attrOffset(n, a, within), path_ + "/@" + a.name());
+    }
+
+    void report(Code code, std::string msg, Location loc, std::vector<Id> cells = {}) {
+        Diagnostic d;
+        d.code = code;
+        d.severity = codeInfo(code).severity;
+        // In a file of a newer minor version, unknown content is expected: say so quietly.
+        if (newerMinor_ && (code == Code::UnknownElement || code == Code::UnknownAttribute))
+            d.severity = Severity::Info;
+        d.message = std::move(msg);
+        d.location = std::move(loc);
+        d.layer = layer_;
+        d.cells = std::move(cells);
+        if (d.severity == Severity::Fatal) {
+            stopped_ = true;
+            if (res_.status == ReadStatus::Ok) res_.status = ReadStatus::LimitExceeded;
+        }
+        diags_.add(std::move(d));
+    }
+    void syntaxError(pugi::xml_node n, pugi::xml_attribute a, const xml::SyntaxError& e,
+                     const std::vector<Id>& cells) {
+        report(e.code, std::string("attribute '") + a.name() + "': " + e.message,
+               atAttr(n, a, e.offset), cells);
+    }
+
+    // --- values --------------------------------------------------------------------------
+    static std::string_view sv(pugi::xml_attribute a) {
+        const char* v = a.value();
+        return std::string_view(v, std::strlen(v));
+    }
+    bool checkString(pugi::xml_node n, pugi::xml_attribute a, std::string_view s,
+                     const std::vector<Id>& cells = {}) {
+        if (s.size() > opt_.limits.maxStringBytes) {
+            report(Code::LimitString, std::string("attribute '") + a.name() + "' is longer than the limit of " +
+                                          std::to_string(opt_.limits.maxStringBytes) + " bytes",
+                   atAttr(n, a), cells);
+            return false;
+        }
+        if (!detail::isValidXmlString(s.data(), s.size())) {
+            report(Code::BadString, std::string("attribute '") + a.name() +
+                                        "' is not valid UTF-8 or holds a control character",
+                   atAttr(n, a), cells);
+            return false;
+        }
+        return true;
+    }
+    template <class F>
+    bool value(pugi::xml_node n, pugi::xml_attribute a, const std::vector<Id>& cells, F&& parse) {
+        xml::SyntaxError e;
+        if (parse(sv(a), e)) return true;
+        syntaxError(n, a, e, cells);
+        return false;
+    }
+    bool number(pugi::xml_node n, pugi::xml_attribute a, double& out, const std::vector<Id>& cells = {}) {
+        return value(n, a, cells, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseNumber(s, out, e); });
+    }
+    bool vec2(pugi::xml_node n, pugi::xml_attribute a, Vec2& out, const std::vector<Id>& cells = {}) {
+        return value(n, a, cells, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseVec2(s, out, e); });
+    }
+    bool boolean(pugi::xml_node n, pugi::xml_attribute a, bool& out, const std::vector<Id>& cells = {}) {
+        return value(n, a, cells, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseBool(s, out, e); });
+    }
+    bool color(pugi::xml_node n, pugi::xml_attribute a, Color& out, const std::vector<Id>& cells = {}) {
+        return value(n, a, cells, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseColor(s, out, e); });
+    }
+    bool id(pugi::xml_node n, pugi::xml_attribute a, Id& out, const std::vector<Id>& cells = {}) {
+        return value(n, a, cells, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseId(s, out, e); });
+    }
+    template <class E, std::size_t N>
+    bool keyword(pugi::xml_node n, pugi::xml_attribute a, E& out, const char* const (&names)[N],
+                 const std::vector<Id>& cells = {}) {
+        std::string_view s = sv(a);
+        for (std::size_t i = 0; i < N; ++i)
+            if (s == names[i]) {
+                out = static_cast<E>(i);
+                return true;
+            }
+        std::string list;
+        for (std::size_t i = 0; i < N; ++i) list += (i ? ", " : "") + std::string(names[i]);
+        report(Code::BadValue, std::string("attribute '") + a.name() + "' must be one of " + list,
+               atAttr(n, a), cells);
+        return false;
+    }
+
+    // --- unknown content ---------------------------------------------------------------
+    void unknownAttribute(pugi::xml_node n, pugi::xml_attribute a, Extras& extras,
+                          const std::vector<Id>& cells = {}) {
+        std::string_view name(a.name());
+        bool extension = name.find(':') != std::string_view::npos;
+        if (!extension || newerMinor_ || !opt_.keepExtras)
+            report(Code::UnknownAttribute,
+                   std::string("unknown attribute '") + a.name() + "' on <" + n.name() + ">" +
+                       (opt_.keepExtras ? " (kept)" : " (dropped)"),
+                   atAttr(n, a), cells);
+        if (!opt_.keepExtras) return;
+        if (!checkString(n, a, sv(a), cells)) return;
+        extras.attributes.push_back({std::string(name), std::string(sv(a))});
+    }
+
+    void unknownElement(pugi::xml_node child, Extras& extras, const std::vector<Id>& cells = {}) {
+        std::string_view name(child.name());
+        bool extension = name.find(':') != std::string_view::npos;
+        std::string saved = path_;
+        path_ += std::string("/") + child.name();
+        if (!extension || newerMinor_ || !opt_.keepExtras)
+            report(Code::UnknownElement,
+                   std::string("unknown element <") + child.name() + ">" + (opt_.keepExtras ? " (kept)" : " (dropped)"),
+                   atNode(child), cells);
+        if (opt_.keepExtras && checkDepth(child, cells)) {
+            std::ostringstream os;
+            child.print(os, "", pugi::format_raw, pugi::encoding_utf8);
+            std::string text = os.str();
+            if (text.size() > opt_.limits.maxStringBytes)
+                report(Code::LimitString, "kept element is longer than the limit of " +
+                                              std::to_string(opt_.limits.maxStringBytes) + " bytes",
+                       atNode(child), cells);
+            else if (!detail::isValidXmlString(text.data(), text.size()))
+                report(Code::BadString, "kept element holds invalid UTF-8 or a control character",
+                       atNode(child), cells);
+            else
+                extras.elements.push_back(std::move(text));
+        }
+        path_ = saved;
+    }
+
+    // Nesting limit for kept subtrees (our own elements are at most 3 deep).
+    bool checkDepth(pugi::xml_node root, const std::vector<Id>& cells) {
+        std::uint32_t depth = 3;
+        std::uint32_t maxSeen = depth;
+        pugi::xml_node n = root;
+        while (n) {
+            if (n.first_child()) {
+                n = n.first_child();
+                ++depth;
+                maxSeen = std::max(maxSeen, depth);
+                if (maxSeen > opt_.limits.maxDepth) {
+                    report(Code::LimitDepth, "elements are nested deeper than the limit of " +
+                                                 std::to_string(opt_.limits.maxDepth),
+                           atNode(n), cells);
+                    return false;
+                }
+                continue;
+            }
+            while (n && n != root && !n.next_sibling()) {
+                n = n.parent();
+                --depth;
+            }
+            if (!n || n == root) break;
+            n = n.next_sibling();
+        }
+        return true;
+    }
+
+    // Text, comments and PIs between elements: whitespace only.
+    bool isElement(pugi::xml_node c, const std::vector<Id>& cells = {}) {
+        switch (c.type()) {
+            case pugi::node_element: return true;
+            case pugi::node_pcdata:
+            case pugi::node_cdata: {
+                const char* t = c.value();
+                for (; *t; ++t)
+                    if (!detail::isSpace(*t)) {
+                        report(Code::UnexpectedText, "text content is not allowed here", atNode(c), cells);
+                        break;
+                    }
+                return false;
+            }
+            default: return false;
+        }
+    }
+
+    void missing(pugi::xml_node n, const char* attr, const std::vector<Id>& cells = {}) {
+        report(Code::MissingAttribute, std::string("<") + n.name() + "> requires attribute '" + attr + "'",
+               atNode(n), cells);
+    }
+
+    // --- elements --------------------------------------------------------------------------
+    void readRoot(pugi::xml_node root);
+    void readMeta(pugi::xml_node n);
+    void readPlayback(pugi::xml_node n);
+    void readCanvas(pugi::xml_node n);
+    void readLayer(pugi::xml_node n);
+    void readBackground(pugi::xml_node n, Layer& layer);
+    void readCell(pugi::xml_node n, Layer& layer, CellType type);
+};
+
+const char* const kWinding[] = {"evenodd", "nonzero", "positive", "negative"};
+const char* const kPlayMode[] = {"normal", "loop", "bounce"};
+const char* const kRepeat[] = {"norepeat", "repeatx", "repeaty", "repeat"};
+
+bool cellTypeFromName(const char* name, CellType& type) {
+    static const CellType all[] = {CellType::KeyVertex,       CellType::KeyOpenEdge,
+                                   CellType::KeyClosedEdge,   CellType::KeyFace,
+                                   CellType::InbetweenVertex, CellType::InbetweenOpenEdge,
+                                   CellType::InbetweenClosedEdge, CellType::InbetweenFace};
+    for (CellType t : all)
+        if (std::strcmp(name, cellTypeName(t)) == 0) {
+            type = t;
+            return true;
+        }
+    return false;
+}
+
+bool isKnownElementName(const char* name) {
+    CellType t;
+    static const char* const others[] = {"vac", "meta", "playback", "canvas", "layer", "background"};
+    for (const char* o : others)
+        if (std::strcmp(name, o) == 0) return true;
+    return cellTypeFromName(name, t);
+}
+
+void Reader::run(pugi::xml_document& dom) {
+    pugi::xml_node root;
+    for (pugi::xml_node c = dom.first_child(); c; c = c.next_sibling())
+        if (c.type() == pugi::node_element) {
+            root = c;
+            break;
+        }
+    if (!root) {
+        report(Code::NotVac, "the document has no root element", at(0, ""));
+        res_.status = ReadStatus::NotVac;
+        return;
+    }
+    path_ = std::string("/") + root.name();
+    if (std::strcmp(root.name(), "vac") != 0) {
+        report(Code::NotVac, std::string("the root element is <") + root.name() + ">, not <vac>",
+               atNode(root));
+        res_.status = ReadStatus::NotVac;
+        return;
+    }
+    readRoot(root);
+}
+
+void Reader::readRoot(pugi::xml_node root) {
+    Document& doc = res_.document;
+    pugi::xml_attribute version = root.attribute("version");
+    if (!version) {
+        report(Code::BadVersion, "<vac> requires attribute 'version' (e.g. version=\"1.0\")", atNode(root));
+        res_.status = ReadStatus::UnsupportedVersion;
+        return;
+    }
+    if (!xml::parseVersion(sv(version), doc.versionMajor, doc.versionMinor)) {
+        report(Code::BadVersion, std::string("version '") + version.value() + "' is not MAJOR.MINOR",
+               atAttr(root, version));
+        res_.status = ReadStatus::UnsupportedVersion;
+        return;
+    }
+    if (doc.versionMajor != VAC_FORMAT_VERSION_MAJOR) {
+        report(Code::UnsupportedVersion,
+               "format version " + std::to_string(doc.versionMajor) + "." + std::to_string(doc.versionMinor) +
+                   " is not supported: this reader reads 1.x",
+               atAttr(root, version));
+        res_.status = ReadStatus::UnsupportedVersion;
+        return;
+    }
+    if (doc.versionMinor > VAC_FORMAT_VERSION_MINOR) {
+        newerMinor_ = true;
+        report(Code::NewerMinorVersion,
+               "format version 1." + std::to_string(doc.versionMinor) +
+                   " is newer than this reader (1.0): unknown content is kept but not checked",
+               atAttr(root, version));
+    }
+    for (pugi::xml_attribute a : root.attributes())
+        if (std::strcmp(a.name(), "version") != 0) unknownAttribute(root, a, doc.extras);
+
+    Stage stage = Stage::Meta;
+    std::size_t layerCount = 0;
+    for (pugi::xml_node c = root.first_child(); c && !stopped_; c = c.next_sibling()) {
+        if (!isElement(c)) continue;
+        const char* name = c.name();
+        std::string saved = path_;
+        auto outOfPlace = [&]() {
+            path_ += std::string("/") + name;
+            report(Code::ElementOrder,
+                   std::string("<") + name +
+                       "> is out of place or repeated: <vac> holds meta*, playback?, canvas?, layer* in this order",
+                   atNode(c));
+            path_ = saved;
+        };
+        auto order = [&](Stage s, bool repeated) {
+            if (stage > s || repeated) {
+                outOfPlace();
+                return false;
+            }
+            stage = s;
+            return true;
+        };
+        if (std::strcmp(name, "meta") == 0) {
+            if (order(Stage::Meta, false)) readMeta(c);
+        } else if (std::strcmp(name, "playback") == 0) {
+            if (order(Stage::Playback, doc.playback.has_value())) readPlayback(c);
+        } else if (std::strcmp(name, "canvas") == 0) {
+            if (order(Stage::Canvas, doc.canvas.has_value())) readCanvas(c);
+        } else if (std::strcmp(name, "layer") == 0) {
+            stage = Stage::Layers;
+            if (++layerCount > opt_.limits.maxLayers) {
+                report(Code::LimitLayers, "more layers than the limit of " + std::to_string(opt_.limits.maxLayers),
+                       atNode(c));
+                break;
+            }
+            readLayer(c);
+        } else if (isKnownElementName(name)) {
+            path_ += std::string("/") + name;
+            report(Code::ElementOrder, std::string("<") + name + "> cannot be a child of <vac>", atNode(c));
+        } else {
+            unknownElement(c, doc.extras);
+        }
+        path_ = saved;
+    }
+}
+
+void Reader::readMeta(pugi::xml_node n) {
+    path_ += "/meta";
+    MetaEntry m;
+    bool hasKey = false, hasValue = false;
+    for (pugi::xml_attribute a : n.attributes()) {
+        const char* name = a.name();
+        if (std::strcmp(name, "key") == 0) {
+            hasKey = checkString(n, a, sv(a));
+            m.key = a.value();
+        } else if (std::strcmp(name, "value") == 0) {
+            hasValue = checkString(n, a, sv(a));
+            m.value = a.value();
+        } else {
+            // meta carries no Extras of its own: unknown attributes are reported and dropped.
+            report(Code::UnknownAttribute, std::string("unknown attribute '") + name + "' on <meta> (dropped)",
+                   atAttr(n, a));
+        }
+    }
+    if (!n.attribute("key")) missing(n, "key");
+    if (!n.attribute("value")) missing(n, "value");
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
+        if (isElement(c))
+            report(Code::UnknownElement, std::string("<meta> has no child elements: <") + c.name() + "> dropped",
+                   atNode(c));
+    if (hasKey && hasValue) res_.document.meta.push_back(std::move(m));
+}
+
+void Reader::readPlayback(pugi::xml_node n) {
+    path_ += "/playback";
+    Playback p;
+    bool hasStart = false, hasEnd = false, hasFps = false;
+    for (pugi::xml_attribute a : n.attributes()) {
+        const char* name = a.name();
+        if (std::strcmp(name, "start") == 0) {
+            hasStart = true;
+            number(n, a, p.start);
+        } else if (std::strcmp(name, "end") == 0) {
+            hasEnd = true;
+            number(n, a, p.end);
+        } else if (std::strcmp(name, "fps") == 0) {
+            hasFps = true;
+            if (number(n, a, p.fps) && !(p.fps > 0.0))
+                report(Code::BadValue, "attribute 'fps' must be positive", atAttr(n, a));
+        } else if (std::strcmp(name, "mode") == 0) {
+            keyword(n, a, p.mode, kPlayMode);
+        } else if (std::strcmp(name, "subframes") == 0) {
+            boolean(n, a, p.subframes);
+        } else {
+            unknownAttribute(n, a, p.extras);
+        }
+    }
+    if (!hasStart) missing(n, "start");
+    if (!hasEnd) missing(n, "end");
+    if (!hasFps) missing(n, "fps");
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
+        if (isElement(c)) unknownElement(c, p.extras);
+    res_.document.playback = std::move(p);
+}
+
+void Reader::readCanvas(pugi::xml_node n) {
+    path_ += "/canvas";
+    Canvas cv;
+    bool has[4] = {false, false, false, false};
+    static const char* const names[4] = {"x", "y", "width", "height"};
+    double* fields[4] = {&cv.x, &cv.y, &cv.width, &cv.height};
+    for (pugi::xml_attribute a : n.attributes()) {
+        int k = -1;
+        for (int i = 0; i < 4; ++i)
+            if (std::strcmp(a.name(), names[i]) == 0) k = i;
+        if (k < 0) {
+            unknownAttribute(n, a, cv.extras);
+            continue;
+        }
+        has[k] = true;
+        if (number(n, a, *fields[k]) && k >= 2 && !(*fields[k] >= 0.0))
+            report(Code::BadValue, std::string("attribute '") + names[k] + "' must not be negative", atAttr(n, a));
+    }
+    for (int i = 0; i < 4; ++i)
+        if (!has[i]) missing(n, names[i]);
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
+        if (isElement(c)) unknownElement(c, cv.extras);
+    res_.document.canvas = std::move(cv);
+}
+
+void Reader::readLayer(pugi::xml_node n) {
+    Document& doc = res_.document;
+    layer_ = static_cast<int>(doc.layers.size());
+    path_ += "/layer[" + std::to_string(layer_) + "]";
+    doc.layers.emplace_back();
+    res_.sourceMap.layers.emplace_back();
+    res_.sourceMap.layers.back().offset = nodeOffset(n);
+    Layer& layer = doc.layers.back();
+    for (pugi::xml_attribute a : n.attributes()) {
+        if (std::strcmp(a.name(), "name") == 0) {
+            if (checkString(n, a, sv(a))) layer.name = a.value();
+        } else if (std::strcmp(a.name(), "visible") == 0) {
+            boolean(n, a, layer.visible);
+        } else {
+            unknownAttribute(n, a, layer.extras);
+        }
+    }
+    bool cellsStarted = false;
+    std::uint64_t cells = 0;
+    for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
+        if (!isElement(c)) continue;
+        const char* name = c.name();
+        std::string saved = path_;
+        CellType type;
+        if (cellTypeFromName(name, type)) {
+            cellsStarted = true;
+            if (++cells > opt_.limits.maxCells) {
+                report(Code::LimitCells, "the layer has more cells than the limit of " +
+                                             std::to_string(opt_.limits.maxCells),
+                       atNode(c));
+                break;
+            }
+            readCell(c, layer, type);
+        } else if (std::strcmp(name, "background") == 0) {
+            path_ += "/background";
+            if (cellsStarted || layer.background)
+                report(Code::ElementOrder, "<background> must come once, before the cells of its layer", atNode(c));
+            else
+                readBackground(c, layer);
+        } else if (isKnownElementName(name)) {
+            path_ += std::string("/") + name;
+            report(Code::ElementOrder, std::string("<") + name + "> cannot be a child of <layer>", atNode(c));
+        } else {
+            unknownElement(c, layer.extras);
+        }
+        path_ = saved;
+    }
+    layer_ = -1;
+}
+
+void Reader::readBackground(pugi::xml_node n, Layer& layer) {
+    Background b;
+    for (pugi::xml_attribute a : n.attributes()) {
+        const char* name = a.name();
+        if (std::strcmp(name, "color") == 0) {
+            color(n, a, b.color);
+        } else if (std::strcmp(name, "image") == 0) {
+            if (checkString(n, a, sv(a))) b.image = a.value();
+        } else if (std::strcmp(name, "position") == 0) {
+            vec2(n, a, b.position);
+        } else if (std::strcmp(name, "size") == 0) {
+            if (sv(a) == "cover") {
+                b.cover = true;
+            } else {
+                b.cover = false;
+                vec2(n, a, b.size);
+            }
+        } else if (std::strcmp(name, "repeat") == 0) {
+            keyword(n, a, b.repeat, kRepeat);
+        } else if (std::strcmp(name, "opacity") == 0) {
+            if (number(n, a, b.opacity) && !(b.opacity >= 0.0 && b.opacity <= 1.0))
+                report(Code::BadValue, "attribute 'opacity' must be in [0, 1]", atAttr(n, a));
+        } else if (std::strcmp(name, "hold") == 0) {
+            boolean(n, a, b.hold);
+        } else {
+            unknownAttribute(n, a, b.extras);
+        }
+    }
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling())
+        if (isElement(c)) unknownElement(c, b.extras);
+    layer.background = std::move(b);
+}
+
+// Attribute slots of all cell types; each type allows a subset (spec 7.5).
+namespace attr {
+constexpr unsigned A_ID = 1u << 0;
+constexpr unsigned A_TIME = 1u << 1;
+constexpr unsigned A_POSITION = 1u << 2;
+constexpr unsigned A_START = 1u << 3;
+constexpr unsigned A_END = 1u << 4;
+constexpr unsigned A_CURVE = 1u << 5;
+constexpr unsigned A_CYCLES = 1u << 6;
+constexpr unsigned A_WINDING = 1u << 7;
+constexpr unsigned A_BEFORE = 1u << 8;
+constexpr unsigned A_AFTER = 1u << 9;
+constexpr unsigned A_COLOR = 1u << 10;
+}  // namespace attr
+using namespace attr;
+
+struct CellSpec {
+    unsigned allowed;
+    unsigned required;
+};
+
+CellSpec specOf(CellType t) {
+    switch (t) {
+        case CellType::KeyVertex: return {A_ID | A_TIME | A_POSITION | A_COLOR, A_ID | A_TIME | A_POSITION};
+        case CellType::KeyOpenEdge:
+            return {A_ID | A_TIME | A_START | A_END | A_CURVE | A_COLOR, A_ID | A_TIME | A_START | A_END | A_CURVE};
+        case CellType::KeyClosedEdge: return {A_ID | A_TIME | A_CURVE | A_COLOR, A_ID | A_TIME | A_CURVE};
+        case CellType::KeyFace: return {A_ID | A_TIME | A_CYCLES | A_WINDING | A_COLOR, A_ID | A_TIME};
+        case CellType::InbetweenVertex: return {A_ID | A_BEFORE | A_AFTER | A_COLOR, A_ID | A_BEFORE | A_AFTER};
+        case CellType::InbetweenOpenEdge:
+            return {A_ID | A_BEFORE | A_AFTER | A_START | A_END | A_COLOR, A_ID | A_BEFORE | A_AFTER | A_START | A_END};
+        case CellType::InbetweenClosedEdge: return {A_ID | A_BEFORE | A_AFTER | A_COLOR, A_ID | A_BEFORE | A_AFTER};
+        case CellType::InbetweenFace:
+            return {A_ID | A_BEFORE | A_AFTER | A_CYCLES | A_WINDING | A_COLOR, A_ID};
+    }
+    return {0, 0};
+}
+
+unsigned attrBit(const char* name) {
+    switch (name[0]) {
+        case 'i': return std::strcmp(name, "id") == 0 ? A_ID : 0;
+        case 't': return std::strcmp(name, "time") == 0 ? A_TIME : 0;
+        case 'p': return std::strcmp(name, "position") == 0 ? A_POSITION : 0;
+        case 's': return std::strcmp(name, "start") == 0 ? A_START : 0;
+        case 'e': return std::strcmp(name, "end") == 0 ? A_END : 0;
+        case 'c':
+            if (std::strcmp(name, "curve") == 0) return A_CURVE;
+            if (std::strcmp(name, "cycles") == 0) return A_CYCLES;
+            if (std::strcmp(name, "color") == 0) return A_COLOR;
+            return 0;
+        case 'w': return std::strcmp(name, "winding") == 0 ? A_WINDING : 0;
+        case 'b': return std::strcmp(name, "before") == 0 ? A_BEFORE : 0;
+        case 'a': return std::strcmp(name, "after") == 0 ? A_AFTER : 0;
+        default: return 0;
+    }
+}
+
+const char* attrName(unsigned bit) {
+    switch (bit) {
+        case A_ID: return "id";
+        case A_TIME: return "time";
+        case A_POSITION: return "position";
+        case A_START: return "start";
+        case A_END: return "end";
+        case A_CURVE: return "curve";
+        case A_CYCLES: return "cycles";
+        case A_WINDING: return "winding";
+        case A_BEFORE: return "before";
+        case A_AFTER: return "after";
+        case A_COLOR: return "color";
+        default: return "?";
+    }
+}
+
+void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
+    const CellSpec spec = specOf(type);
+    const Limits& lim = opt_.limits;
+    // The id first, so that every later diagnostic names the cell.
+    Id cellId = 0;
+    std::vector<Id> cells;
+    pugi::xml_attribute idAttr = n.attribute("id");
+    path_ += std::string("/") + n.name();
+    if (idAttr) {
+        path_ += std::string("[@id=") + idAttr.value() + "]";
+        if (id(n, idAttr, cellId)) cells.push_back(cellId);
+    }
+
+    KeyVertex kv;
+    KeyEdge ke;
+    KeyFace kf;
+    InbetweenVertex iv;
+    InbetweenEdge ie;
+    InbetweenFace iff;
+    Extras extras;
+    Color col;
+    double time = 0.0;
+    ke.closed = type == CellType::KeyClosedEdge;
+    ie.closed = type == CellType::InbetweenClosedEdge;
+
+    auto list = [&](pugi::xml_attribute a, auto&& parse) {
+        xml::SyntaxError e;
+        if (parse(sv(a), e)) return;
+        syntaxError(n, a, e, cells);
+    };
+
+    unsigned seen = 0;
+    for (pugi::xml_attribute a : n.attributes()) {
+        if (stopped_) return;
+        unsigned bit = attrBit(a.name());
+        if (!(bit & spec.allowed)) {
+            unknownAttribute(n, a, extras, cells);
+            continue;
+        }
+        seen |= bit;
+        switch (bit) {
+            case A_ID: break;
+            case A_TIME: number(n, a, time, cells); break;
+            case A_COLOR: color(n, a, col, cells); break;
+            case A_WINDING: {
+                WindingRule w = WindingRule::EvenOdd;
+                keyword(n, a, w, kWinding, cells);
+                kf.winding = iff.winding = w;
+                break;
+            }
+            case A_POSITION: vec2(n, a, kv.position, cells); break;
+            case A_CURVE:
+                list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCurve(s, ke.curve, lim, e); });
+                break;
+            case A_START:
+            case A_END:
+                if (type == CellType::KeyOpenEdge) {
+                    id(n, a, bit == A_START ? ke.start : ke.end, cells);
+                } else {
+                    AnimatedVertex& av = bit == A_START ? ie.start : ie.end;
+                    list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseAnimatedVertex(s, av, lim, e); });
+                }
+                break;
+            case A_CYCLES:
+                if (type == CellType::KeyFace)
+                    list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCycleList(s, kf.cycles, lim, e); });
+                else
+                    list(a, [&](std::string_view s, xml::SyntaxError& e) {
+                        return xml::parseAnimatedCycleList(s, iff.cycles, lim, e);
+                    });
+                break;
+            case A_BEFORE:
+            case A_AFTER: {
+                bool before = bit == A_BEFORE;
+                switch (type) {
+                    case CellType::InbetweenVertex: id(n, a, before ? iv.before : iv.after, cells); break;
+                    case CellType::InbetweenOpenEdge:
+                        list(a, [&](std::string_view s, xml::SyntaxError& e) {
+                            return xml::parsePath(s, before ? ie.beforePath : ie.afterPath, lim, e);
+                        });
+                        break;
+                    case CellType::InbetweenClosedEdge:
+                        list(a, [&](std::string_view s, xml::SyntaxError& e) {
+                            return xml::parseCycle(s, before ? ie.beforeCycle : ie.afterCycle, lim, e);
+                        });
+                        break;
+                    case CellType::InbetweenFace:
+                        list(a, [&](std::string_view s, xml::SyntaxError& e) {
+                            return xml::parseIdList(s, before ? iff.beforeFaces : iff.afterFaces, lim, e);
+                        });
+                        break;
+                    default: break;
+                }
+                break;
+            }
+            default: break;
+        }
+    }
+    if (stopped_) return;
+    unsigned absent = spec.required & ~seen;
+    for (unsigned bit = 1; absent; bit <<= 1)
+        if (absent & bit) {
+            missing(n, attrName(bit), cells);
+            absent &= ~bit;
+        }
+    for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
+        if (!isElement(c, cells)) continue;
+        if (isKnownElementName(c.name()))
+            report(Code::ElementOrder, std::string("<") + c.name() + "> cannot be inside a cell", atNode(c), cells);
+        else
+            unknownElement(c, extras, cells);
+    }
+
+    // A cell whose id is missing or unreadable is not added: nothing could reference it.
+    if (!(seen & A_ID) || cells.empty()) return;
+    auto& offsets = res_.sourceMap.layers.back().cells;
+    std::uint64_t offset = nodeOffset(n);
+    auto push = [&](auto& vec, CellKind kind, auto&& cell) {
+        cell.id = cellId;
+        cell.color = col;
+        cell.extras = std::move(extras);
+        layer.order.push_back(CellRef{kind, static_cast<std::uint32_t>(vec.size())});
+        vec.push_back(std::move(cell));
+        offsets[static_cast<int>(kind)].push_back(offset);
+    };
+    switch (type) {
+        case CellType::KeyVertex:
+            kv.time = time;
+            push(layer.keyVertices, CellKind::KeyVertex, std::move(kv));
+            break;
+        case CellType::KeyOpenEdge:
+        case CellType::KeyClosedEdge:
+            ke.time = time;
+            push(layer.keyEdges, CellKind::KeyEdge, std::move(ke));
+            break;
+        case CellType::KeyFace:
+            kf.time = time;
+            push(layer.keyFaces, CellKind::KeyFace, std::move(kf));
+            break;
+        case CellType::InbetweenVertex: push(layer.inbetweenVertices, CellKind::InbetweenVertex, std::move(iv)); break;
+        case CellType::InbetweenOpenEdge:
+        case CellType::InbetweenClosedEdge:
+            push(layer.inbetweenEdges, CellKind::InbetweenEdge, std::move(ie));
+            break;
+        case CellType::InbetweenFace: push(layer.inbetweenFaces, CellKind::InbetweenFace, std::move(iff)); break;
+    }
+}
+
+ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags) {
+    ReadResult result;
+    if (size > options.limits.maxBytes) {
+        diags.report(Code::LimitBytes, "the input has " + std::to_string(size) +
+                                           " bytes, more than the limit of " +
+                                           std::to_string(options.limits.maxBytes));
+        result.status = ReadStatus::LimitExceeded;
+        return result;
+    }
+    result.sourceMap.lines = LineIndex(buffer, size);
+    auto fail = [&](Code code, ReadStatus status, std::uint64_t offset, std::string msg) {
+        diags.report(code, std::move(msg), result.sourceMap.locateOffset(offset));
+        result.status = status;
+        return std::move(result);
+    };
+    if (size == 0) return fail(Code::XmlSyntax, ReadStatus::SyntaxError, 0, "the input is empty");
+    if (size >= 2 && ((buffer[0] == '\xFE' && buffer[1] == '\xFF') || (buffer[0] == '\xFF' && buffer[1] == '\xFE')))
+        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, 0, "the input is UTF-16: .vac XML must be UTF-8");
+    if (std::memchr(buffer, '\0', size))
+        return fail(Code::XmlSyntax, ReadStatus::SyntaxError,
+                    static_cast<std::uint64_t>(static_cast<const char*>(std::memchr(buffer, '\0', size)) - buffer),
+                    "the input holds a NUL byte: it is binary, not XML");
+
+    pugi::xml_document dom;
+    pugi::xml_parse_result pr = dom.load_buffer_inplace(buffer, size, pugi::parse_default, pugi::encoding_utf8);
+    if (!pr) {
+        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, static_cast<std::uint64_t>(pr.offset),
+                    std::string("not well-formed XML: ") + pr.description());
+    }
+    Reader reader(buffer, size, options, diags, result);
+    reader.run(dom);
+    return result;
+}
+
+}  // namespace
+
+ReadResult readXml(std::vector<char>&& buffer, const ReadOptions& options, Diagnostics& diags) {
+    std::vector<char> owned = std::move(buffer);
+    return parse(owned.data(), owned.size(), options, diags);
+}
+
+ReadResult readXml(std::string_view bytes, const ReadOptions& options, Diagnostics& diags) {
+    std::vector<char> copy(bytes.begin(), bytes.end());
+    return readXml(std::move(copy), options, diags);
+}
+
+ReadResult readXmlFile(const std::string& path, const ReadOptions& options, Diagnostics& diags) {
+    std::vector<char> bytes;
+    if (!readFileBytes(path, bytes, options.limits.maxBytes, diags)) {
+        ReadResult r;
+        r.status = diags.has(Code::LimitBytes) ? ReadStatus::LimitExceeded : ReadStatus::IoError;
+        return r;
+    }
+    return readXml(std::move(bytes), options, diags);
+}
+
+}  // namespace vac

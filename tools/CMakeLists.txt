@@ -1,0 +1,12 @@
+# Each tools/<name>.cpp is one command-line program, a thin main over the library.
+file(GLOB VAC_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src IN LISTS VAC_TOOL_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE vac::vac)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  vac_set_warnings(${name})
+  if(VAC_INSTALL)
+    install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endforeach()
