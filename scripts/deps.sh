@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages libvac needs to build and test (only those missing).
+set -euo pipefail
+packages=(
+  g++ clang cmake ninja-build pkg-config
+  libpugixml-dev libprotobuf-dev protobuf-compiler zlib1g-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libxml2-utils librsvg2-bin
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "installing: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -ne 0 ] && SUDO=sudo
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
+fi
