@@ -18,6 +18,7 @@ gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # Command-line behaviour, through CTest (exit codes and key output).
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/schema.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
 
 # A third-party project that find_package(vac)s the installed tree.
 if(VAC_INSTALL AND NOT VAC_SANITIZE)

@@ -1,0 +1,13 @@
+# Each public header compiles on its own (self-contained, no hidden include order).
+file(GLOB VAC_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/vac/*.hpp)
+set(_sources)
+foreach(h IN LISTS VAC_PUBLIC_HEADERS)
+  get_filename_component(name ${h} NAME_WE)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/header_check/${name}.cpp)
+  file(WRITE ${src}.in "#include <vac/${name}.hpp>\n#include <vac/${name}.hpp>\n")
+  configure_file(${src}.in ${src} COPYONLY)
+  list(APPEND _sources ${src})
+endforeach()
+add_library(vac_header_check OBJECT ${_sources})
+target_link_libraries(vac_header_check PRIVATE vac::vac)
+add_dependencies(vac_tests vac_header_check)
