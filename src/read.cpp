@@ -75,22 +75,28 @@ bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_
             std::fclose(f);
             return false;
         }
-        if (size > 0) out.reserve(static_cast<std::size_t>(size));
+        if (size > 0) out.resize(static_cast<std::size_t>(size) + 1);  // +1 sees EOF at once
         std::fseek(f, 0, SEEK_SET);
     }
-    char chunk[1 << 16];
+    // Read straight into the buffer (no intermediate copy). The buffer is one byte larger
+    // than the size the stream told, so a short read ends the loop at once.
+    std::size_t used = 0;
     for (;;) {
-        std::size_t n = std::fread(chunk, 1, sizeof chunk, f);
-        if (n > 0) {
-            if (out.size() + n > maxBytes) {
-                diags.report(Code::LimitBytes, "'" + path + "' is larger than the limit of " +
-                                                   std::to_string(maxBytes) + " bytes");
-                ok = false;
-                break;
-            }
-            out.insert(out.end(), chunk, chunk + n);
+        if (used == out.size()) {
+            std::uint64_t cap = maxBytes < ~std::uint64_t{0} ? maxBytes + 1 : maxBytes;
+            std::uint64_t grow = std::max<std::uint64_t>(used, 1u << 16);
+            out.resize(static_cast<std::size_t>(std::min<std::uint64_t>(used + grow, cap)));
         }
-        if (n < sizeof chunk) {
+        std::size_t want = out.size() - used;
+        std::size_t n = std::fread(out.data() + used, 1, want, f);
+        used += n;
+        if (used > maxBytes) {
+            diags.report(Code::LimitBytes, "'" + path + "' is larger than the limit of " +
+                                               std::to_string(maxBytes) + " bytes");
+            ok = false;
+            break;
+        }
+        if (n < want) {
             if (std::ferror(f)) {
                 diags.report(Code::IoError, "error reading '" + path + "': " + std::strerror(errno));
                 ok = false;
@@ -98,6 +104,7 @@ bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_
             break;
         }
     }
+    out.resize(used);
     std::fclose(f);
     return ok;
 }

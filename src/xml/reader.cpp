@@ -35,6 +35,9 @@ private:
     bool stopped_ = false;  // a limit was exceeded: stop reading
     int layer_ = -1;
     std::string path_;      // element path of the element being read, for diagnostics
+    // The cell element being read: its path suffix is built only when a diagnostic needs it.
+    const char* cellName_ = nullptr;
+    const char* cellId_ = nullptr;
 
     // --- locations ---------------------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -52,9 +55,15 @@ private:
         l.path = std::move(path);
         return l;
     }
-    Location atNode(pugi::xml_node n) const { return at(nodeOffset(n), path_); }
+    std::string currentPath() const {
+        if (!cellName_) return path_;
+        std::string p = path_ + "/" + cellName_;
+        if (cellId_) p += std::string("[@id=") + cellId_ + "]";
+        return p;
+    }
+    Location atNode(pugi::xml_node n) const { return at(nodeOffset(n), currentPath()); }
     Location atAttr(pugi::xml_node n, pugi::xml_attribute a, std::size_t within = 0) const {
-        return at(attrOffset(n, a, within), path_ + "/@" + a.name());
+        return at(attrOffset(n, a, within), currentPath() + "/@" + a.name());
     }
 
     void report(Code code, std::string msg, Location loc, std::vector<Id> cells = {}) {
@@ -158,7 +167,9 @@ private:
         std::string_view name(child.name());
         bool extension = name.find(':') != std::string_view::npos;
         std::string saved = path_;
-        path_ += std::string("/") + child.name();
+        path_ = currentPath() + "/" + child.name();
+        const char* savedCell = cellName_;
+        cellName_ = nullptr;
         if (!extension || newerMinor_ || !opt_.keepExtras)
             report(Code::UnknownElement,
                    std::string("unknown element <") + child.name() + ">" + (opt_.keepExtras ? " (kept)" : " (dropped)"),
@@ -178,6 +189,7 @@ private:
                 extras.elements.push_back(std::move(text));
         }
         path_ = saved;
+        cellName_ = savedCell;
     }
 
     // Nesting limit for kept subtrees (our own elements are at most 3 deep).
@@ -472,7 +484,6 @@ void Reader::readLayer(pugi::xml_node n) {
     for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
         if (!isElement(c)) continue;
         const char* name = c.name();
-        std::string saved = path_;
         CellType type;
         if (cellTypeFromName(name, type)) {
             cellsStarted = true;
@@ -483,7 +494,10 @@ void Reader::readLayer(pugi::xml_node n) {
                 break;
             }
             readCell(c, layer, type);
-        } else if (std::strcmp(name, "background") == 0) {
+            continue;
+        }
+        std::string saved = path_;
+        if (std::strcmp(name, "background") == 0) {
             path_ += "/background";
             if (cellsStarted || layer.background)
                 report(Code::ElementOrder, "<background> must come once, before the cells of its layer", atNode(c));
@@ -614,9 +628,13 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     Id cellId = 0;
     std::vector<Id> cells;
     pugi::xml_attribute idAttr = n.attribute("id");
-    path_ += std::string("/") + n.name();
+    struct CellScope {  // the path of diagnostics names this cell until we return
+        Reader& r;
+        ~CellScope() { r.cellName_ = r.cellId_ = nullptr; }
+    } scope{*this};
+    cellName_ = n.name();
     if (idAttr) {
-        path_ += std::string("[@id=") + idAttr.value() + "]";
+        cellId_ = idAttr.value();
         if (id(n, idAttr, cellId)) cells.push_back(cellId);
     }
 
