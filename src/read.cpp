@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <cstring>
 
+#include <sys/stat.h>
+
 namespace vac {
 
 LineIndex::LineIndex(const char* data, std::size_t size) {
@@ -60,6 +62,11 @@ const char* readStatusName(ReadStatus s) {
 bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
                    Diagnostics& diags) {
     out.clear();
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+        diags.report(Code::IoError, "'" + path + "' is a directory, not a file");
+        return false;
+    }
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) {
         diags.report(Code::IoError, "cannot open '" + path + "': " + std::strerror(errno));
