@@ -69,13 +69,13 @@ bool scanUnsigned(const char*& p, const char* end, std::uint64_t maxValue, std::
 void appendNumber(std::string& out, double value) {
     char buf[32];
     auto r = std::to_chars(buf, buf + sizeof buf, value);
-    out.append(buf, r.ptr);
+    out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }
 
 void appendUnsigned(std::string& out, std::uint64_t value) {
     char buf[24];
     auto r = std::to_chars(buf, buf + sizeof buf, value);
-    out.append(buf, r.ptr);
+    out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }
 
 bool isValidXmlString(const char* p, std::size_t n) {
