@@ -46,3 +46,7 @@ vac_cli_test(convert_missing_args EXIT 2 MATCH "IN and OUT are required"
   COMMAND $<TARGET_FILE:vac-convert> ${CONF}/valid/key-cells.vac)
 vac_cli_test(convert_refuses_errors EXIT 1 MATCH "nothing written"
   COMMAND $<TARGET_FILE:vac-convert> ${DATA}/unresolved.vac ${CMAKE_CURRENT_BINARY_DIR}/never-written.vac)
+vac_cli_test(info_counts EXIT 0 MATCH "inbetween closed edges +1"
+  COMMAND $<TARGET_FILE:vac-info> ${CONF}/valid/inbetween-cells.vac)
+vac_cli_test(info_unreadable EXIT 2 MATCH "fatal XML_SYNTAX"
+  COMMAND $<TARGET_FILE:vac-info> ${DATA}/truncated.vac)
