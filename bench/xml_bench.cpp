@@ -1,0 +1,223 @@
+// XML read, write and validation over vac-gen documents of 1 MB to 200 MB, each next to
+// its limit measured the same way on the same bytes, in one process (warm: storage is reused
+// from one iteration to the next). First loads in fresh processes: first_load_bench.
+//
+//   build-rel/bench/xml_bench --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true
+//
+// Stages (name = stage/preset/size):
+//   mem_read        sum of the file's bytes as 64-bit words (bare memory read)
+//   pugixml_parse   pugixml load_buffer_inplace, parse_minimal (bare parse)
+//   parse_convert   the same parse plus std::from_chars of every number (the reference reader)
+//   xml_read        vac::readXml into the document model (the input copied in, untimed)
+//   to_chars_write  the same numbers formatted with std::to_chars (the reference writer)
+//   xml_write       vac::writeXml into a reused string
+//   validate        vac::validate (all rules, geometry on)
+// After the runs: a table of MB/s, cells/s and ratios to the limits, the targets, the heap a
+// loaded document holds per cell and per XML byte, and the per-cell scaling over sizes.
+#include <cmath>
+#include <cstring>
+
+#include "bench_util.hpp"
+#include "vac/validate.hpp"
+
+using namespace vacbench;
+
+namespace {
+
+void setCounters(benchmark::State& state, const Corpus& c, double bytes) {
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
+    state.counters["cells/s"] = benchmark::Counter(static_cast<double>(c.cells), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["bytes"] = bytes;
+    state.counters["cells"] = static_cast<double>(c.cells);
+}
+
+void memRead(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    for (auto _ : state) {
+        const char* p = c.bytes.data();
+        std::size_t n = c.bytes.size() / 8;
+        std::uint64_t sum = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            std::uint64_t w;
+            std::memcpy(&w, p + 8 * i, 8);
+            sum += w;
+        }
+        benchmark::DoNotOptimize(sum);
+    }
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+}
+
+void pugixmlParse(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    std::vector<char> buf(c.bytes.size());
+    pugi::xml_document dom;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::memcpy(buf.data(), c.bytes.data(), buf.size());
+        state.ResumeTiming();
+        auto r = dom.load_buffer_inplace(buf.data(), buf.size(), pugi::parse_minimal, pugi::encoding_utf8);
+        benchmark::DoNotOptimize(r.status);
+    }
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+}
+
+void parseConvert(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    std::vector<char> buf(c.bytes.size());
+    std::vector<double> numbers;
+    numbers.reserve(c.numbers.size());
+    pugi::xml_document dom;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::memcpy(buf.data(), c.bytes.data(), buf.size());
+        state.ResumeTiming();
+        benchmark::DoNotOptimize(parseAndConvert(buf.data(), buf.size(), dom, numbers));
+    }
+    if (numbers.size() != c.numbers.size()) state.SkipWithError("numbers differ");
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+    state.counters["numbers"] = static_cast<double>(numbers.size());
+}
+
+void xmlRead(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    std::size_t heapDoc = 0, heapMap = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::vector<char> buf(c.bytes.begin(), c.bytes.end());
+        vac::Diagnostics diags;
+        std::size_t heap0 = heapInUse() - buf.capacity();
+        state.ResumeTiming();
+        vac::ReadResult r = vac::readXml(std::move(buf), vac::ReadOptions{}, diags);
+        state.PauseTiming();
+        if (!r.ok() || r.document.cellCount() != c.cells) state.SkipWithError("read failed");
+        std::size_t withMap = heapInUse();
+        r.sourceMap = vac::SourceMap{};
+        heapDoc = heapInUse() - heap0;
+        heapMap = withMap - heap0 - heapDoc;
+        { vac::ReadResult gone = std::move(r); }  // freeing is not timed
+        state.ResumeTiming();
+    }
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+    state.counters["doc_bytes"] = static_cast<double>(heapDoc);
+    state.counters["sourcemap_bytes"] = static_cast<double>(heapMap);
+}
+
+void toCharsWrite(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    std::vector<char> buf;
+    std::size_t n = 0;
+    for (auto _ : state) benchmark::DoNotOptimize(n = writeNumbers(c.numbers, buf));
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+    state.counters["out_bytes"] = static_cast<double>(n);
+}
+
+void xmlWrite(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    std::string out;
+    for (auto _ : state) {
+        out.clear();
+        vac::writeXml(c.doc, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    if (out != c.bytes) state.SkipWithError("writer output differs from the corpus");
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+}
+
+void validateDoc(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    std::uint64_t errors = 0;
+    for (auto _ : state) {
+        vac::Diagnostics diags;
+        errors = vac::validate(c.doc, vac::ValidateOptions{}, diags).errors;
+    }
+    if (errors) state.SkipWithError("the corpus has validation errors");
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+}
+
+struct Stage {
+    const char* name;
+    void (*fn)(benchmark::State&, CorpusSpec);
+};
+const Stage kStages[] = {
+    {"mem_read", memRead},           {"pugixml_parse", pugixmlParse}, {"parse_convert", parseConvert},
+    {"xml_read", xmlRead},           {"to_chars_write", toCharsWrite}, {"xml_write", xmlWrite},
+    {"validate", validateDoc},
+};
+
+const Sample* find(const std::map<std::string, Sample>& s, const std::string& stage, const CorpusSpec& spec) {
+    auto it = s.find(stage + "/" + spec.name());
+    return it == s.end() || it->second.seconds.empty() ? nullptr : &it->second;
+}
+
+void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& specs) {
+    const auto& s = rep.samples();
+    std::printf("\n== Summary (medians over repetitions; MB = 10^6 bytes of XML input) ==\n");
+    std::printf("%-15s %-12s %9s %10s %9s  %-16s %7s\n", "stage", "corpus", "MB/s", "Mcells/s", "ns/cell",
+                "limit", "ratio");
+    struct Limit {
+        const char* stage;
+        const char* limit;
+    };
+    const Limit limits[] = {{"mem_read", nullptr},          {"pugixml_parse", "mem_read"},
+                            {"parse_convert", "mem_read"},  {"xml_read", "parse_convert"},
+                            {"to_chars_write", "mem_read"}, {"xml_write", "to_chars_write"},
+                            {"validate", nullptr}};
+    std::map<std::string, std::vector<double>> perCell;  // stage -> ns/cell over the huge sizes
+    for (const CorpusSpec& spec : specs) {
+        for (const Limit& l : limits) {
+            const Sample* x = find(s, l.stage, spec);
+            if (!x) continue;
+            double t = median(x->seconds);
+            double mbs = x->bytes / t / 1e6, mcs = x->cells / t / 1e6, ns = t / x->cells * 1e9;
+            if (spec.preset == vac::GenPreset::Huge) perCell[l.stage].push_back(ns);
+            const Sample* y = l.limit ? find(s, l.limit, spec) : nullptr;
+            if (y) {
+                std::printf("%-15s %-12s %9.1f %10.2f %9.1f  %-16s %7.2f\n", l.stage, spec.name().c_str(), mbs, mcs, ns,
+                            l.limit, median(y->seconds) / t);
+            } else if (std::strcmp(l.stage, "validate") == 0) {
+                std::printf("%-15s %-12s %9.1f %10.2f %9.1f  %-16s %7.2f\n", l.stage, spec.name().c_str(), mbs, mcs, ns,
+                            "5 Mcells/s", mcs / 5.0);
+            } else {
+                std::printf("%-15s %-12s %9.1f %10.2f %9.1f\n", l.stage, spec.name().c_str(), mbs, mcs, ns);
+            }
+        }
+        if (const Sample* r = find(s, "xml_read", spec)) {
+            double doc = r->extra.count("doc_bytes") ? r->extra.at("doc_bytes") : 0;
+            double map = r->extra.count("sourcemap_bytes") ? r->extra.at("sourcemap_bytes") : 0;
+            std::printf("%-15s %-12s document %.0f B/cell, %.2f B per XML byte (target <= 3); source map %.0f "
+                        "B/cell, %.2f B per XML byte\n",
+                        "memory", spec.name().c_str(), doc / r->cells, doc / r->bytes, map / r->cells, map / r->bytes);
+        }
+    }
+    std::printf("\n== Scaling: ns per cell over the huge sizes (max/min; flat = within noise, ~1.2) ==\n");
+    for (const char* st : {"xml_read", "validate", "xml_write", "parse_convert"}) {
+        auto it = perCell.find(st);
+        if (it == perCell.end() || it->second.empty()) continue;
+        auto [lo, hi] = std::minmax_element(it->second.begin(), it->second.end());
+        std::printf("%-15s", st);
+        for (double v : it->second) std::printf(" %8.1f", v);
+        std::printf("   max/min %.2f\n", *hi / *lo);
+    }
+    std::printf("\nTargets: xml_read ratio >= 0.70, xml_write ratio >= 0.70, validate >= 5 Mcells/s (ratio >= 1),\n"
+                "document <= 3 bytes per XML byte.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::vector<CorpusSpec> specs = corpusSpecs();
+    for (const CorpusSpec& spec : specs) corpusPath(spec);  // generate before timing anything
+    for (const CorpusSpec& spec : specs)
+        for (const Stage& st : kStages) {
+            auto* b = benchmark::RegisterBenchmark((std::string(st.name) + "/" + spec.name()).c_str(), st.fn, spec);
+            b->Unit(benchmark::kMillisecond)->UseRealTime();
+            if (spec.mb >= 50) b->Iterations(spec.mb >= 150 ? 1 : 2);
+        }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    CollectingReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    printSummary(reporter, specs);
+    benchmark::Shutdown();
+    return 0;
+}
