@@ -38,6 +38,7 @@ private:
     // The cell element being read: its path suffix is built only when a diagnostic needs it.
     const char* cellName_ = nullptr;
     const char* cellId_ = nullptr;
+    std::vector<Id> cellIds_;  // the id of the cell being read, for diagnostics (0 or 1 entry)
 
     // --- locations ---------------------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -258,16 +259,28 @@ const char* const kPlayMode[] = {"normal", "loop", "bounce"};
 const char* const kRepeat[] = {"norepeat", "repeatx", "repeaty", "repeat"};
 
 bool cellTypeFromName(const char* name, CellType& type) {
-    static const CellType all[] = {CellType::KeyVertex,       CellType::KeyOpenEdge,
-                                   CellType::KeyClosedEdge,   CellType::KeyFace,
-                                   CellType::InbetweenVertex, CellType::InbetweenOpenEdge,
-                                   CellType::InbetweenClosedEdge, CellType::InbetweenFace};
-    for (CellType t : all)
-        if (std::strcmp(name, cellTypeName(t)) == 0) {
-            type = t;
-            return true;
-        }
-    return false;
+    // Dispatch on the two letters that tell the names apart, then confirm with one strcmp
+    // (this runs once per cell).
+    static const CellType keys[] = {CellType::KeyVertex, CellType::KeyOpenEdge, CellType::KeyClosedEdge,
+                                    CellType::KeyFace};
+    static const CellType inbetweens[] = {CellType::InbetweenVertex, CellType::InbetweenOpenEdge,
+                                          CellType::InbetweenClosedEdge, CellType::InbetweenFace};
+    const CellType* family;
+    std::size_t prefix;
+    if (std::strncmp(name, "key-", 4) == 0) family = keys, prefix = 4;
+    else if (std::strncmp(name, "inbetween-", 10) == 0) family = inbetweens, prefix = 10;
+    else return false;
+    int which;
+    switch (name[prefix]) {
+        case 'v': which = 0; break;
+        case 'o': which = 1; break;
+        case 'c': which = 2; break;
+        case 'f': which = 3; break;
+        default: return false;
+    }
+    if (std::strcmp(name, cellTypeName(family[which])) != 0) return false;
+    type = family[which];
+    return true;
 }
 
 bool isKnownElementName(const char* name) {
@@ -626,7 +639,8 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     const Limits& lim = opt_.limits;
     // The id first, so that every later diagnostic names the cell.
     Id cellId = 0;
-    std::vector<Id> cells;
+    std::vector<Id>& cells = cellIds_;  // reused: no allocation per cell
+    cells.clear();
     pugi::xml_attribute idAttr = n.attribute("id");
     struct CellScope {  // the path of diagnostics names this cell until we return
         Reader& r;

@@ -1,8 +1,16 @@
 #include "xml/syntax.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "util/number.hpp"
+
+#if defined(__GNUC__)
+#define VAC_COLD __attribute__((noinline, cold))
+#else
+#define VAC_COLD
+#endif
 
 namespace vac::xml {
 
@@ -11,6 +19,23 @@ using detail::NumberStatus;
 using detail::skipSpace;
 
 namespace {
+
+// Occurrences of byte b in s, eight bytes at a time (a byte-wise loop was a tenth of the
+// reader's time on curve-heavy files).
+std::size_t countByte(std::string_view s, char b) {
+    constexpr std::uint64_t ones = 0x0101010101010101ull, low7 = 0x7F7F7F7F7F7F7F7Full;
+    const std::uint64_t pattern = ones * static_cast<unsigned char>(b);
+    std::size_t n = 0, i = 0;
+    for (; i + 8 <= s.size(); i += 8) {
+        std::uint64_t w;
+        std::memcpy(&w, s.data() + i, 8);
+        std::uint64_t x = w ^ pattern;                    // zero bytes where w has b
+        std::uint64_t t = ((x & low7) + low7) | x;        // high bit set where the byte is non-zero
+        n += static_cast<std::size_t>((((~t & (ones << 7)) >> 7) * ones) >> 56);  // sum of the flags
+    }
+    for (; i < s.size(); ++i) n += s[i] == b;
+    return n;
+}
 
 // A cursor over one attribute value that knows how to report errors at its position.
 struct Cursor {
@@ -28,11 +53,15 @@ struct Cursor {
         err.message = std::move(message);
         return false;
     }
+    // Success paths are small enough to inline; the failure paths that build messages are not.
     bool expect(char c, const char* what) {
         if (p < end && *p == c) {
             ++p;
             return true;
         }
+        return expectFailed(c, what);
+    }
+    VAC_COLD bool expectFailed(char c, const char* what) {
         return fail(Code::BadValue, std::string("expected '") + c + "' " + what + describe());
     }
     std::string describe() const {
@@ -43,30 +72,35 @@ struct Cursor {
     }
     bool number(double& v, const char* what) {
         const char* at = p;
-        switch (detail::scanNumber(p, end, v)) {
-            case NumberStatus::Ok: return true;
-            case NumberStatus::NonFinite:
-                return fail(Code::NonFiniteNumber, std::string(what) + " is not a finite double", at);
-            case NumberStatus::Bad: break;
-        }
+        NumberStatus st = detail::scanNumber(p, end, v);
+        if (st == NumberStatus::Ok) return true;
+        return numberFailed(st, what, at);
+    }
+    VAC_COLD bool numberFailed(NumberStatus st, const char* what, const char* at) {
+        if (st == NumberStatus::NonFinite)
+            return fail(Code::NonFiniteNumber, std::string(what) + " is not a finite double", at);
         return fail(Code::BadNumber, std::string("expected a number for ") + what + describe(), at);
     }
     bool id(Id& v, const char* what) {
         const char* at = p;
         std::uint64_t x = 0;
-        if (p < end && *p >= '0' && *p <= '9') {
-            if (!detail::scanUnsigned(p, end, kMaxId, x))
-                return fail(Code::BadId, std::string(what) + " is larger than 2147483647", at);
+        if (p < end && *p >= '0' && *p <= '9' && detail::scanUnsigned(p, end, kMaxId, x)) {
             v = static_cast<Id>(x);
             return true;
         }
+        return idFailed(what, at);
+    }
+    VAC_COLD bool idFailed(const char* what, const char* at) {
+        if (at < end && *at >= '0' && *at <= '9')
+            return fail(Code::BadId, std::string(what) + " is larger than 2147483647", at);
         return fail(Code::BadId, std::string("expected ") + what + describe(), at);
     }
     // After an item, a separator (whitespace) or the end must follow.
     bool separatorOrEnd(char close = '\0') {
         if (p >= end || isSpace(*p) || (close && *p == close)) return true;
-        return fail(Code::BadValue, "expected whitespace between items" + describe());
+        return separatorFailed();
     }
+    VAC_COLD bool separatorFailed() { return fail(Code::BadValue, "expected whitespace between items" + describe()); }
     bool onlySpaceLeft() {
         space();
         if (p < end) return fail(Code::BadValue, "unexpected text after the value" + describe());
@@ -225,9 +259,7 @@ bool parseVersion(std::string_view s, std::uint32_t& major, std::uint32_t& minor
 bool parseCurve(std::string_view s, std::vector<Sample>& out, const Limits& limits, SyntaxError& err) {
     Cursor c(s, err);
     // Size the array once: every sample has exactly two commas.
-    std::size_t commas = 0;
-    for (char ch : s) commas += ch == ',';
-    std::size_t expected = commas / 2;
+    std::size_t expected = countByte(s, ',') / 2;
     if (expected > limits.maxSamplesPerCurve)
         return c.fail(Code::LimitSamples, "the curve has more samples than the limit of " +
                                               std::to_string(limits.maxSamplesPerCurve));
