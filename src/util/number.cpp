@@ -107,8 +107,43 @@ bool scanUnsigned(const char*& p, const char* end, std::uint64_t maxValue, std::
     return true;
 }
 
+// Fast path of appendNumber for values with at most three decimals (what most files hold):
+// formats the integer round(value * 1000) and places the point. Writes what std::to_chars
+// writes, or returns 0 to leave the value to it. Why it is the same: for |value| < 10^12 a
+// double's rounding interval is narrower than 0.0005, so the decimal n/1000 that reads back
+// as value is the only decimal of at most three decimals that does, and every other one has
+// more significant digits; fixed notation is never longer than scientific for such a
+// non-integer, nor for an integer below 10^5 (tests/number_fast_test.cpp compares both).
+static std::size_t formatThousandths(double value, char* buf) {
+    if (!(value > -1e12 && value < 1e12)) return 0;  // NaN fails too
+    double r = std::nearbyint(value * 1000.0);
+    if (r / 1000.0 != value || (value == 0.0 && std::signbit(value))) return 0;
+    std::int64_t n = static_cast<std::int64_t>(r);
+    bool negative = n < 0;
+    std::uint64_t u = negative ? static_cast<std::uint64_t>(-n) : static_cast<std::uint64_t>(n);
+    std::uint64_t whole = u / 1000, frac = u % 1000;
+    if (frac == 0 && whole >= 100000) return 0;  // to_chars may choose 1e+05 and the like
+    char* p = buf;
+    if (negative) *p++ = '-';
+    p = std::to_chars(p, buf + 24, whole).ptr;
+    if (frac) {
+        *p++ = '.';
+        p[0] = static_cast<char>('0' + frac / 100);
+        p[1] = static_cast<char>('0' + frac / 10 % 10);
+        p[2] = static_cast<char>('0' + frac % 10);
+        int len = 3;
+        while (p[len - 1] == '0') --len;
+        p += len;
+    }
+    return static_cast<std::size_t>(p - buf);
+}
+
 void appendNumber(std::string& out, double value) {
     char buf[32];
+    if (std::size_t n = formatThousandths(value, buf)) {
+        out.append(buf, n);
+        return;
+    }
     auto r = std::to_chars(buf, buf + sizeof buf, value);
     out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }

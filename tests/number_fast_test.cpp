@@ -1,6 +1,8 @@
-// The number scanner's exact fast path (src/util/number.cpp) gives the same double, bit for
-// bit, as std::from_chars on every input it takes (spec 7.6: the nearest double).
+// The fast paths of src/util/number.cpp give what the general code gives: the scanner the
+// same double, bit for bit, as std::from_chars (spec 7.6: the nearest double); the formatter
+// the same characters as std::to_chars (shortest round trip, spec 7.10).
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <string>
 
@@ -49,4 +51,39 @@ TEST(NumberScan, RandomDecimalsMatchFromChars) {
         expectSameAsFromChars(s);
         if (HasFailure()) break;
     }
+}
+
+namespace {
+
+void expectSameAsToChars(double v) {
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, v);
+    std::string ref(buf, r.ptr);
+    std::string fast;
+    detail::appendNumber(fast, v);
+    ASSERT_EQ(fast, ref);
+}
+
+}  // namespace
+
+TEST(NumberFormat, ThousandthsMatchToChars) {
+    // Every multiple of 0.001 in [-2000, 2000], around powers of ten, and large magnitudes.
+    for (std::int64_t n = -2000000; n <= 2000000; ++n) expectSameAsToChars(static_cast<double>(n) / 1000.0);
+    for (double p = 1; p < 1e16; p *= 10)
+        for (std::int64_t d = -3000; d <= 3000; ++d) {
+            expectSameAsToChars((p * 1000.0 + static_cast<double>(d)) / 1000.0);
+            expectSameAsToChars(-(p * 1000.0 + static_cast<double>(d)) / 1000.0);
+            expectSameAsToChars(p + static_cast<double>(d));
+        }
+    gen::Rng rng(7);
+    for (int i = 0; i < 300000; ++i) {
+        double scale = static_cast<double>(std::uint64_t(1) << rng.below(60));
+        double n = std::floor(rng.unit() * scale);
+        expectSameAsToChars(n / 1000.0);
+        expectSameAsToChars(-n / 100.0);
+        expectSameAsToChars(rng.range(-1e6, 1e6));  // mostly not thousandths: the general path
+    }
+    for (double v : {0.0, -0.0, 1e-3, -1e-3, 5e-4, 99999.0, 100000.0, 123456.0, 1e5, 1e12, 999999999999.999,
+                     0.1 + 0.2, 1.0 / 3.0, 1e300, 5e-324})
+        expectSameAsToChars(v);
 }
