@@ -1,0 +1,33 @@
+// The binary encoding of .vac (spec/binary.md, chapter 10): a framed container (signature,
+// version, feature flags, compression, lengths, CRC-32) around a Protobuf payload
+// (spec/vac.proto). Protobuf and zlib stay private to the library.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "vac/read.hpp"
+
+namespace vac {
+
+/// Size of the fixed container header (spec 10.2).
+inline constexpr std::size_t kBinaryHeaderSize = 40;
+
+struct BinaryWriteOptions {
+    bool compress = false;  ///< zlib-compress the payload (spec 10.3)
+    int level = -1;         ///< zlib level 0-9; -1 = the default (spec 10.3: level 6)
+};
+
+/// Reads a binary container. Never throws for bad input: every container or payload problem
+/// is a diagnostic with its code, the byte offset and the field path
+/// (e.g. "layers[0].key_edges[42].curve_x"). Checks every length against the bytes left and
+/// the limits (options.limits) before allocating.
+ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagnostics& diags);
+
+/// Writes the document as a binary container. Deterministic: the same document and options
+/// always give the same bytes. Returns false with a message when the document cannot be
+/// encoded (e.g. a depth-order entry of an unknown kind).
+bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out,
+                 std::string& error);
+
+}  // namespace vac

@@ -1,0 +1,279 @@
+// readBinary / writeBinary: the container checks of spec 10.2 and 10.3 in the order a
+// reader must apply them, then the payload (spec 10.4, 10.5).
+#include "vac/binary.hpp"
+
+#include <climits>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+
+#include <google/protobuf/arena.h>
+
+#include "binary/codec.hpp"
+#include "binary/container.hpp"
+#include "binary/wire.hpp"
+#include "vac/version.hpp"
+
+namespace vac {
+
+namespace {
+
+using namespace binary;
+
+// The default zlib level (spec 10.3): see binary.md for the measurements behind it.
+constexpr int kDefaultLevel = 6;
+
+google::protobuf::ArenaOptions arenaOptions() {
+    google::protobuf::ArenaOptions o;
+    o.start_block_size = 64 << 10;
+    o.max_block_size = 16 << 20;  // few, large blocks for large documents
+    return o;
+}
+
+template <class M>
+bool parses(std::string_view bytes) {
+    google::protobuf::Arena arena(arenaOptions());
+    M* m = google::protobuf::Arena::CreateMessage<M>(&arena);
+    return m->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()));
+}
+
+bool cellParses(int kind, std::string_view bytes) {
+    switch (kind) {
+        case 0: return parses<pb::KeyVertex>(bytes);
+        case 1: return parses<pb::KeyEdge>(bytes);
+        case 2: return parses<pb::KeyFace>(bytes);
+        case 4: return parses<pb::InbetweenVertex>(bytes);
+        case 5: return parses<pb::InbetweenEdge>(bytes);
+        case 6: return parses<pb::InbetweenFace>(bytes);
+        default: return true;
+    }
+}
+
+const char* const kCellField[7] = {"key_vertices", "key_edges", "key_faces", "?", "inbetween_vertices",
+                                   "inbetween_edges", "inbetween_faces"};
+const char* const kCellMessage[7] = {"KeyVertex", "KeyEdge", "KeyFace", "?", "InbetweenVertex", "InbetweenEdge",
+                                     "InbetweenFace"};
+
+// Protobuf says only "failed": find the smallest part that does not parse (spec 10.5).
+void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnostics& diags) {
+    WireError err;
+    std::string path, message;
+    std::uint64_t at = base;
+    bool found = false;
+    auto noLayer = [](std::size_t, std::string_view, std::uint64_t) { return true; };
+    auto cell = [&](std::size_t li, int kind, std::size_t index, std::string_view bytes, std::uint64_t offset) {
+        if (cellParses(kind, bytes)) return true;
+        path = "layers[" + std::to_string(li) + "]." + kCellField[kind] + "[" + std::to_string(index) + "]";
+        message = std::string("the cell is not a well-formed vac.pb.") + kCellMessage[kind] + " message";
+        at = base + offset;
+        found = true;
+        return false;
+    };
+    bool walked = walkPayload(payload, noLayer, cell, err);
+    if (!walked && !found) {
+        path = err.path;
+        message = err.message;
+        at = base + err.offset;
+        found = true;
+    }
+    if (!found) {
+        auto layer = [&](std::size_t li, std::string_view bytes, std::uint64_t offset) {
+            if (parses<pb::Layer>(bytes)) return true;
+            path = "layers[" + std::to_string(li) + "]";
+            message = "the layer is not a well-formed vac.pb.Layer message";
+            at = base + offset;
+            found = true;
+            return false;
+        };
+        auto anyCell = [](std::size_t, int, std::size_t, std::string_view, std::uint64_t) { return true; };
+        walkPayload(payload, layer, anyCell, err);
+    }
+    if (!found) message = "the payload is not a well-formed vac.pb.Document message";
+    Location loc;
+    loc.offset = at;
+    loc.path = path;
+    diags.report(Code::BadPayload, path.empty() ? message : path + ": " + message, loc);
+}
+
+}  // namespace
+
+ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagnostics& diags) {
+    ReadResult r;
+    r.sourceMap.binary = true;
+    const Limits& lim = options.limits;
+    auto fail = [&](Code code, ReadStatus status, std::uint64_t offset, std::string msg, std::string path = {}) {
+        Location loc;
+        loc.offset = offset;
+        loc.path = std::move(path);
+        diags.report(code, std::move(msg), loc);
+        r.status = status;
+        return std::move(r);
+    };
+    const std::size_t size = bytes.size();
+    const char* b = bytes.data();
+
+    // 10.2: signature, then the fixed header.
+    if (size < sizeof kMagic || std::memcmp(b, kMagic, sizeof kMagic) != 0) {
+        if (size < sizeof kMagic && std::memcmp(b, kMagic, size) == 0)
+            return fail(Code::Truncated, ReadStatus::SyntaxError, size, "the input ends inside the 8-byte signature");
+        if (size >= 4 && std::memcmp(b, kMagic, 4) == 0)
+            return fail(Code::BadMagic, ReadStatus::SyntaxError, 4,
+                        "the signature's bytes 4-7 are not 0D 0A 1A 0A: a text-mode transfer (line-ending conversion) "
+                        "has damaged the file");
+        return fail(Code::BadMagic, ReadStatus::SyntaxError, 0,
+                    "the input does not start with the .vac binary signature 89 56 41 43 0D 0A 1A 0A");
+    }
+    if (size < kHeaderSize)
+        return fail(Code::Truncated, ReadStatus::SyntaxError, size,
+                    "the input ends after " + std::to_string(size) + " bytes, inside the " +
+                        std::to_string(kHeaderSize) + "-byte header");
+    const Header h = decodeHeader(b);
+    r.document.versionMajor = h.versionMajor;
+    r.document.versionMinor = h.versionMinor;
+    const std::string version = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor);
+    if (h.versionMajor != VAC_FORMAT_VERSION_MAJOR)
+        return fail(Code::UnsupportedVersion, ReadStatus::UnsupportedVersion, kOffVersionMajor,
+                    "format version " + version + " is not supported: this reader reads " +
+                        std::to_string(VAC_FORMAT_VERSION_MAJOR) + ".x");
+    const bool newerMinor = h.versionMinor > VAC_FORMAT_VERSION_MINOR;
+    if (h.flags & ~kKnownFlags) {
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "0x%08x", static_cast<unsigned>(h.flags & ~kKnownFlags));
+        return fail(Code::UnknownFlag, ReadStatus::SyntaxError, kOffFlags,
+                    std::string("the header sets feature flags ") + hex + " that this reader does not know");
+    }
+    if (h.compression != static_cast<std::uint32_t>(Compression::None) &&
+        h.compression != static_cast<std::uint32_t>(Compression::Zlib))
+        return fail(Code::UnknownCompression, ReadStatus::SyntaxError, kOffCompression,
+                    "compression method " + std::to_string(h.compression) + " is not defined (0 none, 1 zlib)");
+    const std::uint64_t left = size - kHeaderSize;
+    if (h.storedLength > left)
+        return fail(Code::LengthBeyondFile, ReadStatus::SyntaxError, kOffStoredLength,
+                    "the header declares a payload of " + std::to_string(h.storedLength) + " bytes, but only " +
+                        std::to_string(left) + " follow the header (the file is cut short or the length is corrupt)");
+    const bool zlib = h.compression == static_cast<std::uint32_t>(Compression::Zlib);
+    if (!zlib && h.payloadLength != h.storedLength)
+        return fail(Code::BadCompressedData, ReadStatus::SyntaxError, kOffPayloadLength,
+                    "the payload is stored uncompressed, but its two lengths differ (" + std::to_string(h.storedLength) +
+                        " and " + std::to_string(h.payloadLength) + ")");
+    if (zlib && (h.payloadLength > lim.maxBytes ||
+                 h.payloadLength / lim.maxCompressionRatio > h.storedLength ||
+                 (h.payloadLength / lim.maxCompressionRatio == h.storedLength && h.payloadLength % lim.maxCompressionRatio)))
+        return fail(Code::LimitDecompressed, ReadStatus::LimitExceeded, kOffPayloadLength,
+                    "the payload inflates to " + std::to_string(h.payloadLength) + " bytes from " +
+                        std::to_string(h.storedLength) + ": beyond the limit of " + std::to_string(lim.maxBytes) +
+                        " bytes or the ratio limit of " + std::to_string(lim.maxCompressionRatio));
+    if (h.payloadLength > static_cast<std::uint64_t>(INT_MAX))
+        return fail(Code::LimitBytes, ReadStatus::LimitExceeded, kOffPayloadLength,
+                    "the payload has " + std::to_string(h.payloadLength) +
+                        " bytes; one Protobuf message cannot exceed 2147483647");
+    const std::string_view stored(b + kHeaderSize, static_cast<std::size_t>(h.storedLength));
+    const std::uint32_t crc = crc32Of(stored);
+    if (crc != h.crc) {
+        char msg[128];
+        std::snprintf(msg, sizeof msg, "the CRC-32 of the stored payload is %08x, the header says %08x",
+                      static_cast<unsigned>(crc), static_cast<unsigned>(h.crc));
+        return fail(Code::BadChecksum, ReadStatus::SyntaxError, kOffCrc, msg);
+    }
+    if (h.storedLength < left) {
+        Location loc;
+        loc.offset = kHeaderSize + h.storedLength;
+        diags.report(Code::TrailingBytes,
+                     std::to_string(left - h.storedLength) + " bytes follow the payload the header declares", loc);
+    }
+    if (newerMinor) {
+        Location loc;
+        loc.offset = kOffVersionMinor;
+        diags.report(Code::NewerMinorVersion, "format version " + version + " is newer than this reader (" +
+                                                  std::to_string(VAC_FORMAT_VERSION_MAJOR) + "." +
+                                                  std::to_string(VAC_FORMAT_VERSION_MINOR) +
+                                                  "): fields this reader does not know are ignored", loc);
+    }
+
+    // 10.3: inflate into exactly the declared length, never more.
+    std::unique_ptr<char[]> inflated;
+    std::string_view payload = stored;
+    if (zlib) {
+        inflated.reset(new char[static_cast<std::size_t>(h.payloadLength) + 1]);
+        std::string why;
+        switch (inflateBytes(stored, inflated.get(), static_cast<std::size_t>(h.payloadLength), why)) {
+            case InflateStatus::Ok: break;
+            case InflateStatus::Cut: return fail(Code::Truncated, ReadStatus::SyntaxError, kHeaderSize, why);
+            default: return fail(Code::BadCompressedData, ReadStatus::SyntaxError, kHeaderSize, why);
+        }
+        payload = std::string_view(inflated.get(), static_cast<std::size_t>(h.payloadLength));
+    }
+
+    // 10.4: the Protobuf message.
+    google::protobuf::Arena arena(arenaOptions());
+    pb::Document* msg = google::protobuf::Arena::CreateMessage<pb::Document>(&arena);
+    if (!msg->ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
+        diagnoseParseFailure(payload, kHeaderSize, diags);
+        r.status = ReadStatus::SyntaxError;
+        return r;
+    }
+    // Offsets of layers and cells, for diagnostics of the reader and the validator.
+    WireError werr;
+    SourceMap& map = r.sourceMap;
+    walkPayload(
+        payload,
+        [&](std::size_t, std::string_view, std::uint64_t at) {
+            map.layers.emplace_back();
+            map.layers.back().offset = kHeaderSize + at;
+            return true;
+        },
+        [&](std::size_t li, int kind, std::size_t, std::string_view, std::uint64_t at) {
+            map.layers[li].cells[kind].push_back(kHeaderSize + at);
+            return true;
+        },
+        werr);
+    DecodeContext ctx{options, diags, r, newerMinor, kHeaderSize};
+    fromMessage(*msg, ctx);
+    return r;
+}
+
+bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out, std::string& error) {
+    out.clear();
+    int level = options.level < 0 ? kDefaultLevel : options.level;
+    if (level > 9) {
+        error = "the zlib level must be 0-9";
+        return false;
+    }
+    if (doc.versionMajor > 0xFFFF || doc.versionMinor > 0xFFFF) {
+        error = "the format version does not fit the binary header (16 bits each)";
+        return false;
+    }
+    google::protobuf::Arena arena(arenaOptions());
+    pb::Document* msg = google::protobuf::Arena::CreateMessage<pb::Document>(&arena);
+    if (!toMessage(doc, *msg, error)) return false;
+    const std::size_t size = msg->ByteSizeLong();
+    if (size > static_cast<std::size_t>(INT_MAX)) {
+        error = "the document needs " + std::to_string(size) + " bytes of payload; one Protobuf message cannot exceed 2147483647";
+        return false;
+    }
+    Header h;
+    h.versionMajor = static_cast<std::uint16_t>(doc.versionMajor);
+    h.versionMinor = static_cast<std::uint16_t>(doc.versionMinor);
+    h.payloadLength = size;
+    if (!options.compress) {
+        out.resize(kHeaderSize + size);
+        msg->SerializeWithCachedSizesToArray(reinterpret_cast<std::uint8_t*>(&out[kHeaderSize]));
+        h.storedLength = size;
+        h.crc = crc32Of(std::string_view(out).substr(kHeaderSize));
+        encodeHeader(h, &out[0]);
+        return true;
+    }
+    std::unique_ptr<char[]> payload(new char[size + 1]);
+    msg->SerializeWithCachedSizesToArray(reinterpret_cast<std::uint8_t*>(payload.get()));
+    std::string compressed;
+    if (!deflateBytes(std::string_view(payload.get(), size), level, compressed, error)) return false;
+    h.compression = static_cast<std::uint32_t>(Compression::Zlib);
+    h.storedLength = compressed.size();
+    h.crc = crc32Of(compressed);
+    out.resize(kHeaderSize);
+    encodeHeader(h, &out[0]);
+    out += compressed;
+    return true;
+}
+
+}  // namespace vac

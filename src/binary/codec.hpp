@@ -1,0 +1,33 @@
+// Between the model and the generated Protobuf messages (spec 10.4, 10.5).
+#pragma once
+
+#include <string>
+
+#include "vac.pb.h"
+#include "vac/read.hpp"
+
+namespace vac::binary {
+
+/// Model -> message. False (with a message) only for a model the format cannot express.
+bool toMessage(const Document& doc, pb::Document& out, std::string& error);
+
+/// Byte offsets of the parts of a payload, from a walk of its wire format (wire.cpp):
+/// offsets of each layer and of each cell, by kind, in payload order.
+struct PayloadMap {
+    std::uint64_t base = 0;  ///< offset of the payload in the container
+    SourceMap map;           ///< filled when the walk succeeds
+};
+
+struct DecodeContext {
+    const ReadOptions& options;
+    Diagnostics& diags;
+    ReadResult& result;
+    bool newerMinor = false;         ///< the file's minor version is newer than ours
+    std::uint64_t payloadOffset = 0; ///< where the payload starts (for diagnostics)
+};
+
+/// Message -> model, with every check of spec 10.5. Fills ctx.result.document; reports
+/// into ctx.diags; sets ctx.result.status when a Fatal problem stops it.
+void fromMessage(const pb::Document& in, DecodeContext& ctx);
+
+}  // namespace vac::binary

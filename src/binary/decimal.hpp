@@ -1,0 +1,36 @@
+// Decimal coding of doubles (spec 10.4.1, 10.4.2): a double that is exactly n / 10^k, with
+// |n| < 2^53 and k <= 22, is stored as integers; everything else as raw IEEE-754 bits.
+// Both operands of n / 10^k are then exact doubles, and IEEE division is correctly rounded,
+// so decoding gives back the very same double on every conforming platform.
+#pragma once
+
+#include <cstdint>
+#include <cstddef>
+
+namespace vac::binary {
+
+inline constexpr unsigned kMaxScale = 22;
+inline constexpr std::int64_t kMaxMantissa = (std::int64_t{1} << 53) - 1;  // |n| <= this
+
+/// 10^k for k = 0..22, each exact in a double.
+extern const double kPow10[kMaxScale + 1];
+
+inline double decodeDecimal(std::int64_t n, unsigned k) {
+    return k == 0 ? static_cast<double>(n) : static_cast<double>(n) / kPow10[k];
+}
+
+/// True when v == n / 10^k bit for bit for the n nearest to v * 10^k; sets n.
+bool exactAt(double v, unsigned k, std::int64_t& n);
+
+/// A single scalar: code = zigzag(n) * 32 + k (spec 10.4.1).
+bool encodeScalar(double v, std::uint64_t& code);
+/// False when k > 22 or |n| >= 2^53.
+bool decodeScalar(std::uint64_t code, double& v);
+
+/// A sequence (spec 10.4.2): the smallest k at which every value is exact, and the
+/// delta-coded n. False (use raw doubles) when there is no such k.
+/// `deltas` has room for `count` values.
+bool encodeSequence(const double* values, std::size_t count, std::size_t stride, unsigned& scale,
+                    std::int64_t* deltas);
+
+}  // namespace vac::binary
