@@ -29,3 +29,10 @@ if(VAC_INSTALL AND NOT VAC_SANITIZE)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
   set_tests_properties(install.find_package PROPERTIES LABELS install TIMEOUT 600)
 endif()
+
+# The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code.
+if(TARGET vac_binary)
+  target_link_libraries(vac_tests PRIVATE protobuf::libprotobuf)
+  target_include_directories(vac_tests PRIVATE ${VAC_BINARY_PROTO_DIR})
+  target_compile_definitions(vac_tests PRIVATE VAC_HAVE_BINARY=1)
+endif()

@@ -118,8 +118,8 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
             return fail(Code::Truncated, ReadStatus::SyntaxError, size, "the input ends inside the 8-byte signature");
         if (size >= 4 && std::memcmp(b, kMagic, 4) == 0)
             return fail(Code::BadMagic, ReadStatus::SyntaxError, 4,
-                        "the signature's bytes 4-7 are not 0D 0A 1A 0A: a text-mode transfer (line-ending conversion) "
-                        "has damaged the file");
+                        "the signature's bytes 4-7 are not 0D 0A 1A 0A: the file was damaged, typically by a "
+                        "text-mode transfer that converted line endings");
         return fail(Code::BadMagic, ReadStatus::SyntaxError, 0,
                     "the input does not start with the .vac binary signature 89 56 41 43 0D 0A 1A 0A");
     }

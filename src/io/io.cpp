@@ -62,6 +62,9 @@ std::string rootName(const char* p, const char* end) {
 Format detectFormat(const char* data, std::size_t size) {
     if (size >= sizeof kBinaryMagic && std::memcmp(data, kBinaryMagic, sizeof kBinaryMagic) == 0)
         return Format::Binary;
+    // A damaged signature (text-mode transfer, truncation) still starts with 89 'V' 'A' 'C':
+    // the binary reader explains what happened (spec 10.2).
+    if (size >= 4 && std::memcmp(data, kBinaryMagic, 4) == 0) return Format::Binary;
     std::string root = rootName(data, data + std::min<std::size_t>(size, 1 << 20));
     if (root == "vac") return Format::Xml;
     if (root == "vec") return Format::Vec;

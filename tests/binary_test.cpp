@@ -1,0 +1,523 @@
+// The binary encoding (spec 10): lossless and deterministic round trips, the container's
+// checks, the payload's checks, and every invalid conformance file.
+#if VAC_HAVE_BINARY
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <regex>
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include "test_util.hpp"
+#include "vac.pb.h"
+#include "vac/binary.hpp"
+#include "vac/builder.hpp"
+#include "vac/io.hpp"
+#include "vac/xml.hpp"
+
+using namespace vac;
+
+namespace {
+
+std::string encode(const Document& doc, bool compress = false, int level = -1) {
+    std::string out, error;
+    EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{compress, level}, out, error)) << error;
+    return out;
+}
+
+struct Read {
+    ReadResult result;
+    Diagnostics diags;
+};
+Read decode(std::string_view bytes, const ReadOptions& options = {}) {
+    Read r;
+    r.result = readBinary(bytes, options, r.diags);
+    return r;
+}
+
+// Binary -> model must give back the very same model, and writing it again the same bytes.
+void expectRoundTrip(const Document& doc, const std::string& name) {
+    for (bool compress : {false, true}) {
+        std::string bytes = encode(doc, compress);
+        Read r = decode(bytes);
+        ASSERT_TRUE(r.result.ok()) << name << "\n" << test::dump(r.diags);
+        EXPECT_FALSE(r.diags.hasErrors()) << name << "\n" << test::dump(r.diags);
+        EXPECT_TRUE(r.result.document == doc) << name << (compress ? " (zlib)" : "") << ": the document read back differs";
+        EXPECT_EQ(encode(r.result.document, compress), bytes) << name << ": writing again changed the bytes";
+    }
+}
+
+std::string payloadOf(const std::string& container) { return container.substr(kBinaryHeaderSize); }
+
+// A container around a hand-made payload (uncompressed, correct lengths and CRC-32).
+std::string wrap(const std::string& payload, std::uint16_t minor = 0) {
+    std::string out(kBinaryHeaderSize, '\0');
+    std::memcpy(&out[0], "\x89VAC\r\n\x1a\n", 8);
+    auto put = [&](std::size_t at, std::uint64_t v, int n) {
+        for (int i = 0; i < n; ++i) out[at + i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+    };
+    put(8, 1, 2);
+    put(10, minor, 2);
+    put(20, crc32(0, reinterpret_cast<const Bytef*>(payload.data()), static_cast<uInt>(payload.size())), 4);
+    put(24, payload.size(), 8);
+    put(32, payload.size(), 8);
+    return out + payload;
+}
+std::string wrap(const pb::Document& m, std::uint16_t minor = 0) { return wrap(m.SerializeAsString(), minor); }
+
+// One layer with one key edge whose curve is given as pb sequences.
+pb::Document oneEdge() {
+    pb::Document m;
+    pb::Layer* l = m.add_layers();
+    pb::KeyEdge* e = l->add_key_edges();
+    e->set_id(1);
+    e->set_closed(true);
+    for (pb::Numbers* n : {e->mutable_curve_x(), e->mutable_curve_y(), e->mutable_curve_width()}) n->add_deltas(2);
+    l->add_order(pb::KEY_EDGE);
+    return m;
+}
+
+Document sampleDocument() {
+    auto p = test::parseXml(test::readText(test::sourcePath("conformance/valid/inbetween-cells.vac")));
+    EXPECT_TRUE(p.result.ok());
+    return p.result.document;
+}
+
+}  // namespace
+
+// --- round trips (spec 10.5: the mapping to XML is total and lossless) --------------------
+
+TEST(BinaryRoundTrip, EveryValidConformanceFileThroughBinaryAndBack) {
+    auto files = test::filesIn("conformance/valid", ".vac");
+    ASSERT_FALSE(files.empty());
+    for (const std::string& f : files) {
+        auto p = test::parseXml(test::readText(f));
+        ASSERT_TRUE(p.result.ok()) << f;
+        const std::string xml = writeXml(p.result.document);
+        for (bool compress : {false, true}) {
+            std::string bytes = encode(p.result.document, compress);
+            Read r = decode(bytes);
+            ASSERT_TRUE(r.result.ok()) << f << "\n" << test::dump(r.diags);
+            EXPECT_TRUE(r.result.document == p.result.document) << f;
+            // XML -> binary -> XML: identical canonical XML bytes.
+            EXPECT_EQ(writeXml(r.result.document), xml) << f << (compress ? " (zlib)" : "");
+            // binary -> XML -> binary: identical binary bytes.
+            auto back = test::parseXml(writeXml(r.result.document));
+            ASSERT_TRUE(back.result.ok()) << f;
+            EXPECT_EQ(encode(back.result.document, compress), bytes) << f << (compress ? " (zlib)" : "");
+            // The source map gives every cell a byte offset inside the container.
+            ASSERT_EQ(r.result.sourceMap.layers.size(), r.result.document.layers.size()) << f;
+            for (std::size_t li = 0; li < r.result.document.layers.size(); ++li)
+                for (CellRef ref : r.result.document.layers[li].order) {
+                    Location loc = r.result.sourceMap.locate(static_cast<int>(li), ref);
+                    EXPECT_TRUE(loc.offset != kNoOffset && loc.offset < kBinaryHeaderSize + (compress ? 1u << 20 : bytes.size()))
+                        << f;
+                }
+        }
+    }
+}
+
+TEST(BinaryRoundTrip, EveryDoubleBitForBit) {
+    std::mt19937_64 rng(777);
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers[0]);
+    auto randomDouble = [&] {
+        for (;;) {
+            std::uint64_t bits = rng();
+            double v;
+            std::memcpy(&v, &bits, sizeof v);
+            if (std::isfinite(v)) return v;
+        }
+    };
+    std::vector<Sample> raw, decimal, edge;
+    for (int i = 0; i < 500; ++i) raw.push_back({randomDouble(), randomDouble(), randomDouble()});
+    for (int i = 0; i < 500; ++i)
+        decimal.push_back({(static_cast<double>(rng() % 2000000) - 1000000.0) / 1000.0,
+                           static_cast<double>(rng() % 100000) / 100.0, static_cast<double>(rng() % 7)});
+    edge = {{-0.0, std::numeric_limits<double>::denorm_min(), std::numeric_limits<double>::max()},
+            {0.1 + 0.2, 1e-310, -std::numeric_limits<double>::min()},
+            {9007199254740991.0, -9007199254740991.0, 1e22},
+            {0.1, 123456789.123456789, 1e-22}};
+    b.keyClosedEdge(randomDouble(), raw);
+    b.keyClosedEdge(0.5, decimal);
+    b.keyClosedEdge(-0.0, edge);
+    b.keyVertex(-0.0, {1.0 / 3.0, 2.0 / 3.0}, Color{1.0 / 3.0, 255, 0, 0.1});
+    b.keyVertex(1e300, {-0.0, 5e-324}, Color{0, 0, 0, 0});
+    expectRoundTrip(doc, "random doubles");
+    // Short decimals are coded as scaled integers: the decimal curve is far smaller than raw.
+    std::string bytes = encode(doc);
+    pb::Document m;
+    ASSERT_TRUE(m.ParseFromString(payloadOf(bytes)));
+    const pb::KeyEdge& d = m.layers(0).key_edges(1);
+    EXPECT_EQ(d.curve_x().scale(), 3u);
+    EXPECT_EQ(d.curve_x().raw_size(), 0);
+    EXPECT_EQ(d.curve_y().scale(), 2u);
+    EXPECT_EQ(d.curve_width().scale(), 0u);
+    EXPECT_LT(d.ByteSizeLong() * 3, m.layers(0).key_edges(0).ByteSizeLong());
+    EXPECT_GT(m.layers(0).key_edges(2).curve_x().raw_size(), 0);  // -0.0 has no decimal form
+}
+
+TEST(BinaryRoundTrip, StringsExtrasSettingsAndOrder) {
+    Document doc;
+    doc.versionMinor = 0;
+    doc.meta.push_back({"title", "Tabs\tnewlines\nquotes\" <&> and unicode \xC3\xA9\xE2\x82\xAC"});
+    doc.playback = Playback{0, 47, 12, PlayMode::Bounce, true, {}};
+    doc.canvas = Canvas{300, 100, 300.5, 200, {}};
+    doc.extras.attributes.push_back({"ext:owner", "me & you"});
+    doc.extras.elements.push_back("<ext:tool name=\"x\"><ext:v>1</ext:v></ext:tool>");
+    doc.layers.emplace_back();
+    Layer& l = doc.layers[0];
+    l.name = "  spaced  name  ";
+    l.visible = false;
+    Background bg;
+    bg.color = Color{255, 255, 255, 1};
+    bg.image = "frames/f*.png";
+    bg.cover = false;
+    bg.size = {640, 480};
+    bg.repeat = BackgroundRepeat::RepeatY;
+    bg.opacity = 0.5;
+    bg.hold = false;
+    bg.extras.attributes.push_back({"ext:a", "1"});
+    l.background = bg;
+    LayerBuilder b(l);
+    Id v = b.keyVertex(0, {0, 0});
+    Id w = b.keyVertex(0, {10, 0});
+    Id e = b.keyOpenEdge(0, v, w, {{0, 0, 1}, {10, 0, 1}});
+    l.keyVertices[0].extras.attributes.push_back({"ext:weight", "3"});
+    l.keyVertices[0].extras.elements.push_back("<ext:note a=\"1\">text &amp; more</ext:note>");
+    Id f = b.keyFace(0, {steinerCycle(v), halfedgeCycle({forward(e), backward(e)}, -0.0)}, Color{}, WindingRule::Negative);
+    Id v2 = b.keyVertex(2, {0, 5});
+    Id w2 = b.keyVertex(2, {10, 5});
+    Id e2 = b.keyOpenEdge(2, v2, w2, {{0, 5, 1}, {10, 5, 1}});
+    Id f2 = b.keyFace(2, {halfedgeCycle({forward(e2)}, 0.25)});
+    Id iv = b.inbetweenVertex(v, v2);
+    Id iw = b.inbetweenVertex(w, w2);
+    b.inbetweenOpenEdge(halfedgePath({forward(e)}), halfedgePath({forward(e2)}), {{iv}}, {{iw}}, Color{1, 2, 3, 0.5});
+    b.inbetweenClosedEdge(halfedgeCycle({forward(e)}, 0.5), steinerCycle(v2));
+    AnimatedCycle ac;
+    ac.nodes.push_back({0, e, Orientation::Forward, 1, 1, kNullLabel, 7});
+    ac.nodes.push_back({1, iv, Orientation::None, 0, 0, 3, kNullLabel});
+    b.inbetweenFace({f}, {f2}, {ac}, Color{9, 9, 9, 1}, WindingRule::NonZero);
+    expectRoundTrip(doc, "strings and extras");
+    // A depth order that is not the arrays' order is kept exactly (explicit indices).
+    std::swap(l.order[0], l.order[1]);
+    std::swap(l.order[2], l.order[5]);
+    expectRoundTrip(doc, "permuted depth order");
+    doc.layers.emplace_back();
+    doc.versionMinor = 0;
+    expectRoundTrip(doc, "two layers");
+}
+
+TEST(BinaryRoundTrip, OutputIsCanonicalProtobuf) {
+    // Our payload is exactly what libprotobuf itself writes for the same message.
+    std::string bytes = encode(sampleDocument());
+    pb::Document m;
+    ASSERT_TRUE(m.ParseFromString(payloadOf(bytes)));
+    EXPECT_EQ(m.SerializeAsString(), payloadOf(bytes));
+}
+
+TEST(BinaryRoundTrip, ThroughTheIoEntryPoint) {
+    Document doc = sampleDocument();
+    for (bool compress : {false, true}) {
+        std::string bytes, error;
+        ASSERT_TRUE(encodeDocument(doc, WriteOptions{Format::Binary, compress, 1}, bytes, error)) << error;
+        Diagnostics d;
+        Format f = Format::Unknown;
+        ReadResult r = readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d, &f);
+        EXPECT_EQ(f, Format::Binary);
+        ASSERT_TRUE(r.ok()) << test::dump(d);
+        EXPECT_TRUE(r.document == doc);
+    }
+}
+
+TEST(BinaryRoundTrip, ZlibLevelsAllReadBack) {
+    Document doc = sampleDocument();
+    std::string plain = encode(doc);
+    for (int level = 0; level <= 9; ++level) {
+        std::string z = encode(doc, true, level);
+        Read r = decode(z);
+        ASSERT_TRUE(r.result.ok()) << level << test::dump(r.diags);
+        EXPECT_TRUE(r.result.document == doc) << level;
+    }
+    std::string out, error;
+    EXPECT_FALSE(writeBinary(doc, BinaryWriteOptions{true, 10}, out, error));
+}
+
+// --- container (spec 10.2, 10.3) ----------------------------------------------------------
+
+TEST(BinaryContainer, HeaderFieldsAreLittleEndianAtFixedOffsets) {
+    std::string bytes = encode(sampleDocument());
+    ASSERT_GE(bytes.size(), kBinaryHeaderSize);
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89VAC\r\n\x1a\n", 8));
+    auto get = [&](std::size_t at, int n) {
+        std::uint64_t v = 0;
+        for (int i = n - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+        return v;
+    };
+    EXPECT_EQ(get(8, 2), 1u);
+    EXPECT_EQ(get(10, 2), 0u);
+    EXPECT_EQ(get(12, 4), 0u);
+    EXPECT_EQ(get(16, 4), 0u);
+    std::string payload = payloadOf(bytes);
+    EXPECT_EQ(get(20, 4), crc32(0, reinterpret_cast<const Bytef*>(payload.data()), static_cast<uInt>(payload.size())));
+    EXPECT_EQ(get(24, 8), payload.size());
+    EXPECT_EQ(get(32, 8), payload.size());
+    std::string z = encode(sampleDocument(), true);
+    bytes = z;
+    EXPECT_EQ(get(16, 4), 1u);
+    EXPECT_EQ(get(32, 8), payload.size());
+    EXPECT_EQ(get(24, 8), z.size() - kBinaryHeaderSize);
+}
+
+TEST(BinaryContainer, EveryTruncationAndEveryByteFlipIsReportedNeverACrash) {
+    Document doc = sampleDocument();
+    for (bool compress : {false, true}) {
+        std::string bytes = encode(doc, compress);
+        for (std::size_t n = 0; n < bytes.size(); ++n) {
+            Read r = decode(std::string_view(bytes.data(), n));
+            EXPECT_FALSE(r.result.ok()) << n;
+            EXPECT_TRUE(r.diags.hasFatal()) << n;
+        }
+        for (std::size_t i = 0; i < bytes.size(); ++i) {
+            std::string bad = bytes;
+            bad[i] = static_cast<char>(bad[i] ^ 0x20);
+            Read r = decode(bad);
+            // Every flip is caught by the signature, the header checks or the CRC-32, except
+            // in the minor version: that is a legal file of a newer minor version.
+            if (i == 10 || i == 11)
+                EXPECT_TRUE(test::hasCode(r.diags, Code::NewerMinorVersion)) << i;
+            else
+                EXPECT_TRUE(r.diags.hasErrors()) << "byte " << i << (compress ? " (zlib)" : "");
+        }
+    }
+}
+
+TEST(BinaryContainer, RandomPayloadsWithValidFramingNeverCrash) {
+    std::mt19937_64 rng(99);
+    std::string base = payloadOf(encode(sampleDocument()));
+    for (int round = 0; round < 3000; ++round) {
+        std::string p = base;
+        int edits = 1 + static_cast<int>(rng() % 4);
+        for (int k = 0; k < edits; ++k) p[rng() % p.size()] = static_cast<char>(rng());
+        if (round % 3 == 0) p.resize(rng() % p.size());
+        Read r = decode(wrap(p));
+        if (!r.result.ok()) {
+            EXPECT_TRUE(r.diags.hasFatal());
+            EXPECT_TRUE(r.diags.items().front().location.offset != kNoOffset);
+        }
+    }
+}
+
+TEST(BinaryContainer, DamagedSignatures) {
+    std::string bytes = encode(sampleDocument());
+    std::string lf = bytes;
+    lf.erase(4, 1);  // CR LF -> LF
+    Read r = decode(lf);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::BadMagic)) << test::dump(r.diags);
+    r = decode("not a vac file at all");
+    EXPECT_TRUE(test::hasCode(r.diags, Code::BadMagic));
+    r = decode(bytes.substr(0, 3));
+    EXPECT_TRUE(test::hasCode(r.diags, Code::Truncated));
+    // The io entry point sends a damaged signature to the binary reader too.
+    Diagnostics d;
+    ReadResult rr = readDocument(std::vector<char>(lf.begin(), lf.end()), ReadOptions{}, d);
+    EXPECT_TRUE(test::hasCode(d, Code::BadMagic)) << test::dump(d);
+}
+
+TEST(BinaryContainer, DecompressionLimits) {
+    Document doc = sampleDocument();
+    std::string z = encode(doc, true, 9);
+    ReadOptions tight;
+    tight.limits.maxBytes = 100;
+    Read r = decode(z, tight);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitDecompressed)) << test::dump(r.diags);
+    ReadOptions ratio;
+    ratio.limits.maxCompressionRatio = 1;
+    r = decode(z, ratio);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitDecompressed)) << test::dump(r.diags);
+}
+
+TEST(BinaryContainer, NewerMinorVersionIsReadWithAWarningAndUnknownFieldsAreIgnored) {
+    pb::Document m = oneEdge();
+    // Field 100 of a KeyEdge: unknown to this version.
+    std::string payload = m.SerializeAsString();
+    pb::Document withUnknown = oneEdge();
+    withUnknown.mutable_layers(0)->mutable_key_edges(0)->GetReflection()->MutableUnknownFields(
+        withUnknown.mutable_layers(0)->mutable_key_edges(0))->AddVarint(100, 5);
+    Read r = decode(wrap(withUnknown));
+    ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
+    ASSERT_TRUE(test::hasCode(r.diags, Code::UnknownField));
+    EXPECT_EQ(r.diags.items().front().severity, Severity::Warning);
+    EXPECT_EQ(r.diags.items().front().location.path, "layers[0].key_edges[0]");
+    EXPECT_EQ(r.diags.items().front().location.offset, kBinaryHeaderSize + 2);
+    r = decode(wrap(withUnknown, 7));
+    ASSERT_TRUE(r.result.ok());
+    EXPECT_TRUE(test::hasCode(r.diags, Code::NewerMinorVersion));
+    EXPECT_EQ(r.result.document.versionMinor, 7u);
+    for (const Diagnostic& d : r.diags.items())
+        if (d.code == Code::UnknownField) EXPECT_EQ(d.severity, Severity::Info);
+}
+
+// --- payload checks (spec 10.5): the same problems as the XML reader --------------------------
+
+TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
+    struct Case {
+        const char* name;
+        void (*edit)(pb::Document&);
+        Code code;
+        const char* path;
+    };
+    const Case cases[] = {
+        {"raw NaN time", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_time_raw(NAN); },
+         Code::NonFiniteNumber, "layers[0].key_edges[0].time"},
+        {"infinite curve", [](pb::Document& m) {
+             pb::Numbers* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
+             x->clear_deltas();
+             x->add_raw(INFINITY);
+         }, Code::NonFiniteNumber, "layers[0].key_edges[0].curve_x"},
+        {"colour out of range", [](pb::Document& m) {
+             auto* e = m.mutable_layers(0)->mutable_key_edges(0);
+             for (double v : {256.0, 0.0, 0.0, 1.0}) e->add_color_raw(v);
+         }, Code::ColorOutOfRange, "layers[0].key_edges[0].color"},
+        {"alpha out of range", [](pb::Document& m) {
+             auto* e = m.mutable_layers(0)->mutable_key_edges(0);
+             for (std::uint64_t v : {0u, 0u, 0u, 4u << 5}) e->add_color(v);  // alpha 2: zigzag(2) = 4
+         }, Code::ColorOutOfRange, "layers[0].key_edges[0].color"},
+        {"three colour channels", [](pb::Document& m) {
+             auto* e = m.mutable_layers(0)->mutable_key_edges(0);
+             for (double v : {1.0, 2.0, 3.0}) e->add_color_raw(v);
+         }, Code::BadField, "layers[0].key_edges[0].color"},
+        {"id too large", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_id(3000000000u); },
+         Code::BadId, "layers[0].key_edges[0].id"},
+        {"empty curve", [](pb::Document& m) {
+             auto* e = m.mutable_layers(0)->mutable_key_edges(0);
+             e->clear_curve_x();
+             e->clear_curve_y();
+             e->clear_curve_width();
+         }, Code::BadValue, "layers[0].key_edges[0].curve_x"},
+        {"decimal beyond 2^53", [](pb::Document& m) {
+             auto* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
+             x->add_deltas(std::int64_t{1} << 53);
+             auto* y = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y();
+             y->add_deltas(0);
+             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_width()->add_deltas(0);
+         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+        {"both raw and deltas", [](pb::Document& m) {
+             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_raw(1.0);
+             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y()->add_deltas(1);
+             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_width()->add_deltas(1);
+         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+        {"unknown winding", [](pb::Document& m) {
+             auto* f = m.mutable_layers(0)->add_key_faces();
+             f->set_id(9);
+             f->set_winding(static_cast<pb::Winding>(9));
+             m.mutable_layers(0)->add_order(pb::KEY_FACE);
+         }, Code::BadField, "layers[0].key_faces[0].winding"},
+        {"unknown cell kind in the order", [](pb::Document& m) { m.mutable_layers(0)->add_order(static_cast<pb::CellKind>(3)); },
+         Code::BadField, "layers[0].order"},
+        {"bad UTF-8 layer name", [](pb::Document& m) { m.mutable_layers(0)->set_name("\xC3("); }, Code::BadString,
+         "layers[0].name"},
+        {"fps zero", [](pb::Document& m) { m.mutable_playback()->set_fps_dec(0); }, Code::BadValue, "playback.fps"},
+        {"unknown attribute kept", [](pb::Document& m) {
+             auto* a = m.mutable_layers(0)->mutable_key_edges(0)->mutable_extras()->add_attributes();
+             a->set_name("weight");
+             a->set_value("1");
+         }, Code::UnknownAttribute, "layers[0].key_edges[0].extras.attributes[0]"},
+        {"kept attribute repeating a known one", [](pb::Document& m) {
+             auto* a = m.mutable_layers(0)->mutable_key_edges(0)->mutable_extras()->add_attributes();
+             a->set_name("curve");
+             a->set_value("1");
+         }, Code::BadField, "layers[0].key_edges[0].extras.attributes[0]"},
+        {"kept element not XML", [](pb::Document& m) {
+             m.mutable_layers(0)->mutable_extras()->add_elements("</layer><layer>");
+         }, Code::BadField, "layers[0].extras.elements[0]"},
+        {"node label too large", [](pb::Document& m) {
+             auto* f = m.mutable_layers(0)->add_inbetween_faces();
+             f->set_id(5);
+             for (std::uint32_t v : {3000000000u, 1u, 1u, 1u, 1u, 0u, 0u}) f->add_cycles()->add_nodes(v);
+             m.mutable_layers(0)->add_order(pb::INBETWEEN_FACE);
+         }, Code::BadField, "layers[0].inbetween_faces[0].cycles[0].nodes"},
+    };
+    for (const Case& c : cases) {
+        pb::Document m = oneEdge();
+        c.edit(m);
+        Read r = decode(wrap(m));
+        EXPECT_TRUE(r.result.ok()) << c.name << "\n" << test::dump(r.diags);
+        bool found = false;
+        for (const Diagnostic& d : r.diags.items())
+            if (d.code == c.code && d.location.path == c.path) found = true;
+        EXPECT_TRUE(found) << c.name << ": expected " << codeInfo(c.code).name << " at " << c.path << "\n"
+                           << test::dump(r.diags);
+    }
+}
+
+TEST(BinaryPayload, UnknownXmlContentIsReportedAlikeInBothEncodings) {
+    const std::string xml =
+        "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n  <layer>\n"
+        "    <key-vertex id=\"1\" time=\"0\" position=\"0 0\" weight=\"2\" ext:ok=\"1\"><note/></key-vertex>\n"
+        "  </layer>\n</vac>\n";
+    auto p = test::parseXml(xml);
+    ASSERT_TRUE(p.result.ok());
+    Read r = decode(encode(p.result.document));
+    ASSERT_TRUE(r.result.ok());
+    EXPECT_EQ(test::codeNames(r.diags), test::codeNames(p.diags)) << test::dump(r.diags) << "--\n" << test::dump(p.diags);
+    EXPECT_TRUE(r.result.document == p.result.document);
+    ReadOptions drop;
+    drop.keepExtras = false;
+    r = decode(encode(p.result.document), drop);
+    EXPECT_TRUE(r.result.document.layers[0].keyVertices[0].extras.empty());
+}
+
+TEST(BinaryPayload, CountsAreCheckedAgainstTheLimits) {
+    pb::Document m = oneEdge();
+    for (int i = 0; i < 4; ++i) m.add_layers();
+    ReadOptions o;
+    o.limits.maxLayers = 3;
+    Read r = decode(wrap(m), o);
+    EXPECT_FALSE(r.result.ok());
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitLayers));
+    o = {};
+    o.limits.maxCells = 0;
+    r = decode(wrap(oneEdge()), o);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitCells));
+    o = {};
+    o.limits.maxSamplesPerCurve = 0;
+    r = decode(wrap(oneEdge()), o);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitSamples));
+    o = {};
+    o.limits.maxStringBytes = 3;
+    pb::Document named = oneEdge();
+    named.mutable_layers(0)->set_name("long name");
+    r = decode(wrap(named), o);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitString));
+}
+
+// --- conformance/binary (spec 10): every invalid file gives its code -------------------------
+
+TEST(BinaryConformance, EveryInvalidFileGivesItsCodeAndExitStatus) {
+    std::string manifest = test::readText(test::sourcePath("conformance/binary/manifest.json"));
+    std::regex entry("\\{\"file\": \"([^\"]+)\", \"code\": \"([A-Z_]+)\", \"exit\": ([0-9])");
+    std::size_t count = 0;
+    for (auto it = std::sregex_iterator(manifest.begin(), manifest.end(), entry); it != std::sregex_iterator(); ++it) {
+        ++count;
+        const std::string file = test::sourcePath("conformance/binary/" + (*it)[1].str());
+        const std::string code = (*it)[2].str();
+        const int exitStatus = std::stoi((*it)[3].str());
+        EXPECT_NE(file.find("/" + code + "/"), std::string::npos) << file << ": directory and manifest disagree";
+        std::string bytes = test::readText(file);
+        ASSERT_FALSE(bytes.empty()) << file;
+        Diagnostics d;
+        readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d);
+        EXPECT_EQ(test::codeNames(d).empty() ? "" : test::codeNames(d).front(), code) << file << "\n" << test::dump(d);
+        std::string out;
+        EXPECT_EQ(test::run(test::tool("vac-validate") + " '" + file + "'", &out), exitStatus) << file << "\n" << out;
+        EXPECT_NE(out.find(code), std::string::npos) << out;
+    }
+    EXPECT_EQ(count, test::filesIn("conformance/binary/invalid", ".vacb").size()) << "every file is in the manifest";
+    EXPECT_GE(count, 20u);
+}
+
+#endif  // VAC_HAVE_BINARY
