@@ -46,3 +46,34 @@ vac_cli_test(convert_missing_args EXIT 2 MATCH "IN and OUT are required"
   COMMAND $<TARGET_FILE:vac-convert> ${CONF}/valid/key-cells.vac)
 vac_cli_test(convert_refuses_errors EXIT 1 MATCH "nothing written"
   COMMAND $<TARGET_FILE:vac-convert> ${DATA}/unresolved.vac ${CMAKE_CURRENT_BINARY_DIR}/never-written.vac)
+
+# The binary encoding (spec 10): conversion both ways, plain and zlib, and reading by content.
+if(TARGET vac_binary)
+  set(BIN ${CMAKE_CURRENT_BINARY_DIR}/cli-binary)
+  file(MAKE_DIRECTORY ${BIN})
+  set(SRC ${CONF}/valid/inbetween-cells.vac)
+  vac_cli_test(binary_convert_plain EXIT 0 COMMAND $<TARGET_FILE:vac-convert> ${SRC} ${BIN}/plain.vacb)
+  vac_cli_test(binary_convert_zlib EXIT 0
+    COMMAND $<TARGET_FILE:vac-convert> --compress zlib --level 9 ${SRC} ${BIN}/zlib.vacb)
+  vac_cli_test(binary_convert_to_flag EXIT 0 COMMAND $<TARGET_FILE:vac-convert> --to binary ${SRC} ${BIN}/named-xml.vac)
+  vac_cli_test(binary_convert_canonical EXIT 0 COMMAND $<TARGET_FILE:vac-convert> ${SRC} ${BIN}/canonical.vac)
+  set_tests_properties(cli.binary_convert_plain cli.binary_convert_zlib cli.binary_convert_to_flag
+    cli.binary_convert_canonical PROPERTIES FIXTURES_SETUP cli_binary)
+  vac_cli_test(binary_validate_plain EXIT 0 MATCH "plain.vacb: valid" COMMAND $<TARGET_FILE:vac-validate> ${BIN}/plain.vacb)
+  vac_cli_test(binary_validate_zlib EXIT 0 MATCH "zlib.vacb: valid" COMMAND $<TARGET_FILE:vac-validate> ${BIN}/zlib.vacb)
+  vac_cli_test(binary_detected_by_content EXIT 0 MATCH "named-xml.vac: valid"
+    COMMAND $<TARGET_FILE:vac-validate> ${BIN}/named-xml.vac)
+  vac_cli_test(binary_to_xml EXIT 0 COMMAND $<TARGET_FILE:vac-convert> ${BIN}/zlib.vacb ${BIN}/back.vac)
+  set_tests_properties(cli.binary_validate_plain cli.binary_validate_zlib cli.binary_detected_by_content
+    cli.binary_to_xml PROPERTIES FIXTURES_REQUIRED cli_binary)
+  set_tests_properties(cli.binary_to_xml PROPERTIES FIXTURES_SETUP cli_binary_back)
+  vac_cli_test(binary_to_xml_identical EXIT 0
+    COMMAND ${CMAKE_COMMAND} -E compare_files ${BIN}/back.vac ${BIN}/canonical.vac)
+  set_tests_properties(cli.binary_to_xml_identical PROPERTIES FIXTURES_REQUIRED "cli_binary;cli_binary_back")
+  vac_cli_test(binary_validate_bad_checksum EXIT 2 MATCH "@20: fatal BAD_CHECKSUM"
+    COMMAND $<TARGET_FILE:vac-validate> ${CONF}/binary/invalid/BAD_CHECKSUM/flipped-bit.vacb)
+  vac_cli_test(binary_validate_json EXIT 2 MATCH "\"code\": \"LENGTH_BEYOND_FILE\""
+    COMMAND $<TARGET_FILE:vac-validate> --format json ${CONF}/binary/invalid/LENGTH_BEYOND_FILE/payload-cut.vacb)
+  vac_cli_test(binary_compress_needs_binary EXIT 2 MATCH "--compress applies to the binary encoding"
+    COMMAND $<TARGET_FILE:vac-convert> --compress zlib ${SRC} ${BIN}/never.vac)
+endif()
