@@ -1,0 +1,1050 @@
+// The .vec importer (appendix A.2). pugixml parses in place; one walk over the DOM converts
+// every attribute with VPaint's own value syntaxes (vec_syntax.hpp) and our locale-free
+// number parsing; a second pass per layer does what VPaint does once all ids are known
+// (warping open-edge curves onto their vertices, resolving the orientation of
+// animated-cycle nodes). Both the 1.0 syntax and the 1.6/1.7 syntax are read in any file;
+// the one the declared version's VPaint would not read is reported as VEC_FRAGILE_SYNTAX.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+#include <pugixml.hpp>
+
+#include "util/number.hpp"
+#include "vac/query.hpp"
+#include "vac/vpaint.hpp"
+#include "vpaint/vec_syntax.hpp"
+
+namespace vac {
+
+namespace {
+
+using vec::Issues;
+
+constexpr std::uint32_t kNewestMinor = 7;  // .vec 1.7 is the newest format we know
+
+bool eq(const char* a, const char* b) { return std::strcmp(a, b) == 0; }
+
+std::string_view sv(pugi::xml_attribute a) { return std::string_view(a.value(), std::strlen(a.value())); }
+
+enum class VecCell { Vertex, Edge, Face, InbetweenVertex, InbetweenEdge, InbetweenFace, None };
+
+VecCell vecCellOf(const char* name) {
+    static const char* const names[] = {"vertex", "edge", "face", "inbetweenvertex", "inbetweenedge", "inbetweenface"};
+    for (int i = 0; i < 6; ++i)
+        if (eq(name, names[i])) return static_cast<VecCell>(i);
+    return VecCell::None;
+}
+
+// An animated-cycle node whose orientation depends on the kind of its cell, known only once
+// the whole layer is read.
+struct PendingNode {
+    std::uint32_t face, cycle, node;
+    bool hasSign;
+    std::uint64_t offset;
+};
+
+class Reader {
+public:
+    Reader(const char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags,
+           ReadResult& result, VecFileInfo& info)
+        : base_(base), size_(size), opt_(options), diags_(diags), res_(result), info_(info) {}
+
+    void run(pugi::xml_document& dom);
+
+private:
+    const char* base_;
+    std::size_t size_;
+    const ReadOptions& opt_;
+    Diagnostics& diags_;
+    ReadResult& res_;
+    VecFileInfo& info_;
+    bool v10_ = false;      // the file declares format 1.0
+    std::uint32_t minor_ = kNewestMinor;  // the VPaint 1.x whose reading the file asks for
+    bool stopped_ = false;  // a Fatal diagnostic: stop reading
+    int layer_ = -1;
+    std::string path_;
+    std::vector<PendingNode> pending_;
+    std::vector<std::uint64_t> edgeCurveOffsets_;  // per key edge of the current layer
+
+    // --- locations and reports -----------------------------------------------------------
+    std::uint64_t nodeOffset(pugi::xml_node n) const {
+        std::ptrdiff_t o = n.offset_debug();
+        return o <= 0 ? kNoOffset : static_cast<std::uint64_t>(o - 1);
+    }
+    std::uint64_t attrOffset(pugi::xml_node n, pugi::xml_attribute a, std::size_t within = 0) const {
+        const char* v = a.value();
+        if (v >= base_ && v <= base_ + size_) return static_cast<std::uint64_t>(v - base_) + within;
+        return nodeOffset(n);
+    }
+    Location at(std::uint64_t offset, std::string path) const {
+        Location l = res_.sourceMap.locateOffset(offset);
+        l.path = std::move(path);
+        return l;
+    }
+    Location atNode(pugi::xml_node n) const { return at(nodeOffset(n), path_); }
+    Location atAttr(pugi::xml_node n, pugi::xml_attribute a, std::size_t within = 0) const {
+        return at(attrOffset(n, a, within), path_ + "/@" + a.name());
+    }
+    void report(Code code, std::string msg, Location loc, std::vector<Id> cells = {}) {
+        Diagnostic d;
+        d.code = code;
+        d.severity = codeInfo(code).severity;
+        d.message = std::move(msg);
+        d.location = std::move(loc);
+        d.layer = layer_;
+        d.cells = std::move(cells);
+        if (d.severity == Severity::Fatal) {
+            stopped_ = true;
+            if (res_.status == ReadStatus::Ok) res_.status = ReadStatus::LimitExceeded;
+        }
+        diags_.add(std::move(d));
+    }
+    // Reports the problems of one attribute value; true when the value is usable.
+    bool issues(pugi::xml_node n, pugi::xml_attribute a, const Issues& is, const std::vector<Id>& cells) {
+        for (const vec::Issue& i : is.list)
+            report(i.code, std::string("attribute '") + a.name() + "': " + i.message, atAttr(n, a, i.offset), cells);
+        return !is.failed;
+    }
+    void missing(pugi::xml_node n, const char* attr, const std::vector<Id>& cells, const char* why) {
+        report(Code::MissingAttribute, std::string("<") + n.name() + "> requires attribute '" + attr + "' (" + why + ")",
+               atNode(n), cells);
+    }
+    void offDialect(pugi::xml_node n, pugi::xml_attribute a, const char* what, const std::vector<Id>& cells = {}) {
+        report(Code::VecFragileSyntax,
+               std::string(what) + (v10_ ? " is 1.6 syntax in a 1.0 file" : " is 1.0 syntax in a file that is not 1.0") +
+                   ": read here, but the declared version's VPaint ignores it",
+               a ? atAttr(n, a) : atNode(n), cells);
+    }
+
+    // --- unknown content -----------------------------------------------------------------
+    void unknownAttribute(pugi::xml_node n, pugi::xml_attribute a, Extras& extras, const std::vector<Id>& cells = {},
+                          const char* why = nullptr) {
+        report(Code::UnknownAttribute,
+               std::string("attribute '") + a.name() + "' of <" + n.name() + "> is not part of .vec" +
+                   (why ? std::string(" ") + why : std::string()) + "; VPaint ignores it" +
+                   (opt_.keepExtras ? " (kept)" : " (dropped)"),
+               atAttr(n, a), cells);
+        if (!opt_.keepExtras) return;
+        std::string_view v = sv(a);
+        if (v.size() > opt_.limits.maxStringBytes || !detail::isValidXmlString(v.data(), v.size())) return;
+        extras.attributes.push_back({a.name(), std::string(v)});
+    }
+    void unknownElement(pugi::xml_node c, Extras& extras, const std::vector<Id>& cells = {}) {
+        std::string saved = path_;
+        path_ += std::string("/") + c.name();
+        report(Code::UnknownElement,
+               std::string("element <") + c.name() + "> is not part of .vec here; VPaint skips it" +
+                   (opt_.keepExtras ? " (kept)" : " (dropped)"),
+               atNode(c), cells);
+        if (opt_.keepExtras && depthOk(c, cells)) {
+            std::ostringstream os;
+            c.print(os, "", pugi::format_raw, pugi::encoding_utf8);
+            std::string text = os.str();
+            if (text.size() > opt_.limits.maxStringBytes)
+                report(Code::LimitString, "kept element is longer than the limit of " +
+                                              std::to_string(opt_.limits.maxStringBytes) + " bytes",
+                       atNode(c), cells);
+            else if (detail::isValidXmlString(text.data(), text.size()))
+                extras.elements.push_back(std::move(text));
+        }
+        path_ = saved;
+    }
+    bool depthOk(pugi::xml_node root, const std::vector<Id>& cells) {
+        std::uint32_t depth = 4;  // vec > layer > objects > cell
+        pugi::xml_node n = root;
+        while (n) {
+            if (n.first_child()) {
+                n = n.first_child();
+                if (++depth > opt_.limits.maxDepth) {
+                    report(Code::LimitDepth, "elements are nested deeper than the limit of " +
+                                                 std::to_string(opt_.limits.maxDepth),
+                           atNode(n), cells);
+                    return false;
+                }
+                continue;
+            }
+            while (n && n != root && !n.next_sibling()) {
+                n = n.parent();
+                --depth;
+            }
+            if (!n || n == root) break;
+            n = n.next_sibling();
+        }
+        return true;
+    }
+    // Child elements, skipping text, comments and PIs (VPaint ignores text everywhere).
+    template <class F>
+    void forChildren(pugi::xml_node n, F&& f) {
+        for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling())
+            if (c.type() == pugi::node_element) f(c);
+    }
+
+    // --- elements --------------------------------------------------------------------------
+    void readRoot(pugi::xml_node root);
+    void readPlayback(pugi::xml_node n);
+    void readCanvas(pugi::xml_node n);
+    void readLayer(pugi::xml_node n);
+    void readBackground(pugi::xml_node n, Layer& layer);
+    void readObjects(pugi::xml_node n, Layer& layer, bool& started);
+    void readCell(pugi::xml_node n, Layer& layer, VecCell type);
+    bool readColor(pugi::xml_node n, pugi::xml_attribute a, Color& out, const std::vector<Id>& cells);
+    void readStyle(pugi::xml_node n, pugi::xml_attribute a, Color& out, const char* key, bool& found,
+                   const std::vector<Id>& cells);
+    void finishLayer(Layer& layer);
+    void fixOpenEdge(Layer& layer, const IdIndex& index, std::uint32_t i);
+    void fixClosedEdge(Layer& layer, std::uint32_t i);
+};
+
+void Reader::run(pugi::xml_document& dom) {
+    pugi::xml_node root = dom.document_element();
+    if (!root) {
+        report(Code::NotVac, "the document has no root element", at(0, ""));
+        res_.status = ReadStatus::NotVac;
+        return;
+    }
+    path_ = std::string("/") + root.name();
+    if (!eq(root.name(), "vec")) {
+        report(Code::NotVac, std::string("the root element is <") + root.name() + ">, not <vec>: not a VPaint file",
+               atNode(root));
+        res_.status = ReadStatus::NotVac;
+        return;
+    }
+    readRoot(root);
+}
+
+void Reader::readRoot(pugi::xml_node root) {
+    Document& doc = res_.document;
+    doc.versionMajor = 1;  // the .vac version of the result
+    doc.versionMinor = 0;
+    pugi::xml_attribute version = root.attribute("version");
+    // VPaint splits the version at '.' or ' ' and reads the first two integers; anything
+    // unreadable is 0.0, which it opens with its current parser.
+    bool known = false;
+    if (version) {
+        info_.version = version.value();
+        std::vector<vec::Token> parts;
+        vec::forEachToken(sv(version), 0, [](char c) { return c == '.' || c == ' '; },
+                          [&](const vec::Token& t) { parts.push_back(t); });
+        std::int64_t mj = 0, mn = 0;
+        if (parts.size() >= 2 && vec::parseInt(parts[0].text, mj) == vec::IntStatus::Ok &&
+            vec::parseInt(parts[1].text, mn) == vec::IntStatus::Ok && mj >= 0 && mn >= 0) {
+            info_.major = static_cast<std::uint32_t>(mj);
+            info_.minor = static_cast<std::uint32_t>(mn);
+            known = true;
+        }
+    }
+    if (known && info_.major > 1) {
+        report(Code::UnsupportedVersion,
+               ".vec format " + info_.version + " is not supported: this importer reads 1.0 to 1.7 (VPaint refuses it too)",
+               atAttr(root, version));
+        res_.status = ReadStatus::UnsupportedVersion;
+        return;
+    }
+    if (known && info_.major == 1 && info_.minor == 0) {
+        v10_ = true;
+    } else if (known && info_.major == 1 && info_.minor > kNewestMinor) {
+        report(Code::VecNewerVersion,
+               ".vec format " + info_.version + " is newer than 1.7, the newest this importer knows: read as 1.7",
+               atAttr(root, version));
+    } else if (!known || info_.major == 0 || (info_.minor != 6 && info_.minor != 7)) {
+        report(Code::VecBadVersion,
+               version ? "version '" + info_.version + "' is not a .vec format version (1.0, 1.6, 1.7): read as 1.7"
+                       : std::string("<vec> has no version: read as 1.7, as VPaint does"),
+               version ? atAttr(root, version) : atNode(root));
+    }
+    info_.format10 = v10_;
+    if (known && info_.major == 1 && info_.minor < kNewestMinor) minor_ = info_.minor;
+    report(Code::VecImported,
+           "VPaint .vec file, format " + (version ? info_.version : std::string("(none)")) + ", read with the " +
+               (v10_ ? "1.0" : "1.6/1.7") + " syntax",
+           atNode(root));
+    for (pugi::xml_attribute a : root.attributes())
+        if (!eq(a.name(), "version")) unknownAttribute(root, a, doc.extras);
+
+    bool playback = false, canvas = false;
+    forChildren(root, [&](pugi::xml_node c) {
+        const char* name = c.name();
+        std::string saved = path_;
+        path_ += std::string("/") + name;
+        if (eq(name, "playback")) {
+            if (playback) report(Code::VecRepeatedElement, "<playback> is repeated: the last one is used", atNode(c));
+            playback = true;
+            readPlayback(c);
+        } else if (eq(name, "canvas")) {
+            if (canvas) report(Code::VecRepeatedElement, "<canvas> is repeated: the last one is used", atNode(c));
+            canvas = true;
+            readCanvas(c);
+        } else if (eq(name, "layer")) {
+            path_ = saved + "/layer[" + std::to_string(doc.layers.size()) + "]";
+            readLayer(c);
+        } else {
+            path_ = saved;
+            unknownElement(c, doc.extras);
+        }
+        path_ = saved;
+    });
+    if (stopped_) return;
+    if (!playback) {
+        report(Code::VecMissingElement, "<playback> is missing: VPaint's defaults are used (frames 0 to 47 at 24 fps)",
+               atNode(root));
+        doc.playback = Playback{0.0, 47.0, 24.0, PlayMode::Normal, false, {}};
+    }
+    if (!canvas) {
+        report(Code::VecMissingElement, "<canvas> is missing: VPaint's default is used (0 0, 1280 x 720)", atNode(root));
+        doc.canvas = Canvas{0.0, 0.0, 1280.0, 720.0, {}};
+    }
+    if (info_.layers > 1 && minor_ < 7)
+        report(Code::VecVersionLimit,
+               std::to_string(info_.layers) + " layers in a file of format " + info_.version +
+                   ": VPaint 1.6 reads only the first one, 1.7 reads all (all are imported)",
+               atNode(root));
+}
+
+void Reader::readPlayback(pugi::xml_node n) {
+    Playback p{0.0, 47.0, 24.0, PlayMode::Normal, false, {}};
+    if (v10_) p.end = 0.0;  // the 1.0 converter turns missing first/last frames into 0
+    auto intAttr = [&](pugi::xml_attribute a, double& out) {
+        std::int64_t v = 0;
+        Issues is;
+        vec::parseIntValue(sv(a), (std::string("'") + a.name() + "'").c_str(), v, is);
+        issues(n, a, is, {});
+        out = static_cast<double>(v);
+    };
+    for (pugi::xml_attribute a : n.attributes()) {
+        const char* name = a.name();
+        if (eq(name, "framerange")) {
+            if (v10_) offDialect(n, a, "'framerange'");
+            Vec2 r;
+            Issues is;
+            vec::parsePair(sv(a), ' ', true, "'framerange'", r, is);
+            issues(n, a, is, {});
+            p.start = r.x;
+            p.end = r.y;
+        } else if (eq(name, "firstframe") || eq(name, "lastframe")) {
+            if (!v10_) offDialect(n, a, std::string("'").append(name).append("'").c_str());
+            intAttr(a, name[0] == 'f' ? p.start : p.end);
+        } else if (eq(name, "fps")) {
+            intAttr(a, p.fps);
+        } else if (eq(name, "subframeinbetweening")) {
+            p.subframes = sv(a) == "on";
+            if (!p.subframes && sv(a) != "off")
+                report(Code::BadValue, "attribute 'subframeinbetweening' is neither 'on' nor 'off': read as off",
+                       atAttr(n, a));
+        } else if (eq(name, "playmode")) {
+            std::string_view m = sv(a);
+            if (m == "loop") p.mode = PlayMode::Loop;
+            else if (m == "bounce") p.mode = PlayMode::Bounce;
+            else if (m != "normal")
+                report(Code::BadValue, "attribute 'playmode' must be normal, loop or bounce: read as normal", atAttr(n, a));
+        } else {
+            unknownAttribute(n, a, p.extras);
+        }
+    }
+    forChildren(n, [&](pugi::xml_node c) { unknownElement(c, p.extras); });
+    res_.document.playback = std::move(p);
+}
+
+void Reader::readCanvas(pugi::xml_node n) {
+    Canvas c{0.0, 0.0, 1280.0, 720.0, {}};
+    if (v10_) c.width = c.height = 0.0;  // the 1.0 converter turns missing values into 0
+    auto pair = [&](pugi::xml_attribute a, double& x, double& y) {
+        if (v10_) offDialect(n, a, (std::string("'") + a.name() + "'").c_str());
+        Vec2 v{x, y};
+        Issues is;
+        vec::parsePair(sv(a), ' ', false, (std::string("'") + a.name() + "'").c_str(), v, is);
+        if (issues(n, a, is, {})) {
+            x = v.x;
+            y = v.y;
+        }
+    };
+    for (pugi::xml_attribute a : n.attributes()) {
+        const char* name = a.name();
+        if (eq(name, "position")) {
+            pair(a, c.x, c.y);
+        } else if (eq(name, "size")) {
+            pair(a, c.width, c.height);
+        } else if (eq(name, "left") || eq(name, "top") || eq(name, "width") || eq(name, "height")) {
+            if (!v10_) offDialect(n, a, (std::string("'") + name + "'").c_str());
+            double v = 0.0;
+            Issues is;
+            vec::parseRealValue(sv(a), (std::string("'") + name + "'").c_str(), v, is);
+            if (issues(n, a, is, {})) (eq(name, "left") ? c.x : eq(name, "top") ? c.y : eq(name, "width") ? c.width : c.height) = v;
+        } else {
+            unknownAttribute(n, a, c.extras);
+        }
+    }
+    forChildren(n, [&](pugi::xml_node k) { unknownElement(k, c.extras); });
+    res_.document.canvas = std::move(c);
+}
+
+void Reader::readLayer(pugi::xml_node n) {
+    Document& doc = res_.document;
+    ++info_.layers;
+    if (doc.layers.size() >= opt_.limits.maxLayers) {
+        report(Code::LimitLayers, "the document has more layers than the limit of " +
+                                      std::to_string(opt_.limits.maxLayers),
+               atNode(n));
+        return;
+    }
+    layer_ = static_cast<int>(doc.layers.size());
+    doc.layers.emplace_back();
+    res_.sourceMap.layers.emplace_back();
+    res_.sourceMap.layers.back().offset = nodeOffset(n);
+    Layer& layer = doc.layers.back();
+    pending_.clear();
+    edgeCurveOffsets_.clear();
+    for (pugi::xml_attribute a : n.attributes()) {
+        const char* name = a.name();
+        if (eq(name, "name")) {
+            std::string_view v = sv(a);
+            if (v.size() > opt_.limits.maxStringBytes)
+                report(Code::LimitString, "the layer name is longer than the limit", atAttr(n, a));
+            else if (!detail::isValidXmlString(v.data(), v.size()))
+                report(Code::BadString, "the layer name is not valid UTF-8", atAttr(n, a));
+            else
+                layer.name = std::string(v);
+        } else if (eq(name, "visible")) {
+            if (sv(a) == "false") layer.visible = false;
+            else if (sv(a) != "true")
+                report(Code::BadValue, "attribute 'visible' is neither true nor false: VPaint keeps the layer visible",
+                       atAttr(n, a));
+        } else if (eq(name, "style")) {
+            if (!v10_) offDialect(n, a, "'style'");
+            Color bg{0.0, 0.0, 0.0, 0.0};
+            bool found = false;
+            readStyle(n, a, bg, "background-color", found, {});
+            if (found) {
+                if (layer.background)
+                    report(Code::VecRepeatedElement, "the layer has both a style background and <background>: the last is used",
+                           atAttr(n, a));
+                Background b;
+                b.color = bg;
+                layer.background = std::move(b);
+            }
+        } else {
+            unknownAttribute(n, a, layer.extras);
+        }
+    }
+    bool started = false;   // cells were read (an <objects> or 1.0 direct children)
+    bool objects = false;
+    forChildren(n, [&](pugi::xml_node c) {
+        const char* name = c.name();
+        std::string saved = path_;
+        VecCell type = vecCellOf(name);
+        if (type != VecCell::None) {
+            if (!v10_ && !objects) offDialect(c, pugi::xml_attribute(), (std::string("<") + name + "> directly in <layer>").c_str());
+            if (objects) {
+                path_ += std::string("/") + name;
+                report(Code::ElementOrder, std::string("<") + name + "> beside <objects> is out of place; read anyway",
+                       atNode(c));
+                path_ = saved;
+            }
+            started = true;
+            readCell(c, layer, type);
+        } else if (eq(name, "objects")) {
+            path_ += "/objects";
+            if (v10_) offDialect(c, pugi::xml_attribute(), "<objects>");
+            if (objects || started) {
+                report(Code::VecRepeatedElement, "a layer's cells are given again: VPaint clears the layer, so only these are kept",
+                       atNode(c));
+                Layer fresh;
+                fresh.name = std::move(layer.name);
+                fresh.visible = layer.visible;
+                fresh.background = std::move(layer.background);
+                fresh.extras = std::move(layer.extras);
+                layer = std::move(fresh);
+                for (auto& v : res_.sourceMap.layers.back().cells) v.clear();
+                pending_.clear();
+                edgeCurveOffsets_.clear();
+            }
+            objects = true;
+            readObjects(c, layer, started);
+        } else if (eq(name, "background")) {
+            path_ += "/background";
+            if (v10_) offDialect(c, pugi::xml_attribute(), "<background>");
+            if (layer.background)
+                report(Code::VecRepeatedElement, "the layer has several backgrounds: the last one is used", atNode(c));
+            readBackground(c, layer);
+        } else {
+            unknownElement(c, layer.extras);
+        }
+        path_ = saved;
+    });
+    if (!stopped_) finishLayer(layer);
+    layer_ = -1;
+}
+
+void Reader::readObjects(pugi::xml_node n, Layer& layer, bool& started) {
+    for (pugi::xml_attribute a : n.attributes()) unknownAttribute(n, a, layer.extras);
+    forChildren(n, [&](pugi::xml_node c) {
+        VecCell type = vecCellOf(c.name());
+        if (type == VecCell::None) {
+            unknownElement(c, layer.extras);
+            return;
+        }
+        started = true;
+        std::string saved = path_;
+        readCell(c, layer, type);
+        path_ = saved;
+    });
+}
+
+void Reader::readBackground(pugi::xml_node n, Layer& layer) {
+    Background b;
+    for (pugi::xml_attribute a : n.attributes()) {
+        const char* name = a.name();
+        std::string_view v = sv(a);
+        if (eq(name, "color")) {
+            readColor(n, a, b.color, {});
+        } else if (eq(name, "image")) {
+            if (v.size() <= opt_.limits.maxStringBytes && detail::isValidXmlString(v.data(), v.size()))
+                b.image = std::string(v);
+            else
+                report(Code::BadString, "the image path is too long or not valid UTF-8", atAttr(n, a));
+        } else if (eq(name, "position") || (eq(name, "size") && v != "cover")) {
+            Vec2 p;
+            Issues is;
+            vec::parsePair(v, ' ', false, (std::string("'") + name + "'").c_str(), p, is);
+            if (issues(n, a, is, {})) {
+                if (name[0] == 'p') b.position = p;
+                else b.size = p;
+            }
+            if (name[0] == 's') b.cover = false;
+        } else if (eq(name, "size")) {
+            b.cover = true;
+        } else if (eq(name, "repeat")) {
+            static const char* const names[] = {"norepeat", "repeatx", "repeaty", "repeat"};
+            bool found = false;
+            for (int i = 0; i < 4; ++i)
+                if (v == names[i]) {
+                    b.repeat = static_cast<BackgroundRepeat>(i);
+                    found = true;
+                }
+            if (!found)
+                report(Code::BadValue, "attribute 'repeat' must be norepeat, repeatx, repeaty or repeat", atAttr(n, a));
+        } else if (eq(name, "opacity")) {
+            Issues is;
+            double o = 1.0;
+            vec::parseRealValue(v, "'opacity'", o, is);
+            if (issues(n, a, is, {})) b.opacity = o;
+        } else if (eq(name, "hold")) {
+            if (v == "no") b.hold = false;
+            else if (v != "yes") report(Code::BadValue, "attribute 'hold' must be yes or no", atAttr(n, a));
+        } else {
+            unknownAttribute(n, a, b.extras);
+        }
+    }
+    forChildren(n, [&](pugi::xml_node c) { unknownElement(c, b.extras); });
+    layer.background = std::move(b);
+}
+
+bool Reader::readColor(pugi::xml_node n, pugi::xml_attribute a, Color& out, const std::vector<Id>& cells) {
+    Issues is;
+    Color c = out;
+    vec::parseColor(sv(a), c, is);
+    bool anyFatal = false;
+    for (const vec::Issue& i : is.list) anyFatal |= i.code == Code::BadValue || i.code == Code::BadNumber;
+    issues(n, a, is, cells);
+    if (!anyFatal) out = c;  // clamped or zeroed channels are what VPaint shows
+    return !is.failed;
+}
+
+void Reader::readStyle(pugi::xml_node n, pugi::xml_attribute a, Color& out, const char* key, bool& found,
+                       const std::vector<Id>& cells) {
+    for (const vec::StyleEntry& e : vec::parseStyle(sv(a))) {
+        if (e.key == key) {
+            found = true;
+            Issues is;
+            Color c = out;
+            vec::parseColor(e.value, c, is);
+            for (vec::Issue& i : is.list) i.offset += e.offset;
+            bool anyFatal = false;
+            for (const vec::Issue& i : is.list) anyFatal |= i.code == Code::BadValue || i.code == Code::BadNumber;
+            issues(n, a, is, cells);
+            if (!anyFatal) out = c;
+        } else {
+            report(Code::VecIgnoredText,
+                   "style entry '" + std::string(e.key) + "' is not used by VPaint (only '" + key + "'): dropped",
+                   atAttr(n, a, e.offset), cells);
+        }
+    }
+}
+
+void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
+    const Limits& lim = opt_.limits;
+    if (layer.order.size() >= lim.maxCells) {
+        report(Code::LimitCells, "the layer has more cells than the limit of " + std::to_string(lim.maxCells), atNode(n));
+        return;
+    }
+    std::vector<Id> cells;
+    Id cellId = 0;
+    path_ += std::string("/") + n.name();
+    pugi::xml_attribute idAttr = n.attribute("id");
+    if (idAttr) {
+        path_ += std::string("[@id=") + idAttr.value() + "]";
+        Issues is;
+        std::size_t base = 0;
+        std::string_view v = sv(idAttr);
+        while (base < v.size() && vec::isWhite(v[base])) ++base;
+        std::string_view t = v.substr(base);
+        while (!t.empty() && vec::isWhite(t.back())) t.remove_suffix(1);
+        if (vec::parseIdToken(vec::Token{t, base}, "id", cellId, is)) cells.push_back(cellId);
+        issues(n, idAttr, is, cells);
+    } else {
+        missing(n, "id", cells, "VPaint uses id 0");
+    }
+    if (cells.empty()) cells.push_back(cellId);
+
+    const bool keyCell = type == VecCell::Vertex || type == VecCell::Edge || type == VecCell::Face;
+    const bool closedEdge = type == VecCell::Edge && !n.attribute("startvertex");
+    const bool closedInbetween = type == VecCell::InbetweenEdge && n.attribute("beforecycle");
+    double time = 0.0;
+    Color color;
+    Extras extras;
+    KeyVertex kv;
+    KeyEdge ke;
+    KeyFace kf;
+    InbetweenVertex iv;
+    InbetweenEdge ie;
+    InbetweenFace iff;
+    ke.closed = closedEdge;
+    ie.closed = closedInbetween;
+    bool havePosition = false, haveCurve = false, haveStart = false, haveEnd = false, haveBefore = false,
+         haveAfter = false, haveStartAv = false, haveEndAv = false, colorSeen = false;
+    std::uint64_t curveOffset = nodeOffset(n);
+
+    auto idAttrValue = [&](pugi::xml_attribute a, Id& out) {
+        Issues is;
+        std::string_view v = sv(a);
+        std::size_t b = 0;
+        while (b < v.size() && vec::isWhite(v[b])) ++b;
+        std::string_view t = v.substr(b);
+        while (!t.empty() && vec::isWhite(t.back())) t.remove_suffix(1);
+        vec::parseIdToken(vec::Token{t, b}, (std::string("'") + a.name() + "'").c_str(), out, is);
+        issues(n, a, is, cells);
+    };
+    auto keyList = [&](pugi::xml_attribute a, vec::KeyList& out) {
+        Issues is;
+        vec::parseKeyList(sv(a), lim, out, is);
+        return issues(n, a, is, cells);
+    };
+    auto toCycle = [](vec::KeyList&& k) {
+        Cycle c;
+        c.halfedges = std::move(k.halfedges);
+        c.vertex = k.vertexId;
+        return c;
+    };
+    auto toPath = [](vec::KeyList&& k) {
+        Path p;
+        p.halfedges = std::move(k.halfedges);
+        p.vertex = k.vertexId;
+        return p;
+    };
+
+    for (pugi::xml_attribute a : n.attributes()) {
+        if (stopped_) return;
+        const char* name = a.name();
+        std::string_view v = sv(a);
+        if (eq(name, "id")) continue;
+        if (eq(name, "color")) {
+            if (v10_) offDialect(n, a, "'color'", cells);
+            colorSeen = true;
+            readColor(n, a, color, cells);
+            continue;
+        }
+        if (eq(name, "style")) {
+            if (!v10_) offDialect(n, a, "'style'", cells);
+            bool found = false;
+            readStyle(n, a, color, "color", found, cells);
+            colorSeen |= found;
+            continue;
+        }
+        if (keyCell && eq(name, "frame")) {
+            std::int64_t f = 0;
+            Issues is;
+            vec::parseIntValue(v, "'frame'", f, is);
+            issues(n, a, is, cells);
+            time = static_cast<double>(f);
+            continue;
+        }
+        bool used = true;
+        switch (type) {
+            case VecCell::Vertex:
+                if (eq(name, "position")) {
+                    havePosition = true;
+                    Issues is;
+                    // 1.0 writes "x,y", 1.6 "x y"; both are read, the other one is fragile.
+                    bool comma = v.find(',') != std::string_view::npos;
+                    vec::parsePair(v, comma ? ',' : ' ', false, "'position'", kv.position, is);
+                    if (comma != v10_) offDialect(n, a, comma ? "a comma in 'position'" : "a space in 'position'", cells);
+                    issues(n, a, is, cells);
+                } else {
+                    used = false;
+                }
+                break;
+            case VecCell::Edge:
+                if (eq(name, "curve")) {
+                    haveCurve = true;
+                    curveOffset = attrOffset(n, a);
+                    Issues is;
+                    double ds = 5.0;
+                    vec::parseCurve(v, v10_, lim, ke.curve, ds, is);
+                    if (!is.failed && !ke.curve.empty() && !sameBits(ds, 5.0))
+                        is.add(Code::VecSamplingStep, 0,
+                               "the sampling step is not 5; VPaint resamples with 5 anyway (the step is not kept)");
+                    issues(n, a, is, cells);
+                } else if (!closedEdge && eq(name, "startvertex")) {
+                    haveStart = true;
+                    idAttrValue(a, ke.start);
+                } else if (!closedEdge && eq(name, "endvertex")) {
+                    haveEnd = true;
+                    idAttrValue(a, ke.end);
+                } else {
+                    used = false;
+                }
+                break;
+            case VecCell::Face:
+                if (eq(name, "cycles")) {
+                    Issues is;
+                    std::vector<vec::Block> blocks;
+                    if (vec::findBlocks(v, lim, blocks, is)) {
+                        kf.cycles.reserve(blocks.size());
+                        for (const vec::Block& b : blocks) {
+                            vec::KeyList k;
+                            Issues one;
+                            if (vec::parseKeyListBody(v.substr(b.begin, b.size), b.begin, lim, k, one))
+                                kf.cycles.push_back(toCycle(std::move(k)));
+                            for (vec::Issue& i : one.list) is.list.push_back(std::move(i));
+                            if (one.failed && !one.list.empty() && one.list.back().code == Code::LimitCycleLength) break;
+                        }
+                    }
+                    issues(n, a, is, cells);
+                } else {
+                    used = false;
+                }
+                break;
+            case VecCell::InbetweenVertex:
+                if (eq(name, "beforevertex")) {
+                    haveBefore = true;
+                    idAttrValue(a, iv.before);
+                } else if (eq(name, "aftervertex")) {
+                    haveAfter = true;
+                    idAttrValue(a, iv.after);
+                } else {
+                    used = false;
+                }
+                break;
+            case VecCell::InbetweenEdge:
+                if (closedInbetween && (eq(name, "beforecycle") || eq(name, "aftercycle"))) {
+                    vec::KeyList k;
+                    bool before = name[0] == 'b';
+                    (before ? haveBefore : haveAfter) = true;
+                    if (keyList(a, k)) {
+                        double s0 = (before ? ie.beforeCycle : ie.afterCycle).s0;
+                        (before ? ie.beforeCycle : ie.afterCycle) = toCycle(std::move(k));
+                        (before ? ie.beforeCycle : ie.afterCycle).s0 = s0;
+                    }
+                } else if (closedInbetween && eq(name, "cycleoffset")) {
+                    Issues is;
+                    double s0 = 0.0;
+                    if (vec::parseRealValue(v, "'cycleoffset'", s0, is) && !(s0 >= 0.0 && s0 <= 1.0)) {
+                        is.add(Code::BadValue, 0, "the cycle offset is outside [0, 1]; clamped");
+                        s0 = s0 < 0.0 ? 0.0 : 1.0;
+                    }
+                    issues(n, a, is, cells);
+                    // VPaint's offset 1 starts the cycle where 0 does: .vac keeps s0 in [0, 1).
+                    ie.afterCycle.s0 = s0 >= 1.0 ? 0.0 : s0;
+                } else if (!closedInbetween && (eq(name, "beforepath") || eq(name, "afterpath"))) {
+                    vec::KeyList k;
+                    bool before = name[0] == 'b';
+                    (before ? haveBefore : haveAfter) = true;
+                    if (keyList(a, k)) (before ? ie.beforePath : ie.afterPath) = toPath(std::move(k));
+                } else if (!closedInbetween && (eq(name, "startanimatedvertex") || eq(name, "endanimatedvertex"))) {
+                    bool start = name[0] == 's';
+                    (start ? haveStartAv : haveEndAv) = true;
+                    Issues is;
+                    vec::parseAnimatedVertex(v, lim, start ? ie.start : ie.end, is);
+                    issues(n, a, is, cells);
+                } else {
+                    used = false;
+                }
+                break;
+            case VecCell::InbetweenFace:
+                if (eq(name, "beforefaces") || eq(name, "afterfaces")) {
+                    Issues is;
+                    std::vector<Id>& list = name[0] == 'b' ? iff.beforeFaces : iff.afterFaces;
+                    vec::parseIdList(v, lim, list, is);
+                    issues(n, a, is, cells);
+                } else if (eq(name, "cycles")) {
+                    Issues is;
+                    std::vector<vec::Block> blocks;
+                    if (vec::findBlocks(v, lim, blocks, is)) {
+                        iff.cycles.reserve(blocks.size());
+                        for (const vec::Block& b : blocks) {
+                            std::vector<vec::RawNode> raw;
+                            Issues one;
+                            bool ok = vec::parseAnimatedCycleBody(v.substr(b.begin, b.size), b.begin, lim, raw, one);
+                            for (vec::Issue& i : one.list) is.list.push_back(std::move(i));
+                            if (!ok) continue;
+                            if (raw.empty()) {
+                                is.add(Code::VecEmptyAnimatedCycle, b.begin > 0 ? b.begin - 1 : 0,
+                                       "an animated cycle \"[]\" has no node: VPaint 1.7 draws nothing for it, 1.6 "
+                                       "crashes; dropped");
+                                continue;
+                            }
+                            AnimatedCycle ac;
+                            ac.nodes.reserve(raw.size());
+                            auto faceIndex = static_cast<std::uint32_t>(layer.inbetweenFaces.size());
+                            auto cycleIndex = static_cast<std::uint32_t>(iff.cycles.size());
+                            for (const vec::RawNode& r : raw) {
+                                pending_.push_back(PendingNode{faceIndex, cycleIndex,
+                                                               static_cast<std::uint32_t>(ac.nodes.size()), r.hasSign,
+                                                               attrOffset(n, a, r.offset)});
+                                ac.nodes.push_back(r.node);
+                            }
+                            iff.cycles.push_back(std::move(ac));
+                        }
+                    }
+                    issues(n, a, is, cells);
+                } else {
+                    used = false;
+                }
+                break;
+            case VecCell::None: break;
+        }
+        if (!used) {
+            const char* why = nullptr;
+            if (type == VecCell::InbetweenEdge)
+                why = closedInbetween ? "for a closed inbetween edge (it has 'beforecycle')"
+                                      : "for an open inbetween edge (it has no 'beforecycle')";
+            if (type == VecCell::Edge && closedEdge && eq(name, "endvertex"))
+                why = "for a closed edge (it has no 'startvertex')";
+            unknownAttribute(n, a, extras, cells, why);
+        }
+    }
+    if (stopped_) return;
+    (void)colorSeen;  // a missing colour is opaque black, VPaint's default
+
+    // Required attributes: VPaint crashes (or misreads the cell) without them.
+    switch (type) {
+        case VecCell::Vertex:
+            if (!havePosition) missing(n, "position", cells, "VPaint crashes without it");
+            break;
+        case VecCell::Edge:
+            if (!haveCurve) missing(n, "curve", cells, "VPaint crashes without it");
+            if (haveStart && !haveEnd) missing(n, "endvertex", cells, "an edge with a start vertex needs one");
+            break;
+        case VecCell::InbetweenVertex:
+            if (!haveBefore) missing(n, "beforevertex", cells, "VPaint crashes without it");
+            if (!haveAfter) missing(n, "aftervertex", cells, "VPaint crashes without it");
+            break;
+        case VecCell::InbetweenEdge:
+            if (closedInbetween) {
+                if (!haveAfter) missing(n, "aftercycle", cells, "VPaint crashes without it");
+            } else {
+                if (!haveBefore) missing(n, "beforepath", cells, "VPaint crashes without it");
+                if (!haveAfter) missing(n, "afterpath", cells, "VPaint crashes without it");
+                if (!haveStartAv) missing(n, "startanimatedvertex", cells, "without it VPaint takes the edge as closed");
+                if (!haveEndAv) missing(n, "endanimatedvertex", cells, "VPaint crashes without it");
+            }
+            break;
+        case VecCell::InbetweenFace:
+            if (!v10_ && minor_ < 7 && (iff.beforeFaces.empty() || iff.afterFaces.empty()))
+                report(Code::VecVersionLimit,
+                       "an empty 'beforefaces' or 'afterfaces': VPaint 1.6 reads it as a reference to id 0 (1.7 as "
+                       "empty, as imported here)",
+                       atNode(n), cells);
+            break;
+        default: break;
+    }
+    forChildren(n, [&](pugi::xml_node c) { unknownElement(c, extras, cells); });
+
+    auto& offsets = res_.sourceMap.layers.back().cells;
+    std::uint64_t offset = nodeOffset(n);
+    auto push = [&](auto& vec, CellKind kind, auto&& cell) {
+        cell.id = cellId;
+        cell.color = color;
+        cell.extras = std::move(extras);
+        layer.order.push_back(CellRef{kind, static_cast<std::uint32_t>(vec.size())});
+        vec.push_back(std::move(cell));
+        offsets[static_cast<int>(kind)].push_back(offset);
+    };
+    switch (type) {
+        case VecCell::Vertex:
+            kv.time = time;
+            push(layer.keyVertices, CellKind::KeyVertex, std::move(kv));
+            break;
+        case VecCell::Edge:
+            ke.time = time;
+            edgeCurveOffsets_.push_back(curveOffset);
+            push(layer.keyEdges, CellKind::KeyEdge, std::move(ke));
+            break;
+        case VecCell::Face:
+            kf.time = time;
+            push(layer.keyFaces, CellKind::KeyFace, std::move(kf));
+            break;
+        case VecCell::InbetweenVertex: push(layer.inbetweenVertices, CellKind::InbetweenVertex, std::move(iv)); break;
+        case VecCell::InbetweenEdge: push(layer.inbetweenEdges, CellKind::InbetweenEdge, std::move(ie)); break;
+        case VecCell::InbetweenFace: push(layer.inbetweenFaces, CellKind::InbetweenFace, std::move(iff)); break;
+        case VecCell::None: break;
+    }
+}
+
+// What VPaint does once every cell of the layer exists (its second loading pass).
+void Reader::finishLayer(Layer& layer) {
+    IdIndex index(layer);
+    for (std::uint32_t i = 0; i < layer.keyEdges.size(); ++i) {
+        if (layer.keyEdges[i].closed) fixClosedEdge(layer, i);
+        else fixOpenEdge(layer, index, i);
+    }
+    const auto& faceOffsets = res_.sourceMap.layers.back().cells[static_cast<int>(CellKind::InbetweenFace)];
+    for (const PendingNode& p : pending_) {
+        InbetweenFace& f = layer.inbetweenFaces[p.face];
+        AnimatedCycleNode& node = f.cycles[p.cycle].nodes[p.node];
+        std::optional<CellRef> ref = index.find(node.cell);
+        if (!ref) continue;  // the validator reports the dangling reference
+        bool vertex = spatialDimension(ref->kind) == 0;
+        bool edge = spatialDimension(ref->kind) == 1;
+        if (vertex && node.orientation != Orientation::None) {
+            node.orientation = Orientation::None;
+            report(Code::VecNodeSign,
+                   "node " + std::to_string(node.label) + " references vertex " + std::to_string(node.cell) +
+                       " with a sign: ignored, as VPaint does",
+                   at(p.offset, ""), {f.id, node.cell});
+        } else if (edge && !p.hasSign) {
+            node.orientation = Orientation::Forward;
+            report(Code::VecNodeSign,
+                   "node " + std::to_string(node.label) + " references edge " + std::to_string(node.cell) +
+                       " without a sign: taken as '+', as VPaint does",
+                   at(p.offset, ""), {f.id, node.cell});
+        }
+    }
+    (void)faceOffsets;
+}
+
+void Reader::fixClosedEdge(Layer& layer, std::uint32_t i) {
+    KeyEdge& e = layer.keyEdges[i];
+    if (e.curve.empty()) {
+        report(Code::VecEmptyCurve, "closed edge " + std::to_string(e.id) + " has no samples (VPaint makes a degenerate loop at the origin)",
+               at(edgeCurveOffsets_[i], ""), {e.id});
+        return;
+    }
+    const Sample& f = e.curve.front();
+    const Sample& l = e.curve.back();
+    if (e.curve.size() >= 2 && sameBits(f.x, l.x) && sameBits(f.y, l.y)) return;
+    if (e.curve.size() >= 2 && f.x == l.x && f.y == l.y) return;  // +0 / -0
+    Sample first = f;
+    e.curve.push_back(first);
+    report(Code::VecCurveNotClosed,
+           "closed edge " + std::to_string(e.id) + ": the curve does not end on its first sample; that sample is repeated at the end",
+           at(edgeCurveOffsets_[i], ""), {e.id});
+}
+
+void Reader::fixOpenEdge(Layer& layer, const IdIndex& index, std::uint32_t i) {
+    KeyEdge& e = layer.keyEdges[i];
+    auto position = [&](Id id, Vec2& p) {
+        std::optional<CellRef> r = index.find(id);
+        if (!r || r->kind != CellKind::KeyVertex) return false;
+        p = layer.keyVertices[r->index].position;
+        return true;
+    };
+    Vec2 ps, pe;
+    if (!position(e.start, ps) || !position(e.end, pe)) return;  // reported by the validator
+    std::vector<Sample>& c = e.curve;
+    if (c.size() < 3) {
+        // VPaint replaces a curve of fewer than 3 samples by the segment between the vertices.
+        double w0 = c.empty() ? 0.0 : c.front().width;
+        double w1 = c.empty() ? 0.0 : c.back().width;
+        bool same = c.size() == 2 && c[0].x == ps.x && c[0].y == ps.y && c[1].x == pe.x && c[1].y == pe.y;
+        if (same) return;
+        report(c.empty() ? Code::VecEmptyCurve : Code::VecCurveWarped,
+               "open edge " + std::to_string(e.id) + " has " + std::to_string(c.size()) +
+                   " sample(s): it becomes the straight segment between its vertices, as in VPaint",
+               at(edgeCurveOffsets_[i], ""), {e.id});
+        c = {Sample{ps.x, ps.y, w0}, Sample{pe.x, pe.y, w1}};
+        return;
+    }
+    double dsx = ps.x - c.front().x, dsy = ps.y - c.front().y;
+    double dex = pe.x - c.back().x, dey = pe.y - c.back().y;
+    if (dsx == 0.0 && dsy == 0.0 && dex == 0.0 && dey == 0.0) return;
+    // Translate each sample by lerp(start shift, end shift, normalised arclength).
+    double total = 0.0;
+    std::vector<double> s(c.size(), 0.0);
+    for (std::size_t k = 1; k < c.size(); ++k) {
+        total += std::hypot(c[k].x - c[k - 1].x, c[k].y - c[k - 1].y);
+        s[k] = total;
+    }
+    for (std::size_t k = 0; k < c.size(); ++k) {
+        double u = total > 0.0 ? s[k] / total : static_cast<double>(k) / static_cast<double>(c.size() - 1);
+        c[k].x += (1.0 - u) * dsx + u * dex;
+        c[k].y += (1.0 - u) * dsy + u * dey;
+    }
+    c.front().x = ps.x;
+    c.front().y = ps.y;
+    c.back().x = pe.x;
+    c.back().y = pe.y;
+    // Positions are written with 6 significant digits: shifts within that rounding are silent.
+    double shift = std::max(std::hypot(dsx, dsy), std::hypot(dex, dey));
+    double scale = std::max({1.0, std::fabs(ps.x), std::fabs(ps.y), std::fabs(pe.x), std::fabs(pe.y)});
+    if (shift > 5e-6 * scale)
+        report(Code::VecCurveWarped,
+               "open edge " + std::to_string(e.id) + ": the curve ends up to " + std::to_string(shift) +
+                   " away from its vertices; it is warped onto them, as VPaint does on load",
+               at(edgeCurveOffsets_[i], ""), {e.id});
+}
+
+ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags, VecFileInfo& info) {
+    ReadResult result;
+    if (size > options.limits.maxBytes) {
+        diags.report(Code::LimitBytes, "the input has " + std::to_string(size) + " bytes, more than the limit of " +
+                                           std::to_string(options.limits.maxBytes));
+        result.status = ReadStatus::LimitExceeded;
+        return result;
+    }
+    result.sourceMap.lines = LineIndex(buffer, size);
+    auto fail = [&](std::uint64_t offset, std::string msg) {
+        diags.report(Code::XmlSyntax, std::move(msg), result.sourceMap.locateOffset(offset));
+        result.status = ReadStatus::SyntaxError;
+        return std::move(result);
+    };
+    if (size == 0) return fail(0, "the input is empty");
+    if (const void* nul = std::memchr(buffer, '\0', size))
+        return fail(static_cast<std::uint64_t>(static_cast<const char*>(nul) - buffer),
+                    "the input holds a NUL byte: it is not an XML .vec file");
+    pugi::xml_document dom;
+    pugi::xml_parse_result pr = dom.load_buffer_inplace(buffer, size, pugi::parse_default, pugi::encoding_utf8);
+    if (!pr)
+        return fail(static_cast<std::uint64_t>(pr.offset),
+                    std::string("not well-formed XML: ") + pr.description() +
+                        " (VPaint would silently keep what comes before this point)");
+    Reader reader(buffer, size, options, diags, result, info);
+    reader.run(dom);
+    return result;
+}
+
+}  // namespace
+
+ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info) {
+    std::vector<char> owned = std::move(bytes);
+    VecFileInfo local;
+    ReadResult r = parse(owned.data(), owned.size(), options, diags, info ? *info : local);
+    return r;
+}
+
+ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags) {
+    return readVec(std::move(bytes), options, diags, nullptr);
+}
+
+ReadResult readVecFile(const std::string& path, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info) {
+    std::vector<char> bytes;
+    if (!readFileBytes(path, bytes, options.limits.maxBytes, diags)) {
+        ReadResult r;
+        r.status = diags.has(Code::LimitBytes) ? ReadStatus::LimitExceeded : ReadStatus::IoError;
+        return r;
+    }
+    return readVec(std::move(bytes), options, diags, info);
+}
+
+}  // namespace vac
