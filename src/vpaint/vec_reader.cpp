@@ -112,8 +112,9 @@ private:
                atNode(n), cells);
     }
     void offDialect(pugi::xml_node n, pugi::xml_attribute a, const char* what, const std::vector<Id>& cells = {}) {
+        std::string subject = a && std::strcmp(what, "value") == 0 ? std::string("attribute '") + a.name() + "'" : what;
         report(Code::VecFragileSyntax,
-               std::string(what) + (v10_ ? " is 1.6 syntax in a 1.0 file" : " is 1.0 syntax in a file that is not 1.0") +
+               subject + (v10_ ? " is 1.6 syntax in a 1.0 file" : " is 1.0 syntax in a file that is not 1.0") +
                    ": read here, but the declared version's VPaint ignores it",
                a ? atAttr(n, a) : atNode(n), cells);
     }
@@ -308,17 +309,17 @@ void Reader::readPlayback(pugi::xml_node n) {
     auto intAttr = [&](pugi::xml_attribute a, double& out) {
         std::int64_t v = 0;
         Issues is;
-        vec::parseIntValue(sv(a), (std::string("'") + a.name() + "'").c_str(), v, is);
+        vec::parseIntValue(sv(a), "value", v, is);
         issues(n, a, is, {});
         out = static_cast<double>(v);
     };
     for (pugi::xml_attribute a : n.attributes()) {
         const char* name = a.name();
         if (eq(name, "framerange")) {
-            if (v10_) offDialect(n, a, "'framerange'");
+            if (v10_) offDialect(n, a, "value");
             Vec2 r;
             Issues is;
-            vec::parsePair(sv(a), ' ', true, "'framerange'", r, is);
+            vec::parsePair(sv(a), ' ', true, "value", r, is);
             issues(n, a, is, {});
             p.start = r.x;
             p.end = r.y;
@@ -350,10 +351,10 @@ void Reader::readCanvas(pugi::xml_node n) {
     Canvas c{0.0, 0.0, 1280.0, 720.0, {}};
     if (v10_) c.width = c.height = 0.0;  // the 1.0 converter turns missing values into 0
     auto pair = [&](pugi::xml_attribute a, double& x, double& y) {
-        if (v10_) offDialect(n, a, (std::string("'") + a.name() + "'").c_str());
+        if (v10_) offDialect(n, a, "value");
         Vec2 v{x, y};
         Issues is;
-        vec::parsePair(sv(a), ' ', false, (std::string("'") + a.name() + "'").c_str(), v, is);
+        vec::parsePair(sv(a), ' ', false, "value", v, is);
         if (issues(n, a, is, {})) {
             x = v.x;
             y = v.y;
@@ -366,10 +367,10 @@ void Reader::readCanvas(pugi::xml_node n) {
         } else if (eq(name, "size")) {
             pair(a, c.width, c.height);
         } else if (eq(name, "left") || eq(name, "top") || eq(name, "width") || eq(name, "height")) {
-            if (!v10_) offDialect(n, a, (std::string("'") + name + "'").c_str());
+            if (!v10_) offDialect(n, a, "value");
             double v = 0.0;
             Issues is;
-            vec::parseRealValue(sv(a), (std::string("'") + name + "'").c_str(), v, is);
+            vec::parseRealValue(sv(a), "value", v, is);
             if (issues(n, a, is, {})) (eq(name, "left") ? c.x : eq(name, "top") ? c.y : eq(name, "width") ? c.width : c.height) = v;
         } else {
             unknownAttribute(n, a, c.extras);
@@ -506,7 +507,7 @@ void Reader::readBackground(pugi::xml_node n, Layer& layer) {
         } else if (eq(name, "position") || (eq(name, "size") && v != "cover")) {
             Vec2 p;
             Issues is;
-            vec::parsePair(v, ' ', false, (std::string("'") + name + "'").c_str(), p, is);
+            vec::parsePair(v, ' ', false, "value", p, is);
             if (issues(n, a, is, {})) {
                 if (name[0] == 'p') b.position = p;
                 else b.size = p;
@@ -527,7 +528,7 @@ void Reader::readBackground(pugi::xml_node n, Layer& layer) {
         } else if (eq(name, "opacity")) {
             Issues is;
             double o = 1.0;
-            vec::parseRealValue(v, "'opacity'", o, is);
+            vec::parseRealValue(v, "value", o, is);
             if (issues(n, a, is, {})) b.opacity = o;
         } else if (eq(name, "hold")) {
             if (v == "no") b.hold = false;
@@ -622,7 +623,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
         while (b < v.size() && vec::isWhite(v[b])) ++b;
         std::string_view t = v.substr(b);
         while (!t.empty() && vec::isWhite(t.back())) t.remove_suffix(1);
-        vec::parseIdToken(vec::Token{t, b}, (std::string("'") + a.name() + "'").c_str(), out, is);
+        vec::parseIdToken(vec::Token{t, b}, "value", out, is);
         issues(n, a, is, cells);
     };
     auto keyList = [&](pugi::xml_attribute a, vec::KeyList& out) {
@@ -664,7 +665,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
         if (keyCell && eq(name, "frame")) {
             std::int64_t f = 0;
             Issues is;
-            vec::parseIntValue(v, "'frame'", f, is);
+            vec::parseIntValue(v, "value", f, is);
             issues(n, a, is, cells);
             time = static_cast<double>(f);
             continue;
@@ -677,7 +678,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
                     Issues is;
                     // 1.0 writes "x,y", 1.6 "x y"; both are read, the other one is fragile.
                     bool comma = v.find(',') != std::string_view::npos;
-                    vec::parsePair(v, comma ? ',' : ' ', false, "'position'", kv.position, is);
+                    vec::parsePair(v, comma ? ',' : ' ', false, "value", kv.position, is);
                     if (comma != v10_) offDialect(n, a, comma ? "a comma in 'position'" : "a space in 'position'", cells);
                     issues(n, a, is, cells);
                 } else {
@@ -749,7 +750,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
                 } else if (closedInbetween && eq(name, "cycleoffset")) {
                     Issues is;
                     double s0 = 0.0;
-                    if (vec::parseRealValue(v, "'cycleoffset'", s0, is) && !(s0 >= 0.0 && s0 <= 1.0)) {
+                    if (vec::parseRealValue(v, "value", s0, is) && !(s0 >= 0.0 && s0 <= 1.0)) {
                         is.add(Code::BadValue, 0, "the cycle offset is outside [0, 1]; clamped");
                         s0 = s0 < 0.0 ? 0.0 : 1.0;
                     }
