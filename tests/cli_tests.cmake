@@ -46,3 +46,18 @@ vac_cli_test(convert_missing_args EXIT 2 MATCH "IN and OUT are required"
   COMMAND $<TARGET_FILE:vac-convert> ${CONF}/valid/key-cells.vac)
 vac_cli_test(convert_refuses_errors EXIT 1 MATCH "nothing written"
   COMMAND $<TARGET_FILE:vac-convert> ${DATA}/unresolved.vac ${CMAKE_CURRENT_BINARY_DIR}/never-written.vac)
+
+# VPaint .vec import and export (issue 7, spec/interop-vpaint.md).
+set(VPAINT ${PROJECT_SOURCE_DIR}/../shared/data/vpaint)
+if(EXISTS ${VPAINT}/1.6/torus.vec AND TARGET vac_vpaint)
+  vac_cli_test(vpaint_validate_vec EXIT 0 MATCH "torus.vec: valid"
+    COMMAND $<TARGET_FILE:vac-validate> ${VPAINT}/1.0/torus.vec)
+  vac_cli_test(vpaint_import EXIT 0
+    COMMAND $<TARGET_FILE:vac-convert> ${VPAINT}/1.6/torus.vec ${CMAKE_CURRENT_BINARY_DIR}/torus-from-vec.vac)
+  vac_cli_test(vpaint_export EXIT 0
+    COMMAND $<TARGET_FILE:vac-convert> ${CONF}/valid/inbetween-cells.vac ${CMAKE_CURRENT_BINARY_DIR}/inbetween-cells.vec)
+  vac_cli_test(vpaint_export_refuses EXIT 2 MATCH "winding rules other than even-odd"
+    COMMAND $<TARGET_FILE:vac-convert> --to vec ${CONF}/valid/key-cells.vac ${CMAKE_CURRENT_BINARY_DIR}/never-written.vec)
+  vac_cli_test(vpaint_invalid EXIT 1 MATCH "empty-cycle.vec:9:28: error VEC_EMPTY_LIST"
+    COMMAND $<TARGET_FILE:vac-validate> ${CONF}/vpaint/invalid/empty-cycle.vec)
+endif()
