@@ -256,7 +256,8 @@ void Reader::readRoot(pugi::xml_node root) {
                version ? atAttr(root, version) : atNode(root));
     }
     info_.format10 = v10_;
-    if (known && info_.major == 1 && info_.minor < kNewestMinor) minor_ = info_.minor;
+    if (v10_) minor_ = 0;
+    else if (known && info_.major == 1 && info_.minor == 6) minor_ = 6;
     report(Code::VecImported,
            "VPaint .vec file, format " + (version ? info_.version : std::string("(none)")) + ", read with the " +
                (v10_ ? "1.0" : "1.6/1.7") + " syntax",
