@@ -1,0 +1,125 @@
+// Evaluation of a VAC at a time t (spec/evaluation.md, chapter 6): positions of vertices,
+// sampled curves of edges and closed curves of faces, following the paper's Section 5.
+//
+// An Evaluator is built once per layer (O(n log n)): it caches the id index, the time span of
+// every cell, the tangent of every key vertex (6.5) and an interval index of time spans, so a
+// query at one time costs in proportion to the cells alive at that time, not to the layer.
+// It keeps a reference to the layer: the layer must outlive it and must not change.
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "vac/document.hpp"
+#include "vac/query.hpp"
+
+namespace vac {
+
+/// The sampling rule of 6.4. The defaults are normative: changing them gives results that
+/// differ from the golden slices.
+struct EvalOptions {
+    double ds = 2.0;                 ///< target distance between samples (scene units)
+    std::size_t maxSamples = 65536;  ///< cap on the samples of one interpolated curve
+};
+
+/// Kind of the closed curve an animated or key cycle yields at one time (6.10).
+enum class CycleKind : std::uint8_t { Steiner, Simple, NonSimple };
+
+/// One cycle of a face at time t: the cells it runs through (the slice's cycle) and its
+/// closed polyline (each junction point once; the polygon closes implicitly).
+struct FaceCycle {
+    CycleKind kind = CycleKind::NonSimple;
+    std::vector<Halfedge> halfedges;  ///< edges alive at t (ids of the source cells)
+    Id vertex = 0;                    ///< Steiner cycles: the vertex alive at t
+    std::vector<Vec2> points;
+    /// Largest distance between consecutive pieces at their junctions (and between a
+    /// vertex node and the edge ends beside it): 0 for a curve that closes (6.14).
+    double maxGap = 0.0;
+};
+
+/// Why an evaluation failed (invalid input only: a valid VAC always evaluates).
+enum class EvalError : std::uint8_t {
+    None,
+    NotAlive,          ///< the cell does not exist at t
+    BadReference,      ///< a reference does not resolve to a cell of the right kind
+    BadTime,           ///< t1 >= t2, or times of a path or cycle disagree
+    NoNodeAtTime,      ///< no node of an animated cycle exists at t (6.10.1)
+    OpenOrbit,         ///< next_t does not return to the first node within the node count
+    EmptyCycle,        ///< an animated cycle without nodes, or a cycle with nothing alive
+};
+const char* evalErrorName(EvalError e);
+
+/// The animated vertex (or key vertex) alive at t and its position.
+struct VertexAt {
+    Id cell = 0;
+    Vec2 position;
+};
+
+class Evaluator {
+public:
+    explicit Evaluator(const Layer& layer, EvalOptions options = {});
+
+    const Layer& layer() const { return layer_; }
+    const IdIndex& index() const { return index_; }
+    const EvalOptions& options() const { return options_; }
+
+    /// Cached time span (spec 4.2); empty when a reference it needs does not resolve.
+    std::optional<TimeSpan> span(CellRef ref) const;
+    bool aliveAt(CellRef ref, double t) const;
+    /// Cells alive at t, in depth order: O(log n + k log k) for k cells alive.
+    std::vector<CellRef> cellsAt(double t) const;
+    /// Distinct times of the key cells, sorted.
+    const std::vector<double>& keyTimes() const { return keyTimes_; }
+
+    /// Tangent q(v) of a key vertex (6.5): mean slope to the key vertices joined to it by
+    /// an inbetween vertex; zero when there are none.
+    Vec2 tangent(CellRef keyVertex) const;
+
+    /// Position of a key vertex (any t) or an inbetween vertex (t clamped to its span).
+    std::optional<Vec2> vertexPosition(CellRef vertex, double t, EvalError* error = nullptr) const;
+    /// The inbetween vertex of an animated vertex alive at t, or the key vertex between two
+    /// of them when t is its time; t outside the span clamps to the first or last key vertex.
+    std::optional<VertexAt> animatedVertexAt(const AnimatedVertex& av, double t,
+                                             EvalError* error = nullptr) const;
+
+    /// Sampled curve of an edge at t (6.8, 6.9): a key edge's own curve; an inbetween edge's
+    /// interpolated curve (t is clamped to its closed span [t1, t2], which the validator uses
+    /// to compare with the boundary). Closed curves repeat their first sample at the end.
+    bool edgeCurve(CellRef edge, double t, std::vector<Sample>& out, EvalError* error = nullptr) const;
+
+    /// The cycles of a face at t (6.10, 6.11): a key face's cycles, or the closed curves of
+    /// an inbetween face's animated cycles at t (t must be inside its open span).
+    bool faceCycles(CellRef face, double t, std::vector<FaceCycle>& out, EvalError* error = nullptr) const;
+    /// One animated cycle at t.
+    bool animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out,
+                         EvalError* error = nullptr) const;
+    /// One key cycle (6.3): its polyline, with the gaps between its halfedges.
+    bool keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error = nullptr) const;
+
+    /// Number of samples N an inbetween edge gets (6.4), or 0 when it cannot be evaluated.
+    std::size_t sampleCount(CellRef inbetweenEdge) const;
+
+private:
+    struct Interval {
+        double first, last;
+        std::uint32_t pos;  // depth position
+    };
+    const Layer& layer_;
+    EvalOptions options_;
+    IdIndex index_;
+    std::vector<std::optional<TimeSpan>> spans_[7];
+    std::vector<std::uint32_t> depth_[7];
+    std::vector<Vec2> tangents_;
+    std::vector<double> keyTimes_;
+    std::vector<std::pair<double, std::uint32_t>> keyIndex_;  // (time, depth), sorted
+    std::vector<Interval> intervals_;                         // sorted by first
+    std::vector<double> maxLast_;                             // implicit tree augmentation
+    std::vector<CellRef> byDepth_;
+
+    void buildIntervalTree(std::size_t lo, std::size_t hi);
+    void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
+    friend struct EvalAccess;
+};
+
+}  // namespace vac

@@ -1,0 +1,196 @@
+// Cycles of faces at time t: key cycles (6.3) and animated cycles walked with the
+// time-resolved next function (6.10). Every walk is bounded by the node count.
+#include <algorithm>
+#include <cmath>
+
+#include "vac/eval.hpp"
+
+namespace vac {
+
+namespace {
+
+bool fail(EvalError* error, EvalError e) {
+    if (error) *error = e;
+    return false;
+}
+
+double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+Vec2 pos(const Sample& s) { return Vec2{s.x, s.y}; }
+
+// Appends an oriented curve minus its last point; returns its first and last points.
+void appendPiece(const std::vector<Sample>& c, bool forward, std::vector<Vec2>& pts, Vec2& first, Vec2& last) {
+    std::size_t n = c.size();
+    first = pos(forward ? c.front() : c.back());
+    last = pos(forward ? c.back() : c.front());
+    for (std::size_t k = 0; k + 1 < n; ++k) pts.push_back(pos(forward ? c[k] : c[n - 1 - k]));
+}
+
+// The junction gaps of a closed sequence of pieces: end of i to start of i + 1.
+double closingGap(const std::vector<std::pair<Vec2, Vec2>>& ends) {
+    double g = 0.0;
+    for (std::size_t i = 0; i < ends.size(); ++i)
+        g = std::max(g, dist(ends[i].second, ends[(i + 1) % ends.size()].first));
+    return g;
+}
+
+}  // namespace
+
+bool Evaluator::keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error) const {
+    out = FaceCycle{};
+    if (cycle.isVertex()) {
+        auto r = index_.find(cycle.vertex);
+        if (!r || r->kind != CellKind::KeyVertex) return fail(error, EvalError::BadReference);
+        out.kind = CycleKind::Steiner;
+        out.vertex = cycle.vertex;
+        out.points.push_back(layer_.keyVertices[r->index].position);
+        return true;
+    }
+    std::vector<std::pair<Vec2, Vec2>> ends;
+    bool allClosed = true;
+    for (const Halfedge& h : cycle.halfedges) {
+        auto r = index_.find(h.edge);
+        if (!r || r->kind != CellKind::KeyEdge) return fail(error, EvalError::BadReference);
+        const KeyEdge& e = layer_.keyEdges[r->index];
+        allClosed = allClosed && e.closed;
+        out.halfedges.push_back(h);
+        if (e.curve.empty()) continue;
+        Vec2 a, b;
+        appendPiece(e.curve, h.forward, out.points, a, b);
+        ends.emplace_back(a, b);
+    }
+    out.kind = allClosed ? CycleKind::Simple : CycleKind::NonSimple;
+    out.maxGap = closingGap(ends);
+    return true;
+}
+
+namespace {
+
+// A node resolved for one evaluation: its cell and its place in time relative to t.
+struct NodeView {
+    CellRef cell;
+    bool ok = false;
+    bool isVertex = false;
+};
+
+}  // namespace
+
+bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
+    out = FaceCycle{};
+    const auto& nodes = cycle.nodes;
+    if (nodes.empty()) return fail(error, EvalError::EmptyCycle);
+    std::vector<std::pair<NodeLabel, std::uint32_t>> labels;
+    labels.reserve(nodes.size());
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) labels.emplace_back(nodes[i].label, i);
+    std::stable_sort(labels.begin(), labels.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    auto find = [&](NodeLabel l) -> long {
+        if (l == kNullLabel) return -1;
+        auto it = std::lower_bound(labels.begin(), labels.end(), std::make_pair(l, 0u),
+                                   [](const auto& a, const auto& b) { return a.first < b.first; });
+        if (it == labels.end() || it->first != l) return -1;
+        return static_cast<long>(it->second);
+    };
+    std::vector<NodeView> view(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        auto r = index_.find(nodes[i].cell);
+        if (!r || r->kind == CellKind::KeyFace || r->kind == CellKind::InbetweenFace || !span(*r)) continue;
+        view[i] = NodeView{*r, true, spatialDimension(r->kind) == 0};
+    }
+    auto alive = [&](long i) { return i >= 0 && view[i].ok && aliveAt(view[i].cell, t); };
+    const long limit = static_cast<long>(nodes.size());
+
+    // 6.10.1: the node alive at t, walking before/after from the starting node.
+    long n = 0;
+    for (long steps = 0;; ++steps) {
+        if (steps > limit || n < 0 || !view[n].ok) return fail(error, EvalError::NoNodeAtTime);
+        if (alive(n)) break;
+        TimeSpan s = *span(view[n].cell);
+        bool after = isKey(view[n].cell.kind) ? s.first > t : s.first >= t;
+        n = find(after ? nodes[n].before : nodes[n].after);
+    }
+    // 6.10.2: next_t(n) = next(n), then after links until alive.
+    auto nextAt = [&](long i) -> long {
+        long m = find(nodes[i].next);
+        for (long steps = 0; m >= 0 && !alive(m); ++steps) {
+            if (steps > limit) return -1;
+            m = find(nodes[m].after);
+        }
+        return m;
+    };
+    std::vector<long> orbit{n};
+    for (long m = nextAt(n); m != n; m = nextAt(m)) {
+        if (m < 0 || static_cast<long>(orbit.size()) > limit) return fail(error, EvalError::OpenOrbit);
+        orbit.push_back(m);
+    }
+    bool allVertices = std::all_of(orbit.begin(), orbit.end(), [&](long i) { return view[i].isVertex; });
+    if (allVertices) {
+        // A Steiner cycle: one vertex (several vertex nodes in a ring are reported as gaps).
+        auto p = vertexPosition(view[orbit.front()].cell, t, error);
+        if (!p) return false;
+        out.kind = CycleKind::Steiner;
+        out.vertex = layer_.idOf(view[orbit.front()].cell);
+        out.points.push_back(*p);
+        for (long i : orbit) {
+            auto q = vertexPosition(view[i].cell, t, error);
+            if (!q) return false;
+            out.maxGap = std::max(out.maxGap, dist(*p, *q));
+        }
+        return true;
+    }
+    // Start at an edge node (6.10.3) so the polyline begins at a junction.
+    auto firstEdge = std::find_if(orbit.begin(), orbit.end(), [&](long i) { return !view[i].isVertex; });
+    std::rotate(orbit.begin(), firstEdge, orbit.end());
+    bool allClosed = true;
+    std::vector<std::pair<Vec2, Vec2>> ends;
+    std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
+    std::vector<Sample> curve;
+    for (long i : orbit) {
+        if (view[i].isVertex) {
+            auto p = vertexPosition(view[i].cell, t, error);
+            if (!p) return false;
+            vertexAt.emplace_back(ends.size(), *p);
+            continue;
+        }
+        CellRef c = view[i].cell;
+        bool closed = c.kind == CellKind::KeyEdge ? layer_.keyEdges[c.index].closed
+                                                  : layer_.inbetweenEdges[c.index].closed;
+        allClosed = allClosed && closed;
+        if (!edgeCurve(c, t, curve, error)) return false;
+        bool forward = nodes[i].orientation != Orientation::Backward;
+        out.halfedges.push_back(Halfedge{layer_.idOf(c), forward});
+        if (curve.empty()) continue;
+        Vec2 a, b;
+        appendPiece(curve, forward, out.points, a, b);
+        ends.emplace_back(a, b);
+    }
+    out.kind = allClosed ? CycleKind::Simple : CycleKind::NonSimple;
+    out.maxGap = closingGap(ends);
+    for (const auto& [k, p] : vertexAt) {
+        if (ends.empty()) break;
+        std::size_t m = ends.size();
+        out.maxGap = std::max(out.maxGap, dist(p, ends[(k + m - 1) % m].second));
+        out.maxGap = std::max(out.maxGap, dist(p, ends[k % m].first));
+    }
+    return true;
+}
+
+bool Evaluator::faceCycles(CellRef face, double t, std::vector<FaceCycle>& out, EvalError* error) const {
+    out.clear();
+    if (face.kind == CellKind::KeyFace && face.index < layer_.keyFaces.size()) {
+        for (const Cycle& c : layer_.keyFaces[face.index].cycles) {
+            out.emplace_back();
+            if (!keyCycle(c, out.back(), error)) return false;
+        }
+        return true;
+    }
+    if (face.kind != CellKind::InbetweenFace || face.index >= layer_.inbetweenFaces.size())
+        return fail(error, EvalError::BadReference);
+    if (!aliveAt(face, t)) return fail(error, EvalError::NotAlive);
+    for (const AnimatedCycle& c : layer_.inbetweenFaces[face.index].cycles) {
+        out.emplace_back();
+        if (!animatedCycleAt(c, t, out.back(), error)) return false;
+    }
+    return true;
+}
+
+}  // namespace vac

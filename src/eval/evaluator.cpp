@@ -1,0 +1,348 @@
+// The per-layer evaluator: cached spans, tangents and the interval index (spec 6.5, 6.12),
+// vertex trajectories (6.6, 6.7) and edge curves (6.8, 6.9).
+#include <algorithm>
+#include <cmath>
+
+#include "eval/sampling.hpp"
+#include "vac/eval.hpp"
+
+namespace vac {
+
+const char* evalErrorName(EvalError e) {
+    switch (e) {
+        case EvalError::None: return "none";
+        case EvalError::NotAlive: return "the cell does not exist at this time";
+        case EvalError::BadReference: return "a reference does not resolve to a cell of the right kind";
+        case EvalError::BadTime: return "the times of the boundary are not increasing";
+        case EvalError::NoNodeAtTime: return "no node of the animated cycle exists at this time";
+        case EvalError::OpenOrbit: return "the next links do not return to the first node";
+        case EvalError::EmptyCycle: return "the cycle has no node alive at this time";
+    }
+    return "unknown";
+}
+
+namespace {
+
+int slot(CellKind k) { return static_cast<int>(k); }
+
+bool fail(EvalError* error, EvalError e) {
+    if (error) *error = e;
+    return false;
+}
+
+std::size_t kindSize(const Layer& l, CellKind k) {
+    switch (k) {
+        case CellKind::KeyVertex: return l.keyVertices.size();
+        case CellKind::KeyEdge: return l.keyEdges.size();
+        case CellKind::KeyFace: return l.keyFaces.size();
+        case CellKind::InbetweenVertex: return l.inbetweenVertices.size();
+        case CellKind::InbetweenEdge: return l.inbetweenEdges.size();
+        case CellKind::InbetweenFace: return l.inbetweenFaces.size();
+    }
+    return 0;
+}
+
+constexpr CellKind kAllKinds[] = {CellKind::KeyVertex,       CellKind::KeyEdge,
+                                  CellKind::KeyFace,         CellKind::InbetweenVertex,
+                                  CellKind::InbetweenEdge,   CellKind::InbetweenFace};
+
+}  // namespace
+
+Evaluator::Evaluator(const Layer& layer, EvalOptions options)
+    : layer_(layer), options_(options), index_(layer) {
+    for (CellKind k : kAllKinds) {
+        spans_[slot(k)].resize(kindSize(layer, k));
+        depth_[slot(k)].assign(kindSize(layer, k), 0xFFFFFFFFu);
+    }
+    byDepth_.reserve(layer.order.size());
+    for (CellRef r : layer.order) {
+        if (!layer.contains(r)) continue;
+        auto& d = depth_[slot(r.kind)][r.index];
+        if (d != 0xFFFFFFFFu) continue;  // listed twice: keep the first place
+        d = static_cast<std::uint32_t>(byDepth_.size());
+        byDepth_.push_back(r);
+        spans_[slot(r.kind)][r.index] = timeSpan(layer, index_, r);
+    }
+    // Tangents (6.5): every inbetween vertex adds its slope to both of its key vertices.
+    tangents_.assign(layer.keyVertices.size(), Vec2{});
+    std::vector<std::uint32_t> count(layer.keyVertices.size(), 0);
+    for (const InbetweenVertex& iv : layer.inbetweenVertices) {
+        auto a = index_.find(iv.before), b = index_.find(iv.after);
+        if (!a || !b || a->kind != CellKind::KeyVertex || b->kind != CellKind::KeyVertex) continue;
+        const KeyVertex& va = layer.keyVertices[a->index];
+        const KeyVertex& vb = layer.keyVertices[b->index];
+        double dt = vb.time - va.time;
+        if (!(dt > 0.0) || a->index == b->index) continue;
+        Vec2 slope{(vb.position.x - va.position.x) / dt, (vb.position.y - va.position.y) / dt};
+        for (std::uint32_t k : {a->index, b->index}) {
+            tangents_[k].x += slope.x;
+            tangents_[k].y += slope.y;
+            ++count[k];
+        }
+    }
+    for (std::size_t k = 0; k < tangents_.size(); ++k)
+        if (count[k] > 1) {
+            tangents_[k].x /= count[k];
+            tangents_[k].y /= count[k];
+        }
+    // Interval index.
+    for (std::uint32_t pos = 0; pos < byDepth_.size(); ++pos) {
+        CellRef r = byDepth_[pos];
+        const auto& s = spans_[slot(r.kind)][r.index];
+        if (!s) continue;
+        if (isKey(r.kind)) keyIndex_.emplace_back(s->first, pos);
+        else if (s->first < s->last) intervals_.push_back(Interval{s->first, s->last, pos});
+    }
+    std::sort(keyIndex_.begin(), keyIndex_.end());
+    std::sort(intervals_.begin(), intervals_.end(), [](const Interval& a, const Interval& b) {
+        return a.first < b.first || (a.first == b.first && a.pos < b.pos);
+    });
+    maxLast_.assign(intervals_.size(), 0.0);
+    buildIntervalTree(0, intervals_.size());
+    keyTimes_ = vac::keyTimes(layer);
+}
+
+// Implicit balanced tree over the intervals sorted by start: the node of [lo, hi) is its
+// middle element and stores the largest end in [lo, hi).
+void Evaluator::buildIntervalTree(std::size_t lo, std::size_t hi) {
+    if (lo >= hi) return;
+    std::size_t mid = lo + (hi - lo) / 2;
+    buildIntervalTree(lo, mid);
+    buildIntervalTree(mid + 1, hi);
+    double m = intervals_[mid].last;
+    if (lo < mid) m = std::max(m, maxLast_[lo + (mid - lo) / 2]);
+    if (mid + 1 < hi) m = std::max(m, maxLast_[mid + 1 + (hi - mid - 1) / 2]);
+    maxLast_[mid] = m;
+}
+
+void Evaluator::stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const {
+    while (lo < hi) {
+        std::size_t mid = lo + (hi - lo) / 2;
+        if (!(maxLast_[mid] > t)) return;  // everything here ends at or before t
+        const Interval& iv = intervals_[mid];
+        stab(lo, mid, t, out);
+        if (!(iv.first < t)) return;  // iv and everything right of it starts at or after t
+        if (t < iv.last) out.push_back(iv.pos);
+        lo = mid + 1;
+    }
+}
+
+std::optional<TimeSpan> Evaluator::span(CellRef ref) const {
+    const auto& v = spans_[slot(ref.kind)];
+    if (ref.index >= v.size()) return std::nullopt;
+    return v[ref.index];
+}
+
+bool Evaluator::aliveAt(CellRef ref, double t) const {
+    auto s = span(ref);
+    if (!s) return false;
+    if (isKey(ref.kind)) return t == s->first;
+    return s->first < t && t < s->last;
+}
+
+std::vector<CellRef> Evaluator::cellsAt(double t) const {
+    std::vector<CellRef> out;
+    if (!std::isfinite(t)) return out;
+    std::vector<std::uint32_t> pos;
+    auto range = std::equal_range(keyIndex_.begin(), keyIndex_.end(), std::make_pair(t, 0u),
+                                  [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto it = range.first; it != range.second; ++it) pos.push_back(it->second);
+    stab(0, intervals_.size(), t, pos);
+    std::sort(pos.begin(), pos.end());
+    out.reserve(pos.size());
+    for (std::uint32_t p : pos) out.push_back(byDepth_[p]);
+    return out;
+}
+
+Vec2 Evaluator::tangent(CellRef keyVertex) const {
+    if (keyVertex.kind != CellKind::KeyVertex || keyVertex.index >= tangents_.size()) return Vec2{};
+    return tangents_[keyVertex.index];
+}
+
+std::optional<Vec2> Evaluator::vertexPosition(CellRef v, double t, EvalError* error) const {
+    if (v.kind == CellKind::KeyVertex) {
+        if (v.index >= layer_.keyVertices.size()) return fail(error, EvalError::BadReference), std::nullopt;
+        return layer_.keyVertices[v.index].position;
+    }
+    if (v.kind != CellKind::InbetweenVertex || v.index >= layer_.inbetweenVertices.size()) {
+        fail(error, EvalError::BadReference);
+        return std::nullopt;
+    }
+    const InbetweenVertex& iv = layer_.inbetweenVertices[v.index];
+    auto a = index_.find(iv.before), b = index_.find(iv.after);
+    if (!a || !b || a->kind != CellKind::KeyVertex || b->kind != CellKind::KeyVertex) {
+        fail(error, EvalError::BadReference);
+        return std::nullopt;
+    }
+    const KeyVertex& ka = layer_.keyVertices[a->index];
+    const KeyVertex& kb = layer_.keyVertices[b->index];
+    double dt = kb.time - ka.time;
+    if (!(dt > 0.0)) {
+        fail(error, EvalError::BadTime);
+        return std::nullopt;
+    }
+    // Cubic Hermite in u = (t - t1) / (t2 - t1) with tangents scaled by dt (6.6).
+    double u = (t - ka.time) / dt;
+    if (!(u > 0.0)) return ka.position;
+    if (u >= 1.0) return kb.position;
+    double u2 = u * u, u3 = u2 * u;
+    double h00 = 2 * u3 - 3 * u2 + 1, h10 = u3 - 2 * u2 + u, h01 = -2 * u3 + 3 * u2, h11 = u3 - u2;
+    Vec2 m1 = tangents_[a->index], m2 = tangents_[b->index];
+    return Vec2{h00 * ka.position.x + h10 * dt * m1.x + h01 * kb.position.x + h11 * dt * m2.x,
+                h00 * ka.position.y + h10 * dt * m1.y + h01 * kb.position.y + h11 * dt * m2.y};
+}
+
+std::optional<VertexAt> Evaluator::animatedVertexAt(const AnimatedVertex& av, double t, EvalError* error) const {
+    if (av.vertices.empty()) {
+        fail(error, EvalError::BadReference);
+        return std::nullopt;
+    }
+    auto keyAt = [&](Id id) -> std::optional<VertexAt> {
+        auto r = index_.find(id);
+        if (!r || r->kind != CellKind::KeyVertex) return std::nullopt;
+        return VertexAt{id, layer_.keyVertices[r->index].position};
+    };
+    for (std::size_t j = 0; j < av.vertices.size(); ++j) {
+        auto r = index_.find(av.vertices[j]);
+        if (!r || r->kind != CellKind::InbetweenVertex) break;
+        auto s = span(*r);
+        if (!s) break;
+        const InbetweenVertex& iv = layer_.inbetweenVertices[r->index];
+        bool last = j + 1 == av.vertices.size();
+        if (t == s->last || (last && t > s->last)) {
+            if (auto k = keyAt(iv.after)) return k;
+            break;
+        }
+        if (t < s->last) {
+            if (!(t > s->first)) {
+                if (auto k = keyAt(iv.before)) return k;
+                break;
+            }
+            auto p = vertexPosition(*r, t, error);
+            if (!p) return std::nullopt;
+            return VertexAt{iv.id, *p};
+        }
+    }
+    fail(error, EvalError::BadReference);
+    return std::nullopt;
+}
+
+namespace {
+
+// A path or cycle resolved to key edge curves (6.3).
+struct Resolved {
+    bool vertex = false;
+    Vec2 position;
+    double time = 0.0;
+    std::vector<detail::Piece> pieces;
+    detail::Chain chain;
+};
+
+bool resolveChain(const Layer& layer, const IdIndex& index, const std::vector<Halfedge>& hs, Id vertex,
+                  Resolved& out) {
+    if (hs.empty()) {
+        auto r = index.find(vertex);
+        if (!r || r->kind != CellKind::KeyVertex) return false;
+        out.vertex = true;
+        out.position = layer.keyVertices[r->index].position;
+        out.time = layer.keyVertices[r->index].time;
+        return true;
+    }
+    for (std::size_t k = 0; k < hs.size(); ++k) {
+        auto r = index.find(hs[k].edge);
+        if (!r || r->kind != CellKind::KeyEdge) return false;
+        const KeyEdge& e = layer.keyEdges[r->index];
+        if (k == 0) out.time = e.time;
+        out.pieces.push_back(detail::Piece{&e.curve, hs[k].forward});
+    }
+    detail::buildChain(out.pieces, out.chain);
+    return true;
+}
+
+double lerp(double a, double b, double u) { return (1.0 - u) * a + u * b; }
+
+void sampleSide(const Resolved& r, bool closed, double s0, std::size_t n, std::vector<Sample>& out) {
+    if (r.vertex) {
+        out.assign(n, Sample{r.position.x, r.position.y, 0.0});
+        return;
+    }
+    if (closed) detail::sampleClosed(r.chain, s0, n, out);
+    else detail::sampleOpen(r.chain, n, out);
+}
+
+}  // namespace
+
+struct EvalAccess {
+    // Both sides of an inbetween edge, resolved, and its sample count.
+    static bool sides(const Evaluator& ev, const InbetweenEdge& e, Resolved& b, Resolved& a,
+                      std::size_t& n, EvalError* error) {
+        const Layer& l = ev.layer_;
+        bool ok = e.closed ? resolveChain(l, ev.index_, e.beforeCycle.halfedges, e.beforeCycle.vertex, b) &&
+                                 resolveChain(l, ev.index_, e.afterCycle.halfedges, e.afterCycle.vertex, a)
+                           : resolveChain(l, ev.index_, e.beforePath.halfedges, e.beforePath.vertex, b) &&
+                                 resolveChain(l, ev.index_, e.afterPath.halfedges, e.afterPath.vertex, a);
+        if (!ok) return fail(error, EvalError::BadReference);
+        if (!(b.time < a.time)) return fail(error, EvalError::BadTime);
+        double lMax = std::max(b.chain.length(), a.chain.length());
+        n = detail::sampleCountFor(lMax, ev.options_.ds, e.closed ? 4 : 2, ev.options_.maxSamples);
+        return true;
+    }
+};
+
+std::size_t Evaluator::sampleCount(CellRef ref) const {
+    if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return 0;
+    Resolved b, a;
+    std::size_t n = 0;
+    if (!EvalAccess::sides(*this, layer_.inbetweenEdges[ref.index], b, a, n, nullptr)) return 0;
+    return n;
+}
+
+bool Evaluator::edgeCurve(CellRef ref, double t, std::vector<Sample>& out, EvalError* error) const {
+    out.clear();
+    if (ref.kind == CellKind::KeyEdge && ref.index < layer_.keyEdges.size()) {
+        out = layer_.keyEdges[ref.index].curve;
+        return true;
+    }
+    if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size())
+        return fail(error, EvalError::BadReference);
+    const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
+    Resolved b, a;
+    std::size_t n = 0;
+    if (!EvalAccess::sides(*this, e, b, a, n, error)) return false;
+    double u = (t - b.time) / (a.time - b.time);
+    if (!(u > 0.0)) u = 0.0;
+    if (u > 1.0) u = 1.0;
+    std::vector<Sample> sb, sa;
+    sampleSide(b, e.closed, e.beforeCycle.s0, n, sb);
+    sampleSide(a, e.closed, e.afterCycle.s0, n, sa);
+    out.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        // Widths (6.8.4): a side reduced to a vertex takes the other side's widths.
+        double w = b.vertex && !a.vertex   ? sa[i].width
+                   : a.vertex && !b.vertex ? sb[i].width
+                                           : lerp(sb[i].width, sa[i].width, u);
+        out[i] = Sample{lerp(sb[i].x, sa[i].x, u), lerp(sb[i].y, sa[i].y, u), w};
+    }
+    if (e.closed) {
+        out.back() = out.front();
+        return true;
+    }
+    // Linear warp onto the animated vertices (6.8.3), then exact ends.
+    auto vs = animatedVertexAt(e.start, t, error);
+    auto ve = animatedVertexAt(e.end, t, error);
+    if (!vs || !ve) return false;
+    double dsx = vs->position.x - out.front().x, dsy = vs->position.y - out.front().y;
+    double dex = ve->position.x - out.back().x, dey = ve->position.y - out.back().y;
+    for (std::size_t i = 0; i < n; ++i) {
+        double v = static_cast<double>(i) / static_cast<double>(n - 1);
+        out[i].x += (1.0 - v) * dsx + v * dex;
+        out[i].y += (1.0 - v) * dsy + v * dey;
+    }
+    out.front().x = vs->position.x;
+    out.front().y = vs->position.y;
+    out.back().x = ve->position.x;
+    out.back().y = ve->position.y;
+    return true;
+}
+
+}  // namespace vac

@@ -1,0 +1,344 @@
+// SVG of key cells (spec 6.15). Strokes are filled outlines: every sample is offset by half
+// its width along the normal of the bisector of its two segments, as VPaint draws them.
+#include "vac/svg.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+
+#include "util/number.hpp"
+#include "vac/eval.hpp"
+
+namespace vac {
+
+namespace {
+
+class Writer {
+public:
+    Writer(std::string& out, int decimals) : out_(out), decimals_(std::clamp(decimals, 0, 12)) {}
+
+    void num(double v) {
+        if (!std::isfinite(v)) v = 0.0;
+        char buf[64];
+        auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals_);
+        if (r.ec != std::errc()) {
+            detail::appendNumber(out_, v);
+            return;
+        }
+        char* e = r.ptr;
+        if (std::find(buf, e, '.') != e) {
+            while (e > buf && e[-1] == '0') --e;
+            if (e > buf && e[-1] == '.') --e;
+        }
+        std::string_view s(buf, static_cast<std::size_t>(e - buf));
+        if (s == "-0") s = "0";
+        out_.append(s);
+    }
+    void pt(double x, double y) {
+        num(x);
+        out_ += ',';
+        num(y);
+    }
+    std::string& out() { return out_; }
+
+private:
+    std::string& out_;
+    int decimals_;
+};
+
+int channel(double c) { return static_cast<int>(std::lround(std::clamp(std::isfinite(c) ? c : 0.0, 0.0, 255.0))); }
+
+void rgb(std::string& s, const Color& c) {
+    s += "rgb(" + std::to_string(channel(c.r)) + "," + std::to_string(channel(c.g)) + "," +
+         std::to_string(channel(c.b)) + ")";
+}
+
+double alpha(const Color& c) { return std::isfinite(c.a) ? std::clamp(c.a, 0.0, 1.0) : 1.0; }
+
+struct Box {
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+    double x1 = -x0, y1 = -x0;
+    void add(double x, double y, double r = 0) {
+        if (!std::isfinite(x) || !std::isfinite(y)) return;
+        x0 = std::min(x0, x - r);
+        y0 = std::min(y0, y - r);
+        x1 = std::max(x1, x + r);
+        y1 = std::max(y1, y + r);
+    }
+    bool empty() const { return !(x0 <= x1 && y0 <= y1); }
+};
+
+// Consecutive duplicate points removed (they have no direction).
+std::vector<Sample> distinct(const std::vector<Sample>& c) {
+    std::vector<Sample> d;
+    d.reserve(c.size());
+    for (const Sample& s : c)
+        if (d.empty() || s.x != d.back().x || s.y != d.back().y) d.push_back(s);
+        else d.back().width = std::max(d.back().width, s.width);
+    return d;
+}
+
+Vec2 unit(double x, double y) {
+    double l = std::hypot(x, y);
+    return l > 0 ? Vec2{x / l, y / l} : Vec2{0, 0};
+}
+
+// Left and right offsets of every sample.
+void offsets(const std::vector<Sample>& p, bool closed, std::vector<Vec2>& left, std::vector<Vec2>& right) {
+    std::size_t n = p.size();
+    left.resize(n);
+    right.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        Vec2 din{0, 0}, dout{0, 0};
+        if (i > 0) din = unit(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
+        else if (closed && n > 2) din = unit(p[0].x - p[n - 2].x, p[0].y - p[n - 2].y);
+        if (i + 1 < n) dout = unit(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
+        else if (closed && n > 2) dout = unit(p[1].x - p[0].x, p[1].y - p[0].y);
+        Vec2 d = unit(din.x + dout.x, din.y + dout.y);
+        if (d.x == 0 && d.y == 0) d = (din.x != 0 || din.y != 0) ? din : dout;  // a reversal
+        double h = std::max(0.0, std::isfinite(p[i].width) ? p[i].width : 0.0) / 2;
+        left[i] = Vec2{p[i].x - d.y * h, p[i].y + d.x * h};
+        right[i] = Vec2{p[i].x + d.y * h, p[i].y - d.x * h};
+    }
+}
+
+void circle(Writer& w, double x, double y, double r) {
+    std::string& s = w.out();
+    s += "<circle cx=\"";
+    w.num(x);
+    s += "\" cy=\"";
+    w.num(y);
+    s += "\" r=\"";
+    w.num(r);
+    s += "\"/>";
+}
+
+void polyline(Writer& w, const std::vector<Vec2>& pts, bool reverse) {
+    std::string& s = w.out();
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        const Vec2& q = pts[reverse ? pts.size() - 1 - k : k];
+        s += k == 0 ? "M" : " L";
+        w.pt(q.x, q.y);
+    }
+    s += " Z";
+}
+
+void stroke(Writer& w, const KeyEdge& e, Box& box) {
+    std::vector<Sample> p = distinct(e.curve);
+    if (p.empty()) return;
+    for (const Sample& q : p) box.add(q.x, q.y, q.width / 2);
+    std::string& s = w.out();
+    s += "<g fill=\"";
+    rgb(s, e.color);
+    s += '"';
+    double a = alpha(e.color);
+    if (a < 1) {
+        s += " opacity=\"";
+        w.num(a);
+        s += '"';
+    }
+    s += '>';
+    bool closed = e.closed && p.size() > 2;
+    if (p.size() >= 2) {
+        std::vector<Vec2> left, right;
+        offsets(p, closed, left, right);
+        s += "<path fill-rule=\"nonzero\" d=\"";
+        if (closed) {
+            left.pop_back();
+            right.pop_back();
+            polyline(w, left, false);
+            s += ' ';
+            polyline(w, right, true);
+        } else {
+            std::vector<Vec2> ring(left);
+            ring.insert(ring.end(), right.rbegin(), right.rend());
+            polyline(w, ring, false);
+        }
+        s += "\"/>";
+    }
+    if (!closed) {  // round caps (6.15); a single point draws as a dot
+        circle(w, p.front().x, p.front().y, std::max(0.0, p.front().width / 2));
+        if (p.size() >= 2) circle(w, p.back().x, p.back().y, std::max(0.0, p.back().width / 2));
+    }
+    s += "</g>\n";
+}
+
+const char* fillRule(WindingRule r) {
+    // SVG has only evenodd and nonzero: positive and negative become nonzero, exact when
+    // every winding number of the face has one sign (6.15).
+    return r == WindingRule::EvenOdd ? "evenodd" : "nonzero";
+}
+
+void face(Writer& w, const Evaluator& ev, const KeyFace& f, Box& box) {
+    std::string& s = w.out();
+    std::string d;
+    Writer dw(d, 3);
+    FaceCycle c;
+    for (const Cycle& cy : f.cycles) {
+        if (!ev.keyCycle(cy, c) || c.points.size() < 3) continue;
+        if (!d.empty()) d += ' ';
+        for (const Vec2& q : c.points) box.add(q.x, q.y);
+        polyline(dw, c.points, false);
+    }
+    if (d.empty()) return;
+    s += "<path fill=\"";
+    rgb(s, f.color);
+    s += "\" fill-opacity=\"";
+    w.num(alpha(f.color));
+    s += "\" fill-rule=\"";
+    s += fillRule(f.winding);
+    s += "\" d=\"" + d + "\"/>\n";
+}
+
+// Everything drawn for one document, without the <svg> wrapper.
+void content(Writer& w, const Document& doc, const SvgOptions& options, Box& box, const Box* canvas) {
+    std::string& s = w.out();
+    for (const Layer& l : doc.layers) {
+        if (!l.visible) continue;
+        if (options.background && l.background && alpha(l.background->color) > 0 && canvas && !canvas->empty()) {
+            s += "<rect x=\"";
+            w.num(canvas->x0);
+            s += "\" y=\"";
+            w.num(canvas->y0);
+            s += "\" width=\"";
+            w.num(canvas->x1 - canvas->x0);
+            s += "\" height=\"";
+            w.num(canvas->y1 - canvas->y0);
+            s += "\" fill=\"";
+            rgb(s, l.background->color);
+            s += "\" fill-opacity=\"";
+            w.num(alpha(l.background->color));
+            s += "\"/>\n";
+        }
+        Evaluator ev(l);
+        for (CellRef r : l.order) {
+            if (!l.contains(r)) continue;
+            if (r.kind == CellKind::KeyEdge) stroke(w, l.keyEdges[r.index], box);
+            else if (r.kind == CellKind::KeyFace) face(w, ev, l.keyFaces[r.index], box);
+            else if (r.kind == CellKind::KeyVertex) box.add(l.keyVertices[r.index].position.x, l.keyVertices[r.index].position.y);
+        }
+    }
+}
+
+Box canvasBox(const Document& doc) {
+    Box b;
+    if (doc.canvas && doc.canvas->width > 0 && doc.canvas->height > 0 && std::isfinite(doc.canvas->width) &&
+        std::isfinite(doc.canvas->height)) {
+        b.add(doc.canvas->x, doc.canvas->y);
+        b.add(doc.canvas->x + doc.canvas->width, doc.canvas->y + doc.canvas->height);
+    }
+    return b;
+}
+
+// The frame of a drawing: the canvas, or else the bounding box of what was drawn.
+Box frameOf(const Document& doc, const SvgOptions& options) {
+    Box b = canvasBox(doc);
+    if (!b.empty()) return b;
+    std::string scratch;
+    Writer w(scratch, options.decimals);
+    content(w, doc, options, b, nullptr);
+    if (b.empty()) b = Box{0, 0, 1, 1};
+    if (b.x1 - b.x0 <= 0) b.x1 = b.x0 + 1;
+    if (b.y1 - b.y0 <= 0) b.y1 = b.y0 + 1;
+    return b;
+}
+
+void viewBox(Writer& w, const Box& b) {
+    std::string& s = w.out();
+    s += "viewBox=\"";
+    w.num(b.x0);
+    s += ' ';
+    w.num(b.y0);
+    s += ' ';
+    w.num(b.x1 - b.x0);
+    s += ' ';
+    w.num(b.y1 - b.y0);
+    s += '"';
+}
+
+}  // namespace
+
+std::string renderSvg(const Document& doc, const SvgOptions& options) {
+    std::string s;
+    Writer w(s, options.decimals);
+    Box frame = frameOf(doc, options);
+    s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" ";
+    viewBox(w, frame);
+    s += " width=\"";
+    w.num(frame.x1 - frame.x0);
+    s += "\" height=\"";
+    w.num(frame.y1 - frame.y0);
+    s += "\">\n";
+    Box drawn;
+    content(w, doc, options, drawn, &frame);
+    s += "</svg>\n";
+    return s;
+}
+
+std::string renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options) {
+    std::string s;
+    Writer w(s, options.decimals);
+    columns = std::max(1, columns);
+    double cw = 1, ch = 1;
+    std::vector<Box> boxes;
+    for (const ContactFrame& f : frames) {
+        boxes.push_back(f.slice ? frameOf(*f.slice, options) : Box{0, 0, 1, 1});
+        cw = std::max(cw, boxes.back().x1 - boxes.back().x0);
+        ch = std::max(ch, boxes.back().y1 - boxes.back().y0);
+    }
+    const double gap = 10, label = 16;
+    std::size_t n = frames.size();
+    std::size_t cols = std::min<std::size_t>(static_cast<std::size_t>(columns), std::max<std::size_t>(n, 1));
+    std::size_t rows = (n + cols - 1) / cols;
+    double W = static_cast<double>(cols) * (cw + gap) + gap;
+    double H = static_cast<double>(rows) * (ch + label + gap) + gap;
+    s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" ";
+    viewBox(w, Box{0, 0, W, H});
+    s += " width=\"";
+    w.num(W);
+    s += "\" height=\"";
+    w.num(H);
+    s += "\">\n<rect x=\"0\" y=\"0\" width=\"";
+    w.num(W);
+    s += "\" height=\"";
+    w.num(H);
+    s += "\" fill=\"rgb(235,235,235)\"/>\n";
+    for (std::size_t k = 0; k < n; ++k) {
+        double x = gap + static_cast<double>(k % cols) * (cw + gap);
+        double y = gap + static_cast<double>(k / cols) * (ch + label + gap);
+        const Box& b = boxes[k];
+        s += "<rect x=\"";
+        w.num(x);
+        s += "\" y=\"";
+        w.num(y);
+        s += "\" width=\"";
+        w.num(cw);
+        s += "\" height=\"";
+        w.num(ch);
+        s += "\" fill=\"rgb(255,255,255)\" stroke=\"rgb(160,160,160)\" stroke-width=\"1\"/>\n<svg x=\"";
+        w.num(x);
+        s += "\" y=\"";
+        w.num(y);
+        s += "\" width=\"";
+        w.num(cw);
+        s += "\" height=\"";
+        w.num(ch);
+        s += "\" ";
+        viewBox(w, b);
+        s += ">\n";
+        Box drawn;
+        if (frames[k].slice) content(w, *frames[k].slice, options, drawn, &b);
+        s += "</svg>\n<text x=\"";
+        w.num(x + 2);
+        s += "\" y=\"";
+        w.num(y + ch + label - 4);
+        s += "\" font-family=\"sans-serif\" font-size=\"12\" fill=\"rgb(0,0,0)\">t = ";
+        w.num(frames[k].time);
+        s += "</text>\n";
+    }
+    s += "</svg>\n";
+    return s;
+}
+
+}  // namespace vac
