@@ -11,7 +11,7 @@ target_compile_definitions(vac_tests PRIVATE
   VAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
   VAC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 if(TARGET vac-validate)
-  add_dependencies(vac_tests vac-validate vac-convert)
+  add_dependencies(vac_tests vac-validate vac-convert vac-slice)
 endif()
 gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 

@@ -51,5 +51,6 @@ private:
 
 /// Rule families, run in this order for each layer.
 void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order, numbers
+void checkEvaluatedGeometry(LayerContext& ctx);  // evaluation-based geometry (spec 6.14)
 
 }  // namespace vac::detail

@@ -1,0 +1,236 @@
+// The evaluator (spec/evaluation.md 6.2-6.11) and the evaluated-geometry checks (6.14).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "test_util.hpp"
+#include "vac/builder.hpp"
+#include "vac/eval.hpp"
+#include "vac/validate.hpp"
+
+namespace vac {
+namespace {
+
+std::vector<Sample> line(Vec2 a, Vec2 b, int n, double w = 2) {
+    std::vector<Sample> c;
+    for (int i = 0; i < n; ++i) {
+        double f = static_cast<double>(i) / (n - 1);
+        c.push_back(Sample{a.x + f * (b.x - a.x), a.y + f * (b.y - a.y), w});
+    }
+    return c;
+}
+
+CellRef refOf(const Layer& l, Id id) { return *IdIndex(l).find(id); }
+
+// 6.5, 6.6: two keys give linear motion at constant speed.
+TEST(Eval, TwoKeysMoveLinearly) {
+    Layer l;
+    LayerBuilder b(l);
+    Id a = b.keyVertex(0, {0, 0});
+    Id c = b.keyVertex(10, {100, 50});
+    Id v = b.inbetweenVertex(a, c);
+    Evaluator ev(l);
+    EXPECT_DOUBLE_EQ(ev.tangent(refOf(l, a)).x, 10.0);
+    EXPECT_DOUBLE_EQ(ev.tangent(refOf(l, c)).y, 5.0);
+    for (double t : {0.0, 1.0, 2.5, 7.0, 10.0}) {
+        auto p = ev.vertexPosition(refOf(l, v), t);
+        ASSERT_TRUE(p);
+        EXPECT_NEAR(p->x, 10 * t, 1e-12);
+        EXPECT_NEAR(p->y, 5 * t, 1e-12);
+    }
+}
+
+// 6.5: the tangent is the mean of the slopes of every inbetween vertex at the key vertex.
+TEST(Eval, TangentIsTheMeanSlopeAndHermiteInterpolates) {
+    Layer l;
+    LayerBuilder b(l);
+    Id k0 = b.keyVertex(0, {0, 0});
+    Id k1 = b.keyVertex(10, {100, 0});
+    Id k2 = b.keyVertex(20, {100, 100});
+    Id v1 = b.inbetweenVertex(k0, k1);
+    b.inbetweenVertex(k1, k2);
+    Evaluator ev(l);
+    Vec2 q = ev.tangent(refOf(l, k1));
+    EXPECT_DOUBLE_EQ(q.x, 5.0);  // (10 + 0) / 2
+    EXPECT_DOUBLE_EQ(q.y, 5.0);  // (0 + 10) / 2
+    // Hermite at u = 1/2: (p1 + p2) / 2 + dt (m1 - m2) / 8.
+    auto p = ev.vertexPosition(refOf(l, v1), 5);
+    ASSERT_TRUE(p);
+    EXPECT_NEAR(p->x, 50 + 10 * (10 - 5) / 8.0, 1e-12);
+    EXPECT_NEAR(p->y, 0 + 10 * (0 - 5) / 8.0, 1e-12);
+    EXPECT_EQ(ev.vertexPosition(refOf(l, v1), 10)->x, 100.0);  // exact at the key
+}
+
+// 6.4, 6.8: the sampling rule, exact ends and the linear warp.
+TEST(Eval, OpenInbetweenEdgeSamplingAndWarp) {
+    Layer l;
+    LayerBuilder b(l);
+    Id a0 = b.keyVertex(0, {0, 0}), b0 = b.keyVertex(0, {100, 0});
+    Id e0 = b.keyOpenEdge(0, a0, b0, line({0, 0}, {100, 0}, 5, 2));
+    Id a1 = b.keyVertex(10, {0, 100}), b1 = b.keyVertex(10, {300, 100});
+    Id e1 = b.keyOpenEdge(10, a1, b1, line({0, 100}, {300, 100}, 3, 6));
+    Id va = b.inbetweenVertex(a0, a1), vb = b.inbetweenVertex(b0, b1);
+    Id e = b.inbetweenOpenEdge(halfedgePath({forward(e0)}), halfedgePath({forward(e1)}), {{va}}, {{vb}});
+    Evaluator ev(l);
+    CellRef r = refOf(l, e);
+    EXPECT_EQ(ev.sampleCount(r), 152u);  // floor(300 / 2) + 2
+    std::vector<Sample> c;
+    ASSERT_TRUE(ev.edgeCurve(r, 5, c));
+    ASSERT_EQ(c.size(), 152u);
+    auto pa = ev.vertexPosition(refOf(l, va), 5), pb = ev.vertexPosition(refOf(l, vb), 5);
+    EXPECT_EQ(c.front().x, pa->x);
+    EXPECT_EQ(c.front().y, pa->y);
+    EXPECT_EQ(c.back().x, pb->x);
+    EXPECT_EQ(c.back().y, pb->y);
+    EXPECT_NEAR(c[75].width, 4.0, 1e-12);  // widths blend linearly in time
+    for (std::size_t i = 1; i < c.size(); ++i) EXPECT_GT(c[i].x, c[i - 1].x);
+    // At t1 the curve is the before path, uniformly resampled.
+    ASSERT_TRUE(ev.edgeCurve(r, 0, c));
+    EXPECT_NEAR(c[1].x, 100.0 / 151, 1e-12);
+    EXPECT_EQ(c[1].y, 0.0);
+}
+
+// 6.3, 6.9: cycles start at s0, close exactly, and a Steiner side keeps the other widths.
+TEST(Eval, ClosedInbetweenEdgeStartsAtS0AndShrinksToAPoint) {
+    Layer l;
+    LayerBuilder b(l);
+    std::vector<Sample> square{{0, 0, 3}, {100, 0, 3}, {100, 100, 3}, {0, 100, 3}, {0, 0, 3}};
+    Id c0 = b.keyClosedEdge(0, square);
+    Id p = b.keyVertex(10, {50, 50});
+    Id ce = b.inbetweenClosedEdge(halfedgeCycle({forward(c0)}, 0.25), steinerCycle(p));
+    Evaluator ev(l);
+    std::vector<Sample> c;
+    ASSERT_TRUE(ev.edgeCurve(refOf(l, ce), 0, c));
+    EXPECT_EQ(c.size(), 202u);  // floor(400 / 2) + 2
+    EXPECT_NEAR(c.front().x, 100, 1e-9);  // a quarter of the way round
+    EXPECT_NEAR(c.front().y, 0, 1e-9);
+    EXPECT_EQ(c.front().x, c.back().x);
+    EXPECT_EQ(c.front().y, c.back().y);
+    ASSERT_TRUE(ev.edgeCurve(refOf(l, ce), 7.5, c));
+    EXPECT_NEAR(c.front().x, 0.25 * 100 + 0.75 * 50, 1e-9);
+    for (const Sample& s : c) EXPECT_EQ(s.width, 3.0);
+}
+
+// 6.12: the interval index answers exactly what a full scan answers.
+TEST(Eval, IntervalIndexAgreesWithAFullScan) {
+    Layer l;
+    LayerBuilder b(l);
+    std::mt19937 rng(7);
+    std::vector<Id> keys;
+    for (int i = 0; i < 300; ++i) keys.push_back(b.keyVertex(static_cast<double>(rng() % 60), {0, 0}));
+    for (int i = 0; i < 600; ++i) {
+        Id a = keys[rng() % keys.size()], c = keys[rng() % keys.size()];
+        b.inbetweenVertex(a, c);  // some have t1 >= t2: never alive
+    }
+    Evaluator ev(l);
+    IdIndex index(l);
+    for (double t = -1; t <= 61; t += 0.25) {
+        auto fast = ev.cellsAt(t);
+        auto slow = cellsAt(l, index, t);
+        ASSERT_EQ(fast.size(), slow.size()) << t;
+        for (std::size_t k = 0; k < fast.size(); ++k) EXPECT_EQ(fast[k], slow[k]) << t;
+    }
+    EXPECT_TRUE(ev.cellsAt(std::nan("")).empty());
+}
+
+// Malformed animated cycles end with an error, never a hang (6.10).
+TEST(Eval, MalformedAnimatedCyclesTerminate) {
+    Layer l;
+    LayerBuilder b(l);
+    std::vector<Sample> sq{{0, 0, 1}, {10, 0, 1}, {10, 10, 1}, {0, 0, 1}};
+    Id k0 = b.keyClosedEdge(0, sq), k1 = b.keyClosedEdge(10, sq);
+    Id ice = b.inbetweenClosedEdge(halfedgeCycle({forward(k0)}), halfedgeCycle({forward(k1)}));
+    Id k2 = b.keyClosedEdge(20, sq);
+    Evaluator ev(l);
+    FaceCycle out;
+    EvalError err = EvalError::None;
+    // next never comes back to node 1.
+    AnimatedCycle open{{{1, ice, Orientation::Forward, 2, 2, kNullLabel, kNullLabel},
+                        {2, ice, Orientation::Forward, 2, 2, kNullLabel, kNullLabel}}};
+    EXPECT_FALSE(ev.animatedCycleAt(open, 5, out, &err));
+    EXPECT_EQ(err, EvalError::OpenOrbit);
+    // before/after links that ping-pong without reaching t.
+    AnimatedCycle pingPong{{{1, k2, Orientation::Forward, 1, 1, 2, 2},
+                            {2, k2, Orientation::Forward, 2, 2, 1, 1}}};
+    EXPECT_FALSE(ev.animatedCycleAt(pingPong, 5, out, &err));
+    EXPECT_EQ(err, EvalError::NoNodeAtTime);
+    AnimatedCycle empty;
+    EXPECT_FALSE(ev.animatedCycleAt(empty, 5, out, &err));
+    EXPECT_EQ(err, EvalError::EmptyCycle);
+    AnimatedCycle fine{{{1, ice, Orientation::Backward, 1, 1, kNullLabel, kNullLabel}}};
+    ASSERT_TRUE(ev.animatedCycleAt(fine, 5, out, &err));
+    EXPECT_EQ(out.kind, CycleKind::Simple);
+    EXPECT_EQ(out.maxGap, 0.0);
+    EXPECT_FALSE(out.halfedges[0].forward);
+}
+
+// --- 6.14: the evaluated-geometry checks ------------------------------------------------
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+    auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+    return s;
+}
+
+std::string morphWith(const std::string& from, const std::string& to) {
+    return replaced(test::readText(test::sourcePath("conformance/valid/eval-face-morph.vac")), from, to);
+}
+
+TEST(EvaluatedGeometry, ValidFilesHaveNoDeviation) {
+    for (const std::string& f : test::filesIn("conformance/valid", ".vac")) {
+        auto p = test::parseAndValidate(test::readText(f));
+        EXPECT_FALSE(test::hasCode(p.diags, Code::InbetweenBoundaryDeviation)) << f << test::dump(p.diags);
+        EXPECT_FALSE(test::hasCode(p.diags, Code::FaceCycleGap)) << f << test::dump(p.diags);
+        EXPECT_FALSE(test::hasCode(p.diags, Code::FaceCycleUndefined)) << f << test::dump(p.diags);
+    }
+}
+
+TEST(EvaluatedGeometry, AnimatedVertexAwayFromThePathEnd) {
+    // Inbetween edge 19 starts at inbetween vertex 22, which starts at a vertex that is not
+    // the start of its before path: the edge misses its boundary at t=0, the face leaks.
+    std::string s = morphWith(R"(<inbetween-open-edge id="19" before="5+" after="12+" start="16")",
+                              R"(<inbetween-open-edge id="19" before="5+" after="12+" start="22")");
+    s = replaced(s, "<inbetween-vertex id=\"15\"",
+                 "<key-vertex id=\"23\" time=\"0\" position=\"310 190\"/>\n"
+                 "<inbetween-vertex id=\"22\" before=\"23\" after=\"9\"/>\n<inbetween-vertex id=\"15\"");
+    auto p = test::parseAndValidate(s);
+    ASSERT_TRUE(p.result.ok()) << test::dump(p.diags);
+    ASSERT_TRUE(test::hasCode(p.diags, Code::InbetweenBoundaryDeviation)) << test::dump(p.diags);
+    ASSERT_TRUE(test::hasCode(p.diags, Code::FaceCycleGap)) << test::dump(p.diags);
+    for (const Diagnostic& d : p.diags.items())
+        if (d.code == Code::InbetweenBoundaryDeviation) {
+            EXPECT_EQ(d.cells.front(), 19u);
+            EXPECT_NE(d.message.find("worst deviation 14.1421 at t=0"), std::string::npos) << d.message;
+            ASSERT_TRUE(d.time);
+            EXPECT_EQ(*d.time, 0.0);
+        }
+}
+
+TEST(EvaluatedGeometry, AnimatedCycleWithoutANodeAtSomeTime) {
+    // The face lives on (0, 10) but its only node is a key edge at t = 0.
+    auto p = test::parseAndValidate(morphWith(
+        R"(cycles="[1:(18+,6,2,_,_) 2:(16,1,3,_,_) 3:(19+,2,4,_,_) 4:(17,3,5,_,_) 5:(20+,4,6,_,_) 6:(15,5,1,_,_)]")",
+        R"(cycles="[1:(4+,1,1,_,_)]")"));
+    ASSERT_TRUE(p.result.ok());
+    EXPECT_TRUE(test::hasCode(p.diags, Code::FaceCycleUndefined)) << test::dump(p.diags);
+}
+
+TEST(EvaluatedGeometry, ToleranceAndNoGeometryOption) {
+    std::string s = morphWith(R"(position="200 50")", R"(position="200.0000001 50")");  // vertex 3
+    auto p = test::parseAndValidate(s);
+    EXPECT_FALSE(test::hasCode(p.diags, Code::InbetweenBoundaryDeviation)) << test::dump(p.diags);
+    Diagnostics d(DiagnosticsOptions{});
+    ValidateOptions o;
+    o.tolerance = 1e-9;
+    validate(p.result.document, o, d);
+    EXPECT_TRUE(test::hasCode(d, Code::InbetweenBoundaryDeviation)) << test::dump(d);
+    Diagnostics d2(DiagnosticsOptions{});
+    o.geometry = false;
+    validate(p.result.document, o, d2);
+    EXPECT_FALSE(test::hasCode(d2, Code::InbetweenBoundaryDeviation));
+}
+
+}  // namespace
+}  // namespace vac
