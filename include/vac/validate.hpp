@@ -10,9 +10,11 @@ namespace vac {
 
 struct ValidateOptions {
     /// Check the geometric invariants (ends of open key edges on their vertices, closed
-    /// curves closed, ...). Tolerance in scene units (spec 5.4).
+    /// curves closed, ...). Two points agree when their distance is at most
+    /// tolerance * max(1, |x|, |y|) of the reference point (spec 5.4, spec/invariants.md):
+    /// the default accepts the rounding of files that store positions with 6 digits.
     bool geometry = true;
-    double tolerance = 1e-6;
+    double tolerance = 1e-3;
 };
 
 struct ValidateSummary {

@@ -51,5 +51,8 @@ private:
 
 /// Rule families, run in this order for each layer.
 void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order, numbers
+void checkCells(LayerContext& ctx);      // paths, cycles, animated vertices, times (cells.cpp)
+void checkAnimatedCycles(LayerContext& ctx);  // inbetween faces, per-time orbits (animated_cycle.cpp)
+void checkGeometry(LayerContext& ctx);   // static geometry: widths, ends, closure, s0 (geometry.cpp)
 
 }  // namespace vac::detail

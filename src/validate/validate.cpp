@@ -46,6 +46,9 @@ ValidateSummary validate(const Document& doc, const ValidateOptions& options, Di
         detail::LayerContext ctx(doc, static_cast<int>(i), options, diags, sourceMap);
         if (!detail::checkDepthOrder(ctx)) continue;
         detail::checkStructure(ctx);
+        detail::checkCells(ctx);
+        detail::checkAnimatedCycles(ctx);
+        if (options.geometry) detail::checkGeometry(ctx);
     }
     ValidateSummary s;
     s.errors = diags.count(Severity::Error) + diags.count(Severity::Fatal) - errors0;

@@ -1,0 +1,90 @@
+// Static geometry (spec 5.1, 5.4, 3.6): every curve has samples with non-negative widths,
+// open key edges start and end on their vertices and closed key edges end where they start
+// (within the tolerance of spec 5.4), and every cycle's starting point s0 is in [0, 1).
+// Non-finite numbers are reported by the structural rules, which mark the cell broken.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "util/number.hpp"
+#include "validate/context.hpp"
+
+namespace vac::detail {
+
+namespace {
+
+std::string num(double v) {
+    std::string s;
+    appendNumber(s, v);
+    return s;
+}
+
+// Two points agree when their distance is at most tolerance * max(1, |x|, |y|) of the
+// reference point (spec 5.4): relative for large coordinates, absolute near the origin.
+bool near(double x, double y, double rx, double ry, double tolerance) {
+    double scale = std::max({1.0, std::fabs(rx), std::fabs(ry)});
+    return std::hypot(x - rx, y - ry) <= tolerance * scale;
+}
+
+void startingPoint(LayerContext& ctx, CellRef c, const Cycle& cy, const std::string& what) {
+    if (!std::isfinite(cy.s0) || (cy.s0 >= 0.0 && cy.s0 < 1.0)) return;
+    ctx.report(Code::StartOutOfRange, c, what + " has starting point s0 = " + num(cy.s0) + ", not in [0, 1)");
+}
+
+}  // namespace
+
+void checkGeometry(LayerContext& ctx) {
+    const Layer& l = ctx.layer;
+    const double tol = ctx.options.tolerance;
+    for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
+        CellRef c{CellKind::KeyEdge, i};
+        const KeyEdge& e = l.keyEdges[i];
+        if (e.curve.empty()) {
+            ctx.report(Code::EmptyCurve, c, "the curve has no sample");
+            continue;
+        }
+        std::size_t negative = 0;
+        for (const Sample& s : e.curve) negative += s.width < 0;
+        if (negative)
+            ctx.report(Code::NegativeWidth, c,
+                       std::to_string(negative) + " of " + std::to_string(e.curve.size()) +
+                           " samples have a negative width");
+        if (ctx.broken(c)) continue;  // non-finite samples or unresolved vertices
+        const Sample& a = e.curve.front();
+        const Sample& b = e.curve.back();
+        if (e.closed) {
+            if (!near(b.x, b.y, a.x, a.y, tol))
+                ctx.report(Code::CurveNotClosed, c,
+                           "the last sample (" + num(b.x) + ", " + num(b.y) + ") is not the first sample (" + num(a.x) +
+                               ", " + num(a.y) + ")",
+                           {}, e.time);
+            continue;
+        }
+        for (bool atStart : {true, false}) {
+            Id vid = atStart ? e.start : e.end;
+            auto v = ctx.lookup(vid, {CellKind::KeyVertex});
+            if (!v || ctx.broken(*v)) continue;
+            const Vec2& p = l.keyVertices[v->index].position;
+            const Sample& s = atStart ? a : b;
+            if (near(s.x, s.y, p.x, p.y, tol)) continue;
+            ctx.report(Code::EdgeEndOffVertex, c,
+                       std::string(atStart ? "the first" : "the last") + " sample (" + num(s.x) + ", " + num(s.y) +
+                           ") is not on " + (atStart ? "start" : "end") + " vertex " + std::to_string(vid) + " at (" +
+                           num(p.x) + ", " + num(p.y) + ")",
+                       {vid}, e.time);
+        }
+    }
+    for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
+        const KeyFace& f = l.keyFaces[i];
+        for (std::size_t k = 0; k < f.cycles.size(); ++k)
+            startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k], "cycle " + std::to_string(k));
+    }
+    for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
+        const InbetweenEdge& e = l.inbetweenEdges[i];
+        if (!e.closed) continue;
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle, "the before cycle");
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle, "the after cycle");
+    }
+}
+
+}  // namespace vac::detail
