@@ -17,6 +17,7 @@ gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line behaviour, through CTest (exit codes and key output).
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/conformance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/schema.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
 

@@ -1,0 +1,499 @@
+#!/usr/bin/env python3
+"""Writes the generated part of the conformance suite: the larger valid files, one minimal
+invalid file per code, and manifest.json. Run from anywhere; paths are relative to this file.
+The hand-written valid files (key-cells.vac, inbetween-cells.vac) are listed, not written.
+
+    python3 conformance/generate.py            # then:
+    python3 conformance/run_conformance.py --write-golden -- build/tools/vac-validate --format json
+"""
+import json
+import math
+import os
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+HEADER = '<?xml version="1.0" encoding="UTF-8"?>\n'
+
+
+def num(v):
+    """Shortest text that reads back as the same double, without a trailing '.0'."""
+    if v == int(v) and abs(v) < 1e15:
+        return str(int(v))
+    return repr(float(v))
+
+
+def seg(p, q, w=2, bulge=0.0, n=4):
+    """Samples from p to q (ends exact), bowed sideways by `bulge` at the middle."""
+    (x0, y0), (x1, y1) = p, q
+    dx, dy = x1 - x0, y1 - y0
+    length = math.hypot(dx, dy) or 1.0
+    nx, ny = -dy / length, dx / length
+    pts = []
+    for i in range(n + 1):
+        s = i / n
+        b = bulge * math.sin(math.pi * s)
+        x, y = x0 + s * dx + b * nx, y0 + s * dy + b * ny
+        if i == 0:
+            x, y = x0, y0
+        if i == n:
+            x, y = x1, y1
+        pts.append('%s,%s,%s' % (num(round(x, 3)) if 0 < i < n else num(x),
+                                 num(round(y, 3)) if 0 < i < n else num(y), num(w)))
+    return ' '.join(pts)
+
+
+def circle(cx, cy, r, w=2, n=8):
+    pts = []
+    for i in range(n + 1):
+        a = 2 * math.pi * (i % n) / n
+        pts.append('%s,%s,%s' % (num(round(cx + r * math.cos(a), 3)), num(round(cy + r * math.sin(a), 3)), num(w)))
+    return ' '.join(pts)
+
+
+class Layer:
+    def __init__(self, name=None):
+        self.name = name
+        self.lines = []
+        self.pos = {}
+
+    def kv(self, i, t, x, y):
+        self.pos[i] = (x, y)
+        self.lines.append('<key-vertex id="%d" time="%s" position="%s %s"/>' % (i, num(t), num(x), num(y)))
+
+    def koe(self, i, t, a, b, bulge=0.0, w=2):
+        self.lines.append('<key-open-edge id="%d" time="%s" start="%d" end="%d" curve="%s"/>'
+                          % (i, num(t), a, b, seg(self.pos[a], self.pos[b], w, bulge)))
+
+    def kce(self, i, t, cx, cy, r):
+        self.lines.append('<key-closed-edge id="%d" time="%s" curve="%s"/>' % (i, num(t), circle(cx, cy, r)))
+
+    def kf(self, i, t, cycles, extra=''):
+        self.lines.append('<key-face id="%d" time="%s" cycles="%s"%s/>' % (i, num(t), cycles, extra))
+
+    def iv(self, i, b, a):
+        self.lines.append('<inbetween-vertex id="%d" before="%d" after="%d"/>' % (i, b, a))
+
+    def ioe(self, i, before, after, start, end):
+        self.lines.append('<inbetween-open-edge id="%d" before="%s" after="%s" start="%s" end="%s"/>'
+                          % (i, before, after, start, end))
+
+    def ice(self, i, before, after):
+        self.lines.append('<inbetween-closed-edge id="%d" before="%s" after="%s"/>' % (i, before, after))
+
+    def iface(self, i, before, after, cycles):
+        self.lines.append('<inbetween-face id="%d" before="%s" after="%s" cycles="%s"/>' % (i, before, after, cycles))
+
+    def raw(self, text):
+        self.lines.append(text)
+
+    def xml(self):
+        head = '  <layer%s>\n' % (' name="%s"' % self.name if self.name else '')
+        return head + ''.join('    %s\n' % l for l in self.lines) + '  </layer>\n'
+
+
+def nodes(spec):
+    """spec: list of (label, cell+sign, prev, next, before, after); None = '_'."""
+    out = []
+    for label, cell, p, n, b, a in spec:
+        f = lambda v: '_' if v is None else str(v)
+        out.append('%d:(%s,%s,%s,%s,%s)' % (label, cell, f(p), f(n), f(b), f(a)))
+    return '[' + ' '.join(out) + ']'
+
+
+def document(layers, comment, playback=None):
+    s = HEADER + '<!-- %s -->\n<vac version="1.0">\n' % comment
+    if playback:
+        s += '  <playback start="%s" end="%s" fps="24"/>\n' % playback
+    return s + ''.join(l.xml() for l in layers) + '</vac>\n'
+
+
+# --- valid files --------------------------------------------------------------------
+
+def figure6():
+    """One animated cycle whose kind changes over time, as in the paper's Figure 6."""
+    L = Layer('Figure 6')
+    # (0,5) closed edge moving; t=5 keyframed closed edge; (5,10) it contracts to a vertex.
+    L.kce(1, 0, 100, 100, 40)
+    L.kce(2, 5, 100, 100, 30)
+    L.ice(3, '[1+]', '[2+]')
+    L.kv(4, 10, 100, 100)
+    L.ice(5, '[2+]', '[4]@0')
+    # (10,20) a loop of two open edges grows from the vertex; t=20 keyframed.
+    L.kv(6, 20, 60, 100)
+    L.kv(7, 20, 140, 100)
+    L.koe(8, 20, 6, 7, bulge=-30)
+    L.koe(9, 20, 7, 6, bulge=-30)
+    L.iv(10, 4, 6)
+    L.iv(11, 4, 7)
+    L.ioe(12, '4', '8+', '10', '11')
+    L.ioe(13, '4', '9+', '11', '10')
+    # (20,30) edge 8 is cut in two (17, 18) at the new vertex 16.
+    L.kv(14, 30, 60, 100)
+    L.kv(15, 30, 140, 100)
+    L.kv(16, 30, 100, 60)
+    L.koe(17, 30, 14, 16)
+    L.koe(18, 30, 16, 15)
+    L.koe(19, 30, 15, 14, bulge=-30)
+    L.iv(20, 6, 14)
+    L.iv(21, 7, 15)
+    L.ioe(22, '8+', '17+ 18+', '20', '21')
+    L.ioe(23, '9+', '19+', '21', '20')
+    # (30,40) edge 18 contracts to the vertex 25.
+    L.kv(24, 40, 70, 100)
+    L.kv(25, 40, 130, 100)
+    L.koe(26, 40, 24, 25, bulge=-20)
+    L.koe(27, 40, 25, 24, bulge=-20)
+    L.iv(28, 14, 24)
+    L.iv(29, 16, 25)
+    L.iv(30, 15, 25)
+    L.ioe(31, '17+', '26+', '28', '29')
+    L.ioe(32, '18+', '25', '29', '30')
+    L.ioe(33, '19+', '27+', '30', '28')
+    # (40,50) local keyframing: vertex 34 keys one corner at t=45 while the edges stay inbetween.
+    L.kv(34, 45, 75, 90)
+    L.kv(35, 50, 80, 100)
+    L.kv(36, 50, 120, 100)
+    L.koe(37, 50, 35, 36, bulge=-20)
+    L.koe(38, 50, 36, 35, bulge=-20)
+    L.iv(39, 24, 34)
+    L.iv(40, 34, 35)
+    L.iv(41, 25, 36)
+    L.ioe(42, '26+', '37+', '39 40', '41')
+    L.ioe(43, '27+', '38+', '41', '39 40')
+    L.kf(44, 0, '[1+]')
+    L.kf(45, 50, '[37+ 38+]')
+    cyc = nodes([
+        (3, '3+', 3, 3, None, 2), (2, '2+', 2, 2, 3, 5), (5, '5+', 5, 5, 2, 4), (4, '4', 4, 4, 5, 10),
+        (10, '10', 13, 12, 4, 6), (12, '12+', 10, 11, 4, 8), (11, '11', 12, 13, 4, 7), (13, '13+', 11, 10, 4, 9),
+        (6, '6', 9, 8, 10, 20), (8, '8+', 6, 7, 12, 22), (7, '7', 8, 9, 11, 21), (9, '9+', 7, 6, 13, 23),
+        (20, '20', 23, 22, 6, 14), (22, '22+', 20, 21, 8, 17), (21, '21', 22, 23, 7, 15), (23, '23+', 21, 20, 9, 19),
+        (14, '14', 19, 17, 20, 28), (17, '17+', 14, 16, 22, 31), (16, '16', 17, 18, 22, 29),
+        (18, '18+', 16, 15, 22, 32), (15, '15', 18, 19, 21, 30), (19, '19+', 15, 14, 23, 33),
+        (28, '28', 33, 31, 14, 24), (31, '31+', 28, 29, 17, 26), (29, '29', 31, 32, 16, 25),
+        (32, '32+', 29, 30, 18, 25), (30, '30', 32, 33, 15, 25), (33, '33+', 30, 28, 19, 27),
+        (24, '24', 27, 26, 28, 39), (26, '26+', 24, 25, 31, 42), (25, '25', 26, 27, 30, 41), (27, '27+', 25, 24, 33, 43),
+        (39, '39', 43, 42, 24, 34), (34, '34', 43, 42, 39, 40), (40, '40', 43, 42, 34, None),
+        (42, '42+', 40, 41, 26, None), (41, '41', 42, 43, 25, None), (43, '43+', 41, 39, 27, None),
+    ])
+    L.iface(46, '44', '45', cyc)
+    return document([L], 'Valid: an animated cycle whose kind changes over time (paper Figure 6): a closed '
+                    'edge keyframed (t=5) then contracting to a Steiner vertex (t=10), a loop of open edges '
+                    'growing from it, an edge cut in two (20-30), an edge contracting to a vertex (30-40), '
+                    'local keyframing with a key vertex (t=45).', ('0', '50'))
+
+
+def paths_and_cycles():
+    L = Layer('Paths and cycles')
+    # A triangle a-b-c with a tail c-d; a closed edge.
+    L.kv(1, 0, 0, 0)
+    L.kv(2, 0, 100, 0)
+    L.kv(3, 0, 50, 80)
+    L.kv(4, 0, 50, 150)
+    L.koe(5, 0, 1, 2)
+    L.koe(6, 0, 2, 3)
+    L.koe(7, 0, 3, 1)
+    L.koe(8, 0, 3, 4)
+    L.kce(9, 0, 200, 50, 30)
+    L.kv(10, 0, 300, 50)
+    L.koe(11, 0, 10, 10, bulge=0)  # a loop: start vertex = end vertex
+    # Non-simple cycles: a triangle with a slit to d (edge 8 both ways); a figure eight
+    # twice around the triangle in opposite directions; a closed halfedge repeated three times; a slit alone; a loop edge.
+    L.kf(20, 0, '[5+ 6+ 8+ 8- 7+]')
+    L.kf(21, 0, '[5+ 6+ 7+ 7- 6- 5-]')
+    L.kf(22, 0, '[9- 9- 9-]@0.5', ' winding="nonzero"')
+    L.kf(23, 0, '[8+ 8-]')
+    L.kf(24, 0, '[11+] [11-]@0.75 [4]', ' winding="positive"')
+    L.kf(25, 0, '', ' winding="negative"')  # a face with no cycle is empty
+    # Paths at t=10: a multi-halfedge path and a single vertex; inbetween edges between them.
+    L.kv(30, 10, 0, 200)
+    L.kv(31, 10, 100, 200)
+    L.kv(32, 10, 50, 260)
+    L.koe(33, 10, 30, 31)
+    L.koe(34, 10, 31, 32)
+    L.kv(35, 10, 150, 200)
+    L.iv(40, 1, 30)
+    L.iv(41, 3, 32)
+    L.iv(42, 2, 35)
+    L.iv(43, 4, 35)
+    # [5+ 6+] (a to c) grows into [33+ 34+]; the tail [8+] shrinks to the single vertex 35.
+    L.ioe(44, '5+ 6+', '33+ 34+', '40', '41')
+    L.iv(51, 2, 31)
+    L.ioe(45, '6- 5- 5+', '34- 33- 33+', '41', '51')
+    L.ioe(46, '4', '35', '43', '43')
+    L.iv(47, 10, 35)
+    L.ioe(48, '11-', '35', '47', '47')
+    # A closed edge contracting to a Steiner vertex with starting points on both sides.
+    L.ice(49, '[9+]@0.25', '[35]')
+    L.ice(50, '[5+ 6+ 7+]', '[33+ 34+ 34- 33-]@0.5')
+    return document([L], 'Valid: every kind of path and cycle: single vertex, chains of open halfedges, '
+                    'a repeated closed halfedge, non-simple cycles (slits, figure eight), loops, starting points.')
+
+
+def animated_vertices():
+    L = Layer('Animated vertices')
+    # An edge whose two ends move through intermediate key vertices (chains of 3 and 2).
+    L.kv(1, 0, 0, 0)
+    L.kv(2, 0, 100, 0)
+    L.koe(3, 0, 1, 2)
+    L.kv(4, 4, 10, 20)
+    L.kv(5, 8, 20, 40)
+    L.kv(6, 6, 110, 30)
+    L.kv(7, 12, 0, 60)
+    L.kv(8, 12, 100, 60)
+    L.koe(9, 12, 7, 8, bulge=10)
+    L.iv(10, 1, 4)
+    L.iv(11, 4, 5)
+    L.iv(12, 5, 7)
+    L.iv(13, 2, 6)
+    L.iv(14, 6, 8)
+    L.ioe(15, '3+', '9+', '10 11 12', '13 14')
+    # The same edge traversed backward: the animated vertices swap.
+    L.ioe(16, '3-', '9-', '13 14', '10 11 12')
+    return document([L], 'Valid: animated vertices made of several inbetween vertices.')
+
+
+def face_merge():
+    L = Layer('Several before and after faces')
+    # Two discs at t=0 merge into one region described by a moving closed edge; at t=10 the
+    # region is split again into two key faces that share the same closed edge.
+    L.kce(1, 0, 100, 100, 40)
+    L.kce(2, 0, 100, 100, 20)
+    L.kce(3, 10, 200, 100, 40)
+    L.kf(4, 0, '[1+]')
+    L.kf(5, 0, '[2+]')
+    L.kf(6, 10, '[3+]')
+    L.kf(7, 10, '[3+]')
+    L.ice(8, '[1+]', '[3+]')
+    L.iface(9, '4 5', '6 7', nodes([(1, '8+', 1, 1, None, None)]))
+    # A slit that moves: a non-simple animated cycle of inbetween vertices and open edges.
+    L.kv(10, 0, 0, 200)
+    L.kv(11, 0, 100, 200)
+    L.koe(12, 0, 10, 11)
+    L.kv(13, 10, 0, 250)
+    L.kv(14, 10, 100, 250)
+    L.koe(15, 10, 13, 14)
+    L.iv(16, 10, 13)
+    L.iv(17, 11, 14)
+    L.ioe(18, '12+', '15+', '16', '17')
+    L.kf(19, 0, '[12+ 12-]')
+    L.kf(20, 10, '[15+ 15-]')
+    L.iface(21, '19', '20', nodes([(1, '16', 4, 2, None, None), (2, '18+', 1, 3, None, None),
+                                   (3, '17', 2, 4, None, None), (4, '18-', 3, 1, None, None)]))
+    # A Steiner inbetween vertex cycle, and a face with no before face (its cycle gives t1).
+    L.kv(22, 0, 300, 300)
+    L.kv(23, 10, 320, 300)
+    L.iv(24, 22, 23)
+    L.kf(25, 10, '[23]')
+    L.iface(26, '', '25', nodes([(7, '24', 7, 7, None, None)]))
+    L.iface(27, '4', '6', '')  # no animated cycle: an empty region between two key faces
+    return document([L], 'Valid: inbetween faces with several before and after faces, a moving slit, a '
+                    'Steiner animated cycle, a face without before faces, a face without cycles.')
+
+
+def layers():
+    a = Layer('Back')
+    a.kv(1, 0, 0, 0)
+    a.kv(2, 0, 50, 0)
+    a.koe(3, 0, 1, 2)
+    b = Layer('Front')  # the same ids again: each layer has its own id space
+    b.kv(1, 0, 10, 10)
+    b.kce(2, 0, 30, 30, 10)
+    b.kf(3, 0, '[2+]')
+    c = Layer()
+    return document([a, b, c], 'Valid: several layers, each with its own id space, and an empty layer.')
+
+
+VALID = [
+    ('key-cells.vac', None, ['3.1', '3.6'], 'every key cell type; Steiner, repeated closed and open-chain cycles'),
+    ('inbetween-cells.vac', None, ['3.1', '3.3', '4.2'], 'every inbetween cell type'),
+    ('figure6.vac', figure6, ['3.8', 'AC1-AC19', '11.5'],
+     'animated cycle kinds changing over time: keyframed closed edge, closed edge contracting to a vertex, '
+     'edge cut in two, edge contracting to a vertex, local keyframing'),
+    ('paths-and-cycles.vac', paths_and_cycles, ['3.5', '3.6', '5.3'],
+     'single-vertex and multi-halfedge paths, repeated closed halfedges, non-simple cycles, s0'),
+    ('animated-vertices.vac', animated_vertices, ['3.7', '3.3'], 'animated vertices of 2 and 3 inbetween vertices'),
+    ('faces.vac', face_merge, ['3.3', '3.8', '4.2'],
+     'several before and after faces, slit and Steiner animated cycles, faces without cycles or before faces'),
+    ('layers.vac', layers, ['2.5', '3.2'], 'several layers with their own id spaces'),
+]
+
+
+# --- invalid files: one per code ----------------------------------------------------
+
+def wrap(cells, version='1.0', comment=''):
+    return HEADER + ('<!-- %s -->\n' % comment if comment else '') + \
+        '<vac version="%s">\n  <layer>\n' % version + ''.join('    %s\n' % c for c in cells) + '  </layer>\n</vac>\n'
+
+
+KV = lambda i, t=0, x=0, y=0: '<key-vertex id="%d" time="%s" position="%s %s"/>' % (i, t, x, y)
+CE = lambda i, t=0, r=10: '<key-closed-edge id="%d" time="%s" curve="%s"/>' % (i, t, circle(0, 0, r))
+
+
+def OE(i, a, b, t=0, pa=(0, 0), pb=(10, 0)):
+    return '<key-open-edge id="%d" time="%s" start="%d" end="%d" curve="%s"/>' % (i, t, a, b, seg(pa, pb))
+
+
+def moving_disc(extra_nodes_cells, cycles, before='10', after='11'):
+    """Key faces 10 (t0) and 11 (t10) around closed edges 1 (t0) and 3 (t10), closed edge 2 at t5,
+    inbetween closed edges 4 (1 -> 2) and 5 (2 -> 3), and 6 (1 -> 3), with an inbetween face 20."""
+    return [CE(1, 0), CE(2, 5), CE(3, 10), '<key-face id="10" time="0" cycles="[1+]"/>',
+            '<key-face id="11" time="10" cycles="[3+]"/>',
+            '<inbetween-closed-edge id="4" before="[1+]" after="[2+]"/>',
+            '<inbetween-closed-edge id="5" before="[2+]" after="[3+]"/>',
+            '<inbetween-closed-edge id="6" before="[1+]" after="[3+]"/>'] + extra_nodes_cells + \
+        ['<inbetween-face id="20" before="%s" after="%s" cycles="%s"/>' % (before, after, cycles)]
+
+
+def slit(cycle):
+    """An edge 3 (t0) moving to edge 6 (t10) through inbetween vertices 7, 8 and edge 9; faces 10, 11."""
+    return [KV(1), KV(2, 0, 10, 0), OE(3, 1, 2), KV(4, 10, 0, 10), KV(5, 10, 10, 10),
+            OE(6, 4, 5, 10, (0, 10), (10, 10)),
+            '<inbetween-vertex id="7" before="1" after="4"/>', '<inbetween-vertex id="8" before="2" after="5"/>',
+            '<inbetween-open-edge id="9" before="3+" after="6+" start="7" end="8"/>',
+            '<key-face id="10" time="0" cycles="[3+ 3-]"/>', '<key-face id="11" time="10" cycles="[6+ 6-]"/>',
+            '<inbetween-face id="20" before="10" after="11" cycles="%s"/>' % cycle]
+
+
+def two_times():
+    return [KV(1, 0), KV(2, 10, 0, 10), '<inbetween-vertex id="3" before="1" after="2"/>']
+
+
+INVALID = {
+    # reader
+    'XML_SYNTAX': ('truncated', HEADER + '<vac version="1.0">\n  <layer>\n    <key-vertex id="1" time="0"', [], []),
+    'NOT_VAC': ('svg-root', HEADER + '<svg version="1.1"/>\n', [], []),
+    'BAD_VERSION': ('not-major-minor', HEADER + '<vac version="one"/>\n', [], []),
+    'UNSUPPORTED_VERSION': ('major-2', HEADER + '<vac version="2.0"/>\n', [], []),
+    'NEWER_MINOR_VERSION': ('minor-9', HEADER + '<vac version="1.9"/>\n', [], []),
+    'UNKNOWN_ELEMENT': ('sparkle', wrap(['<sparkle/>']), [], []),
+    'UNKNOWN_ATTRIBUTE': ('glow', wrap(['<key-vertex id="1" time="0" position="0 0" glow="1"/>']), [], [1]),
+    'MISSING_ATTRIBUTE': ('no-position', wrap(['<key-vertex id="1" time="0"/>']), [], [1]),
+    'BAD_NUMBER': ('leading-dot', wrap(['<key-vertex id="1" time=".5" position="0 0"/>']), [], [1]),
+    'NON_FINITE_NUMBER': ('overflow', wrap(['<key-vertex id="1" time="1e999" position="0 0"/>']), [], [1]),
+    'BAD_ID': ('negative-id', wrap(['<key-vertex id="1" time="0" position="0 0"/>',
+                                    '<key-vertex id="-3" time="0" position="0 0"/>']), [], []),
+    'BAD_VALUE': ('winding', wrap([KV(1), '<key-face id="2" time="0" cycles="[1]" winding="sideways"/>']), [], [2]),
+    'ELEMENT_ORDER': ('canvas-in-layer', wrap([KV(1), '<canvas x="0" y="0" width="1" height="1"/>']), [], []),
+    'UNEXPECTED_TEXT': ('text-in-layer', wrap(['hello']), [], []),
+    'BAD_STRING': ('control-character', HEADER + '<vac version="1.0">\n  <layer name="a&#1;b"/>\n</vac>\n', [], []),
+    'COLOR_OUT_OF_RANGE': ('red-300', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(300,0,0,1)"/>']),
+                           [], [1]),
+    # references
+    'DUPLICATE_ID': ('twice', wrap([KV(1), KV(1, 0, 5, 5)]), [], [1]),
+    'UNRESOLVED_REFERENCE': ('missing-end', wrap([KV(1), OE(2, 1, 9)]), [], [2]),
+    'WRONG_CELL_TYPE': ('edge-as-vertex', wrap([KV(1), CE(2), '<inbetween-vertex id="3" before="1" after="2"/>']),
+                       [], [3]),
+    'DUPLICATE_NODE_LABEL': ('label-twice', wrap(moving_disc([], '[1:(6+,1,1,_,_) 1:(6+,1,1,_,_)]')), [], [20]),
+    'UNRESOLVED_NODE_LABEL': ('next-9', wrap(moving_disc([], '[1:(6+,1,9,_,_)]')), [], [20]),
+    # topology
+    'PATH_CLOSED_EDGE': ('closed-in-path', wrap([KV(1), CE(2), KV(3, 10), '<inbetween-vertex id="4" before="1" after="3"/>',
+                                                  '<inbetween-open-edge id="5" before="2+" after="3" start="4" end="4"/>']),
+                         [], [5]),
+    'PATH_NOT_CHAINED': ('gap', wrap([KV(1), KV(2, 0, 10, 0), KV(3, 0, 20, 0), KV(4, 0, 30, 0),
+                                      OE(5, 1, 2), OE(6, 3, 4, 0, (20, 0), (30, 0)), KV(7, 10),
+                                      '<inbetween-vertex id="8" before="1" after="7"/>',
+                                      '<inbetween-vertex id="9" before="4" after="7"/>',
+                                      '<inbetween-open-edge id="10" before="5+ 6+" after="7" start="8" end="9"/>']),
+                         [], [10]),
+    'CYCLE_MIXED_HALFEDGES': ('closed-and-open', wrap([KV(1), OE(2, 1, 1, 0, (0, 0), (0, 0)), CE(3),
+                                                       '<key-face id="4" time="0" cycles="[3+ 2+]"/>']), [], [4]),
+    'CYCLE_NOT_CHAINED': ('open-ends', wrap([KV(1), KV(2, 0, 10, 0), OE(3, 1, 2),
+                                              '<key-face id="4" time="0" cycles="[3+]"/>']), [], [4]),
+    'EMPTY_ANIMATED_VERTEX': ('empty-start', wrap(two_times() + [
+        '<inbetween-open-edge id="4" before="1" after="2" start="" end="3"/>']), [], [4]),
+    'ANIMATED_VERTEX_NOT_CHAINED': ('broken-chain', wrap([KV(1), KV(2, 5), KV(3, 5, 5, 5), KV(4, 10),
+                                                          '<inbetween-vertex id="5" before="1" after="2"/>',
+                                                          '<inbetween-vertex id="6" before="3" after="4"/>',
+                                                          '<inbetween-vertex id="7" before="1" after="4"/>',
+                                                          '<inbetween-open-edge id="8" before="1" after="4" start="5 6" end="7"/>']),
+                                    [], [8]),
+    'ANIMATED_VERTEX_MISMATCH': ('wrong-start', wrap([KV(1), KV(2, 0, 5, 0), KV(3, 10),
+                                                      '<inbetween-vertex id="4" before="2" after="3"/>',
+                                                      '<inbetween-vertex id="5" before="1" after="3"/>',
+                                                      '<inbetween-open-edge id="6" before="1" after="3" start="4" end="5"/>']),
+                                 [], [6]),
+    # time
+    'EDGE_VERTEX_TIME': ('end-later', wrap([KV(1), KV(2, 1, 10, 0), OE(3, 1, 2)]), [], [3]),
+    'FACE_CYCLE_TIME': ('face-later', wrap([CE(1), '<key-face id="2" time="1" cycles="[1+]"/>']), [], [2]),
+    'TIME_ORDER': ('backward', wrap([KV(1, 10), KV(2, 0), '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3]),
+    'FACE_TIME_MISMATCH': ('before-faces-differ', wrap([CE(1, 0), CE(2, 1), CE(3, 10),
+                                                        '<key-face id="4" time="0" cycles="[1+]"/>',
+                                                        '<key-face id="5" time="1" cycles="[2+]"/>',
+                                                        '<key-face id="6" time="10" cycles="[3+]"/>',
+                                                        '<inbetween-face id="7" before="4 5" after="6"/>']), [], [7]),
+    'FACE_NO_TIME': ('no-before', wrap([CE(1, 10), '<key-face id="2" time="10" cycles="[1+]"/>',
+                                        '<inbetween-face id="3" after="2"/>']), [], [3]),
+    # animated cycles
+    'EMPTY_ANIMATED_CYCLE': ('no-node', wrap(moving_disc([], '[]')), [], [20]),
+    'NULL_SPATIAL_LINK': ('next-null', wrap(moving_disc([], '[1:(6+,1,_,_,_)]')), [], [20]),
+    'NODE_ORIENTATION': ('edge-without-sign', wrap(moving_disc([], '[1:(6,1,1,_,_)]')), [], [20]),
+    'NODE_OUTSIDE_FACE': ('key-node-at-end', wrap(moving_disc([], '[1:(6+,1,1,_,2) 2:(3+,2,2,1,_)]')), [], [20]),
+    'BAD_TEMPORAL_LINK': ('inbetween-to-inbetween', wrap(moving_disc([], '[1:(4+,1,1,_,2) 2:(5+,2,2,1,_)]')), [], [20]),
+    'MISSING_TEMPORAL_LINK': ('after-null-too-early',
+                              wrap(moving_disc([], '[3:(5+,3,3,2,_) 2:(2+,2,2,1,3) 1:(4+,1,1,_,_)]')), [], [20]),
+    'TEMPORAL_LINK_BOUNDARY': ('other-closed-edge', wrap(moving_disc([CE(7, 5, 20)],
+                                                                     '[1:(4+,1,1,_,2) 2:(7+,2,2,1,3) 3:(5+,3,3,2,_)]')),
+                               [], [20]),
+    'SPATIAL_LINK_AT_TIME': ('next-is-later', wrap(moving_disc([], '[1:(4+,1,2,_,2) 2:(2+,2,2,1,3) 3:(5+,3,3,2,_)]')),
+                             [], [20]),
+    'CYCLE_ORBIT': ('two-orbits', wrap(moving_disc([], '[1:(6+,1,1,_,_) 2:(6+,2,2,_,_)]')), [], [20]),
+    'PREVIOUS_NOT_INVERSE': ('previous-self', wrap(moving_disc([], '[1:(6+,1,2,_,_) 2:(6+,2,1,_,_)]')), [], [20]),
+    'BAD_CYCLE_KIND': ('closed-edge-and-vertex', wrap(moving_disc(
+        [KV(30, 0), KV(31, 10), '<inbetween-vertex id="32" before="30" after="31"/>'],
+        '[1:(6+,2,2,_,_) 2:(32,1,1,_,_)]')), [], [20]),
+    'SPATIAL_DISCONTINUITY': ('vertices-swapped', wrap(slit('[1:(8,4,2,_,_) 2:(9+,1,3,_,_) 3:(7,2,4,_,_) '
+                                                            '4:(9-,3,1,_,_)]')), [], [20]),
+    # geometry
+    'NEGATIVE_WIDTH': ('width-minus-one', wrap([KV(1), KV(2, 0, 10, 0),
+                                                '<key-open-edge id="3" time="0" start="1" end="2" curve="0,0,1 5,0,-1 10,0,1"/>']),
+                       [], [3]),
+    'EDGE_END_OFF_VERTEX': ('first-sample-off', wrap([KV(1), KV(2, 0, 10, 0),
+                                                      '<key-open-edge id="3" time="0" start="1" end="2" curve="0,5,1 10,0,1"/>']),
+                            [], [3]),
+    'CURVE_NOT_CLOSED': ('open-circle', wrap(['<key-closed-edge id="1" time="0" curve="0,0,1 10,0,1 10,10,1"/>']), [], [1]),
+    'S0_OUT_OF_RANGE': ('s0-one', wrap([CE(1), '<key-face id="2" time="0" cycles="[1+]@1"/>']), [], [2]),
+    # limits (cheap with the default limits)
+    'LIMIT_DEPTH': ('deep', HEADER + '<vac version="1.0">\n  <layer>' + '<x>' * 70 + '</x>' * 70 + '</layer>\n</vac>\n',
+                    ['UNKNOWN_ELEMENT'], []),
+    'LIMIT_LAYERS': ('10001-layers', HEADER + '<vac version="1.0">\n' + '<layer/>\n' * 10001 + '</vac>\n', [], []),
+}
+
+# Codes no file can trigger with the default limits, or that the XML encoding cannot express.
+UNIT_TEST_ONLY = {
+    'IO_ERROR': 'the input cannot be read; tests/cli_tests.cmake cli.validate_missing_file and tests/validate_rules_test.cpp',
+    'BAD_DEPTH_ORDER': 'XML depth order is element order; tests/validate_structure_test.cpp builds documents in code',
+    'EMPTY_CURVE': 'the XML syntax requires at least one sample (BAD_VALUE); tests/validate_geometry_test.cpp',
+    'LIMIT_BYTES': 'default limit 4 GiB; tests/limits_test.cpp',
+    'LIMIT_CELLS': 'default limit 50 M cells; tests/limits_test.cpp',
+    'LIMIT_SAMPLES': 'default limit 10 M samples; tests/limits_test.cpp',
+    'LIMIT_CYCLE_LENGTH': 'default limit 10 M items; tests/limits_test.cpp',
+    'LIMIT_NODES': 'default limit 10 M nodes; tests/limits_test.cpp',
+    'LIMIT_STRING': 'default limit 16 MiB; tests/limits_test.cpp',
+}
+
+
+def main():
+    manifest = {'description': 'libvac conformance suite: each file, the clauses it covers and the expected '
+                               'result. "codes" is the exact set of codes a conforming validator reports '
+                               '(any severity); "cells" the exact set of blamed cell ids (first cell of each issue).',
+                'files': [], 'unitTestOnly': UNIT_TEST_ONLY}
+    for name, make, clauses, covers in VALID:
+        if make:
+            with open(os.path.join(HERE, 'valid', name), 'w') as f:
+                f.write(make())
+        manifest['files'].append({'file': 'valid/' + name, 'covers': covers, 'clauses': clauses,
+                                  'valid': True, 'codes': [], 'cells': []})
+    for code, (stem, text, also, cells) in sorted(INVALID.items()):
+        d = os.path.join(HERE, 'invalid', code)
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, stem + '.vac'), 'w') as f:
+            f.write(text)
+        manifest['files'].append({'file': 'invalid/%s/%s.vac' % (code, stem), 'covers': code, 'clauses': [],
+                                  'valid': code in ('NEWER_MINOR_VERSION', 'UNKNOWN_ELEMENT', 'UNKNOWN_ATTRIBUTE'),
+                                  'codes': sorted(set([code] + also)), 'cells': sorted(cells)})
+    with open(os.path.join(HERE, 'manifest.json'), 'w') as f:
+        json.dump(manifest, f, indent=1)
+        f.write('\n')
+
+
+if __name__ == '__main__':
+    main()
