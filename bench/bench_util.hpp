@@ -183,7 +183,7 @@ inline const Corpus& corpus(const CorpusSpec& spec) {
 // Reporting: medians per benchmark name ("stage/preset/NMB"), then a table of ratios.
 
 struct Sample {
-    std::vector<double> seconds;  ///< real time per iteration, one per repetition
+    std::vector<double> seconds;  ///< time per iteration, one per repetition
     double bytes = 0, cells = 0;
     std::map<std::string, double> extra;  ///< other counters, last value
 };
@@ -201,7 +201,10 @@ public:
         for (const Run& r : runs) {
             if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
             Sample& s = samples_[r.run_name.function_name];
-            s.seconds.push_back(r.real_accumulated_time / static_cast<double>(r.iterations));
+            // CPU time by default: on a shared machine the wall clock also counts the time
+            // other processes hold the CPU (page faults are CPU time of this process).
+            double t = std::getenv("VAC_BENCH_REAL_TIME") ? r.real_accumulated_time : r.cpu_accumulated_time;
+            s.seconds.push_back(t / static_cast<double>(r.iterations));
             for (const auto& [k, c] : r.counters) {
                 if (k == "bytes") s.bytes = c.value;
                 else if (k == "cells") s.cells = c.value;

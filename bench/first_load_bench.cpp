@@ -6,7 +6,8 @@
 //   parse_convert  the file read, pugixml in place, std::from_chars of every number into a
 //                  fresh vector (the reference reader, cold)
 //   xml_read       vac::readXmlFile (file read, parse, document model)
-//   validate       vac::validate of a document read beforehand (the read is not timed)
+//   validate       vac::validate of a document read beforehand (the read is not timed; only
+//                  with VAC_BENCH_FIRST_VALIDATE=1)
 // It prints MB/s, cells/s, the ratio of xml_read to parse_convert under the same malloc, the
 // THP/4K speed-up, and the peak RSS and document heap per XML byte and per cell.
 //
@@ -145,7 +146,9 @@ int main(int argc, char** argv) {
     ssize_t len = readlink(self.c_str(), exe, sizeof exe - 1);
     if (len <= 0) return 1;
     exe[len] = 0;
-    const char* stages[] = {"mem_read", "parse_convert", "xml_read", "validate"};
+    // validate runs in fresh processes too when asked (slow on big files: the evaluated geometry)
+    std::vector<const char*> stages = {"mem_read", "parse_convert", "xml_read"};
+    if (std::getenv("VAC_BENCH_FIRST_VALIDATE")) stages.push_back("validate");
     std::printf("first load, fresh process per run; medians of %d runs; MB = 10^6 bytes of XML\n", repeat);
     std::printf("%-14s %-12s %9s %9s %8s %10s %10s %10s %12s %12s\n", "stage", "corpus", "4K MB/s", "THP MB/s",
                 "THP/4K", "Mcells/s", "ratio 4K", "ratio THP", "peakRSS/B", "doc B/cell");

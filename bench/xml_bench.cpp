@@ -12,12 +12,14 @@
 //   to_chars_write  the same numbers formatted with std::to_chars (the reference writer)
 //   xml_write       vac::writeXml into a reused string
 //   validate        vac::validate (all rules, geometry on)
+//   validate_rules  the rule families without the evaluation-based geometry (spec 6.14)
 // After the runs: a table of MB/s, cells/s and ratios to the limits, the targets, the heap a
 // loaded document holds per cell and per XML byte, and the per-cell scaling over sizes.
 #include <cmath>
 #include <cstring>
 
 #include "bench_util.hpp"
+#include "validate/context.hpp"
 #include "vac/validate.hpp"
 
 using namespace vacbench;
@@ -134,6 +136,26 @@ void validateDoc(benchmark::State& state, CorpusSpec spec) {
     setCounters(state, c, static_cast<double>(c.bytes.size()));
 }
 
+// The rule families without the evaluation-based geometry (spec 6.14), which dominates.
+void validateRules(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    vac::ValidateOptions options;
+    std::uint64_t errors = 0;
+    for (auto _ : state) {
+        vac::Diagnostics diags;
+        for (std::size_t i = 0; i < c.doc.layers.size(); ++i) {
+            vac::detail::LayerContext ctx(c.doc, static_cast<int>(i), options, diags, nullptr);
+            vac::detail::checkStructure(ctx);
+            vac::detail::checkCells(ctx);
+            vac::detail::checkAnimatedCycles(ctx);
+            vac::detail::checkGeometry(ctx);
+        }
+        errors = diags.count(vac::Severity::Error);
+    }
+    if (errors) state.SkipWithError("the corpus has validation errors");
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+}
+
 struct Stage {
     const char* name;
     void (*fn)(benchmark::State&, CorpusSpec);
@@ -141,7 +163,7 @@ struct Stage {
 const Stage kStages[] = {
     {"mem_read", memRead},           {"pugixml_parse", pugixmlParse}, {"parse_convert", parseConvert},
     {"xml_read", xmlRead},           {"to_chars_write", toCharsWrite}, {"xml_write", xmlWrite},
-    {"validate", validateDoc},
+    {"validate", validateDoc},       {"validate_rules", validateRules},
 };
 
 const Sample* find(const std::map<std::string, Sample>& s, const std::string& stage, const CorpusSpec& spec) {
@@ -151,7 +173,8 @@ const Sample* find(const std::map<std::string, Sample>& s, const std::string& st
 
 void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& specs) {
     const auto& s = rep.samples();
-    std::printf("\n== Summary (medians over repetitions; MB = 10^6 bytes of XML input) ==\n");
+    std::printf("\n== Summary (medians over repetitions of %s time; MB = 10^6 bytes of XML input) ==\n",
+                std::getenv("VAC_BENCH_REAL_TIME") ? "wall" : "CPU");
     std::printf("%-15s %-12s %9s %10s %9s  %-16s %7s\n", "stage", "corpus", "MB/s", "Mcells/s", "ns/cell",
                 "limit", "ratio");
     struct Limit {
@@ -161,7 +184,7 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
     const Limit limits[] = {{"mem_read", nullptr},          {"pugixml_parse", "mem_read"},
                             {"parse_convert", "mem_read"},  {"xml_read", "parse_convert"},
                             {"to_chars_write", "mem_read"}, {"xml_write", "to_chars_write"},
-                            {"validate", nullptr}};
+                            {"validate", nullptr},          {"validate_rules", nullptr}};
     std::map<std::string, std::vector<double>> perCell;  // stage -> ns/cell over the huge sizes
     for (const CorpusSpec& spec : specs) {
         for (const Limit& l : limits) {
@@ -174,7 +197,7 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
             if (y) {
                 std::printf("%-15s %-12s %9.1f %10.2f %9.1f  %-16s %7.2f\n", l.stage, spec.name().c_str(), mbs, mcs, ns,
                             l.limit, median(y->seconds) / t);
-            } else if (std::strcmp(l.stage, "validate") == 0) {
+            } else if (std::strncmp(l.stage, "validate", 8) == 0) {
                 std::printf("%-15s %-12s %9.1f %10.2f %9.1f  %-16s %7.2f\n", l.stage, spec.name().c_str(), mbs, mcs, ns,
                             "5 Mcells/s", mcs / 5.0);
             } else {
@@ -190,7 +213,7 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
         }
     }
     std::printf("\n== Scaling: ns per cell over the huge sizes (max/min; flat = within noise, ~1.2) ==\n");
-    for (const char* st : {"xml_read", "validate", "xml_write", "parse_convert"}) {
+    for (const char* st : {"xml_read", "validate", "validate_rules", "xml_write", "parse_convert"}) {
         auto it = perCell.find(st);
         if (it == perCell.end() || it->second.empty()) continue;
         auto [lo, hi] = std::minmax_element(it->second.begin(), it->second.end());
@@ -210,7 +233,8 @@ int main(int argc, char** argv) {
     for (const CorpusSpec& spec : specs)
         for (const Stage& st : kStages) {
             auto* b = benchmark::RegisterBenchmark((std::string(st.name) + "/" + spec.name()).c_str(), st.fn, spec);
-            b->Unit(benchmark::kMillisecond)->UseRealTime();
+            b->Unit(benchmark::kMillisecond);
+            if (std::getenv("VAC_BENCH_REAL_TIME")) b->UseRealTime();
             if (spec.mb >= 50) b->Iterations(spec.mb >= 150 ? 1 : 2);
         }
     benchmark::Initialize(&argc, argv);

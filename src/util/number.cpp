@@ -48,6 +48,16 @@ static NumberStatus scanSlow(const char*& p, const char* q, const char* end, con
     return NumberStatus::Ok;
 }
 
+// Appends the decimal digits at q to mantissa (wrapping past 19 digits); returns the end.
+static inline const char* accumulateDigits(const char* q, const char* end, std::uint64_t& mantissa) {
+    for (; q < end; ++q) {
+        unsigned d = static_cast<unsigned>(static_cast<unsigned char>(*q)) - '0';
+        if (d > 9) break;
+        mantissa = mantissa * 10 + d;
+    }
+    return q;
+}
+
 NumberStatus scanNumber(const char*& p, const char* end, double& value) {
     const char* q = p;
     bool negative = false;
@@ -59,22 +69,14 @@ NumberStatus scanNumber(const char*& p, const char* end, double& value) {
     // there are more than 19 digits; the fast path below is then not taken).
     std::uint64_t mantissa = 0;
     const char* intStart = q;
-    for (; q < end; ++q) {
-        unsigned d = static_cast<unsigned>(static_cast<unsigned char>(*q)) - '0';
-        if (d > 9) break;
-        mantissa = mantissa * 10 + d;
-    }
+    q = accumulateDigits(q, end, mantissa);
     if (q == intStart) return NumberStatus::Bad;
     const char* intEnd = q;
     int fraction = 0;
     if (q < end && *q == '.') {
         ++q;
         const char* f = q;
-        for (; q < end; ++q) {
-            unsigned d = static_cast<unsigned>(static_cast<unsigned char>(*q)) - '0';
-            if (d > 9) break;
-            mantissa = mantissa * 10 + d;
-        }
+        q = accumulateDigits(q, end, mantissa);
         if (q == f) return NumberStatus::Bad;
         fraction = static_cast<int>(q - f);
     }
