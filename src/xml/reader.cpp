@@ -251,6 +251,7 @@ private:
     void readCanvas(pugi::xml_node n);
     void readLayer(pugi::xml_node n);
     void readBackground(pugi::xml_node n, Layer& layer);
+    void reserveCells(pugi::xml_node n, Layer& layer);
     void readCell(pugi::xml_node n, Layer& layer, CellType type);
 };
 
@@ -492,6 +493,7 @@ void Reader::readLayer(pugi::xml_node n) {
             unknownAttribute(n, a, layer.extras);
         }
     }
+    reserveCells(n, layer);
     bool cellsStarted = false;
     std::uint64_t cells = 0;
     for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
@@ -525,6 +527,43 @@ void Reader::readLayer(pugi::xml_node n) {
         path_ = saved;
     }
     layer_ = -1;
+}
+
+// Sizes the layer's arrays (and its source map) once, from a count of the cell elements:
+// growing them by doubling copies them and touches fresh memory several times over, which
+// costs more than the count on large files (fresh pages are slow, perf-limits.md).
+CellKind kindOf(CellType t) {
+    switch (t) {
+        case CellType::KeyVertex: return CellKind::KeyVertex;
+        case CellType::KeyOpenEdge:
+        case CellType::KeyClosedEdge: return CellKind::KeyEdge;
+        case CellType::KeyFace: return CellKind::KeyFace;
+        case CellType::InbetweenVertex: return CellKind::InbetweenVertex;
+        case CellType::InbetweenOpenEdge:
+        case CellType::InbetweenClosedEdge: return CellKind::InbetweenEdge;
+        case CellType::InbetweenFace: return CellKind::InbetweenFace;
+    }
+    return CellKind::KeyVertex;
+}
+
+void Reader::reserveCells(pugi::xml_node n, Layer& layer) {
+    std::size_t counts[7] = {};
+    std::size_t total = 0;
+    for (pugi::xml_node c = n.first_child(); c && total < opt_.limits.maxCells; c = c.next_sibling()) {
+        CellType type;
+        if (c.type() != pugi::node_element || !cellTypeFromName(c.name(), type)) continue;
+        ++counts[static_cast<int>(kindOf(type))];
+        ++total;
+    }
+    layer.keyVertices.reserve(counts[static_cast<int>(CellKind::KeyVertex)]);
+    layer.keyEdges.reserve(counts[static_cast<int>(CellKind::KeyEdge)]);
+    layer.keyFaces.reserve(counts[static_cast<int>(CellKind::KeyFace)]);
+    layer.inbetweenVertices.reserve(counts[static_cast<int>(CellKind::InbetweenVertex)]);
+    layer.inbetweenEdges.reserve(counts[static_cast<int>(CellKind::InbetweenEdge)]);
+    layer.inbetweenFaces.reserve(counts[static_cast<int>(CellKind::InbetweenFace)]);
+    layer.order.reserve(total);
+    auto& offsets = res_.sourceMap.layers.back().cells;
+    for (int k = 0; k < 7; ++k) offsets[k].reserve(counts[k]);
 }
 
 void Reader::readBackground(pugi::xml_node n, Layer& layer) {
