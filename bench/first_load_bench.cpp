@@ -18,6 +18,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstring>
 
 #include "bench_util.hpp"
@@ -29,7 +30,19 @@ using namespace vacbench;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// Process CPU time (user + system, page faults included): on a shared machine the wall
+// clock also counts other processes. VAC_BENCH_REAL_TIME=1 uses the wall clock.
+struct Clock {
+    using time_point = double;
+    static double now() {
+        if (std::getenv("VAC_BENCH_REAL_TIME"))
+            return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+        timespec ts;
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    }
+};
+double since(double t0) { return Clock::now() - t0; }
 
 std::vector<char> readFresh(const std::string& path) {
     std::vector<char> buf;
@@ -55,7 +68,7 @@ int child(const std::string& stage, const std::string& path) {
         auto t0 = Clock::now();
         vac::Diagnostics diags;
         vac::ValidateSummary s = vac::validate(r.document, vac::ValidateOptions{}, diags, &r.sourceMap);
-        seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        seconds = since(t0);
         cells = r.document.cellCount();
         if (s.errors) return 3;
     } else {
@@ -70,17 +83,17 @@ int child(const std::string& stage, const std::string& path) {
                 sum += w;
             }
             benchmark::DoNotOptimize(sum);
-            seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+            seconds = since(t0);
         } else if (stage == "parse_convert") {
             std::vector<char> buf = readFresh(path);
             pugi::xml_document dom;
             std::vector<double> numbers;
             cells = parseAndConvert(buf.data(), buf.size(), dom, numbers);
-            seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+            seconds = since(t0);
         } else if (stage == "xml_read") {
             vac::Diagnostics diags;
             vac::ReadResult r = vac::readXmlFile(path, vac::ReadOptions{}, diags);
-            seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+            seconds = since(t0);
             if (!r.ok()) return 3;
             cells = r.document.cellCount();
             r.sourceMap = vac::SourceMap{};
@@ -149,7 +162,8 @@ int main(int argc, char** argv) {
     // validate runs in fresh processes too when asked (slow on big files: the evaluated geometry)
     std::vector<const char*> stages = {"mem_read", "parse_convert", "xml_read"};
     if (std::getenv("VAC_BENCH_FIRST_VALIDATE")) stages.push_back("validate");
-    std::printf("first load, fresh process per run; medians of %d runs; MB = 10^6 bytes of XML\n", repeat);
+    std::printf("first load, fresh process per run; medians of %d runs of %s time; MB = 10^6 bytes of XML\n", repeat,
+                std::getenv("VAC_BENCH_REAL_TIME") ? "wall" : "CPU");
     std::printf("%-14s %-12s %9s %9s %8s %10s %10s %10s %12s %12s\n", "stage", "corpus", "4K MB/s", "THP MB/s",
                 "THP/4K", "Mcells/s", "ratio 4K", "ratio THP", "peakRSS/B", "doc B/cell");
     for (const CorpusSpec& spec : corpusSpecs()) {
