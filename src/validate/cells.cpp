@@ -44,7 +44,9 @@ void keyFaces(LayerContext& ctx) {
     for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
         CellRef c{CellKind::KeyFace, i};
         const KeyFace& f = l.keyFaces[i];
-        for (std::size_t k = 0; k < f.cycles.size() && !ctx.broken(c); ++k) {
+        if (ctx.broken(c)) continue;
+        // Every cycle is checked, so that repeated problems fold into one counted diagnostic.
+        for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             const Cycle& cy = f.cycles[k];
             std::string what = "cycle " + std::to_string(k);
             auto info = checkChain(ctx, c, cy.halfedges, cy.vertex, true, what.c_str());
