@@ -28,7 +28,7 @@ const char* kUsage =
     "  --warning CODE[,..]  report these codes as warnings\n"
     "  --info CODE[,..]     report these codes as info\n"
     "  --no-geometry        skip the geometric invariants\n"
-    "  --tolerance T        relative geometric tolerance (default 1e-3, spec 5.4)\n"
+    "  --tolerance T        relative geometric tolerance (default 1e-3, spec 5.3)\n"
     "  --quiet              print only the summary lines\n"
     "  --list-codes         print the catalogue of issue codes and exit\n"
     "  --version            print the library and format versions and exit\n"

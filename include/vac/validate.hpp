@@ -11,7 +11,7 @@ namespace vac {
 struct ValidateOptions {
     /// Check the geometric invariants (ends of open key edges on their vertices, closed
     /// curves closed, ...). Two points agree when their distance is at most
-    /// tolerance * max(1, |x|, |y|) of the reference point (spec 5.4, spec/invariants.md):
+    /// tolerance * max(1, |x|, |y|) of the reference point (spec 5.3, spec/invariants.md 11.6):
     /// the default accepts the rounding of files that store positions with 6 digits.
     bool geometry = true;
     double tolerance = 1e-3;

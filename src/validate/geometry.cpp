@@ -1,6 +1,6 @@
-// Static geometry (spec 5.1, 5.4, 3.6): every curve has samples with non-negative widths,
+// Static geometry (spec 5.1-5.3, 3.6): every curve has samples with non-negative widths,
 // open key edges start and end on their vertices and closed key edges end where they start
-// (within the tolerance of spec 5.4), and every cycle's starting point s0 is in [0, 1).
+// (within the tolerance of spec 5.3), and every cycle's starting point s0 is in [0, 1).
 // Non-finite numbers are reported by the structural rules, which mark the cell broken.
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,7 @@ std::string num(double v) {
 }
 
 // Two points agree when their distance is at most tolerance * max(1, |x|, |y|) of the
-// reference point (spec 5.4): relative for large coordinates, absolute near the origin.
+// reference point (spec 5.3, invariants.md 11.6): relative for large coordinates, absolute near the origin.
 bool near(double x, double y, double rx, double ry, double tolerance) {
     double scale = std::max({1.0, std::fabs(rx), std::fabs(ry)});
     return std::hypot(x - rx, y - ry) <= tolerance * scale;
