@@ -54,5 +54,6 @@ void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order
 void checkCells(LayerContext& ctx);      // paths, cycles, animated vertices, times (cells.cpp)
 void checkAnimatedCycles(LayerContext& ctx);  // inbetween faces, per-time orbits (animated_cycle.cpp)
 void checkGeometry(LayerContext& ctx);   // static geometry: widths, ends, closure, s0 (geometry.cpp)
+void checkEvaluatedGeometry(LayerContext& ctx);  // evaluation-based geometry (spec 6.14)
 
 }  // namespace vac::detail

@@ -49,6 +49,7 @@ ValidateSummary validate(const Document& doc, const ValidateOptions& options, Di
         detail::checkCells(ctx);
         detail::checkAnimatedCycles(ctx);
         if (options.geometry) detail::checkGeometry(ctx);
+        detail::checkEvaluatedGeometry(ctx);
     }
     ValidateSummary s;
     s.errors = diags.count(Severity::Error) + diags.count(Severity::Fatal) - errors0;
