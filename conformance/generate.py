@@ -462,6 +462,13 @@ UNIT_TEST_ONLY = {
     'IO_ERROR': 'the input cannot be read; tests/cli_tests.cmake cli.validate_missing_file and tests/validate_rules_test.cpp',
     'BAD_DEPTH_ORDER': 'XML depth order is element order; tests/validate_structure_test.cpp builds documents in code',
     'EMPTY_CURVE': 'the XML syntax requires at least one sample (BAD_VALUE); tests/validate_geometry_test.cpp',
+    'INBETWEEN_BOUNDARY_DEVIATION': 'evaluated geometry (6.14): every cause found so far is caught first by a '
+                                    'static code (ANIMATED_VERTEX_MISMATCH, EDGE_END_OFF_VERTEX), which suppresses it '
+                                    '(cascade, 11.1); tests/eval_test.cpp runs the check alone',
+    'FACE_CYCLE_GAP': 'evaluated geometry (6.14): caught first by SPATIAL_DISCONTINUITY or the 6xx end rules; '
+                      'tests/eval_test.cpp runs the check alone',
+    'FACE_CYCLE_UNDEFINED': 'evaluated geometry (6.10): the static and per-time rules of 11.6 catch every cause '
+                            'first (FACE_TIME_MISMATCH, CYCLE_ORBIT); tests/eval_test.cpp runs the check alone',
     'LIMIT_BYTES': 'default limit 4 GiB; tests/limits_test.cpp',
     'LIMIT_CELLS': 'default limit 50 M cells; tests/limits_test.cpp',
     'LIMIT_SAMPLES': 'default limit 10 M samples; tests/limits_test.cpp',
@@ -471,11 +478,119 @@ UNIT_TEST_ONLY = {
 }
 
 
+# --- VPaint .vec files for the 8xx codes (appendix A) and a binary file for UNKNOWN_FIELD ---
+
+def vec(cells, v='1.7', playback=True, layers=1, objects=1):
+    s=HEADER+'<vec version="%s">\n'%v
+    if playback: s+='  <playback framerange="0 10" fps="24" subframeinbetweening="off" playmode="normal"/>\n'
+    s+='  <canvas position="0 0" size="100 100"/>\n'
+    for _ in range(layers):
+        s+='  <layer>\n    <background color="rgba(255,255,255,1)"/>\n'
+        for _ in range(objects):
+            s+='    <objects>\n'+''.join('      %s\n'%c for c in cells)+'    </objects>\n'
+        s+='  </layer>\n'
+    return s+'</vec>\n'
+V1='<vertex id="1" position="0 0"/>'
+V2='<vertex id="2" position="10 0"/>'
+E=lambda curve: '<edge id="3" startvertex="1" endvertex="2" curve="%s"/>'%curve
+GOOD='xywdense(5 0,0,1 5,0,1 10,0,1)'
+MOVE=['<vertex id="1" position="0 0"/>','<vertex id="2" frame="10" position="10 0"/>',
+      '<face id="10" cycles="[1]"/>','<face id="11" frame="10" cycles="[2]"/>','<inbetweenvertex id="3" beforevertex="1" aftervertex="2"/>']
+VEC_INVALID = {
+'VEC_NEWER_VERSION':('version-1.9',vec([V1],'1.9')),
+'VEC_BAD_VERSION':('version-word',vec([V1],'abc')),
+'VEC_NOT_INTEGER':('frame-1.5',vec(['<vertex id="1" frame="1.5" position="0 0"/>'])),
+'VEC_FRAGILE_SYNTAX':('two-spaces',vec(['<vertex id="1" position="0  0"/>'])),
+'VEC_IGNORED_TEXT':('left-over-number',vec([V1,V2,E('xywdense(5 0,0,1 5,0,1 10,0,1 7)')])),
+'VEC_EMPTY_LIST':('empty-cycle',vec([V1,'<face id="2" cycles="[]"/>'])),
+'VEC_EMPTY_ANIMATED_CYCLE':('no-node',vec(MOVE+['<inbetweenface id="4" cycles="[]" beforefaces="10" afterfaces="11"/>'])),
+'VEC_NODE_SIGN':('signed-vertex',vec(MOVE+['<inbetweenface id="4" cycles="[1:(3+,1,1,_,_)]" beforefaces="10" afterfaces="11"/>'])),
+'VEC_CURVE_WARPED':('off-vertex',vec([V1,V2,E('xywdense(5 1,1,1 5,0,1 10,0,1)')])),
+'VEC_CURVE_NOT_CLOSED':('no-repeat',vec(['<edge id="1" curve="xywdense(5 0,0,1 4,0,1 4,4,1 0,4,1)"/>'])),
+'VEC_SAMPLING_STEP':('step-7',vec([V1,V2,E('xywdense(7 0,0,1 5,0,1 10,0,1)')])),
+'VEC_EMPTY_CURVE':('no-sample',vec([V1,V2,E('xywdense(5)')])),
+'VEC_VERSION_LIMIT':('two-layers-in-1.6',vec([V1],'1.6',layers=2)),
+'VEC_REPEATED_ELEMENT':('two-objects',vec([V1],objects=2)),
+'VEC_MISSING_ELEMENT':('no-playback',vec([V1],playback=False)),
+}
+
+
+def varint(n):
+    out = bytearray()
+    while True:
+        b, n = n & 0x7F, n >> 7
+        out.append(b | 0x80 if n else b)
+        if not n:
+            return bytes(out)
+
+
+def unknown_field_vacb():
+    """A binary container (spec 10.2) whose payload is one field number 999 unknown to 1.0."""
+    import struct
+    import zlib
+    payload = varint(999 << 3) + varint(1)
+    return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
+                                                 len(payload), len(payload)) + payload
+
+
+def severities():
+    import re
+    out = {}
+    with open(os.path.join(HERE, '..', 'include', 'vac', 'codes.def')) as f:
+        for line in f:
+            m = re.match(r'VAC_CODE\(\w+, "(\w+)", (\w+),', line)
+            if m:
+                out[m.group(1)] = m.group(2)
+    return out
+
+
+# What the importer reports besides the code a vpaint/invalid file states (its own follow-on).
+IMPORTER_ALSO = {'curve-type.vec': ['VEC_EMPTY_CURVE'], 'missing-curve.vec': ['VEC_EMPTY_CURVE']}
+
+
+def foreign_entries(sev):
+    """Files other parts of the suite keep in their own folders (binary/, vpaint/, and the
+    evaluation files in valid/), with the code each one is for. Blamed cells are not checked
+    for them ("cells": null) and they have no golden report."""
+    import re
+    entries = []
+    bman = os.path.join(HERE, 'binary', 'manifest.json')
+    if os.path.exists(bman):
+        with open(bman) as f:
+            for e in json.load(f)['files']:
+                entries.append({'file': 'binary/' + e['file'], 'covers': e['code'], 'clauses': ['10'],
+                                'codes': [e['code']]})
+    for kind in ('valid', 'invalid'):
+        d = os.path.join(HERE, 'vpaint', kind)
+        if not os.path.isdir(d):
+            continue
+        for name in sorted(os.listdir(d)):
+            if not name.endswith('.vec'):
+                continue
+            with open(os.path.join(d, name)) as f:
+                expect = re.findall(r'<!-- expect ([A-Z_0-9]+)', f.read())
+            # VEC_IMPORTED is reported once the file is read, i.e. unless reading stops (fatal).
+            read = not any(sev.get(c) == 'Fatal' for c in expect)
+            codes = set(expect + (['VEC_IMPORTED'] if read else []) + IMPORTER_ALSO.get(name, []))
+            entries.append({'file': 'vpaint/%s/%s' % (kind, name), 'covers': expect[0] if expect else 'A.2',
+                            'clauses': ['A.2'], 'codes': sorted(codes)})
+    mine = {name for name, _, _, _ in VALID}
+    for name in sorted(os.listdir(os.path.join(HERE, 'valid'))):
+        if name.endswith('.vac') and name not in mine:
+            entries.append({'file': 'valid/' + name, 'covers': 'evaluation', 'clauses': ['6'], 'codes': []})
+    for e in entries:
+        e['valid'] = not any(sev.get(c) in ('Error', 'Fatal') for c in e['codes'])
+        e['cells'] = None
+        e['golden'] = False
+    return entries
+
+
 def main():
     manifest = {'description': 'libvac conformance suite: each file, the clauses it covers and the expected '
                                'result. "codes" is the exact set of codes a conforming validator reports '
                                '(any severity); "cells" the exact set of blamed cell ids (first cell of each issue).',
                 'files': [], 'unitTestOnly': UNIT_TEST_ONLY}
+    sev = severities()
     for name, make, clauses, covers in VALID:
         if make:
             with open(os.path.join(HERE, 'valid', name), 'w') as f:
@@ -488,8 +603,23 @@ def main():
         with open(os.path.join(d, stem + '.vac'), 'w') as f:
             f.write(text)
         manifest['files'].append({'file': 'invalid/%s/%s.vac' % (code, stem), 'covers': code, 'clauses': [],
-                                  'valid': code in ('NEWER_MINOR_VERSION', 'UNKNOWN_ELEMENT', 'UNKNOWN_ATTRIBUTE'),
+                                  'valid': all(sev[c] not in ('Error', 'Fatal') for c in [code] + also),
                                   'codes': sorted(set([code] + also)), 'cells': sorted(cells)})
+    for code, (stem, text) in sorted(VEC_INVALID.items()):
+        d = os.path.join(HERE, 'invalid', code)
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, stem + '.vec'), 'w') as f:
+            f.write(text)
+        manifest['files'].append({'file': 'invalid/%s/%s.vec' % (code, stem), 'covers': code, 'clauses': ['A.2'],
+                                  'valid': sev[code] not in ('Error', 'Fatal'),
+                                  'codes': sorted({code, 'VEC_IMPORTED'}), 'cells': None})
+    d = os.path.join(HERE, 'invalid', 'UNKNOWN_FIELD')
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, 'field-999.vacb'), 'wb') as f:
+        f.write(unknown_field_vacb())
+    manifest['files'].append({'file': 'invalid/UNKNOWN_FIELD/field-999.vacb', 'covers': 'UNKNOWN_FIELD',
+                              'clauses': ['10.6'], 'valid': True, 'codes': ['UNKNOWN_FIELD'], 'cells': []})
+    manifest['files'] += foreign_entries(sev)
     with open(os.path.join(HERE, 'manifest.json'), 'w') as f:
         json.dump(manifest, f, indent=1)
         f.write('\n')

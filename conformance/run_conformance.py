@@ -7,8 +7,8 @@ For every file of conformance/manifest.json the runner calls COMMAND ARGS... FIL
 conformance folder (FILE is relative, e.g. invalid/TIME_ORDER/backward.vac) and reads a JSON
 report on stdout in the schema of spec/report.schema.json; it needs, per issue, "code" and
 "cells" (the first cell is the one blamed). A file passes when the set of codes reported equals
-the manifest's "codes" and the set of blamed cells equals its "cells"; for valid files also
-when nothing at Error or Fatal severity is reported.
+the manifest's "codes" and the set of blamed cells equals its "cells" (unless "cells" is
+null); a valid file must get nothing at Error or Fatal severity, an invalid one something.
 
 Options:
   --write-golden   write each report to FILE.report.json (our implementation only)
@@ -86,7 +86,7 @@ def main(argv):
             cells = sorted({i['cells'][0] for i in issues if i.get('cells')})
             if codes != sorted(entry['codes']):
                 problems.append('codes %s, expected %s' % (codes, sorted(entry['codes'])))
-            if cells != sorted(entry['cells']):
+            if entry.get('cells') is not None and cells != sorted(entry['cells']):
                 problems.append('blamed cells %s, expected %s' % (cells, sorted(entry['cells'])))
             errors = [i for i in issues if i.get('severity') in ('error', 'fatal')]
             if entry['valid'] and errors:
@@ -94,10 +94,10 @@ def main(argv):
             if not entry['valid'] and not errors:
                 problems.append('an invalid file got no error')
             golden = os.path.join(HERE, path + '.report.json')
-            if write_golden:
+            if write_golden and entry.get('golden', True):
                 with open(golden, 'w') as g:
                     g.write(proc.stdout.decode('utf-8'))
-            elif check_golden:
+            elif check_golden and entry.get('golden', True):
                 if not os.path.exists(golden):
                     problems.append('no golden report ' + path + '.report.json')
                 else:

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "test_util.hpp"
+#include "validate/context.hpp"
 #include "vac/builder.hpp"
 #include "vac/eval.hpp"
 #include "vac/validate.hpp"
@@ -197,14 +198,23 @@ TEST(EvaluatedGeometry, AnimatedVertexAwayFromThePathEnd) {
                  "<inbetween-vertex id=\"22\" before=\"23\" after=\"9\"/>\n<inbetween-vertex id=\"15\"");
     auto p = test::parseAndValidate(s);
     ASSERT_TRUE(p.result.ok()) << test::dump(p.diags);
-    ASSERT_TRUE(test::hasCode(p.diags, Code::InbetweenBoundaryDeviation)) << test::dump(p.diags);
-    ASSERT_TRUE(test::hasCode(p.diags, Code::FaceCycleGap)) << test::dump(p.diags);
-    for (const Diagnostic& d : p.diags.items())
-        if (d.code == Code::InbetweenBoundaryDeviation) {
-            EXPECT_EQ(d.cells.front(), 19u);
-            EXPECT_NE(d.message.find("worst deviation 14.1421 at t=0"), std::string::npos) << d.message;
-            ASSERT_TRUE(d.time);
-            EXPECT_EQ(*d.time, 0.0);
+    // The topological rule catches the cause first (ANIMATED_VERTEX_MISMATCH, invariants.md
+    // 11.4); the edge and the face that uses it are then not blamed again (cascade, 11.1).
+    EXPECT_EQ(test::codeNames(p.diags), std::vector<std::string>{"ANIMATED_VERTEX_MISMATCH"}) << test::dump(p.diags);
+    EXPECT_EQ(p.diags.items().front().cells.front(), 19u);
+    // The evaluated check still measures the deviation when run on its own.
+    Diagnostics d;
+    ValidateOptions o;
+    detail::LayerContext ctx(p.result.document, 0, o, d, nullptr);
+    detail::checkEvaluatedGeometry(ctx);
+    ASSERT_TRUE(test::hasCode(d, Code::InbetweenBoundaryDeviation)) << test::dump(d);
+    ASSERT_TRUE(test::hasCode(d, Code::FaceCycleGap)) << test::dump(d);
+    for (const Diagnostic& x : d.items())
+        if (x.code == Code::InbetweenBoundaryDeviation) {
+            EXPECT_EQ(x.cells.front(), 19u);
+            EXPECT_NE(x.message.find("worst deviation 14.1421 at t=0"), std::string::npos) << x.message;
+            ASSERT_TRUE(x.time);
+            EXPECT_EQ(*x.time, 0.0);
         }
 }
 
@@ -214,7 +224,13 @@ TEST(EvaluatedGeometry, AnimatedCycleWithoutANodeAtSomeTime) {
         R"(cycles="[1:(18+,6,2,_,_) 2:(16,1,3,_,_) 3:(19+,2,4,_,_) 4:(17,3,5,_,_) 5:(20+,4,6,_,_) 6:(15,5,1,_,_)]")",
         R"(cycles="[1:(4+,1,1,_,_)]")"));
     ASSERT_TRUE(p.result.ok());
-    EXPECT_TRUE(test::hasCode(p.diags, Code::FaceCycleUndefined)) << test::dump(p.diags);
+    // The static rule catches it first (invariants.md 11.6.1); the evaluated check on its own.
+    EXPECT_EQ(test::codeNames(p.diags), std::vector<std::string>{"FACE_TIME_MISMATCH"}) << test::dump(p.diags);
+    Diagnostics d;
+    ValidateOptions o;
+    detail::LayerContext ctx(p.result.document, 0, o, d, nullptr);
+    detail::checkEvaluatedGeometry(ctx);
+    EXPECT_TRUE(test::hasCode(d, Code::FaceCycleUndefined)) << test::dump(d);
 }
 
 TEST(EvaluatedGeometry, ToleranceAndNoGeometryOption) {

@@ -22,7 +22,7 @@ TEST(InvariantsCatalogue, MatchesCodesDef) {
     std::string text = test::readText(test::sourcePath("spec/invariants.md"));
     ASSERT_FALSE(text.empty());
     // A catalogue row: | `CODE` | severity | clause | statement | minimal violation |
-    std::regex row(R"(^\| `([A-Z0-9_]+)` \| (fatal|error|warning|info) \| ([0-9.]+) \|)");
+    std::regex row(R"(^\| `([A-Z0-9_]+)` \| (fatal|error|warning|info) \| ([0-9A-Z][0-9.]*) \|)");
     std::map<std::string, Row> spec;
     std::istringstream in(text);
     std::string line;

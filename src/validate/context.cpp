@@ -32,6 +32,12 @@ LayerContext::LayerContext(const Document& d, int li, const ValidateOptions& o, 
     broken_[4].resize(layer.inbetweenVertices.size());
     broken_[5].resize(layer.inbetweenEdges.size());
     broken_[6].resize(layer.inbetweenFaces.size());
+    // Cascade suppression across the reader: a cell the reader already reported an error for
+    // (its attribute was unreadable and got a default) is not blamed again for the default.
+    for (const Diagnostic& x : sink.items()) {
+        if (x.layer != li || x.cells.empty() || (x.severity != Severity::Error && x.severity != Severity::Fatal)) continue;
+        if (auto r = index.find(x.cells.front())) broken_[static_cast<int>(r->kind)][r->index] |= kReaderBroken;
+    }
 }
 
 void LayerContext::report(Code code, CellRef cell, std::string message, std::vector<Id> related,
@@ -64,6 +70,7 @@ std::optional<CellRef> LayerContext::lookup(Id id, std::initializer_list<CellKin
 
 std::optional<CellRef> LayerContext::resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
                                              const char* what) {
+    if (broken_[static_cast<int>(from.kind)][from.index] & kReaderBroken) return lookup(id, allowed);
     auto r = index.find(id);
     if (!r) {
         report(Code::UnresolvedReference, from,
@@ -81,7 +88,7 @@ std::optional<CellRef> LayerContext::resolve(CellRef from, Id id, std::initializ
     return std::nullopt;
 }
 
-void LayerContext::markBroken(CellRef c) { broken_[static_cast<int>(c.kind)][c.index] = 1; }
+void LayerContext::markBroken(CellRef c) { broken_[static_cast<int>(c.kind)][c.index] |= 1; }
 bool LayerContext::broken(CellRef c) const { return broken_[static_cast<int>(c.kind)][c.index] != 0; }
 
 std::string LayerContext::describe(CellRef c) const {

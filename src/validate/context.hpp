@@ -46,6 +46,7 @@ struct LayerContext {
     std::string describe(CellRef c) const;
 
 private:
+    static constexpr std::uint8_t kReaderBroken = 2;  // the reader reported an error on the cell
     std::vector<std::uint8_t> broken_[7];
 };
 

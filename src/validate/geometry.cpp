@@ -39,6 +39,7 @@ void checkGeometry(LayerContext& ctx) {
     for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
         CellRef c{CellKind::KeyEdge, i};
         const KeyEdge& e = l.keyEdges[i];
+        if (ctx.broken(c)) continue;  // non-finite samples, unresolved vertices, read errors
         if (e.curve.empty()) {
             ctx.report(Code::EmptyCurve, c, "the curve has no sample");
             continue;
@@ -49,7 +50,6 @@ void checkGeometry(LayerContext& ctx) {
             ctx.report(Code::NegativeWidth, c,
                        std::to_string(negative) + " of " + std::to_string(e.curve.size()) +
                            " samples have a negative width");
-        if (ctx.broken(c)) continue;  // non-finite samples or unresolved vertices
         const Sample& a = e.curve.front();
         const Sample& b = e.curve.back();
         if (e.closed) {
