@@ -503,7 +503,8 @@ void FaceChecker::run() {
     }
     bool ok = true;
     for (std::size_t k = 0; k < f().cycles.size(); ++k) {
-        if (prepare(k, false) != Prep::Ok) return;  // cannot happen: faceTimes() accepted it
+        // faceTimes() prepared every cycle in order: the last one is still in the scratch space.
+        if (k + 1 != f().cycles.size() && prepare(k, false) != Prep::Ok) return;
         if (!nodeRules() || !perTime()) ok = false;
     }
     if (!ok) ctx_.markBroken(face_);

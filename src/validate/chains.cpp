@@ -17,13 +17,15 @@ std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std:
         return ChainInfo{vertex, vertex, l.keyVertices[v->index].time};
     }
     // Resolve first: a chain through a broken edge is that edge's problem, not the owner's.
+    // One lookup per halfedge, into scratch space reused by every chain of the thread.
+    static thread_local std::vector<const KeyEdge*> edges;
+    edges.clear();
     for (const Halfedge& h : hs) {
         auto e = ctx.lookup(h.edge, {CellKind::KeyEdge});
         if (!e || ctx.broken(*e)) return std::nullopt;
+        edges.push_back(&l.keyEdges[e->index]);
     }
-    auto edge = [&](const Halfedge& h) -> const KeyEdge& {
-        return l.keyEdges[ctx.lookup(h.edge, {CellKind::KeyEdge})->index];
-    };
+    auto edge = [&](const Halfedge& h) -> const KeyEdge& { return *edges[static_cast<std::size_t>(&h - hs.data())]; };
     const KeyEdge& first = edge(hs.front());
     ChainInfo info{0, 0, first.time};
     if (!cycle) {

@@ -89,7 +89,6 @@ std::optional<CellRef> LayerContext::resolve(CellRef from, Id id, std::initializ
 }
 
 void LayerContext::markBroken(CellRef c) { broken_[static_cast<int>(c.kind)][c.index] |= 1; }
-bool LayerContext::broken(CellRef c) const { return broken_[static_cast<int>(c.kind)][c.index] != 0; }
 
 std::string LayerContext::describe(CellRef c) const {
     return std::string(cellTypeName(layer.typeOf(c))) + " " + std::to_string(layer.idOf(c));

@@ -40,7 +40,7 @@ struct LayerContext {
 
     /// Cascade suppression: a broken cell's dependent checks are skipped.
     void markBroken(CellRef c);
-    bool broken(CellRef c) const;
+    bool broken(CellRef c) const { return broken_[static_cast<int>(c.kind)][c.index] != 0; }
 
     /// Human-readable name of a cell for messages: "key-open-edge 12".
     std::string describe(CellRef c) const;
