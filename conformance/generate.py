@@ -225,7 +225,7 @@ def paths_and_cycles():
     L.ice(49, '[9+]@0.25', '[35]')
     L.ice(50, '[5+ 6+ 7+]', '[33+ 34+ 34- 33-]@0.5')
     return document([L], 'Valid: every kind of path and cycle: single vertex, chains of open halfedges, '
-                    'a repeated closed halfedge, non-simple cycles (slits, figure eight), loops, starting points.')
+                    'a repeated closed halfedge, non-simple cycles (slits, double traversals), loops, starting points.')
 
 
 def animated_vertices():

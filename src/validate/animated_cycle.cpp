@@ -11,18 +11,11 @@
 #include <algorithm>
 #include <string>
 
-#include "util/number.hpp"
 #include "validate/chains.hpp"
 
 namespace vac::detail {
 
 namespace {
-
-std::string num(double v) {
-    std::string s;
-    appendNumber(s, v);
-    return s;
-}
 
 enum class NodeKind : std::uint8_t { KeyVertex, KeyOpenEdge, KeyClosedEdge, InbetweenVertex, InbetweenOpenEdge, InbetweenClosedEdge };
 bool isVertex(NodeKind k) { return k == NodeKind::KeyVertex || k == NodeKind::InbetweenVertex; }

@@ -5,18 +5,11 @@
 // is already broken is skipped instead of being blamed for the same cause.
 #include <string>
 
-#include "util/number.hpp"
 #include "validate/chains.hpp"
 
 namespace vac::detail {
 
 namespace {
-
-std::string num(double v) {
-    std::string s;
-    appendNumber(s, v);
-    return s;
-}
 
 void keyEdges(LayerContext& ctx) {
     const Layer& l = ctx.layer;

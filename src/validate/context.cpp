@@ -1,5 +1,7 @@
 #include "validate/context.hpp"
 
+#include "util/number.hpp"
+
 namespace vac::detail {
 
 namespace {
@@ -86,6 +88,12 @@ std::optional<CellRef> LayerContext::resolve(CellRef from, Id id, std::initializ
            {id});
     markBroken(from);
     return std::nullopt;
+}
+
+std::string num(double v) {
+    std::string s;
+    appendNumber(s, v);
+    return s;
 }
 
 void LayerContext::markBroken(CellRef c) { broken_[static_cast<int>(c.kind)][c.index] |= 1; }

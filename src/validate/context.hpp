@@ -50,6 +50,9 @@ private:
     std::vector<std::uint8_t> broken_[7];
 };
 
+/// Shortest round-trip text of a number, for messages (times, coordinates).
+std::string num(double v);
+
 /// Rule families, run in this order for each layer.
 void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order, numbers
 void checkCells(LayerContext& ctx);      // paths, cycles, animated vertices, times (cells.cpp)

@@ -6,18 +6,11 @@
 #include <cmath>
 #include <string>
 
-#include "util/number.hpp"
 #include "validate/context.hpp"
 
 namespace vac::detail {
 
 namespace {
-
-std::string num(double v) {
-    std::string s;
-    appendNumber(s, v);
-    return s;
-}
 
 // Two points agree when their distance is at most tolerance * max(1, |x|, |y|) of the
 // reference point (spec 5.3, invariants.md 11.6): relative for large coordinates, absolute near the origin.
