@@ -148,3 +148,28 @@ TEST(ValidateTopology, TwentyErrorsOfOneKindInOneCellFoldIntoOneLine) {
     EXPECT_NE(out.find("CYCLE_NOT_CHAINED"), std::string::npos) << out;
     EXPECT_NE(out.find("[x20]"), std::string::npos) << out;
 }
+
+TEST(ValidateTopology, SuppressionReachesEveryCellBuiltOnABrokenOne) {
+    // Inbetween vertex 12 is broken (t1 = t2); the open edge using it and the face whose
+    // animated cycle uses that edge are not blamed; only 12 is.
+    std::string cells =
+        "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n"
+        "<key-vertex id=\"2\" time=\"0\" position=\"10 0\"/>\n"
+        "<key-vertex id=\"3\" time=\"10\" position=\"0 10\"/>\n"
+        "<key-vertex id=\"4\" time=\"10\" position=\"10 10\"/>\n"
+        "<key-vertex id=\"5\" time=\"0\" position=\"0 10\"/>\n"
+        "<key-open-edge id=\"6\" time=\"0\" start=\"1\" end=\"2\" curve=\"0,0,1 10,0,1\"/>\n"
+        "<key-open-edge id=\"7\" time=\"10\" start=\"3\" end=\"4\" curve=\"0,10,1 10,10,1\"/>\n"
+        "<inbetween-vertex id=\"12\" before=\"1\" after=\"5\"/>\n"
+        "<inbetween-vertex id=\"13\" before=\"2\" after=\"4\"/>\n"
+        "<inbetween-open-edge id=\"14\" before=\"6+\" after=\"7+\" start=\"12\" end=\"13\"/>\n"
+        "<key-face id=\"15\" time=\"0\" cycles=\"[6+ 6-]\"/>\n<key-face id=\"16\" time=\"10\" cycles=\"[7+ 7-]\"/>\n"
+        "<inbetween-face id=\"17\" before=\"15\" after=\"16\" cycles=\"[1:(12,4,2,_,_) 2:(14+,1,3,_,_) 3:(13,2,4,_,_) "
+        "4:(14-,3,1,_,_)]\"/>\n";
+    auto p = test::parseAndValidate(test::layerXml(cells));
+    ASSERT_EQ(test::codeNames(p.diags), codes({"TIME_ORDER"})) << test::dump(p.diags);
+    EXPECT_EQ(p.diags.items()[0].cells.front(), 12u);
+    // Fixed, the same document is valid.
+    auto q = test::parseAndValidate(test::layerXml(test::replaceOnce(cells, "before=\"1\" after=\"5\"", "before=\"1\" after=\"3\"")));
+    EXPECT_TRUE(q.diags.items().empty()) << test::dump(q.diags);
+}

@@ -2,7 +2,8 @@
 // key edges at their vertices' time, key-face cycles at the face's time, paths and cycles
 // chained, animated vertices chained and joining the path ends, t1 < t2.
 // Cells are checked in boundary order (vertices, edges, faces), so a cell whose boundary
-// is already broken is skipped instead of being blamed for the same cause.
+// is already broken is skipped instead of being blamed for the same cause; it is marked
+// broken in turn (silently), so that suppression reaches every cell built on it.
 #include <string>
 
 #include "validate/chains.hpp"
@@ -19,7 +20,10 @@ void keyEdges(LayerContext& ctx) {
         if (e.closed || ctx.broken(c)) continue;
         for (Id vid : {e.start, e.end}) {
             auto v = ctx.lookup(vid, {CellKind::KeyVertex});
-            if (!v || ctx.broken(*v)) continue;
+            if (!v || ctx.broken(*v)) {
+                ctx.markBroken(c);
+                break;
+            }
             double tv = l.keyVertices[v->index].time;
             if (tv == e.time) continue;
             ctx.report(Code::EdgeVertexTime, c,
@@ -61,7 +65,10 @@ void inbetweenVertices(LayerContext& ctx) {
         if (ctx.broken(c)) continue;
         auto b = ctx.lookup(v.before, {CellKind::KeyVertex});
         auto a = ctx.lookup(v.after, {CellKind::KeyVertex});
-        if (!a || !b || ctx.broken(*a) || ctx.broken(*b)) continue;
+        if (!a || !b || ctx.broken(*a) || ctx.broken(*b)) {
+            ctx.markBroken(c);
+            continue;
+        }
         double t1 = l.keyVertices[b->index].time, t2 = l.keyVertices[a->index].time;
         if (t1 < t2) continue;
         ctx.report(Code::TimeOrder, c,
@@ -90,7 +97,10 @@ std::optional<AnimatedEnds> animatedVertex(LayerContext& ctx, CellRef c, const A
     bool ok = true;
     for (Id id : av.vertices) {
         auto r = ctx.lookup(id, {CellKind::InbetweenVertex});
-        if (!r || ctx.broken(*r)) return std::nullopt;
+        if (!r || ctx.broken(*r)) {
+            ctx.markBroken(c);  // silently: a broken boundary is blamed once, where it is
+            return std::nullopt;
+        }
         const InbetweenVertex& v = l.inbetweenVertices[r->index];
         if (!prev) ends.before = v.before;
         if (prev && prev->after != v.before) {

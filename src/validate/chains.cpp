@@ -13,7 +13,10 @@ std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std:
     const Layer& l = ctx.layer;
     if (hs.empty()) {
         auto v = ctx.lookup(vertex, {CellKind::KeyVertex});
-        if (!v || ctx.broken(*v)) return std::nullopt;
+        if (!v || ctx.broken(*v)) {
+            ctx.markBroken(owner);  // silently: the owner's dependents are suppressed too
+            return std::nullopt;
+        }
         return ChainInfo{vertex, vertex, l.keyVertices[v->index].time};
     }
     // Resolve first: a chain through a broken edge is that edge's problem, not the owner's.
@@ -22,7 +25,10 @@ std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std:
     edges.clear();
     for (const Halfedge& h : hs) {
         auto e = ctx.lookup(h.edge, {CellKind::KeyEdge});
-        if (!e || ctx.broken(*e)) return std::nullopt;
+        if (!e || ctx.broken(*e)) {
+            ctx.markBroken(owner);
+            return std::nullopt;
+        }
         edges.push_back(&l.keyEdges[e->index]);
     }
     auto edge = [&](const Halfedge& h) -> const KeyEdge& { return *edges[static_cast<std::size_t>(&h - hs.data())]; };

@@ -18,8 +18,8 @@ struct ChainInfo {
 
 /// Checks a path (`cycle` false) or a cycle held by `owner`, which must not be broken.
 /// Reports PATH_CLOSED_EDGE, PATH_NOT_CHAINED, CYCLE_MIXED_HALFEDGES or CYCLE_NOT_CHAINED and
-/// marks the owner broken. Returns nothing after an error, or silently when a cell of the
-/// chain is itself broken (cascade suppression).
+/// marks the owner broken. Returns nothing after an error, or silently (the owner is marked
+/// broken, not blamed) when a cell of the chain is itself broken (cascade suppression).
 std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std::vector<Halfedge>& hs,
                                     Id vertex, bool cycle, const char* what);
 
