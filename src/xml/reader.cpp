@@ -616,7 +616,14 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     pugi::xml_attribute idAttr = n.attribute("id");
     path_ += std::string("/") + n.name();
     if (idAttr) {
-        path_ += std::string("[@id=") + idAttr.value() + "]";
+        // Every diagnostic of the cell copies the path: keep the id's share of it bounded,
+        // or a long id times many bad attributes costs quadratic time (spec 8.3).
+        std::string_view idText = sv(idAttr);
+        constexpr std::size_t kMaxIdInPath = 24;
+        path_ += "[@id=";
+        path_ += idText.substr(0, kMaxIdInPath);
+        if (idText.size() > kMaxIdInPath) path_ += "...";
+        path_ += "]";
         if (id(n, idAttr, cellId)) cells.push_back(cellId);
     }
 
