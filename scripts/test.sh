@@ -15,3 +15,6 @@ cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd build-asan && ctest -j"$jobs" --output-on-failure --timeout 900)
+
+# A short bounded libFuzzer run of every fuzz target (clang; fuzz/README.md).
+bash fuzz/run.sh 60
