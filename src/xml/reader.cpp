@@ -62,7 +62,7 @@ private:
             // Every diagnostic of the cell copies the path: keep the id's share of it bounded,
             // or a long id times many bad attributes costs quadratic time (spec 8.3).
             constexpr std::size_t kMaxIdInPath = 24;
-            std::string_view id(cellId_);
+            std::string_view id(cellId_, strnlen(cellId_, kMaxIdInPath + 1));
             p += "[@id=";
             p += id.substr(0, kMaxIdInPath);
             if (id.size() > kMaxIdInPath) p += "...";
