@@ -1,8 +1,8 @@
 // Hostile inputs (spec 8.3): generated files built to exhaust memory or time are rejected
 // with their LIMIT_* code, or read, validated and evaluated, within the stated bounds: peak
 // memory at most kMemoryMultiple times the input size plus a constant, and time linear in
-// the input (asserted as a generous wall-clock bound).
-#include <chrono>
+// the input (asserted as a generous bound on CPU time).
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -48,7 +48,9 @@ constexpr bool kOptimized = false;
 // The bound of spec 8.3: peak heap use while reading N bytes is below 64 N + 64 MiB.
 constexpr double kMemoryMultiple = 64.0;
 constexpr double kMemoryConstant = 64.0 * 1024 * 1024;
-// Debug and sanitizer builds are several times slower: their time bound is scaled.
+// Debug and sanitizer builds are several times slower: they run a quarter of each input,
+// and their time bound is scaled.
+constexpr std::size_t big(std::size_t n) { return kOptimized && !kSanitized ? n : n / 4; }
 constexpr double kTimeScale = (kOptimized ? 1.0 : 4.0) * (kSanitized ? 4.0 : 1.0);
 
 // Peak resident memory since the last reset, from /proc (Linux): clear_refs "5" resets the
@@ -80,16 +82,17 @@ Cost measure(const std::function<void()>& work) {
 #endif
     bool reset = resetPeak();
     long before = statusKb("VmRSS:");
-    auto t0 = std::chrono::steady_clock::now();
+    // CPU time, not wall-clock: the bound must not depend on what else the machine runs.
+    std::clock_t t0 = std::clock();
     work();
     Cost c;
-    c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    c.seconds = static_cast<double>(std::clock() - t0) / CLOCKS_PER_SEC;
     long peak = statusKb("VmHWM:");
     if (reset && before >= 0 && peak >= 0) c.peakBytes = static_cast<double>(peak - before) * 1024.0;
     return c;
 }
 
-// Asserts the bounds of 8.3 for an input of `inputBytes` and a wall-clock bound in seconds
+// Asserts the bounds of 8.3 for an input of `inputBytes` and a bound on CPU seconds
 // (for an optimized, unsanitized build), and prints what was measured.
 void expectWithin(const Cost& c, std::size_t inputBytes, double seconds, const char* what) {
     std::printf("[hostile] %-40s %10zu bytes  %8.3f s  peak %8.1f MiB (%.1f x input)\n", what, inputBytes,
@@ -141,7 +144,7 @@ Outcome readHostile(const std::string& text, const ReadOptions& opt, bool evalua
 
 TEST(Hostile, DeepNestingOfKeptElements) {
     // 300 000 nested extension elements inside a cell: LIMIT_DEPTH, found without recursion.
-    const std::size_t depth = 300000;
+    const std::size_t depth = big(300000);
     std::string text = doc("<key-vertex id=\"1\" time=\"0\" position=\"0 0\">" + repeat("<x:a>", depth) +
                            repeat("</x:a>", depth) + "</key-vertex>");
     Outcome o = readHostile(text, ReadOptions{});
@@ -151,7 +154,7 @@ TEST(Hostile, DeepNestingOfKeptElements) {
 }
 
 TEST(Hostile, DeepNestingOfUnknownElementsUnderTheRoot) {
-    const std::size_t depth = 300000;
+    const std::size_t depth = big(300000);
     std::string text = "<vac version=\"1.0\">" + repeat("<a>", depth) + repeat("</a>", depth) + "</vac>";
     Outcome o = readHostile(text, ReadOptions{});
     EXPECT_TRUE(test::hasCode(o.diags, Code::LimitDepth)) << test::dump(o.diags);
@@ -161,7 +164,7 @@ TEST(Hostile, DeepNestingOfUnknownElementsUnderTheRoot) {
 TEST(Hostile, CurveOfFiftyMegabytesOfCommas) {
     // Every sample has two commas: 25 M "samples" is above the default of 10 M, rejected
     // before anything is allocated for them.
-    std::string text = doc("<key-closed-edge id=\"1\" time=\"0\" curve=\"" + std::string(50u << 20, ',') + "\"/>");
+    std::string text = doc("<key-closed-edge id=\"1\" time=\"0\" curve=\"" + std::string(big(50u << 20), ',') + "\"/>");
     Outcome o = readHostile(text, ReadOptions{});
     EXPECT_TRUE(test::hasCode(o.diags, Code::LimitSamples)) << test::dump(o.diags);
     EXPECT_EQ(o.result.status, ReadStatus::LimitExceeded);
@@ -172,7 +175,7 @@ TEST(Hostile, IdListOfMillionsBeyondASmallLimit) {
     ReadOptions opt;
     opt.limits.maxListLength = 1000;
     std::string ids;
-    for (int i = 0; i < 3000000; ++i) ids += std::to_string(i % 1000) + ' ';
+    for (std::size_t i = 0; i < big(3000000); ++i) ids += std::to_string(i % 1000) + ' ';
     std::string text = doc("<inbetween-face id=\"1\" before=\"" + ids + "\"/>");
     Outcome o = readHostile(text, opt);
     EXPECT_TRUE(test::hasCode(o.diags, Code::LimitCycleLength)) << test::dump(o.diags);
@@ -183,7 +186,7 @@ TEST(Hostile, IdListOfMillionsBeyondASmallLimit) {
 TEST(Hostile, MillionCellsBeyondASmallLimit) {
     ReadOptions opt;
     opt.limits.maxCells = 1000;
-    std::string text = doc(repeat("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>", 1000000));
+    std::string text = doc(repeat("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>", big(1000000)));
     Outcome o = readHostile(text, opt);
     EXPECT_TRUE(test::hasCode(o.diags, Code::LimitCells)) << test::dump(o.diags);
     expectWithin(o.cost, text.size(), 3.0, "1 M cells, limit 1000");
@@ -192,7 +195,7 @@ TEST(Hostile, MillionCellsBeyondASmallLimit) {
 TEST(Hostile, ManyLayersBeyondTheLimit) {
     ReadOptions opt;
     opt.limits.maxLayers = 100;
-    std::string text = "<vac version=\"1.0\">" + repeat("<layer/>", 1000000) + "</vac>";
+    std::string text = "<vac version=\"1.0\">" + repeat("<layer/>", big(1000000)) + "</vac>";
     Outcome o = readHostile(text, opt);
     EXPECT_TRUE(test::hasCode(o.diags, Code::LimitLayers)) << test::dump(o.diags);
     expectWithin(o.cost, text.size(), 2.0, "1 M layers, limit 100");
@@ -211,7 +214,7 @@ TEST(Hostile, LongIdTimesManyBadAttributes) {
     // A 1 MB id (leading zeros are digits) on a cell with 100 000 unknown attributes: every
     // diagnostic must not copy the id, or the work is quadratic.
     std::string attrs;
-    for (int i = 0; i < 100000; ++i) attrs += " u" + std::to_string(i) + "=\"\"";
+    for (std::size_t i = 0; i < big(100000); ++i) attrs += " u" + std::to_string(i) + "=\"\"";
     std::string text = doc("<key-vertex id=\"" + std::string(1u << 20, '0') + "1\" time=\"0\" position=\"0 0\"" +
                            attrs + "/>");
     Outcome o = readHostile(text, ReadOptions{});
@@ -222,18 +225,18 @@ TEST(Hostile, LongIdTimesManyBadAttributes) {
 TEST(Hostile, ManyDistinctErrors) {
     // 500 000 cells, each with two errors: the diagnostics stay linear in the input.
     std::string cells;
-    for (int i = 0; i < 500000; ++i) cells += "<key-vertex id=\"" + std::to_string(i) + "\" time=\"x\"/>";
+    for (std::size_t i = 0; i < big(500000); ++i) cells += "<key-vertex id=\"" + std::to_string(i) + "\" time=\"x\"/>";
     std::string text = doc(cells);
     Outcome o = readHostile(text, ReadOptions{});
     EXPECT_TRUE(test::hasCode(o.diags, Code::BadNumber)) << test::dump(o.diags);
     EXPECT_TRUE(test::hasCode(o.diags, Code::MissingAttribute));
-    expectWithin(o.cost, text.size(), 12.0, "500k cells with 2 errors each");
+    expectWithin(o.cost, text.size(), 8.0, "500k cells with 2 errors each");
 }
 
 TEST(Hostile, ManyDistinctUnknownElements) {
     // The densest diagnostics: one per 8-byte element, each a distinct issue (names differ).
     std::string cells;
-    for (int i = 0; i < 500000; ++i) cells += "<u" + std::to_string(i) + "/>";
+    for (std::size_t i = 0; i < big(500000); ++i) cells += "<u" + std::to_string(i) + "/>";
     std::string text = doc(cells);
     Outcome o = readHostile(text, ReadOptions{});
     EXPECT_TRUE(test::hasCode(o.diags, Code::UnknownElement)) << test::dump(o.diags);
@@ -244,7 +247,7 @@ TEST(Hostile, AnimatedCycleWhoseLinksLoopForever) {
     // Two key faces' worth of nodes whose next links and temporal links loop without ever
     // reaching the starting node: validation and evaluation must terminate.
     std::string nodes;
-    const int k = 20000;
+    const int k = static_cast<int>(big(20000));
     for (int i = 1; i <= k; ++i) {
         int next = i == k ? 2 : i + 1;  // 1 -> 2 -> ... -> k -> 2: never back to n0
         int prev = i == 1 ? k : i - 1;
@@ -300,7 +303,7 @@ TEST(Hostile, ThousandsOfCyclesOverThousandsOfEdges) {
 TEST(Hostile, ManyAnimatedCyclesOverManyNodes) {
     // An inbetween face with 300 animated cycles of 3000 nodes each over one inbetween edge:
     // the animated-cycle checks must not be quadratic in the nodes.
-    const int cyclesCount = 300, nodeCount = 3000;
+    const int cyclesCount = static_cast<int>(big(300)), nodeCount = 3000;
     std::string nodes;
     for (int i = 1; i <= nodeCount; ++i) {
         int next = i == nodeCount ? 1 : i + 1;
@@ -327,7 +330,7 @@ TEST(Hostile, ZlibBomb) {
     KeyEdge e;
     e.id = 1;
     e.closed = true;
-    e.curve.assign(2000000, Sample{0.0, 0.0, 0.0});
+    e.curve.assign(big(2000000), Sample{0.0, 0.0, 0.0});
     d.layers[0].keyEdges.push_back(e);
     d.layers[0].order.push_back(CellRef{CellKind::KeyEdge, 0});
     WriteOptions wo;
@@ -350,7 +353,7 @@ TEST(Hostile, ZlibBomb) {
         for (const Diagnostic& x : o.diags.items())
             limit |= x.severity == Severity::Fatal && std::strncmp(codeInfo(x.code).name, "LIMIT_", 6) == 0;
         EXPECT_TRUE(limit) << test::dump(o.diags);
-        // Rejected before inflating: well under the 48 MB the payload would take.
+        // Rejected before inflating: well under the size the payload would take.
         expectWithin(o.cost, bytes.size(), 1.0, which == 0 ? "zlib bomb, ratio limit 10" : "zlib bomb, byte limit 1 MB");
         if (!kSanitized && o.cost.peakBytes >= 0) EXPECT_LT(o.cost.peakBytes, 32.0 * 1024 * 1024);
     }
