@@ -59,7 +59,16 @@ private:
     std::string currentPath() const {
         if (!cellName_) return path_;
         std::string p = path_ + "/" + cellName_;
-        if (cellId_) p += std::string("[@id=") + cellId_ + "]";
+        if (cellId_) {
+            // Every diagnostic of the cell copies the path: keep the id's share of it bounded,
+            // or a long id times many bad attributes costs quadratic time (spec 8.3).
+            constexpr std::size_t kMaxIdInPath = 24;
+            std::string_view id(cellId_, strnlen(cellId_, kMaxIdInPath + 1));
+            p += "[@id=";
+            p += id.substr(0, kMaxIdInPath);
+            if (id.size() > kMaxIdInPath) p += "...";
+            p += "]";
+        }
         return p;
     }
     Location atNode(pugi::xml_node n) const { return at(nodeOffset(n), currentPath()); }
