@@ -8,3 +8,9 @@ foreach(src IN LISTS VAC_BENCH_SOURCES)
   target_link_libraries(${name} PRIVATE vac::vac benchmark::benchmark)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+
+# binary_bench also times a bare Protobuf parse and a bare pugixml parse as reference limits.
+if(TARGET binary_bench AND TARGET vac_binary)
+  target_link_libraries(binary_bench PRIVATE protobuf::libprotobuf pugixml::pugixml ZLIB::ZLIB)
+  target_include_directories(binary_bench PRIVATE ${VAC_BINARY_PROTO_DIR})
+endif()

@@ -15,7 +15,7 @@ inline constexpr std::size_t kBinaryHeaderSize = 40;
 
 struct BinaryWriteOptions {
     bool compress = false;  ///< zlib-compress the payload (spec 10.3)
-    int level = -1;         ///< zlib level 0-9; -1 = the default (spec 10.3: level 6)
+    int level = -1;         ///< zlib level 0-9; -1 = the default (spec 10.3.2: level 1)
 };
 
 /// Reads a binary container. Never throws for bad input: every container or payload problem

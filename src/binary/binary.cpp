@@ -20,8 +20,9 @@ namespace {
 
 using namespace binary;
 
-// The default zlib level (spec 10.3): see binary.md for the measurements behind it.
-constexpr int kDefaultLevel = 6;
+// The default zlib level (spec 10.3.2): on decimal-coded payloads level 6 saves about 2 % over
+// level 1 and deflates several times slower; see binary.md 10.7.
+constexpr int kDefaultLevel = 1;
 
 google::protobuf::ArenaOptions arenaOptions() {
     google::protobuf::ArenaOptions o;

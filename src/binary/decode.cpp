@@ -45,6 +45,20 @@ bool isXmlName(std::string_view s) {
     return true;
 }
 
+// A field path below the current cell or message, concatenated only when reported.
+struct Field {
+    std::string_view parent;
+    const char* leaf = nullptr;
+    Field(const char* s) : parent(s) {}
+    Field(const std::string& s) : parent(s) {}
+    Field(std::string_view p, const char* l) : parent(p), leaf(l) {}
+    std::string str() const {
+        std::string s(parent);
+        if (leaf) s += (s.empty() ? "" : ".") + std::string(leaf);
+        return s;
+    }
+};
+
 class Decoder {
 public:
     explicit Decoder(DecodeContext& ctx) : c_(ctx), lim_(ctx.options.limits) {}
@@ -61,7 +75,8 @@ private:
     const char* owner_ = "";  // message being read outside cells ("playback", ...)
 
     // --- diagnostics -----------------------------------------------------------------------
-    std::string where(const std::string& field) const {
+    std::string where(const Field& f) const {
+        std::string field = f.str();
         std::string p;
         if (layer_ >= 0) {
             p = "layers[" + std::to_string(layer_) + "]";
@@ -82,7 +97,7 @@ private:
         }
         return c_.payloadOffset;
     }
-    void report(Code code, const std::string& field, const std::string& msg) {
+    void report(Code code, const Field& field, const std::string& msg) {
         Diagnostic d;
         d.code = code;
         d.severity = codeInfo(code).severity;
@@ -99,13 +114,13 @@ private:
         }
         c_.diags.add(std::move(d));
     }
-    bool limit(std::uint64_t n, std::uint64_t max, Code code, const std::string& field, const char* what) {
+    bool limit(std::uint64_t n, std::uint64_t max, Code code, const Field& field, const char* what) {
         if (n <= max) return true;
         report(code, field, std::to_string(n) + " " + what + ", more than the limit of " + std::to_string(max));
         return false;
     }
     template <class M>
-    void unknownFields(const M& m, const char* field) {
+    void unknownFields(const M& m, const Field& field) {
         const auto& u = m.GetReflection()->GetUnknownFields(m);
         if (u.empty()) return;
         std::string numbers;
@@ -115,7 +130,7 @@ private:
     }
 
     // --- values ------------------------------------------------------------------------------
-    bool scalar(bool hasDec, std::uint64_t dec, bool hasRaw, double raw, double& out, const char* field) {
+    bool scalar(bool hasDec, std::uint64_t dec, bool hasRaw, double raw, double& out, const Field& field) {
         if (hasDec) {
             double v = 0;
             if (!decodeScalar(dec, v)) {
@@ -171,7 +186,7 @@ private:
         out = Color{v[0], v[1], v[2], v[3]};
     }
 
-    void id(std::uint32_t v, const std::string& field) {
+    void id(std::uint32_t v, const Field& field) {
         if (v > kMaxId) report(Code::BadId, field, "id " + std::to_string(v) + " is larger than 2147483647");
     }
     template <class R>
@@ -186,7 +201,7 @@ private:
         return true;
     }
     template <class R>
-    bool halfedges(const R& in, std::vector<Halfedge>& out, const std::string& field) {
+    bool halfedges(const R& in, std::vector<Halfedge>& out, const Field& field) {
         if (!limit(static_cast<std::uint64_t>(in.size()), lim_.maxListLength, Code::LimitCycleLength, field, "halfedges"))
             return false;
         out.resize(static_cast<std::size_t>(in.size()));
@@ -204,18 +219,17 @@ private:
     }
     bool path(const pb::Path& in, Path& out, const char* field) {
         unknownFields(in, field);
-        if (!halfedges(in.halfedges(), out.halfedges, std::string(field) + ".halfedges")) return false;
+        if (!halfedges(in.halfedges(), out.halfedges, Field(field, "halfedges"))) return false;
         out.vertex = in.vertex();
-        id(in.vertex(), std::string(field) + ".vertex");
+        id(in.vertex(), Field(field, "vertex"));
         return true;
     }
     bool cycle(const pb::Cycle& in, Cycle& out, const std::string& field) {
         unknownFields(in, field.c_str());
-        if (!halfedges(in.halfedges(), out.halfedges, field + ".halfedges")) return false;
+        if (!halfedges(in.halfedges(), out.halfedges, Field(field, "halfedges"))) return false;
         out.vertex = in.vertex();
-        id(in.vertex(), field + ".vertex");
-        std::string s0 = field + ".s0";
-        scalar(in.has_s0_dec(), in.s0_dec(), in.has_s0_raw(), in.s0_raw(), out.s0, s0.c_str());
+        id(in.vertex(), Field(field, "vertex"));
+        scalar(in.has_s0_dec(), in.s0_dec(), in.has_s0_raw(), in.s0_raw(), out.s0, Field(field, "s0"));
         return true;
     }
 
@@ -277,7 +291,7 @@ private:
             out.clear();
     }
 
-    bool string(const std::string& in, std::string& out, const std::string& field) {
+    bool string(const std::string& in, std::string& out, const Field& field) {
         if (!limit(in.size(), lim_.maxStringBytes, Code::LimitString, field, "bytes")) return false;
         if (!detail::isValidXmlString(in.data(), in.size())) {
             report(Code::BadString, field, "the string is not valid UTF-8 or holds a character XML cannot carry");
@@ -321,7 +335,7 @@ private:
             if (keep) out.elements.push_back(std::move(text));
         }
     }
-    bool element(const std::string& text, std::string& name, const std::string& field) {
+    bool element(const std::string& text, std::string& name, const Field& field) {
         pugi::xml_document d;
         unsigned flags = pugi::parse_default | pugi::parse_fragment | pugi::parse_comments | pugi::parse_pi |
                          pugi::parse_declaration | pugi::parse_doctype | pugi::parse_ws_pcdata;

@@ -1,10 +1,9 @@
 // A walk over the Protobuf wire format of a payload (spec 10.4), independent of the
 // generated code: it finds where each layer and cell starts (for the source map), and
-// narrows down where a payload that fails to parse is malformed.
+// narrows down where a payload that fails to parse is malformed (spec 10.5.4).
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <string>
 #include <string_view>
 
@@ -16,13 +15,115 @@ struct WireError {
     std::string message;
 };
 
-/// Calls `layer(index, bytes, offset)` for each layer and `cell(layer, kind, index, bytes,
-/// offset)` for each cell (kind = the model's CellKind value, index within its kind), with
-/// payload offsets of the field tags. False, with the first problem found, when the two
+namespace wire {
+
+enum Type : unsigned { kVarint = 0, kFixed64 = 1, kLen = 2, kFixed32 = 5 };
+
+inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
+    v = 0;
+    for (int shift = 0; shift < 64; shift += 7) {
+        if (p >= end) return false;
+        unsigned char b = *p++;
+        v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
+        if (!(b & 0x80)) return true;
+    }
+    return false;
+}
+
+void describe(WireError& err, std::uint64_t offset, const std::string& path, std::string message);
+
+/// Calls f(field, type, valueBegin, valueEnd, tagOffset) for each field of one message
+/// (`base` = offset of `bytes` in the payload). False, with `err` set, for a malformed field
+/// or when f returns false.
+template <class F>
+bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireError& err, F&& f) {
+    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
+    const unsigned char* p = b;
+    const unsigned char* end = b + bytes.size();
+    while (p < end) {
+        const std::uint64_t at = base + static_cast<std::uint64_t>(p - b);
+        std::uint64_t tag = 0;
+        if (!varint(p, end, tag)) {
+            describe(err, at, path, "the field tag is a truncated or overlong varint");
+            return false;
+        }
+        const std::uint64_t field = tag >> 3;
+        const unsigned type = static_cast<unsigned>(tag & 7);
+        if (field == 0 || field > 536870911) {
+            describe(err, at, path, "field number " + std::to_string(field) + " is not valid");
+            return false;
+        }
+        const unsigned char* v = p;
+        std::uint64_t n = 0;
+        switch (type) {
+            case kVarint:
+                if (!varint(p, end, n)) {
+                    describe(err, at, path, "field " + std::to_string(field) + ": truncated varint");
+                    return false;
+                }
+                break;
+            case kFixed64:
+            case kFixed32: {
+                std::size_t size = type == kFixed64 ? 8 : 4;
+                if (static_cast<std::size_t>(end - p) < size) {
+                    describe(err, at, path, "field " + std::to_string(field) + ": truncated fixed-size value");
+                    return false;
+                }
+                p += size;
+                break;
+            }
+            case kLen:
+                if (!varint(p, end, n)) {
+                    describe(err, at, path, "field " + std::to_string(field) + ": truncated length");
+                    return false;
+                }
+                if (n > static_cast<std::uint64_t>(end - p)) {
+                    describe(err, at, path, "field " + std::to_string(field) + " declares " + std::to_string(n) +
+                                                " bytes, but only " + std::to_string(end - p) + " are left in its message");
+                    return false;
+                }
+                v = p;
+                p += n;
+                break;
+            default:
+                describe(err, at, path, "field " + std::to_string(field) + " has wire type " + std::to_string(type) +
+                                            ", which proto3 does not use");
+                return false;
+        }
+        if (!f(field, type, v, p, at)) return false;
+    }
+    return true;
+}
+
+inline std::string_view view(const unsigned char* b, const unsigned char* e) {
+    return std::string_view(reinterpret_cast<const char*>(b), static_cast<std::size_t>(e - b));
+}
+
+}  // namespace wire
+
+/// Calls layer(index, bytes, offset) for each layer and cell(layer, kind, index, bytes,
+/// offset) for each cell (kind = the model's CellKind value, index within its kind), with
+/// payload offsets of their field tags. False, with the first problem found, when the two
 /// outer levels (document, layer) are malformed or a callback returns false.
-bool walkPayload(std::string_view payload,
-                 const std::function<bool(std::size_t, std::string_view, std::uint64_t)>& layer,
-                 const std::function<bool(std::size_t, int, std::size_t, std::string_view, std::uint64_t)>& cell,
-                 WireError& error);
+template <class L, class C>
+bool walkPayload(std::string_view payload, L&& layer, C&& cell, WireError& err) {
+    static const int kinds[6] = {0, 1, 2, 4, 5, 6};
+    const auto* begin = reinterpret_cast<const unsigned char*>(payload.data());
+    std::size_t layers = 0;
+    return wire::fields(payload, 0, "", err, [&](std::uint64_t field, unsigned type, const unsigned char* b,
+                                                 const unsigned char* e, std::uint64_t at) {
+        if (field != 4 || type != wire::kLen) return true;  // Document.layers
+        std::size_t li = layers++;
+        if (!layer(li, wire::view(b, e), at)) return false;
+        std::size_t counts[6] = {0, 0, 0, 0, 0, 0};
+        std::string path = "layers[" + std::to_string(li) + "]";
+        return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
+                            [&](std::uint64_t f, unsigned t, const unsigned char* cb, const unsigned char* ce,
+                                std::uint64_t cellAt) {
+                                if (t != wire::kLen || f < 4 || f > 9) return true;  // Layer.key_vertices .. inbetween_faces
+                                return cell(li, kinds[f - 4], counts[f - 4]++, wire::view(cb, ce), cellAt);
+                            });
+    });
+}
 
 }  // namespace vac::binary
