@@ -1,0 +1,130 @@
+// Slice cost per alive cell, and how it grows with the length of an animation when the number
+// of cells alive at once stays the same (spec/evaluation.md 6.18).
+//
+// The generated layer has `tracks` independent shapes; each is keyed every frame for `keys`
+// frames: per key time two key vertices, a key open edge (a 100-unit segment), a key closed
+// edge (a 16-gon of radius 20) and a key face; between two key times two inbetween vertices,
+// an inbetween open edge, an inbetween closed edge and an inbetween face. At a time between
+// keys 5 cells per track are alive whatever the length.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "vac/builder.hpp"
+#include "vac/slice.hpp"
+
+namespace {
+
+using namespace vac;
+
+constexpr int kTracks = 20;
+constexpr double kPi = 3.14159265358979323846;
+
+std::vector<Sample> segment(double x, double y) {
+    std::vector<Sample> c;
+    for (int i = 0; i <= 20; ++i) c.push_back(Sample{x + 5.0 * i, y, 2});
+    return c;
+}
+
+std::vector<Sample> ring(double x, double y) {
+    std::vector<Sample> c;
+    for (int i = 0; i < 16; ++i)
+        c.push_back(Sample{x + 20 * std::cos(i * kPi / 8), y + 20 * std::sin(i * kPi / 8), 2});
+    c.push_back(c.front());
+    return c;
+}
+
+Document generate(int keys) {
+    Document doc;
+    doc.layers.emplace_back();
+    Layer& l = doc.layers.back();
+    LayerBuilder b(l);
+    struct Key {
+        Id a, c, e, ring, face;
+    };
+    std::vector<Key> prev(kTracks);
+    for (int k = 0; k < keys; ++k) {
+        for (int tr = 0; tr < kTracks; ++tr) {
+            double x = 10.0 * (k % 7) + 150.0 * (tr % 5), y = 60.0 * (tr / 5) + 5.0 * (k % 3);
+            Key now;
+            now.a = b.keyVertex(k, {x, y});
+            now.c = b.keyVertex(k, {x + 100, y});
+            now.e = b.keyOpenEdge(k, now.a, now.c, segment(x, y));
+            now.ring = b.keyClosedEdge(k, ring(x + 50, y + 30));
+            now.face = b.keyFace(k, {halfedgeCycle({forward(now.ring)})});
+            if (k > 0) {
+                const Key& p = prev[tr];
+                Id va = b.inbetweenVertex(p.a, now.a), vc = b.inbetweenVertex(p.c, now.c);
+                b.inbetweenOpenEdge(halfedgePath({forward(p.e)}), halfedgePath({forward(now.e)}), {{va}}, {{vc}});
+                Id ce = b.inbetweenClosedEdge(halfedgeCycle({forward(p.ring)}), halfedgeCycle({forward(now.ring)}));
+                AnimatedCycle ac{{{1, ce, Orientation::Forward, 1, 1, kNullLabel, kNullLabel}}};
+                b.inbetweenFace({p.face}, {now.face}, {ac});
+            }
+            prev[tr] = now;
+        }
+    }
+    return doc;
+}
+
+// Slices at times between keys, spread over the whole animation.
+void BM_Slice(benchmark::State& state) {
+    int keys = static_cast<int>(state.range(0));
+    Document doc = generate(keys);
+    DocumentEvaluator ev(doc);
+    std::size_t alive = 0, k = 0;
+    for (auto _ : state) {
+        double t = static_cast<double>((k++ * 7919) % static_cast<std::size_t>(keys - 1)) + 0.37;
+        SliceResult s = ev.slice(t);
+        alive = s.document.layers[0].order.size();
+        benchmark::DoNotOptimize(s);
+    }
+    state.counters["cells"] = static_cast<double>(doc.cellCount());
+    state.counters["alive"] = static_cast<double>(alive);
+    state.counters["s_per_alive_cell"] = benchmark::Counter(
+        static_cast<double>(alive), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Slice)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+// The interval-index query alone, against the O(n) scan of query.hpp.
+void BM_CellsAtIndex(benchmark::State& state) {
+    int keys = static_cast<int>(state.range(0));
+    Document doc = generate(keys);
+    Evaluator ev(doc.layers[0]);
+    std::size_t k = 0;
+    for (auto _ : state) {
+        double t = static_cast<double>((k++ * 7919) % static_cast<std::size_t>(keys - 1)) + 0.37;
+        benchmark::DoNotOptimize(ev.cellsAt(t));
+    }
+    state.counters["cells"] = static_cast<double>(doc.cellCount());
+}
+BENCHMARK(BM_CellsAtIndex)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);
+
+void BM_CellsAtScan(benchmark::State& state) {
+    int keys = static_cast<int>(state.range(0));
+    Document doc = generate(keys);
+    IdIndex index(doc.layers[0]);
+    std::size_t k = 0;
+    for (auto _ : state) {
+        double t = static_cast<double>((k++ * 7919) % static_cast<std::size_t>(keys - 1)) + 0.37;
+        benchmark::DoNotOptimize(cellsAt(doc.layers[0], index, t));
+    }
+    state.counters["cells"] = static_cast<double>(doc.cellCount());
+}
+BENCHMARK(BM_CellsAtScan)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMicrosecond);
+
+// Building the evaluator (once per layer).
+void BM_EvaluatorBuild(benchmark::State& state) {
+    Document doc = generate(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        Evaluator ev(doc.layers[0]);
+        benchmark::DoNotOptimize(ev.keyTimes().size());
+    }
+    state.counters["cells"] = static_cast<double>(doc.cellCount());
+    state.counters["s_per_cell"] = benchmark::Counter(
+        static_cast<double>(doc.cellCount()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_EvaluatorBuild)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
