@@ -94,6 +94,10 @@ public:
     /// One animated cycle at t.
     bool animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out,
                          EvalError* error = nullptr) const;
+    /// The same walk without geometry: kind, halfedges and Steiner vertex only (what the
+    /// slice needs), no points and no gaps.
+    bool animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out,
+                            EvalError* error = nullptr) const;
     /// One key cycle (6.3): its polyline, with the gaps between its halfedges.
     bool keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error = nullptr) const;
 
@@ -117,6 +121,8 @@ private:
     std::vector<double> maxLast_;                             // implicit tree augmentation
     std::vector<CellRef> byDepth_;
 
+    bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
+                           bool geometry) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
     friend struct EvalAccess;

@@ -75,6 +75,15 @@ struct NodeView {
 }  // namespace
 
 bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, error, true);
+}
+
+bool Evaluator::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, error, false);
+}
+
+bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
+                                  bool geometry) const {
     out = FaceCycle{};
     const auto& nodes = cycle.nodes;
     if (nodes.empty()) return fail(error, EvalError::EmptyCycle);
@@ -96,6 +105,8 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
         if (!r || r->kind == CellKind::KeyFace || r->kind == CellKind::InbetweenFace || !span(*r)) continue;
         view[i] = NodeView{*r, true, spatialDimension(r->kind) == 0};
     }
+    for (const NodeView& v : view)
+        if (!v.ok) return fail(error, EvalError::BadReference);
     auto alive = [&](long i) { return i >= 0 && view[i].ok && aliveAt(view[i].cell, t); };
     const long limit = static_cast<long>(nodes.size());
 
@@ -125,10 +136,11 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
     bool allVertices = std::all_of(orbit.begin(), orbit.end(), [&](long i) { return view[i].isVertex; });
     if (allVertices) {
         // A Steiner cycle: one vertex (several vertex nodes in a ring are reported as gaps).
-        auto p = vertexPosition(view[orbit.front()].cell, t, error);
-        if (!p) return false;
         out.kind = CycleKind::Steiner;
         out.vertex = layer_.idOf(view[orbit.front()].cell);
+        if (!geometry) return true;
+        auto p = vertexPosition(view[orbit.front()].cell, t, error);
+        if (!p) return false;
         out.points.push_back(*p);
         for (long i : orbit) {
             auto q = vertexPosition(view[i].cell, t, error);
@@ -145,6 +157,7 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
     std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
     std::vector<Sample> curve;
     for (long i : orbit) {
+        if (view[i].isVertex && !geometry) continue;
         if (view[i].isVertex) {
             auto p = vertexPosition(view[i].cell, t, error);
             if (!p) return false;
@@ -155,9 +168,10 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
         bool closed = c.kind == CellKind::KeyEdge ? layer_.keyEdges[c.index].closed
                                                   : layer_.inbetweenEdges[c.index].closed;
         allClosed = allClosed && closed;
-        if (!edgeCurve(c, t, curve, error)) return false;
         bool forward = nodes[i].orientation != Orientation::Backward;
         out.halfedges.push_back(Halfedge{layer_.idOf(c), forward});
+        if (!geometry) continue;
+        if (!edgeCurve(c, t, curve, error)) return false;
         if (curve.empty()) continue;
         Vec2 a, b;
         appendPiece(curve, forward, out.points, a, b);

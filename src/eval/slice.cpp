@@ -110,7 +110,10 @@ Layer sliceLayer(const Evaluator& ev, double t, std::vector<CellRef>* sources, s
             p.face = src.keyFaces[r.index];
         } else {
             const InbetweenFace& f = src.inbetweenFaces[r.index];
-            if (!ev.faceCycles(r, t, cycles, &err)) {
+            cycles.assign(f.cycles.size(), FaceCycle{});
+            bool ok = true;
+            for (std::size_t c = 0; c < f.cycles.size() && ok; ++c) ok = ev.animatedCycleCells(f.cycles[c], t, cycles[c], &err);
+            if (!ok) {
                 skip(r, err);
                 continue;
             }

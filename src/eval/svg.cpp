@@ -103,6 +103,20 @@ void offsets(const std::vector<Sample>& p, bool closed, std::vector<Vec2>& left,
     }
 }
 
+// ` x=".." y=".." width=".." height=".."` of a rectangle.
+void rectAttributes(Writer& w, double x, double y, double width, double height) {
+    std::string& s = w.out();
+    s += " x=\"";
+    w.num(x);
+    s += "\" y=\"";
+    w.num(y);
+    s += "\" width=\"";
+    w.num(width);
+    s += "\" height=\"";
+    w.num(height);
+    s += '"';
+}
+
 void circle(Writer& w, double x, double y, double r) {
     std::string& s = w.out();
     s += "<circle cx=\"";
@@ -197,15 +211,9 @@ void content(Writer& w, const Document& doc, const SvgOptions& options, Box& box
     for (const Layer& l : doc.layers) {
         if (!l.visible) continue;
         if (options.background && l.background && alpha(l.background->color) > 0 && canvas && !canvas->empty()) {
-            s += "<rect x=\"";
-            w.num(canvas->x0);
-            s += "\" y=\"";
-            w.num(canvas->y0);
-            s += "\" width=\"";
-            w.num(canvas->x1 - canvas->x0);
-            s += "\" height=\"";
-            w.num(canvas->y1 - canvas->y0);
-            s += "\" fill=\"";
+            s += "<rect";
+            rectAttributes(w, canvas->x0, canvas->y0, canvas->x1 - canvas->x0, canvas->y1 - canvas->y0);
+            s += " fill=\"";
             rgb(s, l.background->color);
             s += "\" fill-opacity=\"";
             w.num(alpha(l.background->color));
@@ -299,32 +307,18 @@ std::string renderContactSheet(const std::vector<ContactFrame>& frames, int colu
     w.num(W);
     s += "\" height=\"";
     w.num(H);
-    s += "\">\n<rect x=\"0\" y=\"0\" width=\"";
-    w.num(W);
-    s += "\" height=\"";
-    w.num(H);
-    s += "\" fill=\"rgb(235,235,235)\"/>\n";
+    s += "\">\n<rect";
+    rectAttributes(w, 0, 0, W, H);
+    s += " fill=\"rgb(235,235,235)\"/>\n";
     for (std::size_t k = 0; k < n; ++k) {
         double x = gap + static_cast<double>(k % cols) * (cw + gap);
         double y = gap + static_cast<double>(k / cols) * (ch + label + gap);
         const Box& b = boxes[k];
-        s += "<rect x=\"";
-        w.num(x);
-        s += "\" y=\"";
-        w.num(y);
-        s += "\" width=\"";
-        w.num(cw);
-        s += "\" height=\"";
-        w.num(ch);
-        s += "\" fill=\"rgb(255,255,255)\" stroke=\"rgb(160,160,160)\" stroke-width=\"1\"/>\n<svg x=\"";
-        w.num(x);
-        s += "\" y=\"";
-        w.num(y);
-        s += "\" width=\"";
-        w.num(cw);
-        s += "\" height=\"";
-        w.num(ch);
-        s += "\" ";
+        s += "<rect";
+        rectAttributes(w, x, y, cw, ch);
+        s += " fill=\"rgb(255,255,255)\" stroke=\"rgb(160,160,160)\" stroke-width=\"1\"/>\n<svg";
+        rectAttributes(w, x, y, cw, ch);
+        s += ' ';
         viewBox(w, b);
         s += ">\n";
         Box drawn;
