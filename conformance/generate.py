@@ -314,6 +314,15 @@ VALID = [
     ('faces.vac', face_merge, ['3.3', '3.8', '4.2'],
      'several before and after faces, slit and Steiner animated cycles, faces without cycles or before faces'),
     ('layers.vac', layers, ['2.5', '3.2'], 'several layers with their own id spaces'),
+    # Hand-written for spec/evaluation.md (topological events; golden slices in slices/).
+    ('event-edge-grow.vac', None, ['6.8', '6.13'], 'an edge growing from a vertex'),
+    ('event-edge-shrink.vac', None, ['6.8', '6.13'], 'an edge shrinking to a vertex'),
+    ('event-vertex-split.vac', None, ['6.5', '6.13'], 'a vertex splitting into two'),
+    ('event-vertex-merge.vac', None, ['6.5', '6.13'], 'two vertices merging'),
+    ('event-edge-cut.vac', None, ['6.7', '6.13'], 'an edge cut by an appearing vertex'),
+    ('event-hole-appear.vac', None, ['6.9', '6.10', '6.13'], 'a hole appearing in a face'),
+    ('event-closed-edge-shrink.vac', None, ['6.9', '6.10', '6.13'], 'a closed edge (and its face) shrinking to a point'),
+    ('eval-face-morph.vac', None, ['6.10', '6.11'], 'a face bounded by a non-simple animated cycle of moving open edges'),
 ]
 
 

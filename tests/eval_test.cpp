@@ -5,6 +5,7 @@
 #include <random>
 
 #include "test_util.hpp"
+#include "validate/context.hpp"
 #include "vac/builder.hpp"
 #include "vac/eval.hpp"
 #include "vac/validate.hpp"
@@ -187,25 +188,55 @@ TEST(EvaluatedGeometry, ValidFilesHaveNoDeviation) {
     }
 }
 
-TEST(EvaluatedGeometry, AnimatedVertexAwayFromThePathEnd) {
+// The other families report topology errors and mark the cells broken, so the evaluated
+// checks stay silent there (no cascade); run alone, they still see what the error does to
+// the geometry.
+void evaluatedOnly(const Document& doc, const ValidateOptions& o, Diagnostics& d) {
+    detail::LayerContext ctx(doc, 0, o, d, nullptr);
+    detail::checkEvaluatedGeometry(ctx);
+}
+
+std::string offPathMorph() {
     // Inbetween edge 19 starts at inbetween vertex 22, which starts at a vertex that is not
     // the start of its before path: the edge misses its boundary at t=0, the face leaks.
     std::string s = morphWith(R"(<inbetween-open-edge id="19" before="5+" after="12+" start="16")",
                               R"(<inbetween-open-edge id="19" before="5+" after="12+" start="22")");
-    s = replaced(s, "<inbetween-vertex id=\"15\"",
-                 "<key-vertex id=\"23\" time=\"0\" position=\"310 190\"/>\n"
-                 "<inbetween-vertex id=\"22\" before=\"23\" after=\"9\"/>\n<inbetween-vertex id=\"15\"");
-    auto p = test::parseAndValidate(s);
+    return replaced(s, "<inbetween-vertex id=\"15\"",
+                    "<key-vertex id=\"23\" time=\"0\" position=\"310 190\"/>\n"
+                    "<inbetween-vertex id=\"22\" before=\"23\" after=\"9\"/>\n<inbetween-vertex id=\"15\"");
+}
+
+TEST(EvaluatedGeometry, AnimatedVertexAwayFromThePathEnd) {
+    auto p = test::parseAndValidate(offPathMorph());
     ASSERT_TRUE(p.result.ok()) << test::dump(p.diags);
-    ASSERT_TRUE(test::hasCode(p.diags, Code::InbetweenBoundaryDeviation)) << test::dump(p.diags);
-    ASSERT_TRUE(test::hasCode(p.diags, Code::FaceCycleGap)) << test::dump(p.diags);
-    for (const Diagnostic& d : p.diags.items())
-        if (d.code == Code::InbetweenBoundaryDeviation) {
-            EXPECT_EQ(d.cells.front(), 19u);
-            EXPECT_NE(d.message.find("worst deviation 14.1421 at t=0"), std::string::npos) << d.message;
-            ASSERT_TRUE(d.time);
-            EXPECT_EQ(*d.time, 0.0);
+    EXPECT_TRUE(test::hasCode(p.diags, Code::AnimatedVertexMismatch)) << test::dump(p.diags);
+    EXPECT_FALSE(test::hasCode(p.diags, Code::InbetweenBoundaryDeviation)) << test::dump(p.diags);
+    EXPECT_FALSE(test::hasCode(p.diags, Code::FaceCycleGap)) << test::dump(p.diags);
+
+    Diagnostics d(DiagnosticsOptions{});
+    evaluatedOnly(p.result.document, ValidateOptions{}, d);
+    ASSERT_TRUE(test::hasCode(d, Code::InbetweenBoundaryDeviation)) << test::dump(d);
+    ASSERT_TRUE(test::hasCode(d, Code::FaceCycleGap)) << test::dump(d);
+    for (const Diagnostic& x : d.items()) {
+        ASSERT_TRUE(x.time);
+        if (x.code == Code::InbetweenBoundaryDeviation) {
+            EXPECT_EQ(x.cells.front(), 19u);
+            EXPECT_NE(x.message.find("off its path's start vertex: worst deviation 14.1421 at t=0"), std::string::npos)
+                << x.message;
+            EXPECT_EQ(*x.time, 0.0);
+        } else {
+            EXPECT_EQ(x.cells.front(), 21u);
         }
+    }
+    Diagnostics loose(DiagnosticsOptions{});
+    ValidateOptions o;
+    o.tolerance = 1.0;  // 14.14 <= 1 * 300: accepted
+    evaluatedOnly(p.result.document, o, loose);
+    EXPECT_FALSE(test::hasCode(loose, Code::InbetweenBoundaryDeviation)) << test::dump(loose);
+    Diagnostics off(DiagnosticsOptions{});
+    o.geometry = false;
+    evaluatedOnly(p.result.document, o, off);
+    EXPECT_EQ(off.items().size(), 0u);
 }
 
 TEST(EvaluatedGeometry, AnimatedCycleWithoutANodeAtSomeTime) {
@@ -214,22 +245,31 @@ TEST(EvaluatedGeometry, AnimatedCycleWithoutANodeAtSomeTime) {
         R"(cycles="[1:(18+,6,2,_,_) 2:(16,1,3,_,_) 3:(19+,2,4,_,_) 4:(17,3,5,_,_) 5:(20+,4,6,_,_) 6:(15,5,1,_,_)]")",
         R"(cycles="[1:(4+,1,1,_,_)]")"));
     ASSERT_TRUE(p.result.ok());
-    EXPECT_TRUE(test::hasCode(p.diags, Code::FaceCycleUndefined)) << test::dump(p.diags);
+    EXPECT_FALSE(test::hasCode(p.diags, Code::FaceCycleUndefined)) << "cascade: " << test::dump(p.diags);
+    Diagnostics d(DiagnosticsOptions{});
+    evaluatedOnly(p.result.document, ValidateOptions{}, d);
+    EXPECT_TRUE(test::hasCode(d, Code::FaceCycleUndefined)) << test::dump(d);
 }
 
-TEST(EvaluatedGeometry, ToleranceAndNoGeometryOption) {
-    std::string s = morphWith(R"(position="200 50")", R"(position="200.0000001 50")");  // vertex 3
-    auto p = test::parseAndValidate(s);
-    EXPECT_FALSE(test::hasCode(p.diags, Code::InbetweenBoundaryDeviation)) << test::dump(p.diags);
+TEST(EvaluatedGeometry, OverflowingInterpolationIsReported) {
+    // Every number is finite and every local check passes, but the tangents overflow: the
+    // inbetween vertices run through infinity (6.5, 6.6).
+    Document doc;
+    doc.layers.emplace_back();
+    Layer& l = doc.layers.back();
+    LayerBuilder b(l);
+    Id a0 = b.keyVertex(0, {-1e308, 0}), b0 = b.keyVertex(0, {-1e308, 10});
+    Id e0 = b.keyOpenEdge(0, a0, b0, line({-1e308, 0}, {-1e308, 10}, 3));
+    Id a1 = b.keyVertex(1, {1e308, 0}), b1 = b.keyVertex(1, {1e308, 10});
+    Id e1 = b.keyOpenEdge(1, a1, b1, line({1e308, 0}, {1e308, 10}, 3));
+    Id va = b.inbetweenVertex(a0, a1), vb = b.inbetweenVertex(b0, b1);
+    Id e = b.inbetweenOpenEdge(halfedgePath({forward(e0)}), halfedgePath({forward(e1)}), {{va}}, {{vb}});
     Diagnostics d(DiagnosticsOptions{});
-    ValidateOptions o;
-    o.tolerance = 1e-9;
-    validate(p.result.document, o, d);
-    EXPECT_TRUE(test::hasCode(d, Code::InbetweenBoundaryDeviation)) << test::dump(d);
-    Diagnostics d2(DiagnosticsOptions{});
-    o.geometry = false;
-    validate(p.result.document, o, d2);
-    EXPECT_FALSE(test::hasCode(d2, Code::InbetweenBoundaryDeviation));
+    validate(doc, ValidateOptions{}, d);
+    ASSERT_TRUE(test::hasCode(d, Code::InbetweenBoundaryDeviation)) << test::dump(d);
+    EXPECT_EQ(d.items().size(), 1u) << test::dump(d);
+    EXPECT_EQ(d.items()[0].cells.front(), e);
+    EXPECT_NE(d.items()[0].message.find("not finite"), std::string::npos);
 }
 
 }  // namespace

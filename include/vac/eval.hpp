@@ -33,8 +33,10 @@ struct FaceCycle {
     std::vector<Halfedge> halfedges;  ///< edges alive at t (ids of the source cells)
     Id vertex = 0;                    ///< Steiner cycles: the vertex alive at t
     std::vector<Vec2> points;
-    /// Largest distance between consecutive pieces at their junctions (and between a
-    /// vertex node and the edge ends beside it): 0 for a curve that closes (6.14).
+    /// Largest distance between consecutive pieces at their junctions, and between a vertex
+    /// node and the edge ends beside it: 0 for a curve that closes (6.10.4). For animated
+    /// cycles only junctions that touch an inbetween edge count (key edges meeting at a key
+    /// vertex are the key-cell geometry checks' business); key cycles count every junction.
     double maxGap = 0.0;
 };
 

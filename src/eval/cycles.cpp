@@ -154,6 +154,7 @@ bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycl
     std::rotate(orbit.begin(), firstEdge, orbit.end());
     bool allClosed = true;
     std::vector<std::pair<Vec2, Vec2>> ends;
+    std::vector<bool> inbetween;                          // per piece
     std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
     std::vector<Sample> curve;
     for (long i : orbit) {
@@ -176,14 +177,22 @@ bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycl
         Vec2 a, b;
         appendPiece(curve, forward, out.points, a, b);
         ends.emplace_back(a, b);
+        inbetween.push_back(c.kind == CellKind::InbetweenEdge);
     }
     out.kind = allClosed ? CycleKind::Simple : CycleKind::NonSimple;
-    out.maxGap = closingGap(ends);
+    // Gaps at junctions that touch an inbetween edge (6.10.4); where key edges meet, a gap is
+    // a key edge's end off its vertex, which the key-cell geometry checks report.
+    std::size_t m = ends.size();
+    for (std::size_t k = 0; k < m; ++k) {
+        std::size_t next = (k + 1) % m;
+        if (inbetween[k] || inbetween[next])
+            out.maxGap = std::max(out.maxGap, dist(ends[k].second, ends[next].first));
+    }
     for (const auto& [k, p] : vertexAt) {
-        if (ends.empty()) break;
-        std::size_t m = ends.size();
-        out.maxGap = std::max(out.maxGap, dist(p, ends[(k + m - 1) % m].second));
-        out.maxGap = std::max(out.maxGap, dist(p, ends[k % m].first));
+        if (m == 0) break;
+        std::size_t before = (k + m - 1) % m, after = k % m;
+        if (inbetween[before]) out.maxGap = std::max(out.maxGap, dist(p, ends[before].second));
+        if (inbetween[after]) out.maxGap = std::max(out.maxGap, dist(p, ends[after].first));
     }
     return true;
 }

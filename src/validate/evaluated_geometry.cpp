@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "validate/context.hpp"
 #include "vac/eval.hpp"
@@ -49,13 +50,21 @@ std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, b
     return out;
 }
 
+// The worst deviation of one cell. Points agree when |p - q| <= tolerance * max(1, |q.x|,
+// |q.y|) for the reference point q (spec 11.7); the worst is the largest excess over that.
 struct Worst {
+    double tolerance = 0.0;
+    double ratio = 0.0;  // deviation / allowed, of the worst so far
     double deviation = 0.0;
     double time = 0.0;
     std::string where;
-    void add(double d, double t, const char* w) {
+    bool failed() const { return ratio > 1.0; }
+    void add(double d, Vec2 ref, double t, const char* w) {
         if (std::isnan(d)) d = INFINITY;
-        if (d > deviation) {
+        double allowed = tolerance * std::max({1.0, std::fabs(ref.x), std::fabs(ref.y)});
+        double r = d == 0.0 ? 0.0 : allowed > 0.0 ? d / allowed : INFINITY;
+        if (r > ratio) {
+            ratio = r;
             deviation = d;
             time = t;
             where = w;
@@ -81,7 +90,7 @@ void animatedVertexJumps(const Layer& l, const IdIndex& index, const AnimatedVer
         const KeyVertex* b = keyEnd(l, index, av.vertices[j + 1], false);
         if (!a || !b) continue;
         times.push_back(a->time);
-        w.add(dist(a->position, b->position), a->time, "the animated vertex jumps");
+        w.add(dist(a->position, b->position), a->position, a->time, "the animated vertex jumps");
     }
 }
 
@@ -91,57 +100,87 @@ bool finiteCurve(const std::vector<Sample>& c) {
     return true;
 }
 
+// Cascade suppression: a cell that is broken, or references a broken cell directly, is not
+// evaluated (a direct scan: boundary() would cost O(n) per cell).
+bool brokenAround(const LayerContext& ctx, CellRef r) {
+    if (ctx.broken(r)) return true;
+    auto bad = [&](Id id) {
+        auto c = ctx.index.find(id);
+        return c && ctx.broken(*c);
+    };
+    auto chain = [&](const std::vector<Halfedge>& hs, Id v) {
+        if (hs.empty()) return bad(v);
+        for (const Halfedge& h : hs)
+            if (bad(h.edge)) return true;
+        return false;
+    };
+    auto animated = [&](const AnimatedVertex& av) {
+        for (Id v : av.vertices)
+            if (bad(v)) return true;
+        return false;
+    };
+    if (r.kind == CellKind::InbetweenEdge) {
+        const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
+        if (e.closed)
+            return chain(e.beforeCycle.halfedges, e.beforeCycle.vertex) ||
+                   chain(e.afterCycle.halfedges, e.afterCycle.vertex);
+        return chain(e.beforePath.halfedges, e.beforePath.vertex) ||
+               chain(e.afterPath.halfedges, e.afterPath.vertex) || animated(e.start) || animated(e.end);
+    }
+    if (r.kind == CellKind::InbetweenFace)
+        for (const AnimatedCycle& c : ctx.layer.inbetweenFaces[r.index].cycles)
+            for (const AnimatedCycleNode& n : c.nodes)
+                if (bad(n.cell)) return true;
+    return false;
+}
+
+// Position of the vertex a path starts (end = false) or ends at.
+std::optional<Vec2> pathVertex(const LayerContext& ctx, const Path& p, bool end) {
+    Id v = p.vertex;
+    if (!p.isVertex()) {
+        const Halfedge& h = end ? p.halfedges.back() : p.halfedges.front();
+        auto e = ctx.lookup(h.edge, {CellKind::KeyEdge});
+        if (!e) return std::nullopt;
+        const KeyEdge& k = ctx.layer.keyEdges[e->index];
+        v = (h.forward != end) ? k.start : k.end;
+    }
+    auto k = ctx.lookup(v, {CellKind::KeyVertex});
+    if (!k) return std::nullopt;
+    return ctx.layer.keyVertices[k->index].position;
+}
+
 void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;  // the time checks report it
-    Worst w;
+    Worst w{ctx.options.tolerance};
     std::vector<double> keys;
     std::vector<Sample> curve;
-    if (e.closed) {
-        // The ends of the interpolation are the cycles' curves: they must close (6.3).
-        FaceCycle c;
-        if (ev.keyCycle(e.beforeCycle, c)) w.add(c.maxGap, span->first, "the before cycle does not close");
-        if (ev.keyCycle(e.afterCycle, c)) w.add(c.maxGap, span->last, "the after cycle does not close");
-    } else {
+    if (!e.closed) {
         animatedVertexJumps(ctx.layer, ctx.index, e.start, w, keys);
         animatedVertexJumps(ctx.layer, ctx.index, e.end, w, keys);
     }
     for (double t : checkTimes(keys, span->first, span->last, true)) {
-        EvalError err = EvalError::None;
-        if (!ev.edgeCurve(r, t, curve, &err)) return;  // unevaluable: the reference checks report it
+        if (!ev.edgeCurve(r, t, curve)) return;  // unevaluable: the reference checks report it
         if (!finiteCurve(curve)) {
-            w.add(INFINITY, t, "the interpolated curve is not finite");
+            w.add(INFINITY, Vec2{}, t, "the interpolated curve is not finite");
             break;
         }
-        if (e.closed || (t != span->first && t != span->last) || curve.empty()) continue;
-        // At t1 and t2 the warped interpolation must be the path's own curve: the warp there
-        // moves the path's ends onto the animated vertices (6.8.3).
-        {
+        if (e.closed || curve.empty()) continue;
+        // Phi(0, t) and Phi(1, t) are the animated vertices at t (6.8.3); at t1 and t2 those
+        // are the ends of the before and after paths.
+        Vec2 a{curve.front().x, curve.front().y}, b{curve.back().x, curve.back().y};
+        auto vs = ev.animatedVertexAt(e.start, t), ve = ev.animatedVertexAt(e.end, t);
+        if (vs) w.add(dist(a, vs->position), vs->position, t, "the edge's start is off its start animated vertex");
+        if (ve) w.add(dist(b, ve->position), ve->position, t, "the edge's end is off its end animated vertex");
+        if (t == span->first || t == span->last) {
             const Path& p = t == span->first ? e.beforePath : e.afterPath;
-            if (p.isVertex()) {
-                auto k = ctx.lookup(p.vertex, {CellKind::KeyVertex});
-                if (!k) continue;
-                Vec2 v = ctx.layer.keyVertices[k->index].position;
-                w.add(std::max(dist(v, Vec2{curve.front().x, curve.front().y}),
-                               dist(v, Vec2{curve.back().x, curve.back().y})),
-                      t, "the path's vertex is not where its animated vertices are");
-                continue;
-            }
-            auto first = ctx.lookup(p.halfedges.front().edge, {CellKind::KeyEdge});
-            auto last = ctx.lookup(p.halfedges.back().edge, {CellKind::KeyEdge});
-            if (!first || !last) continue;
-            const KeyEdge& ef = ctx.layer.keyEdges[first->index];
-            const KeyEdge& el = ctx.layer.keyEdges[last->index];
-            if (ef.curve.empty() || el.curve.empty()) continue;
-            const Sample& a = p.halfedges.front().forward ? ef.curve.front() : ef.curve.back();
-            const Sample& b = p.halfedges.back().forward ? el.curve.back() : el.curve.front();
-            w.add(std::max(dist(Vec2{a.x, a.y}, Vec2{curve.front().x, curve.front().y}),
-                           dist(Vec2{b.x, b.y}, Vec2{curve.back().x, curve.back().y})),
-                  t, "the path's curve does not end where its animated vertices are");
+            auto ps = pathVertex(ctx, p, false), pe = pathVertex(ctx, p, true);
+            if (ps) w.add(dist(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
+            if (pe) w.add(dist(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
         }
     }
-    if (w.deviation > ctx.options.tolerance)
+    if (w.failed())
         ctx.report(Code::InbetweenBoundaryDeviation, r,
                    w.where + ": worst deviation " + number(w.deviation) + " at t=" + number(w.time), {}, w.time);
 }
@@ -163,7 +202,7 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     const InbetweenFace& f = ctx.layer.inbetweenFaces[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;
-    Worst w;
+    Worst w{ctx.options.tolerance};
     FaceCycle c;
     for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
@@ -176,10 +215,17 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
                            {}, t);
                 return;
             }
-            w.add(c.maxGap, t, "a cycle does not close");
+            bool finite = true;
+            Vec2 ref{};
+            for (const Vec2& p : c.points) {
+                finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+                if (std::fabs(p.x) + std::fabs(p.y) > std::fabs(ref.x) + std::fabs(ref.y)) ref = p;
+            }
+            if (!finite) w.add(INFINITY, Vec2{}, t, "a cycle is not finite");
+            else w.add(c.maxGap, ref, t, "a cycle does not close");
         }
     }
-    if (w.deviation > ctx.options.tolerance)
+    if (w.failed())
         ctx.report(Code::FaceCycleGap, r, w.where + ": worst gap " + number(w.deviation) + " at t=" + number(w.time),
                    {}, w.time);
 }
@@ -190,7 +236,7 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     if (!ctx.options.geometry || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
     Evaluator ev(ctx.layer);
     for (CellRef r : ctx.layer.order) {
-        if (!ctx.layer.contains(r) || ctx.broken(r)) continue;
+        if (!ctx.layer.contains(r) || brokenAround(ctx, r)) continue;
         if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
         else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r);
     }
