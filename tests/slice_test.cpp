@@ -160,6 +160,38 @@ TEST(Slice, VertexSplitAndMerge) {
         if (v.id != 9) EXPECT_LT(std::hypot(v.position.x - 200, v.position.y - 150), 2.0);
 }
 
+// VPaint's torus (appendix A): every frame slices to a valid VAC, and the hole's cycle
+// changes kind as the reference describes (a slit, a tree-like slit at 7, a non-simple cycle,
+// two halfedges at 23, one closed edge after).
+TEST(Slice, TorusFramesValidateAndTheHoleChangesKind) {
+    std::string path = std::string(VAC_SHARED_DIR) + "/data/vpaint/1.6/torus.vec";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
+    Document doc = load(path);
+    DocumentEvaluator ev(doc);
+    for (int f = 0; f <= 47; ++f) {
+        for (double t : {static_cast<double>(f), f + 0.5}) {
+            SliceResult s = ev.slice(t);
+            EXPECT_TRUE(s.complete()) << t;
+            Diagnostics d(DiagnosticsOptions{});
+            EXPECT_EQ(validate(s.document, ValidateOptions{}, d).errors, 0u) << t << "\n" << test::dump(d);
+        }
+    }
+    auto hole = [&](double t) {
+        std::string text;
+        SliceResult s = ev.slice(t);
+        for (const KeyFace& f : s.document.layers[0].keyFaces)
+            if (f.id == 76 && f.cycles.size() == 2)
+                for (const Halfedge& h : f.cycles[1].halfedges)
+                    text += std::to_string(h.edge) + (h.forward ? "+ " : "- ");
+        return text;
+    };
+    EXPECT_EQ(hole(3), "13+ 13- ");
+    EXPECT_EQ(hole(7), "15- 15+ 16+ 16- ");
+    EXPECT_EQ(hole(15), "55- 58- 58+ 56+ 60+ 60- ");
+    EXPECT_EQ(hole(23), "52- 51- ");
+    EXPECT_EQ(hole(30), "70- ");
+}
+
 // 6.16: the golden slices. Regenerate with VAC_UPDATE_GOLDEN=1 (then review the diff).
 TEST(Slice, MatchesGoldenSlices) {
     bool update = std::getenv("VAC_UPDATE_GOLDEN") != nullptr;
