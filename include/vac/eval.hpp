@@ -33,8 +33,10 @@ struct FaceCycle {
     std::vector<Halfedge> halfedges;  ///< edges alive at t (ids of the source cells)
     Id vertex = 0;                    ///< Steiner cycles: the vertex alive at t
     std::vector<Vec2> points;
-    /// Largest distance between consecutive pieces at their junctions (and between a
-    /// vertex node and the edge ends beside it): 0 for a curve that closes (6.14).
+    /// Largest distance between consecutive pieces at their junctions, and between a vertex
+    /// node and the edge ends beside it: 0 for a curve that closes (6.10.4). For animated
+    /// cycles only junctions that touch an inbetween edge count (key edges meeting at a key
+    /// vertex are the key-cell geometry checks' business); key cycles count every junction.
     double maxGap = 0.0;
 };
 
@@ -94,6 +96,10 @@ public:
     /// One animated cycle at t.
     bool animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out,
                          EvalError* error = nullptr) const;
+    /// The same walk without geometry: kind, halfedges and Steiner vertex only (what the
+    /// slice needs), no points and no gaps.
+    bool animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out,
+                            EvalError* error = nullptr) const;
     /// One key cycle (6.3): its polyline, with the gaps between its halfedges.
     bool keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error = nullptr) const;
 
@@ -117,6 +123,8 @@ private:
     std::vector<double> maxLast_;                             // implicit tree augmentation
     std::vector<CellRef> byDepth_;
 
+    bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
+                           bool geometry) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
     friend struct EvalAccess;
