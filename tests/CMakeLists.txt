@@ -13,6 +13,12 @@ target_compile_definitions(vac_tests PRIVATE
 if(TARGET vac-validate)
   add_dependencies(vac_tests vac-validate vac-convert)
 endif()
+# The VPaint render comparison (vpaint_render_test.cpp) decodes PNG files when libpng is there.
+find_package(PNG QUIET)
+if(PNG_FOUND)
+  target_link_libraries(vac_tests PRIVATE PNG::PNG)
+  target_compile_definitions(vac_tests PRIVATE VAC_HAVE_PNG=1)
+endif()
 gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line behaviour, through CTest (exit codes and key output).
