@@ -497,3 +497,33 @@ TEST(VpaintImport, MutatedTorusNeverCrashes) {
     }
     EXPECT_GT(withErrors, 100);
 }
+
+// As VPaint 1.6 re-saves: labels renumbered and the nodes listed in another order, so that
+// the first listed node is in the middle of the time chain. The import keeps that order,
+// validates, and both root conventions still find a live node at every quarter frame.
+TEST(VpaintImport, TorusWithRenumberedAndReorderedNodes) {
+    test::VecParsed p = importValid(test::torusPath("1.6"));
+    Document doc = p.result.document;
+    for (InbetweenFace& f : doc.layers[0].inbetweenFaces)
+        for (AnimatedCycle& c : f.cycles) {
+            auto relabel = [](NodeLabel l) { return l == kNullLabel ? l : 1000 - 7 * l; };
+            for (AnimatedCycleNode& n : c.nodes) {
+                n.label = relabel(n.label);
+                n.previous = relabel(n.previous);
+                n.next = relabel(n.next);
+                n.before = relabel(n.before);
+                n.after = relabel(n.after);
+            }
+            std::rotate(c.nodes.begin(), c.nodes.begin() + static_cast<long>(c.nodes.size() / 2), c.nodes.end());
+        }
+    std::string vec, error;
+    ASSERT_TRUE(writeVec(doc, vec, error)) << error;
+    test::VecParsed q = test::importVecText(vec);
+    ASSERT_TRUE(q.result.ok());
+    validate(q.result.document, ValidateOptions{}, q.diags, &q.result.sourceMap);
+    EXPECT_FALSE(q.diags.hasErrors()) << test::dump(q.diags);
+    EXPECT_TRUE(q.result.document == doc);
+    const Layer& l = q.result.document.layers[0];
+    EXPECT_EQ(l.inbetweenFaces[0].cycles[1].nodes[0].label, doc.layers[0].inbetweenFaces[0].cycles[1].nodes[0].label);
+    expectBothConventionsWork(l, l.inbetweenFaces[0]);
+}
