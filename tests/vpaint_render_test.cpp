@@ -132,9 +132,10 @@ TEST(VpaintRender, TorusAgainstVPaintRenders) {
         std::printf("[ figures  ] %s (t = %g): %.2f %% of pixels differ by more than 64, %.2f %% by more than 16\n",
                     f.name, f.t, 100.0 * loose, 100.0 * tight);
         RecordProperty(std::string(f.name) + "_differ_64", std::to_string(loose));
-        // Edges are antialiased differently (and VPaint's inbetweening resamples with its own
-        // steps, spec appendix A.4): a few percent at most, never a different picture.
-        EXPECT_LT(loose, 0.03) << f.name;
+        // Measured: at most 0.04 % beyond 64 and 1.3 % beyond 16, all along stroke borders
+        // (antialiasing, and VPaint's own resampling of inbetween curves, appendix A.4).
+        EXPECT_LT(loose, 0.005) << f.name;
+        EXPECT_LT(tight, 0.03) << f.name;
     }
 }
 
