@@ -340,3 +340,17 @@ TEST(VpaintImport, LargeGeneratedFileIsLinear) {
     EXPECT_LT(tl, 8.0 * ts + 0.05);
     EXPECT_LT(tl, 10.0);
 }
+
+TEST(VpaintExport, HugeSegmentsAreNotDensifiedWithoutBound) {
+    Document d;
+    d.layers.emplace_back();
+    LayerBuilder b(d.layers[0]);
+    Id v1 = b.keyVertex(0, {0, 0});
+    Id v2 = b.keyVertex(0, {1e12, 0});
+    b.keyOpenEdge(0, v1, v2, {{0, 0, 1}, {1e12, 0, 1}});
+    std::string out;
+    VecWriteReport rep;
+    ASSERT_TRUE(writeVec(d, VecWriteOptions{}, out, rep)) << rep.error;
+    EXPECT_TRUE(contains(rep.notes, "too long"));
+    EXPECT_LT(out.size(), 4000u);
+}

@@ -417,10 +417,18 @@ void Writer::curve(const KeyEdge& e, const Layer& l, const IdIndex& index) {
             notes_.add("open curves that do not end on their vertices (VPaint warps them onto the vertices on load)",
                        false, layer_, e.id);
     }
-    if (opt_.densify && c.size() >= 2) {
+    // Densifying a huge curve could allocate without bound: past a million added samples
+    // the curve is written as it is.
+    double added = 0.0;
+    for (std::size_t k = 1; opt_.densify && k < c.size(); ++k) {
+        double len = std::hypot(c[k].x - c[k - 1].x, c[k].y - c[k - 1].y);
+        added += len > kStep ? (std::isfinite(len) ? std::ceil(len / kStep) - 1.0 : 1e300) : 0.0;
+    }
+    if (added > 1e6) notes_.add("curves too long to be given extra samples (VPaint will resample them)", false, layer_, e.id);
+    if (opt_.densify && c.size() >= 2 && added > 0.0 && added <= 1e6) {
         std::vector<Sample> d;
         bool changed = false;
-        d.reserve(c.size());
+        d.reserve(c.size() + static_cast<std::size_t>(added));
         d.push_back(c[0]);
         for (std::size_t k = 1; k < c.size(); ++k) {
             const Sample& a = c[k - 1];
@@ -429,7 +437,6 @@ void Writer::curve(const KeyEdge& e, const Layer& l, const IdIndex& index) {
             if (len > kStep && std::isfinite(len)) {
                 // Pieces of length len/m in (2.5, 5]: VPaint's cleaning and subdivision keep them.
                 auto m = static_cast<std::size_t>(std::ceil(len / kStep));
-                if (m > 100000) m = 100000;
                 for (std::size_t j = 1; j < m; ++j) {
                     double u = static_cast<double>(j) / static_cast<double>(m);
                     d.push_back(Sample{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.width + u * (b.width - a.width)});
