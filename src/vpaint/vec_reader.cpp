@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <sstream>
 
 #include <pugixml.hpp>
@@ -67,6 +68,7 @@ private:
     std::string path_;
     std::vector<PendingNode> pending_;
     std::vector<std::uint64_t> edgeCurveOffsets_;  // per key edge of the current layer
+    std::set<std::string> offDialectSeen_;
 
     // --- locations and reports -----------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -113,9 +115,11 @@ private:
     }
     void offDialect(pugi::xml_node n, pugi::xml_attribute a, const char* what, const std::vector<Id>& cells = {}) {
         std::string subject = a && std::strcmp(what, "value") == 0 ? std::string("attribute '") + a.name() + "'" : what;
+        // Once per kind and document: a file in the other dialect would repeat it per cell.
+        if (!offDialectSeen_.insert(subject).second) return;
         report(Code::VecFragileSyntax,
                subject + (v10_ ? " is 1.6 syntax in a 1.0 file" : " is 1.0 syntax in a file that is not 1.0") +
-                   ": read here, but the declared version's VPaint ignores it",
+                   ": read here, but the VPaint of the declared version does not read it this way (reported once)",
                a ? atAttr(n, a) : atNode(n), cells);
     }
 
@@ -436,7 +440,7 @@ void Reader::readLayer(pugi::xml_node n) {
         std::string saved = path_;
         VecCell type = vecCellOf(name);
         if (type != VecCell::None) {
-            if (!v10_ && !objects) offDialect(c, pugi::xml_attribute(), (std::string("<") + name + "> directly in <layer>").c_str());
+            if (!v10_ && !objects) offDialect(c, pugi::xml_attribute(), "cells directly in <layer> (not in <objects>)");
             if (objects) {
                 path_ += std::string("/") + name;
                 report(Code::ElementOrder, std::string("<") + name + "> beside <objects> is out of place; read anyway",
