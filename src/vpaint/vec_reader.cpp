@@ -484,6 +484,31 @@ void Reader::readLayer(pugi::xml_node n) {
 
 void Reader::readObjects(pugi::xml_node n, Layer& layer, bool& started) {
     for (pugi::xml_attribute a : n.attributes()) unknownAttribute(n, a, layer.extras);
+    // Count the cells of each kind first, so that the arrays are allocated once.
+    std::size_t count[6] = {0, 0, 0, 0, 0, 0};
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
+        VecCell t = c.type() == pugi::node_element ? vecCellOf(c.name()) : VecCell::None;
+        if (t != VecCell::None) ++count[static_cast<int>(t)];
+    }
+    std::size_t total = 0;
+    for (std::size_t k : count) total += k;
+    if (total <= opt_.limits.maxCells) {
+        layer.keyVertices.reserve(layer.keyVertices.size() + count[0]);
+        layer.keyEdges.reserve(layer.keyEdges.size() + count[1]);
+        layer.keyFaces.reserve(layer.keyFaces.size() + count[2]);
+        layer.inbetweenVertices.reserve(layer.inbetweenVertices.size() + count[3]);
+        layer.inbetweenEdges.reserve(layer.inbetweenEdges.size() + count[4]);
+        layer.inbetweenFaces.reserve(layer.inbetweenFaces.size() + count[5]);
+        layer.order.reserve(layer.order.size() + total);
+        edgeCurveOffsets_.reserve(edgeCurveOffsets_.size() + count[1]);
+        auto& offsets = res_.sourceMap.layers.back().cells;
+        const CellKind kinds[6] = {CellKind::KeyVertex,       CellKind::KeyEdge,       CellKind::KeyFace,
+                                   CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace};
+        for (int k = 0; k < 6; ++k) {
+            auto& v = offsets[static_cast<int>(kinds[k])];
+            v.reserve(v.size() + count[k]);
+        }
+    }
     forChildren(n, [&](pugi::xml_node c) {
         VecCell type = vecCellOf(c.name());
         if (type == VecCell::None) {
