@@ -11,7 +11,7 @@ target_compile_definitions(vac_tests PRIVATE
   VAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
   VAC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 if(TARGET vac-validate)
-  add_dependencies(vac_tests vac-validate vac-convert)
+  add_dependencies(vac_tests vac-validate vac-convert vac-slice vac-gen)
 endif()
 # The VPaint render comparison (vpaint_render_test.cpp) decodes PNG files when libpng is there.
 find_package(PNG QUIET)
@@ -23,6 +23,7 @@ gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line behaviour, through CTest (exit codes and key output).
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/conformance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/schema.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
 
@@ -36,4 +37,11 @@ if(VAC_INSTALL AND NOT VAC_SANITIZE)
       -DEXAMPLE=${PROJECT_SOURCE_DIR}/conformance/valid/key-cells.vac
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
   set_tests_properties(install.find_package PROPERTIES LABELS install TIMEOUT 600)
+endif()
+
+# The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code.
+if(TARGET vac_binary)
+  target_link_libraries(vac_tests PRIVATE protobuf::libprotobuf)
+  target_include_directories(vac_tests PRIVATE ${VAC_BINARY_PROTO_DIR})
+  target_compile_definitions(vac_tests PRIVATE VAC_HAVE_BINARY=1)
 endif()
