@@ -144,6 +144,9 @@ TEST(BinaryRoundTrip, EveryDoubleBitForBit) {
     b.keyClosedEdge(randomDouble(), raw);
     b.keyClosedEdge(0.5, decimal);
     b.keyClosedEdge(-0.0, edge);
+    std::vector<Sample> smooth;  // constant speed: second differences are zero
+    for (int i = 0; i < 100; ++i) smooth.push_back({static_cast<double>(1000 + 1234 * i) / 1000.0, 5.5, 2});
+    b.keyClosedEdge(1, smooth);
     b.keyVertex(-0.0, {1.0 / 3.0, 2.0 / 3.0}, Color{1.0 / 3.0, 255, 0, 0.1});
     b.keyVertex(1e300, {-0.0, 5e-324}, Color{0, 0, 0, 0});
     expectRoundTrip(doc, "random doubles");
@@ -158,6 +161,10 @@ TEST(BinaryRoundTrip, EveryDoubleBitForBit) {
     EXPECT_EQ(d.curve_width().scale(), 0u);
     EXPECT_LT(d.ByteSizeLong() * 3, m.layers(0).key_edges(0).ByteSizeLong());
     EXPECT_GT(m.layers(0).key_edges(2).curve_x().raw_size(), 0);  // -0.0 has no decimal form
+    const pb::Numbers& line = m.layers(0).key_edges(3).curve_x();
+    EXPECT_TRUE(line.second_order());
+    EXPECT_EQ(line.deltas(50), 0);
+    EXPECT_FALSE(d.curve_x().second_order());  // random values: first differences are shorter
 }
 
 TEST(BinaryRoundTrip, StringsExtrasSettingsAndOrder) {

@@ -49,8 +49,22 @@ bool decodeScalar(std::uint64_t code, double& v) {
     return true;
 }
 
+namespace {
+
+std::size_t varintSize(std::int64_t v) {
+    std::uint64_t z = (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+    std::size_t n = 1;
+    while (z >= 128) {
+        z >>= 7;
+        ++n;
+    }
+    return n;
+}
+
+}  // namespace
+
 bool encodeSequence(const double* values, std::size_t count, std::size_t stride, unsigned& scale,
-                    std::int64_t* deltas) {
+                    std::int64_t* deltas, bool& secondOrder) {
     // A value exact at k is exact at every larger k (same real quotient, both operands still
     // exact), so the smallest common k is the largest of the values' own smallest k.
     unsigned k = 0;
@@ -68,6 +82,16 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
         previous = n;
     }
     scale = k;
+    // Second differences when they are shorter: smooth strokes move at a nearly constant
+    // speed, so consecutive first differences are close (spec 10.4.2).
+    std::size_t first = 0, second = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        first += varintSize(deltas[i]);
+        second += varintSize(i == 0 ? deltas[0] : deltas[i] - deltas[i - 1]);
+    }
+    secondOrder = second < first;
+    if (secondOrder)
+        for (std::size_t i = count; i-- > 1;) deltas[i] -= deltas[i - 1];
     return true;
 }
 

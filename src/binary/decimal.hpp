@@ -29,8 +29,8 @@ bool decodeScalar(std::uint64_t code, double& v);
 
 /// A sequence (spec 10.4.2): the smallest k at which every value is exact, and the
 /// delta-coded n. False (use raw doubles) when there is no such k.
-/// `deltas` has room for `count` values.
+/// `deltas` has room for `count` values; `secondOrder` says they are second differences.
 bool encodeSequence(const double* values, std::size_t count, std::size_t stride, unsigned& scale,
-                    std::int64_t* deltas);
+                    std::int64_t* deltas, bool& secondOrder);
 
 }  // namespace vac::binary

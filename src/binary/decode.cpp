@@ -121,7 +121,8 @@ private:
     }
     template <class M>
     void unknownFields(const M& m, const Field& field) {
-        const auto& u = m.GetReflection()->GetUnknownFields(m);
+        static const google::protobuf::Reflection* const reflection = M::GetReflection();  // once per type
+        const auto& u = reflection->GetUnknownFields(m);
         if (u.empty()) return;
         std::string numbers;
         for (int i = 0; i < u.field_count() && i < 8; ++i) numbers += (i ? ", " : "") + std::to_string(u.field(i).number());
@@ -258,12 +259,17 @@ private:
         if (n.scale() == 0 && count == 0) return true;
         const double p = kPow10[n.scale()];
         const std::int64_t* d = n.deltas().data();
-        std::int64_t v = 0;
+        constexpr std::int64_t kMaxDelta = (kMaxMantissa << 1) + 2;  // |n_i - n_(i-1)| < 2^54
+        std::int64_t v = 0, first = 0;
+        const bool second = n.second_order();
         for (std::size_t i = 0; i < count; ++i) {
             std::int64_t delta = d[i];
-            // |v| < 2^53 and |delta| <= 2^54 cannot overflow; the sum must stay below 2^53.
-            if (delta > (kMaxMantissa << 1) + 2 || delta < -(kMaxMantissa << 1) - 2 ||
-                (v += delta) > kMaxMantissa || v < -kMaxMantissa) {
+            // Each bound keeps the next sum from overflowing; the values must stay below 2^53.
+            if (second) {
+                if (delta > 2 * kMaxDelta || delta < -2 * kMaxDelta) delta = kMaxDelta + 1;
+                else delta = (first += delta);
+            }
+            if (delta > kMaxDelta || delta < -kMaxDelta || (v += delta) > kMaxMantissa || v < -kMaxMantissa) {
                 report(Code::BadField, field, "value " + std::to_string(i) + " has |n| >= 2^53");
                 return false;
             }

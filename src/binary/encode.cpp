@@ -58,8 +58,10 @@ void putNumbers(pb::Numbers& out, const std::vector<Sample>& curve, std::size_t 
     auto* deltas = out.mutable_deltas();
     deltas->Resize(static_cast<int>(curve.size()), 0);
     unsigned scale = 0;
-    if (encodeSequence(values, curve.size(), stride, scale, deltas->mutable_data())) {
+    bool secondOrder = false;
+    if (encodeSequence(values, curve.size(), stride, scale, deltas->mutable_data(), secondOrder)) {
         out.set_scale(scale);
+        out.set_second_order(secondOrder);
         return;
     }
     deltas->Clear();
