@@ -46,10 +46,15 @@ struct LayerContext {
     std::string describe(CellRef c) const;
 
 private:
+    static constexpr std::uint8_t kReaderBroken = 2;  // the reader reported an error on the cell
     std::vector<std::uint8_t> broken_[7];
 };
 
 /// Rule families, run in this order for each layer.
 void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order, numbers
+void checkCells(LayerContext& ctx);      // paths, cycles, animated vertices, times (cells.cpp)
+void checkAnimatedCycles(LayerContext& ctx);  // inbetween faces, per-time orbits (animated_cycle.cpp)
+void checkGeometry(LayerContext& ctx);   // static geometry: widths, ends, closure, s0 (geometry.cpp)
+void checkEvaluatedGeometry(LayerContext& ctx);  // evaluation-based geometry (spec 6.14)
 
 }  // namespace vac::detail

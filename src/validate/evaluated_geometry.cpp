@@ -1,0 +1,245 @@
+// Geometric invariants that need evaluation (spec/evaluation.md 6.14): an inbetween edge's
+// interpolated geometry meets its boundary, and the cycles of an inbetween face close, at
+// every key time of the boundary and at sampled times between them. Each cell gets one
+// report with its worst deviation and the time where it occurs.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "validate/context.hpp"
+#include "vac/eval.hpp"
+
+namespace vac::detail {
+
+namespace {
+
+// Sampled times strictly inside each gap between consecutive checkpoints (6.14).
+constexpr int kSamplesPerGap = 4;
+// Checkpoints beyond this are thinned (evenly) so one cell costs a bounded number of times.
+constexpr std::size_t kMaxCheckpoints = 512;
+
+double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+std::string number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
+// Sorted distinct checkpoints in [t1, t2] plus sampled times inside each gap.
+std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, bool includeEnds) {
+    keys.push_back(t1);
+    keys.push_back(t2);
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    keys.erase(std::remove_if(keys.begin(), keys.end(), [&](double t) { return !(t >= t1 && t <= t2); }), keys.end());
+    if (keys.size() > kMaxCheckpoints) {
+        std::vector<double> thin;
+        for (std::size_t k = 0; k < kMaxCheckpoints; ++k) thin.push_back(keys[k * (keys.size() - 1) / (kMaxCheckpoints - 1)]);
+        keys.swap(thin);
+    }
+    std::vector<double> out;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+        bool end = keys[k] == t1 || keys[k] == t2;
+        if (!end || includeEnds) out.push_back(keys[k]);
+        if (k + 1 < keys.size())
+            for (int j = 1; j <= kSamplesPerGap; ++j)
+                out.push_back(keys[k] + (keys[k + 1] - keys[k]) * j / (kSamplesPerGap + 1));
+    }
+    return out;
+}
+
+// The worst deviation of one cell. Points agree when |p - q| <= tolerance * max(1, |q.x|,
+// |q.y|) for the reference point q (spec 11.7); the worst is the largest excess over that.
+struct Worst {
+    double tolerance = 0.0;
+    double ratio = 0.0;  // deviation / allowed, of the worst so far
+    double deviation = 0.0;
+    double time = 0.0;
+    std::string where;
+    bool failed() const { return ratio > 1.0; }
+    void add(double d, Vec2 ref, double t, const char* w) {
+        if (std::isnan(d)) d = INFINITY;
+        double allowed = tolerance * std::max({1.0, std::fabs(ref.x), std::fabs(ref.y)});
+        double r = d == 0.0 ? 0.0 : allowed > 0.0 ? d / allowed : INFINITY;
+        if (r > ratio) {
+            ratio = r;
+            deviation = d;
+            time = t;
+            where = w;
+        }
+    }
+};
+
+// The key vertex an inbetween vertex starts or ends at (null when unresolved).
+const KeyVertex* keyEnd(const Layer& l, const IdIndex& index, Id iv, bool after) {
+    auto r = index.find(iv);
+    if (!r || r->kind != CellKind::InbetweenVertex) return nullptr;
+    const InbetweenVertex& v = l.inbetweenVertices[r->index];
+    auto k = index.find(after ? v.after : v.before);
+    if (!k || k->kind != CellKind::KeyVertex) return nullptr;
+    return &l.keyVertices[k->index];
+}
+
+// Jumps of an animated vertex at its intermediate key times, and those times.
+void animatedVertexJumps(const Layer& l, const IdIndex& index, const AnimatedVertex& av, Worst& w,
+                         std::vector<double>& times) {
+    for (std::size_t j = 0; j + 1 < av.vertices.size(); ++j) {
+        const KeyVertex* a = keyEnd(l, index, av.vertices[j], true);
+        const KeyVertex* b = keyEnd(l, index, av.vertices[j + 1], false);
+        if (!a || !b) continue;
+        times.push_back(a->time);
+        w.add(dist(a->position, b->position), a->position, a->time, "the animated vertex jumps");
+    }
+}
+
+bool finiteCurve(const std::vector<Sample>& c) {
+    for (const Sample& s : c)
+        if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.width)) return false;
+    return true;
+}
+
+// Cascade suppression: a cell that is broken, or references a broken cell directly, is not
+// evaluated (a direct scan: boundary() would cost O(n) per cell).
+bool brokenAround(const LayerContext& ctx, CellRef r) {
+    if (ctx.broken(r)) return true;
+    auto bad = [&](Id id) {
+        auto c = ctx.index.find(id);
+        return c && ctx.broken(*c);
+    };
+    auto chain = [&](const std::vector<Halfedge>& hs, Id v) {
+        if (hs.empty()) return bad(v);
+        for (const Halfedge& h : hs)
+            if (bad(h.edge)) return true;
+        return false;
+    };
+    auto animated = [&](const AnimatedVertex& av) {
+        for (Id v : av.vertices)
+            if (bad(v)) return true;
+        return false;
+    };
+    if (r.kind == CellKind::InbetweenEdge) {
+        const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
+        if (e.closed)
+            return chain(e.beforeCycle.halfedges, e.beforeCycle.vertex) ||
+                   chain(e.afterCycle.halfedges, e.afterCycle.vertex);
+        return chain(e.beforePath.halfedges, e.beforePath.vertex) ||
+               chain(e.afterPath.halfedges, e.afterPath.vertex) || animated(e.start) || animated(e.end);
+    }
+    if (r.kind == CellKind::InbetweenFace)
+        for (const AnimatedCycle& c : ctx.layer.inbetweenFaces[r.index].cycles)
+            for (const AnimatedCycleNode& n : c.nodes)
+                if (bad(n.cell)) return true;
+    return false;
+}
+
+// Position of the vertex a path starts (end = false) or ends at.
+std::optional<Vec2> pathVertex(const LayerContext& ctx, const Path& p, bool end) {
+    Id v = p.vertex;
+    if (!p.isVertex()) {
+        const Halfedge& h = end ? p.halfedges.back() : p.halfedges.front();
+        auto e = ctx.lookup(h.edge, {CellKind::KeyEdge});
+        if (!e) return std::nullopt;
+        const KeyEdge& k = ctx.layer.keyEdges[e->index];
+        v = (h.forward != end) ? k.start : k.end;
+    }
+    auto k = ctx.lookup(v, {CellKind::KeyVertex});
+    if (!k) return std::nullopt;
+    return ctx.layer.keyVertices[k->index].position;
+}
+
+void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+    const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
+    auto span = ev.span(r);
+    if (!span || !(span->first < span->last)) return;  // the time checks report it
+    Worst w{ctx.options.tolerance};
+    std::vector<double> keys;
+    std::vector<Sample> curve;
+    if (!e.closed) {
+        animatedVertexJumps(ctx.layer, ctx.index, e.start, w, keys);
+        animatedVertexJumps(ctx.layer, ctx.index, e.end, w, keys);
+    }
+    for (double t : checkTimes(keys, span->first, span->last, true)) {
+        if (!ev.edgeCurve(r, t, curve)) return;  // unevaluable: the reference checks report it
+        if (!finiteCurve(curve)) {
+            w.add(INFINITY, Vec2{}, t, "the interpolated curve is not finite");
+            break;
+        }
+        if (e.closed || curve.empty()) continue;
+        // Phi(0, t) and Phi(1, t) are the animated vertices at t (6.8.3); at t1 and t2 those
+        // are the ends of the before and after paths.
+        Vec2 a{curve.front().x, curve.front().y}, b{curve.back().x, curve.back().y};
+        auto vs = ev.animatedVertexAt(e.start, t), ve = ev.animatedVertexAt(e.end, t);
+        if (vs) w.add(dist(a, vs->position), vs->position, t, "the edge's start is off its start animated vertex");
+        if (ve) w.add(dist(b, ve->position), ve->position, t, "the edge's end is off its end animated vertex");
+        if (t == span->first || t == span->last) {
+            const Path& p = t == span->first ? e.beforePath : e.afterPath;
+            auto ps = pathVertex(ctx, p, false), pe = pathVertex(ctx, p, true);
+            if (ps) w.add(dist(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
+            if (pe) w.add(dist(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
+        }
+    }
+    if (w.failed())
+        ctx.report(Code::InbetweenBoundaryDeviation, r,
+                   w.where + ": worst deviation " + number(w.deviation) + " at t=" + number(w.time), {}, w.time);
+}
+
+// Key times of the cells an inbetween face's animated cycles run through.
+std::vector<double> nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f) {
+    std::vector<double> t;
+    for (const AnimatedCycle& c : f.cycles)
+        for (const AnimatedCycleNode& n : c.nodes) {
+            auto r = ctx.index.find(n.cell);
+            if (!r) continue;
+            if (r->kind == CellKind::KeyVertex) t.push_back(ctx.layer.keyVertices[r->index].time);
+            else if (r->kind == CellKind::KeyEdge) t.push_back(ctx.layer.keyEdges[r->index].time);
+        }
+    return t;
+}
+
+void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+    const InbetweenFace& f = ctx.layer.inbetweenFaces[r.index];
+    auto span = ev.span(r);
+    if (!span || !(span->first < span->last)) return;
+    Worst w{ctx.options.tolerance};
+    FaceCycle c;
+    for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
+        for (std::size_t k = 0; k < f.cycles.size(); ++k) {
+            EvalError err = EvalError::None;
+            if (!ev.animatedCycleAt(f.cycles[k], t, c, &err)) {
+                // Unresolved cells and bad times are the reference and time checks' to report.
+                if (err == EvalError::BadReference || err == EvalError::BadTime) return;
+                ctx.report(Code::FaceCycleUndefined, r,
+                           "animated cycle " + std::to_string(k + 1) + " at t=" + number(t) + ": " + evalErrorName(err),
+                           {}, t);
+                return;
+            }
+            bool finite = true;
+            Vec2 ref{};
+            for (const Vec2& p : c.points) {
+                finite = finite && std::isfinite(p.x) && std::isfinite(p.y);
+                if (std::fabs(p.x) + std::fabs(p.y) > std::fabs(ref.x) + std::fabs(ref.y)) ref = p;
+            }
+            if (!finite) w.add(INFINITY, Vec2{}, t, "a cycle is not finite");
+            else w.add(c.maxGap, ref, t, "a cycle does not close");
+        }
+    }
+    if (w.failed())
+        ctx.report(Code::FaceCycleGap, r, w.where + ": worst gap " + number(w.deviation) + " at t=" + number(w.time),
+                   {}, w.time);
+}
+
+}  // namespace
+
+void checkEvaluatedGeometry(LayerContext& ctx) {
+    if (!ctx.options.geometry || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
+    Evaluator ev(ctx.layer);
+    for (CellRef r : ctx.layer.order) {
+        if (!ctx.layer.contains(r) || brokenAround(ctx, r)) continue;
+        if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
+        else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r);
+    }
+}
+
+}  // namespace vac::detail
