@@ -2,10 +2,12 @@
 // of cells alive at once stays the same (spec/evaluation.md 6.18).
 //
 // The generated layer has `tracks` independent shapes; each is keyed every frame for `keys`
-// frames: per key time two key vertices, a key open edge (a 100-unit segment), a key closed
-// edge (a 16-gon of radius 20) and a key face; between two key times two inbetween vertices,
-// an inbetween open edge, an inbetween closed edge and an inbetween face. At a time between
-// keys 5 cells per track are alive whatever the length.
+// frames: per key time two key vertices, a key open edge (a 100-unit segment) and a key
+// closed edge (a 16-gon of radius 20); between two key times two inbetween vertices, an
+// inbetween open edge and an inbetween closed edge. One inbetween face per track lives through
+// the whole animation, bounded by an animated cycle of 2 * keys - 1 nodes (the closed edges,
+// key and inbetween, linked before/after), with key faces at the first and last key. At a time
+// between keys 5 cells per track are alive whatever the length; the face's cycle grows with it.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -40,9 +42,11 @@ Document generate(int keys) {
     Layer& l = doc.layers.back();
     LayerBuilder b(l);
     struct Key {
-        Id a, c, e, ring, face;
+        Id a, c, e, ring;
     };
     std::vector<Key> prev(kTracks);
+    std::vector<AnimatedCycle> cycles(kTracks);
+    std::vector<Id> firstFace(kTracks);
     for (int k = 0; k < keys; ++k) {
         for (int tr = 0; tr < kTracks; ++tr) {
             double x = 10.0 * (k % 7) + 150.0 * (tr % 5), y = 60.0 * (tr / 5) + 5.0 * (k % 3);
@@ -51,14 +55,22 @@ Document generate(int keys) {
             now.c = b.keyVertex(k, {x + 100, y});
             now.e = b.keyOpenEdge(k, now.a, now.c, segment(x, y));
             now.ring = b.keyClosedEdge(k, ring(x + 50, y + 30));
-            now.face = b.keyFace(k, {halfedgeCycle({forward(now.ring)})});
+            if (k == 0) firstFace[tr] = b.keyFace(k, {halfedgeCycle({forward(now.ring)})});
+            auto& nodes = cycles[tr].nodes;
             if (k > 0) {
                 const Key& p = prev[tr];
                 Id va = b.inbetweenVertex(p.a, now.a), vc = b.inbetweenVertex(p.c, now.c);
                 b.inbetweenOpenEdge(halfedgePath({forward(p.e)}), halfedgePath({forward(now.e)}), {{va}}, {{vc}});
                 Id ce = b.inbetweenClosedEdge(halfedgeCycle({forward(p.ring)}), halfedgeCycle({forward(now.ring)}));
-                AnimatedCycle ac{{{1, ce, Orientation::Forward, 1, 1, kNullLabel, kNullLabel}}};
-                b.inbetweenFace({p.face}, {now.face}, {ac});
+                // Labels: inbetween node of gap k is 2k - 1, key node of key k is 2k.
+                NodeLabel me = static_cast<NodeLabel>(2 * k - 1);
+                NodeLabel before = k == 1 ? kNullLabel : me - 1, after = k == keys - 1 ? kNullLabel : me + 1;
+                nodes.push_back({me, ce, Orientation::Forward, me, me, before, after});
+                if (k < keys - 1) nodes.push_back({me + 1, now.ring, Orientation::Forward, me + 1, me + 1, me, me + 2});
+            }
+            if (k == keys - 1) {
+                Id last = b.keyFace(k, {halfedgeCycle({forward(now.ring)})});
+                b.inbetweenFace({firstFace[tr]}, {last}, {cycles[tr]});
             }
             prev[tr] = now;
         }
@@ -76,6 +88,10 @@ void BM_Slice(benchmark::State& state) {
         double t = static_cast<double>((k++ * 7919) % static_cast<std::size_t>(keys - 1)) + 0.37;
         SliceResult s = ev.slice(t);
         alive = s.document.layers[0].order.size();
+        if (!s.complete() || alive != 5 * kTracks) {
+            state.SkipWithError("the generated animation does not slice as designed");
+            break;
+        }
         benchmark::DoNotOptimize(s);
     }
     state.counters["cells"] = static_cast<double>(doc.cellCount());

@@ -8,13 +8,19 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "vac/document.hpp"
 #include "vac/query.hpp"
 
 namespace vac {
+
+namespace detail {
+struct CycleIndex;  // per animated cycle: label index, resolved nodes, temporal chains
+}
 
 /// The sampling rule of 6.4. The defaults are normative: changing them gives results that
 /// differ from the golden slices.
@@ -61,6 +67,9 @@ struct VertexAt {
 class Evaluator {
 public:
     explicit Evaluator(const Layer& layer, EvalOptions options = {});
+    ~Evaluator();
+    Evaluator(const Evaluator&) = delete;
+    Evaluator& operator=(const Evaluator&) = delete;
 
     const Layer& layer() const { return layer_; }
     const IdIndex& index() const { return index_; }
@@ -123,8 +132,14 @@ private:
     std::vector<double> maxLast_;                             // implicit tree augmentation
     std::vector<CellRef> byDepth_;
 
+    // Animated cycles of the layer, indexed once so that one evaluation costs in proportion
+    // to the nodes alive at t (plus a binary search), not to the cycle's whole history.
+    std::vector<std::unique_ptr<detail::CycleIndex>> cycleIndex_;
+    std::unordered_map<const AnimatedCycle*, std::size_t> cycleSlot_;
     bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
                            bool geometry) const;
+    bool walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
+                     EvalError* error, bool geometry) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
     friend struct EvalAccess;

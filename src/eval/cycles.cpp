@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "eval/cycle_index.hpp"
 #include "vac/eval.hpp"
 
 namespace vac {
@@ -63,16 +64,59 @@ bool Evaluator::keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error) c
     return true;
 }
 
-namespace {
+namespace detail {
 
-// A node resolved for one evaluation: its cell and its place in time relative to t.
-struct NodeView {
-    CellRef cell;
-    bool ok = false;
-    bool isVertex = false;
-};
+long CycleIndex::find(NodeLabel l) const {
+    if (l == kNullLabel) return -1;
+    auto it = std::lower_bound(labels.begin(), labels.end(), std::make_pair(l, 0u),
+                               [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (it == labels.end() || it->first != l) return -1;
+    return static_cast<long>(it->second);
+}
 
-}  // namespace
+void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex& out) {
+    const auto& nodes = cycle.nodes;
+    out.labels.clear();
+    out.labels.reserve(nodes.size());
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) out.labels.emplace_back(nodes[i].label, i);
+    std::stable_sort(out.labels.begin(), out.labels.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    out.view.assign(nodes.size(), NodeView{});
+    out.resolved = true;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        auto r = ev.index().find(nodes[i].cell);
+        std::optional<TimeSpan> sp;
+        if (r && r->kind != CellKind::KeyFace && r->kind != CellKind::InbetweenFace) sp = ev.span(*r);
+        if (!sp) {
+            out.resolved = false;
+            continue;
+        }
+        out.view[i] = NodeView{*r, *sp, true, spatialDimension(r->kind) == 0};
+    }
+    // The chains 6.10.1 can walk from n0, each at most K nodes long; monotone when every
+    // step goes strictly on in time (spans touch at most at one key time).
+    auto chain = [&](bool after, std::vector<std::uint32_t>& c, bool& monotone) {
+        c.clear();
+        monotone = out.resolved && !nodes.empty();
+        if (nodes.empty()) return;
+        long n = 0;
+        for (std::size_t steps = 0; steps < nodes.size(); ++steps) {
+            long m = out.find(after ? nodes[n].after : nodes[n].before);
+            if (m < 0) return;
+            const TimeSpan& a = out.view[n].span;
+            const TimeSpan& b = out.view[m].span;
+            if (!(after ? a.last <= b.first && a.first < b.last : b.last <= a.first && b.first < a.last))
+                monotone = false;
+            c.push_back(static_cast<std::uint32_t>(m));
+            n = m;
+        }
+        monotone = false;  // longer than the node count: the links loop
+    };
+    chain(true, out.afterChain, out.afterMonotone);
+    chain(false, out.beforeChain, out.beforeMonotone);
+}
+
+}  // namespace detail
 
 bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
     return walkAnimatedCycle(cycle, t, out, error, true);
@@ -84,40 +128,51 @@ bool Evaluator::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCyc
 
 bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
                                   bool geometry) const {
+    auto it = cycleSlot_.find(&cycle);
+    if (it != cycleSlot_.end()) return walkIndexed(cycle, *cycleIndex_[it->second], t, out, error, geometry);
+    detail::CycleIndex ci;
+    detail::buildCycleIndex(*this, cycle, ci);
+    return walkIndexed(cycle, ci, t, out, error, geometry);
+}
+
+bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
+                            EvalError* error, bool geometry) const {
     out = FaceCycle{};
     const auto& nodes = cycle.nodes;
     if (nodes.empty()) return fail(error, EvalError::EmptyCycle);
-    std::vector<std::pair<NodeLabel, std::uint32_t>> labels;
-    labels.reserve(nodes.size());
-    for (std::uint32_t i = 0; i < nodes.size(); ++i) labels.emplace_back(nodes[i].label, i);
-    std::stable_sort(labels.begin(), labels.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    auto find = [&](NodeLabel l) -> long {
-        if (l == kNullLabel) return -1;
-        auto it = std::lower_bound(labels.begin(), labels.end(), std::make_pair(l, 0u),
-                                   [](const auto& a, const auto& b) { return a.first < b.first; });
-        if (it == labels.end() || it->first != l) return -1;
-        return static_cast<long>(it->second);
+    if (!ci.resolved) return fail(error, EvalError::BadReference);
+    const auto& view = ci.view;
+    auto find = [&](NodeLabel l) { return ci.find(l); };
+    auto alive = [&](long i) {
+        if (i < 0) return false;
+        const TimeSpan& s = view[i].span;
+        return isKey(view[i].cell.kind) ? t == s.first : s.first < t && t < s.last;
     };
-    std::vector<NodeView> view(nodes.size());
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-        auto r = index_.find(nodes[i].cell);
-        if (!r || r->kind == CellKind::KeyFace || r->kind == CellKind::InbetweenFace || !span(*r)) continue;
-        view[i] = NodeView{*r, true, spatialDimension(r->kind) == 0};
-    }
-    for (const NodeView& v : view)
-        if (!v.ok) return fail(error, EvalError::BadReference);
-    auto alive = [&](long i) { return i >= 0 && view[i].ok && aliveAt(view[i].cell, t); };
+    auto afterT = [&](long i) {
+        const TimeSpan& s = view[i].span;
+        return isKey(view[i].cell.kind) ? s.first > t : s.first >= t;
+    };
     const long limit = static_cast<long>(nodes.size());
 
-    // 6.10.1: the node alive at t, walking before/after from the starting node.
+    // 6.10.1: the node alive at t, walking before/after from the starting node; along a
+    // monotone chain the first node that is not on the far side of t is the walk's answer.
     long n = 0;
-    for (long steps = 0;; ++steps) {
-        if (steps > limit || n < 0 || !view[n].ok) return fail(error, EvalError::NoNodeAtTime);
-        if (alive(n)) break;
-        TimeSpan s = *span(view[n].cell);
-        bool after = isKey(view[n].cell.kind) ? s.first > t : s.first >= t;
-        n = find(after ? nodes[n].before : nodes[n].after);
+    if (!alive(0)) {
+        bool back = afterT(0);
+        const auto& chainNodes = back ? ci.beforeChain : ci.afterChain;
+        if (back ? ci.beforeMonotone : ci.afterMonotone) {
+            auto at = std::partition_point(chainNodes.begin(), chainNodes.end(), [&](std::uint32_t i) {
+                return back ? afterT(i) : !afterT(i) && !alive(i);
+            });
+            if (at == chainNodes.end() || !alive(*at)) return fail(error, EvalError::NoNodeAtTime);
+            n = *at;
+        } else {
+            for (long steps = 0;; ++steps) {
+                if (steps > limit || n < 0) return fail(error, EvalError::NoNodeAtTime);
+                if (alive(n)) break;
+                n = find(afterT(n) ? nodes[n].before : nodes[n].after);
+            }
+        }
     }
     // 6.10.2: next_t(n) = next(n), then after links until alive.
     auto nextAt = [&](long i) -> long {

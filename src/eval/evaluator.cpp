@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "eval/cycle_index.hpp"
 #include "eval/sampling.hpp"
 #include "vac/eval.hpp"
 
@@ -100,7 +101,15 @@ Evaluator::Evaluator(const Layer& layer, EvalOptions options)
     maxLast_.assign(intervals_.size(), 0.0);
     buildIntervalTree(0, intervals_.size());
     keyTimes_ = vac::keyTimes(layer);
+    for (const InbetweenFace& f : layer.inbetweenFaces)
+        for (const AnimatedCycle& c : f.cycles) {
+            cycleSlot_.emplace(&c, cycleIndex_.size());
+            cycleIndex_.push_back(std::make_unique<detail::CycleIndex>());
+            detail::buildCycleIndex(*this, c, *cycleIndex_.back());
+        }
 }
+
+Evaluator::~Evaluator() = default;
 
 // Implicit balanced tree over the intervals sorted by start: the node of [lo, hi) is its
 // middle element and stores the largest end in [lo, hi).

@@ -53,6 +53,7 @@ std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, b
 // The worst deviation of one cell. Points agree when |p - q| <= tolerance * max(1, |q.x|,
 // |q.y|) for the reference point q (spec 11.7); the worst is the largest excess over that.
 struct Worst {
+    explicit Worst(double tol) : tolerance(tol) {}
     double tolerance = 0.0;
     double ratio = 0.0;  // deviation / allowed, of the worst so far
     double deviation = 0.0;
@@ -153,7 +154,7 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;  // the time checks report it
-    Worst w{ctx.options.tolerance};
+    Worst w(ctx.options.tolerance);
     std::vector<double> keys;
     std::vector<Sample> curve;
     if (!e.closed) {
@@ -202,7 +203,7 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     const InbetweenFace& f = ctx.layer.inbetweenFaces[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;
-    Worst w{ctx.options.tolerance};
+    Worst w(ctx.options.tolerance);
     FaceCycle c;
     for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
