@@ -1,6 +1,7 @@
 // The XML reader (spec 7): pugixml parses in place; we walk the DOM once, converting every
 // attribute with our own locale-independent parsers and reporting each problem with its
 // line:column. Nothing here throws for bad input.
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -168,7 +169,9 @@ private:
                        (opt_.keepExtras ? " (kept)" : " (dropped)"),
                    atAttr(n, a), cells);
         if (!opt_.keepExtras) return;
-        if (!checkString(n, a, sv(a), cells)) return;
+        // The name too: pugixml takes any bytes in a name, and the binary encoding (and any
+        // XML tool) would refuse to carry one that is not UTF-8.
+        if (!checkString(n, a, name, cells) || !checkString(n, a, sv(a), cells)) return;
         extras.attributes.push_back({std::string(name), std::string(sv(a))});
     }
 
@@ -782,6 +785,32 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     }
 }
 
+// pugixml does not check the XML rule that an element's attribute names are unique; a
+// repeated one would be kept twice and written twice (not well-formed). Returns the first
+// element that repeats one, in document order (iterative: nesting is checked later).
+pugi::xml_node repeatedAttribute(pugi::xml_node root, const char*& name) {
+    std::vector<const char*> names;
+    for (pugi::xml_node n = root; n;) {
+        if (n.type() == pugi::node_element && n.first_attribute() && n.first_attribute().next_attribute()) {
+            names.clear();
+            for (pugi::xml_attribute a : n.attributes()) names.push_back(a.name());
+            std::sort(names.begin(), names.end(), [](const char* x, const char* y) { return std::strcmp(x, y) < 0; });
+            for (std::size_t i = 1; i < names.size(); ++i)
+                if (std::strcmp(names[i - 1], names[i]) == 0) {
+                    name = names[i];
+                    return n;
+                }
+        }
+        if (n.first_child()) {
+            n = n.first_child();
+            continue;
+        }
+        while (n && !n.next_sibling()) n = n.parent();
+        if (n) n = n.next_sibling();
+    }
+    return {};
+}
+
 ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags) {
     ReadResult result;
     if (size > options.limits.maxBytes) {
@@ -810,6 +839,12 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     if (!pr) {
         return fail(Code::XmlSyntax, ReadStatus::SyntaxError, static_cast<std::uint64_t>(pr.offset),
                     std::string("not well-formed XML: ") + pr.description());
+    }
+    const char* repeated = nullptr;
+    if (pugi::xml_node n = repeatedAttribute(dom.first_child(), repeated)) {
+        std::ptrdiff_t o = n.offset_debug();
+        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, o > 0 ? static_cast<std::uint64_t>(o - 1) : 0,
+                    std::string("not well-formed XML: attribute '") + repeated + "' appears twice on <" + n.name() + ">");
     }
     Reader reader(buffer, size, options, diags, result);
     reader.run(dom);
