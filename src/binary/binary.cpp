@@ -204,29 +204,51 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
         payload = std::string_view(inflated.get(), static_cast<std::size_t>(h.payloadLength));
     }
 
-    // 10.4: the Protobuf message.
-    google::protobuf::Arena arena(arenaOptions());
-    pb::Document* msg = google::protobuf::Arena::CreateMessage<pb::Document>(&arena);
-    if (!msg->ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
-        diagnoseParseFailure(payload, kHeaderSize, diags);
-        r.status = ReadStatus::SyntaxError;
-        return r;
-    }
-    // Offsets of layers and cells, for diagnostics of the reader and the validator.
+    // Offsets of layers and cells, for diagnostics of the reader and the validator. The walk
+    // comes before the Protobuf parse so that the layer and cell limits hold before the
+    // parse allocates a message for each (an empty layer or cell is two bytes; spec 8.3).
     WireError werr;
     SourceMap& map = r.sourceMap;
+    std::uint64_t layerCells = 0;
+    Code over = Code::IoError;
+    std::string overWhat;
+    std::uint64_t overAt = 0;
     walkPayload(
         payload,
-        [&](std::size_t, std::string_view, std::uint64_t at) {
+        [&](std::size_t index, std::string_view, std::uint64_t at) {
+            if (index >= lim.maxLayers) {
+                over = Code::LimitLayers;
+                overWhat = "the document has more layers than the limit of " + std::to_string(lim.maxLayers);
+                overAt = at;
+                return false;
+            }
             map.layers.emplace_back();
             map.layers.back().offset = kHeaderSize + at;
+            layerCells = 0;
             return true;
         },
         [&](std::size_t li, int kind, std::size_t, std::string_view, std::uint64_t at) {
+            if (++layerCells > lim.maxCells) {
+                over = Code::LimitCells;
+                overWhat = "layer " + std::to_string(li) + " has more cells than the limit of " + std::to_string(lim.maxCells);
+                overAt = at;
+                return false;
+            }
             map.layers[li].cells[kind].push_back(kHeaderSize + at);
             return true;
         },
         werr);
+    if (over != Code::IoError) return fail(over, ReadStatus::LimitExceeded, kHeaderSize + overAt, overWhat);
+
+    // 10.4: the Protobuf message.
+    google::protobuf::Arena arena(arenaOptions());
+    pb::Document* msg = google::protobuf::Arena::CreateMessage<pb::Document>(&arena);
+    if (!msg->ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
+        r.sourceMap = SourceMap();
+        diagnoseParseFailure(payload, kHeaderSize, diags);
+        r.status = ReadStatus::SyntaxError;
+        return r;
+    }
     DecodeContext ctx{options, diags, r, newerMinor, kHeaderSize};
     fromMessage(*msg, ctx);
     return r;
