@@ -15,6 +15,7 @@
 #include "vac/query.hpp"
 #include "vac/vpaint.hpp"
 #include "vpaint/vec_syntax.hpp"
+#include "xml/dom_checks.hpp"
 
 namespace vac {
 
@@ -130,6 +131,9 @@ private:
         if (!opt_.keepExtras) return;
         std::string_view v = sv(a);
         if (v.size() > opt_.limits.maxStringBytes || !detail::isValidXmlString(v.data(), v.size())) return;
+        // The name too: pugixml takes any bytes in a name, and no other encoding can carry them.
+        std::string_view name(a.name());
+        if (name.size() > opt_.limits.maxStringBytes || !detail::isValidXmlString(name.data(), name.size())) return;
         extras.attributes.push_back({a.name(), std::string(v)});
     }
     void unknownElement(pugi::xml_node c, Extras& extras, const std::vector<Id>& cells = {}) {
@@ -1021,6 +1025,12 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
         return fail(static_cast<std::uint64_t>(pr.offset),
                     std::string("not well-formed XML: ") + pr.description() +
                         " (VPaint would silently keep what comes before this point)");
+    const char* repeated = nullptr;
+    if (pugi::xml_node n = xml::repeatedAttribute(dom.first_child(), repeated)) {
+        std::ptrdiff_t o = n.offset_debug();
+        return fail(o > 0 ? static_cast<std::uint64_t>(o - 1) : 0,
+                    std::string("not well-formed XML: attribute '") + repeated + "' appears twice on <" + n.name() + ">");
+    }
     Reader reader(buffer, size, options, diags, result, info);
     reader.run(dom);
     return result;

@@ -10,6 +10,7 @@
 #include "util/number.hpp"
 #include "vac/version.hpp"
 #include "vac/xml.hpp"
+#include "xml/dom_checks.hpp"
 #include "xml/syntax.hpp"
 
 namespace vac {
@@ -785,32 +786,6 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     }
 }
 
-// pugixml does not check the XML rule that an element's attribute names are unique; a
-// repeated one would be kept twice and written twice (not well-formed). Returns the first
-// element that repeats one, in document order (iterative: nesting is checked later).
-pugi::xml_node repeatedAttribute(pugi::xml_node root, const char*& name) {
-    std::vector<const char*> names;
-    for (pugi::xml_node n = root; n;) {
-        if (n.type() == pugi::node_element && n.first_attribute() && n.first_attribute().next_attribute()) {
-            names.clear();
-            for (pugi::xml_attribute a : n.attributes()) names.push_back(a.name());
-            std::sort(names.begin(), names.end(), [](const char* x, const char* y) { return std::strcmp(x, y) < 0; });
-            for (std::size_t i = 1; i < names.size(); ++i)
-                if (std::strcmp(names[i - 1], names[i]) == 0) {
-                    name = names[i];
-                    return n;
-                }
-        }
-        if (n.first_child()) {
-            n = n.first_child();
-            continue;
-        }
-        while (n && !n.next_sibling()) n = n.parent();
-        if (n) n = n.next_sibling();
-    }
-    return {};
-}
-
 ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags) {
     ReadResult result;
     if (size > options.limits.maxBytes) {
@@ -841,7 +816,7 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
                     std::string("not well-formed XML: ") + pr.description());
     }
     const char* repeated = nullptr;
-    if (pugi::xml_node n = repeatedAttribute(dom.first_child(), repeated)) {
+    if (pugi::xml_node n = xml::repeatedAttribute(dom.first_child(), repeated)) {
         std::ptrdiff_t o = n.offset_debug();
         return fail(Code::XmlSyntax, ReadStatus::SyntaxError, o > 0 ? static_cast<std::uint64_t>(o - 1) : 0,
                     std::string("not well-formed XML: attribute '") + repeated + "' appears twice on <" + n.name() + ">");

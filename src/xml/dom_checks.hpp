@@ -1,0 +1,39 @@
+// Checks on a pugixml DOM that pugixml itself does not make, shared by the .vac XML reader
+// and the VPaint .vec importer (both parse with pugixml).
+#pragma once
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include <pugixml.hpp>
+
+namespace vac::xml {
+
+// pugixml does not check the XML rule that an element's attribute names are unique; a
+// repeated one would be kept twice and written twice (not well-formed). Returns the first
+// element that repeats one, in document order (iterative: nesting is checked later).
+inline pugi::xml_node repeatedAttribute(pugi::xml_node root, const char*& name) {
+    std::vector<const char*> names;
+    for (pugi::xml_node n = root; n;) {
+        if (n.type() == pugi::node_element && n.first_attribute() && n.first_attribute().next_attribute()) {
+            names.clear();
+            for (pugi::xml_attribute a : n.attributes()) names.push_back(a.name());
+            std::sort(names.begin(), names.end(), [](const char* x, const char* y) { return std::strcmp(x, y) < 0; });
+            for (std::size_t i = 1; i < names.size(); ++i)
+                if (std::strcmp(names[i - 1], names[i]) == 0) {
+                    name = names[i];
+                    return n;
+                }
+        }
+        if (n.first_child()) {
+            n = n.first_child();
+            continue;
+        }
+        while (n && !n.next_sibling()) n = n.parent();
+        if (n) n = n.next_sibling();
+    }
+    return {};
+}
+
+}  // namespace vac::xml
