@@ -45,8 +45,10 @@ constexpr bool kOptimized = true;
 constexpr bool kOptimized = false;
 #endif
 
-// The bound of spec 8.3: peak heap use while reading N bytes is below 64 N + 64 MiB.
+// The bound of spec 8.3: peak memory while reading N bytes is below 64 N + 64 MiB, or
+// 256 N + 64 MiB for the binary encoding (a cell can take two bytes there).
 constexpr double kMemoryMultiple = 64.0;
+constexpr double kBinaryMemoryMultiple = 256.0;
 constexpr double kMemoryConstant = 64.0 * 1024 * 1024;
 // Debug and sanitizer builds are several times slower: they run a quarter of each input,
 // and their time bound is scaled.
@@ -94,14 +96,15 @@ Cost measure(const std::function<void()>& work) {
 
 // Asserts the bounds of 8.3 for an input of `inputBytes` and a bound on CPU seconds
 // (for an optimized, unsanitized build), and prints what was measured.
-void expectWithin(const Cost& c, std::size_t inputBytes, double seconds, const char* what) {
+void expectWithin(const Cost& c, std::size_t inputBytes, double seconds, const char* what,
+                  double multiple = kMemoryMultiple) {
     std::printf("[hostile] %-40s %10zu bytes  %8.3f s  peak %8.1f MiB (%.1f x input)\n", what, inputBytes,
                 c.seconds, c.peakBytes / (1024.0 * 1024.0), c.peakBytes / static_cast<double>(inputBytes));
     EXPECT_LT(c.seconds, seconds * kTimeScale) << what;
     // Sanitizers keep freed memory in quarantine and shadow every byte: memory is only
     // checked in plain builds.
     if (!kSanitized && c.peakBytes >= 0)
-        EXPECT_LT(c.peakBytes, kMemoryMultiple * static_cast<double>(inputBytes) + kMemoryConstant) << what;
+        EXPECT_LT(c.peakBytes, multiple * static_cast<double>(inputBytes) + kMemoryConstant) << what;
 }
 
 std::string doc(const std::string& layerContent) {
@@ -358,3 +361,81 @@ TEST(Hostile, ZlibBomb) {
         if (!kSanitized && o.cost.peakBytes >= 0) EXPECT_LT(o.cost.peakBytes, 32.0 * 1024 * 1024);
     }
 }
+
+namespace {
+
+// A binary container (spec 10.2) around `payload`, uncompressed: what a hostile writer would
+// produce by hand. CRC-32 (IEEE, reflected) computed here so the test needs no zlib.
+std::uint32_t crc32(const std::string& s) {
+    std::uint32_t c = 0xFFFFFFFFu;
+    for (unsigned char b : s) {
+        c ^= b;
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xEDB88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+}
+void putLe(std::string& out, std::uint64_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+std::string container(const std::string& payload) {
+    std::string out("\x89VAC\r\n\x1a\n", 8);
+    putLe(out, 1, 2);  // version 1.0
+    putLe(out, 0, 2);
+    putLe(out, 0, 4);  // flags
+    putLe(out, 0, 4);  // no compression
+    putLe(out, crc32(payload), 4);
+    putLe(out, payload.size(), 8);
+    putLe(out, payload.size(), 8);
+    return out + payload;
+}
+void putVarint(std::string& out, std::uint64_t v) {
+    while (v >= 0x80) {
+        out.push_back(static_cast<char>((v & 0x7F) | 0x80));
+        v >>= 7;
+    }
+    out.push_back(static_cast<char>(v));
+}
+// Field `field` (length-delimited) holding `body`.
+std::string lengthDelimited(int field, const std::string& body) {
+    std::string out;
+    putVarint(out, static_cast<std::uint64_t>(field) << 3 | 2);
+    putVarint(out, body.size());
+    return out + body;
+}
+
+bool binaryBuilt() {
+    std::string bytes, error;
+    WriteOptions wo;
+    wo.format = Format::Binary;
+    return encodeDocument(Document(), wo, bytes, error);
+}
+
+}  // namespace
+
+TEST(Hostile, BinaryMillionEmptyLayers) {
+    // Document.layers (field 4) repeated a million times, empty: two bytes per layer.
+    if (!binaryBuilt()) GTEST_SKIP() << "no binary encoding in this build";
+    std::string payload = repeat(lengthDelimited(4, ""), big(1000000));
+    std::string bytes = container(payload);
+    Outcome o = readHostile(bytes, ReadOptions{});
+    EXPECT_TRUE(test::hasCode(o.diags, Code::LimitLayers)) << test::dump(o.diags);
+    expectWithin(o.cost, bytes.size(), 3.0, "binary: 1 M empty layers");
+}
+
+TEST(Hostile, BinaryMillionEmptyCells) {
+    // One layer whose key_vertices (field 4) are a million empty messages: each cell costs
+    // two input bytes, the densest a file can be.
+    if (!binaryBuilt()) GTEST_SKIP() << "no binary encoding in this build";
+    std::string layer = repeat(lengthDelimited(4, ""), big(1000000));
+    std::string bytes = container(lengthDelimited(4, layer));
+    Outcome o = readHostile(bytes, ReadOptions{});
+    EXPECT_TRUE(o.result.ok()) << test::dump(o.diags);
+    expectWithin(o.cost, bytes.size(), 5.0, "binary: 1 M empty cells", kBinaryMemoryMultiple);
+    // Beyond a small limit: rejected before the Protobuf parse allocates the cells.
+    ReadOptions opt;
+    opt.limits.maxCells = 1000;
+    Outcome small = readHostile(bytes, opt);
+    EXPECT_TRUE(test::hasCode(small.diags, Code::LimitCells)) << test::dump(small.diags);
+    expectWithin(small.cost, bytes.size(), 1.0, "binary: 1 M empty cells, limit 1000", 8.0);
+}
+
