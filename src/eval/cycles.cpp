@@ -75,6 +75,15 @@ struct NodeView {
 }  // namespace
 
 bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, error, true);
+}
+
+bool Evaluator::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, error, false);
+}
+
+bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
+                                  bool geometry) const {
     out = FaceCycle{};
     const auto& nodes = cycle.nodes;
     if (nodes.empty()) return fail(error, EvalError::EmptyCycle);
@@ -96,6 +105,8 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
         if (!r || r->kind == CellKind::KeyFace || r->kind == CellKind::InbetweenFace || !span(*r)) continue;
         view[i] = NodeView{*r, true, spatialDimension(r->kind) == 0};
     }
+    for (const NodeView& v : view)
+        if (!v.ok) return fail(error, EvalError::BadReference);
     auto alive = [&](long i) { return i >= 0 && view[i].ok && aliveAt(view[i].cell, t); };
     const long limit = static_cast<long>(nodes.size());
 
@@ -125,10 +136,11 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
     bool allVertices = std::all_of(orbit.begin(), orbit.end(), [&](long i) { return view[i].isVertex; });
     if (allVertices) {
         // A Steiner cycle: one vertex (several vertex nodes in a ring are reported as gaps).
-        auto p = vertexPosition(view[orbit.front()].cell, t, error);
-        if (!p) return false;
         out.kind = CycleKind::Steiner;
         out.vertex = layer_.idOf(view[orbit.front()].cell);
+        if (!geometry) return true;
+        auto p = vertexPosition(view[orbit.front()].cell, t, error);
+        if (!p) return false;
         out.points.push_back(*p);
         for (long i : orbit) {
             auto q = vertexPosition(view[i].cell, t, error);
@@ -142,9 +154,11 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
     std::rotate(orbit.begin(), firstEdge, orbit.end());
     bool allClosed = true;
     std::vector<std::pair<Vec2, Vec2>> ends;
+    std::vector<bool> inbetween;                          // per piece
     std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
     std::vector<Sample> curve;
     for (long i : orbit) {
+        if (view[i].isVertex && !geometry) continue;
         if (view[i].isVertex) {
             auto p = vertexPosition(view[i].cell, t, error);
             if (!p) return false;
@@ -155,21 +169,30 @@ bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle&
         bool closed = c.kind == CellKind::KeyEdge ? layer_.keyEdges[c.index].closed
                                                   : layer_.inbetweenEdges[c.index].closed;
         allClosed = allClosed && closed;
-        if (!edgeCurve(c, t, curve, error)) return false;
         bool forward = nodes[i].orientation != Orientation::Backward;
         out.halfedges.push_back(Halfedge{layer_.idOf(c), forward});
+        if (!geometry) continue;
+        if (!edgeCurve(c, t, curve, error)) return false;
         if (curve.empty()) continue;
         Vec2 a, b;
         appendPiece(curve, forward, out.points, a, b);
         ends.emplace_back(a, b);
+        inbetween.push_back(c.kind == CellKind::InbetweenEdge);
     }
     out.kind = allClosed ? CycleKind::Simple : CycleKind::NonSimple;
-    out.maxGap = closingGap(ends);
+    // Gaps at junctions that touch an inbetween edge (6.10.4); where key edges meet, a gap is
+    // a key edge's end off its vertex, which the key-cell geometry checks report.
+    std::size_t m = ends.size();
+    for (std::size_t k = 0; k < m; ++k) {
+        std::size_t next = (k + 1) % m;
+        if (inbetween[k] || inbetween[next])
+            out.maxGap = std::max(out.maxGap, dist(ends[k].second, ends[next].first));
+    }
     for (const auto& [k, p] : vertexAt) {
-        if (ends.empty()) break;
-        std::size_t m = ends.size();
-        out.maxGap = std::max(out.maxGap, dist(p, ends[(k + m - 1) % m].second));
-        out.maxGap = std::max(out.maxGap, dist(p, ends[k % m].first));
+        if (m == 0) break;
+        std::size_t before = (k + m - 1) % m, after = k % m;
+        if (inbetween[before]) out.maxGap = std::max(out.maxGap, dist(p, ends[before].second));
+        if (inbetween[after]) out.maxGap = std::max(out.maxGap, dist(p, ends[after].first));
     }
     return true;
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
 #include <sstream>
 
 #include <pugixml.hpp>
@@ -68,6 +69,7 @@ private:
     std::string path_;
     std::vector<PendingNode> pending_;
     std::vector<std::uint64_t> edgeCurveOffsets_;  // per key edge of the current layer
+    std::set<std::string> offDialectSeen_;
 
     // --- locations and reports -----------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -114,9 +116,11 @@ private:
     }
     void offDialect(pugi::xml_node n, pugi::xml_attribute a, const char* what, const std::vector<Id>& cells = {}) {
         std::string subject = a && std::strcmp(what, "value") == 0 ? std::string("attribute '") + a.name() + "'" : what;
+        // Once per kind and document: a file in the other dialect would repeat it per cell.
+        if (!offDialectSeen_.insert(subject).second) return;
         report(Code::VecFragileSyntax,
                subject + (v10_ ? " is 1.6 syntax in a 1.0 file" : " is 1.0 syntax in a file that is not 1.0") +
-                   ": read here, but the declared version's VPaint ignores it",
+                   ": read here, but the VPaint of the declared version does not read it this way (reported once)",
                a ? atAttr(n, a) : atNode(n), cells);
     }
 
@@ -440,7 +444,7 @@ void Reader::readLayer(pugi::xml_node n) {
         std::string saved = path_;
         VecCell type = vecCellOf(name);
         if (type != VecCell::None) {
-            if (!v10_ && !objects) offDialect(c, pugi::xml_attribute(), (std::string("<") + name + "> directly in <layer>").c_str());
+            if (!v10_ && !objects) offDialect(c, pugi::xml_attribute(), "cells directly in <layer> (not in <objects>)");
             if (objects) {
                 path_ += std::string("/") + name;
                 report(Code::ElementOrder, std::string("<") + name + "> beside <objects> is out of place; read anyway",
@@ -484,6 +488,31 @@ void Reader::readLayer(pugi::xml_node n) {
 
 void Reader::readObjects(pugi::xml_node n, Layer& layer, bool& started) {
     for (pugi::xml_attribute a : n.attributes()) unknownAttribute(n, a, layer.extras);
+    // Count the cells of each kind first, so that the arrays are allocated once.
+    std::size_t count[6] = {0, 0, 0, 0, 0, 0};
+    for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
+        VecCell t = c.type() == pugi::node_element ? vecCellOf(c.name()) : VecCell::None;
+        if (t != VecCell::None) ++count[static_cast<int>(t)];
+    }
+    std::size_t total = 0;
+    for (std::size_t k : count) total += k;
+    if (total <= opt_.limits.maxCells) {
+        layer.keyVertices.reserve(layer.keyVertices.size() + count[0]);
+        layer.keyEdges.reserve(layer.keyEdges.size() + count[1]);
+        layer.keyFaces.reserve(layer.keyFaces.size() + count[2]);
+        layer.inbetweenVertices.reserve(layer.inbetweenVertices.size() + count[3]);
+        layer.inbetweenEdges.reserve(layer.inbetweenEdges.size() + count[4]);
+        layer.inbetweenFaces.reserve(layer.inbetweenFaces.size() + count[5]);
+        layer.order.reserve(layer.order.size() + total);
+        edgeCurveOffsets_.reserve(edgeCurveOffsets_.size() + count[1]);
+        auto& offsets = res_.sourceMap.layers.back().cells;
+        const CellKind kinds[6] = {CellKind::KeyVertex,       CellKind::KeyEdge,       CellKind::KeyFace,
+                                   CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace};
+        for (int k = 0; k < 6; ++k) {
+            auto& v = offsets[static_cast<int>(kinds[k])];
+            v.reserve(v.size() + count[k]);
+        }
+    }
     forChildren(n, [&](pugi::xml_node c) {
         VecCell type = vecCellOf(c.name());
         if (type == VecCell::None) {
