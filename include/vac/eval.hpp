@@ -8,13 +8,19 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "vac/document.hpp"
 #include "vac/query.hpp"
 
 namespace vac {
+
+namespace detail {
+struct CycleIndex;  // per animated cycle: label index, resolved nodes, temporal chains
+}
 
 /// The sampling rule of 6.4. The defaults are normative: changing them gives results that
 /// differ from the golden slices.
@@ -33,8 +39,10 @@ struct FaceCycle {
     std::vector<Halfedge> halfedges;  ///< edges alive at t (ids of the source cells)
     Id vertex = 0;                    ///< Steiner cycles: the vertex alive at t
     std::vector<Vec2> points;
-    /// Largest distance between consecutive pieces at their junctions (and between a
-    /// vertex node and the edge ends beside it): 0 for a curve that closes (6.14).
+    /// Largest distance between consecutive pieces at their junctions, and between a vertex
+    /// node and the edge ends beside it: 0 for a curve that closes (6.10.4). For animated
+    /// cycles only junctions that touch an inbetween edge count (key edges meeting at a key
+    /// vertex are the key-cell geometry checks' business); key cycles count every junction.
     double maxGap = 0.0;
 };
 
@@ -59,6 +67,9 @@ struct VertexAt {
 class Evaluator {
 public:
     explicit Evaluator(const Layer& layer, EvalOptions options = {});
+    ~Evaluator();
+    Evaluator(const Evaluator&) = delete;
+    Evaluator& operator=(const Evaluator&) = delete;
 
     const Layer& layer() const { return layer_; }
     const IdIndex& index() const { return index_; }
@@ -94,6 +105,10 @@ public:
     /// One animated cycle at t.
     bool animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out,
                          EvalError* error = nullptr) const;
+    /// The same walk without geometry: kind, halfedges and Steiner vertex only (what the
+    /// slice needs), no points and no gaps.
+    bool animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out,
+                            EvalError* error = nullptr) const;
     /// One key cycle (6.3): its polyline, with the gaps between its halfedges.
     bool keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error = nullptr) const;
 
@@ -117,6 +132,14 @@ private:
     std::vector<double> maxLast_;                             // implicit tree augmentation
     std::vector<CellRef> byDepth_;
 
+    // Animated cycles of the layer, indexed once so that one evaluation costs in proportion
+    // to the nodes alive at t (plus a binary search), not to the cycle's whole history.
+    std::vector<std::unique_ptr<detail::CycleIndex>> cycleIndex_;
+    std::unordered_map<const AnimatedCycle*, std::size_t> cycleSlot_;
+    bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
+                           bool geometry) const;
+    bool walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
+                     EvalError* error, bool geometry) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
     friend struct EvalAccess;

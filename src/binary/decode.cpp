@@ -45,6 +45,20 @@ bool isXmlName(std::string_view s) {
     return true;
 }
 
+// A field path below the current cell or message, concatenated only when reported.
+struct Field {
+    std::string_view parent;
+    const char* leaf = nullptr;
+    Field(const char* s) : parent(s) {}
+    Field(const std::string& s) : parent(s) {}
+    Field(std::string_view p, const char* l) : parent(p), leaf(l) {}
+    std::string str() const {
+        std::string s(parent);
+        if (leaf) s += (s.empty() ? "" : ".") + std::string(leaf);
+        return s;
+    }
+};
+
 class Decoder {
 public:
     explicit Decoder(DecodeContext& ctx) : c_(ctx), lim_(ctx.options.limits) {}
@@ -61,7 +75,8 @@ private:
     const char* owner_ = "";  // message being read outside cells ("playback", ...)
 
     // --- diagnostics -----------------------------------------------------------------------
-    std::string where(const std::string& field) const {
+    std::string where(const Field& f) const {
+        std::string field = f.str();
         std::string p;
         if (layer_ >= 0) {
             p = "layers[" + std::to_string(layer_) + "]";
@@ -82,7 +97,7 @@ private:
         }
         return c_.payloadOffset;
     }
-    void report(Code code, const std::string& field, const std::string& msg) {
+    void report(Code code, const Field& field, const std::string& msg) {
         Diagnostic d;
         d.code = code;
         d.severity = codeInfo(code).severity;
@@ -99,14 +114,15 @@ private:
         }
         c_.diags.add(std::move(d));
     }
-    bool limit(std::uint64_t n, std::uint64_t max, Code code, const std::string& field, const char* what) {
+    bool limit(std::uint64_t n, std::uint64_t max, Code code, const Field& field, const char* what) {
         if (n <= max) return true;
         report(code, field, std::to_string(n) + " " + what + ", more than the limit of " + std::to_string(max));
         return false;
     }
     template <class M>
-    void unknownFields(const M& m, const char* field) {
-        const auto& u = m.GetReflection()->GetUnknownFields(m);
+    void unknownFields(const M& m, const Field& field) {
+        static const google::protobuf::Reflection* const reflection = M::GetReflection();  // once per type
+        const auto& u = reflection->GetUnknownFields(m);
         if (u.empty()) return;
         std::string numbers;
         for (int i = 0; i < u.field_count() && i < 8; ++i) numbers += (i ? ", " : "") + std::to_string(u.field(i).number());
@@ -115,7 +131,7 @@ private:
     }
 
     // --- values ------------------------------------------------------------------------------
-    bool scalar(bool hasDec, std::uint64_t dec, bool hasRaw, double raw, double& out, const char* field) {
+    bool scalar(bool hasDec, std::uint64_t dec, bool hasRaw, double raw, double& out, const Field& field) {
         if (hasDec) {
             double v = 0;
             if (!decodeScalar(dec, v)) {
@@ -171,7 +187,7 @@ private:
         out = Color{v[0], v[1], v[2], v[3]};
     }
 
-    void id(std::uint32_t v, const std::string& field) {
+    void id(std::uint32_t v, const Field& field) {
         if (v > kMaxId) report(Code::BadId, field, "id " + std::to_string(v) + " is larger than 2147483647");
     }
     template <class R>
@@ -186,7 +202,7 @@ private:
         return true;
     }
     template <class R>
-    bool halfedges(const R& in, std::vector<Halfedge>& out, const std::string& field) {
+    bool halfedges(const R& in, std::vector<Halfedge>& out, const Field& field) {
         if (!limit(static_cast<std::uint64_t>(in.size()), lim_.maxListLength, Code::LimitCycleLength, field, "halfedges"))
             return false;
         out.resize(static_cast<std::size_t>(in.size()));
@@ -204,18 +220,17 @@ private:
     }
     bool path(const pb::Path& in, Path& out, const char* field) {
         unknownFields(in, field);
-        if (!halfedges(in.halfedges(), out.halfedges, std::string(field) + ".halfedges")) return false;
+        if (!halfedges(in.halfedges(), out.halfedges, Field(field, "halfedges"))) return false;
         out.vertex = in.vertex();
-        id(in.vertex(), std::string(field) + ".vertex");
+        id(in.vertex(), Field(field, "vertex"));
         return true;
     }
     bool cycle(const pb::Cycle& in, Cycle& out, const std::string& field) {
         unknownFields(in, field.c_str());
-        if (!halfedges(in.halfedges(), out.halfedges, field + ".halfedges")) return false;
+        if (!halfedges(in.halfedges(), out.halfedges, Field(field, "halfedges"))) return false;
         out.vertex = in.vertex();
-        id(in.vertex(), field + ".vertex");
-        std::string s0 = field + ".s0";
-        scalar(in.has_s0_dec(), in.s0_dec(), in.has_s0_raw(), in.s0_raw(), out.s0, s0.c_str());
+        id(in.vertex(), Field(field, "vertex"));
+        scalar(in.has_s0_dec(), in.s0_dec(), in.has_s0_raw(), in.s0_raw(), out.s0, Field(field, "s0"));
         return true;
     }
 
@@ -244,12 +259,17 @@ private:
         if (n.scale() == 0 && count == 0) return true;
         const double p = kPow10[n.scale()];
         const std::int64_t* d = n.deltas().data();
-        std::int64_t v = 0;
+        constexpr std::int64_t kMaxDelta = (kMaxMantissa << 1) + 2;  // |n_i - n_(i-1)| < 2^54
+        std::int64_t v = 0, first = 0;
+        const bool second = n.second_order();
         for (std::size_t i = 0; i < count; ++i) {
             std::int64_t delta = d[i];
-            // |v| < 2^53 and |delta| <= 2^54 cannot overflow; the sum must stay below 2^53.
-            if (delta > (kMaxMantissa << 1) + 2 || delta < -(kMaxMantissa << 1) - 2 ||
-                (v += delta) > kMaxMantissa || v < -kMaxMantissa) {
+            // Each bound keeps the next sum from overflowing; the values must stay below 2^53.
+            if (second) {
+                if (delta > 2 * kMaxDelta || delta < -2 * kMaxDelta) delta = kMaxDelta + 1;
+                else delta = (first += delta);
+            }
+            if (delta > kMaxDelta || delta < -kMaxDelta || (v += delta) > kMaxMantissa || v < -kMaxMantissa) {
                 report(Code::BadField, field, "value " + std::to_string(i) + " has |n| >= 2^53");
                 return false;
             }
@@ -277,7 +297,7 @@ private:
             out.clear();
     }
 
-    bool string(const std::string& in, std::string& out, const std::string& field) {
+    bool string(const std::string& in, std::string& out, const Field& field) {
         if (!limit(in.size(), lim_.maxStringBytes, Code::LimitString, field, "bytes")) return false;
         if (!detail::isValidXmlString(in.data(), in.size())) {
             report(Code::BadString, field, "the string is not valid UTF-8 or holds a character XML cannot carry");
@@ -321,7 +341,7 @@ private:
             if (keep) out.elements.push_back(std::move(text));
         }
     }
-    bool element(const std::string& text, std::string& name, const std::string& field) {
+    bool element(const std::string& text, std::string& name, const Field& field) {
         pugi::xml_document d;
         unsigned flags = pugi::parse_default | pugi::parse_fragment | pugi::parse_comments | pugi::parse_pi |
                          pugi::parse_declaration | pugi::parse_doctype | pugi::parse_ws_pcdata;

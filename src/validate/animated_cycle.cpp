@@ -11,18 +11,11 @@
 #include <algorithm>
 #include <string>
 
-#include "util/number.hpp"
 #include "validate/chains.hpp"
 
 namespace vac::detail {
 
 namespace {
-
-std::string num(double v) {
-    std::string s;
-    appendNumber(s, v);
-    return s;
-}
 
 enum class NodeKind : std::uint8_t { KeyVertex, KeyOpenEdge, KeyClosedEdge, InbetweenVertex, InbetweenOpenEdge, InbetweenClosedEdge };
 bool isVertex(NodeKind k) { return k == NodeKind::KeyVertex || k == NodeKind::InbetweenVertex; }
@@ -503,7 +496,8 @@ void FaceChecker::run() {
     }
     bool ok = true;
     for (std::size_t k = 0; k < f().cycles.size(); ++k) {
-        if (prepare(k, false) != Prep::Ok) return;  // cannot happen: faceTimes() accepted it
+        // faceTimes() prepared every cycle in order: the last one is still in the scratch space.
+        if (k + 1 != f().cycles.size() && prepare(k, false) != Prep::Ok) return;
         if (!nodeRules() || !perTime()) ok = false;
     }
     if (!ok) ctx_.markBroken(face_);

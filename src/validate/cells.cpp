@@ -2,21 +2,15 @@
 // key edges at their vertices' time, key-face cycles at the face's time, paths and cycles
 // chained, animated vertices chained and joining the path ends, t1 < t2.
 // Cells are checked in boundary order (vertices, edges, faces), so a cell whose boundary
-// is already broken is skipped instead of being blamed for the same cause.
+// is already broken is skipped instead of being blamed for the same cause; it is marked
+// broken in turn (silently), so that suppression reaches every cell built on it.
 #include <string>
 
-#include "util/number.hpp"
 #include "validate/chains.hpp"
 
 namespace vac::detail {
 
 namespace {
-
-std::string num(double v) {
-    std::string s;
-    appendNumber(s, v);
-    return s;
-}
 
 void keyEdges(LayerContext& ctx) {
     const Layer& l = ctx.layer;
@@ -26,7 +20,10 @@ void keyEdges(LayerContext& ctx) {
         if (e.closed || ctx.broken(c)) continue;
         for (Id vid : {e.start, e.end}) {
             auto v = ctx.lookup(vid, {CellKind::KeyVertex});
-            if (!v || ctx.broken(*v)) continue;
+            if (!v || ctx.broken(*v)) {
+                ctx.markBroken(c);
+                break;
+            }
             double tv = l.keyVertices[v->index].time;
             if (tv == e.time) continue;
             ctx.report(Code::EdgeVertexTime, c,
@@ -44,7 +41,9 @@ void keyFaces(LayerContext& ctx) {
     for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
         CellRef c{CellKind::KeyFace, i};
         const KeyFace& f = l.keyFaces[i];
-        for (std::size_t k = 0; k < f.cycles.size() && !ctx.broken(c); ++k) {
+        if (ctx.broken(c)) continue;
+        // Every cycle is checked, so that repeated problems fold into one counted diagnostic.
+        for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             const Cycle& cy = f.cycles[k];
             std::string what = "cycle " + std::to_string(k);
             auto info = checkChain(ctx, c, cy.halfedges, cy.vertex, true, what.c_str());
@@ -66,7 +65,10 @@ void inbetweenVertices(LayerContext& ctx) {
         if (ctx.broken(c)) continue;
         auto b = ctx.lookup(v.before, {CellKind::KeyVertex});
         auto a = ctx.lookup(v.after, {CellKind::KeyVertex});
-        if (!a || !b || ctx.broken(*a) || ctx.broken(*b)) continue;
+        if (!a || !b || ctx.broken(*a) || ctx.broken(*b)) {
+            ctx.markBroken(c);
+            continue;
+        }
         double t1 = l.keyVertices[b->index].time, t2 = l.keyVertices[a->index].time;
         if (t1 < t2) continue;
         ctx.report(Code::TimeOrder, c,
@@ -95,7 +97,10 @@ std::optional<AnimatedEnds> animatedVertex(LayerContext& ctx, CellRef c, const A
     bool ok = true;
     for (Id id : av.vertices) {
         auto r = ctx.lookup(id, {CellKind::InbetweenVertex});
-        if (!r || ctx.broken(*r)) return std::nullopt;
+        if (!r || ctx.broken(*r)) {
+            ctx.markBroken(c);  // silently: a broken boundary is blamed once, where it is
+            return std::nullopt;
+        }
         const InbetweenVertex& v = l.inbetweenVertices[r->index];
         if (!prev) ends.before = v.before;
         if (prev && prev->after != v.before) {

@@ -40,14 +40,18 @@ struct LayerContext {
 
     /// Cascade suppression: a broken cell's dependent checks are skipped.
     void markBroken(CellRef c);
-    bool broken(CellRef c) const;
+    bool broken(CellRef c) const { return broken_[static_cast<int>(c.kind)][c.index] != 0; }
 
     /// Human-readable name of a cell for messages: "key-open-edge 12".
     std::string describe(CellRef c) const;
 
 private:
+    static constexpr std::uint8_t kReaderBroken = 2;  // the reader reported an error on the cell
     std::vector<std::uint8_t> broken_[7];
 };
+
+/// Shortest round-trip text of a number, for messages (times, coordinates).
+std::string num(double v);
 
 /// Rule families, run in this order for each layer.
 void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order, numbers

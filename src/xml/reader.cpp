@@ -1,6 +1,7 @@
 // The XML reader (spec 7): pugixml parses in place; we walk the DOM once, converting every
 // attribute with our own locale-independent parsers and reporting each problem with its
 // line:column. Nothing here throws for bad input.
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "util/number.hpp"
 #include "vac/version.hpp"
 #include "vac/xml.hpp"
+#include "xml/dom_checks.hpp"
 #include "xml/syntax.hpp"
 
 namespace vac {
@@ -59,7 +61,16 @@ private:
     std::string currentPath() const {
         if (!cellName_) return path_;
         std::string p = path_ + "/" + cellName_;
-        if (cellId_) p += std::string("[@id=") + cellId_ + "]";
+        if (cellId_) {
+            // Every diagnostic of the cell copies the path: keep the id's share of it bounded,
+            // or a long id times many bad attributes costs quadratic time (spec 8.3).
+            constexpr std::size_t kMaxIdInPath = 24;
+            std::string_view id(cellId_, strnlen(cellId_, kMaxIdInPath + 1));
+            p += "[@id=";
+            p += id.substr(0, kMaxIdInPath);
+            if (id.size() > kMaxIdInPath) p += "...";
+            p += "]";
+        }
         return p;
     }
     Location atNode(pugi::xml_node n) const { return at(nodeOffset(n), currentPath()); }
@@ -160,7 +171,9 @@ private:
                        (opt_.keepExtras ? " (kept)" : " (dropped)"),
                    atAttr(n, a), cells);
         if (!opt_.keepExtras) return;
-        if (!checkString(n, a, sv(a), cells)) return;
+        // The name too: pugixml takes any bytes in a name, and the binary encoding (and any
+        // XML tool) would refuse to carry one that is not UTF-8.
+        if (!checkString(n, a, name, cells) || !checkString(n, a, sv(a), cells)) return;
         extras.attributes.push_back({std::string(name), std::string(sv(a))});
     }
 
@@ -854,6 +867,12 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     if (!pr) {
         return fail(Code::XmlSyntax, ReadStatus::SyntaxError, static_cast<std::uint64_t>(pr.offset),
                     std::string("not well-formed XML: ") + pr.description());
+    }
+    const char* repeated = nullptr;
+    if (pugi::xml_node n = xml::repeatedAttribute(dom.first_child(), repeated)) {
+        std::ptrdiff_t o = n.offset_debug();
+        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, o > 0 ? static_cast<std::uint64_t>(o - 1) : 0,
+                    std::string("not well-formed XML: attribute '") + repeated + "' appears twice on <" + n.name() + ">");
     }
     Reader reader(buffer, size, options, diags, result);
     reader.run(dom);
