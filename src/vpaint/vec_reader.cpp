@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <sstream>
 
 #include <pugixml.hpp>
 
 #include "util/number.hpp"
+#include "vac/builder.hpp"
 #include "vac/query.hpp"
 #include "vac/vpaint.hpp"
 #include "vpaint/vec_syntax.hpp"
@@ -69,6 +71,7 @@ private:
     std::vector<PendingNode> pending_;
     std::vector<std::uint64_t> edgeCurveOffsets_;  // per key edge of the current layer
     std::set<std::string> offDialectSeen_;
+    std::optional<LayerBuilder> builder_;  // of the layer being read
 
     // --- locations and reports -----------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -399,6 +402,7 @@ void Reader::readLayer(pugi::xml_node n) {
     res_.sourceMap.layers.emplace_back();
     res_.sourceMap.layers.back().offset = nodeOffset(n);
     Layer& layer = doc.layers.back();
+    builder_.emplace(layer);
     pending_.clear();
     edgeCurveOffsets_.clear();
     for (pugi::xml_attribute a : n.attributes()) {
@@ -892,33 +896,25 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
     }
     forChildren(n, [&](pugi::xml_node c) { unknownElement(c, extras, cells); });
 
-    auto& offsets = res_.sourceMap.layers.back().cells;
-    std::uint64_t offset = nodeOffset(n);
-    auto push = [&](auto& vec, CellKind kind, auto&& cell) {
+    // The builder appends in depth order; the source map gets the element's offset.
+    auto push = [&](auto&& cell) {
         cell.id = cellId;
         cell.color = color;
         cell.extras = std::move(extras);
-        layer.order.push_back(CellRef{kind, static_cast<std::uint32_t>(vec.size())});
-        vec.push_back(std::move(cell));
-        offsets[static_cast<int>(kind)].push_back(offset);
+        CellRef r = builder_->add(std::move(cell));
+        res_.sourceMap.layers.back().cells[static_cast<int>(r.kind)].push_back(nodeOffset(n));
     };
     switch (type) {
-        case VecCell::Vertex:
-            kv.time = time;
-            push(layer.keyVertices, CellKind::KeyVertex, std::move(kv));
-            break;
+        case VecCell::Vertex: kv.time = time; push(std::move(kv)); break;
         case VecCell::Edge:
             ke.time = time;
             edgeCurveOffsets_.push_back(curveOffset);
-            push(layer.keyEdges, CellKind::KeyEdge, std::move(ke));
+            push(std::move(ke));
             break;
-        case VecCell::Face:
-            kf.time = time;
-            push(layer.keyFaces, CellKind::KeyFace, std::move(kf));
-            break;
-        case VecCell::InbetweenVertex: push(layer.inbetweenVertices, CellKind::InbetweenVertex, std::move(iv)); break;
-        case VecCell::InbetweenEdge: push(layer.inbetweenEdges, CellKind::InbetweenEdge, std::move(ie)); break;
-        case VecCell::InbetweenFace: push(layer.inbetweenFaces, CellKind::InbetweenFace, std::move(iff)); break;
+        case VecCell::Face: kf.time = time; push(std::move(kf)); break;
+        case VecCell::InbetweenVertex: push(std::move(iv)); break;
+        case VecCell::InbetweenEdge: push(std::move(ie)); break;
+        case VecCell::InbetweenFace: push(std::move(iff)); break;
         case VecCell::None: break;
     }
 }
