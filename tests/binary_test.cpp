@@ -328,6 +328,8 @@ TEST(BinaryContainer, DamagedSignatures) {
     EXPECT_TRUE(test::hasCode(r.diags, Code::BadMagic));
     r = decode(bytes.substr(0, 3));
     EXPECT_TRUE(test::hasCode(r.diags, Code::Truncated));
+    r = decode(std::string_view());
+    EXPECT_TRUE(test::hasCode(r.diags, Code::Truncated));
     // The io entry point sends a damaged signature to the binary reader too.
     Diagnostics d;
     ReadResult rr = readDocument(std::vector<char>(lf.begin(), lf.end()), ReadOptions{}, d);

@@ -115,7 +115,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
 
     // 10.2: signature, then the fixed header.
     if (size < sizeof kMagic || std::memcmp(b, kMagic, sizeof kMagic) != 0) {
-        if (size < sizeof kMagic && std::memcmp(b, kMagic, size) == 0)
+        if (size < sizeof kMagic && (size == 0 || std::memcmp(b, kMagic, size) == 0))
             return fail(Code::Truncated, ReadStatus::SyntaxError, size, "the input ends inside the 8-byte signature");
         if (size >= 4 && std::memcmp(b, kMagic, 4) == 0)
             return fail(Code::BadMagic, ReadStatus::SyntaxError, 4,
