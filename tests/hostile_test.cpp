@@ -2,6 +2,7 @@
 // with their LIMIT_* code, or read, validated and evaluated, within the stated bounds: peak
 // memory at most kMemoryMultiple times the input size plus a constant, and time linear in
 // the input (asserted as a generous bound on CPU time).
+#include <algorithm>
 #include <ctime>
 #include <cmath>
 #include <cstdio>
@@ -165,10 +166,14 @@ TEST(Hostile, DeepNestingOfUnknownElementsUnderTheRoot) {
 }
 
 TEST(Hostile, CurveOfFiftyMegabytesOfCommas) {
-    // Every sample has two commas: 25 M "samples" is above the default of 10 M, rejected
-    // before anything is allocated for them.
-    std::string text = doc("<key-closed-edge id=\"1\" time=\"0\" curve=\"" + std::string(big(50u << 20), ',') + "\"/>");
-    Outcome o = readHostile(text, ReadOptions{});
+    // Every sample has two commas: N commas announce N/2 samples, above the limit (the
+    // default 10 M in optimised builds, where N is 50 M; scaled with N in slower builds),
+    // rejected before anything is allocated for them.
+    std::size_t commas = big(50u << 20);
+    ReadOptions opt;
+    opt.limits.maxSamplesPerCurve = std::min<std::uint64_t>(opt.limits.maxSamplesPerCurve, commas / 5);
+    std::string text = doc("<key-closed-edge id=\"1\" time=\"0\" curve=\"" + std::string(commas, ',') + "\"/>");
+    Outcome o = readHostile(text, opt);
     EXPECT_TRUE(test::hasCode(o.diags, Code::LimitSamples)) << test::dump(o.diags);
     EXPECT_EQ(o.result.status, ReadStatus::LimitExceeded);
     expectWithin(o.cost, text.size(), 3.0, "curve of 50 MB of commas");
