@@ -9,6 +9,7 @@
 
 #include "slice_times.hpp"
 #include "test_util.hpp"
+#include "vac/gen.hpp"
 #include "vac/io.hpp"
 #include "vac/slice.hpp"
 #include "vac/validate.hpp"
@@ -72,6 +73,30 @@ TEST(Slice, EveryValidFileSlicesToAValidVacAtManyTimes) {
         }
     }
     EXPECT_GT(slices, 200u);
+}
+
+// Generated animations (vac-gen) with every topological event, both presets.
+TEST(Slice, GeneratedAnimationsSliceToValidVacs) {
+    for (GenPreset preset : {GenPreset::Long, GenPreset::Huge}) {
+        GenOptions o;
+        o.strokes = 12;
+        o.faces = 6;
+        o.events = 12;
+        o.keys = 4;
+        o.preset = preset;
+        GenStats stats;
+        Document doc = generateDocument(o, &stats);
+        EXPECT_EQ(stats.placedEvents(), 12u);
+        DocumentEvaluator ev(doc);
+        for (double t : test::manyTimes(doc, 40)) {
+            SliceResult s = ev.slice(t);
+            std::string what = std::string(genPresetName(preset)) + " at t=" + std::to_string(t);
+            EXPECT_TRUE(s.complete()) << what;
+            expectWellFormedSlice(doc, s, t, what);
+            Diagnostics d(DiagnosticsOptions{});
+            EXPECT_EQ(validate(s.document, ValidateOptions{}, d).errors, 0u) << what << "\n" << test::dump(d);
+        }
+    }
 }
 
 TEST(Slice, RoundTripsThroughXml) {
