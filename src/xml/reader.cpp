@@ -1,6 +1,7 @@
 // The XML reader (spec 7): pugixml parses in place; we walk the DOM once, converting every
 // attribute with our own locale-independent parsers and reporting each problem with its
 // line:column. Nothing here throws for bad input.
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
@@ -9,6 +10,7 @@
 #include "util/number.hpp"
 #include "vac/version.hpp"
 #include "vac/xml.hpp"
+#include "xml/dom_checks.hpp"
 #include "xml/syntax.hpp"
 
 namespace vac {
@@ -169,7 +171,9 @@ private:
                        (opt_.keepExtras ? " (kept)" : " (dropped)"),
                    atAttr(n, a), cells);
         if (!opt_.keepExtras) return;
-        if (!checkString(n, a, sv(a), cells)) return;
+        // The name too: pugixml takes any bytes in a name, and the binary encoding (and any
+        // XML tool) would refuse to carry one that is not UTF-8.
+        if (!checkString(n, a, name, cells) || !checkString(n, a, sv(a), cells)) return;
         extras.attributes.push_back({std::string(name), std::string(sv(a))});
     }
 
@@ -260,6 +264,7 @@ private:
     void readCanvas(pugi::xml_node n);
     void readLayer(pugi::xml_node n);
     void readBackground(pugi::xml_node n, Layer& layer);
+    void reserveCells(pugi::xml_node n, Layer& layer);
     void readCell(pugi::xml_node n, Layer& layer, CellType type);
 };
 
@@ -501,6 +506,7 @@ void Reader::readLayer(pugi::xml_node n) {
             unknownAttribute(n, a, layer.extras);
         }
     }
+    reserveCells(n, layer);
     bool cellsStarted = false;
     std::uint64_t cells = 0;
     for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
@@ -534,6 +540,43 @@ void Reader::readLayer(pugi::xml_node n) {
         path_ = saved;
     }
     layer_ = -1;
+}
+
+// Sizes the layer's arrays (and its source map) once, from a count of the cell elements:
+// growing them by doubling copies them and touches fresh memory several times over, which
+// costs more than the count on large files (fresh pages are slow, perf-limits.md).
+CellKind kindOf(CellType t) {
+    switch (t) {
+        case CellType::KeyVertex: return CellKind::KeyVertex;
+        case CellType::KeyOpenEdge:
+        case CellType::KeyClosedEdge: return CellKind::KeyEdge;
+        case CellType::KeyFace: return CellKind::KeyFace;
+        case CellType::InbetweenVertex: return CellKind::InbetweenVertex;
+        case CellType::InbetweenOpenEdge:
+        case CellType::InbetweenClosedEdge: return CellKind::InbetweenEdge;
+        case CellType::InbetweenFace: return CellKind::InbetweenFace;
+    }
+    return CellKind::KeyVertex;
+}
+
+void Reader::reserveCells(pugi::xml_node n, Layer& layer) {
+    std::size_t counts[7] = {};
+    std::size_t total = 0;
+    for (pugi::xml_node c = n.first_child(); c && total < opt_.limits.maxCells; c = c.next_sibling()) {
+        CellType type;
+        if (c.type() != pugi::node_element || !cellTypeFromName(c.name(), type)) continue;
+        ++counts[static_cast<int>(kindOf(type))];
+        ++total;
+    }
+    layer.keyVertices.reserve(counts[static_cast<int>(CellKind::KeyVertex)]);
+    layer.keyEdges.reserve(counts[static_cast<int>(CellKind::KeyEdge)]);
+    layer.keyFaces.reserve(counts[static_cast<int>(CellKind::KeyFace)]);
+    layer.inbetweenVertices.reserve(counts[static_cast<int>(CellKind::InbetweenVertex)]);
+    layer.inbetweenEdges.reserve(counts[static_cast<int>(CellKind::InbetweenEdge)]);
+    layer.inbetweenFaces.reserve(counts[static_cast<int>(CellKind::InbetweenFace)]);
+    layer.order.reserve(total);
+    auto& offsets = res_.sourceMap.layers.back().cells;
+    for (int k = 0; k < 7; ++k) offsets[k].reserve(counts[k]);
 }
 
 void Reader::readBackground(pugi::xml_node n, Layer& layer) {
@@ -824,6 +867,12 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     if (!pr) {
         return fail(Code::XmlSyntax, ReadStatus::SyntaxError, static_cast<std::uint64_t>(pr.offset),
                     std::string("not well-formed XML: ") + pr.description());
+    }
+    const char* repeated = nullptr;
+    if (pugi::xml_node n = xml::repeatedAttribute(dom.first_child(), repeated)) {
+        std::ptrdiff_t o = n.offset_debug();
+        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, o > 0 ? static_cast<std::uint64_t>(o - 1) : 0,
+                    std::string("not well-formed XML: attribute '") + repeated + "' appears twice on <" + n.name() + ">");
     }
     Reader reader(buffer, size, options, diags, result);
     reader.run(dom);
