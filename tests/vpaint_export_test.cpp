@@ -336,9 +336,10 @@ TEST(VpaintImport, LargeGeneratedFileIsLinear) {
     std::printf("[ figures  ] .vec import: %zu cells (%zu bytes) in %.3f s; %zu cells (%zu bytes) in %.3f s\n",
                 smallCells, small.size(), ts, largeCells, large.size(), tl);
     RecordProperty("import_seconds_19600_cells", std::to_string(tl));
-    // Quadratic behaviour would make 4x the input 16x slower.
-    EXPECT_LT(tl, 8.0 * ts + 0.05);
-    EXPECT_LT(tl, 10.0);
+    // Quadratic behaviour would make 4x the input 16x slower; linear makes it 4x. The bound
+    // sits between the two with room for a busy machine (no absolute time: sanitizer builds
+    // are many times slower).
+    EXPECT_LT(tl, 10.0 * ts + 0.05);
 }
 
 TEST(VpaintExport, HugeSegmentsAreNotDensifiedWithoutBound) {
