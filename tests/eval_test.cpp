@@ -270,6 +270,13 @@ TEST(EvaluatedGeometry, OverflowingInterpolationIsReported) {
     EXPECT_EQ(d.items().size(), 1u) << test::dump(d);
     EXPECT_EQ(d.items()[0].cells.front(), e);
     EXPECT_NE(d.items()[0].message.find("not finite"), std::string::npos);
+
+    // The evaluated tier can be turned off on its own (ValidateOptions::evaluated).
+    Diagnostics quiet(DiagnosticsOptions{});
+    ValidateOptions noEval;
+    noEval.evaluated = false;
+    validate(doc, noEval, quiet);
+    EXPECT_FALSE(test::hasCode(quiet, Code::InbetweenBoundaryDeviation)) << test::dump(quiet);
 }
 
 }  // namespace

@@ -28,6 +28,8 @@ const char* kUsage =
     "  --warning CODE[,..]  report these codes as warnings\n"
     "  --info CODE[,..]     report these codes as info\n"
     "  --no-geometry        skip the geometric invariants\n"
+    "  --no-evaluated       skip the geometric checks that evaluate inbetween cells over\n"
+    "                       time (spec 6.14), the slowest tier\n"
     "  --tolerance T        relative geometric tolerance (default 1e-3, spec 5.3)\n"
     "  --quiet              print only the summary lines\n"
     "  --list-codes         print the catalogue of issue codes and exit\n"
@@ -112,6 +114,8 @@ int main(int argc, char** argv) {
             for (vac::Code c : list) dopt.overrides.emplace_back(c, s);
         } else if (a == "--no-geometry") {
             vopt.geometry = false;
+        } else if (a == "--no-evaluated") {
+            vopt.evaluated = false;
         } else if (a == "--tolerance") {
             const char* v = next("tolerance");
             char* end = nullptr;

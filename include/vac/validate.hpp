@@ -14,6 +14,11 @@ struct ValidateOptions {
     /// tolerance * max(1, |x|, |y|) of the reference point (spec 5.3, spec/invariants.md 11.6):
     /// the default accepts the rounding of files that store positions with 6 digits.
     bool geometry = true;
+    /// Also check geometry over time by evaluating every inbetween cell at the key times of
+    /// its boundary and between them (spec 6.14). This tier costs far more than the others
+    /// (about 0.2-1 M cells/s against 5-10 M cells/s for the rest, bench/README.md): tools
+    /// that only need the combinatorial invariants can turn it off. Needs `geometry`.
+    bool evaluated = true;
     double tolerance = 1e-3;
 };
 

@@ -234,7 +234,7 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
 }  // namespace
 
 void checkEvaluatedGeometry(LayerContext& ctx) {
-    if (!ctx.options.geometry || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
+    if (!ctx.options.geometry || !ctx.options.evaluated || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
     Evaluator ev(ctx.layer);
     for (CellRef r : ctx.layer.order) {
         if (!ctx.layer.contains(r) || brokenAround(ctx, r)) continue;
