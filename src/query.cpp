@@ -1,6 +1,7 @@
 #include "vac/query.hpp"
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace vac {
 
@@ -43,10 +44,14 @@ std::optional<TimeSpan> nodeSpan(const Layer& layer, const IdIndex& index, Id ce
 }
 
 // Follows before (or after) links from the starting node to the end of the chain; returns
-// that node's span. Bounded by the node count, so malformed links cannot loop.
+// that node's span. Bounded by the node count, so malformed links cannot loop; O(N) with
+// one label index per call.
 std::optional<double> animatedCycleEnd(const Layer& layer, const IdIndex& index,
                                        const AnimatedCycle& cycle, bool before) {
     if (cycle.nodes.empty()) return std::nullopt;
+    std::unordered_map<NodeLabel, std::size_t> byLabel;
+    byLabel.reserve(cycle.nodes.size());
+    for (std::size_t i = 0; i < cycle.nodes.size(); ++i) byLabel.emplace(cycle.nodes[i].label, i);
     const AnimatedCycleNode* n = &cycle.nodes.front();
     for (std::size_t steps = 0; steps <= cycle.nodes.size(); ++steps) {
         NodeLabel link = before ? n->before : n->after;
@@ -55,14 +60,9 @@ std::optional<double> animatedCycleEnd(const Layer& layer, const IdIndex& index,
             if (!s) return std::nullopt;
             return before ? s->first : s->last;
         }
-        const AnimatedCycleNode* m = nullptr;
-        for (const auto& c : cycle.nodes)
-            if (c.label == link) {
-                m = &c;
-                break;
-            }
-        if (!m) return std::nullopt;
-        n = m;
+        auto it = byLabel.find(link);
+        if (it == byLabel.end()) return std::nullopt;
+        n = &cycle.nodes[it->second];
     }
     return std::nullopt;
 }
