@@ -109,7 +109,7 @@ std::vector<double> sliceTimes(const DocumentEvaluator& de) {
     }
     std::sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-    constexpr std::size_t kMaxKeys = 8;  // keeps one input's work linear in its size
+    constexpr std::size_t kMaxKeys = 4;  // keeps one input's work linear in its size
     if (keys.size() > kMaxKeys) {
         std::vector<double> some;
         for (std::size_t i = 0; i < kMaxKeys; ++i) some.push_back(keys[i * (keys.size() - 1) / (kMaxKeys - 1)]);
