@@ -125,14 +125,44 @@ private:
     }
 
     // --- unknown content -----------------------------------------------------------------
+    // Content kept under a name the .vac XML encoding gives a meaning at that place would turn
+    // into a .vac cell or attribute (or repeat one) when the document is written as .vac: it
+    // is dropped instead (reported like any dropped content).
+    static bool vacMeaning(std::string_view element, std::string_view name, bool isElement) {
+        static const std::string_view elements[] = {"vac", "meta", "playback", "canvas", "layer", "background",
+                                                    "key-vertex", "key-open-edge", "key-closed-edge", "key-face",
+                                                    "inbetween-vertex", "inbetween-open-edge",
+                                                    "inbetween-closed-edge", "inbetween-face"};
+        static const std::string_view cellAttributes[] = {"id", "time", "position", "start", "end", "curve",
+                                                          "cycles", "winding", "before", "after", "color"};
+        static const std::string_view playback[] = {"start", "end", "fps", "mode", "subframes"};
+        static const std::string_view canvas[] = {"x", "y", "width", "height"};
+        static const std::string_view layer[] = {"name", "visible"};
+        static const std::string_view background[] = {"color", "image", "position", "size", "repeat", "opacity", "hold"};
+        static const std::string_view root[] = {"version"};
+        auto in = [&](const auto& list) {
+            for (std::string_view x : list)
+                if (x == name) return true;
+            return false;
+        };
+        if (isElement) return in(elements);
+        if (element == "vec") return in(root);
+        if (element == "playback") return in(playback);
+        if (element == "canvas") return in(canvas);
+        if (element == "layer") return in(layer);
+        if (element == "background") return in(background);
+        return in(cellAttributes);
+    }
+
     void unknownAttribute(pugi::xml_node n, pugi::xml_attribute a, Extras& extras, const std::vector<Id>& cells = {},
                           const char* why = nullptr) {
+        bool keep = opt_.keepExtras && !vacMeaning(n.name(), a.name(), false);
         report(Code::UnknownAttribute,
                std::string("attribute '") + a.name() + "' of <" + n.name() + "> is not part of .vec" +
                    (why ? std::string(" ") + why : std::string()) + "; VPaint ignores it" +
-                   (opt_.keepExtras ? " (kept)" : " (dropped)"),
+                   (keep ? " (kept)" : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)" : " (dropped)"),
                atAttr(n, a), cells);
-        if (!opt_.keepExtras) return;
+        if (!keep) return;
         std::string_view v = sv(a);
         if (v.size() > opt_.limits.maxStringBytes || !detail::isValidXmlString(v.data(), v.size())) return;
         // The name too: pugixml takes any bytes in a name, and no other encoding can carry them.
@@ -143,11 +173,12 @@ private:
     void unknownElement(pugi::xml_node c, Extras& extras, const std::vector<Id>& cells = {}) {
         std::string saved = path_;
         path_ += std::string("/") + c.name();
+        bool keep = opt_.keepExtras && !vacMeaning("", c.name(), true);
         report(Code::UnknownElement,
                std::string("element <") + c.name() + "> is not part of .vec here; VPaint skips it" +
-                   (opt_.keepExtras ? " (kept)" : " (dropped)"),
+                   (keep ? " (kept)" : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)" : " (dropped)"),
                atNode(c), cells);
-        if (opt_.keepExtras && depthOk(c, cells)) {
+        if (keep && depthOk(c, cells)) {
             std::ostringstream os;
             c.print(os, "", pugi::format_raw, pugi::encoding_utf8);
             std::string text = os.str();
