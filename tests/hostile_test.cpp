@@ -167,7 +167,7 @@ TEST(Hostile, DeepNestingOfUnknownElementsUnderTheRoot) {
 TEST(Hostile, CurveOfFiftyMegabytesOfCommas) {
     // Every sample has two commas: 25 M "samples" is above the default of 10 M, rejected
     // before anything is allocated for them.
-    std::string text = doc("<key-closed-edge id=\"1\" time=\"0\" curve=\"" + std::string(big(50u << 20), ',') + "\"/>");
+    std::string text = doc("<key-closed-edge id=\"1\" time=\"0\" curve=\"" + std::string(50u << 20, ',') + "\"/>");
     Outcome o = readHostile(text, ReadOptions{});
     EXPECT_TRUE(test::hasCode(o.diags, Code::LimitSamples)) << test::dump(o.diags);
     EXPECT_EQ(o.result.status, ReadStatus::LimitExceeded);
