@@ -5,7 +5,7 @@ packages=(
   g++ clang cmake ninja-build pkg-config
   libpugixml-dev libprotobuf-dev protobuf-compiler zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libxml2-utils librsvg2-bin
+  libxml2-utils librsvg2-bin libpng-dev python3
 )
 missing=()
 for p in "${packages[@]}"; do
