@@ -156,6 +156,21 @@ void appendUnsigned(std::string& out, std::uint64_t value) {
     out.append(buf, static_cast<std::size_t>(r.ptr - buf));
 }
 
+void appendXmlAttribute(std::string& out, std::string_view s) {
+    for (char c : s) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\t': out += "&#9;"; break;
+            case '\n': out += "&#10;"; break;
+            case '\r': out += "&#13;"; break;
+            default: out += c;
+        }
+    }
+}
+
 bool isValidXmlString(const char* p, std::size_t n) {
     const auto* s = reinterpret_cast<const unsigned char*>(p);
     const auto* e = s + n;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace vac::detail {
 
@@ -26,6 +27,10 @@ inline bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == 
 inline void skipSpace(const char*& p, const char* end) {
     while (p < end && isSpace(*p)) ++p;
 }
+
+/// Appends s as the content of a double-quoted XML attribute: & < > " escaped, and TAB, LF,
+/// CR as character references so that attribute-value normalisation keeps them (spec 7.9).
+void appendXmlAttribute(std::string& out, std::string_view s);
 
 /// Checks UTF-8 well-formedness and that every character is one XML 1.0 can carry.
 bool isValidXmlString(const char* p, std::size_t n);

@@ -195,27 +195,12 @@ private:
         path_ = saved;
     }
     bool depthOk(pugi::xml_node root, const std::vector<Id>& cells) {
-        std::uint32_t depth = 4;  // vec > layer > objects > cell
-        pugi::xml_node n = root;
-        while (n) {
-            if (n.first_child()) {
-                n = n.first_child();
-                if (++depth > opt_.limits.maxDepth) {
-                    report(Code::LimitDepth, "elements are nested deeper than the limit of " +
-                                                 std::to_string(opt_.limits.maxDepth),
-                           atNode(n), cells);
-                    return false;
-                }
-                continue;
-            }
-            while (n && n != root && !n.next_sibling()) {
-                n = n.parent();
-                --depth;
-            }
-            if (!n || n == root) break;
-            n = n.next_sibling();
-        }
-        return true;
+        // vec > layer > objects > cell
+        pugi::xml_node deep = xml::tooDeep(root, 4, opt_.limits.maxDepth);
+        if (!deep) return true;
+        report(Code::LimitDepth, "elements are nested deeper than the limit of " + std::to_string(opt_.limits.maxDepth),
+               atNode(deep), cells);
+        return false;
     }
     // Child elements, skipping text, comments and PIs (VPaint ignores text everywhere).
     template <class F>

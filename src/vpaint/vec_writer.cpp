@@ -21,20 +21,7 @@ using detail::appendUnsigned;
 
 constexpr double kStep = 5.0;  // VPaint's sampling step (appendix A.3.4)
 
-void escaped(std::string& out, std::string_view s) {
-    for (char c : s) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\t': out += "&#9;"; break;
-            case '\n': out += "&#10;"; break;
-            case '\r': out += "&#13;"; break;
-            default: out += c;
-        }
-    }
-}
+void escaped(std::string& out, std::string_view s) { detail::appendXmlAttribute(out, s); }
 
 bool isFrame(double t) { return std::isfinite(t) && std::floor(t) == t && std::fabs(t) <= 2147483647.0; }
 

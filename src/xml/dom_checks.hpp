@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -32,6 +33,26 @@ inline pugi::xml_node repeatedAttribute(pugi::xml_node root, const char*& name) 
         }
         while (n && !n.next_sibling()) n = n.parent();
         if (n) n = n.next_sibling();
+    }
+    return {};
+}
+
+// The first element below `root` nested deeper than `limit`, counting `root` at `depth`;
+// null when there is none (iterative, so deep input cannot exhaust the stack).
+inline pugi::xml_node tooDeep(pugi::xml_node root, std::uint32_t depth, std::uint32_t limit) {
+    pugi::xml_node n = root;
+    while (n) {
+        if (n.first_child()) {
+            n = n.first_child();
+            if (++depth > limit) return n;
+            continue;
+        }
+        while (n && n != root && !n.next_sibling()) {
+            n = n.parent();
+            --depth;
+        }
+        if (!n || n == root) break;
+        n = n.next_sibling();
     }
     return {};
 }

@@ -208,30 +208,11 @@ private:
 
     // Nesting limit for kept subtrees (our own elements are at most 3 deep).
     bool checkDepth(pugi::xml_node root, const std::vector<Id>& cells) {
-        std::uint32_t depth = 3;
-        std::uint32_t maxSeen = depth;
-        pugi::xml_node n = root;
-        while (n) {
-            if (n.first_child()) {
-                n = n.first_child();
-                ++depth;
-                maxSeen = std::max(maxSeen, depth);
-                if (maxSeen > opt_.limits.maxDepth) {
-                    report(Code::LimitDepth, "elements are nested deeper than the limit of " +
-                                                 std::to_string(opt_.limits.maxDepth),
-                           atNode(n), cells);
-                    return false;
-                }
-                continue;
-            }
-            while (n && n != root && !n.next_sibling()) {
-                n = n.parent();
-                --depth;
-            }
-            if (!n || n == root) break;
-            n = n.next_sibling();
-        }
-        return true;
+        pugi::xml_node deep = xml::tooDeep(root, 3, opt_.limits.maxDepth);
+        if (!deep) return true;
+        report(Code::LimitDepth, "elements are nested deeper than the limit of " + std::to_string(opt_.limits.maxDepth),
+               atNode(deep), cells);
+        return false;
     }
 
     // Text, comments and PIs between elements: whitespace only.

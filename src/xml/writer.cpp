@@ -11,21 +11,7 @@ namespace {
 using detail::appendNumber;
 using detail::appendUnsigned;
 
-void escaped(std::string& out, std::string_view s) {
-    for (char c : s) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            // Character references survive attribute-value normalisation (XML 1.0 3.3.3).
-            case '\t': out += "&#9;"; break;
-            case '\n': out += "&#10;"; break;
-            case '\r': out += "&#13;"; break;
-            default: out += c;
-        }
-    }
-}
+void escaped(std::string& out, std::string_view s) { detail::appendXmlAttribute(out, s); }
 
 class Writer {
 public:
