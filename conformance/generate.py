@@ -458,6 +458,7 @@ INVALID = {
     'EDGE_END_OFF_VERTEX': ('first-sample-off', wrap([KV(1), KV(2, 0, 10, 0),
                                                       '<key-open-edge id="3" time="0" start="1" end="2" curve="0,5,1 10,0,1"/>']),
                             [], [3]),
+    'EMPTY_CURVE': ('no-sample', wrap(['<key-closed-edge id="1" time="0" curve=""/>']), [], [1]),
     'CURVE_NOT_CLOSED': ('open-circle', wrap(['<key-closed-edge id="1" time="0" curve="0,0,1 10,0,1 10,10,1"/>']), [], [1]),
     'S0_OUT_OF_RANGE': ('s0-one', wrap([CE(1), '<key-face id="2" time="0" cycles="[1+]@1"/>']), [], [2]),
     # limits (cheap with the default limits)
@@ -470,7 +471,6 @@ INVALID = {
 UNIT_TEST_ONLY = {
     'IO_ERROR': 'the input cannot be read; tests/cli_tests.cmake cli.validate_missing_file and tests/validate_rules_test.cpp',
     'BAD_DEPTH_ORDER': 'XML depth order is element order; tests/validate_structure_test.cpp builds documents in code',
-    'EMPTY_CURVE': 'the XML syntax requires at least one sample (BAD_VALUE); tests/validate_geometry_test.cpp',
     'INBETWEEN_BOUNDARY_DEVIATION': 'evaluated geometry (6.14): every cause found so far is caught first by a '
                                     'static code (ANIMATED_VERTEX_MISMATCH, EDGE_END_OFF_VERTEX), which suppresses it '
                                     '(cascade, 11.1); tests/eval_test.cpp runs the check alone',

@@ -401,12 +401,6 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
          }, Code::BadField, "layers[0].key_edges[0].color"},
         {"id too large", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_id(3000000000u); },
          Code::BadId, "layers[0].key_edges[0].id"},
-        {"empty curve", [](pb::Document& m) {
-             auto* e = m.mutable_layers(0)->mutable_key_edges(0);
-             e->clear_curve_x();
-             e->clear_curve_y();
-             e->clear_curve_width();
-         }, Code::BadValue, "layers[0].key_edges[0].curve_x"},
         {"decimal beyond 2^53", [](pb::Document& m) {
              auto* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
              x->add_deltas(std::int64_t{1} << 53);

@@ -286,10 +286,7 @@ private:
             return;
         }
         if (!limit(nx, lim_.maxSamplesPerCurve, Code::LimitSamples, "curve_x", "samples")) return;
-        if (nx == 0) {
-            report(Code::BadValue, "curve_x", "a curve needs at least one sample x,y,width");
-            return;
-        }
+        if (nx == 0) return;  // empty: the validator's EMPTY_CURVE (spec 7.8.2, 10)
         out.resize(nx);
         double* base = &out[0].x;
         if (!sequence(m.curve_x(), base, nx, "curve_x") || !sequence(m.curve_y(), base + 1, nx, "curve_y") ||

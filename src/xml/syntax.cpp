@@ -277,7 +277,8 @@ bool parseCurve(std::string_view s, std::vector<Sample>& out, const Limits& limi
         if (!c.separatorOrEnd()) return false;
         c.space();
     }
-    if (out.empty()) return c.fail(Code::BadValue, "a curve needs at least one sample x,y,width");
+    // An empty curve is an invariant the validator reports (EMPTY_CURVE), not syntax: every
+    // document stays writable (spec 7.8.2).
     return true;
 }
 
