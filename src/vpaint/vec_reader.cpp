@@ -182,9 +182,7 @@ private:
                    (keep ? " (kept)" : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)" : " (dropped)"),
                atNode(c), cells);
         if (keep && depthOk(c, cells)) {
-            std::ostringstream os;
-            c.print(os, "", pugi::format_raw, pugi::encoding_utf8);
-            std::string text = os.str();
+            std::string text = xml::keptElementText(c);
             if (text.size() > opt_.limits.maxStringBytes)
                 report(Code::LimitString, "kept element is longer than the limit of " +
                                               std::to_string(opt_.limits.maxStringBytes) + " bytes",
@@ -583,7 +581,11 @@ void Reader::readBackground(pugi::xml_node n, Layer& layer) {
             Issues is;
             double o = 1.0;
             vec::parseRealValue(v, "value", o, is);
-            if (issues(n, a, is, {})) b.opacity = o;
+            if (issues(n, a, is, {})) {
+                // As the .vac reader: an opacity outside [0, 1] is reported and left at 1.
+                if (o >= 0.0 && o <= 1.0) b.opacity = o;
+                else report(Code::BadValue, "attribute 'opacity' must be in [0, 1]", atAttr(n, a));
+            }
         } else if (eq(name, "hold")) {
             if (v == "no") b.hold = false;
             else if (v != "yes") report(Code::BadValue, "attribute 'hold' must be yes or no", atAttr(n, a));

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <pugixml.hpp>
@@ -55,6 +57,22 @@ inline pugi::xml_node tooDeep(pugi::xml_node root, std::uint32_t depth, std::uin
         n = n.next_sibling();
     }
     return {};
+}
+
+// The text kept for an unknown element (spec 7.4): its raw serialisation, printed once more
+// after a re-parse with the readers' own flags. Text the first print cannot carry (a NUL from
+// `&#0;`, whitespace-only runs the parser drops) is thereby normalised, so that reading
+// what a writer wrote gives back the same string.
+inline std::string keptElementText(pugi::xml_node element) {
+    std::ostringstream first;
+    element.print(first, "", pugi::format_raw, pugi::encoding_utf8);
+    std::string text = first.str();
+    pugi::xml_document again;
+    if (!again.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8)) return text;
+    std::ostringstream second;
+    for (pugi::xml_node n = again.first_child(); n; n = n.next_sibling())
+        n.print(second, "", pugi::format_raw, pugi::encoding_utf8);
+    return second.str();
 }
 
 }  // namespace vac::xml

@@ -189,9 +189,7 @@ private:
                    std::string("unknown element <") + child.name() + ">" + (opt_.keepExtras ? " (kept)" : " (dropped)"),
                    atNode(child), cells);
         if (opt_.keepExtras && checkDepth(child, cells)) {
-            std::ostringstream os;
-            child.print(os, "", pugi::format_raw, pugi::encoding_utf8);
-            std::string text = os.str();
+            std::string text = xml::keptElementText(child);
             if (text.size() > opt_.limits.maxStringBytes)
                 report(Code::LimitString, "kept element is longer than the limit of " +
                                               std::to_string(opt_.limits.maxStringBytes) + " bytes",
