@@ -7,6 +7,7 @@
 #include "test_util.hpp"
 #include "validate/context.hpp"
 #include "vac/builder.hpp"
+#include "vac/gen.hpp"
 #include "vac/eval.hpp"
 #include "vac/validate.hpp"
 
@@ -249,6 +250,77 @@ TEST(EvaluatedGeometry, AnimatedCycleWithoutANodeAtSomeTime) {
     Diagnostics d(DiagnosticsOptions{});
     evaluatedOnly(p.result.document, ValidateOptions{}, d);
     EXPECT_TRUE(test::hasCode(d, Code::FaceCycleUndefined)) << test::dump(d);
+}
+
+// The validator's fast paths (6.14) give what full evaluation gives: the junction walk the
+// same kind, cells and gaps as animatedCycleAt, and edgeBound() a true bound of every curve.
+void expectFastPathsAgree(const Layer& l, const std::string& what) {
+    Evaluator ev(l);
+    std::vector<double> times;
+    for (double k : ev.keyTimes()) {
+        times.push_back(k);
+        times.push_back(std::nextafter(k, -INFINITY));
+        times.push_back(std::nextafter(k, INFINITY));
+    }
+    for (std::size_t k = 0; k + 1 < ev.keyTimes().size(); ++k)
+        for (double f : {0.1337, 0.5, 0.9})
+            times.push_back(ev.keyTimes()[k] + f * (ev.keyTimes()[k + 1] - ev.keyTimes()[k]));
+    FaceCycle full, fast;
+    for (const InbetweenFace& f : l.inbetweenFaces)
+        for (const AnimatedCycle& c : f.cycles)
+            for (double t : times) {
+                EvalError e1 = EvalError::None, e2 = EvalError::None;
+                bool ok1 = ev.animatedCycleAt(c, t, full, &e1), ok2 = ev.animatedCycleJunctions(c, t, fast, &e2);
+                ASSERT_EQ(ok1, ok2) << what << " face " << f.id << " t=" << t;
+                EXPECT_EQ(e1, e2) << what << " face " << f.id << " t=" << t;
+                if (!ok1) continue;
+                EXPECT_EQ(full.kind, fast.kind) << what << " face " << f.id;
+                EXPECT_EQ(full.halfedges, fast.halfedges) << what << " face " << f.id;
+                EXPECT_EQ(full.vertex, fast.vertex) << what << " face " << f.id;
+                EXPECT_EQ(full.maxGap, fast.maxGap) << what << " face " << f.id << " t=" << t;
+                EXPECT_LE(fast.points.size(), full.points.size()) << what;
+            }
+    std::vector<Sample> curve;
+    for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
+        CellRef r{CellKind::InbetweenEdge, i};
+        auto bound = ev.edgeBound(r);
+        auto span = ev.span(r);
+        if (!bound || !span) continue;
+        for (double t : times) {
+            if (t < span->first || t > span->last) continue;
+            ASSERT_TRUE(ev.edgeCurve(r, t, curve)) << what << " edge " << l.inbetweenEdges[i].id << ": bounded but unevaluable";
+            for (const Sample& s : curve) {
+                EXPECT_LE(std::fabs(s.x), *bound) << what;
+                EXPECT_LE(std::fabs(s.y), *bound) << what;
+                EXPECT_LE(std::fabs(s.width), *bound) << what;
+            }
+        }
+    }
+}
+
+TEST(EvaluatedGeometry, FastPathsAgreeWithFullEvaluation) {
+    std::size_t files = 0;
+    for (const char* dir : {"conformance/valid", "conformance/invalid"})
+        for (const std::string& f : test::filesIn(dir, ".vac")) {
+            auto p = test::parseAndValidate(test::readText(f));
+            if (!p.result.ok()) continue;
+            ++files;
+            for (const Layer& l : p.result.document.layers) expectFastPathsAgree(l, f);
+        }
+    EXPECT_GT(files, 50u);  // every valid file and the invalid ones that read
+    for (GenPreset preset : {GenPreset::Long, GenPreset::Huge}) {
+        GenOptions o;
+        o.preset = preset;
+        o.strokes = 24;
+        o.faces = 12;
+        o.seed = 7;
+        Document doc = generateDocument(o);
+        expectFastPathsAgree(doc.layers[0], "generated");
+    }
+    // Invalid geometry with gaps (run alone, 6.14).
+    auto p = test::parseAndValidate(offPathMorph());
+    ASSERT_TRUE(p.result.ok());
+    expectFastPathsAgree(p.result.document.layers[0], "off-path morph");
 }
 
 TEST(EvaluatedGeometry, OverflowingInterpolationIsReported) {

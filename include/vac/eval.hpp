@@ -27,6 +27,9 @@ struct CycleIndex;  // per animated cycle: label index, resolved nodes, temporal
 struct EvalOptions {
     double ds = 2.0;                 ///< target distance between samples (scene units)
     std::size_t maxSamples = 65536;  ///< cap on the samples of one interpolated curve
+    /// Build the interval index and the key-time list. Without them (a one-pass user such as
+    /// the validator) cellsAt() scans every cell and keyTimes() is empty.
+    bool timeIndex = true;
 };
 
 /// Kind of the closed curve an animated or key cycle yields at one time (6.10).
@@ -45,6 +48,11 @@ struct FaceCycle {
     /// vertex are the key-cell geometry checks' business); key cycles count every junction.
     double maxGap = 0.0;
 };
+
+/// Magnitudes below this keep every operation of 6.4-6.10 finite (squares of coordinate
+/// differences included), so a curve whose edgeBound() is below it needs no sampling to be
+/// known finite.
+inline constexpr double kSafeMagnitude = 1e150;
 
 /// Why an evaluation failed (invalid input only: a valid VAC always evaluates).
 enum class EvalError : std::uint8_t {
@@ -112,6 +120,19 @@ public:
     /// One key cycle (6.3): its polyline, with the gaps between its halfedges.
     bool keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error = nullptr) const;
 
+    /// A bound on |x|, |y| and width of every sample of edgeCurve(edge, t) at every t of the
+    /// edge's closed span, found without sampling: a key edge's largest sample magnitude; for
+    /// an inbetween edge, one derived from its sides and animated vertices. +inf when an input
+    /// is not finite; nullopt when the edge is not proven evaluable at every t (unresolved or
+    /// mistyped references, bad times): then only evaluating tells.
+    std::optional<double> edgeBound(CellRef edge) const;
+
+    /// What a validator needs from an animated cycle at t (6.14): kind, halfedges and maxGap
+    /// exactly as animatedCycleAt, but `points` holds only each piece's first point, except
+    /// for pieces that edgeBound() cannot prove finite, which are sampled in full.
+    bool animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
+                                EvalError* error = nullptr) const;
+
     /// Number of samples N an inbetween edge gets (6.4), or 0 when it cannot be evaluated.
     std::size_t sampleCount(CellRef inbetweenEdge) const;
 
@@ -126,6 +147,7 @@ private:
     std::vector<std::optional<TimeSpan>> spans_[7];
     std::vector<std::uint32_t> depth_[7];
     std::vector<Vec2> tangents_;
+    std::vector<double> keyEdgeMagnitude_;  // largest |x|, |y|, width of each key edge
     std::vector<double> keyTimes_;
     std::vector<std::pair<double, std::uint32_t>> keyIndex_;  // (time, depth), sorted
     std::vector<Interval> intervals_;                         // sorted by first
@@ -136,10 +158,14 @@ private:
     // to the nodes alive at t (plus a binary search), not to the cycle's whole history.
     std::vector<std::unique_ptr<detail::CycleIndex>> cycleIndex_;
     std::unordered_map<const AnimatedCycle*, std::size_t> cycleSlot_;
+    enum class Walk : std::uint8_t { Cells, Junctions, Full };
     bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
-                           bool geometry) const;
+                           Walk mode) const;
     bool walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
-                     EvalError* error, bool geometry) const;
+                     EvalError* error, Walk mode) const;
+    bool provenEnds(CellRef edge, double t, Vec2& first, Vec2& last) const;
+    std::optional<double> animatedVertexBound(const AnimatedVertex& av) const;
+    bool closedStart(const Cycle& side, Sample& out, double& time) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
     friend struct EvalAccess;

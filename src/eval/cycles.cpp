@@ -2,6 +2,7 @@
 // time-resolved next function (6.10). Every walk is bounded by the node count.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "eval/cycle_index.hpp"
 #include "vac/eval.hpp"
@@ -119,24 +120,30 @@ void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex
 }  // namespace detail
 
 bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
-    return walkAnimatedCycle(cycle, t, out, error, true);
+    return walkAnimatedCycle(cycle, t, out, error, Walk::Full);
 }
 
 bool Evaluator::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
-    return walkAnimatedCycle(cycle, t, out, error, false);
+    return walkAnimatedCycle(cycle, t, out, error, Walk::Cells);
+}
+
+bool Evaluator::animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
+                                       EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, error, Walk::Junctions);
 }
 
 bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
-                                  bool geometry) const {
+                                  Walk mode) const {
     auto it = cycleSlot_.find(&cycle);
-    if (it != cycleSlot_.end()) return walkIndexed(cycle, *cycleIndex_[it->second], t, out, error, geometry);
+    if (it != cycleSlot_.end()) return walkIndexed(cycle, *cycleIndex_[it->second], t, out, error, mode);
     detail::CycleIndex ci;
     detail::buildCycleIndex(*this, cycle, ci);
-    return walkIndexed(cycle, ci, t, out, error, geometry);
+    return walkIndexed(cycle, ci, t, out, error, mode);
 }
 
 bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
-                            EvalError* error, bool geometry) const {
+                            EvalError* error, Walk mode) const {
+    const bool geometry = mode != Walk::Cells;
     out = FaceCycle{};
     const auto& nodes = cycle.nodes;
     if (nodes.empty()) return fail(error, EvalError::EmptyCycle);
@@ -227,10 +234,15 @@ bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex
         bool forward = nodes[i].orientation != Orientation::Backward;
         out.halfedges.push_back(Halfedge{layer_.idOf(c), forward});
         if (!geometry) continue;
-        if (!edgeCurve(c, t, curve, error)) return false;
-        if (curve.empty()) continue;
         Vec2 a, b;
-        appendPiece(curve, forward, out.points, a, b);
+        if (mode == Walk::Junctions && provenEnds(c, t, a, b)) {
+            if (!forward) std::swap(a, b);
+            out.points.push_back(a);
+        } else {
+            if (!edgeCurve(c, t, curve, error)) return false;
+            if (curve.empty()) continue;
+            appendPiece(curve, forward, out.points, a, b);
+        }
         ends.emplace_back(a, b);
         inbetween.push_back(c.kind == CellKind::InbetweenEdge);
     }

@@ -43,6 +43,15 @@ std::size_t kindSize(const Layer& l, CellKind k) {
     return 0;
 }
 
+// |a| for finite a, +inf otherwise: a NaN must never vanish in a max().
+double magnitude(double a) { return std::isfinite(a) ? std::fabs(a) : INFINITY; }
+double magnitude(Vec2 p) { return std::max(magnitude(p.x), magnitude(p.y)); }
+double magnitude(const std::vector<Sample>& c) {
+    double m = 0.0;
+    for (const Sample& s : c) m = std::max({m, magnitude(s.x), magnitude(s.y), magnitude(s.width)});
+    return m;
+}
+
 constexpr CellKind kAllKinds[] = {CellKind::KeyVertex,       CellKind::KeyEdge,
                                   CellKind::KeyFace,         CellKind::InbetweenVertex,
                                   CellKind::InbetweenEdge,   CellKind::InbetweenFace};
@@ -86,6 +95,15 @@ Evaluator::Evaluator(const Layer& layer, EvalOptions options)
             tangents_[k].x /= count[k];
             tangents_[k].y /= count[k];
         }
+    keyEdgeMagnitude_.reserve(layer.keyEdges.size());
+    for (const KeyEdge& e : layer.keyEdges) keyEdgeMagnitude_.push_back(magnitude(e.curve));
+    for (const InbetweenFace& f : layer.inbetweenFaces)
+        for (const AnimatedCycle& c : f.cycles) {
+            cycleSlot_.emplace(&c, cycleIndex_.size());
+            cycleIndex_.push_back(std::make_unique<detail::CycleIndex>());
+            detail::buildCycleIndex(*this, c, *cycleIndex_.back());
+        }
+    if (!options_.timeIndex) return;
     // Interval index.
     for (std::uint32_t pos = 0; pos < byDepth_.size(); ++pos) {
         CellRef r = byDepth_[pos];
@@ -101,12 +119,6 @@ Evaluator::Evaluator(const Layer& layer, EvalOptions options)
     maxLast_.assign(intervals_.size(), 0.0);
     buildIntervalTree(0, intervals_.size());
     keyTimes_ = vac::keyTimes(layer);
-    for (const InbetweenFace& f : layer.inbetweenFaces)
-        for (const AnimatedCycle& c : f.cycles) {
-            cycleSlot_.emplace(&c, cycleIndex_.size());
-            cycleIndex_.push_back(std::make_unique<detail::CycleIndex>());
-            detail::buildCycleIndex(*this, c, *cycleIndex_.back());
-        }
 }
 
 Evaluator::~Evaluator() = default;
@@ -153,6 +165,11 @@ std::vector<CellRef> Evaluator::cellsAt(double t) const {
     std::vector<CellRef> out;
     if (!std::isfinite(t)) return out;
     std::vector<std::uint32_t> pos;
+    if (!options_.timeIndex) {
+        for (CellRef r : byDepth_)
+            if (aliveAt(r, t)) out.push_back(r);
+        return out;
+    }
     auto range = std::equal_range(keyIndex_.begin(), keyIndex_.end(), std::make_pair(t, 0u),
                                   [](const auto& a, const auto& b) { return a.first < b.first; });
     for (auto it = range.first; it != range.second; ++it) pos.push_back(it->second);
@@ -297,6 +314,130 @@ struct EvalAccess {
         return true;
     }
 };
+
+namespace {
+
+// The magnitude and time of one side of an inbetween edge, resolved as resolveChain does.
+bool sideBound(const Layer& layer, const IdIndex& index, const std::vector<double>& keyEdgeMagnitude,
+               const std::vector<Halfedge>& hs, Id vertex, double& bound, double& time) {
+    bound = 0.0;
+    if (hs.empty()) {
+        auto r = index.find(vertex);
+        if (!r || r->kind != CellKind::KeyVertex) return false;
+        bound = magnitude(layer.keyVertices[r->index].position);
+        time = layer.keyVertices[r->index].time;
+        return true;
+    }
+    for (std::size_t k = 0; k < hs.size(); ++k) {
+        auto r = index.find(hs[k].edge);
+        if (!r || r->kind != CellKind::KeyEdge) return false;
+        if (k == 0) time = layer.keyEdges[r->index].time;
+        bound = std::max(bound, keyEdgeMagnitude[r->index]);
+    }
+    return true;
+}
+
+}  // namespace
+
+// Proven evaluable at every t exactly when animatedVertexAt cannot fail: every inbetween
+// vertex resolves, has a span and increasing times. The cubic Hermite basis functions are
+// bounded by 1 in absolute value on [0, 1], so |p(t)| <= |p1| + |p2| + |dt m1| + |dt m2|.
+std::optional<double> Evaluator::animatedVertexBound(const AnimatedVertex& av) const {
+    if (av.vertices.empty()) return std::nullopt;
+    double bound = 0.0;
+    for (Id id : av.vertices) {
+        auto r = index_.find(id);
+        if (!r || r->kind != CellKind::InbetweenVertex || !span(*r)) return std::nullopt;
+        const InbetweenVertex& iv = layer_.inbetweenVertices[r->index];
+        auto a = index_.find(iv.before), b = index_.find(iv.after);
+        if (!a || !b || a->kind != CellKind::KeyVertex || b->kind != CellKind::KeyVertex) return std::nullopt;
+        const KeyVertex& ka = layer_.keyVertices[a->index];
+        const KeyVertex& kb = layer_.keyVertices[b->index];
+        double dt = kb.time - ka.time;
+        if (!(dt > 0.0)) return std::nullopt;
+        Vec2 m1 = tangents_[a->index], m2 = tangents_[b->index];
+        bound = std::max(bound, magnitude(ka.position) + magnitude(kb.position) +
+                                    magnitude(Vec2{dt * m1.x, dt * m1.y}) + magnitude(Vec2{dt * m2.x, dt * m2.y}));
+    }
+    return bound;
+}
+
+// Blends are convex (|S_i| <= S for sides of magnitude S) and the warp moves a sample by at
+// most |Ps - S_0| + |Pe - S_(N-1)| <= 2 (V + S) for vertices of magnitude V: 3 S + 2 V.
+std::optional<double> Evaluator::edgeBound(CellRef ref) const {
+    if (ref.kind == CellKind::KeyEdge && ref.index < keyEdgeMagnitude_.size()) return keyEdgeMagnitude_[ref.index];
+    if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return std::nullopt;
+    const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
+    double sb = 0.0, sa = 0.0, tb = 0.0, ta = 0.0;
+    const auto& km = keyEdgeMagnitude_;
+    bool ok = e.closed ? sideBound(layer_, index_, km, e.beforeCycle.halfedges, e.beforeCycle.vertex, sb, tb) &&
+                             sideBound(layer_, index_, km, e.afterCycle.halfedges, e.afterCycle.vertex, sa, ta)
+                       : sideBound(layer_, index_, km, e.beforePath.halfedges, e.beforePath.vertex, sb, tb) &&
+                             sideBound(layer_, index_, km, e.afterPath.halfedges, e.afterPath.vertex, sa, ta);
+    if (!ok || !(tb < ta)) return std::nullopt;
+    double sides = std::max(sb, sa);
+    if (e.closed) return sides;
+    auto vs = animatedVertexBound(e.start), ve = animatedVertexBound(e.end);
+    if (!vs || !ve) return std::nullopt;
+    return 3.0 * sides + 2.0 * std::max(*vs, *ve);
+}
+
+// The first and last points edgeCurve(edge, t) would give, when they and every other sample
+// are proven finite; false means "sample it". Bit-identical to the full evaluation: open
+// inbetween edges end exactly at their animated vertices (6.8.3), a closed one starts and
+// ends at its blended sample 0 (6.9).
+bool Evaluator::provenEnds(CellRef ref, double t, Vec2& first, Vec2& last) const {
+    auto bound = edgeBound(ref);
+    if (!bound || !(*bound < kSafeMagnitude)) return false;
+    if (ref.kind == CellKind::KeyEdge) {
+        const auto& c = layer_.keyEdges[ref.index].curve;
+        if (c.empty()) return false;
+        first = Vec2{c.front().x, c.front().y};
+        last = Vec2{c.back().x, c.back().y};
+        return true;
+    }
+    const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
+    if (!e.closed) {
+        auto vs = animatedVertexAt(e.start, t), ve = animatedVertexAt(e.end, t);
+        if (!vs || !ve) return false;
+        first = vs->position;
+        last = ve->position;
+        return true;
+    }
+    Sample p, q;
+    double tb = 0.0, ta = 0.0;
+    if (!closedStart(e.beforeCycle, p, tb) || !closedStart(e.afterCycle, q, ta)) return false;
+    double u = (t - tb) / (ta - tb);
+    if (!(u > 0.0)) u = 0.0;
+    if (u > 1.0) u = 1.0;
+    first = last = Vec2{lerp(p.x, q.x, u), lerp(p.y, q.y, u)};
+    return true;
+}
+
+// Sample 0 of one side of a closed inbetween edge (6.3, 6.9) and the side's time. At a whole
+// s0 it is the chain's first point, found without building the chain.
+bool Evaluator::closedStart(const Cycle& side, Sample& out, double& time) const {
+    double s0 = std::isfinite(side.s0) ? side.s0 : 0.0;
+    if (side.isVertex() || s0 != std::floor(s0)) {
+        Resolved r;
+        if (!resolveChain(layer_, index_, side.halfedges, side.vertex, r)) return false;
+        out = r.vertex ? Sample{r.position.x, r.position.y, 0.0} : detail::closedSample(r.chain, s0, 0, 2);
+        time = r.time;
+        return true;
+    }
+    out = Sample{};
+    bool found = false;
+    for (std::size_t k = 0; k < side.halfedges.size(); ++k) {
+        auto e = index_.find(side.halfedges[k].edge);
+        if (!e || e->kind != CellKind::KeyEdge) return false;
+        const auto& c = layer_.keyEdges[e->index].curve;
+        if (k == 0) time = layer_.keyEdges[e->index].time;
+        if (found || c.empty()) continue;
+        out = side.halfedges[k].forward ? c.front() : c.back();
+        found = true;
+    }
+    return true;
+}
 
 std::size_t Evaluator::sampleCount(CellRef ref) const {
     if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return 0;

@@ -56,16 +56,17 @@ void sampleOpen(const Chain& chain, std::size_t n, std::vector<Sample>& out) {
     out.back() = chain.points.back();
 }
 
+Sample closedSample(const Chain& chain, double s0, std::size_t i, std::size_t n) {
+    if (!std::isfinite(s0)) s0 = 0.0;
+    double u = s0 + static_cast<double>(i) / static_cast<double>(n - 1);
+    u -= std::floor(u);
+    return pointAt(chain, chain.length() * u);
+}
+
 void sampleClosed(const Chain& chain, double s0, std::size_t n, std::vector<Sample>& out) {
     out.resize(n);
     if (n == 0 || chain.points.empty()) return;
-    double len = chain.length();
-    if (!std::isfinite(s0)) s0 = 0.0;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        double u = s0 + static_cast<double>(i) / static_cast<double>(n - 1);
-        u -= std::floor(u);
-        out[i] = pointAt(chain, len * u);
-    }
+    for (std::size_t i = 0; i + 1 < n; ++i) out[i] = closedSample(chain, s0, i, n);
     out.back() = out.front();
 }
 

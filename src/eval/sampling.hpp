@@ -36,6 +36,8 @@ void sampleOpen(const Chain& chain, std::size_t n, std::vector<Sample>& out);
 /// N samples of a closed chain at normalised arclengths frac(s0 + i / (N - 1)), the last
 /// sample repeating the first (6.3).
 void sampleClosed(const Chain& chain, double s0, std::size_t n, std::vector<Sample>& out);
+/// Sample i of N of sampleClosed (i < N - 1).
+Sample closedSample(const Chain& chain, double s0, std::size_t i, std::size_t n);
 
 /// The sampling rule (6.4): max(nMin, floor(lMax / ds) + 2), capped at maxSamples.
 std::size_t sampleCountFor(double lMax, double ds, std::size_t nMin, std::size_t maxSamples);

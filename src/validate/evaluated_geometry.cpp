@@ -150,22 +150,28 @@ std::optional<Vec2> pathVertex(const LayerContext& ctx, const Path& p, bool end)
     return ctx.layer.keyVertices[k->index].position;
 }
 
-void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+// An open edge's ends at t1 or t2 against the ends of its before or after path.
+void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bool atStart, Vec2 a, Vec2 b,
+                   Worst& w) {
+    const Path& p = atStart ? e.beforePath : e.afterPath;
+    auto ps = pathVertex(ctx, p, false), pe = pathVertex(ctx, p, true);
+    if (ps) w.add(dist(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
+    if (pe) w.add(dist(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
+}
+
+// Every checkpoint sampled: for edges whose finiteness cannot be proven (or evaluation fails).
+void sampleInbetweenEdge(const LayerContext& ctx, const Evaluator& ev, CellRef r, TimeSpan span,
+                         const std::vector<double>& keys, Worst& w) {
     const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
-    auto span = ev.span(r);
-    if (!span || !(span->first < span->last)) return;  // the time checks report it
-    Worst w(ctx.options.tolerance);
-    std::vector<double> keys;
     std::vector<Sample> curve;
-    if (!e.closed) {
-        animatedVertexJumps(ctx.layer, ctx.index, e.start, w, keys);
-        animatedVertexJumps(ctx.layer, ctx.index, e.end, w, keys);
-    }
-    for (double t : checkTimes(keys, span->first, span->last, true)) {
-        if (!ev.edgeCurve(r, t, curve)) return;  // unevaluable: the reference checks report it
+    for (double t : checkTimes(keys, span.first, span.last, true)) {
+        if (!ev.edgeCurve(r, t, curve)) {  // unevaluable: the reference checks report it
+            w = Worst(w.tolerance);
+            return;
+        }
         if (!finiteCurve(curve)) {
             w.add(INFINITY, Vec2{}, t, "the interpolated curve is not finite");
-            break;
+            return;
         }
         if (e.closed || curve.empty()) continue;
         // Phi(0, t) and Phi(1, t) are the animated vertices at t (6.8.3); at t1 and t2 those
@@ -174,11 +180,30 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
         auto vs = ev.animatedVertexAt(e.start, t), ve = ev.animatedVertexAt(e.end, t);
         if (vs) w.add(dist(a, vs->position), vs->position, t, "the edge's start is off its start animated vertex");
         if (ve) w.add(dist(b, ve->position), ve->position, t, "the edge's end is off its end animated vertex");
-        if (t == span->first || t == span->last) {
-            const Path& p = t == span->first ? e.beforePath : e.afterPath;
-            auto ps = pathVertex(ctx, p, false), pe = pathVertex(ctx, p, true);
-            if (ps) w.add(dist(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
-            if (pe) w.add(dist(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
+        if (t == span.first || t == span.last) checkPathEnds(ctx, e, t, t == span.first, a, b, w);
+    }
+}
+
+void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+    const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
+    auto span = ev.span(r);
+    if (!span || !(span->first < span->last)) return;  // the time checks report it
+    Worst w(ctx.options.tolerance);
+    std::vector<double> keys;
+    if (!e.closed) {
+        animatedVertexJumps(ctx.layer, ctx.index, e.start, w, keys);
+        animatedVertexJumps(ctx.layer, ctx.index, e.end, w, keys);
+    }
+    auto bound = ev.edgeBound(r);
+    if (!bound || !(*bound < kSafeMagnitude)) {
+        sampleInbetweenEdge(ctx, ev, r, *span, keys, w);
+    } else if (!e.closed) {
+        // Proven evaluable and finite at every t: Phi(0, t) and Phi(1, t) are then exactly the
+        // animated vertices (6.8.3), so only t1 and t2, against the paths, can deviate. Same
+        // result as sampling every checkpoint, without sampling a curve.
+        for (double t : {span->first, span->last}) {
+            auto vs = ev.animatedVertexAt(e.start, t), ve = ev.animatedVertexAt(e.end, t);
+            if (vs && ve) checkPathEnds(ctx, e, t, t == span->first, vs->position, ve->position, w);
         }
     }
     if (w.failed())
@@ -208,7 +233,7 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             EvalError err = EvalError::None;
-            if (!ev.animatedCycleAt(f.cycles[k], t, c, &err)) {
+            if (!ev.animatedCycleJunctions(f.cycles[k], t, c, &err)) {
                 // Unresolved cells and bad times are the reference and time checks' to report.
                 if (err == EvalError::BadReference || err == EvalError::BadTime) return;
                 ctx.report(Code::FaceCycleUndefined, r,
@@ -235,7 +260,9 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
 
 void checkEvaluatedGeometry(LayerContext& ctx) {
     if (!ctx.options.geometry || !ctx.options.evaluated || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
-    Evaluator ev(ctx.layer);
+    EvalOptions options;
+    options.timeIndex = false;  // one pass over the cells: no query by time
+    Evaluator ev(ctx.layer, options);
     for (CellRef r : ctx.layer.order) {
         if (!ctx.layer.contains(r) || brokenAround(ctx, r)) continue;
         if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
