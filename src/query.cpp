@@ -111,12 +111,8 @@ void IdIndex::insert(Id id, CellRef ref) {
     }
 }
 
-std::optional<CellRef> IdIndex::find(Id id) const {
+std::optional<CellRef> IdIndex::findSparse(Id id) const {
     if (table_.empty()) return std::nullopt;
-    if (dense_) {
-        if (id >= table_.size() || table_[id] == 0) return std::nullopt;
-        return unpack(table_[id] - 1);
-    }
     std::size_t mask = table_.size() - 1;
     for (std::size_t i = mix(id) & mask;; i = (i + 1) & mask) {
         if (table_[i] == 0) return std::nullopt;

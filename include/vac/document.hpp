@@ -150,6 +150,31 @@ struct Layer {
     CellType typeOf(CellRef ref) const;
 };
 
+// Inline: called for every reference the validator and evaluator follow.
+inline Id Layer::idOf(CellRef ref) const {
+    switch (ref.kind) {
+        case CellKind::KeyVertex: return keyVertices[ref.index].id;
+        case CellKind::KeyEdge: return keyEdges[ref.index].id;
+        case CellKind::KeyFace: return keyFaces[ref.index].id;
+        case CellKind::InbetweenVertex: return inbetweenVertices[ref.index].id;
+        case CellKind::InbetweenEdge: return inbetweenEdges[ref.index].id;
+        case CellKind::InbetweenFace: return inbetweenFaces[ref.index].id;
+    }
+    return 0;
+}
+
+inline bool Layer::contains(CellRef ref) const {
+    switch (ref.kind) {
+        case CellKind::KeyVertex: return ref.index < keyVertices.size();
+        case CellKind::KeyEdge: return ref.index < keyEdges.size();
+        case CellKind::KeyFace: return ref.index < keyFaces.size();
+        case CellKind::InbetweenVertex: return ref.index < inbetweenVertices.size();
+        case CellKind::InbetweenEdge: return ref.index < inbetweenEdges.size();
+        case CellKind::InbetweenFace: return ref.index < inbetweenFaces.size();
+    }
+    return false;
+}
+
 enum class PlayMode : std::uint8_t { Normal, Loop, Bounce };
 
 /// Playback settings (spec 2.3). They do not constrain the animation.

@@ -75,6 +75,9 @@ struct VertexAt {
 class Evaluator {
 public:
     explicit Evaluator(const Layer& layer, EvalOptions options = {});
+    /// The same with an id index of the layer that the caller already has (it must outlive
+    /// the evaluator).
+    Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options = {});
     ~Evaluator();
     Evaluator(const Evaluator&) = delete;
     Evaluator& operator=(const Evaluator&) = delete;
@@ -143,11 +146,14 @@ private:
     };
     const Layer& layer_;
     EvalOptions options_;
-    IdIndex index_;
+    IdIndex ownIndex_;       // empty when the caller's index is borrowed
+    const IdIndex& index_;
     std::vector<std::optional<TimeSpan>> spans_[7];
-    std::vector<std::uint32_t> depth_[7];
     std::vector<Vec2> tangents_;
     std::vector<double> keyEdgeMagnitude_;  // largest |x|, |y|, width of each key edge
+    std::vector<std::optional<double>> inbetweenEdgeBound_;  // edgeBound() of each inbetween edge
+    std::optional<double> computeEdgeBound(const InbetweenEdge& e) const;
+    void build();
     std::vector<double> keyTimes_;
     std::vector<std::pair<double, std::uint32_t>> keyIndex_;  // (time, depth), sorted
     std::vector<Interval> intervals_;                         // sorted by first

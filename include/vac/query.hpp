@@ -15,8 +15,16 @@ class IdIndex {
 public:
     IdIndex() = default;
     explicit IdIndex(const Layer& layer);
-    /// The cell with this id, if any (the first one when the id is duplicated).
-    std::optional<CellRef> find(Id id) const;
+    /// The cell with this id, if any (the first one when the id is duplicated). Inline: it is
+    /// the validator's and evaluator's innermost operation.
+    std::optional<CellRef> find(Id id) const {
+        if (dense_) {
+            if (id >= table_.size() || table_[id] == 0) return std::nullopt;
+            std::uint64_t v = table_[id] - 1;
+            return CellRef{static_cast<CellKind>(v >> 32), static_cast<std::uint32_t>(v & 0xFFFFFFFFu)};
+        }
+        return findSparse(id);
+    }
     /// Ids used by more than one cell, with the handles of the later uses.
     const std::vector<std::pair<Id, CellRef>>& duplicates() const { return duplicates_; }
 
@@ -27,6 +35,7 @@ private:
     std::vector<Id> keys_;
     std::vector<std::pair<Id, CellRef>> duplicates_;
     void insert(Id id, CellRef ref);
+    std::optional<CellRef> findSparse(Id id) const;
 };
 
 /// Closed time interval [first, last]; key cells have first == last.

@@ -46,10 +46,16 @@ std::size_t kindSize(const Layer& l, CellKind k) {
 // |a| for finite a, +inf otherwise: a NaN must never vanish in a max().
 double magnitude(double a) { return std::isfinite(a) ? std::fabs(a) : INFINITY; }
 double magnitude(Vec2 p) { return std::max(magnitude(p.x), magnitude(p.y)); }
+// Branch-free over the samples (this scan reads every sample of the layer): v * 0 is 0 for
+// finite v and NaN otherwise, so one sum tells whether all were finite.
 double magnitude(const std::vector<Sample>& c) {
-    double m = 0.0;
-    for (const Sample& s : c) m = std::max({m, magnitude(s.x), magnitude(s.y), magnitude(s.width)});
-    return m;
+    double m = 0.0, nonFinite = 0.0;
+    for (const Sample& s : c) {
+        double a = std::max(std::fabs(s.x), std::fabs(s.y));
+        m = std::max(m, std::max(a, std::fabs(s.width)));
+        nonFinite += s.x * 0.0 + s.y * 0.0 + s.width * 0.0;
+    }
+    return nonFinite == 0.0 ? m : INFINITY;
 }
 
 constexpr CellKind kAllKinds[] = {CellKind::KeyVertex,       CellKind::KeyEdge,
@@ -59,17 +65,28 @@ constexpr CellKind kAllKinds[] = {CellKind::KeyVertex,       CellKind::KeyEdge,
 }  // namespace
 
 Evaluator::Evaluator(const Layer& layer, EvalOptions options)
-    : layer_(layer), options_(options), index_(layer) {
+    : layer_(layer), options_(options), ownIndex_(layer), index_(ownIndex_) {
+    build();
+}
+
+Evaluator::Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options)
+    : layer_(layer), options_(options), index_(index) {
+    build();
+}
+
+void Evaluator::build() {
+    const Layer& layer = layer_;
+    std::vector<std::uint8_t> seen[7];
     for (CellKind k : kAllKinds) {
         spans_[slot(k)].resize(kindSize(layer, k));
-        depth_[slot(k)].assign(kindSize(layer, k), 0xFFFFFFFFu);
+        seen[slot(k)].assign(kindSize(layer, k), 0);
     }
     byDepth_.reserve(layer.order.size());
     for (CellRef r : layer.order) {
         if (!layer.contains(r)) continue;
-        auto& d = depth_[slot(r.kind)][r.index];
-        if (d != 0xFFFFFFFFu) continue;  // listed twice: keep the first place
-        d = static_cast<std::uint32_t>(byDepth_.size());
+        auto& d = seen[slot(r.kind)][r.index];
+        if (d) continue;  // listed twice: keep the first place
+        d = 1;
         byDepth_.push_back(r);
         spans_[slot(r.kind)][r.index] = timeSpan(layer, index_, r);
     }
@@ -97,6 +114,8 @@ Evaluator::Evaluator(const Layer& layer, EvalOptions options)
         }
     keyEdgeMagnitude_.reserve(layer.keyEdges.size());
     for (const KeyEdge& e : layer.keyEdges) keyEdgeMagnitude_.push_back(magnitude(e.curve));
+    inbetweenEdgeBound_.reserve(layer.inbetweenEdges.size());
+    for (const InbetweenEdge& e : layer.inbetweenEdges) inbetweenEdgeBound_.push_back(computeEdgeBound(e));
     for (const InbetweenFace& f : layer.inbetweenFaces)
         for (const AnimatedCycle& c : f.cycles) {
             cycleSlot_.emplace(&c, cycleIndex_.size());
@@ -366,8 +385,11 @@ std::optional<double> Evaluator::animatedVertexBound(const AnimatedVertex& av) c
 // most |Ps - S_0| + |Pe - S_(N-1)| <= 2 (V + S) for vertices of magnitude V: 3 S + 2 V.
 std::optional<double> Evaluator::edgeBound(CellRef ref) const {
     if (ref.kind == CellKind::KeyEdge && ref.index < keyEdgeMagnitude_.size()) return keyEdgeMagnitude_[ref.index];
-    if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return std::nullopt;
-    const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
+    if (ref.kind != CellKind::InbetweenEdge || ref.index >= inbetweenEdgeBound_.size()) return std::nullopt;
+    return inbetweenEdgeBound_[ref.index];
+}
+
+std::optional<double> Evaluator::computeEdgeBound(const InbetweenEdge& e) const {
     double sb = 0.0, sa = 0.0, tb = 0.0, ta = 0.0;
     const auto& km = keyEdgeMagnitude_;
     bool ok = e.closed ? sideBound(layer_, index_, km, e.beforeCycle.halfedges, e.beforeCycle.vertex, sb, tb) &&

@@ -262,7 +262,7 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     if (!ctx.options.geometry || !ctx.options.evaluated || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
     EvalOptions options;
     options.timeIndex = false;  // one pass over the cells: no query by time
-    Evaluator ev(ctx.layer, options);
+    Evaluator ev(ctx.layer, ctx.index, options);
     for (CellRef r : ctx.layer.order) {
         if (!ctx.layer.contains(r) || brokenAround(ctx, r)) continue;
         if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
