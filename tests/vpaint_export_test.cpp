@@ -355,3 +355,28 @@ TEST(VpaintExport, HugeSegmentsAreNotDensifiedWithoutBound) {
     EXPECT_TRUE(contains(rep.notes, "too long"));
     EXPECT_LT(out.size(), 4000u);
 }
+
+// The budget is per document (A.3.4): many curves that each fit in it do not add up past it
+// (a fuzz input of 8 KB exported as hundreds of MB before).
+TEST(VpaintExport, DensifyingHasOneBudgetPerDocument) {
+    Document d;
+    d.layers.emplace_back();
+    LayerBuilder b(d.layers[0]);
+    for (int i = 0; i < 40; ++i) {
+        double y = i * 10.0;
+        Id v1 = b.keyVertex(0, {0, y}), v2 = b.keyVertex(0, {2e5, y});  // 40k samples each
+        b.keyOpenEdge(0, v1, v2, {{0, y, 1}, {2e5, y, 1}});
+    }
+    std::string out;
+    VecWriteReport rep;
+    ASSERT_TRUE(writeVec(d, VecWriteOptions{}, out, rep)) << rep.error;
+    EXPECT_TRUE(contains(rep.notes, "extra samples"));
+    EXPECT_TRUE(contains(rep.notes, "too long"));
+    Diagnostics diags;
+    Document back = reimport(out, diags);
+    std::size_t samples = 0;
+    for (const KeyEdge& e : back.layers[0].keyEdges) samples += e.curve.size();
+    // The budget is 10^5 + 64 * 80 samples: two curves are densified, no more.
+    EXPECT_GT(samples, 80000u);
+    EXPECT_LE(samples, 100000u + 64u * 80u + 80u);
+}

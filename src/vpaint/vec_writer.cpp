@@ -70,6 +70,9 @@ public:
 private:
     const Document& doc_;
     const VecWriteOptions& opt_;
+    // Samples densifying may still add to this document (appendix A.3.4), so that an export
+    // stays linear in the size of its input.
+    double densifyBudget_ = 0.0;
     std::string& out_;
     VecWriteReport& rep_;
     LossLog lost_;   // content .vec cannot hold
@@ -249,6 +252,9 @@ std::string Writer::chooseVersion() {
 bool Writer::run() {
     rep_ = VecWriteReport{};
     rep_.version = chooseVersion();
+    densifyBudget_ = 1e5;
+    for (const Layer& l : doc_.layers)
+        for (const KeyEdge& e : l.keyEdges) densifyBudget_ += 64.0 * static_cast<double>(e.curve.size());
     out_.clear();
     out_ += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<!-- Written by libvac -->\n";
     open(0, "vec");
@@ -404,15 +410,17 @@ void Writer::curve(const KeyEdge& e, const Layer& l, const IdIndex& index) {
             notes_.add("open curves that do not end on their vertices (VPaint warps them onto the vertices on load)",
                        false, layer_, e.id);
     }
-    // Densifying a huge curve could allocate without bound: past a million added samples
-    // the curve is written as it is.
+    // Densifying could multiply the size of a document without bound: a curve that needs
+    // more samples than the document's budget has left is written as it is.
     double added = 0.0;
     for (std::size_t k = 1; opt_.densify && k < c.size(); ++k) {
         double len = std::hypot(c[k].x - c[k - 1].x, c[k].y - c[k - 1].y);
         added += len > kStep ? (std::isfinite(len) ? std::ceil(len / kStep) - 1.0 : 1e300) : 0.0;
     }
-    if (added > 1e6) notes_.add("curves too long to be given extra samples (VPaint will resample them)", false, layer_, e.id);
-    if (opt_.densify && c.size() >= 2 && added > 0.0 && added <= 1e6) {
+    if (added > densifyBudget_)
+        notes_.add("curves too long to be given extra samples (VPaint will resample them)", false, layer_, e.id);
+    if (opt_.densify && c.size() >= 2 && added > 0.0 && added <= densifyBudget_) {
+        densifyBudget_ -= added;
         std::vector<Sample> d;
         bool changed = false;
         d.reserve(c.size() + static_cast<std::size_t>(added));
