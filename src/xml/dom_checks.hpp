@@ -16,19 +16,32 @@ namespace vac::xml {
 // pugixml does not check the XML rule that an element's attribute names are unique; a
 // repeated one would be kept twice and written twice (not well-formed). Returns the first
 // element that repeats one, in document order (iterative: nesting is checked later).
+// This pass sees every attribute of the document, so the usual case (a handful of names with
+// different first letters) costs no string comparison: pairs are compared only when their
+// first letters agree, and elements with many attributes are sorted instead.
+inline const char* repeatedName(pugi::xml_node n, std::vector<const char*>& names) {
+    names.clear();
+    for (pugi::xml_attribute a : n.attributes()) names.push_back(a.name());
+    if (names.size() <= 16) {
+        for (std::size_t i = 1; i < names.size(); ++i)
+            for (std::size_t j = 0; j < i; ++j)
+                if (names[i][0] == names[j][0] && std::strcmp(names[i], names[j]) == 0) return names[i];
+        return nullptr;
+    }
+    std::sort(names.begin(), names.end(), [](const char* x, const char* y) { return std::strcmp(x, y) < 0; });
+    for (std::size_t i = 1; i < names.size(); ++i)
+        if (std::strcmp(names[i - 1], names[i]) == 0) return names[i];
+    return nullptr;
+}
+
 inline pugi::xml_node repeatedAttribute(pugi::xml_node root, const char*& name) {
     std::vector<const char*> names;
     for (pugi::xml_node n = root; n;) {
-        if (n.type() == pugi::node_element && n.first_attribute() && n.first_attribute().next_attribute()) {
-            names.clear();
-            for (pugi::xml_attribute a : n.attributes()) names.push_back(a.name());
-            std::sort(names.begin(), names.end(), [](const char* x, const char* y) { return std::strcmp(x, y) < 0; });
-            for (std::size_t i = 1; i < names.size(); ++i)
-                if (std::strcmp(names[i - 1], names[i]) == 0) {
-                    name = names[i];
-                    return n;
-                }
-        }
+        if (n.type() == pugi::node_element && n.first_attribute() && n.first_attribute().next_attribute())
+            if (const char* r = repeatedName(n, names)) {
+                name = r;
+                return n;
+            }
         if (n.first_child()) {
             n = n.first_child();
             continue;

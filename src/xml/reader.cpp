@@ -251,17 +251,41 @@ const char* const kWinding[] = {"evenodd", "nonzero", "positive", "negative"};
 const char* const kPlayMode[] = {"normal", "loop", "bounce"};
 const char* const kRepeat[] = {"norepeat", "repeatx", "repeaty", "repeat"};
 
+// name == lit, comparing no further than the first difference (so never past name's NUL);
+// with a literal the compiler unrolls it, unlike a call to strcmp.
+template <std::size_t N>
+bool is(const char* name, const char (&lit)[N]) {
+    for (std::size_t i = 0; i < N; ++i)
+        if (name[i] != lit[i]) return false;
+    return true;
+}
+
+// name starts with lit (without its NUL).
+template <std::size_t N>
+bool startsWith(const char* name, const char (&lit)[N]) {
+    for (std::size_t i = 0; i + 1 < N; ++i)
+        if (name[i] != lit[i]) return false;
+    return true;
+}
+
+// Two NUL-terminated strings are equal (inline: runs once per element).
+bool same(const char* a, const char* b) {
+    for (; *a == *b; ++a, ++b)
+        if (!*a) return true;
+    return false;
+}
+
 bool cellTypeFromName(const char* name, CellType& type) {
-    // Dispatch on the two letters that tell the names apart, then confirm with one strcmp
-    // (this runs once per cell).
+    // Dispatch on the two letters that tell the names apart, then confirm the rest (this
+    // runs once per cell).
     static const CellType keys[] = {CellType::KeyVertex, CellType::KeyOpenEdge, CellType::KeyClosedEdge,
                                     CellType::KeyFace};
     static const CellType inbetweens[] = {CellType::InbetweenVertex, CellType::InbetweenOpenEdge,
                                           CellType::InbetweenClosedEdge, CellType::InbetweenFace};
     const CellType* family;
     std::size_t prefix;
-    if (std::strncmp(name, "key-", 4) == 0) family = keys, prefix = 4;
-    else if (std::strncmp(name, "inbetween-", 10) == 0) family = inbetweens, prefix = 10;
+    if (startsWith(name, "key-")) family = keys, prefix = 4;
+    else if (startsWith(name, "inbetween-")) family = inbetweens, prefix = 10;
     else return false;
     int which;
     switch (name[prefix]) {
@@ -271,7 +295,7 @@ bool cellTypeFromName(const char* name, CellType& type) {
         case 'f': which = 3; break;
         default: return false;
     }
-    if (std::strcmp(name, cellTypeName(family[which])) != 0) return false;
+    if (!same(name + prefix, cellTypeName(family[which]) + prefix)) return false;
     type = family[which];
     return true;
 }
@@ -631,19 +655,19 @@ CellSpec specOf(CellType t) {
 
 unsigned attrBit(const char* name) {
     switch (name[0]) {
-        case 'i': return std::strcmp(name, "id") == 0 ? A_ID : 0;
-        case 't': return std::strcmp(name, "time") == 0 ? A_TIME : 0;
-        case 'p': return std::strcmp(name, "position") == 0 ? A_POSITION : 0;
-        case 's': return std::strcmp(name, "start") == 0 ? A_START : 0;
-        case 'e': return std::strcmp(name, "end") == 0 ? A_END : 0;
+        case 'i': return is(name, "id") ? A_ID : 0;
+        case 't': return is(name, "time") ? A_TIME : 0;
+        case 'p': return is(name, "position") ? A_POSITION : 0;
+        case 's': return is(name, "start") ? A_START : 0;
+        case 'e': return is(name, "end") ? A_END : 0;
         case 'c':
-            if (std::strcmp(name, "curve") == 0) return A_CURVE;
-            if (std::strcmp(name, "cycles") == 0) return A_CYCLES;
-            if (std::strcmp(name, "color") == 0) return A_COLOR;
+            if (is(name, "curve")) return A_CURVE;
+            if (is(name, "cycles")) return A_CYCLES;
+            if (is(name, "color")) return A_COLOR;
             return 0;
-        case 'w': return std::strcmp(name, "winding") == 0 ? A_WINDING : 0;
-        case 'b': return std::strcmp(name, "before") == 0 ? A_BEFORE : 0;
-        case 'a': return std::strcmp(name, "after") == 0 ? A_AFTER : 0;
+        case 'w': return is(name, "winding") ? A_WINDING : 0;
+        case 'b': return is(name, "before") ? A_BEFORE : 0;
+        case 'a': return is(name, "after") ? A_AFTER : 0;
         default: return 0;
     }
 }
