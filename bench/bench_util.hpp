@@ -123,10 +123,14 @@ inline void convertNumbers(const char* p, const char* end, std::vector<double>& 
     }
 }
 
-/// Reference reader: pugixml in place (parse_minimal), then every attribute's numbers.
+/// The pugixml flags of vac::readXml: what a conforming XML reader must do (character
+/// references, attribute-value normalisation, line ends), so the reference parses the same.
+constexpr unsigned kReaderParse = pugi::parse_default;
+
+/// Reference reader: pugixml in place (the reader's flags), then every attribute's numbers.
 inline std::size_t parseAndConvert(char* buffer, std::size_t size, pugi::xml_document& dom, std::vector<double>& out) {
     out.clear();
-    if (!dom.load_buffer_inplace(buffer, size, pugi::parse_minimal, pugi::encoding_utf8)) return 0;
+    if (!dom.load_buffer_inplace(buffer, size, kReaderParse, pugi::encoding_utf8)) return 0;
     std::size_t elements = 0;
     for (pugi::xml_node layer : dom.document_element().children()) {
         for (pugi::xml_node cell : layer.children()) {

@@ -6,7 +6,7 @@
 //
 // Stages (name = stage/preset/size):
 //   mem_read        sum of the file's bytes as 64-bit words (bare memory read)
-//   pugixml_parse   pugixml load_buffer_inplace, parse_minimal (bare parse)
+//   pugixml_parse   pugixml load_buffer_inplace with the reader's flags (bare parse)
 //   parse_convert   the same parse plus std::from_chars of every number (the reference reader)
 //   xml_read        vac::readXml into the document model (the input copied in, untimed)
 //   to_chars_write  the same numbers formatted with std::to_chars (the reference writer)
@@ -57,7 +57,7 @@ void pugixmlParse(benchmark::State& state, CorpusSpec spec) {
         state.PauseTiming();
         std::memcpy(buf.data(), c.bytes.data(), buf.size());
         state.ResumeTiming();
-        auto r = dom.load_buffer_inplace(buf.data(), buf.size(), pugi::parse_minimal, pugi::encoding_utf8);
+        auto r = dom.load_buffer_inplace(buf.data(), buf.size(), vacbench::kReaderParse, pugi::encoding_utf8);
         benchmark::DoNotOptimize(r.status);
     }
     setCounters(state, c, static_cast<double>(c.bytes.size()));

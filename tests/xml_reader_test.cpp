@@ -208,3 +208,40 @@ TEST(XmlReader, EnforcesLimits) {
     EXPECT_TRUE(test::hasCode(d4, Code::LimitDepth));
     (void)r4;
 }
+
+// A repeated attribute name makes the XML not well-formed (spec 7.1), wherever it is: the
+// children of <layer> are checked as they are read, everything else before.
+TEST(XmlReader, RepeatedAttributesAreFatalEverywhere) {
+    struct Case {
+        const char* what;
+        std::string text;
+        unsigned line;
+    };
+    const std::string ok = "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n";
+    const Case cases[] = {
+        {"known cell attribute", wrap(ok + "<key-vertex id=\"2\" time=\"0\" position=\"0 0\" time=\"1\"/>\n"), 5},
+        {"unknown cell attribute", wrap(ok + "<key-vertex id=\"2\" u=\"1\" time=\"0\" position=\"0 0\" u=\"2\"/>\n"), 5},
+        {"element inside a cell", wrap(ok + "<key-vertex id=\"2\" time=\"0\" position=\"0 0\"><x:e a=\"1\" a=\"2\"/></key-vertex>\n"), 5},
+        {"background", "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<layer>\n<background color=\"red\" color=\"blue\"/>\n</layer>\n</vac>\n", 4},
+        {"unknown element in a layer", wrap(ok + "<u b=\"1\" b=\"1\"/>\n"), 5},
+        {"layer", "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<layer name=\"a\" name=\"b\">\n</layer>\n</vac>\n", 3},
+        {"playback", "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<playback start=\"0\" end=\"1\" fps=\"24\" fps=\"12\"/>\n</vac>\n", 3},
+    };
+    for (const Case& c : cases) {
+        auto p = parseXml(c.text);
+        EXPECT_EQ(p.result.status, ReadStatus::SyntaxError) << c.what;
+        EXPECT_TRUE(p.result.document.layers.empty()) << c.what << ": nothing of a malformed file is kept";
+        ASSERT_FALSE(p.diags.items().empty()) << c.what;
+        const Diagnostic& d = p.diags.items().back();
+        EXPECT_EQ(d.code, Code::XmlSyntax) << c.what;
+        EXPECT_EQ(d.severity, Severity::Fatal) << c.what;
+        EXPECT_EQ(d.location.line, c.line) << c.what;
+        EXPECT_NE(d.message.find("appears twice"), std::string::npos) << c.what << ": " << d.message;
+    }
+    // Many attributes on one element: checked once, not pairwise.
+    std::string attrs;
+    for (int i = 0; i < 200; ++i) attrs += " u" + std::to_string(i) + "=\"\"";
+    auto p = parseXml(wrap("<key-vertex id=\"2\" time=\"0\" position=\"0 0\"" + attrs + " u7=\"x\"/>\n"));
+    EXPECT_EQ(p.result.status, ReadStatus::SyntaxError);
+    EXPECT_NE(p.diags.items().back().message.find("'u7' appears twice"), std::string::npos) << p.diags.items().back().message;
+}

@@ -34,20 +34,25 @@ inline const char* repeatedName(pugi::xml_node n, std::vector<const char*>& name
     return nullptr;
 }
 
-inline pugi::xml_node repeatedAttribute(pugi::xml_node root, const char*& name) {
+// From `start` on in document order (its following siblings too), or only within `start`'s
+// subtree when `subtreeOnly`. `opaque` (optional): elements of this name have their own
+// attributes checked but not their children (a reader that checks those as it reads them).
+inline pugi::xml_node repeatedAttribute(pugi::xml_node start, const char*& name, const char* opaque = nullptr,
+                                        bool subtreeOnly = false) {
     std::vector<const char*> names;
-    for (pugi::xml_node n = root; n;) {
+    for (pugi::xml_node n = start; n;) {
         if (n.type() == pugi::node_element && n.first_attribute() && n.first_attribute().next_attribute())
             if (const char* r = repeatedName(n, names)) {
                 name = r;
                 return n;
             }
-        if (n.first_child()) {
+        if (n.first_child() && !(opaque && n.type() == pugi::node_element && std::strcmp(n.name(), opaque) == 0)) {
             n = n.first_child();
             continue;
         }
-        while (n && !n.next_sibling()) n = n.parent();
-        if (n) n = n.next_sibling();
+        while (n && n != start && !n.next_sibling()) n = n.parent();
+        if (!n || (subtreeOnly && n == start)) break;
+        n = n.next_sibling();
     }
     return {};
 }
