@@ -44,6 +44,9 @@ private:
     const char* cellName_ = nullptr;
     const char* cellId_ = nullptr;
     std::vector<Id> cellIds_;  // the id of the cell being read, for diagnostics (0 or 1 entry)
+    // The cell type of each child of the layer being read, found once by reserveCells().
+    static constexpr std::uint8_t kNotACell = 0xFF;
+    std::vector<std::uint8_t> childTypes_;
 
     // --- locations ---------------------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -547,11 +550,19 @@ void Reader::readLayer(pugi::xml_node n) {
     reserveCells(n, layer);
     bool cellsStarted = false;
     std::uint64_t cells = 0;
-    for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
+    std::size_t k = 0;
+    for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling(), ++k) {
         if (!isElement(c)) continue;
         const char* name = c.name();
-        CellType type;
-        if (cellTypeFromName(name, type)) {
+        CellType type = CellType::KeyVertex;
+        bool cell = false;
+        if (k < childTypes_.size()) {  // past the cell limit the count stopped early
+            cell = childTypes_[k] != kNotACell;
+            if (cell) type = static_cast<CellType>(childTypes_[k]);
+        } else {
+            cell = cellTypeFromName(name, type);
+        }
+        if (cell) {
             cellsStarted = true;
             if (++cells > opt_.limits.maxCells) {
                 report(Code::LimitCells, "the layer has more cells than the limit of " +
@@ -601,9 +612,12 @@ CellKind kindOf(CellType t) {
 void Reader::reserveCells(pugi::xml_node n, Layer& layer) {
     std::size_t counts[7] = {};
     std::size_t total = 0;
+    childTypes_.clear();
     for (pugi::xml_node c = n.first_child(); c && total < opt_.limits.maxCells; c = c.next_sibling()) {
         CellType type;
-        if (c.type() != pugi::node_element || !cellTypeFromName(c.name(), type)) continue;
+        bool cell = c.type() == pugi::node_element && cellTypeFromName(c.name(), type);
+        childTypes_.push_back(cell ? static_cast<std::uint8_t>(type) : kNotACell);
+        if (!cell) continue;
         ++counts[static_cast<int>(kindOf(type))];
         ++total;
     }
@@ -732,7 +746,8 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     Id cellId = 0;
     std::vector<Id>& cells = cellIds_;  // reused: no allocation per cell
     cells.clear();
-    pugi::xml_attribute idAttr = n.attribute("id");
+    pugi::xml_attribute idAttr = n.first_attribute();  // where writers put it
+    if (!idAttr || !is(idAttr.name(), "id")) idAttr = n.attribute("id");
     struct CellScope {  // the path of diagnostics names this cell until we return
         Reader& r;
         ~CellScope() { r.cellName_ = r.cellId_ = nullptr; }
