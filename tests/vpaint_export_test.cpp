@@ -364,8 +364,8 @@ TEST(VpaintExport, DensifyingHasOneBudgetPerDocument) {
     LayerBuilder b(d.layers[0]);
     for (int i = 0; i < 40; ++i) {
         double y = i * 10.0;
-        Id v1 = b.keyVertex(0, {0, y}), v2 = b.keyVertex(0, {2e5, y});  // 40k samples each
-        b.keyOpenEdge(0, v1, v2, {{0, y, 1}, {2e5, y, 1}});
+        Id v1 = b.keyVertex(0, {0, y}), v2 = b.keyVertex(0, {2e4, y});  // 4000 samples each
+        b.keyOpenEdge(0, v1, v2, {{0, y, 1}, {2e4, y, 1}});
     }
     std::string out;
     VecWriteReport rep;
@@ -376,7 +376,7 @@ TEST(VpaintExport, DensifyingHasOneBudgetPerDocument) {
     Document back = reimport(out, diags);
     std::size_t samples = 0;
     for (const KeyEdge& e : back.layers[0].keyEdges) samples += e.curve.size();
-    // The budget is 10^5 + 64 * 80 samples: two curves are densified, no more.
-    EXPECT_GT(samples, 80000u);
-    EXPECT_LE(samples, 100000u + 64u * 80u + 80u);
+    // The budget is 10^4 + 64 * 80 samples: three curves are densified, no more.
+    EXPECT_GT(samples, 3u * 4000u);
+    EXPECT_LE(samples, 10000u + 64u * 80u + 80u);
 }

@@ -252,7 +252,7 @@ std::string Writer::chooseVersion() {
 bool Writer::run() {
     rep_ = VecWriteReport{};
     rep_.version = chooseVersion();
-    densifyBudget_ = 1e5;
+    densifyBudget_ = 1e4;
     for (const Layer& l : doc_.layers)
         for (const KeyEdge& e : l.keyEdges) densifyBudget_ += 64.0 * static_cast<double>(e.curve.size());
     out_.clear();
