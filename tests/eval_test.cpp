@@ -126,14 +126,19 @@ TEST(Eval, IntervalIndexAgreesWithAFullScan) {
         b.inbetweenVertex(a, c);  // some have t1 >= t2: never alive
     }
     Evaluator ev(l);
+    EvalOptions noIndex;
+    noIndex.timeIndex = false;  // cellsAt() scans instead
+    Evaluator scan(l, noIndex);
     IdIndex index(l);
     for (double t = -1; t <= 61; t += 0.25) {
         auto fast = ev.cellsAt(t);
         auto slow = cellsAt(l, index, t);
         ASSERT_EQ(fast.size(), slow.size()) << t;
         for (std::size_t k = 0; k < fast.size(); ++k) EXPECT_EQ(fast[k], slow[k]) << t;
+        EXPECT_EQ(scan.cellsAt(t), fast) << t;
     }
     EXPECT_TRUE(ev.cellsAt(std::nan("")).empty());
+    EXPECT_TRUE(scan.keyTimes().empty());
 }
 
 // Malformed animated cycles end with an error, never a hang (6.10).

@@ -86,7 +86,8 @@ public:
     const IdIndex& index() const { return index_; }
     const EvalOptions& options() const { return options_; }
 
-    /// Cached time span (spec 4.2); empty when a reference it needs does not resolve.
+    /// Time span (spec 4.2): a key cell's time, an inbetween cell's cached span; empty when a
+    /// reference it needs does not resolve.
     std::optional<TimeSpan> span(CellRef ref) const;
     bool aliveAt(CellRef ref, double t) const;
     /// Cells alive at t, in depth order: O(log n + k log k) for k cells alive.
@@ -129,6 +130,9 @@ public:
     /// is not finite; nullopt when the edge is not proven evaluable at every t (unresolved or
     /// mistyped references, bad times): then only evaluating tells.
     std::optional<double> edgeBound(CellRef edge) const;
+    /// The same for a vertex's position: a key vertex's, or a bound of an inbetween vertex's
+    /// trajectory over its span (nullopt when it cannot be evaluated there).
+    std::optional<double> vertexBound(CellRef vertex) const;
 
     /// What a validator needs from an animated cycle at t (6.14): kind, halfedges and maxGap
     /// exactly as animatedCycleAt, but `points` holds only each piece's first point, except

@@ -76,19 +76,22 @@ Evaluator::Evaluator(const Layer& layer, const IdIndex& index, EvalOptions optio
 
 void Evaluator::build() {
     const Layer& layer = layer_;
-    std::vector<std::uint8_t> seen[7];
-    for (CellKind k : kAllKinds) {
-        spans_[slot(k)].resize(kindSize(layer, k));
-        seen[slot(k)].assign(kindSize(layer, k), 0);
+    // Spans of inbetween cells (a key cell's is its time, read when asked).
+    for (CellKind k : {CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace}) {
+        auto& v = spans_[slot(k)];
+        v.resize(kindSize(layer, k));
+        for (std::uint32_t i = 0; i < v.size(); ++i) v[i] = timeSpan(layer, index_, CellRef{k, i});
     }
-    byDepth_.reserve(layer.order.size());
+    std::vector<std::uint8_t> seen[7];
+    for (CellKind k : kAllKinds) seen[slot(k)].assign(options_.timeIndex ? kindSize(layer, k) : 0, 0);
+    byDepth_.reserve(options_.timeIndex ? layer.order.size() : 0);
     for (CellRef r : layer.order) {
+        if (!options_.timeIndex) break;  // only cellsAt() needs the depth order
         if (!layer.contains(r)) continue;
         auto& d = seen[slot(r.kind)][r.index];
         if (d) continue;  // listed twice: keep the first place
         d = 1;
         byDepth_.push_back(r);
-        spans_[slot(r.kind)][r.index] = timeSpan(layer, index_, r);
     }
     // Tangents (6.5): every inbetween vertex adds its slope to both of its key vertices.
     tangents_.assign(layer.keyVertices.size(), Vec2{});
@@ -126,7 +129,7 @@ void Evaluator::build() {
     // Interval index.
     for (std::uint32_t pos = 0; pos < byDepth_.size(); ++pos) {
         CellRef r = byDepth_[pos];
-        const auto& s = spans_[slot(r.kind)][r.index];
+        auto s = span(r);
         if (!s) continue;
         if (isKey(r.kind)) keyIndex_.emplace_back(s->first, pos);
         else if (s->first < s->last) intervals_.push_back(Interval{s->first, s->last, pos});
@@ -168,6 +171,13 @@ void Evaluator::stab(std::size_t lo, std::size_t hi, double t, std::vector<std::
 }
 
 std::optional<TimeSpan> Evaluator::span(CellRef ref) const {
+    if (isKey(ref.kind)) {
+        if (!layer_.contains(ref)) return std::nullopt;
+        double t = ref.kind == CellKind::KeyVertex ? layer_.keyVertices[ref.index].time
+                   : ref.kind == CellKind::KeyEdge ? layer_.keyEdges[ref.index].time
+                                                   : layer_.keyFaces[ref.index].time;
+        return TimeSpan{t, t};
+    }
     const auto& v = spans_[slot(ref.kind)];
     if (ref.index >= v.size()) return std::nullopt;
     return v[ref.index];
@@ -184,9 +194,14 @@ std::vector<CellRef> Evaluator::cellsAt(double t) const {
     std::vector<CellRef> out;
     if (!std::isfinite(t)) return out;
     std::vector<std::uint32_t> pos;
-    if (!options_.timeIndex) {
-        for (CellRef r : byDepth_)
+    if (!options_.timeIndex) {  // a scan of the depth order, each cell at its first place
+        std::vector<std::uint8_t> seen[7];
+        for (CellKind k : kAllKinds) seen[slot(k)].assign(kindSize(layer_, k), 0);
+        for (CellRef r : layer_.order) {
+            if (!layer_.contains(r) || seen[slot(r.kind)][r.index]) continue;
+            seen[slot(r.kind)][r.index] = 1;
             if (aliveAt(r, t)) out.push_back(r);
+        }
         return out;
     }
     auto range = std::equal_range(keyIndex_.begin(), keyIndex_.end(), std::make_pair(t, 0u),
@@ -358,25 +373,37 @@ bool sideBound(const Layer& layer, const IdIndex& index, const std::vector<doubl
 
 }  // namespace
 
+// Proven evaluable at every t of its span when its references resolve, it has a span and
+// increasing times. The cubic Hermite basis functions are bounded by 1 in absolute value on
+// [0, 1], so |p(t)| <= |p1| + |p2| + |dt m1| + |dt m2|.
+std::optional<double> Evaluator::vertexBound(CellRef ref) const {
+    if (ref.kind == CellKind::KeyVertex && ref.index < layer_.keyVertices.size())
+        return magnitude(layer_.keyVertices[ref.index].position);
+    if (ref.kind != CellKind::InbetweenVertex || ref.index >= layer_.inbetweenVertices.size() || !span(ref))
+        return std::nullopt;
+    const InbetweenVertex& iv = layer_.inbetweenVertices[ref.index];
+    auto a = index_.find(iv.before), b = index_.find(iv.after);
+    if (!a || !b || a->kind != CellKind::KeyVertex || b->kind != CellKind::KeyVertex) return std::nullopt;
+    const KeyVertex& ka = layer_.keyVertices[a->index];
+    const KeyVertex& kb = layer_.keyVertices[b->index];
+    double dt = kb.time - ka.time;
+    if (!(dt > 0.0)) return std::nullopt;
+    Vec2 m1 = tangents_[a->index], m2 = tangents_[b->index];
+    return magnitude(ka.position) + magnitude(kb.position) + magnitude(Vec2{dt * m1.x, dt * m1.y}) +
+           magnitude(Vec2{dt * m2.x, dt * m2.y});
+}
+
 // Proven evaluable at every t exactly when animatedVertexAt cannot fail: every inbetween
-// vertex resolves, has a span and increasing times. The cubic Hermite basis functions are
-// bounded by 1 in absolute value on [0, 1], so |p(t)| <= |p1| + |p2| + |dt m1| + |dt m2|.
+// vertex is (vertexBound).
 std::optional<double> Evaluator::animatedVertexBound(const AnimatedVertex& av) const {
     if (av.vertices.empty()) return std::nullopt;
     double bound = 0.0;
     for (Id id : av.vertices) {
         auto r = index_.find(id);
-        if (!r || r->kind != CellKind::InbetweenVertex || !span(*r)) return std::nullopt;
-        const InbetweenVertex& iv = layer_.inbetweenVertices[r->index];
-        auto a = index_.find(iv.before), b = index_.find(iv.after);
-        if (!a || !b || a->kind != CellKind::KeyVertex || b->kind != CellKind::KeyVertex) return std::nullopt;
-        const KeyVertex& ka = layer_.keyVertices[a->index];
-        const KeyVertex& kb = layer_.keyVertices[b->index];
-        double dt = kb.time - ka.time;
-        if (!(dt > 0.0)) return std::nullopt;
-        Vec2 m1 = tangents_[a->index], m2 = tangents_[b->index];
-        bound = std::max(bound, magnitude(ka.position) + magnitude(kb.position) +
-                                    magnitude(Vec2{dt * m1.x, dt * m1.y}) + magnitude(Vec2{dt * m2.x, dt * m2.y}));
+        if (!r || r->kind != CellKind::InbetweenVertex) return std::nullopt;
+        auto b = vertexBound(*r);
+        if (!b) return std::nullopt;
+        bound = std::max(bound, *b);
     }
     return bound;
 }

@@ -24,6 +24,9 @@ struct LayerContext {
     Diagnostics& diags;
     const SourceMap* map;
     IdIndex index;
+    /// The topological rule families (checkCells, checkAnimatedCycles) have run on this
+    /// layer: a cell they did not mark broken meets their invariants.
+    bool topologyChecked = false;
 
     /// Reports an issue about `cell` (first subject), with optional related cells.
     void report(Code code, CellRef cell, std::string message, std::vector<Id> related = {},

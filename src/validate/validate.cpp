@@ -48,6 +48,7 @@ ValidateSummary validate(const Document& doc, const ValidateOptions& options, Di
         detail::checkStructure(ctx);
         detail::checkCells(ctx);
         detail::checkAnimatedCycles(ctx);
+        ctx.topologyChecked = true;
         if (options.geometry) detail::checkGeometry(ctx);
         detail::checkEvaluatedGeometry(ctx);
     }
