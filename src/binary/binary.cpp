@@ -9,6 +9,7 @@
 
 #include <google/protobuf/arena.h>
 
+#include "binary/check.hpp"
 #include "binary/codec.hpp"
 #include "binary/container.hpp"
 #include "binary/wire.hpp"
@@ -205,53 +206,20 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
         payload = std::string_view(inflated.get(), static_cast<std::size_t>(h.payloadLength));
     }
 
-    // Offsets of layers and cells, for diagnostics of the reader and the validator. The walk
-    // comes before the Protobuf parse so that the layer and cell limits hold before the
-    // parse allocates a message for each (an empty layer or cell is two bytes; spec 8.3).
-    WireError werr;
-    SourceMap& map = r.sourceMap;
-    std::uint64_t layerCells = 0;
-    Code over = Code::IoError;
-    std::string overWhat;
-    std::uint64_t overAt = 0;
-    walkPayload(
-        payload,
-        [&](std::size_t index, std::string_view, std::uint64_t at) {
-            if (index >= lim.maxLayers) {
-                over = Code::LimitLayers;
-                overWhat = "the document has more layers than the limit of " + std::to_string(lim.maxLayers);
-                overAt = at;
-                return false;
-            }
-            map.layers.emplace_back();
-            map.layers.back().offset = kHeaderSize + at;
-            layerCells = 0;
-            return true;
-        },
-        [&](std::size_t li, int kind, std::size_t, std::string_view, std::uint64_t at) {
-            if (++layerCells > lim.maxCells) {
-                over = Code::LimitCells;
-                overWhat = "layer " + std::to_string(li) + " has more cells than the limit of " + std::to_string(lim.maxCells);
-                overAt = at;
-                return false;
-            }
-            map.layers[li].cells[kind].push_back(kHeaderSize + at);
-            return true;
-        },
-        werr);
-    if (over != Code::IoError) return fail(over, ReadStatus::LimitExceeded, kHeaderSize + overAt, overWhat);
-
-    // 10.4: the Protobuf message.
-    google::protobuf::Arena arena(arenaOptions());
-    pb::Document* msg = google::protobuf::Arena::CreateMessage<pb::Document>(&arena);
-    if (!msg->ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
+    // First pass: well-formed, within the layer and cell limits (before the model allocates
+    // anything for them, spec 8.3), and where each layer and cell starts. A malformed payload
+    // is narrowed down by libprotobuf, the reference for what parses (spec 10.5.4).
+    const Scan scan = scanPayload(payload, kHeaderSize, lim, r.sourceMap);
+    if (scan.limit != Code::IoError)
+        return fail(scan.limit, ReadStatus::LimitExceeded, kHeaderSize + scan.limitAt, scan.limitMessage);
+    if (!scan.wellFormed) {
         r.sourceMap = SourceMap();
         diagnoseParseFailure(payload, kHeaderSize, diags);
         r.status = ReadStatus::SyntaxError;
         return r;
     }
     DecodeContext ctx{options, diags, r, newerMinor, kHeaderSize};
-    fromMessage(*msg, ctx);
+    decodePayload(payload, ctx);
     return r;
 }
 

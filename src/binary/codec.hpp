@@ -26,8 +26,10 @@ struct DecodeContext {
     std::uint64_t payloadOffset = 0; ///< where the payload starts (for diagnostics)
 };
 
-/// Message -> model, with every check of spec 10.5. Fills ctx.result.document; reports
-/// into ctx.diags; sets ctx.result.status when a Fatal problem stops it.
-void fromMessage(const pb::Document& in, DecodeContext& ctx);
+/// Wire bytes -> model in one pass (decode.cpp), with every check of spec 10.5, for a
+/// payload that scanPayload (check.hpp) accepted and whose cells it mapped into
+/// ctx.result.sourceMap. Fills ctx.result.document; reports into ctx.diags; sets
+/// ctx.result.status when a Fatal problem stops it.
+void decodePayload(std::string_view payload, DecodeContext& ctx);
 
 }  // namespace vac::binary

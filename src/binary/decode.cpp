@@ -1,20 +1,23 @@
-// Protobuf message -> model, with the checks of spec 10.5. The same problems get the same
+// Wire bytes -> model in one pass over views of the payload (view.hpp), with the checks of
+// spec 10.5. The same problems get the same
 // codes as in the XML reader (BAD_ID, NON_FINITE_NUMBER, COLOR_OUT_OF_RANGE, BAD_STRING,
 // UNKNOWN_ATTRIBUTE/ELEMENT, LIMIT_*); what only the binary coding can get wrong is
 // BAD_FIELD. Limits are checked before the model's storage is allocated.
 #include <cmath>
 #include <cstring>
 
-#include <google/protobuf/unknown_field_set.h>
 #include <pugixml.hpp>
 
 #include "binary/codec.hpp"
 #include "binary/decimal.hpp"
+#include "binary/view.hpp"
 #include "util/number.hpp"
 
 namespace vac::binary {
 
 namespace {
+
+namespace v = view;
 
 const char* const kKindField[7] = {"key_vertices",       "key_edges",       "key_faces", "?",
                                    "inbetween_vertices", "inbetween_edges", "inbetween_faces"};
@@ -61,12 +64,16 @@ struct Field {
 
 class Decoder {
 public:
-    explicit Decoder(DecodeContext& ctx) : c_(ctx), lim_(ctx.options.limits) {}
-    void document(const pb::Document& in);
+    Decoder(DecodeContext& ctx, std::string_view payload)
+        : c_(ctx), lim_(ctx.options.limits), payload_(reinterpret_cast<const v::Byte*>(payload.data())),
+          payloadEnd_(payload_ + payload.size()) {}
+    void document();
 
 private:
     DecodeContext& c_;
     const Limits& lim_;
+    const v::Byte* payload_;
+    const v::Byte* payloadEnd_;
     bool stopped_ = false;
     int layer_ = -1;
     int kind_ = -1;      // cell kind being read, -1 when not in a cell
@@ -119,167 +126,200 @@ private:
         report(code, field, std::to_string(n) + " " + what + ", more than the limit of " + std::to_string(max));
         return false;
     }
-    template <class M>
-    void unknownFields(const M& m, const Field& field) {
-        static const google::protobuf::Reflection* const reflection = M::GetReflection();  // once per type
-        const auto& u = reflection->GetUnknownFields(m);
-        if (u.empty()) return;
+    void unknownFields(const v::Unknown& u, const Field& field) {
+        if (u.count == 0) return;
         std::string numbers;
-        for (int i = 0; i < u.field_count() && i < 8; ++i) numbers += (i ? ", " : "") + std::to_string(u.field(i).number());
+        for (int i = 0; i < u.count && i < 8; ++i) numbers += (i ? ", " : "") + std::to_string(u.numbers[i]);
         report(Code::UnknownField, field,
                "field number(s) " + numbers + " are not defined by this version (ignored)");
     }
 
     // --- values ------------------------------------------------------------------------------
-    bool scalar(bool hasDec, std::uint64_t dec, bool hasRaw, double raw, double& out, const Field& field) {
-        if (hasDec) {
-            double v = 0;
-            if (!decodeScalar(dec, v)) {
-                report(Code::BadField, field, "decimal code " + std::to_string(dec) + " has a scale above 22 or |n| >= 2^53");
+    bool scalar(const v::Scalar& s, double& out, const Field& field) {
+        if (s.hasDec) {
+            double d = 0;
+            if (!decodeScalar(s.dec, d)) {
+                report(Code::BadField, field, "decimal code " + std::to_string(s.dec) + " has a scale above 22 or |n| >= 2^53");
                 return false;
             }
-            out = v;
-        } else if (hasRaw) {
-            if (!std::isfinite(raw)) {
+            out = d;
+        } else if (s.hasRaw) {
+            if (!std::isfinite(s.raw)) {
                 report(Code::NonFiniteNumber, field, "the value is not a finite double");
                 return false;
             }
-            out = raw;
+            out = s.raw;
         }
         return true;
     }
-#define VAC_GET(m, f, out) scalar((m).has_##f##_dec(), (m).f##_dec(), (m).has_##f##_raw(), (m).f##_raw(), (out), #f)
 
-    template <class M>
-    void color(const M& m, Color& out, const Color& def) {
+    // Up to `max` elements of a repeated scalar field, as 64-bit values.
+    static std::size_t firstValues(const v::Msg& owner, const v::Repeated& r, std::uint64_t* out, std::size_t max) {
+        std::size_t n = 0;
+        v::elements(owner, r, [&](std::uint64_t x) {
+            if (n < max) out[n] = x;
+            ++n;
+        });
+        return n;
+    }
+
+    void color(const v::Msg& owner, const v::Repeated& dec, const v::Repeated& raw, Color& out, const Color& def) {
         out = def;
-        int nd = m.color_size(), nr = m.color_raw_size();
+        std::size_t nd = dec.count, nr = raw.count;
         if (nd == 0 && nr == 0) return;
         if ((nd && nr) || (nd + nr) != 4) {
             report(Code::BadField, "color", "a colour is 4 decimal codes or 4 doubles; found " + std::to_string(nd) +
                                                 " and " + std::to_string(nr));
             return;
         }
-        double v[4];
+        std::uint64_t bits[4];
+        firstValues(owner, nd ? dec : raw, bits, 4);
+        double c[4];
         for (int i = 0; i < 4; ++i) {
             if (nd) {
-                if (!decodeScalar(m.color(i), v[i])) {
+                if (!decodeScalar(bits[i], c[i])) {
                     report(Code::BadField, "color", "a decimal code has a scale above 22 or |n| >= 2^53");
                     return;
                 }
             } else {
-                v[i] = m.color_raw(i);
-                if (!std::isfinite(v[i])) {
+                c[i] = v::asDouble(bits[i]);
+                if (!std::isfinite(c[i])) {
                     report(Code::NonFiniteNumber, "color", "a colour channel is not a finite double");
                     return;
                 }
             }
         }
         for (int i = 0; i < 3; ++i)
-            if (!(v[i] >= 0.0 && v[i] <= 255.0)) {
+            if (!(c[i] >= 0.0 && c[i] <= 255.0)) {
                 report(Code::ColorOutOfRange, "color", "r, g, b must be in [0, 255]");
                 return;
             }
-        if (!(v[3] >= 0.0 && v[3] <= 1.0)) {
+        if (!(c[3] >= 0.0 && c[3] <= 1.0)) {
             report(Code::ColorOutOfRange, "color", "alpha must be in [0, 1]");
             return;
         }
-        out = Color{v[0], v[1], v[2], v[3]};
+        out = Color{c[0], c[1], c[2], c[3]};
     }
 
-    void id(std::uint32_t v, const Field& field) {
-        if (v > kMaxId) report(Code::BadId, field, "id " + std::to_string(v) + " is larger than 2147483647");
+    void id(std::uint32_t value, const Field& field) {
+        if (value > kMaxId) report(Code::BadId, field, "id " + std::to_string(value) + " is larger than 2147483647");
     }
-    template <class R>
-    bool ids(const R& in, std::vector<Id>& out, const char* field) {
-        if (!limit(static_cast<std::uint64_t>(in.size()), lim_.maxListLength, Code::LimitCycleLength, field, "ids")) return false;
-        out.assign(in.begin(), in.end());
-        for (Id v : out)
-            if (v > kMaxId) {
-                id(v, field);
+    bool ids(const v::Msg& owner, const v::Repeated& in, std::vector<Id>& out, const char* field) {
+        if (!limit(in.count, lim_.maxListLength, Code::LimitCycleLength, field, "ids")) return false;
+        out.resize(in.count);
+        std::size_t i = 0;
+        v::elements(owner, in, [&](std::uint64_t x) { out[i++] = static_cast<Id>(x); });
+        for (Id x : out)
+            if (x > kMaxId) {
+                id(x, field);
                 break;
             }
         return true;
     }
-    template <class R>
-    bool halfedges(const R& in, std::vector<Halfedge>& out, const Field& field) {
-        if (!limit(static_cast<std::uint64_t>(in.size()), lim_.maxListLength, Code::LimitCycleLength, field, "halfedges"))
-            return false;
-        out.resize(static_cast<std::size_t>(in.size()));
-        for (int i = 0; i < in.size(); ++i) {
-            std::uint64_t h = in.Get(i);
+    bool halfedges(const v::Msg& owner, const v::Repeated& in, std::vector<Halfedge>& out, const Field& field) {
+        if (!limit(in.count, lim_.maxListLength, Code::LimitCycleLength, field, "halfedges")) return false;
+        out.resize(in.count);
+        std::size_t i = 0;
+        bool bad = false;
+        v::elements(owner, in, [&](std::uint64_t h) {
+            if (bad) return;
             if ((h >> 1) > kMaxId) {
                 report(Code::BadId, field, "halfedge " + std::to_string(i) + " names edge " + std::to_string(h >> 1) +
                                                ", larger than 2147483647");
-                out.clear();
-                return true;
+                bad = true;
+                return;
             }
-            out[static_cast<std::size_t>(i)] = Halfedge{static_cast<Id>(h >> 1), (h & 1) == 0};
-        }
+            out[i++] = Halfedge{static_cast<Id>(h >> 1), (h & 1) == 0};
+        });
+        if (bad) out.clear();
         return true;
     }
-    bool path(const pb::Path& in, Path& out, const char* field) {
-        unknownFields(in, field);
-        if (!halfedges(in.halfedges(), out.halfedges, Field(field, "halfedges"))) return false;
-        out.vertex = in.vertex();
-        id(in.vertex(), Field(field, "vertex"));
+    bool path(const v::Msg& m, Path& out, const char* field) {
+        const v::Path in = v::path(m, false);
+        unknownFields(in.unknown, field);
+        if (!halfedges(in.self, in.halfedges, out.halfedges, Field(field, "halfedges"))) return false;
+        out.vertex = in.vertex;
+        id(in.vertex, Field(field, "vertex"));
         return true;
     }
-    bool cycle(const pb::Cycle& in, Cycle& out, const std::string& field) {
-        unknownFields(in, field.c_str());
-        if (!halfedges(in.halfedges(), out.halfedges, Field(field, "halfedges"))) return false;
-        out.vertex = in.vertex();
-        id(in.vertex(), Field(field, "vertex"));
-        scalar(in.has_s0_dec(), in.s0_dec(), in.has_s0_raw(), in.s0_raw(), out.s0, Field(field, "s0"));
+    bool cycle(const v::Msg& m, Cycle& out, const std::string& field) {
+        const v::Path in = v::path(m, true);
+        unknownFields(in.unknown, field.c_str());
+        if (!halfedges(in.self, in.halfedges, out.halfedges, Field(field, "halfedges"))) return false;
+        out.vertex = in.vertex;
+        id(in.vertex, Field(field, "vertex"));
+        scalar(in.s0, out.s0, Field(field, "s0"));
         return true;
     }
 
-    // A curve: three sequences of one length (spec 10.4.2).
-    bool sequence(const pb::Numbers& n, double* out, std::size_t count, const char* field) {
-        unknownFields(n, field);
-        if (n.deltas_size() && n.raw_size()) {
+    // A curve: three sequences of one length (spec 10.4.2), written into every third double.
+    bool sequence(const v::Numbers& n, double* out, std::size_t count, const char* field) {
+        unknownFields(n.unknown, field);
+        if (n.deltas.count && n.raw.count) {
             report(Code::BadField, field, "a sequence has both decimal deltas and raw doubles");
             return false;
         }
-        if (n.raw_size()) {
-            for (std::size_t i = 0; i < count; ++i) {
-                double v = n.raw(static_cast<int>(i));
-                if (!std::isfinite(v)) {
+        if (n.raw.count) {
+            std::size_t i = 0;
+            bool bad = false;
+            v::elements(n.self, n.raw, [&](std::uint64_t bits) {
+                if (bad) return;
+                double x = v::asDouble(bits);
+                if (!std::isfinite(x)) {
                     report(Code::NonFiniteNumber, field, "value " + std::to_string(i) + " is not a finite double");
-                    return false;
+                    bad = true;
+                    return;
                 }
-                out[3 * i] = v;
-            }
-            return true;
+                out[3 * i++] = x;
+            });
+            return !bad;
         }
-        if (n.scale() > kMaxScale) {
-            report(Code::BadField, field, "the decimal scale " + std::to_string(n.scale()) + " is above 22");
+        if (n.scale > kMaxScale) {
+            report(Code::BadField, field, "the decimal scale " + std::to_string(n.scale) + " is above 22");
             return false;
         }
-        if (n.scale() == 0 && count == 0) return true;
-        const double p = kPow10[n.scale()];
-        const std::int64_t* d = n.deltas().data();
+        if (count == 0) return true;
+        const double p = kPow10[n.scale];
         constexpr std::int64_t kMaxDelta = (kMaxMantissa << 1) + 2;  // |n_i - n_(i-1)| < 2^54
-        std::int64_t v = 0, first = 0;
-        const bool second = n.second_order();
-        for (std::size_t i = 0; i < count; ++i) {
-            std::int64_t delta = d[i];
+        std::int64_t value = 0, first = 0;
+        const bool second = n.secondOrder;
+        std::size_t i = 0;
+        bool bad = false;
+        auto step = [&](std::uint64_t zz) {
+            std::int64_t delta = static_cast<std::int64_t>(zz >> 1) ^ -static_cast<std::int64_t>(zz & 1);
             // Each bound keeps the next sum from overflowing; the values must stay below 2^53.
             if (second) {
                 if (delta > 2 * kMaxDelta || delta < -2 * kMaxDelta) delta = kMaxDelta + 1;
                 else delta = (first += delta);
             }
-            if (delta > kMaxDelta || delta < -kMaxDelta || (v += delta) > kMaxMantissa || v < -kMaxMantissa) {
+            if (delta > kMaxDelta || delta < -kMaxDelta || (value += delta) > kMaxMantissa || value < -kMaxMantissa) {
                 report(Code::BadField, field, "value " + std::to_string(i) + " has |n| >= 2^53");
                 return false;
             }
-            out[3 * i] = static_cast<double>(v) / p;
+            out[3 * i++] = static_cast<double>(value) / p;
+            return true;
+        };
+        if (n.deltas.chunks == 1) {
+            // The common case, one packed array: a tight loop over its varints.
+            const v::Byte* q = n.deltas.only.b;
+            const v::Byte* e = n.deltas.only.e;
+            while (q < e) {
+                std::uint64_t zz = *q;
+                if (zz < 0x80) ++q;
+                else if (!wire::varint(q, e, zz)) break;
+                if (!step(zz)) return false;
+            }
+            return true;
         }
-        return true;
+        v::elements(n.self, n.deltas, [&](std::uint64_t zz) {
+            if (!bad && !step(zz)) bad = true;
+        });
+        return !bad;
     }
-    void curve(const pb::KeyEdge& m, std::vector<Sample>& out) {
-        auto size = [](const pb::Numbers& n) { return static_cast<std::size_t>(n.deltas_size() + n.raw_size()); };
-        std::size_t nx = size(m.curve_x()), ny = size(m.curve_y()), nw = size(m.curve_width());
+    void curve(const v::Cell& m, std::vector<Sample>& out) {
+        const v::Numbers xs = v::numbers(m.curve[0]), ys = v::numbers(m.curve[1]), ws = v::numbers(m.curve[2]);
+        auto size = [](const v::Numbers& n) { return n.deltas.count + n.raw.count; };
+        std::size_t nx = size(xs), ny = size(ys), nw = size(ws);
         if (nx != ny || nx != nw) {
             report(Code::BadField, "curve_x", "the curve's x, y and width sequences have " + std::to_string(nx) + ", " +
                                                   std::to_string(ny) + " and " + std::to_string(nw) + " values");
@@ -289,54 +329,57 @@ private:
         if (nx == 0) return;  // empty: the validator's EMPTY_CURVE (spec 7.8.2, 10)
         out.resize(nx);
         double* base = &out[0].x;
-        if (!sequence(m.curve_x(), base, nx, "curve_x") || !sequence(m.curve_y(), base + 1, nx, "curve_y") ||
-            !sequence(m.curve_width(), base + 2, nx, "curve_width"))
+        if (!sequence(xs, base, nx, "curve_x") || !sequence(ys, base + 1, nx, "curve_y") ||
+            !sequence(ws, base + 2, nx, "curve_width"))
             out.clear();
     }
 
-    bool string(const std::string& in, std::string& out, const Field& field) {
+    bool string(v::Span in, std::string& out, const Field& field) {
         if (!limit(in.size(), lim_.maxStringBytes, Code::LimitString, field, "bytes")) return false;
-        if (!detail::isValidXmlString(in.data(), in.size())) {
+        if (!detail::isValidXmlString(reinterpret_cast<const char*>(in.b), in.size())) {
             report(Code::BadString, field, "the string is not valid UTF-8 or holds a character XML cannot carry");
             return false;
         }
-        out = in;
+        out.assign(reinterpret_cast<const char*>(in.b), in.size());
         return true;
     }
 
     // Kept XML (spec 10.4.4): checked so that writing it as XML gives well-formed XML.
-    template <class M>
-    void extras(const M& m, Extras& out, const char* knownNames) {
-        if (!m.has_extras()) return;
-        const pb::Extras& e = m.extras();
-        unknownFields(e, "extras");
+    void extras(const v::Msg& m, Extras& out, const char* knownNames) {
+        if (!m.present) return;
+        const v::Extras e = v::extras(m);
+        unknownFields(e.unknown, "extras");
         const bool keep = c_.options.keepExtras;
-        for (int i = 0; i < e.attributes_size() && !stopped_; ++i) {
-            const pb::Attribute& a = e.attributes(i);
-            std::string field = "extras.attributes[" + std::to_string(i) + "]";
-            unknownFields(a, field.c_str());
+        std::size_t i = 0;
+        v::occurrences(e.self, 1, [&](v::Span s) {
+            if (stopped_) return;
+            const v::Attribute a = v::attribute(s);
+            std::string field = "extras.attributes[" + std::to_string(i++) + "]";
+            unknownFields(a.unknown, field.c_str());
             ExtraAttribute x;
-            if (!string(a.name(), x.name, field + ".name") || !string(a.value(), x.value, field + ".value")) continue;
+            if (!string(a.name, x.name, field + ".name") || !string(a.value, x.value, field + ".value")) return;
             bool clash = inList(knownNames, x.name);
             for (const ExtraAttribute& o : out.attributes) clash = clash || o.name == x.name;
             if (!isXmlName(x.name) || clash) {
                 report(Code::BadField, field, "kept attribute '" + x.name + "' is not an XML name or repeats an attribute of its element");
-                continue;
+                return;
             }
             if (x.name.find(':') == std::string::npos || c_.newerMinor || !keep)
                 report(Code::UnknownAttribute, field, "unknown attribute '" + x.name + "'" + (keep ? " (kept)" : " (dropped)"));
             if (keep) out.attributes.push_back(std::move(x));
-        }
-        for (int i = 0; i < e.elements_size() && !stopped_; ++i) {
-            std::string field = "extras.elements[" + std::to_string(i) + "]";
+        });
+        i = 0;
+        v::occurrences(e.self, 2, [&](v::Span s) {
+            if (stopped_) return;
+            std::string field = "extras.elements[" + std::to_string(i++) + "]";
             std::string text;
-            if (!string(e.elements(i), text, field)) continue;
+            if (!string(s, text, field)) return;
             std::string name;
-            if (!element(text, name, field)) continue;
+            if (!element(text, name, field)) return;
             if (name.find(':') == std::string::npos || c_.newerMinor || !keep)
                 report(Code::UnknownElement, field, "unknown element <" + name + ">" + (keep ? " (kept)" : " (dropped)"));
             if (keep) out.elements.push_back(std::move(text));
-        }
+        });
     }
     bool element(const std::string& text, std::string& name, const Field& field) {
         pugi::xml_document d;
@@ -371,275 +414,306 @@ private:
         return true;
     }
 
-    template <class M>
-    void enter(int kind, int index, const M& m) {
+
+    void enter(int kind, int index, const v::Cell& m) {
         kind_ = kind;
         index_ = index;
-        cell_ = m.id();
-        unknownFields(m, "");
-        id(m.id(), "id");
+        cell_ = m.id;
+        unknownFields(m.unknown, "");
+        id(m.id, "id");
     }
     template <class E>
-    E enumValue(int v, int count, E def, const char* field) {
-        if (v >= 0 && v < count) return static_cast<E>(v);
-        report(Code::BadField, field, "value " + std::to_string(v) + " is not defined");
+    E enumValue(int value, int count, E def, const char* field) {
+        if (value >= 0 && value < count) return static_cast<E>(value);
+        report(Code::BadField, field, "value " + std::to_string(value) + " is not defined");
         return def;
     }
 
-    void layer(const pb::Layer& in, Layer& out);
-    void cells(const pb::Layer& in, Layer& out);
-    void order(const pb::Layer& in, Layer& out);
-    void background(const pb::Background& in, Background& out);
+    // The bytes of the cell whose field tag is at file offset `at` (from the first pass).
+    v::Span cellBytes(std::uint64_t at) const {
+        const v::Byte* p = payload_ + (at - c_.payloadOffset);
+        std::uint64_t tag = 0, n = 0;
+        if (!wire::varint(p, payloadEnd_, tag) || !wire::varint(p, payloadEnd_, n) ||
+            n > static_cast<std::uint64_t>(payloadEnd_ - p))
+            return v::Span{p, p};
+        return v::Span{p, p + n};
+    }
+    template <class C, class F>
+    void eachCell(int kind, std::vector<C>& out, F&& f) {
+        const auto& offsets = c_.result.sourceMap.layers[static_cast<std::size_t>(layer_)].cells[kind];
+        out.resize(offsets.size());
+        for (std::size_t i = 0; i < offsets.size() && !stopped_; ++i) {
+            const v::Cell m = v::cell(kind, cellBytes(offsets[i]));
+            enter(kind, static_cast<int>(i), m);
+            out[i].id = m.id;
+            if (!f(m, out[i])) break;  // a limit: the rest of this kind is not read
+        }
+    }
+
+    bool animatedCycle(v::Span bytes, AnimatedCycle& out, const std::string& field);
+    void layer(v::Span bytes, Layer& out);
+    void cells(const v::Layer& in, Layer& out);
+    void order(const v::Layer& in, Layer& out);
+    void background(const v::Msg& m, Background& out);
 };
 
-void Decoder::document(const pb::Document& in) {
+void Decoder::document() {
     Document& doc = c_.result.document;
-    unknownFields(in, "");
-    for (int i = 0; i < in.meta_size() && !stopped_; ++i) {
-        const pb::MetaEntry& e = in.meta(i);
-        std::string field = "meta[" + std::to_string(i) + "]";
-        unknownFields(e, field.c_str());
+    const v::Document in = v::document(v::Span{payload_, payloadEnd_});
+    unknownFields(in.unknown, "");
+    std::size_t i = 0;
+    v::occurrences(in.self, 1, [&](v::Span s) {
+        if (stopped_) return;
+        const v::MetaEntry e = v::metaEntry(s);
+        std::string field = "meta[" + std::to_string(i++) + "]";
+        unknownFields(e.unknown, field.c_str());
         MetaEntry m;
-        if (string(e.key(), m.key, field + ".key") && string(e.value(), m.value, field + ".value"))
+        if (string(e.key, m.key, field + ".key") && string(e.value, m.value, field + ".value"))
             doc.meta.push_back(std::move(m));
-    }
-    if (in.has_playback() && !stopped_) {
-        const pb::Playback& m = in.playback();
+    });
+    if (in.playback.present && !stopped_) {
+        const v::Playback m = v::playback(in.playback);
         owner_ = "playback";
-        unknownFields(m, "");
+        unknownFields(m.unknown, "");
         Playback p;
-        VAC_GET(m, start, p.start);
-        VAC_GET(m, end, p.end);
+        scalar(m.start, p.start, "start");
+        scalar(m.end, p.end, "end");
         double fps = p.fps;
-        if (VAC_GET(m, fps, fps)) {
+        if (scalar(m.fps, fps, "fps")) {
             if (fps > 0.0) p.fps = fps;
             else report(Code::BadValue, "fps", "fps must be positive");
         }
-        p.mode = enumValue(m.mode(), 3, PlayMode::Normal, "mode");
-        p.subframes = m.subframes();
-        extras(m, p.extras, "start end fps mode subframes");
+        p.mode = enumValue(m.mode, 3, PlayMode::Normal, "mode");
+        p.subframes = m.subframes;
+        extras(m.extras, p.extras, "start end fps mode subframes");
         doc.playback = std::move(p);
     }
-    if (in.has_canvas() && !stopped_) {
-        const pb::Canvas& m = in.canvas();
+    if (in.canvas.present && !stopped_) {
+        const v::Canvas m = v::canvas(in.canvas);
         owner_ = "canvas";
-        unknownFields(m, "");
+        unknownFields(m.unknown, "");
         Canvas cv;
-        VAC_GET(m, x, cv.x);
-        VAC_GET(m, y, cv.y);
+        scalar(m.x, cv.x, "x");
+        scalar(m.y, cv.y, "y");
         double w = 0, h = 0;
-        if (VAC_GET(m, width, w)) {
+        if (scalar(m.width, w, "width")) {
             if (w >= 0.0) cv.width = w;
             else report(Code::BadValue, "width", "width must not be negative");
         }
-        if (VAC_GET(m, height, h)) {
+        if (scalar(m.height, h, "height")) {
             if (h >= 0.0) cv.height = h;
             else report(Code::BadValue, "height", "height must not be negative");
         }
-        extras(m, cv.extras, "x y width height");
+        extras(m.extras, cv.extras, "x y width height");
         doc.canvas = std::move(cv);
     }
     owner_ = "";
-    if (!limit(static_cast<std::uint64_t>(in.layers_size()), lim_.maxLayers, Code::LimitLayers, "layers", "layers")) return;
-    doc.layers.resize(static_cast<std::size_t>(in.layers_size()));
-    for (int i = 0; i < in.layers_size() && !stopped_; ++i) {
-        layer_ = i;
-        layer(in.layers(i), doc.layers[static_cast<std::size_t>(i)]);
+    if (!limit(in.layers, lim_.maxLayers, Code::LimitLayers, "layers", "layers")) return;
+    doc.layers.resize(in.layers);
+    i = 0;
+    v::occurrences(in.self, 4, [&](v::Span s) {
+        if (stopped_) return;
+        layer_ = static_cast<int>(i);
+        layer(s, doc.layers[i++]);
         layer_ = -1;
         kind_ = -1;
         owner_ = "";
-    }
+    });
     if (stopped_) return;
-    extras(in, doc.extras, "version");
+    extras(in.extras, doc.extras, "version");
 }
 
-void Decoder::layer(const pb::Layer& in, Layer& out) {
-    unknownFields(in, "");
-    string(in.name(), out.name, "name");
-    out.visible = !in.hidden();
-    if (in.has_background()) {
+void Decoder::layer(v::Span bytes, Layer& out) {
+    const v::Layer in = v::layer(bytes);
+    unknownFields(in.unknown, "");
+    string(in.name, out.name, "name");
+    out.visible = !in.hidden;
+    if (in.background.present) {
         owner_ = "background";
         Background b;
-        background(in.background(), b);
+        background(in.background, b);
         out.background = std::move(b);
         owner_ = "";
     }
-    std::uint64_t total = static_cast<std::uint64_t>(in.key_vertices_size()) + in.key_edges_size() + in.key_faces_size() +
-                          in.inbetween_vertices_size() + in.inbetween_edges_size() + in.inbetween_faces_size();
+    std::uint64_t total = 0;
+    for (std::size_t n : in.cells) total += n;
     if (!limit(total, lim_.maxCells, Code::LimitCells, "", "cells")) return;
     cells(in, out);
     if (stopped_) return;
     kind_ = -1;
     order(in, out);
-    extras(in, out.extras, "name visible");
+    extras(in.extras, out.extras, "name visible");
 }
 
-void Decoder::background(const pb::Background& m, Background& b) {
-    unknownFields(m, "");
-    color(m, b.color, b.color);
-    string(m.image(), b.image, "image");
-    VAC_GET(m, position_x, b.position.x);
-    VAC_GET(m, position_y, b.position.y);
-    b.cover = !m.fixed_size();
-    VAC_GET(m, width, b.size.x);
-    VAC_GET(m, height, b.size.y);
-    b.repeat = enumValue(m.repeat(), 4, BackgroundRepeat::NoRepeat, "repeat");
+void Decoder::background(const v::Msg& bytes, Background& b) {
+    const v::Background m = v::background(bytes);
+    unknownFields(m.unknown, "");
+    color(m.self, m.color, m.colorRaw, b.color, b.color);
+    string(m.image, b.image, "image");
+    scalar(m.positionX, b.position.x, "position_x");
+    scalar(m.positionY, b.position.y, "position_y");
+    b.cover = !m.fixedSize;
+    scalar(m.width, b.size.x, "width");
+    scalar(m.height, b.size.y, "height");
+    b.repeat = enumValue(m.repeat, 4, BackgroundRepeat::NoRepeat, "repeat");
     double opacity = 1.0;
-    if (VAC_GET(m, opacity, opacity)) {
+    if (scalar(m.opacity, opacity, "opacity")) {
         if (opacity >= 0.0 && opacity <= 1.0) b.opacity = opacity;
         else report(Code::BadValue, "opacity", "opacity must be in [0, 1]");
     }
-    b.hold = !m.no_hold();
-    extras(m, b.extras, "color image position size repeat opacity hold");
+    b.hold = !m.noHold;
+    extras(m.extras, b.extras, "color image position size repeat opacity hold");
 }
 
-void Decoder::cells(const pb::Layer& in, Layer& out) {
+void Decoder::cells(const v::Layer&, Layer& out) {
     const Color black;
-    out.keyVertices.resize(static_cast<std::size_t>(in.key_vertices_size()));
-    for (int i = 0; i < in.key_vertices_size() && !stopped_; ++i) {
-        const pb::KeyVertex& m = in.key_vertices(i);
-        KeyVertex& c = out.keyVertices[static_cast<std::size_t>(i)];
-        enter(0, i, m);
-        c.id = m.id();
-        VAC_GET(m, time, c.time);
-        VAC_GET(m, x, c.position.x);
-        VAC_GET(m, y, c.position.y);
-        color(m, c.color, black);
-        extras(m, c.extras, kCellAttrs[0]);
-    }
-    out.keyEdges.resize(static_cast<std::size_t>(in.key_edges_size()));
-    for (int i = 0; i < in.key_edges_size() && !stopped_; ++i) {
-        const pb::KeyEdge& m = in.key_edges(i);
-        KeyEdge& c = out.keyEdges[static_cast<std::size_t>(i)];
-        enter(1, i, m);
-        c.id = m.id();
-        VAC_GET(m, time, c.time);
-        c.closed = m.closed();
-        c.start = m.start();
-        c.end = m.end();
+    eachCell(0, out.keyVertices, [&](const v::Cell& m, KeyVertex& c) {
+        scalar(m.time, c.time, "time");
+        scalar(m.x, c.position.x, "x");
+        scalar(m.y, c.position.y, "y");
+        color(m.self, m.color, m.colorRaw, c.color, black);
+        extras(m.extras, c.extras, kCellAttrs[0]);
+        return true;
+    });
+    eachCell(1, out.keyEdges, [&](const v::Cell& m, KeyEdge& c) {
+        scalar(m.time, c.time, "time");
+        c.closed = m.closed;
+        c.start = m.start;
+        c.end = m.end;
         id(c.start, "start");
         id(c.end, "end");
         curve(m, c.curve);
-        color(m, c.color, black);
-        extras(m, c.extras, kCellAttrs[c.closed ? 2 : 1]);
-    }
-    out.keyFaces.resize(static_cast<std::size_t>(in.key_faces_size()));
-    for (int i = 0; i < in.key_faces_size() && !stopped_; ++i) {
-        const pb::KeyFace& m = in.key_faces(i);
-        KeyFace& c = out.keyFaces[static_cast<std::size_t>(i)];
-        enter(2, i, m);
-        c.id = m.id();
-        VAC_GET(m, time, c.time);
-        if (!limit(static_cast<std::uint64_t>(m.cycles_size()), lim_.maxListLength, Code::LimitCycleLength, "cycles", "cycles")) break;
-        c.cycles.resize(static_cast<std::size_t>(m.cycles_size()));
-        for (int j = 0; j < m.cycles_size() && !stopped_; ++j)
-            cycle(m.cycles(j), c.cycles[static_cast<std::size_t>(j)], "cycles[" + std::to_string(j) + "]");
-        c.winding = enumValue(m.winding(), 4, WindingRule::EvenOdd, "winding");
-        color(m, c.color, black);
-        extras(m, c.extras, kCellAttrs[3]);
-    }
-    out.inbetweenVertices.resize(static_cast<std::size_t>(in.inbetween_vertices_size()));
-    for (int i = 0; i < in.inbetween_vertices_size() && !stopped_; ++i) {
-        const pb::InbetweenVertex& m = in.inbetween_vertices(i);
-        InbetweenVertex& c = out.inbetweenVertices[static_cast<std::size_t>(i)];
-        enter(4, i, m);
-        c.id = m.id();
-        c.before = m.before();
-        c.after = m.after();
+        color(m.self, m.color, m.colorRaw, c.color, black);
+        extras(m.extras, c.extras, kCellAttrs[c.closed ? 2 : 1]);
+        return true;
+    });
+    eachCell(2, out.keyFaces, [&](const v::Cell& m, KeyFace& c) {
+        scalar(m.time, c.time, "time");
+        if (!limit(m.cycles, lim_.maxListLength, Code::LimitCycleLength, "cycles", "cycles")) return false;
+        c.cycles.resize(m.cycles);
+        std::size_t j = 0;
+        v::occurrences(m.self, 4, [&](v::Span s) {
+            if (stopped_) return;
+            v::Msg one;
+            one.add(s);
+            cycle(one, c.cycles[j], "cycles[" + std::to_string(j) + "]");
+            ++j;
+        });
+        c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");
+        color(m.self, m.color, m.colorRaw, c.color, black);
+        extras(m.extras, c.extras, kCellAttrs[3]);
+        return true;
+    });
+    eachCell(4, out.inbetweenVertices, [&](const v::Cell& m, InbetweenVertex& c) {
+        c.before = m.before;
+        c.after = m.after;
         id(c.before, "before");
         id(c.after, "after");
-        color(m, c.color, black);
-        extras(m, c.extras, kCellAttrs[4]);
-    }
-    out.inbetweenEdges.resize(static_cast<std::size_t>(in.inbetween_edges_size()));
-    for (int i = 0; i < in.inbetween_edges_size() && !stopped_; ++i) {
-        const pb::InbetweenEdge& m = in.inbetween_edges(i);
-        InbetweenEdge& c = out.inbetweenEdges[static_cast<std::size_t>(i)];
-        enter(5, i, m);
-        c.id = m.id();
-        c.closed = m.closed();
-        if (m.has_before_path()) path(m.before_path(), c.beforePath, "before_path");
-        if (m.has_after_path()) path(m.after_path(), c.afterPath, "after_path");
-        ids(m.start(), c.start.vertices, "start");
-        ids(m.end(), c.end.vertices, "end");
-        if (m.has_before_cycle()) cycle(m.before_cycle(), c.beforeCycle, "before_cycle");
-        if (m.has_after_cycle()) cycle(m.after_cycle(), c.afterCycle, "after_cycle");
-        color(m, c.color, black);
-        extras(m, c.extras, kCellAttrs[c.closed ? 6 : 5]);
-    }
-    out.inbetweenFaces.resize(static_cast<std::size_t>(in.inbetween_faces_size()));
-    for (int i = 0; i < in.inbetween_faces_size() && !stopped_; ++i) {
-        const pb::InbetweenFace& m = in.inbetween_faces(i);
-        InbetweenFace& c = out.inbetweenFaces[static_cast<std::size_t>(i)];
-        enter(6, i, m);
-        c.id = m.id();
-        ids(m.before_faces(), c.beforeFaces, "before_faces");
-        ids(m.after_faces(), c.afterFaces, "after_faces");
-        if (!limit(static_cast<std::uint64_t>(m.cycles_size()), lim_.maxListLength, Code::LimitCycleLength, "cycles", "animated cycles")) break;
-        c.cycles.resize(static_cast<std::size_t>(m.cycles_size()));
-        for (int j = 0; j < m.cycles_size() && !stopped_; ++j) {
-            const pb::AnimatedCycle& ac = m.cycles(j);
-            std::string field = "cycles[" + std::to_string(j) + "]";
-            unknownFields(ac, field.c_str());
-            if (ac.nodes_size() % 7 != 0) {
-                report(Code::BadField, field + ".nodes", "an animated cycle has 7 numbers per node; found " +
-                                                             std::to_string(ac.nodes_size()));
-                continue;
-            }
-            std::size_t count = static_cast<std::size_t>(ac.nodes_size() / 7);
-            if (!limit(count, lim_.maxNodesPerCycle, Code::LimitNodes, field + ".nodes", "nodes")) break;
-            auto& nodes = c.cycles[static_cast<std::size_t>(j)].nodes;
-            nodes.resize(count);
-            const std::uint32_t* v = ac.nodes().data();
-            bool badLabel = false;
-            for (std::size_t k = 0; k < count; ++k, v += 7) {
-                AnimatedCycleNode& n = nodes[k];
-                n.label = v[0];
-                n.cell = v[1];
-                n.orientation = v[2] <= 2 ? static_cast<Orientation>(v[2]) : Orientation::None;
-                if (v[2] > 2) report(Code::BadField, field + ".nodes", "node " + std::to_string(k) + " has orientation " +
-                                                                         std::to_string(v[2]) + " (0, 1 or 2)");
-                n.previous = v[3] - 1u;
-                n.next = v[4] - 1u;
-                n.before = v[5] - 1u;
-                n.after = v[6] - 1u;
-                badLabel = badLabel || n.label > kMaxId || n.cell > kMaxId;
-                for (NodeLabel l : {n.previous, n.next, n.before, n.after}) badLabel = badLabel || (l > kMaxId && l != kNullLabel);
-            }
-            if (badLabel) report(Code::BadId, field + ".nodes", "a node label or cell id is larger than 2147483647");
-        }
-        c.winding = enumValue(m.winding(), 4, WindingRule::EvenOdd, "winding");
-        color(m, c.color, black);
-        extras(m, c.extras, kCellAttrs[7]);
-    }
+        color(m.self, m.color, m.colorRaw, c.color, black);
+        extras(m.extras, c.extras, kCellAttrs[4]);
+        return true;
+    });
+    eachCell(5, out.inbetweenEdges, [&](const v::Cell& m, InbetweenEdge& c) {
+        c.closed = m.closed;
+        if (m.beforePath.present) path(m.beforePath, c.beforePath, "before_path");
+        if (m.afterPath.present) path(m.afterPath, c.afterPath, "after_path");
+        ids(m.self, m.startIds, c.start.vertices, "start");
+        ids(m.self, m.endIds, c.end.vertices, "end");
+        if (m.beforeCycle.present) cycle(m.beforeCycle, c.beforeCycle, "before_cycle");
+        if (m.afterCycle.present) cycle(m.afterCycle, c.afterCycle, "after_cycle");
+        color(m.self, m.color, m.colorRaw, c.color, black);
+        extras(m.extras, c.extras, kCellAttrs[c.closed ? 6 : 5]);
+        return true;
+    });
+    eachCell(6, out.inbetweenFaces, [&](const v::Cell& m, InbetweenFace& c) {
+        ids(m.self, m.beforeFaces, c.beforeFaces, "before_faces");
+        ids(m.self, m.afterFaces, c.afterFaces, "after_faces");
+        if (!limit(m.cycles, lim_.maxListLength, Code::LimitCycleLength, "cycles", "animated cycles")) return false;
+        c.cycles.resize(m.cycles);
+        std::size_t j = 0;
+        bool more = true;  // false after a node limit: the face's other cycles are not read
+        v::occurrences(m.self, 4, [&](v::Span s) {
+            if (!more || stopped_) return;
+            more = animatedCycle(s, c.cycles[j], "cycles[" + std::to_string(j) + "]");
+            ++j;
+        });
+        c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");
+        color(m.self, m.color, m.colorRaw, c.color, black);
+        extras(m.extras, c.extras, kCellAttrs[7]);
+        return true;
+    });
 }
 
-void Decoder::order(const pb::Layer& in, Layer& out) {
-    const int n = in.order_size();
-    const bool explicitIndex = in.order_index_size() > 0;
-    if (explicitIndex && in.order_index_size() != n) {
+// 7 numbers per node (spec 10.4.3). False when the node count is over the limit.
+bool Decoder::animatedCycle(v::Span bytes, AnimatedCycle& out, const std::string& field) {
+    const v::AnimatedCycle ac = v::animatedCycle(bytes);
+    unknownFields(ac.unknown, field.c_str());
+    if (ac.nodes.count % 7 != 0) {
+        report(Code::BadField, field + ".nodes", "an animated cycle has 7 numbers per node; found " +
+                                                     std::to_string(ac.nodes.count));
+        return true;
+    }
+    const std::size_t count = ac.nodes.count / 7;
+    if (!limit(count, lim_.maxNodesPerCycle, Code::LimitNodes, field + ".nodes", "nodes")) return false;
+    out.nodes.resize(count);
+    std::uint32_t v7[7];
+    std::size_t at = 0, k = 0;
+    bool badLabel = false;
+    v::elements(ac.self, ac.nodes, [&](std::uint64_t x) {
+        v7[at++] = static_cast<std::uint32_t>(x);
+        if (at < 7) return;
+        at = 0;
+        AnimatedCycleNode& n = out.nodes[k];
+        n.label = v7[0];
+        n.cell = v7[1];
+        n.orientation = v7[2] <= 2 ? static_cast<Orientation>(v7[2]) : Orientation::None;
+        if (v7[2] > 2) report(Code::BadField, field + ".nodes", "node " + std::to_string(k) + " has orientation " +
+                                                                   std::to_string(v7[2]) + " (0, 1 or 2)");
+        n.previous = v7[3] - 1u;
+        n.next = v7[4] - 1u;
+        n.before = v7[5] - 1u;
+        n.after = v7[6] - 1u;
+        badLabel = badLabel || n.label > kMaxId || n.cell > kMaxId;
+        for (NodeLabel l : {n.previous, n.next, n.before, n.after}) badLabel = badLabel || (l > kMaxId && l != kNullLabel);
+        ++k;
+    });
+    if (badLabel) report(Code::BadId, field + ".nodes", "a node label or cell id is larger than 2147483647");
+    return true;
+}
+
+void Decoder::order(const v::Layer& in, Layer& out) {
+    const std::size_t n = in.order.count;
+    const bool explicitIndex = in.orderIndex.count > 0;
+    if (explicitIndex && in.orderIndex.count != n) {
         report(Code::BadField, "order_index", "the depth order has " + std::to_string(n) + " kinds but " +
-                                                   std::to_string(in.order_index_size()) + " indices");
+                                                   std::to_string(in.orderIndex.count) + " indices");
         return;
     }
-    std::uint32_t next[7] = {0, 0, 0, 0, 0, 0, 0};
-    out.order.reserve(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-        int k = in.order(i);
-        if (k < 0 || k > 6 || k == 3) {
-            report(Code::BadField, "order", "entry " + std::to_string(i) + " has cell kind " + std::to_string(k) +
-                                                ", which the format does not define (dropped)");
-            continue;
-        }
-        std::uint32_t index = explicitIndex ? in.order_index(i) : next[k]++;
-        out.order.push_back(CellRef{static_cast<CellKind>(k), index});
+    std::vector<std::uint32_t> index;
+    if (explicitIndex) {
+        index.reserve(n);
+        v::elements(in.self, in.orderIndex, [&](std::uint64_t x) { index.push_back(static_cast<std::uint32_t>(x)); });
     }
+    std::uint32_t next[7] = {0, 0, 0, 0, 0, 0, 0};
+    out.order.reserve(n);
+    std::size_t i = 0;
+    v::elements(in.self, in.order, [&](std::uint64_t x) {
+        const int k = static_cast<std::int32_t>(static_cast<std::uint32_t>(x));
+        const std::size_t at = i++;
+        if (k < 0 || k > 6 || k == 3) {
+            report(Code::BadField, "order", "entry " + std::to_string(at) + " has cell kind " + std::to_string(k) +
+                                                ", which the format does not define (dropped)");
+            return;
+        }
+        std::uint32_t idx = explicitIndex ? index[at] : next[k]++;
+        out.order.push_back(CellRef{static_cast<CellKind>(k), idx});
+    });
 }
 
 }  // namespace
 
-void fromMessage(const pb::Document& in, DecodeContext& ctx) {
-    Decoder(ctx).document(in);
+void decodePayload(std::string_view payload, DecodeContext& ctx) {
+    Decoder(ctx, payload).document();
 }
 
 }  // namespace vac::binary

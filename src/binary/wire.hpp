@@ -17,7 +17,10 @@ struct WireError {
 
 namespace wire {
 
-enum Type : unsigned { kVarint = 0, kFixed64 = 1, kLen = 2, kFixed32 = 5 };
+enum Type : unsigned { kVarint = 0, kFixed64 = 1, kLen = 2, kStartGroup = 3, kEndGroup = 4, kFixed32 = 5 };
+
+/// Nesting of messages and groups a reader accepts (libprotobuf's default; spec 10.4.5).
+inline constexpr int kMaxDepth = 100;
 
 inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
     v = 0;
@@ -29,6 +32,24 @@ inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint6
     }
     return false;
 }
+
+/// A tag or a length: a varint of at most 5 bytes below 2^32 (a tag) or 2^31 (a length), as
+/// Protobuf parsers read them (spec 10.4.5).
+inline bool varint32(const unsigned char*& p, const unsigned char* end, std::uint64_t& v, std::uint64_t bound) {
+    const unsigned char* start = p;
+    if (!varint(p, end, v)) return false;
+    return p - start <= 5 && v < bound;
+}
+inline bool tag(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
+    return varint32(p, end, v, std::uint64_t{1} << 32) && (v >> 3) != 0;
+}
+inline bool length(const unsigned char*& p, const unsigned char* end, std::uint64_t& n) {
+    return varint32(p, end, n, std::uint64_t{1} << 31) && n <= static_cast<std::uint64_t>(end - p);
+}
+
+/// Skips the rest of a group (after its start tag) up to its matching end tag. Groups are
+/// not used by vac.proto, but a conforming parser skips them as unknown fields.
+bool skipGroup(const unsigned char*& p, const unsigned char* end, std::uint64_t number, int depth);
 
 void describe(WireError& err, std::uint64_t offset, const std::string& path, std::string message);
 
@@ -42,13 +63,14 @@ bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireEr
     const unsigned char* end = b + bytes.size();
     while (p < end) {
         const std::uint64_t at = base + static_cast<std::uint64_t>(p - b);
-        std::uint64_t tag = 0;
-        if (!varint(p, end, tag)) {
+        std::uint64_t t = 0;
+        const unsigned char* tagStart = p;
+        if (!varint(p, end, t) || p - tagStart > 5) {
             describe(err, at, path, "the field tag is a truncated or overlong varint");
             return false;
         }
-        const std::uint64_t field = tag >> 3;
-        const unsigned type = static_cast<unsigned>(tag & 7);
+        const std::uint64_t field = t >> 3;
+        const unsigned type = static_cast<unsigned>(t & 7);
         if (field == 0 || field > 536870911) {
             describe(err, at, path, "field number " + std::to_string(field) + " is not valid");
             return false;
@@ -72,9 +94,10 @@ bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireEr
                 p += size;
                 break;
             }
-            case kLen:
-                if (!varint(p, end, n)) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": truncated length");
+            case kLen: {
+                const unsigned char* lengthStart = p;
+                if (!varint(p, end, n) || p - lengthStart > 5 || n >= (std::uint64_t{1} << 31)) {
+                    describe(err, at, path, "field " + std::to_string(field) + ": truncated or overlong length");
                     return false;
                 }
                 if (n > static_cast<std::uint64_t>(end - p)) {
@@ -85,9 +108,16 @@ bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireEr
                 v = p;
                 p += n;
                 break;
+            }
+            case kStartGroup:
+                if (!skipGroup(p, end, field, kMaxDepth)) {
+                    describe(err, at, path, "field " + std::to_string(field) + ": a malformed or unterminated group");
+                    return false;
+                }
+                continue;  // an unknown field whatever its number: nothing to visit
             default:
                 describe(err, at, path, "field " + std::to_string(field) + " has wire type " + std::to_string(type) +
-                                            ", which proto3 does not use");
+                                            ", which cannot start a field");
                 return false;
         }
         if (!f(field, type, v, p, at)) return false;

@@ -1,0 +1,160 @@
+#include "binary/check.hpp"
+
+#include "binary/wire.hpp"
+
+namespace vac::binary {
+
+namespace {
+
+using Byte = unsigned char;
+
+// The messages of vac.proto whose length-delimited fields need a look inside.
+enum class M { Opaque, PackedVarint, PackedFixed64, Document, Meta, Playback, Canvas, Layer, Background,
+               KeyVertex, KeyEdge, KeyFace, InbetweenVertex, InbetweenEdge, InbetweenFace, Numbers, Path, Cycle,
+               AnimatedCycle, Extras, Attribute };
+
+// What the length-delimited field `f` of message `m` holds (spec/vac.proto).
+M inside(M m, std::uint64_t f) {
+    switch (m) {
+        case M::Document:
+            return f == 1 ? M::Meta : f == 2 ? M::Playback : f == 3 ? M::Canvas : f == 4 ? M::Layer
+                 : f == 15 ? M::Extras : M::Opaque;
+        case M::Playback:
+        case M::Canvas: return f == 15 ? M::Extras : M::Opaque;
+        case M::Layer:
+            if (f == 3) return M::Background;
+            if (f >= 4 && f <= 9) return static_cast<M>(static_cast<int>(M::KeyVertex) + static_cast<int>(f - 4));
+            return f == 10 || f == 11 ? M::PackedVarint : f == 15 ? M::Extras : M::Opaque;
+        case M::Background: return f == 1 ? M::PackedVarint : f == 2 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+        case M::KeyVertex: return f == 8 ? M::PackedVarint : f == 9 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+        case M::KeyEdge:
+            return f >= 7 && f <= 9 ? M::Numbers : f == 10 ? M::PackedVarint : f == 11 ? M::PackedFixed64
+                 : f == 15 ? M::Extras : M::Opaque;
+        case M::KeyFace:
+            return f == 4 ? M::Cycle : f == 6 ? M::PackedVarint : f == 7 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+        case M::InbetweenVertex: return f == 4 ? M::PackedVarint : f == 5 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+        case M::InbetweenEdge:
+            return f == 3 || f == 4 ? M::Path : f == 5 || f == 6 || f == 9 ? M::PackedVarint : f == 7 || f == 8 ? M::Cycle
+                 : f == 10 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+        case M::InbetweenFace:
+            return f == 2 || f == 3 || f == 6 ? M::PackedVarint : f == 4 ? M::AnimatedCycle : f == 7 ? M::PackedFixed64
+                 : f == 15 ? M::Extras : M::Opaque;
+        case M::Numbers: return f == 2 ? M::PackedVarint : f == 3 ? M::PackedFixed64 : M::Opaque;
+        case M::Path:
+        case M::Cycle:
+        case M::AnimatedCycle: return f == 1 ? M::PackedVarint : M::Opaque;
+        case M::Extras: return f == 1 ? M::Attribute : M::Opaque;
+        default: return M::Opaque;
+    }
+}
+
+bool packedVarints(const Byte* p, const Byte* end) {
+    // Every varint ends (a byte below 0x80) within 10 bytes.
+    int run = 0;
+    for (; p < end; ++p) {
+        if (*p < 0x80) run = 0;
+        else if (++run == 10) return false;
+    }
+    return run == 0;
+}
+
+bool wellFormed(M m, const Byte* p, const Byte* end, int depth);
+
+bool content(M m, const Byte* b, const Byte* e, int depth) {
+    switch (m) {
+        case M::Opaque: return true;
+        case M::PackedVarint: return packedVarints(b, e);
+        case M::PackedFixed64: return (e - b) % 8 == 0;
+        default: return wellFormed(m, b, e, depth - 1);
+    }
+}
+
+bool wellFormed(M m, const Byte* p, const Byte* end, int depth) {
+    if (depth < 0) return false;
+    while (p < end) {
+        std::uint64_t t = 0, n = 0;
+        if (!wire::tag(p, end, t)) return false;
+        switch (static_cast<unsigned>(t & 7)) {
+            case wire::kVarint:
+                if (!wire::varint(p, end, n)) return false;
+                break;
+            case wire::kFixed64:
+            case wire::kFixed32: {
+                std::size_t size = (t & 7) == wire::kFixed64 ? 8 : 4;
+                if (static_cast<std::size_t>(end - p) < size) return false;
+                p += size;
+                break;
+            }
+            case wire::kLen:
+                if (!wire::length(p, end, n) || !content(inside(m, t >> 3), p, p + n, depth)) return false;
+                p += n;
+                break;
+            case wire::kStartGroup:
+                if (!wire::skipGroup(p, end, t >> 3, depth)) return false;
+                break;
+            default: return false;
+        }
+    }
+    return true;
+}
+
+const Byte* bytesOf(std::string_view s) { return reinterpret_cast<const Byte*>(s.data()); }
+
+}  // namespace
+
+bool cellWellFormed(int kind, std::string_view bytes) {
+    static const M kinds[7] = {M::KeyVertex,     M::KeyEdge,       M::KeyFace,      M::Opaque,
+                               M::InbetweenVertex, M::InbetweenEdge, M::InbetweenFace};
+    if (kind < 0 || kind > 6) return true;
+    return wellFormed(kinds[kind], bytesOf(bytes), bytesOf(bytes) + bytes.size(), wire::kMaxDepth - 2);
+}
+
+Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim, SourceMap& map) {
+    static const int kinds[6] = {0, 1, 2, 4, 5, 6};
+    Scan s;
+    const Byte* begin = bytesOf(payload);
+    auto limitHit = [&](Code code, std::string msg, std::uint64_t at) {
+        s.limit = code;
+        s.limitMessage = std::move(msg);
+        s.limitAt = at;
+        return false;
+    };
+    WireError err;
+    std::size_t layers = 0;
+    bool walked = wire::fields(payload, 0, "", err, [&](std::uint64_t field, unsigned type, const Byte* b,
+                                                        const Byte* e, std::uint64_t at) {
+        if (type != wire::kLen) return true;
+        if (field != 4) {
+            s.wellFormed = s.wellFormed && content(inside(M::Document, field), b, e, wire::kMaxDepth);
+            return true;
+        }
+        const std::size_t li = layers++;
+        if (li >= lim.maxLayers)
+            return limitHit(Code::LimitLayers, "the document has more layers than the limit of " + std::to_string(lim.maxLayers), at);
+        map.layers.emplace_back();
+        SourceMap::LayerMap& lm = map.layers.back();
+        lm.offset = base + at;
+        std::uint64_t cells = 0;
+        std::string path = "layers[" + std::to_string(li) + "]";
+        return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
+                            [&](std::uint64_t f, unsigned t, const Byte* cb, const Byte* ce, std::uint64_t cellAt) {
+                                if (t != wire::kLen) return true;
+                                const M what = inside(M::Layer, f);
+                                if (f < 4 || f > 9) {
+                                    s.wellFormed = s.wellFormed && content(what, cb, ce, wire::kMaxDepth - 1);
+                                    return true;
+                                }
+                                if (++cells > lim.maxCells)
+                                    return limitHit(Code::LimitCells, "layer " + std::to_string(li) +
+                                                                          " has more cells than the limit of " +
+                                                                          std::to_string(lim.maxCells), cellAt);
+                                lm.cells[kinds[f - 4]].push_back(base + cellAt);
+                                s.wellFormed = s.wellFormed && wellFormed(what, cb, ce, wire::kMaxDepth - 2);
+                                return true;
+                            });
+    });
+    if (!walked && s.limit == Code::IoError) s.wellFormed = false;
+    return s;
+}
+
+}  // namespace vac::binary

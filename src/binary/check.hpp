@@ -1,0 +1,29 @@
+// The first pass of the reader over a payload (spec 10.4.5, 10.5.2): is it well-formed
+// Protobuf for vac.proto, and do its layer and cell counts stay within the limits? Also
+// records where each layer and cell starts (the source map). The decoder runs only on a
+// payload this pass accepts, so that a malformed payload gives BAD_PAYLOAD and nothing else,
+// and the limits hold before the model's storage is allocated (spec 8.3).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "vac/read.hpp"
+
+namespace vac::binary {
+
+struct Scan {
+    bool wellFormed = true;
+    Code limit = Code::IoError;  ///< IoError: no limit exceeded
+    std::string limitMessage;
+    std::uint64_t limitAt = 0;   ///< payload offset
+};
+
+/// `base` is the payload's offset in the file (offsets in `map` are file offsets).
+Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& limits, SourceMap& map);
+
+/// True when `bytes` is a well-formed message of the given cell kind (the model's CellKind
+/// value), with every sub-message and packed array of vac.proto well-formed.
+bool cellWellFormed(int kind, std::string_view bytes);
+
+}  // namespace vac::binary

@@ -1,0 +1,277 @@
+// One walk per message: each known field of the expected wire type is taken, everything
+// else is unknown (spec 10.6.1), in wire order.
+#include "binary/view.hpp"
+
+namespace vac::binary::view {
+
+namespace {
+
+Msg one(Span s) {
+    Msg m;
+    m.add(s);
+    return m;
+}
+
+}  // namespace
+
+Numbers numbers(const Msg& m) {
+    Numbers n;
+    n.self = m;
+    eachField(m, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = u32(x, n.scale); break;
+            case 2: ok = n.deltas.take(x); break;
+            case 3: ok = n.raw.take(x); break;
+            case 4: ok = flag(x, n.secondOrder); break;
+        }
+        if (!ok) n.unknown.add(x.number);
+    });
+    return n;
+}
+
+Attribute attribute(Span s) {
+    Attribute a;
+    eachField(s, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = bytes(x, a.name); break;
+            case 2: ok = bytes(x, a.value); break;
+        }
+        if (!ok) a.unknown.add(x.number);
+    });
+    return a;
+}
+
+Extras extras(const Msg& m) {
+    Extras e;
+    e.self = m;
+    eachField(m, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = count(x, e.attributes); break;
+            case 2: ok = count(x, e.elements); break;
+        }
+        if (!ok) e.unknown.add(x.number);
+    });
+    return e;
+}
+
+Path path(const Msg& m, bool cycle) {
+    Path p;
+    p.self = m;
+    eachField(m, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = p.halfedges.take(x); break;
+            case 2: ok = u32(x, p.vertex); break;
+            case 3: ok = cycle && p.s0.take(x, true); break;
+            case 4: ok = cycle && p.s0.take(x, false); break;
+        }
+        if (!ok) p.unknown.add(x.number);
+    });
+    return p;
+}
+
+AnimatedCycle animatedCycle(Span s) {
+    AnimatedCycle c;
+    c.self = one(s);
+    eachField(s, [&](const Field& x) {
+        if (!(x.number == 1 && c.nodes.take(x))) c.unknown.add(x.number);
+    });
+    return c;
+}
+
+namespace {
+
+// The fields common to the cell messages, by number in each (0 = none).
+struct CellFields {
+    std::uint32_t timeDec, color, colorRaw;
+};
+const CellFields kCellFields[7] = {{2, 8, 9}, {2, 10, 11}, {2, 6, 7}, {0, 0, 0}, {0, 4, 5}, {0, 9, 10}, {0, 6, 7}};
+
+bool cellField(int kind, Cell& c, const Field& x) {
+    switch (kind) {
+        case 0:
+            switch (x.number) {
+                case 4: return c.x.take(x, true);
+                case 5: return c.x.take(x, false);
+                case 6: return c.y.take(x, true);
+                case 7: return c.y.take(x, false);
+            }
+            return false;
+        case 1:
+            switch (x.number) {
+                case 4: return flag(x, c.closed);
+                case 5: return u32(x, c.start);
+                case 6: return u32(x, c.end);
+                case 7: case 8: case 9: return sub(x, c.curve[x.number - 7]);
+            }
+            return false;
+        case 2:
+            switch (x.number) {
+                case 4: return count(x, c.cycles);
+                case 5: return i32(x, c.winding);
+            }
+            return false;
+        case 4:
+            switch (x.number) {
+                case 2: return u32(x, c.before);
+                case 3: return u32(x, c.after);
+            }
+            return false;
+        case 5:
+            switch (x.number) {
+                case 2: return flag(x, c.closed);
+                case 3: return sub(x, c.beforePath);
+                case 4: return sub(x, c.afterPath);
+                case 5: return c.startIds.take(x);
+                case 6: return c.endIds.take(x);
+                case 7: return sub(x, c.beforeCycle);
+                case 8: return sub(x, c.afterCycle);
+            }
+            return false;
+        case 6:
+            switch (x.number) {
+                case 2: return c.beforeFaces.take(x);
+                case 3: return c.afterFaces.take(x);
+                case 4: return count(x, c.cycles);
+                case 5: return i32(x, c.winding);
+            }
+            return false;
+    }
+    return false;
+}
+
+}  // namespace
+
+Cell cell(int kind, Span s) {
+    Cell c;
+    c.self = one(s);
+    const CellFields& f = kCellFields[kind];
+    c.color.number = f.color;
+    c.colorRaw.number = f.colorRaw;
+    eachField(s, [&](const Field& x) {
+        bool ok;
+        if (x.number == 1) ok = u32(x, c.id);
+        else if (f.timeDec && x.number == f.timeDec) ok = c.time.take(x, true);
+        else if (f.timeDec && x.number == f.timeDec + 1) ok = c.time.take(x, false);
+        else if (x.number == f.color) ok = c.color.take(x);
+        else if (x.number == f.colorRaw) ok = c.colorRaw.take(x);
+        else if (x.number == 15) ok = sub(x, c.extras);
+        else ok = cellField(kind, c, x);
+        if (!ok) c.unknown.add(x.number);
+    });
+    return c;
+}
+
+Background background(const Msg& m) {
+    Background b;
+    b.self = m;
+    eachField(m, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = b.color.take(x); break;
+            case 2: ok = b.colorRaw.take(x); break;
+            case 3: ok = bytes(x, b.image); break;
+            case 4: case 5: ok = b.positionX.take(x, x.number == 4); break;
+            case 6: case 7: ok = b.positionY.take(x, x.number == 6); break;
+            case 8: ok = flag(x, b.fixedSize); break;
+            case 9: case 10: ok = b.width.take(x, x.number == 9); break;
+            case 11: case 12: ok = b.height.take(x, x.number == 11); break;
+            case 13: ok = i32(x, b.repeat); break;
+            case 14: case 16: ok = b.opacity.take(x, x.number == 14); break;
+            case 17: ok = flag(x, b.noHold); break;
+            case 15: ok = sub(x, b.extras); break;
+        }
+        if (!ok) b.unknown.add(x.number);
+    });
+    return b;
+}
+
+Layer layer(Span s) {
+    static const int kinds[6] = {0, 1, 2, 4, 5, 6};
+    Layer l;
+    l.self = one(s);
+    eachField(s, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = bytes(x, l.name); break;
+            case 2: ok = flag(x, l.hidden); break;
+            case 3: ok = sub(x, l.background); break;
+            case 4: case 5: case 6: case 7: case 8: case 9: ok = count(x, l.cells[kinds[x.number - 4]]); break;
+            case 10: ok = l.order.take(x); break;
+            case 11: ok = l.orderIndex.take(x); break;
+            case 15: ok = sub(x, l.extras); break;
+        }
+        if (!ok) l.unknown.add(x.number);
+    });
+    return l;
+}
+
+Playback playback(const Msg& m) {
+    Playback p;
+    p.self = m;
+    eachField(m, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: case 2: ok = p.start.take(x, x.number == 1); break;
+            case 3: case 4: ok = p.end.take(x, x.number == 3); break;
+            case 5: case 6: ok = p.fps.take(x, x.number == 5); break;
+            case 7: ok = i32(x, p.mode); break;
+            case 8: ok = flag(x, p.subframes); break;
+            case 15: ok = sub(x, p.extras); break;
+        }
+        if (!ok) p.unknown.add(x.number);
+    });
+    return p;
+}
+
+Canvas canvas(const Msg& m) {
+    Canvas c;
+    c.self = m;
+    eachField(m, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: case 2: ok = c.x.take(x, x.number == 1); break;
+            case 3: case 4: ok = c.y.take(x, x.number == 3); break;
+            case 5: case 6: ok = c.width.take(x, x.number == 5); break;
+            case 7: case 8: ok = c.height.take(x, x.number == 7); break;
+            case 15: ok = sub(x, c.extras); break;
+        }
+        if (!ok) c.unknown.add(x.number);
+    });
+    return c;
+}
+
+MetaEntry metaEntry(Span s) {
+    MetaEntry e;
+    eachField(s, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = bytes(x, e.key); break;
+            case 2: ok = bytes(x, e.value); break;
+        }
+        if (!ok) e.unknown.add(x.number);
+    });
+    return e;
+}
+
+Document document(Span s) {
+    Document d;
+    d.self = one(s);
+    eachField(s, [&](const Field& x) {
+        bool ok = false;
+        switch (x.number) {
+            case 1: ok = count(x, d.meta); break;
+            case 2: ok = sub(x, d.playback); break;
+            case 3: ok = sub(x, d.canvas); break;
+            case 4: ok = count(x, d.layers); break;
+            case 15: ok = sub(x, d.extras); break;
+        }
+        if (!ok) d.unknown.add(x.number);
+    });
+    return d;
+}
+
+}  // namespace vac::binary::view

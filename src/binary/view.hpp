@@ -1,0 +1,352 @@
+// Views of the payload's messages straight on the wire bytes (spec 10.4): what the direct
+// decoder (decode.cpp) reads instead of generated Protobuf messages. A view is filled by one
+// walk over a message's fields and allocates nothing: sub-messages and packed arrays stay
+// spans of the payload. The payload is known to be well-formed (check.cpp) before any view
+// is built; the walks still never read outside their span.
+//
+// Protobuf's rules, as a conforming parser applies them (spec 10.4.5): the last value of a
+// singular scalar wins (for a oneof, the last member seen); a repeated scalar accepts packed
+// and unpacked elements, mixed; a singular sub-message that occurs more than once is the
+// merge of its occurrences, which is the message their concatenated bytes make; a field of
+// an unknown number or of an unexpected wire type is unknown.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <string_view>
+#include <vector>
+
+#include "binary/wire.hpp"
+
+namespace vac::binary::view {
+
+using Byte = unsigned char;
+
+struct Span {
+    const Byte* b = nullptr;
+    const Byte* e = nullptr;
+    std::size_t size() const { return static_cast<std::size_t>(e - b); }
+    std::string_view str() const { return wire::view(b, e); }
+};
+
+/// A message: the concatenation of its occurrences (one, except for a merged sub-message).
+struct Msg {
+    Span first;
+    std::vector<Span> more;  // empty unless the sub-message occurs more than once
+    bool present = false;
+    void add(Span s) {
+        if (!present) first = s;
+        else more.push_back(s);
+        present = true;
+    }
+    template <class F>
+    void each(F&& f) const {
+        if (!present) return;
+        f(first);
+        for (const Span& s : more) f(s);
+    }
+};
+
+/// One field as the walk meets it.
+struct Field {
+    std::uint32_t number = 0;
+    unsigned type = 0;
+    std::uint64_t value = 0;  // varint
+    Span bytes;               // length-delimited, or the 8 / 4 bytes of a fixed value
+};
+
+/// Calls f(Field) for each field of a well-formed span (groups: type 3, bytes unset).
+template <class F>
+void eachField(Span s, F&& f) {
+    const Byte* p = s.b;
+    while (p < s.e) {
+        std::uint64_t tag = 0;
+        if (!wire::varint(p, s.e, tag)) return;
+        Field x;
+        x.number = static_cast<std::uint32_t>(tag >> 3);
+        x.type = static_cast<unsigned>(tag & 7);
+        switch (x.type) {
+            case wire::kVarint:
+                if (!wire::varint(p, s.e, x.value)) return;
+                break;
+            case wire::kFixed64:
+            case wire::kFixed32: {
+                std::size_t n = x.type == wire::kFixed64 ? 8 : 4;
+                if (static_cast<std::size_t>(s.e - p) < n) return;
+                x.bytes = Span{p, p + n};
+                p += n;
+                break;
+            }
+            case wire::kLen: {
+                std::uint64_t n = 0;
+                if (!wire::varint(p, s.e, n) || n > static_cast<std::uint64_t>(s.e - p)) return;
+                x.bytes = Span{p, p + n};
+                p += n;
+                break;
+            }
+            case wire::kStartGroup:
+                if (!wire::skipGroup(p, s.e, x.number, wire::kMaxDepth)) return;
+                break;
+            default: return;
+        }
+        f(x);
+    }
+}
+template <class F>
+void eachField(const Msg& m, F&& f) {
+    m.each([&](Span s) { eachField(s, f); });
+}
+
+inline std::uint64_t load64(const Byte* p) {
+    std::uint64_t bits = 0;
+    for (int i = 7; i >= 0; --i) bits = (bits << 8) | p[i];  // little-endian on every host
+    return bits;
+}
+inline double asDouble(std::uint64_t bits) {
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
+}
+inline double fixed64(const Byte* p) { return asDouble(load64(p)); }
+
+/// Unknown fields of a message, in wire order (the first 8 numbers are named).
+struct Unknown {
+    std::uint32_t numbers[8] = {};
+    int count = 0;
+    void add(std::uint32_t n) {
+        if (count < 8) numbers[count] = n;
+        ++count;
+    }
+};
+
+/// A repeated scalar field: its element count, and the field to find its elements again.
+/// Elements are varints (`fixed` false) or 8-byte values.
+struct Repeated {
+    Repeated(std::uint32_t n, bool isFixed) : number(n), fixed(isFixed) {}
+    std::uint32_t number = 0;
+    bool fixed = false;
+    std::size_t count = 0;
+    int chunks = 0;
+    Span only;  // the packed bytes when the field is one packed chunk (the common case)
+
+    /// Takes x when it belongs to this field; false (unknown) for a wrong wire type.
+    bool take(const Field& x) {
+        const unsigned elem = fixed ? wire::kFixed64 : wire::kVarint;
+        if (x.type == wire::kLen) {
+            std::size_t n = 0;
+            if (fixed) n = x.bytes.size() / 8;
+            else
+                for (const Byte* p = x.bytes.b; p < x.bytes.e; ++p) n += *p < 0x80;
+            count += n;
+            if (++chunks == 1) only = x.bytes;
+            return true;
+        }
+        if (x.type != elem) return false;
+        ++count;
+        chunks += 2;  // never the packed fast path
+        return true;
+    }
+};
+
+/// Calls f(uint64 bits) for each element of r, in order. `owner` is the message holding r.
+template <class F>
+void elements(const Msg& owner, const Repeated& r, F&& f) {
+    auto packed = [&](Span s) {
+        const Byte* p = s.b;
+        if (r.fixed) {
+            for (; s.e - p >= 8; p += 8) f(load64(p));
+            return;
+        }
+        std::uint64_t v = 0;
+        while (p < s.e && wire::varint(p, s.e, v)) f(v);
+    };
+    if (r.chunks == 1) return packed(r.only);
+    if (r.chunks == 0) return;
+    eachField(owner, [&](const Field& x) {
+        if (x.number != r.number) return;
+        if (x.type == wire::kLen) packed(x.bytes);
+        else if (!r.fixed && x.type == wire::kVarint) f(x.value);
+        else if (r.fixed && x.type == wire::kFixed64) f(load64(x.bytes.b));
+    });
+}
+
+/// Calls f(Span) for each occurrence of the length-delimited field `number` of `owner`.
+template <class F>
+void occurrences(const Msg& owner, std::uint32_t number, F&& f) {
+    eachField(owner, [&](const Field& x) {
+        if (x.number == number && x.type == wire::kLen) f(x.bytes);
+    });
+}
+
+/// A double scalar's oneof of a decimal code and raw bits (spec 10.4.1).
+struct Scalar {
+    bool hasDec = false, hasRaw = false;
+    std::uint64_t dec = 0;
+    double raw = 0.0;
+    /// x is the `_dec` member when `decField`, else the `_raw` member; false: wrong wire type.
+    bool take(const Field& x, bool decField) {
+        if (decField) {
+            if (x.type != wire::kVarint) return false;
+            hasDec = true;
+            hasRaw = false;
+            dec = x.value;
+            raw = 0.0;
+        } else {
+            if (x.type != wire::kFixed64) return false;
+            hasRaw = true;
+            hasDec = false;
+            raw = fixed64(x.bytes.b);
+            dec = 0;
+        }
+        return true;
+    }
+};
+
+// Typed accessors that count a wrong wire type as unknown.
+inline bool u32(const Field& x, std::uint32_t& out) {
+    if (x.type != wire::kVarint) return false;
+    out = static_cast<std::uint32_t>(x.value);
+    return true;
+}
+inline bool i32(const Field& x, int& out) {
+    if (x.type != wire::kVarint) return false;
+    out = static_cast<std::int32_t>(static_cast<std::uint32_t>(x.value));
+    return true;
+}
+inline bool flag(const Field& x, bool& out) {
+    if (x.type != wire::kVarint) return false;
+    out = x.value != 0;
+    return true;
+}
+inline bool bytes(const Field& x, Span& out) {
+    if (x.type != wire::kLen) return false;
+    out = x.bytes;
+    return true;
+}
+inline bool sub(const Field& x, Msg& out) {
+    if (x.type != wire::kLen) return false;
+    out.add(x.bytes);
+    return true;
+}
+inline bool count(const Field& x, std::size_t& n) {
+    if (x.type != wire::kLen) return false;
+    ++n;
+    return true;
+}
+
+// --- the messages of vac.proto -------------------------------------------------------------
+
+struct Numbers {
+    Msg self;
+    std::uint32_t scale = 0;
+    Repeated deltas{2, false}, raw{3, true};
+    bool secondOrder = false;
+    Unknown unknown;
+};
+Numbers numbers(const Msg& m);
+
+struct Attribute {
+    Span name, value;
+    Unknown unknown;
+};
+Attribute attribute(Span s);
+
+struct Extras {
+    Msg self;
+    std::size_t attributes = 0, elements = 0;
+    Unknown unknown;
+};
+Extras extras(const Msg& m);
+
+struct Path {
+    Msg self;
+    Repeated halfedges{1, false};
+    std::uint32_t vertex = 0;
+    Scalar s0;  // cycles only
+    Unknown unknown;
+};
+Path path(const Msg& m, bool cycle);
+
+struct AnimatedCycle {
+    Msg self;
+    Repeated nodes{1, false};
+    Unknown unknown;
+};
+AnimatedCycle animatedCycle(Span s);
+
+/// Every cell message: the union of their fields (`kind` says which are defined).
+struct Cell {
+    Msg self;
+    std::uint32_t id = 0;
+    Scalar time, x, y;
+    bool closed = false;
+    std::uint32_t start = 0, end = 0, before = 0, after = 0;  // key edge; inbetween vertex
+    Msg curve[3];                                             // x, y, width
+    Msg beforePath, afterPath, beforeCycle, afterCycle;
+    Repeated startIds{5, false}, endIds{6, false};            // inbetween edge
+    Repeated beforeFaces{2, false}, afterFaces{3, false};     // inbetween face
+    std::size_t cycles = 0;
+    int winding = 0;
+    Repeated color{0, false}, colorRaw{0, true};
+    Msg extras;
+    Unknown unknown;
+};
+Cell cell(int kind, Span s);
+
+struct Background {
+    Msg self;
+    Repeated color{1, false}, colorRaw{2, true};
+    Span image;
+    Scalar positionX, positionY, width, height, opacity;
+    bool fixedSize = false, noHold = false;
+    int repeat = 0;
+    Msg extras;
+    Unknown unknown;
+};
+Background background(const Msg& m);
+
+struct Layer {
+    Msg self;
+    Span name;
+    bool hidden = false;
+    Msg background;
+    std::size_t cells[7] = {};  // by the model's CellKind value
+    Repeated order{10, false}, orderIndex{11, false};
+    Msg extras;
+    Unknown unknown;
+};
+Layer layer(Span s);
+
+struct Playback {
+    Msg self;
+    Scalar start, end, fps;
+    int mode = 0;
+    bool subframes = false;
+    Msg extras;
+    Unknown unknown;
+};
+Playback playback(const Msg& m);
+
+struct Canvas {
+    Msg self;
+    Scalar x, y, width, height;
+    Msg extras;
+    Unknown unknown;
+};
+Canvas canvas(const Msg& m);
+
+struct MetaEntry {
+    Span key, value;
+    Unknown unknown;
+};
+MetaEntry metaEntry(Span s);
+
+struct Document {
+    Msg self;
+    std::size_t meta = 0, layers = 0;
+    Msg playback, canvas, extras;
+    Unknown unknown;
+};
+Document document(Span s);
+
+}  // namespace vac::binary::view
