@@ -2,7 +2,8 @@
 // VPaint-like animated strokes (short decimals: x, y with 3 decimals, widths with 2), with a
 // bare pugixml parse and a bare Protobuf parse of the same content as the reference limits.
 //
-//   binary_bench [--strokes=N] [--vec=FILE.vac|.vacb] [Google Benchmark flags]
+//   binary_bench [--strokes=N] [--file=FILE.vac|.vacb] [Google Benchmark flags]
+//   binary_bench --profile-read=N   (only N binary reads, to profile the reader)
 //
 // MB/s count the encoded bytes of each stage's input (readers) or output (writers); cells/s
 // count the document's cells. Run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 too: on this
@@ -226,12 +227,24 @@ void BM_Crc32(benchmark::State& state) {
 
 int main(int argc, char** argv) {
     int strokes = 60000;
+    int profileReads = 0;
     std::string file;
     std::vector<char*> rest;
     for (int i = 0; i < argc; ++i) {
         if (std::strncmp(argv[i], "--strokes=", 10) == 0) strokes = std::atoi(argv[i] + 10);
         else if (std::strncmp(argv[i], "--file=", 7) == 0) file = argv[i] + 7;
+        else if (std::strncmp(argv[i], "--profile-read=", 15) == 0) profileReads = std::atoi(argv[i] + 15);
         else rest.push_back(argv[i]);
+    }
+    if (profileReads > 0) {
+        // Only the binary reader, for `perf record`: no other stage runs.
+        const std::string bytes = encodeBinary(makeDocument(strokes), false, -1);
+        for (int i = 0; i < profileReads; ++i) {
+            Diagnostics diags;
+            ReadResult r = readBinary(bytes, ReadOptions{}, diags);
+            if (!r.ok()) return 1;
+        }
+        return 0;
     }
     if (!file.empty()) {
         Diagnostics diags;

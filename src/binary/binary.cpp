@@ -212,14 +212,20 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
     const Scan scan = scanPayload(payload, kHeaderSize, lim, r.sourceMap);
     if (scan.limit != Code::IoError)
         return fail(scan.limit, ReadStatus::LimitExceeded, kHeaderSize + scan.limitAt, scan.limitMessage);
-    if (!scan.wellFormed) {
+    bool wellFormed = scan.wellFormed;
+    if (wellFormed) {
+        DecodeContext ctx{options, diags, r, newerMinor, kHeaderSize, &scan.layers};
+        wellFormed = decodePayload(payload, ctx);
+    }
+    if (!wellFormed) {
+        const auto major = r.document.versionMajor, minor = r.document.versionMinor;
+        r.document = Document();
+        r.document.versionMajor = major;
+        r.document.versionMinor = minor;
         r.sourceMap = SourceMap();
         diagnoseParseFailure(payload, kHeaderSize, diags);
         r.status = ReadStatus::SyntaxError;
-        return r;
     }
-    DecodeContext ctx{options, diags, r, newerMinor, kHeaderSize};
-    decodePayload(payload, ctx);
     return r;
 }
 

@@ -49,13 +49,8 @@ M inside(M m, std::uint64_t f) {
 }
 
 bool packedVarints(const Byte* p, const Byte* end) {
-    // Every varint ends (a byte below 0x80) within 10 bytes.
-    int run = 0;
-    for (; p < end; ++p) {
-        if (*p < 0x80) run = 0;
-        else if (++run == 10) return false;
-    }
-    return run == 0;
+    std::size_t n = 0;
+    return wire::countVarints(p, end, n);
 }
 
 bool wellFormed(M m, const Byte* p, const Byte* end, int depth);
@@ -109,6 +104,20 @@ bool cellWellFormed(int kind, std::string_view bytes) {
     return wellFormed(kinds[kind], bytesOf(bytes), bytesOf(bytes) + bytes.size(), wire::kMaxDepth - 2);
 }
 
+bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceMap& map) {
+    const Byte* b = bytesOf(payload);
+    const Byte* end = b + payload.size();
+    for (const SourceMap::LayerMap& lm : map.layers)
+        for (int kind = 0; kind < 7; ++kind)
+            for (std::uint64_t at : lm.cells[kind]) {
+                const Byte* p = b + (at - base);
+                std::uint64_t tag = 0, n = 0;
+                if (!wire::varint(p, end, tag) || !wire::length(p, end, n)) return false;
+                if (!cellWellFormed(kind, wire::view(p, p + n))) return false;
+            }
+    return true;
+}
+
 Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim, SourceMap& map) {
     static const int kinds[6] = {0, 1, 2, 4, 5, 6};
     Scan s;
@@ -136,20 +145,32 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
         lm.offset = base + at;
         std::uint64_t cells = 0;
         std::string path = "layers[" + std::to_string(li) + "]";
+        s.layers.emplace_back();
+        view::Layer& lv = s.layers.back();
+        lv.self = view::Msg::of(view::Span{b, e});
         return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
                             [&](std::uint64_t f, unsigned t, const Byte* cb, const Byte* ce, std::uint64_t cellAt) {
-                                if (t != wire::kLen) return true;
-                                const M what = inside(M::Layer, f);
-                                if (f < 4 || f > 9) {
-                                    s.wellFormed = s.wellFormed && content(what, cb, ce, wire::kMaxDepth - 1);
+                                if (t == wire::kLen && f >= 4 && f <= 9) {  // a cell: the hot case
+                                    ++lv.cells[kinds[f - 4]];
+                                    if (++cells > lim.maxCells)
+                                        return limitHit(Code::LimitCells, "layer " + std::to_string(li) +
+                                                                              " has more cells than the limit of " +
+                                                                              std::to_string(lim.maxCells), cellAt);
+                                    // The decoder checks the cell's content as it reads it.
+                                    lm.cells[kinds[f - 4]].push_back(base + cellAt);
                                     return true;
                                 }
-                                if (++cells > lim.maxCells)
-                                    return limitHit(Code::LimitCells, "layer " + std::to_string(li) +
-                                                                          " has more cells than the limit of " +
-                                                                          std::to_string(lim.maxCells), cellAt);
-                                lm.cells[kinds[f - 4]].push_back(base + cellAt);
-                                s.wellFormed = s.wellFormed && wellFormed(what, cb, ce, wire::kMaxDepth - 2);
+                                view::Field x;
+                                x.number = static_cast<std::uint32_t>(f);
+                                x.type = t;
+                                x.bytes = view::Span{cb, ce};
+                                if (t == wire::kVarint) {
+                                    const Byte* q = cb;
+                                    wire::varint(q, ce, x.value);
+                                }
+                                if (!view::layerField(lv, x)) lv.unknown.add(x.number);
+                                if (t == wire::kLen)
+                                    s.wellFormed = s.wellFormed && content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - 1);
                                 return true;
                             });
     });

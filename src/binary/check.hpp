@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "binary/view.hpp"
 #include "vac/read.hpp"
 
 namespace vac::binary {
@@ -17,10 +18,14 @@ struct Scan {
     Code limit = Code::IoError;  ///< IoError: no limit exceeded
     std::string limitMessage;
     std::uint64_t limitAt = 0;   ///< payload offset
+    std::vector<view::Layer> layers;  ///< each layer's fields but its cells (those are in the map)
 };
 
 /// `base` is the payload's offset in the file (offsets in `map` are file offsets).
 Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& limits, SourceMap& map);
+
+/// True when every cell of `map` is well-formed (`payload` starts at file offset `base`).
+bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceMap& map);
 
 /// True when `bytes` is a well-formed message of the given cell kind (the model's CellKind
 /// value), with every sub-message and packed array of vac.proto well-formed.

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "binary/view.hpp"
 #include "vac.pb.h"
 #include "vac/read.hpp"
 
@@ -24,12 +25,14 @@ struct DecodeContext {
     ReadResult& result;
     bool newerMinor = false;         ///< the file's minor version is newer than ours
     std::uint64_t payloadOffset = 0; ///< where the payload starts (for diagnostics)
+    const std::vector<view::Layer>* layers = nullptr;  ///< from the first pass
 };
 
 /// Wire bytes -> model in one pass (decode.cpp), with every check of spec 10.5, for a
 /// payload that scanPayload (check.hpp) accepted and whose cells it mapped into
 /// ctx.result.sourceMap. Fills ctx.result.document; reports into ctx.diags; sets
-/// ctx.result.status when a Fatal problem stops it.
-void decodePayload(std::string_view payload, DecodeContext& ctx);
+/// ctx.result.status when a Fatal problem stops it. The cells' content is checked as it is
+/// read: false (nothing reported) when a cell is not well-formed.
+bool decodePayload(std::string_view payload, DecodeContext& ctx);
 
 }  // namespace vac::binary

@@ -8,8 +8,10 @@
 
 #include <pugixml.hpp>
 
+#include "binary/check.hpp"
 #include "binary/codec.hpp"
 #include "binary/decimal.hpp"
+#include "binary/deltas.hpp"
 #include "binary/view.hpp"
 #include "util/number.hpp"
 
@@ -67,7 +69,8 @@ public:
     Decoder(DecodeContext& ctx, std::string_view payload)
         : c_(ctx), lim_(ctx.options.limits), payload_(reinterpret_cast<const v::Byte*>(payload.data())),
           payloadEnd_(payload_ + payload.size()) {}
-    void document();
+    /// False when a cell is not well-formed (nothing is reported then).
+    bool document();
 
 private:
     DecodeContext& c_;
@@ -80,6 +83,14 @@ private:
     int index_ = -1;     // its index in the layer's array
     Id cell_ = 0;
     const char* owner_ = "";  // message being read outside cells ("playback", ...)
+    bool malformed_ = false;
+    // Diagnostics wait until the whole payload is known to be well-formed (spec 10.5.4).
+    std::vector<Diagnostic> pending_;
+
+    template <class V>
+    void check(const V& view) {
+        malformed_ = malformed_ || !view.ok;
+    }
 
     // --- diagnostics -----------------------------------------------------------------------
     std::string where(const Field& f) const {
@@ -119,7 +130,7 @@ private:
             stopped_ = true;
             if (c_.result.status == ReadStatus::Ok) c_.result.status = ReadStatus::LimitExceeded;
         }
-        c_.diags.add(std::move(d));
+        pending_.push_back(std::move(d));
     }
     bool limit(std::uint64_t n, std::uint64_t max, Code code, const Field& field, const char* what) {
         if (n <= max) return true;
@@ -236,6 +247,7 @@ private:
     }
     bool path(const v::Msg& m, Path& out, const char* field) {
         const v::Path in = v::path(m, false);
+        check(in);
         unknownFields(in.unknown, field);
         if (!halfedges(in.self, in.halfedges, out.halfedges, Field(field, "halfedges"))) return false;
         out.vertex = in.vertex;
@@ -244,6 +256,7 @@ private:
     }
     bool cycle(const v::Msg& m, Cycle& out, const std::string& field) {
         const v::Path in = v::path(m, true);
+        check(in);
         unknownFields(in.unknown, field.c_str());
         if (!halfedges(in.self, in.halfedges, out.halfedges, Field(field, "halfedges"))) return false;
         out.vertex = in.vertex;
@@ -279,45 +292,30 @@ private:
             return false;
         }
         if (count == 0) return true;
-        const double p = kPow10[n.scale];
-        constexpr std::int64_t kMaxDelta = (kMaxMantissa << 1) + 2;  // |n_i - n_(i-1)| < 2^54
-        std::int64_t value = 0, first = 0;
-        const bool second = n.secondOrder;
-        std::size_t i = 0;
-        bool bad = false;
-        auto step = [&](std::uint64_t zz) {
-            std::int64_t delta = static_cast<std::int64_t>(zz >> 1) ^ -static_cast<std::int64_t>(zz & 1);
-            // Each bound keeps the next sum from overflowing; the values must stay below 2^53.
-            if (second) {
-                if (delta > 2 * kMaxDelta || delta < -2 * kMaxDelta) delta = kMaxDelta + 1;
-                else delta = (first += delta);
-            }
-            if (delta > kMaxDelta || delta < -kMaxDelta || (value += delta) > kMaxMantissa || value < -kMaxMantissa) {
-                report(Code::BadField, field, "value " + std::to_string(i) + " has |n| >= 2^53");
-                return false;
-            }
-            out[3 * i++] = static_cast<double>(value) / p;
-            return true;
-        };
+        DeltaDecoder d;
+        d.out = out;
+        d.stride = 3;
+        d.left = count;
+        d.divisor = kPow10[n.scale];
+        d.second = n.secondOrder;
+        bool ok = true;
         if (n.deltas.chunks == 1) {
-            // The common case, one packed array: a tight loop over its varints.
-            const v::Byte* q = n.deltas.only.b;
-            const v::Byte* e = n.deltas.only.e;
-            while (q < e) {
-                std::uint64_t zz = *q;
-                if (zz < 0x80) ++q;
-                else if (!wire::varint(q, e, zz)) break;
-                if (!step(zz)) return false;
-            }
-            return true;
+            ok = d.chunk(n.deltas.only.b, n.deltas.only.e);
+        } else {
+            v::eachField(n.self, [&](const v::Field& x) {
+                if (!ok || x.number != 2) return;
+                if (x.type == wire::kLen) ok = d.chunk(x.bytes.b, x.bytes.e);
+                else if (x.type == wire::kVarint) ok = d.one(x.value);
+            });
         }
-        v::elements(n.self, n.deltas, [&](std::uint64_t zz) {
-            if (!bad && !step(zz)) bad = true;
-        });
-        return !bad;
+        if (!ok) report(Code::BadField, field, "value " + std::to_string(d.index) + " has |n| >= 2^53");
+        return ok;
     }
     void curve(const v::Cell& m, std::vector<Sample>& out) {
         const v::Numbers xs = v::numbers(m.curve[0]), ys = v::numbers(m.curve[1]), ws = v::numbers(m.curve[2]);
+        check(xs);
+        check(ys);
+        check(ws);
         auto size = [](const v::Numbers& n) { return n.deltas.count + n.raw.count; };
         std::size_t nx = size(xs), ny = size(ys), nw = size(ws);
         if (nx != ny || nx != nw) {
@@ -346,14 +344,16 @@ private:
 
     // Kept XML (spec 10.4.4): checked so that writing it as XML gives well-formed XML.
     void extras(const v::Msg& m, Extras& out, const char* knownNames) {
-        if (!m.present) return;
+        if (!m.present()) return;
         const v::Extras e = v::extras(m);
+        check(e);
         unknownFields(e.unknown, "extras");
         const bool keep = c_.options.keepExtras;
         std::size_t i = 0;
         v::occurrences(e.self, 1, [&](v::Span s) {
             if (stopped_) return;
             const v::Attribute a = v::attribute(s);
+            check(a);
             std::string field = "extras.attributes[" + std::to_string(i++) + "]";
             unknownFields(a.unknown, field.c_str());
             ExtraAttribute x;
@@ -444,20 +444,32 @@ private:
         out.resize(offsets.size());
         for (std::size_t i = 0; i < offsets.size() && !stopped_; ++i) {
             const v::Cell m = v::cell(kind, cellBytes(offsets[i]));
+            check(m);
             enter(kind, static_cast<int>(i), m);
             out[i].id = m.id;
             if (!f(m, out[i])) break;  // a limit: the rest of this kind is not read
         }
     }
 
+    void read();
     bool animatedCycle(v::Span bytes, AnimatedCycle& out, const std::string& field);
-    void layer(v::Span bytes, Layer& out);
+    void layer(const v::Layer& in, Layer& out);
     void cells(const v::Layer& in, Layer& out);
     void order(const v::Layer& in, Layer& out);
     void background(const v::Msg& m, Background& out);
 };
 
-void Decoder::document() {
+bool Decoder::document() {
+    read();
+    if (malformed_) return false;
+    // Stopped by a fatal problem: the cells not read must still be well-formed.
+    if (stopped_ && !cellsWellFormed(wire::view(payload_, payloadEnd_), c_.payloadOffset, c_.result.sourceMap))
+        return false;
+    for (Diagnostic& d : pending_) c_.diags.add(std::move(d));
+    return true;
+}
+
+void Decoder::read() {
     Document& doc = c_.result.document;
     const v::Document in = v::document(v::Span{payload_, payloadEnd_});
     unknownFields(in.unknown, "");
@@ -471,7 +483,7 @@ void Decoder::document() {
         if (string(e.key, m.key, field + ".key") && string(e.value, m.value, field + ".value"))
             doc.meta.push_back(std::move(m));
     });
-    if (in.playback.present && !stopped_) {
+    if (in.playback.present() && !stopped_) {
         const v::Playback m = v::playback(in.playback);
         owner_ = "playback";
         unknownFields(m.unknown, "");
@@ -488,7 +500,7 @@ void Decoder::document() {
         extras(m.extras, p.extras, "start end fps mode subframes");
         doc.playback = std::move(p);
     }
-    if (in.canvas.present && !stopped_) {
+    if (in.canvas.present() && !stopped_) {
         const v::Canvas m = v::canvas(in.canvas);
         owner_ = "canvas";
         unknownFields(m.unknown, "");
@@ -514,7 +526,9 @@ void Decoder::document() {
     v::occurrences(in.self, 4, [&](v::Span s) {
         if (stopped_) return;
         layer_ = static_cast<int>(i);
-        layer(s, doc.layers[i++]);
+        (void)s;
+        layer((*c_.layers)[i], doc.layers[i]);
+        ++i;
         layer_ = -1;
         kind_ = -1;
         owner_ = "";
@@ -523,12 +537,11 @@ void Decoder::document() {
     extras(in.extras, doc.extras, "version");
 }
 
-void Decoder::layer(v::Span bytes, Layer& out) {
-    const v::Layer in = v::layer(bytes);
+void Decoder::layer(const v::Layer& in, Layer& out) {
     unknownFields(in.unknown, "");
     string(in.name, out.name, "name");
     out.visible = !in.hidden;
-    if (in.background.present) {
+    if (in.background.present()) {
         owner_ = "background";
         Background b;
         background(in.background, b);
@@ -594,9 +607,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         std::size_t j = 0;
         v::occurrences(m.self, 4, [&](v::Span s) {
             if (stopped_) return;
-            v::Msg one;
-            one.add(s);
-            cycle(one, c.cycles[j], "cycles[" + std::to_string(j) + "]");
+            cycle(v::Msg::of(s), c.cycles[j], "cycles[" + std::to_string(j) + "]");
             ++j;
         });
         c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");
@@ -615,12 +626,12 @@ void Decoder::cells(const v::Layer&, Layer& out) {
     });
     eachCell(5, out.inbetweenEdges, [&](const v::Cell& m, InbetweenEdge& c) {
         c.closed = m.closed;
-        if (m.beforePath.present) path(m.beforePath, c.beforePath, "before_path");
-        if (m.afterPath.present) path(m.afterPath, c.afterPath, "after_path");
+        if (m.beforePath.present()) path(m.beforePath, c.beforePath, "before_path");
+        if (m.afterPath.present()) path(m.afterPath, c.afterPath, "after_path");
         ids(m.self, m.startIds, c.start.vertices, "start");
         ids(m.self, m.endIds, c.end.vertices, "end");
-        if (m.beforeCycle.present) cycle(m.beforeCycle, c.beforeCycle, "before_cycle");
-        if (m.afterCycle.present) cycle(m.afterCycle, c.afterCycle, "after_cycle");
+        if (m.beforeCycle.present()) cycle(m.beforeCycle, c.beforeCycle, "before_cycle");
+        if (m.afterCycle.present()) cycle(m.afterCycle, c.afterCycle, "after_cycle");
         color(m.self, m.color, m.colorRaw, c.color, black);
         extras(m.extras, c.extras, kCellAttrs[c.closed ? 6 : 5]);
         return true;
@@ -647,6 +658,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
 // 7 numbers per node (spec 10.4.3). False when the node count is over the limit.
 bool Decoder::animatedCycle(v::Span bytes, AnimatedCycle& out, const std::string& field) {
     const v::AnimatedCycle ac = v::animatedCycle(bytes);
+    check(ac);
     unknownFields(ac.unknown, field.c_str());
     if (ac.nodes.count % 7 != 0) {
         report(Code::BadField, field + ".nodes", "an animated cycle has 7 numbers per node; found " +
@@ -712,8 +724,8 @@ void Decoder::order(const v::Layer& in, Layer& out) {
 
 }  // namespace
 
-void decodePayload(std::string_view payload, DecodeContext& ctx) {
-    Decoder(ctx, payload).document();
+bool decodePayload(std::string_view payload, DecodeContext& ctx) {
+    return Decoder(ctx, payload).document();
 }
 
 }  // namespace vac::binary

@@ -4,20 +4,10 @@
 
 namespace vac::binary::view {
 
-namespace {
-
-Msg one(Span s) {
-    Msg m;
-    m.add(s);
-    return m;
-}
-
-}  // namespace
-
 Numbers numbers(const Msg& m) {
     Numbers n;
     n.self = m;
-    eachField(m, [&](const Field& x) {
+    const bool walked = eachField(m, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = u32(x, n.scale); break;
@@ -27,12 +17,13 @@ Numbers numbers(const Msg& m) {
         }
         if (!ok) n.unknown.add(x.number);
     });
+    n.ok = walked && !n.deltas.malformed && !n.raw.malformed;
     return n;
 }
 
 Attribute attribute(Span s) {
     Attribute a;
-    eachField(s, [&](const Field& x) {
+    const bool walked = eachField(s, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = bytes(x, a.name); break;
@@ -40,13 +31,14 @@ Attribute attribute(Span s) {
         }
         if (!ok) a.unknown.add(x.number);
     });
+    a.ok = walked;
     return a;
 }
 
 Extras extras(const Msg& m) {
     Extras e;
     e.self = m;
-    eachField(m, [&](const Field& x) {
+    const bool walked = eachField(m, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = count(x, e.attributes); break;
@@ -54,13 +46,14 @@ Extras extras(const Msg& m) {
         }
         if (!ok) e.unknown.add(x.number);
     });
+    e.ok = walked;
     return e;
 }
 
 Path path(const Msg& m, bool cycle) {
     Path p;
     p.self = m;
-    eachField(m, [&](const Field& x) {
+    const bool walked = eachField(m, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = p.halfedges.take(x); break;
@@ -70,15 +63,17 @@ Path path(const Msg& m, bool cycle) {
         }
         if (!ok) p.unknown.add(x.number);
     });
+    p.ok = walked && !p.halfedges.malformed;
     return p;
 }
 
 AnimatedCycle animatedCycle(Span s) {
     AnimatedCycle c;
-    c.self = one(s);
-    eachField(s, [&](const Field& x) {
+    c.self = Msg::of(s);
+    const bool walked = eachField(s, [&](const Field& x) {
         if (!(x.number == 1 && c.nodes.take(x))) c.unknown.add(x.number);
     });
+    c.ok = walked && !c.nodes.malformed;
     return c;
 }
 
@@ -105,7 +100,7 @@ bool cellField(int kind, Cell& c, const Field& x) {
                 case 4: return flag(x, c.closed);
                 case 5: return u32(x, c.start);
                 case 6: return u32(x, c.end);
-                case 7: case 8: case 9: return sub(x, c.curve[x.number - 7]);
+                case 7: case 8: case 9: return sub(x, c.curve[x.number - 7], c.self);
             }
             return false;
         case 2:
@@ -123,12 +118,12 @@ bool cellField(int kind, Cell& c, const Field& x) {
         case 5:
             switch (x.number) {
                 case 2: return flag(x, c.closed);
-                case 3: return sub(x, c.beforePath);
-                case 4: return sub(x, c.afterPath);
+                case 3: return sub(x, c.beforePath, c.self);
+                case 4: return sub(x, c.afterPath, c.self);
                 case 5: return c.startIds.take(x);
                 case 6: return c.endIds.take(x);
-                case 7: return sub(x, c.beforeCycle);
-                case 8: return sub(x, c.afterCycle);
+                case 7: return sub(x, c.beforeCycle, c.self);
+                case 8: return sub(x, c.afterCycle, c.self);
             }
             return false;
         case 6:
@@ -147,21 +142,23 @@ bool cellField(int kind, Cell& c, const Field& x) {
 
 Cell cell(int kind, Span s) {
     Cell c;
-    c.self = one(s);
+    c.self = Msg::of(s);
     const CellFields& f = kCellFields[kind];
     c.color.number = f.color;
     c.colorRaw.number = f.colorRaw;
-    eachField(s, [&](const Field& x) {
+    const bool walked = eachField(s, [&](const Field& x) {
         bool ok;
         if (x.number == 1) ok = u32(x, c.id);
         else if (f.timeDec && x.number == f.timeDec) ok = c.time.take(x, true);
         else if (f.timeDec && x.number == f.timeDec + 1) ok = c.time.take(x, false);
         else if (x.number == f.color) ok = c.color.take(x);
         else if (x.number == f.colorRaw) ok = c.colorRaw.take(x);
-        else if (x.number == 15) ok = sub(x, c.extras);
+        else if (x.number == 15) ok = sub(x, c.extras, c.self);
         else ok = cellField(kind, c, x);
         if (!ok) c.unknown.add(x.number);
     });
+    c.ok = walked && !c.color.malformed && !c.colorRaw.malformed && !c.startIds.malformed && !c.endIds.malformed &&
+           !c.beforeFaces.malformed && !c.afterFaces.malformed;
     return c;
 }
 
@@ -182,31 +179,25 @@ Background background(const Msg& m) {
             case 13: ok = i32(x, b.repeat); break;
             case 14: case 16: ok = b.opacity.take(x, x.number == 14); break;
             case 17: ok = flag(x, b.noHold); break;
-            case 15: ok = sub(x, b.extras); break;
+            case 15: ok = sub(x, b.extras, b.self); break;
         }
         if (!ok) b.unknown.add(x.number);
     });
     return b;
 }
 
-Layer layer(Span s) {
+bool layerField(Layer& l, const Field& x) {
     static const int kinds[6] = {0, 1, 2, 4, 5, 6};
-    Layer l;
-    l.self = one(s);
-    eachField(s, [&](const Field& x) {
-        bool ok = false;
-        switch (x.number) {
-            case 1: ok = bytes(x, l.name); break;
-            case 2: ok = flag(x, l.hidden); break;
-            case 3: ok = sub(x, l.background); break;
-            case 4: case 5: case 6: case 7: case 8: case 9: ok = count(x, l.cells[kinds[x.number - 4]]); break;
-            case 10: ok = l.order.take(x); break;
-            case 11: ok = l.orderIndex.take(x); break;
-            case 15: ok = sub(x, l.extras); break;
-        }
-        if (!ok) l.unknown.add(x.number);
-    });
-    return l;
+    switch (x.number) {
+        case 1: return bytes(x, l.name);
+        case 2: return flag(x, l.hidden);
+        case 3: return sub(x, l.background, l.self);
+        case 4: case 5: case 6: case 7: case 8: case 9: return count(x, l.cells[kinds[x.number - 4]]);
+        case 10: return l.order.take(x);
+        case 11: return l.orderIndex.take(x);
+        case 15: return sub(x, l.extras, l.self);
+    }
+    return false;
 }
 
 Playback playback(const Msg& m) {
@@ -220,7 +211,7 @@ Playback playback(const Msg& m) {
             case 5: case 6: ok = p.fps.take(x, x.number == 5); break;
             case 7: ok = i32(x, p.mode); break;
             case 8: ok = flag(x, p.subframes); break;
-            case 15: ok = sub(x, p.extras); break;
+            case 15: ok = sub(x, p.extras, p.self); break;
         }
         if (!ok) p.unknown.add(x.number);
     });
@@ -237,7 +228,7 @@ Canvas canvas(const Msg& m) {
             case 3: case 4: ok = c.y.take(x, x.number == 3); break;
             case 5: case 6: ok = c.width.take(x, x.number == 5); break;
             case 7: case 8: ok = c.height.take(x, x.number == 7); break;
-            case 15: ok = sub(x, c.extras); break;
+            case 15: ok = sub(x, c.extras, c.self); break;
         }
         if (!ok) c.unknown.add(x.number);
     });
@@ -259,15 +250,15 @@ MetaEntry metaEntry(Span s) {
 
 Document document(Span s) {
     Document d;
-    d.self = one(s);
+    d.self = Msg::of(s);
     eachField(s, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = count(x, d.meta); break;
-            case 2: ok = sub(x, d.playback); break;
-            case 3: ok = sub(x, d.canvas); break;
+            case 2: ok = sub(x, d.playback, d.self); break;
+            case 3: ok = sub(x, d.canvas, d.self); break;
             case 4: ok = count(x, d.layers); break;
-            case 15: ok = sub(x, d.extras); break;
+            case 15: ok = sub(x, d.extras, d.self); break;
         }
         if (!ok) d.unknown.add(x.number);
     });

@@ -29,22 +29,24 @@ struct Span {
     std::string_view str() const { return wire::view(b, e); }
 };
 
-/// A message: the concatenation of its occurrences (one, except for a merged sub-message).
+/// A message: the concatenation of its occurrences. A singular sub-message is found again
+/// by its field numbers from the enclosing repeated element or the document (`root`), so that
+/// a merged one (count > 1) needs no storage of its own.
 struct Msg {
-    Span first;
-    std::vector<Span> more;  // empty unless the sub-message occurs more than once
-    bool present = false;
-    void add(Span s) {
-        if (!present) first = s;
-        else more.push_back(s);
-        present = true;
+    Span first;            // the first occurrence
+    std::uint32_t count = 0;
+    Span root;
+    std::uint32_t path[3] = {0, 0, 0};  // vac.proto nests singular messages 2 deep
+    int depth = 0;
+    bool present() const { return count > 0; }
+    static Msg of(Span s) {
+        Msg m;
+        m.first = m.root = s;
+        m.count = 1;
+        return m;
     }
     template <class F>
-    void each(F&& f) const {
-        if (!present) return;
-        f(first);
-        for (const Span& s : more) f(s);
-    }
+    void each(F&& f) const;
 };
 
 /// One field as the walk meets it.
@@ -55,46 +57,64 @@ struct Field {
     Span bytes;               // length-delimited, or the 8 / 4 bytes of a fixed value
 };
 
-/// Calls f(Field) for each field of a well-formed span (groups: type 3, bytes unset).
+/// Calls f(Field) for each field of a span (groups: type 3, bytes unset). False when the
+/// span is not a well-formed message (the walk stops there).
 template <class F>
-void eachField(Span s, F&& f) {
+bool eachField(Span s, F&& f) {
     const Byte* p = s.b;
     while (p < s.e) {
         std::uint64_t tag = 0;
-        if (!wire::varint(p, s.e, tag)) return;
+        if (!wire::tag(p, s.e, tag)) return false;
         Field x;
         x.number = static_cast<std::uint32_t>(tag >> 3);
         x.type = static_cast<unsigned>(tag & 7);
         switch (x.type) {
             case wire::kVarint:
-                if (!wire::varint(p, s.e, x.value)) return;
+                if (!wire::varint(p, s.e, x.value)) return false;
                 break;
             case wire::kFixed64:
             case wire::kFixed32: {
                 std::size_t n = x.type == wire::kFixed64 ? 8 : 4;
-                if (static_cast<std::size_t>(s.e - p) < n) return;
+                if (static_cast<std::size_t>(s.e - p) < n) return false;
                 x.bytes = Span{p, p + n};
                 p += n;
                 break;
             }
             case wire::kLen: {
                 std::uint64_t n = 0;
-                if (!wire::varint(p, s.e, n) || n > static_cast<std::uint64_t>(s.e - p)) return;
+                if (!wire::length(p, s.e, n)) return false;
                 x.bytes = Span{p, p + n};
                 p += n;
                 break;
             }
             case wire::kStartGroup:
-                if (!wire::skipGroup(p, s.e, x.number, wire::kMaxDepth)) return;
+                if (!wire::skipGroup(p, s.e, x.number, wire::kMaxDepth)) return false;
                 break;
-            default: return;
+            default: return false;
         }
         f(x);
     }
+    return true;
 }
 template <class F>
-void eachField(const Msg& m, F&& f) {
-    m.each([&](Span s) { eachField(s, f); });
+bool eachField(const Msg& m, F&& f) {
+    bool ok = true;
+    m.each([&](Span s) { ok = eachField(s, f) && ok; });
+    return ok;
+}
+
+template <class F>
+void Msg::each(F&& f) const {
+    if (count == 0) return;
+    if (count == 1) return f(first);
+    // Merged: every occurrence, found again from the root along the path.
+    auto down = [&](auto&& self, Span s, int level) -> void {
+        if (level == depth) return f(s);
+        eachField(s, [&](const Field& x) {
+            if (x.number == path[level] && x.type == wire::kLen) self(self, x.bytes, level + 1);
+        });
+    };
+    down(down, root, 0);
 }
 
 inline std::uint64_t load64(const Byte* p) {
@@ -130,13 +150,18 @@ struct Repeated {
     Span only;  // the packed bytes when the field is one packed chunk (the common case)
 
     /// Takes x when it belongs to this field; false (unknown) for a wrong wire type.
+    bool malformed = false;  // a packed chunk that is not whole elements
+
     bool take(const Field& x) {
         const unsigned elem = fixed ? wire::kFixed64 : wire::kVarint;
         if (x.type == wire::kLen) {
             std::size_t n = 0;
-            if (fixed) n = x.bytes.size() / 8;
-            else
-                for (const Byte* p = x.bytes.b; p < x.bytes.e; ++p) n += *p < 0x80;
+            if (fixed) {
+                n = x.bytes.size() / 8;
+                malformed = malformed || x.bytes.size() % 8 != 0;
+            } else {
+                malformed = malformed || !wire::countVarints(x.bytes.b, x.bytes.e, n);
+            }
             count += n;
             if (++chunks == 1) only = x.bytes;
             return true;
@@ -223,9 +248,17 @@ inline bool bytes(const Field& x, Span& out) {
     out = x.bytes;
     return true;
 }
-inline bool sub(const Field& x, Msg& out) {
+/// x is an occurrence of the singular sub-message `out` of message `parent`.
+inline bool sub(const Field& x, Msg& out, const Msg& parent) {
     if (x.type != wire::kLen) return false;
-    out.add(x.bytes);
+    if (parent.depth >= 3) return false;
+    if (out.count++ == 0) {
+        out.first = x.bytes;
+        out.root = parent.root;
+        out.depth = parent.depth + 1;
+        for (int i = 0; i < parent.depth; ++i) out.path[i] = parent.path[i];
+        out.path[parent.depth] = x.number;
+    }
     return true;
 }
 inline bool count(const Field& x, std::size_t& n) {
@@ -238,6 +271,7 @@ inline bool count(const Field& x, std::size_t& n) {
 
 struct Numbers {
     Msg self;
+    bool ok = true;  // well-formed
     std::uint32_t scale = 0;
     Repeated deltas{2, false}, raw{3, true};
     bool secondOrder = false;
@@ -246,6 +280,7 @@ struct Numbers {
 Numbers numbers(const Msg& m);
 
 struct Attribute {
+    bool ok = true;
     Span name, value;
     Unknown unknown;
 };
@@ -253,6 +288,7 @@ Attribute attribute(Span s);
 
 struct Extras {
     Msg self;
+    bool ok = true;
     std::size_t attributes = 0, elements = 0;
     Unknown unknown;
 };
@@ -260,6 +296,7 @@ Extras extras(const Msg& m);
 
 struct Path {
     Msg self;
+    bool ok = true;
     Repeated halfedges{1, false};
     std::uint32_t vertex = 0;
     Scalar s0;  // cycles only
@@ -269,6 +306,7 @@ Path path(const Msg& m, bool cycle);
 
 struct AnimatedCycle {
     Msg self;
+    bool ok = true;
     Repeated nodes{1, false};
     Unknown unknown;
 };
@@ -277,6 +315,7 @@ AnimatedCycle animatedCycle(Span s);
 /// Every cell message: the union of their fields (`kind` says which are defined).
 struct Cell {
     Msg self;
+    bool ok = true;
     std::uint32_t id = 0;
     Scalar time, x, y;
     bool closed = false;
@@ -315,7 +354,8 @@ struct Layer {
     Msg extras;
     Unknown unknown;
 };
-Layer layer(Span s);
+/// Takes one field of a layer (the first pass walks layers; check.cpp); false: unknown.
+bool layerField(Layer& l, const Field& x);
 
 struct Playback {
     Msg self;

@@ -47,6 +47,36 @@ inline bool length(const unsigned char*& p, const unsigned char* end, std::uint6
     return varint32(p, end, n, std::uint64_t{1} << 31) && n <= static_cast<std::uint64_t>(end - p);
 }
 
+/// Counts the varints of a packed array; false when one is longer than 10 bytes or the
+/// last one is cut. Eight bytes at a time: `run` is the number of continuation bytes (high
+/// bit set) that reach the end of the bytes seen so far.
+inline bool countVarints(const unsigned char* p, const unsigned char* end, std::size_t& count) {
+    std::size_t n = 0;
+    int run = 0;
+    for (; end - p >= 8; p += 8) {
+        std::uint64_t w = 0;
+        for (int i = 7; i >= 0; --i) w = (w << 8) | p[i];  // byte i in bits 8i..8i+7
+        const std::uint64_t ends = ~w & 0x8080808080808080ull;  // bit 8i+7: byte i ends a varint
+        if (ends == 0) {
+            if ((run += 8) >= 10) return false;
+            continue;
+        }
+        if (run + __builtin_ctzll(ends) / 8 >= 10) return false;
+        run = __builtin_clzll(ends) / 8;
+        n += static_cast<std::size_t>(((ends >> 7) * 0x0101010101010101ull) >> 56);  // bytes that end one
+    }
+    for (; p < end; ++p) {
+        if (*p < 0x80) {
+            run = 0;
+            ++n;
+        } else if (++run == 10) {
+            return false;
+        }
+    }
+    count = n;
+    return run == 0;
+}
+
 /// Skips the rest of a group (after its start tag) up to its matching end tag. Groups are
 /// not used by vac.proto, but a conforming parser skips them as unknown fields.
 bool skipGroup(const unsigned char*& p, const unsigned char* end, std::uint64_t number, int depth);
@@ -114,7 +144,7 @@ bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireEr
                     describe(err, at, path, "field " + std::to_string(field) + ": a malformed or unterminated group");
                     return false;
                 }
-                continue;  // an unknown field whatever its number: nothing to visit
+                break;  // f sees type 3: an unknown field whatever its number
             default:
                 describe(err, at, path, "field " + std::to_string(field) + " has wire type " + std::to_string(type) +
                                             ", which cannot start a field");
