@@ -523,4 +523,240 @@ TEST(BinaryConformance, EveryInvalidFileGivesItsCodeAndExitStatus) {
     EXPECT_GE(count, 20u);
 }
 
+// --- the wire format (spec 10.4.5): the direct decoder reads what libprotobuf reads ------------
+
+namespace {
+
+// A hand-written wire encoder, to make payloads libprotobuf would not write.
+struct Wire {
+    std::string out;
+    Wire& varint(std::uint64_t v) {
+        for (; v >= 0x80; v >>= 7) out += static_cast<char>((v & 0x7F) | 0x80);
+        out += static_cast<char>(v);
+        return *this;
+    }
+    Wire& tag(std::uint32_t field, unsigned type) { return varint((std::uint64_t{field} << 3) | type); }
+    Wire& uint(std::uint32_t field, std::uint64_t v) { return tag(field, 0).varint(v); }
+    Wire& fixed64(std::uint32_t field, double d) {
+        tag(field, 1);
+        std::uint64_t bits;
+        std::memcpy(&bits, &d, 8);
+        for (int i = 0; i < 8; ++i) out += static_cast<char>((bits >> (8 * i)) & 0xFF);
+        return *this;
+    }
+    Wire& fixed32(std::uint32_t field, std::uint32_t v) {
+        tag(field, 5);
+        for (int i = 0; i < 4; ++i) out += static_cast<char>((v >> (8 * i)) & 0xFF);
+        return *this;
+    }
+    Wire& bytes(std::uint32_t field, const std::string& b) {
+        tag(field, 2).varint(b.size());
+        out += b;
+        return *this;
+    }
+    Wire& group(std::uint32_t field, const std::string& inner) {
+        tag(field, 3);
+        out += inner;
+        return tag(field, 4);
+    }
+};
+std::string packed(std::initializer_list<std::uint64_t> values) {
+    Wire w;
+    for (std::uint64_t v : values) w.varint(v);
+    return w.out;
+}
+std::uint64_t zigzag(std::int64_t v) { return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63); }
+std::string layerWith(const std::string& cells) { return Wire().bytes(4, cells).out; }
+
+bool libprotobufParses(const std::string& payload) {
+    pb::Document m;
+    return m.ParseFromString(payload);
+}
+
+// What a reader reports, without offsets (they move when libprotobuf re-serialises).
+std::string reportOf(const Diagnostics& d) {
+    std::string s;
+    for (const Diagnostic& x : d.items()) s += std::string(codeInfo(x.code).name) + " " + x.location.path + ": " + x.message + "\n";
+    return s;
+}
+
+// The direct decoder against libprotobuf: the payload is malformed for one exactly when it
+// is for the other, and when it is not, reading it gives the same document and the same
+// diagnostics as reading what libprotobuf makes of it (merged, packed, last values kept).
+void expectLikeLibprotobuf(const std::string& payload, const std::string& what) {
+    Read r = decode(wrap(payload));
+    for (const Diagnostic& d : r.diags.items())
+        if (codeInfo(d.code).severity == Severity::Fatal && d.code != Code::BadPayload) return;  // a limit
+    const bool parses = libprotobufParses(payload);
+    ASSERT_EQ(!test::hasCode(r.diags, Code::BadPayload), parses) << what << "\n" << test::dump(r.diags);
+    if (!parses) {
+        EXPECT_EQ(r.diags.items().size(), 1u) << what << ": BAD_PAYLOAD and nothing else\n" << test::dump(r.diags);
+        return;
+    }
+    pb::Document m;
+    ASSERT_TRUE(m.ParseFromString(payload));
+    Read n = decode(wrap(m.SerializeAsString()));
+    EXPECT_TRUE(r.result.document == n.result.document) << what;
+    EXPECT_EQ(reportOf(r.diags), reportOf(n.diags)) << what;
+}
+
+std::vector<std::string> validPayloads() {
+    std::vector<std::string> out;
+    for (const std::string& f : test::filesIn("conformance/valid", ".vac")) {
+        auto p = test::parseXml(test::readText(f));
+        if (p.result.ok()) out.push_back(payloadOf(encode(p.result.document)));
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(BinaryWire, EveryTruncationOfEveryValidPayloadIsCleanAndAgreesWithLibprotobuf) {
+    for (const std::string& payload : validPayloads())
+        for (std::size_t n = 0; n <= payload.size(); ++n)
+            expectLikeLibprotobuf(payload.substr(0, n), "truncated at " + std::to_string(n));
+}
+
+TEST(BinaryWire, MutatedPayloadsAgreeWithLibprotobuf) {
+    std::mt19937_64 rng(5);
+    const std::vector<std::string> payloads = validPayloads();
+    ASSERT_FALSE(payloads.empty());
+    for (int round = 0; round < 20000; ++round) {
+        std::string p = payloads[rng() % payloads.size()];
+        if (p.empty()) continue;
+        const int edits = 1 + static_cast<int>(rng() % 3);
+        for (int k = 0; k < edits; ++k) {
+            const std::size_t at = rng() % p.size();
+            switch (rng() % 4) {
+                case 0: p[at] = static_cast<char>(rng()); break;
+                case 1: p[at] = static_cast<char>(p[at] ^ (1 << (rng() % 8))); break;
+                case 2: p.insert(at, 1, static_cast<char>(rng())); break;
+                default: p.erase(at, 1 + rng() % 3); break;
+            }
+            if (p.empty()) break;
+        }
+        expectLikeLibprotobuf(p, "round " + std::to_string(round));
+    }
+}
+
+TEST(BinaryWire, UnpackedAndSplitRepeatedFieldsReadLikePacked) {
+    // A key edge whose curve sequences come unpacked, in two packed chunks, and mixed.
+    std::string x = Wire().uint(1, 1).uint(2, zigzag(10)).uint(2, zigzag(5)).uint(2, zigzag(-3)).out;  // unpacked
+    std::string y = Wire().bytes(2, packed({zigzag(7)})).bytes(2, packed({zigzag(1), zigzag(1)})).out;  // two chunks
+    std::string w = Wire().bytes(2, packed({zigzag(2)})).uint(2, zigzag(0)).bytes(2, packed({zigzag(0)})).out;  // mixed
+    std::string color = Wire().uint(10, zigzag(10) << 5).bytes(10, packed({zigzag(20) << 5, zigzag(30) << 5})).uint(10, 2 * 32).out;
+    std::string edge = Wire().uint(1, 4).uint(4, 1).bytes(7, x).bytes(8, y).bytes(9, w).out + color;
+    std::string payload = layerWith(Wire().bytes(5, edge).out);
+    expectLikeLibprotobuf(payload, "unpacked");
+    Read r = decode(wrap(payload));
+    ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
+    EXPECT_FALSE(r.diags.hasErrors()) << test::dump(r.diags);
+    const KeyEdge& e = r.result.document.layers[0].keyEdges[0];
+    ASSERT_EQ(e.curve.size(), 3u);
+    EXPECT_EQ(e.curve[0].x, 1.0);   // scale 1: 10 / 10
+    EXPECT_EQ(e.curve[1].x, 1.5);
+    EXPECT_EQ(e.curve[2].x, 1.2);
+    EXPECT_EQ(e.curve[2].y, 9.0);
+    EXPECT_EQ(e.curve[2].width, 2.0);
+    EXPECT_EQ(e.color.r, 10.0);
+    EXPECT_EQ(e.color.g, 20.0);
+    EXPECT_EQ(e.color.b, 30.0);
+    EXPECT_EQ(e.color.a, 1.0);  // 2 * 32: n = 1 (zigzag 2), k = 0
+}
+
+TEST(BinaryWire, RepeatedSubMessagesMergeAndTheLastScalarWins) {
+    // curve_x in two occurrences: the first gives the scale, the second the deltas; the
+    // id is written twice (the last wins); time as a decimal then raw (the oneof's last member
+    // wins); extras in two occurrences merge their attributes.
+    std::string edge = Wire()
+                           .uint(1, 3)
+                           .uint(1, 8)
+                           .uint(2, (zigzag(5) << 5) | 0)
+                           .fixed64(3, 2.5)
+                           .uint(4, 1)
+                           .bytes(7, Wire().uint(1, 2).out)
+                           .bytes(8, Wire().bytes(2, packed({zigzag(3)})).out)
+                           .bytes(9, Wire().bytes(2, packed({zigzag(1)})).out)
+                           .bytes(7, Wire().bytes(2, packed({zigzag(125)})).out)
+                           .bytes(15, Wire().bytes(1, Wire().bytes(1, "ext:a").bytes(2, "1").out).out)
+                           .bytes(15, Wire().bytes(1, Wire().bytes(1, "ext:b").bytes(2, "2").out).out)
+                           .out;
+    std::string payload = layerWith(Wire().bytes(5, edge).out) +
+                          Wire().bytes(2, Wire().uint(5, zigzag(30) << 5).out).bytes(2, Wire().uint(7, 1).out).out;
+    expectLikeLibprotobuf(payload, "merged");
+    Read r = decode(wrap(payload));
+    ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
+    EXPECT_FALSE(r.diags.hasErrors()) << test::dump(r.diags);
+    const KeyEdge& e = r.result.document.layers[0].keyEdges[0];
+    EXPECT_EQ(e.id, 8u);
+    EXPECT_EQ(e.time, 2.5);
+    ASSERT_EQ(e.curve.size(), 1u);
+    EXPECT_EQ(e.curve[0].x, 1.25);
+    ASSERT_EQ(e.extras.attributes.size(), 2u);
+    EXPECT_EQ(e.extras.attributes[1].name, "ext:b");
+    // Playback in two occurrences: fps from the first, mode from the second.
+    ASSERT_TRUE(r.result.document.playback.has_value());
+    EXPECT_EQ(r.result.document.playback->fps, 30.0);
+    EXPECT_EQ(r.result.document.playback->mode, PlayMode::Loop);
+    // A decimal after the raw value: the decimal wins.
+    std::string edge2 = Wire().uint(1, 1).fixed64(3, 2.5).uint(2, (zigzag(7) << 5) | 0).uint(4, 1).out;
+    Read r2 = decode(wrap(layerWith(Wire().bytes(5, edge2).out)));
+    ASSERT_TRUE(r2.result.ok());
+    EXPECT_EQ(r2.result.document.layers[0].keyEdges[0].time, 7.0);
+}
+
+TEST(BinaryWire, UnknownFieldsOfEveryWireTypeAreSkippedAndReported) {
+    // Field 100 as a varint, 101 fixed64, 102 length-delimited, 103 a group (with a nested
+    // group), 104 fixed32, in the document, a layer and a cell; in the cell also the known
+    // field 1 (id) with the wrong wire type.
+    std::string unknown = Wire()
+                              .uint(100, 1)
+                              .fixed64(101, 1.0)
+                              .bytes(102, "xyz")
+                              .group(103, Wire().uint(1, 5).group(2, Wire().fixed32(3, 9).out).out)
+                              .fixed32(104, 7)
+                              .out;
+    std::string vertex = Wire().uint(1, 6).out + unknown + Wire().bytes(1, "not an id").uint(4, (zigzag(3) << 5) | 0).out;
+    std::string payload = layerWith(Wire().bytes(4, vertex).out + unknown) + unknown;
+    expectLikeLibprotobuf(payload, "unknown fields");
+    Read r = decode(wrap(payload));
+    ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
+    EXPECT_EQ(r.result.document.layers[0].keyVertices[0].id, 6u);
+    EXPECT_EQ(r.result.document.layers[0].keyVertices[0].position.x, 3.0);
+    std::vector<std::string> paths;
+    for (const Diagnostic& d : r.diags.items()) {
+        EXPECT_EQ(d.code, Code::UnknownField) << test::dump(r.diags);
+        const bool cell = d.location.path == "layers[0].key_vertices[0]";
+        EXPECT_NE(d.message.find(cell ? "100, 101, 102, 103, 104, 1 are" : "100, 101, 102, 103, 104 are"), std::string::npos)
+            << d.message;
+        paths.push_back(d.location.path);
+    }
+    EXPECT_EQ(paths, (std::vector<std::string>{"", "layers[0]", "layers[0].key_vertices[0]"}));
+    // Groups that do not close, or close with another number, and an end tag without a
+    // start: malformed, as for libprotobuf.
+    for (const std::string& bad : {Wire().tag(103, 3).uint(1, 5).out, Wire().tag(103, 3).tag(104, 4).out,
+                                   Wire().tag(103, 4).out, Wire().tag(103, 6).out}) {
+        std::string p = layerWith(Wire().bytes(4, Wire().uint(1, 6).out + bad).out);
+        expectLikeLibprotobuf(p, "bad group");
+        EXPECT_TRUE(test::hasCode(decode(wrap(p)).diags, Code::BadPayload));
+    }
+}
+
+TEST(BinaryWire, MalformedPackedArraysAndOverlongTagsAreBadPayload) {
+    const std::string tenContinuations(10, '\x80');
+    for (const std::string& curve :
+         {Wire().bytes(2, "\x80").out,                              // a varint cut at the end of its array
+          Wire().bytes(2, tenContinuations + std::string(1, '\x01')).out,  // an 11-byte varint
+          Wire().bytes(3, "1234567").out,                           // 7 bytes of doubles
+          std::string("\x88\x80\x80\x80\x80\x00", 6)}) {            // a 6-byte tag
+        std::string edge = Wire().uint(1, 1).uint(4, 1).bytes(7, curve).out;
+        std::string p = layerWith(Wire().bytes(5, edge).out);
+        expectLikeLibprotobuf(p, "malformed");
+        Read r = decode(wrap(p));
+        ASSERT_TRUE(test::hasCode(r.diags, Code::BadPayload)) << test::dump(r.diags);
+        EXPECT_EQ(r.diags.items().front().location.path, "layers[0].key_edges[0]");
+        EXPECT_EQ(r.diags.items().front().location.offset, kBinaryHeaderSize + 2);
+    }
+}
+
 #endif  // VAC_HAVE_BINARY
