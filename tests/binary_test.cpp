@@ -163,7 +163,8 @@ TEST(BinaryRoundTrip, EveryDoubleBitForBit) {
     EXPECT_GT(m.layers(0).key_edges(2).curve_x().raw_size(), 0);  // -0.0 has no decimal form
     const pb::Numbers& line = m.layers(0).key_edges(3).curve_x();
     EXPECT_TRUE(line.second_order());
-    EXPECT_EQ(line.deltas(50), 0);
+    EXPECT_EQ(line.deltas_size(), 2);  // x0 and the step; `count` says 100 (spec 10.4.2)
+    EXPECT_EQ(line.count(), 100u);
     EXPECT_FALSE(d.curve_x().second_order());  // random values: first differences are shorter
 }
 
@@ -757,6 +758,50 @@ TEST(BinaryWire, MalformedPackedArraysAndOverlongTagsAreBadPayload) {
         EXPECT_EQ(r.diags.items().front().location.path, "layers[0].key_edges[0]");
         EXPECT_EQ(r.diags.items().front().location.offset, kBinaryHeaderSize + 2);
     }
+}
+
+TEST(BinaryWire, TrailingZeroDeltasAreLeftOutWithACount) {
+    // A constant width and a stroke at a steady speed: their trailing deltas are 0.
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers[0]);
+    std::vector<Sample> curve;
+    for (int i = 0; i < 40; ++i) curve.push_back({1.5 + 0.25 * i, i < 20 ? 0.125 * i : 2.5, 3});
+    Id a = b.keyVertex(0, {curve.front().x, curve.front().y}), c = b.keyVertex(0, {curve.back().x, curve.back().y});
+    b.keyOpenEdge(0, a, c, curve, Color{});
+    const std::string bytes = encode(doc);
+    pb::Document m;
+    ASSERT_TRUE(m.ParseFromString(payloadOf(bytes)));
+    const pb::KeyEdge& e = m.layers(0).key_edges(0);
+    EXPECT_EQ(e.curve_x().count(), 40u);
+    EXPECT_EQ(e.curve_x().deltas_size(), 2);  // second differences: x0, the step
+    EXPECT_EQ(e.curve_width().count(), 40u);
+    EXPECT_EQ(e.curve_width().deltas_size(), 1);
+    EXPECT_EQ(e.curve_y().count(), 40u);  // y stops: 19 zero second differences at the end
+    EXPECT_EQ(e.curve_y().deltas_size(), 22);
+    expectRoundTrip(doc, "trailing zeros");
+    // A count that does not exceed the deltas, or that comes with raw doubles: BAD_FIELD.
+    for (int bad = 0; bad < 2; ++bad) {
+        pb::Document d = oneEdge();
+        pb::Numbers* n = d.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
+        if (bad == 0) {
+            n->set_count(1);
+        } else {
+            n->clear_deltas();
+            n->add_raw(1.0);
+            n->set_count(2);
+        }
+        Read r = decode(wrap(d));
+        EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << bad << test::dump(r.diags);
+    }
+    // A count above the sample limit is caught before anything is allocated for it.
+    pb::Document huge = oneEdge();
+    for (pb::Numbers* n : {huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x(),
+                           huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y(),
+                           huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_width()})
+        n->set_count(std::uint64_t{1} << 40);
+    Read r = decode(wrap(huge));
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitSamples)) << test::dump(r.diags);
 }
 
 #endif  // VAC_HAVE_BINARY

@@ -63,6 +63,12 @@ std::size_t varintSize(std::int64_t v) {
 
 }  // namespace
 
+std::size_t trailingZerosLeftOut(std::size_t zeros, std::size_t count) {
+    std::size_t countBytes = 2;  // the tag of `count` and its varint
+    for (std::uint64_t v = count; v >= 0x80; v >>= 7) ++countBytes;
+    return zeros > countBytes ? zeros : 0;
+}
+
 bool encodeSequence(const double* values, std::size_t count, std::size_t stride, unsigned& scale,
                     std::int64_t* deltas, bool& secondOrder) {
     // A value exact at k is exact at every larger k (same real quotient, both operands still
@@ -83,12 +89,18 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
     }
     scale = k;
     // Second differences when they are shorter: smooth strokes move at a nearly constant
-    // speed, so consecutive first differences are close (spec 10.4.2).
-    std::size_t first = 0, second = 0;
+    // speed, so consecutive first differences are close (spec 10.4.2). Trailing zeros that
+    // the writer leaves out (trailingZerosLeftOut) do not count.
+    std::size_t first = 0, second = 0, zeros1 = 0, zeros2 = 0;
     for (std::size_t i = 0; i < count; ++i) {
+        const std::int64_t d2 = i == 0 ? deltas[0] : deltas[i] - deltas[i - 1];
         first += varintSize(deltas[i]);
-        second += varintSize(i == 0 ? deltas[0] : deltas[i] - deltas[i - 1]);
+        second += varintSize(d2);
+        zeros1 = deltas[i] == 0 ? zeros1 + 1 : 0;
+        zeros2 = d2 == 0 ? zeros2 + 1 : 0;
     }
+    first -= trailingZerosLeftOut(zeros1, count);
+    second -= trailingZerosLeftOut(zeros2, count);
     secondOrder = second < first;
     if (secondOrder)
         for (std::size_t i = count; i-- > 1;) deltas[i] -= deltas[i - 1];

@@ -27,6 +27,10 @@ bool encodeScalar(double v, std::uint64_t& code);
 /// False when k > 22 or |n| >= 2^53.
 bool decodeScalar(std::uint64_t code, double& v);
 
+/// How many of a sequence's `zeros` trailing zero deltas the writer leaves out, writing
+/// `count` instead: all of them when that is shorter, else none (spec 10.4.2).
+std::size_t trailingZerosLeftOut(std::size_t zeros, std::size_t count);
+
 /// A sequence (spec 10.4.2): the smallest k at which every value is exact, and the
 /// delta-coded n. False (use raw doubles) when there is no such k.
 /// `deltas` has room for `count` values; `secondOrder` says they are second differences.

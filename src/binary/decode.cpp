@@ -272,6 +272,11 @@ private:
             report(Code::BadField, field, "a sequence has both decimal deltas and raw doubles");
             return false;
         }
+        if (n.count && (n.raw.count || n.count <= n.deltas.count)) {
+            report(Code::BadField, field, "count " + std::to_string(n.count) + " must exceed the number of deltas (" +
+                                              std::to_string(n.deltas.count) + ") of a decimal sequence");
+            return false;
+        }
         if (n.raw.count) {
             std::size_t i = 0;
             bool bad = false;
@@ -308,6 +313,7 @@ private:
                 else if (x.type == wire::kVarint) ok = d.one(x.value);
             });
         }
+        ok = ok && d.zeros();  // the deltas `count` leaves out
         if (!ok) report(Code::BadField, field, "value " + std::to_string(d.index) + " has |n| >= 2^53");
         return ok;
     }
@@ -316,8 +322,7 @@ private:
         check(xs);
         check(ys);
         check(ws);
-        auto size = [](const v::Numbers& n) { return n.deltas.count + n.raw.count; };
-        std::size_t nx = size(xs), ny = size(ys), nw = size(ws);
+        const std::uint64_t nx = xs.size(), ny = ys.size(), nw = ws.size();
         if (nx != ny || nx != nw) {
             report(Code::BadField, "curve_x", "the curve's x, y and width sequences have " + std::to_string(nx) + ", " +
                                                   std::to_string(ny) + " and " + std::to_string(nw) + " values");
@@ -325,7 +330,7 @@ private:
         }
         if (!limit(nx, lim_.maxSamplesPerCurve, Code::LimitSamples, "curve_x", "samples")) return;
         if (nx == 0) return;  // empty: the validator's EMPTY_CURVE (spec 7.8.2, 10)
-        out.resize(nx);
+        out.resize(static_cast<std::size_t>(nx));
         double* base = &out[0].x;
         if (!sequence(xs, base, nx, "curve_x") || !sequence(ys, base + 1, nx, "curve_y") ||
             !sequence(ws, base + 2, nx, "curve_width"))

@@ -80,4 +80,10 @@ bool DeltaDecoder::one(std::uint64_t zigzag) {
     return true;
 }
 
+bool DeltaDecoder::zeros() {
+    while (left > 0)
+        if (!one(0)) return false;
+    return true;
+}
+
 }  // namespace vac::binary

@@ -24,6 +24,8 @@ struct DeltaDecoder {
     bool chunk(const unsigned char* b, const unsigned char* e);
     /// One unpacked element.
     bool one(std::uint64_t zigzag);
+    /// The values still expected, from deltas of 0 (spec 10.4.2, `count`).
+    bool zeros();
 };
 
 }  // namespace vac::binary

@@ -62,6 +62,13 @@ void putNumbers(pb::Numbers& out, const std::vector<Sample>& curve, std::size_t 
     if (encodeSequence(values, curve.size(), stride, scale, deltas->mutable_data(), secondOrder)) {
         out.set_scale(scale);
         out.set_second_order(secondOrder);
+        // Trailing zero deltas (one byte each) are left out when `count` costs less (10.4.2).
+        std::size_t kept = curve.size();
+        while (kept > 0 && deltas->Get(static_cast<int>(kept - 1)) == 0) --kept;
+        if (trailingZerosLeftOut(curve.size() - kept, curve.size()) > 0) {
+            deltas->Truncate(static_cast<int>(kept));
+            out.set_count(curve.size());
+        }
         return;
     }
     deltas->Clear();

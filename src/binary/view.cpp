@@ -14,6 +14,10 @@ Numbers numbers(const Msg& m) {
             case 2: ok = n.deltas.take(x); break;
             case 3: ok = n.raw.take(x); break;
             case 4: ok = flag(x, n.secondOrder); break;
+            case 5:
+                ok = x.type == wire::kVarint;
+                if (ok) n.count = x.value;
+                break;
         }
         if (!ok) n.unknown.add(x.number);
     });

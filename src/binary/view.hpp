@@ -275,7 +275,10 @@ struct Numbers {
     std::uint32_t scale = 0;
     Repeated deltas{2, false}, raw{3, true};
     bool secondOrder = false;
+    std::uint64_t count = 0;  // 0: as many values as deltas
     Unknown unknown;
+    /// The number of values (a bad `count` is reported by the decoder).
+    std::uint64_t size() const { return count > deltas.count && raw.count == 0 ? count : deltas.count + raw.count; }
 };
 Numbers numbers(const Msg& m);
 
