@@ -163,7 +163,7 @@ TEST(BinaryRoundTrip, EveryDoubleBitForBit) {
     EXPECT_GT(m.layers(0).key_edges(2).curve_x().raw_size(), 0);  // -0.0 has no decimal form
     const pb::Numbers& line = m.layers(0).key_edges(3).curve_x();
     EXPECT_TRUE(line.second_order());
-    EXPECT_EQ(line.deltas_size(), 2);  // x0 and the step; `count` says 100 (spec 10.4.2)
+    EXPECT_EQ(line.deltas_size(), 24);  // x0, the step, zeros; `count` says 100 (spec 10.4.2)
     EXPECT_EQ(line.count(), 100u);
     EXPECT_FALSE(d.curve_x().second_order());  // random values: first differences are shorter
 }
@@ -773,19 +773,23 @@ TEST(BinaryWire, TrailingZeroDeltasAreLeftOutWithACount) {
     pb::Document m;
     ASSERT_TRUE(m.ParseFromString(payloadOf(bytes)));
     const pb::KeyEdge& e = m.layers(0).key_edges(0);
+    // At least count / 4 - 1 deltas stay (spec 10.4.2): 9 of 40.
     EXPECT_EQ(e.curve_x().count(), 40u);
-    EXPECT_EQ(e.curve_x().deltas_size(), 2);  // second differences: x0, the step
+    EXPECT_EQ(e.curve_x().deltas_size(), 9);  // second differences: x0, the step, zeros
     EXPECT_EQ(e.curve_width().count(), 40u);
-    EXPECT_EQ(e.curve_width().deltas_size(), 1);
-    EXPECT_EQ(e.curve_y().count(), 40u);  // y stops: 19 zero second differences at the end
+    EXPECT_EQ(e.curve_width().deltas_size(), 9);
+    EXPECT_EQ(e.curve_y().count(), 40u);  // y stops: 18 zero second differences at the end
     EXPECT_EQ(e.curve_y().deltas_size(), 22);
     expectRoundTrip(doc, "trailing zeros");
-    // A count that does not exceed the deltas, or that comes with raw doubles: BAD_FIELD.
-    for (int bad = 0; bad < 2; ++bad) {
+    // A count that does not exceed the deltas, that exceeds 4 (deltas + 1), or that comes
+    // with raw doubles: BAD_FIELD.
+    for (int bad = 0; bad < 3; ++bad) {
         pb::Document d = oneEdge();
         pb::Numbers* n = d.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
         if (bad == 0) {
             n->set_count(1);
+        } else if (bad == 1) {
+            n->set_count(9);
         } else {
             n->clear_deltas();
             n->add_raw(1.0);
@@ -794,14 +798,15 @@ TEST(BinaryWire, TrailingZeroDeltasAreLeftOutWithACount) {
         Read r = decode(wrap(d));
         EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << bad << test::dump(r.diags);
     }
-    // A count above the sample limit is caught before anything is allocated for it.
+    // A huge count is caught before anything is allocated for it.
     pb::Document huge = oneEdge();
     for (pb::Numbers* n : {huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x(),
                            huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y(),
                            huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_width()})
         n->set_count(std::uint64_t{1} << 40);
     Read r = decode(wrap(huge));
-    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitSamples)) << test::dump(r.diags);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << test::dump(r.diags);
+    EXPECT_TRUE(r.result.document.layers[0].keyEdges[0].curve.empty());
 }
 
 #endif  // VAC_HAVE_BINARY

@@ -1,5 +1,6 @@
 #include "binary/decimal.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -64,9 +65,12 @@ std::size_t varintSize(std::int64_t v) {
 }  // namespace
 
 std::size_t trailingZerosLeftOut(std::size_t zeros, std::size_t count) {
+    // count <= kCountRatio * (deltas + 1) keeps the model within a multiple of the input.
+    const std::size_t minKept = (count + kCountRatio - 1) / kCountRatio - 1;
+    const std::size_t kept = std::max(count - zeros, minKept);
     std::size_t countBytes = 2;  // the tag of `count` and its varint
     for (std::uint64_t v = count; v >= 0x80; v >>= 7) ++countBytes;
-    return zeros > countBytes ? zeros : 0;
+    return count - kept > countBytes ? count - kept : 0;
 }
 
 bool encodeSequence(const double* values, std::size_t count, std::size_t stride, unsigned& scale,

@@ -27,8 +27,13 @@ bool encodeScalar(double v, std::uint64_t& code);
 /// False when k > 22 or |n| >= 2^53.
 bool decodeScalar(std::uint64_t code, double& v);
 
+/// A decimal sequence with `count` has at most this many values per delta present, plus
+/// this many (spec 10.4.2): so a payload cannot make the model more than a small multiple
+/// of its own size (spec 8.3).
+inline constexpr std::uint64_t kCountRatio = 4;
+
 /// How many of a sequence's `zeros` trailing zero deltas the writer leaves out, writing
-/// `count` instead: all of them when that is shorter, else none (spec 10.4.2).
+/// `count` instead: as many as kCountRatio allows when that is shorter, else none (spec 10.4.2).
 std::size_t trailingZerosLeftOut(std::size_t zeros, std::size_t count);
 
 /// A sequence (spec 10.4.2): the smallest k at which every value is exact, and the

@@ -272,11 +272,6 @@ private:
             report(Code::BadField, field, "a sequence has both decimal deltas and raw doubles");
             return false;
         }
-        if (n.count && (n.raw.count || n.count <= n.deltas.count)) {
-            report(Code::BadField, field, "count " + std::to_string(n.count) + " must exceed the number of deltas (" +
-                                              std::to_string(n.deltas.count) + ") of a decimal sequence");
-            return false;
-        }
         if (n.raw.count) {
             std::size_t i = 0;
             bool bad = false;
@@ -317,11 +312,21 @@ private:
         if (!ok) report(Code::BadField, field, "value " + std::to_string(d.index) + " has |n| >= 2^53");
         return ok;
     }
+    bool countOk(const v::Numbers& n, const char* field) {
+        if (n.count == 0) return true;
+        if (!n.raw.count && n.count > n.deltas.count && n.count <= kCountRatio * (n.deltas.count + 1)) return true;
+        report(Code::BadField, field, "count " + std::to_string(n.count) + " must exceed the number of deltas (" +
+                                          std::to_string(n.deltas.count) + ") of a decimal sequence, by at most " +
+                                          std::to_string(kCountRatio) + " times their number plus 1");
+        return false;
+    }
     void curve(const v::Cell& m, std::vector<Sample>& out) {
         const v::Numbers xs = v::numbers(m.curve[0]), ys = v::numbers(m.curve[1]), ws = v::numbers(m.curve[2]);
         check(xs);
         check(ys);
         check(ws);
+        // A count is checked before anything is allocated for it (spec 10.4.2, 8.3).
+        if (!countOk(xs, "curve_x") || !countOk(ys, "curve_y") || !countOk(ws, "curve_width")) return;
         const std::uint64_t nx = xs.size(), ny = ys.size(), nw = ws.size();
         if (nx != ny || nx != nw) {
             report(Code::BadField, "curve_x", "the curve's x, y and width sequences have " + std::to_string(nx) + ", " +

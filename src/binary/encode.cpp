@@ -63,10 +63,10 @@ void putNumbers(pb::Numbers& out, const std::vector<Sample>& curve, std::size_t 
         out.set_scale(scale);
         out.set_second_order(secondOrder);
         // Trailing zero deltas (one byte each) are left out when `count` costs less (10.4.2).
-        std::size_t kept = curve.size();
-        while (kept > 0 && deltas->Get(static_cast<int>(kept - 1)) == 0) --kept;
-        if (trailingZerosLeftOut(curve.size() - kept, curve.size()) > 0) {
-            deltas->Truncate(static_cast<int>(kept));
+        std::size_t zeros = 0;
+        while (zeros < curve.size() && deltas->Get(static_cast<int>(curve.size() - 1 - zeros)) == 0) ++zeros;
+        if (const std::size_t leftOut = trailingZerosLeftOut(zeros, curve.size())) {
+            deltas->Truncate(static_cast<int>(curve.size() - leftOut));
             out.set_count(curve.size());
         }
         return;

@@ -278,7 +278,7 @@ struct Numbers {
     std::uint64_t count = 0;  // 0: as many values as deltas
     Unknown unknown;
     /// The number of values (a bad `count` is reported by the decoder).
-    std::uint64_t size() const { return count > deltas.count && raw.count == 0 ? count : deltas.count + raw.count; }
+    std::uint64_t size() const { return count ? count : deltas.count + raw.count; }
 };
 Numbers numbers(const Msg& m);
 
