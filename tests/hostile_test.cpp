@@ -350,7 +350,7 @@ TEST(Hostile, ZlibBomb) {
         if (which == 0)
             opt.limits.maxCompressionRatio = 10;
         else
-            opt.limits.maxBytes = 1u << 20;
+            opt.limits.maxBytes = 1u << 16;  // below the payload: zero samples take a quarter byte each (spec 10.4.2)
         Outcome o = readHostile(bytes, opt, false);
         EXPECT_FALSE(o.result.ok()) << test::dump(o.diags);
         bool limit = false;
@@ -358,7 +358,7 @@ TEST(Hostile, ZlibBomb) {
             limit |= x.severity == Severity::Fatal && std::strncmp(codeInfo(x.code).name, "LIMIT_", 6) == 0;
         EXPECT_TRUE(limit) << test::dump(o.diags);
         // Rejected before inflating: well under the size the payload would take.
-        expectWithin(o.cost, bytes.size(), 1.0, which == 0 ? "zlib bomb, ratio limit 10" : "zlib bomb, byte limit 1 MB");
+        expectWithin(o.cost, bytes.size(), 1.0, which == 0 ? "zlib bomb, ratio limit 10" : "zlib bomb, byte limit 64 KB");
         if (!kSanitized && o.cost.peakBytes >= 0) EXPECT_LT(o.cost.peakBytes, 32.0 * 1024 * 1024);
     }
 }
