@@ -142,14 +142,16 @@ void rates(benchmark::State& state, std::size_t bytes) {
 }
 
 // Reads from a fresh copy of the file's bytes (as read from disk); the copy and the freeing
-// of the previous document are not timed.
+// of the previous document are not timed, except for small files, where pausing the timer
+// would cost more than the copy (a few microseconds against well under one).
 void readEncoded(benchmark::State& state, const std::string& bytes) {
     std::unique_ptr<ReadResult> previous;
+    const bool pause = bytes.size() > (1u << 20);
     for (auto _ : state) {
-        state.PauseTiming();
+        if (pause) state.PauseTiming();
         previous.reset();
         std::vector<char> copy(bytes.begin(), bytes.end());
-        state.ResumeTiming();
+        if (pause) state.ResumeTiming();
         Diagnostics diags;
         auto r = std::make_unique<ReadResult>(readDocument(std::move(copy), ReadOptions{}, diags));
         benchmark::DoNotOptimize(r->document.layers.data());
@@ -189,10 +191,11 @@ void BM_BinaryWriteZlib6(benchmark::State& state) { writeBinaryBench(state, true
 
 // Reference limits: what the parsers themselves cost on the same content.
 void BM_BarePugixmlParse(benchmark::State& state) {
+    const bool pause = gData->xml.size() > (1u << 20);  // as in readEncoded
     for (auto _ : state) {
-        state.PauseTiming();
+        if (pause) state.PauseTiming();
         std::vector<char> copy(gData->xml.begin(), gData->xml.end());
-        state.ResumeTiming();
+        if (pause) state.ResumeTiming();
         pugi::xml_document dom;
         pugi::xml_parse_result r = dom.load_buffer_inplace(copy.data(), copy.size(), pugi::parse_default, pugi::encoding_utf8);
         if (!r) state.SkipWithError("parse failed");

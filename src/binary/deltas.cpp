@@ -81,8 +81,17 @@ bool DeltaDecoder::one(std::uint64_t zigzag) {
 }
 
 bool DeltaDecoder::zeros() {
-    while (left > 0)
-        if (!one(0)) return false;
+    if (left == 0) return true;
+    if (!second) {
+        // The last value repeats (it was checked when it was decoded).
+        const double v = static_cast<double>(value) / divisor;
+        for (; left > 0; --left, ++index, out += stride) *out = v;
+        return true;
+    }
+    for (; left > 0; --left, ++index, out += stride) {
+        if (!step<true>(0, first, value)) return false;
+        *out = static_cast<double>(value) / divisor;
+    }
     return true;
 }
 
