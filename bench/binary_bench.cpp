@@ -2,7 +2,8 @@
 // VPaint-like animated strokes (short decimals: x, y with 3 decimals, widths with 2), with a
 // bare pugixml parse and a bare Protobuf parse of the same content as the reference limits.
 //
-//   binary_bench [--strokes=N] [--vec=FILE.vac|.vacb] [Google Benchmark flags]
+//   binary_bench [--strokes=N] [--file=FILE.vac|.vacb] [Google Benchmark flags]
+//   binary_bench --profile-read=N   (only N binary reads, to profile the reader)
 //
 // MB/s count the encoded bytes of each stage's input (readers) or output (writers); cells/s
 // count the document's cells. Run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 too: on this
@@ -141,14 +142,16 @@ void rates(benchmark::State& state, std::size_t bytes) {
 }
 
 // Reads from a fresh copy of the file's bytes (as read from disk); the copy and the freeing
-// of the previous document are not timed.
+// of the previous document are not timed, except for small files, where pausing the timer
+// would cost more than the copy (a few microseconds against well under one).
 void readEncoded(benchmark::State& state, const std::string& bytes) {
     std::unique_ptr<ReadResult> previous;
+    const bool pause = bytes.size() > (1u << 20);
     for (auto _ : state) {
-        state.PauseTiming();
+        if (pause) state.PauseTiming();
         previous.reset();
         std::vector<char> copy(bytes.begin(), bytes.end());
-        state.ResumeTiming();
+        if (pause) state.ResumeTiming();
         Diagnostics diags;
         auto r = std::make_unique<ReadResult>(readDocument(std::move(copy), ReadOptions{}, diags));
         benchmark::DoNotOptimize(r->document.layers.data());
@@ -188,10 +191,11 @@ void BM_BinaryWriteZlib6(benchmark::State& state) { writeBinaryBench(state, true
 
 // Reference limits: what the parsers themselves cost on the same content.
 void BM_BarePugixmlParse(benchmark::State& state) {
+    const bool pause = gData->xml.size() > (1u << 20);  // as in readEncoded
     for (auto _ : state) {
-        state.PauseTiming();
+        if (pause) state.PauseTiming();
         std::vector<char> copy(gData->xml.begin(), gData->xml.end());
-        state.ResumeTiming();
+        if (pause) state.ResumeTiming();
         pugi::xml_document dom;
         pugi::xml_parse_result r = dom.load_buffer_inplace(copy.data(), copy.size(), pugi::parse_default, pugi::encoding_utf8);
         if (!r) state.SkipWithError("parse failed");
@@ -226,12 +230,24 @@ void BM_Crc32(benchmark::State& state) {
 
 int main(int argc, char** argv) {
     int strokes = 60000;
+    int profileReads = 0;
     std::string file;
     std::vector<char*> rest;
     for (int i = 0; i < argc; ++i) {
         if (std::strncmp(argv[i], "--strokes=", 10) == 0) strokes = std::atoi(argv[i] + 10);
         else if (std::strncmp(argv[i], "--file=", 7) == 0) file = argv[i] + 7;
+        else if (std::strncmp(argv[i], "--profile-read=", 15) == 0) profileReads = std::atoi(argv[i] + 15);
         else rest.push_back(argv[i]);
+    }
+    if (profileReads > 0) {
+        // Only the binary reader, for `perf record`: no other stage runs.
+        const std::string bytes = encodeBinary(makeDocument(strokes), false, -1);
+        for (int i = 0; i < profileReads; ++i) {
+            Diagnostics diags;
+            ReadResult r = readBinary(bytes, ReadOptions{}, diags);
+            if (!r.ok()) return 1;
+        }
+        return 0;
     }
     if (!file.empty()) {
         Diagnostics diags;

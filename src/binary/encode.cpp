@@ -62,6 +62,13 @@ void putNumbers(pb::Numbers& out, const std::vector<Sample>& curve, std::size_t 
     if (encodeSequence(values, curve.size(), stride, scale, deltas->mutable_data(), secondOrder)) {
         out.set_scale(scale);
         out.set_second_order(secondOrder);
+        // Trailing zero deltas (one byte each) are left out when `count` costs less (10.4.2).
+        std::size_t zeros = 0;
+        while (zeros < curve.size() && deltas->Get(static_cast<int>(curve.size() - 1 - zeros)) == 0) ++zeros;
+        if (const std::size_t leftOut = trailingZerosLeftOut(zeros, curve.size())) {
+            deltas->Truncate(static_cast<int>(curve.size() - leftOut));
+            out.set_count(curve.size());
+        }
         return;
     }
     deltas->Clear();
