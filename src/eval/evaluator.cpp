@@ -76,12 +76,11 @@ Evaluator::Evaluator(const Layer& layer, const IdIndex& index, EvalOptions optio
 
 void Evaluator::build() {
     const Layer& layer = layer_;
-    // Spans of inbetween cells (a key cell's is its time, read when asked).
-    for (CellKind k : {CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace}) {
-        auto& v = spans_[slot(k)];
-        v.resize(kindSize(layer, k));
-        for (std::uint32_t i = 0; i < v.size(); ++i) v[i] = timeSpan(layer, index_, CellRef{k, i});
-    }
+    // Spans of inbetween cells (a key cell's is its time, read when asked), each computed in
+    // the same pass as the other per-cell data, while the cells it reads are in cache.
+    for (CellKind k : {CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace})
+        spans_[slot(k)].resize(kindSize(layer, k));
+    auto setSpan = [&](CellKind k, std::uint32_t i) { spans_[slot(k)][i] = timeSpan(layer, index_, CellRef{k, i}); };
     std::vector<std::uint8_t> seen[7];
     for (CellKind k : kAllKinds) seen[slot(k)].assign(options_.timeIndex ? kindSize(layer, k) : 0, 0);
     byDepth_.reserve(options_.timeIndex ? layer.order.size() : 0);
@@ -96,7 +95,9 @@ void Evaluator::build() {
     // Tangents (6.5): every inbetween vertex adds its slope to both of its key vertices.
     tangents_.assign(layer.keyVertices.size(), Vec2{});
     std::vector<std::uint32_t> count(layer.keyVertices.size(), 0);
-    for (const InbetweenVertex& iv : layer.inbetweenVertices) {
+    for (std::uint32_t i = 0; i < layer.inbetweenVertices.size(); ++i) {
+        setSpan(CellKind::InbetweenVertex, i);
+        const InbetweenVertex& iv = layer.inbetweenVertices[i];
         auto a = index_.find(iv.before), b = index_.find(iv.after);
         if (!a || !b || a->kind != CellKind::KeyVertex || b->kind != CellKind::KeyVertex) continue;
         const KeyVertex& va = layer.keyVertices[a->index];
@@ -118,7 +119,11 @@ void Evaluator::build() {
     keyEdgeMagnitude_.reserve(layer.keyEdges.size());
     for (const KeyEdge& e : layer.keyEdges) keyEdgeMagnitude_.push_back(magnitude(e.curve));
     inbetweenEdgeBound_.reserve(layer.inbetweenEdges.size());
-    for (const InbetweenEdge& e : layer.inbetweenEdges) inbetweenEdgeBound_.push_back(computeEdgeBound(e));
+    for (std::uint32_t i = 0; i < layer.inbetweenEdges.size(); ++i) {
+        setSpan(CellKind::InbetweenEdge, i);
+        inbetweenEdgeBound_.push_back(computeEdgeBound(layer.inbetweenEdges[i]));
+    }
+    for (std::uint32_t i = 0; i < layer.inbetweenFaces.size(); ++i) setSpan(CellKind::InbetweenFace, i);
     for (const InbetweenFace& f : layer.inbetweenFaces)
         for (const AnimatedCycle& c : f.cycles) {
             cycleSlot_.emplace(&c, cycleIndex_.size());

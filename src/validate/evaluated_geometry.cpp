@@ -150,6 +150,11 @@ std::optional<Vec2> pathVertex(const LayerContext& ctx, const Path& p, bool end)
     return ctx.layer.keyVertices[k->index].position;
 }
 
+bool provenFinite(const Evaluator& ev, CellRef edge) {
+    auto bound = ev.edgeBound(edge);
+    return bound && *bound < kSafeMagnitude;
+}
+
 // An open edge's ends at t1 or t2 against the ends of its before or after path.
 void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bool atStart, Vec2 a, Vec2 b,
                    Worst& w) {
@@ -189,8 +194,7 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;  // the time checks report it
     Worst w(ctx.options.tolerance);
-    auto bound = ev.edgeBound(r);
-    bool finite = bound && *bound < kSafeMagnitude;
+    bool finite = provenFinite(ev, r);
     // An edge the topological rules accepted has chained animated vertices that start and
     // end at its paths' vertices (3.1, 11): its jumps and its deviations at t1 and t2 are
     // distances between a key vertex and itself, 0. Proven finite, nothing is left to see.
@@ -290,7 +294,10 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     options.timeIndex = false;  // one pass over the cells: no query by time
     Evaluator ev(ctx.layer, ctx.index, options);
     for (CellRef r : ctx.layer.order) {
-        if (!ctx.layer.contains(r) || brokenAround(ctx, r)) continue;
+        if (!ctx.layer.contains(r)) continue;
+        // Accepted and proven finite (checkInbetweenEdge): nothing to see, broken or not.
+        if (r.kind == CellKind::InbetweenEdge && ctx.topologyChecked && provenFinite(ev, r)) continue;
+        if (brokenAround(ctx, r)) continue;
         if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
         else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r);
     }
