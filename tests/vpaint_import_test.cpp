@@ -527,3 +527,16 @@ TEST(VpaintImport, TorusWithRenumberedAndReorderedNodes) {
     EXPECT_EQ(l.inbetweenFaces[0].cycles[1].nodes[0].label, doc.layers[0].inbetweenFaces[0].cycles[1].nodes[0].label);
     expectBothConventionsWork(l, l.inbetweenFaces[0]);
 }
+
+// A .vec value that a .vac may not hold gets the .vac reader's code (A.2.3), so the import is
+// not cleaner than the .vac it writes (fuzz: a negative canvas size imported without error,
+// and its .vac then failed to read back).
+TEST(VpaintImport, NegativeCanvasSizeIsBadValue) {
+    for (const char* canvas : {"<canvas position=\"0 0\" size=\"100 -100\"/>", "<canvas position=\"0 0\" size=\"-1 100\"/>"}) {
+        std::string text = std::string("<?xml version=\"1.0\"?>\n<vec version=\"1.6\">\n") +
+                           "<playback framerange=\"0 10\" fps=\"24\" subframeinbetweening=\"off\" playmode=\"normal\"/>\n" +
+                           canvas + "\n<layer><objects/></layer>\n</vec>\n";
+        auto p = vac::test::importVecText(text);
+        EXPECT_TRUE(vac::test::hasCode(p.diags, vac::Code::BadValue)) << canvas << vac::test::dump(p.diags);
+    }
+}

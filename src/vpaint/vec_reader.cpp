@@ -211,6 +211,7 @@ private:
     void readRoot(pugi::xml_node root);
     void readPlayback(pugi::xml_node n);
     void readCanvas(pugi::xml_node n);
+    void nonNegative(pugi::xml_node n, pugi::xml_attribute a, double w, double h);
     void readLayer(pugi::xml_node n);
     void readBackground(pugi::xml_node n, Layer& layer);
     void readObjects(pugi::xml_node n, Layer& layer, bool& started);
@@ -373,6 +374,13 @@ void Reader::readPlayback(pugi::xml_node n) {
     res_.document.playback = std::move(p);
 }
 
+// As the .vac reader (7.4): a canvas cannot have a negative size; the value is kept.
+void Reader::nonNegative(pugi::xml_node n, pugi::xml_attribute a, double w, double h) {
+    if (w < 0.0 || h < 0.0)
+        report(Code::BadValue, std::string("attribute '") + a.name() + "': the canvas size must not be negative",
+               atAttr(n, a));
+}
+
 void Reader::readCanvas(pugi::xml_node n) {
     Canvas c{0.0, 0.0, 1280.0, 720.0, {}};
     if (v10_) c.width = c.height = 0.0;  // the 1.0 converter turns missing values into 0
@@ -392,12 +400,14 @@ void Reader::readCanvas(pugi::xml_node n) {
             pair(a, c.x, c.y);
         } else if (eq(name, "size")) {
             pair(a, c.width, c.height);
+            nonNegative(n, a, c.width, c.height);
         } else if (eq(name, "left") || eq(name, "top") || eq(name, "width") || eq(name, "height")) {
             if (!v10_) offDialect(n, a, "value");
             double v = 0.0;
             Issues is;
             vec::parseRealValue(sv(a), "value", v, is);
             if (issues(n, a, is, {})) (eq(name, "left") ? c.x : eq(name, "top") ? c.y : eq(name, "width") ? c.width : c.height) = v;
+            if (eq(name, "width") || eq(name, "height")) nonNegative(n, a, v, 0.0);
         } else {
             unknownAttribute(n, a, c.extras);
         }
