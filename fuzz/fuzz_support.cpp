@@ -176,6 +176,25 @@ void fail(const std::string& what, const Diagnostics* diags) {
 
 bool readClean(const ReadResult& r, const Diagnostics& d) { return r.ok() && !d.hasErrors(); }
 
+// XML lists cells in document order, so it holds only depth orders that name every cell
+// once; a binary file (or code) can hold any order, which the validator reports
+// (BAD_DEPTH_ORDER) and the XML writer writes repaired (spec 7.10).
+bool xmlHoldsOrder(const Document& doc) {
+    for (const Layer& l : doc.layers) {
+        if (l.order.size() != l.keyVertices.size() + l.keyEdges.size() + l.keyFaces.size() +
+                                  l.inbetweenVertices.size() + l.inbetweenEdges.size() + l.inbetweenFaces.size())
+            return false;
+        std::vector<std::uint8_t> seen[7];
+        for (CellRef r : l.order) {
+            if (!l.contains(r)) return false;
+            auto& v = seen[static_cast<int>(r.kind)];
+            if (v.size() <= r.index) v.resize(r.index + 1, 0);
+            if (v[r.index]++) return false;
+        }
+    }
+    return true;
+}
+
 void checkDocument(const ReadResult& r, bool clean) {
     if (!r.ok()) return;
     const Document& doc = r.document;
@@ -189,17 +208,19 @@ void checkDocument(const ReadResult& r, bool clean) {
     (void)valid;
 #endif
     std::string xml;
-    checkXmlRoundTrip(doc, clean, &xml);
+    bool xmlHolds = clean && xmlHoldsOrder(doc);
+    checkXmlRoundTrip(doc, xmlHolds, &xml);
 #if VAC_FUZZ_BINARY
-    checkBinaryRoundTrip(doc, clean, clean ? &xml : nullptr);
+    checkBinaryRoundTrip(doc, clean, xmlHolds ? &xml : nullptr);
 #endif
 }
 
 void checkRoundTrip(const Document& doc) {
     std::string xml;
-    checkXmlRoundTrip(doc, true, &xml);
+    bool xmlHolds = xmlHoldsOrder(doc);
+    checkXmlRoundTrip(doc, xmlHolds, &xml);
 #if VAC_FUZZ_BINARY
-    checkBinaryRoundTrip(doc, true, &xml);
+    checkBinaryRoundTrip(doc, true, xmlHolds ? &xml : nullptr);
 #endif
 }
 

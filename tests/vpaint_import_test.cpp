@@ -531,11 +531,16 @@ TEST(VpaintImport, TorusWithRenumberedAndReorderedNodes) {
 // A .vec value that a .vac may not hold gets the .vac reader's code (A.2.3), so the import is
 // not cleaner than the .vac it writes (fuzz: a negative canvas size imported without error,
 // and its .vac then failed to read back).
-TEST(VpaintImport, NegativeCanvasSizeIsBadValue) {
-    for (const char* canvas : {"<canvas position=\"0 0\" size=\"100 -100\"/>", "<canvas position=\"0 0\" size=\"-1 100\"/>"}) {
+TEST(VpaintImport, NegativeCanvasSizeAndFpsAreBadValues) {
+    const char* const ok = "<canvas position=\"0 0\" size=\"100 100\"/>";
+    const std::pair<const char*, const char*> cases[] = {
+        {"24", "<canvas position=\"0 0\" size=\"100 -100\"/>"}, {"24", "<canvas position=\"0 0\" size=\"-1 100\"/>"},
+        {"-24", ok}, {"0", ok}};
+    for (const auto& [fps, canvas] : cases) {
         std::string text = std::string("<?xml version=\"1.0\"?>\n<vec version=\"1.6\">\n") +
-                           "<playback framerange=\"0 10\" fps=\"24\" subframeinbetweening=\"off\" playmode=\"normal\"/>\n" +
-                           canvas + "\n<layer><objects/></layer>\n</vec>\n";
+                           "<playback framerange=\"0 10\" fps=\"" + fps +
+                           "\" subframeinbetweening=\"off\" playmode=\"normal\"/>\n" + canvas +
+                           "\n<layer><objects/></layer>\n</vec>\n";
         auto p = vac::test::importVecText(text);
         EXPECT_TRUE(vac::test::hasCode(p.diags, vac::Code::BadValue)) << canvas << vac::test::dump(p.diags);
     }

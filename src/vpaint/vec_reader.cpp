@@ -337,8 +337,9 @@ void Reader::readPlayback(pugi::xml_node n) {
         std::int64_t v = 0;
         Issues is;
         vec::parseIntValue(sv(a), "value", v, is);
-        issues(n, a, is, {});
+        bool ok = issues(n, a, is, {});
         out = static_cast<double>(v);
+        return ok;
     };
     for (pugi::xml_attribute a : n.attributes()) {
         const char* name = a.name();
@@ -354,7 +355,9 @@ void Reader::readPlayback(pugi::xml_node n) {
             if (!v10_) offDialect(n, a, std::string("'").append(name).append("'").c_str());
             intAttr(a, name[0] == 'f' ? p.start : p.end);
         } else if (eq(name, "fps")) {
-            intAttr(a, p.fps);
+            // As the .vac reader (7.4); the value is kept.
+            if (intAttr(a, p.fps) && !(p.fps > 0.0))
+                report(Code::BadValue, "attribute 'fps' must be positive", atAttr(n, a));
         } else if (eq(name, "subframeinbetweening")) {
             p.subframes = sv(a) == "on";
             if (!p.subframes && sv(a) != "off")
