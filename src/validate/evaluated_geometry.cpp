@@ -233,34 +233,16 @@ std::vector<double> nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f
     return t;
 }
 
-// Every inbetween cell of the face's cycles is proven finite over its span.
-bool inbetweenNodesFinite(const LayerContext& ctx, const Evaluator& ev, const InbetweenFace& f) {
-    for (const AnimatedCycle& c : f.cycles)
-        for (const AnimatedCycleNode& n : c.nodes) {
-            auto r = ctx.index.find(n.cell);
-            if (!r) return false;
-            if (isKey(r->kind)) continue;
-            auto b = spatialDimension(r->kind) == 0 ? ev.vertexBound(*r) : ev.edgeBound(*r);
-            if (!b || !(*b < kSafeMagnitude)) return false;
-        }
-    return true;
-}
-
 void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     const InbetweenFace& f = ctx.layer.inbetweenFaces[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;
     Worst w(ctx.options.tolerance);
     FaceCycle c;
-    std::vector<double> keys = nodeKeyTimes(ctx, f);
-    std::sort(keys.begin(), keys.end());
-    // Between node key times only inbetween cells exist. Where the topological rules accepted
-    // the face, consecutive nodes share the same vertex cell at every time (AC19), so every
-    // junction is a point against itself: with the cells proven finite, the gaps there are
-    // 0, and only the key times are left to evaluate. Same result as every checkpoint.
-    bool onlyKeyTimes = ctx.topologyChecked && inbetweenNodesFinite(ctx, ev, f);
-    for (double t : checkTimes(keys, span->first, span->last, false)) {
-        if (onlyKeyTimes && !std::binary_search(keys.begin(), keys.end(), t)) continue;
+    // Every checkpoint is walked, also for faces the topological rules accepted: the walk is
+    // the safety net for orbits those rules do not see (fuzz: a face accepted by them whose
+    // next links do not close between key times, fuzz/regressions/vec/).
+    for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             EvalError err = EvalError::None;
             if (!ev.animatedCycleJunctions(f.cycles[k], t, c, &err)) {
