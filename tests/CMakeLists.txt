@@ -6,10 +6,16 @@ file(GLOB VAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.
 add_executable(vac_tests ${VAC_TEST_SOURCES} test_util.cpp)
 target_link_libraries(vac_tests PRIVATE vac::vac GTest::gtest_main)
 target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+# The team's shared material (VPaint's torus and its renders): beside the checkout, or at the
+# workplace's fixed place for a checkout made elsewhere (as fuzz/build_corpus.sh looks).
+set(VAC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
+if(NOT EXISTS "${VAC_SHARED_DIR}/data/vpaint" AND EXISTS "/work/shared/data/vpaint")
+  set(VAC_SHARED_DIR "/work/shared")
+endif()
 target_compile_definitions(vac_tests PRIVATE
   VAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
-  VAC_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  VAC_SHARED_DIR="${VAC_SHARED_DIR}")
 if(TARGET vac-validate)
   add_dependencies(vac_tests vac-validate vac-convert vac-slice vac-gen)
 endif()

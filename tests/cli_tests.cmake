@@ -83,7 +83,7 @@ if(TARGET vac_binary)
 endif()
 
 # VPaint .vec import and export (issue 7, spec/interop-vpaint.md).
-set(VPAINT ${PROJECT_SOURCE_DIR}/../shared/data/vpaint)
+set(VPAINT ${VAC_SHARED_DIR}/data/vpaint)  # tests/CMakeLists.txt finds it
 if(EXISTS ${VPAINT}/1.6/torus.vec AND TARGET vac_vpaint)
   vac_cli_test(vpaint_validate_vec EXIT 0 MATCH "torus.vec: valid"
     COMMAND $<TARGET_FILE:vac-validate> ${VPAINT}/1.0/torus.vec)
