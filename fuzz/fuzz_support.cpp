@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <vector>
 
+#include "vac/query.hpp"
 #include "vac/validate.hpp"
 #include "vac/xml.hpp"
 
@@ -180,18 +181,8 @@ bool readClean(const ReadResult& r, const Diagnostics& d) { return r.ok() && !d.
 // once; a binary file (or code) can hold any order, which the validator reports
 // (BAD_DEPTH_ORDER) and the XML writer writes repaired (spec 7.10).
 bool xmlHoldsOrder(const Document& doc) {
-    for (const Layer& l : doc.layers) {
-        if (l.order.size() != l.keyVertices.size() + l.keyEdges.size() + l.keyFaces.size() +
-                                  l.inbetweenVertices.size() + l.inbetweenEdges.size() + l.inbetweenFaces.size())
-            return false;
-        std::vector<std::uint8_t> seen[7];
-        for (CellRef r : l.order) {
-            if (!l.contains(r)) return false;
-            auto& v = seen[static_cast<int>(r.kind)];
-            if (v.size() <= r.index) v.resize(r.index + 1, 0);
-            if (v[r.index]++) return false;
-        }
-    }
+    for (const Layer& l : doc.layers)
+        if (depthOrderProblem(l) != DepthOrderProblem::None) return false;
     return true;
 }
 

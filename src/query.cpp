@@ -294,6 +294,49 @@ std::vector<double> keyTimes(const Layer& layer) {
     return t;
 }
 
+namespace {
+
+// One flag per cell of each kind (indexed by CellKind), to see each handle once.
+struct CellFlags {
+    std::vector<std::uint8_t> seen[7];
+    std::size_t total = 0;
+    explicit CellFlags(const Layer& l) {
+        const std::size_t sizes[7] = {l.keyVertices.size(), l.keyEdges.size(), l.keyFaces.size(), 0,
+                                      l.inbetweenVertices.size(), l.inbetweenEdges.size(), l.inbetweenFaces.size()};
+        for (int k = 0; k < 7; ++k) {
+            seen[k].assign(sizes[k], 0);
+            total += sizes[k];
+        }
+    }
+    // True the first time a handle that names a cell is seen.
+    bool first(const Layer& l, CellRef r) {
+        if (!l.contains(r)) return false;
+        auto& f = seen[static_cast<int>(r.kind)][r.index];
+        return !f && (f = 1);
+    }
+};
+
+}  // namespace
+
+DepthOrderProblem depthOrderProblem(const Layer& layer) {
+    CellFlags flags(layer);
+    for (CellRef r : layer.order)
+        if (!flags.first(layer, r)) return DepthOrderProblem::BadOrRepeatedHandle;
+    return layer.order.size() == flags.total ? DepthOrderProblem::None : DepthOrderProblem::WrongCount;
+}
+
+std::vector<CellRef> cellsInDepthOrder(const Layer& layer) {
+    CellFlags flags(layer);
+    std::vector<CellRef> out;
+    out.reserve(flags.total);
+    for (CellRef r : layer.order)
+        if (flags.first(layer, r)) out.push_back(r);
+    for (int k = 0; k < 7; ++k)
+        for (std::uint32_t i = 0; i < flags.seen[k].size(); ++i)
+            if (!flags.seen[k][i]) out.push_back(CellRef{static_cast<CellKind>(k), i});
+    return out;
+}
+
 std::vector<CellRef> cellsAt(const Layer& layer, const IdIndex& index, double t) {
     std::vector<CellRef> out;
     for (CellRef r : layer.order)

@@ -130,9 +130,6 @@ public:
     /// is not finite; nullopt when the edge is not proven evaluable at every t (unresolved or
     /// mistyped references, bad times): then only evaluating tells.
     std::optional<double> edgeBound(CellRef edge) const;
-    /// The same for a vertex's position: a key vertex's, or a bound of an inbetween vertex's
-    /// trajectory over its span (nullopt when it cannot be evaluated there).
-    std::optional<double> vertexBound(CellRef vertex) const;
 
     /// What a validator needs from an animated cycle at t (6.14): kind, halfedges and maxGap
     /// exactly as animatedCycleAt, but `points` holds only each piece's first point, except
@@ -175,6 +172,7 @@ private:
                      EvalError* error, Walk mode) const;
     bool provenEnds(CellRef edge, double t, Vec2& first, Vec2& last) const;
     std::optional<double> animatedVertexBound(const AnimatedVertex& av) const;
+    std::optional<double> vertexBound(CellRef vertex) const;  // edgeBound() for a vertex
     bool closedStart(const Cycle& side, Sample& out, double& time) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;

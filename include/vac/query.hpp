@@ -69,6 +69,16 @@ private:
 /// Sorted distinct times of all key cells of the layer.
 std::vector<double> keyTimes(const Layer& layer);
 
+/// Whether a layer's depth order names every cell exactly once (spec 3.10), and if not, the
+/// first way it fails (the validator's BAD_DEPTH_ORDER).
+enum class DepthOrderProblem : std::uint8_t { None, BadOrRepeatedHandle, WrongCount };
+DepthOrderProblem depthOrderProblem(const Layer& layer);
+
+/// The cells in depth order, each once, for any order: handles that name no cell skipped, a
+/// repeated cell at its first place, unlisted cells after the others in array order (the
+/// XML writer's order, spec 7.10). Equal to `order` when it has no problem.
+std::vector<CellRef> cellsInDepthOrder(const Layer& layer);
+
 /// Cells alive at time t, in depth order. O(n) scan; the evaluator has an interval index.
 std::vector<CellRef> cellsAt(const Layer& layer, const IdIndex& index, double t);
 

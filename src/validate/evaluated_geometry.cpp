@@ -195,10 +195,6 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     if (!span || !(span->first < span->last)) return;  // the time checks report it
     Worst w(ctx.options.tolerance);
     bool finite = provenFinite(ev, r);
-    // An edge the topological rules accepted has chained animated vertices that start and
-    // end at its paths' vertices (3.1, 11): its jumps and its deviations at t1 and t2 are
-    // distances between a key vertex and itself, 0. Proven finite, nothing is left to see.
-    if (finite && ctx.topologyChecked) return;
     std::vector<double> keys;
     if (!e.closed) {
         animatedVertexJumps(ctx.layer, ctx.index, e.start, w, keys);
@@ -277,7 +273,9 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     Evaluator ev(ctx.layer, ctx.index, options);
     for (CellRef r : ctx.layer.order) {
         if (!ctx.layer.contains(r)) continue;
-        // Accepted and proven finite (checkInbetweenEdge): nothing to see, broken or not.
+        // An edge the topological rules accepted has chained animated vertices that start and
+        // end at its paths' vertices (3.1, 11.4): its jumps and its deviations at t1 and t2 are
+        // distances from a key vertex to itself. Proven finite, nothing is left to see.
         if (r.kind == CellKind::InbetweenEdge && ctx.topologyChecked && provenFinite(ev, r)) continue;
         if (brokenAround(ctx, r)) continue;
         if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);

@@ -78,26 +78,18 @@ void nodeLabels(LayerContext& ctx, CellRef c, const AnimatedCycle& cycle, std::s
 
 bool depthOrder(LayerContext& ctx) {
     const Layer& l = ctx.layer;
-    std::size_t sizes[7] = {l.keyVertices.size(), l.keyEdges.size(), l.keyFaces.size(), 0,
-                            l.inbetweenVertices.size(), l.inbetweenEdges.size(), l.inbetweenFaces.size()};
-    std::vector<std::uint8_t> seen[7];
-    for (int k = 0; k < 7; ++k) seen[k].assign(sizes[k], 0);
-    std::size_t total = 0;
-    for (std::size_t s : sizes) total += s;
-    for (CellRef r : l.order) {
-        int k = static_cast<int>(r.kind);
-        if (k < 0 || k > 6 || k == 3 || r.index >= sizes[k] || seen[k][r.index]) {
+    switch (depthOrderProblem(l)) {
+        case DepthOrderProblem::None: return true;
+        case DepthOrderProblem::BadOrRepeatedHandle:
             ctx.reportLayer(Code::BadDepthOrder, "the depth order names a cell twice or a cell that does not exist");
             return false;
-        }
-        seen[k][r.index] = 1;
+        case DepthOrderProblem::WrongCount:
+            ctx.reportLayer(Code::BadDepthOrder, "the depth order lists " + std::to_string(l.order.size()) +
+                                                     " cells, but the layer has " +
+                                                     std::to_string(cellsInDepthOrder(l).size()));
+            return false;
     }
-    if (l.order.size() != total) {
-        ctx.reportLayer(Code::BadDepthOrder, "the depth order lists " + std::to_string(l.order.size()) +
-                                                 " cells, but the layer has " + std::to_string(total));
-        return false;
-    }
-    return true;
+    return false;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // The canonical XML writer (spec 7.10): fixed element and attribute order, defaults
 // omitted, shortest round-trip numbers, one element per line.
 #include "util/number.hpp"
+#include "vac/query.hpp"
 #include "vac/xml.hpp"
 #include "xml/syntax.hpp"
 
@@ -98,7 +99,6 @@ private:
     }
 
     void layer(const Layer& l);
-    void writeCells(const Layer& l);
     void cell(const Layer& l, CellRef r);
 };
 
@@ -165,7 +165,9 @@ void Writer::layer(const Layer& l) {
         if (!b.hold) attr("hold", "false");
         close(2, "background", b.extras);
     }
-    writeCells(l);
+    // Each cell once, also for an order that is not a permutation (BAD_DEPTH_ORDER, which
+    // code or a binary file can make): nothing is read out of bounds, no cell is lost.
+    for (CellRef r : cellsInDepthOrder(l)) cell(l, r);
     for (const std::string& e : l.extras.elements) {
         indent(2);
         out_ += e;
@@ -173,26 +175,6 @@ void Writer::layer(const Layer& l) {
     }
     indent(1);
     out_ += "</layer>\n";
-}
-
-// The cells in depth order, each once (7.10). A model built in code or read from a binary
-// file may have an order that is not a permutation of its cells (BAD_DEPTH_ORDER), which
-// elements in document order cannot say: handles that name no cell are skipped, a cell
-// listed twice is written at its first place, and unlisted cells follow in array order, so
-// nothing is read out of bounds and no cell is lost.
-void Writer::writeCells(const Layer& l) {
-    const std::size_t sizes[7] = {l.keyVertices.size(), l.keyEdges.size(), l.keyFaces.size(), 0,
-                                  l.inbetweenVertices.size(), l.inbetweenEdges.size(), l.inbetweenFaces.size()};
-    std::vector<std::uint8_t> written[7];
-    for (int k = 0; k < 7; ++k) written[k].assign(sizes[k], 0);
-    for (CellRef r : l.order) {
-        if (!l.contains(r) || written[static_cast<int>(r.kind)][r.index]) continue;
-        written[static_cast<int>(r.kind)][r.index] = 1;
-        cell(l, r);
-    }
-    for (int k = 0; k < 7; ++k)
-        for (std::uint32_t i = 0; i < sizes[k]; ++i)
-            if (!written[k][i]) cell(l, CellRef{static_cast<CellKind>(k), i});
 }
 
 void Writer::cell(const Layer& l, CellRef r) {
