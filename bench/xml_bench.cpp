@@ -1,6 +1,8 @@
 // XML read, write and validation over vac-gen documents of 1 MB to 200 MB, each next to
 // its limit measured the same way on the same bytes, in one process (warm: storage is reused
-// from one iteration to the next). First loads in fresh processes: first_load_bench.
+// from one iteration to the next; every stage runs once untimed first, so that a one-iteration
+// run at 200 MB is as warm as the many iterations at 1 MB). First loads in fresh processes:
+// first_load_bench.
 //
 //   build-rel/bench/xml_bench --benchmark_repetitions=3 --benchmark_enable_random_interleaving=true
 //
@@ -38,7 +40,7 @@ void memRead(benchmark::State& state, CorpusSpec spec) {
     for (auto _ : state) {
         const char* p = c.bytes.data();
         std::size_t n = c.bytes.size() / 8;
-        std::uint64_t sum = 0;
+        std::uint64_t sum = 0;  // (the corpus is already resident: no warm-up needed)
         for (std::size_t i = 0; i < n; ++i) {
             std::uint64_t w;
             std::memcpy(&w, p + 8 * i, 8);
@@ -53,6 +55,8 @@ void pugixmlParse(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     std::vector<char> buf(c.bytes.size());
     pugi::xml_document dom;
+    std::memcpy(buf.data(), c.bytes.data(), buf.size());
+    dom.load_buffer_inplace(buf.data(), buf.size(), vacbench::kReaderParse, pugi::encoding_utf8);  // warm-up
     for (auto _ : state) {
         state.PauseTiming();
         std::memcpy(buf.data(), c.bytes.data(), buf.size());
@@ -69,6 +73,8 @@ void parseConvert(benchmark::State& state, CorpusSpec spec) {
     std::vector<double> numbers;
     numbers.reserve(c.numbers.size());
     pugi::xml_document dom;
+    std::memcpy(buf.data(), c.bytes.data(), buf.size());
+    parseAndConvert(buf.data(), buf.size(), dom, numbers);  // warm-up
     for (auto _ : state) {
         state.PauseTiming();
         std::memcpy(buf.data(), c.bytes.data(), buf.size());
@@ -83,6 +89,10 @@ void parseConvert(benchmark::State& state, CorpusSpec spec) {
 void xmlRead(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     std::size_t heapDoc = 0, heapMap = 0;
+    {  // warm-up: the heap the timed reads reuse (a read frees into it, the next allocates from it)
+        vac::Diagnostics diags;
+        vac::ReadResult r = vac::readXml(std::vector<char>(c.bytes.begin(), c.bytes.end()), vac::ReadOptions{}, diags);
+    }
     for (auto _ : state) {
         state.PauseTiming();
         std::vector<char> buf(c.bytes.begin(), c.bytes.end());
@@ -107,7 +117,7 @@ void xmlRead(benchmark::State& state, CorpusSpec spec) {
 void toCharsWrite(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     std::vector<char> buf;
-    std::size_t n = 0;
+    std::size_t n = writeNumbers(c.numbers, buf);  // warm-up
     for (auto _ : state) benchmark::DoNotOptimize(n = writeNumbers(c.numbers, buf));
     setCounters(state, c, static_cast<double>(c.bytes.size()));
     state.counters["out_bytes"] = static_cast<double>(n);
@@ -116,6 +126,7 @@ void toCharsWrite(benchmark::State& state, CorpusSpec spec) {
 void xmlWrite(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     std::string out;
+    vac::writeXml(c.doc, out);  // warm-up
     for (auto _ : state) {
         out.clear();
         vac::writeXml(c.doc, out);
@@ -127,11 +138,12 @@ void xmlWrite(benchmark::State& state, CorpusSpec spec) {
 
 void validateDoc(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
-    std::uint64_t errors = 0;
-    for (auto _ : state) {
+    auto run = [&] {
         vac::Diagnostics diags;
-        errors = vac::validate(c.doc, vac::ValidateOptions{}, diags).errors;
-    }
+        return vac::validate(c.doc, vac::ValidateOptions{}, diags).errors;
+    };
+    std::uint64_t errors = run();  // warm-up
+    for (auto _ : state) errors = run();
     if (errors) state.SkipWithError("the corpus has validation errors");
     setCounters(state, c, static_cast<double>(c.bytes.size()));
 }
@@ -140,8 +152,7 @@ void validateDoc(benchmark::State& state, CorpusSpec spec) {
 void validateRules(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     vac::ValidateOptions options;
-    std::uint64_t errors = 0;
-    for (auto _ : state) {
+    auto run = [&] {
         vac::Diagnostics diags;
         for (std::size_t i = 0; i < c.doc.layers.size(); ++i) {
             vac::detail::LayerContext ctx(c.doc, static_cast<int>(i), options, diags, nullptr);
@@ -150,8 +161,10 @@ void validateRules(benchmark::State& state, CorpusSpec spec) {
             vac::detail::checkAnimatedCycles(ctx);
             vac::detail::checkGeometry(ctx);
         }
-        errors = diags.count(vac::Severity::Error);
-    }
+        return diags.count(vac::Severity::Error);
+    };
+    std::uint64_t errors = run();  // warm-up
+    for (auto _ : state) errors = run();
     if (errors) state.SkipWithError("the corpus has validation errors");
     setCounters(state, c, static_cast<double>(c.bytes.size()));
 }

@@ -16,11 +16,13 @@ using namespace vac;
 
 namespace {
 
-void expectSameAsFromChars(const std::string& s) {
-    const char* p = s.data();
+// The number s, followed by `after` (which must not continue it): the scanner stops at its end.
+void expectSameAsFromChars(const std::string& s, const std::string& after = "") {
+    std::string text = s + after;
+    const char* p = text.data();
     double fast = 0, ref = 0;
-    ASSERT_EQ(detail::scanNumber(p, s.data() + s.size(), fast), detail::NumberStatus::Ok) << s;
-    EXPECT_EQ(p, s.data() + s.size()) << s;
+    ASSERT_EQ(detail::scanNumber(p, text.data() + text.size(), fast), detail::NumberStatus::Ok) << text;
+    EXPECT_EQ(p, text.data() + s.size()) << text;
     auto r = std::from_chars(s.data(), s.data() + s.size(), ref);
     ASSERT_EQ(r.ec, std::errc()) << s;
     EXPECT_TRUE(sameBits(fast, ref)) << s << ": " << fast << " vs " << ref;
@@ -49,6 +51,32 @@ TEST(NumberScan, RandomDecimalsMatchFromChars) {
             for (int d = 0; d < fracDigits; ++d) s += static_cast<char>('0' + rng.below(10));
         }
         expectSameAsFromChars(s);
+        if (HasFailure()) break;
+    }
+}
+
+// Numbers inside longer text, as in a curve attribute: digit runs of every length at every
+// distance from the end, followed by each kind of byte that ends a number; the scanner stops
+// exactly there and never reads past `end`.
+TEST(NumberScan, DigitRunsInsideLongerText) {
+    gen::Rng rng(7);
+    const char* const enders[] = {",", " ", ",2.5 3", "\"", "/", ":", "x", "-", ")", "\x80", "e5"};
+    for (int i = 0; i < 100000; ++i) {
+        std::string s = rng.chance(0.2) ? "-" : "";
+        int intDigits = 1 + static_cast<int>(rng.below(20));
+        int fracDigits = static_cast<int>(rng.below(12));
+        for (int d = 0; d < intDigits; ++d) s += static_cast<char>('0' + rng.below(10));
+        if (fracDigits) {
+            s += '.';
+            for (int d = 0; d < fracDigits; ++d) s += static_cast<char>('0' + rng.below(10));
+        }
+        std::string after = enders[rng.below(sizeof enders / sizeof enders[0])];
+        if (after == "e5") {  // an exponent continues the number
+            expectSameAsFromChars(s + after, ",1");
+        } else {
+            for (int pad = static_cast<int>(rng.below(10)); pad > 0; --pad) after += ' ';
+            expectSameAsFromChars(s, after);
+        }
         if (HasFailure()) break;
     }
 }

@@ -137,6 +137,7 @@ double importSeconds(const std::string& text, std::size_t& cells) {
 // A.3: .vec -> .vac -> .vec -> .vac gives the identical .vac document, and the second .vec
 // is byte for byte the first.
 TEST(VpaintExport, TorusRoundTrip) {
+    VAC_REQUIRE_TORUS();
     Document a = importTorus();
     std::string xml1 = writeXml(a);
     test::Parsed viaXml = test::parseXml(xml1);
@@ -162,6 +163,7 @@ TEST(VpaintExport, TorusRoundTrip) {
 
 // VPaint's own curves need no extra samples: the torus curves are written unchanged.
 TEST(VpaintExport, TorusCurvesNotDensified) {
+    VAC_REQUIRE_TORUS();
     Document a = importTorus();
     std::string out;
     VecWriteReport rep;
@@ -305,6 +307,7 @@ TEST(VpaintExport, ExtrasTravelUnlessTheirNameIsTaken) {
 }
 
 TEST(VpaintExport, ThroughTheIoEntryPoint) {
+    VAC_REQUIRE_TORUS();
     Document a = importTorus();
     WriteOptions w;
     w.format = Format::Vec;
@@ -322,6 +325,7 @@ TEST(VpaintExport, ThroughTheIoEntryPoint) {
 // Real files are much larger than torus: 400 shifted copies of it (19600 cells, 205600
 // samples) import in about linear time.
 TEST(VpaintImport, LargeGeneratedFileIsLinear) {
+    VAC_REQUIRE_TORUS();
     Document torus = importTorus();
     std::string small = bigVec(torus, 100);
     std::string large = bigVec(torus, 400);

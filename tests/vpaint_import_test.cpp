@@ -102,6 +102,7 @@ test::VecParsed importValid(const std::string& path) {
 
 // A.2: both torus files import, validate, and give the identical document.
 TEST(VpaintImport, TorusBothVersionsIdentical) {
+    VAC_REQUIRE_TORUS();
     test::VecParsed a = importValid(test::torusPath("1.0"));
     test::VecParsed b = importValid(test::torusPath("1.6"));
     EXPECT_EQ(a.info.major, 1u);
@@ -116,6 +117,7 @@ TEST(VpaintImport, TorusBothVersionsIdentical) {
 }
 
 TEST(VpaintImport, TorusCellsByType) {
+    VAC_REQUIRE_TORUS();
     test::VecParsed p = importValid(test::torusPath("1.6"));
     const Document& d = p.result.document;
     ASSERT_EQ(d.layers.size(), 1u);
@@ -140,6 +142,7 @@ TEST(VpaintImport, TorusCellsByType) {
 }
 
 TEST(VpaintImport, TorusDetails) {
+    VAC_REQUIRE_TORUS();
     test::VecParsed p = importValid(test::torusPath("1.6"));
     const Document& d = p.result.document;
     ASSERT_TRUE(d.playback && d.canvas);
@@ -228,6 +231,7 @@ TEST(VpaintImport, TorusDetails) {
 // The n0 convention: walking both ways from the first listed node finds, at every quarter
 // frame, a node alive at that time, and so does VPaint 1.6/1.7's earliest-root walk.
 TEST(VpaintImport, TorusBothRootConventions) {
+    VAC_REQUIRE_TORUS();
     test::VecParsed p = importValid(test::torusPath("1.6"));
     const Layer& l = p.result.document.layers[0];
     // The torus hole's first listed node has a `before`: the conventions really differ.
@@ -475,6 +479,7 @@ TEST(VpaintImport, LimitsAreChecked) {
 
 // Garbage, truncations and byte flips of the torus never crash (run under ASan in CI).
 TEST(VpaintImport, MutatedTorusNeverCrashes) {
+    VAC_REQUIRE_TORUS();
     std::string text = test::readText(test::torusPath("1.6"));
     ASSERT_FALSE(text.empty());
     std::uint64_t state = 88172645463325252ull;
@@ -502,6 +507,7 @@ TEST(VpaintImport, MutatedTorusNeverCrashes) {
 // the first listed node is in the middle of the time chain. The import keeps that order,
 // validates, and both root conventions still find a live node at every quarter frame.
 TEST(VpaintImport, TorusWithRenumberedAndReorderedNodes) {
+    VAC_REQUIRE_TORUS();
     test::VecParsed p = importValid(test::torusPath("1.6"));
     Document doc = p.result.document;
     for (InbetweenFace& f : doc.layers[0].inbetweenFaces)

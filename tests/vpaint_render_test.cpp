@@ -84,6 +84,7 @@ Document torus() {
 // Every frame 0..47 of the imported torus slices completely and validates; the contact sheet
 // (build/tests/vpaint-render/torus-contact-sheet.svg) shows the rotating torus.
 TEST(VpaintRender, EveryFrameSlicesAndValidates) {
+    VAC_REQUIRE_TORUS();
     Document doc = torus();
     DocumentEvaluator ev(doc);
     std::vector<SliceResult> slices;
@@ -105,6 +106,7 @@ TEST(VpaintRender, EveryFrameSlicesAndValidates) {
 
 // Our frames at 0, 12, 12.5, 24 and 47 against VPaint's PNGs.
 TEST(VpaintRender, TorusAgainstVPaintRenders) {
+    VAC_REQUIRE_TORUS();
     ASSERT_EQ(test::run("rsvg-convert --version"), 0) << "rsvg-convert is needed";
     Document doc = torus();
     DocumentEvaluator ev(doc);
