@@ -100,3 +100,19 @@ TEST(ValidateStructure, BuiltDocumentsWithBadNumbersAndDepthOrder) {
     validate(doc, ValidateOptions{}, d2);
     EXPECT_EQ(test::codeNames(d2), (std::vector<std::string>{"BAD_DEPTH_ORDER"}));
 }
+
+// Document-level values (playback, canvas): the reader reports a bad one with its location,
+// and the validator, given the reader's source map, does not report it again; a document
+// built in memory (no source map) is checked by the validator.
+TEST(ValidateStructure, DocumentValuesReportedOnce) {
+    auto p = test::parseAndValidate(
+        "<vac version=\"1.0\">\n<playback start=\"0\" end=\"1\" fps=\"-24\"/>\n"
+        "<canvas x=\"0\" y=\"0\" width=\"-1\" height=\"5\"/>\n<layer/>\n</vac>\n");
+    ASSERT_EQ(test::codeNames(p.diags), (std::vector<std::string>{"BAD_VALUE", "BAD_VALUE"})) << test::dump(p.diags);
+    EXPECT_EQ(p.diags.items()[0].location.line, 2u);
+    EXPECT_EQ(p.diags.items()[1].location.line, 3u);
+
+    Diagnostics d;
+    validate(p.result.document, ValidateOptions{}, d);
+    EXPECT_EQ(test::codeNames(d), (std::vector<std::string>{"BAD_VALUE", "BAD_VALUE"})) << test::dump(d);
+}

@@ -28,7 +28,10 @@ struct ValidateSummary {
     bool valid() const { return errors == 0; }
 };
 
-/// Checks `doc`; `sourceMap` (may be null) gives diagnostics their line:column.
+/// Checks `doc`; `sourceMap` (may be null) gives diagnostics their line:column. A source map
+/// means `doc` is what a libvac reader produced: the readers check the document-level values
+/// (playback, canvas, meta strings) themselves, with their locations, so the validator does
+/// not report them a second time; without one (a document built in memory) it checks them.
 ValidateSummary validate(const Document& doc, const ValidateOptions& options, Diagnostics& diags,
                          const SourceMap* sourceMap = nullptr);
 

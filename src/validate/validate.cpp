@@ -41,7 +41,7 @@ ValidateSummary validate(const Document& doc, const ValidateOptions& options, Di
                          const SourceMap* sourceMap) {
     std::uint64_t errors0 = diags.count(Severity::Error) + diags.count(Severity::Fatal);
     std::uint64_t warnings0 = diags.count(Severity::Warning);
-    documentChecks(doc, diags);
+    if (!sourceMap) documentChecks(doc, diags);  // else the reader did, with locations
     for (std::size_t i = 0; i < doc.layers.size(); ++i) {
         detail::LayerContext ctx(doc, static_cast<int>(i), options, diags, sourceMap);
         if (!detail::checkDepthOrder(ctx)) continue;
