@@ -28,6 +28,19 @@ void expectSameAsFromChars(const std::string& s, const std::string& after = "") 
     EXPECT_TRUE(sameBits(fast, ref)) << s << ": " << fast << " vs " << ref;
 }
 
+// A decimal with 1..maxInt integer digits and 0..maxFraction-1 fraction digits.
+std::string randomDecimal(gen::Rng& rng, double negative, int maxInt, int maxFraction) {
+    std::string s = rng.chance(negative) ? "-" : "";
+    int intDigits = 1 + static_cast<int>(rng.below(maxInt));
+    int fracDigits = static_cast<int>(rng.below(maxFraction));
+    for (int d = 0; d < intDigits; ++d) s += static_cast<char>('0' + rng.below(10));
+    if (fracDigits) {
+        s += '.';
+        for (int d = 0; d < fracDigits; ++d) s += static_cast<char>('0' + rng.below(10));
+    }
+    return s;
+}
+
 }  // namespace
 
 TEST(NumberScan, EdgeCasesMatchFromChars) {
@@ -42,14 +55,7 @@ TEST(NumberScan, EdgeCasesMatchFromChars) {
 TEST(NumberScan, RandomDecimalsMatchFromChars) {
     gen::Rng rng(42);
     for (int i = 0; i < 200000; ++i) {
-        std::string s = rng.chance(0.3) ? "-" : "";
-        int intDigits = 1 + static_cast<int>(rng.below(17));
-        int fracDigits = static_cast<int>(rng.below(24));
-        for (int d = 0; d < intDigits; ++d) s += static_cast<char>('0' + rng.below(10));
-        if (fracDigits) {
-            s += '.';
-            for (int d = 0; d < fracDigits; ++d) s += static_cast<char>('0' + rng.below(10));
-        }
+        std::string s = randomDecimal(rng, 0.3, 17, 24);
         expectSameAsFromChars(s);
         if (HasFailure()) break;
     }
@@ -62,14 +68,7 @@ TEST(NumberScan, DigitRunsInsideLongerText) {
     gen::Rng rng(7);
     const char* const enders[] = {",", " ", ",2.5 3", "\"", "/", ":", "x", "-", ")", "\x80", "e5"};
     for (int i = 0; i < 100000; ++i) {
-        std::string s = rng.chance(0.2) ? "-" : "";
-        int intDigits = 1 + static_cast<int>(rng.below(20));
-        int fracDigits = static_cast<int>(rng.below(12));
-        for (int d = 0; d < intDigits; ++d) s += static_cast<char>('0' + rng.below(10));
-        if (fracDigits) {
-            s += '.';
-            for (int d = 0; d < fracDigits; ++d) s += static_cast<char>('0' + rng.below(10));
-        }
+        std::string s = randomDecimal(rng, 0.2, 20, 12);
         std::string after = enders[rng.below(sizeof enders / sizeof enders[0])];
         if (after == "e5") {  // an exponent continues the number
             expectSameAsFromChars(s + after, ",1");
