@@ -366,6 +366,9 @@ def two_times():
     return [KV(1, 0), KV(2, 10, 0, 10), '<inbetween-vertex id="3" before="1" after="2"/>']
 
 
+# Node 1 (on (0,5)) has next = node 2 at t=5, whose after chain never comes back to (0,5).
+NEXT_IS_LATER = '[1:(4+,1,2,_,2) 2:(2+,2,2,1,3) 3:(5+,3,3,2,_)]'
+
 INVALID = {
     # reader
     'XML_SYNTAX': ('truncated', HEADER + '<vac version="1.0">\n  <layer>\n    <key-vertex id="1" time="0"', [], []),
@@ -442,8 +445,7 @@ INVALID = {
     'TEMPORAL_LINK_BOUNDARY': ('other-closed-edge', wrap(moving_disc([CE(7, 5, 20)],
                                                                      '[1:(4+,1,1,_,2) 2:(7+,2,2,1,3) 3:(5+,3,3,2,_)]')),
                                [], [20]),
-    'SPATIAL_LINK_AT_TIME': ('next-is-later', wrap(moving_disc([], '[1:(4+,1,2,_,2) 2:(2+,2,2,1,3) 3:(5+,3,3,2,_)]')),
-                             [], [20]),
+    'SPATIAL_LINK_AT_TIME': ('next-is-later', wrap(moving_disc([], NEXT_IS_LATER)), [], [20]),
     'CYCLE_ORBIT': ('two-orbits', wrap(moving_disc([], '[1:(6+,1,1,_,_) 2:(6+,2,2,_,_)]')), [], [20]),
     'PREVIOUS_NOT_INVERSE': ('previous-self', wrap(moving_disc([], '[1:(6+,1,2,_,_) 2:(6+,2,1,_,_)]')), [], [20]),
     'BAD_CYCLE_KIND': ('closed-edge-and-vertex', wrap(moving_disc(
@@ -466,6 +468,15 @@ INVALID = {
                     ['UNKNOWN_ELEMENT'], []),
     'LIMIT_LAYERS': ('10001-layers', HEADER + '<vac version="1.0">\n' + '<layer/>\n' * 10001 + '</vac>\n', [], []),
 }
+
+# Further files for a code (code, stem, text, also, cells, clauses): regressions beside the
+# minimal file of INVALID.
+INVALID_MORE = [
+    # 11.6: the rules hold for every animated cycle of a face, not only the first (reduced from
+    # fuzz/regressions/vec/face-orbit-open-between-key-times.vec, whose last cycle went unchecked).
+    ('SPATIAL_LINK_AT_TIME', 'second-cycle', wrap(moving_disc([], '[1:(6+,1,1,_,_)] ' + NEXT_IS_LATER)), [], [20],
+     ['11.6.2']),
+]
 
 # Codes no file can trigger with the default limits, or that the XML encoding cannot express.
 UNIT_TEST_ONLY = {
@@ -606,12 +617,13 @@ def main():
                 f.write(make())
         manifest['files'].append({'file': 'valid/' + name, 'covers': covers, 'clauses': clauses,
                                   'valid': True, 'codes': [], 'cells': []})
-    for code, (stem, text, also, cells) in sorted(INVALID.items()):
+    invalid = [(code, stem, text, also, cells, []) for code, (stem, text, also, cells) in sorted(INVALID.items())]
+    for code, stem, text, also, cells, clauses in sorted(invalid + INVALID_MORE, key=lambda e: e[0]):
         d = os.path.join(HERE, 'invalid', code)
         os.makedirs(d, exist_ok=True)
         with open(os.path.join(d, stem + '.vac'), 'w') as f:
             f.write(text)
-        manifest['files'].append({'file': 'invalid/%s/%s.vac' % (code, stem), 'covers': code, 'clauses': [],
+        manifest['files'].append({'file': 'invalid/%s/%s.vac' % (code, stem), 'covers': code, 'clauses': clauses,
                                   'valid': all(sev[c] not in ('Error', 'Fatal') for c in [code] + also),
                                   'codes': sorted(set([code] + also)), 'cells': sorted(cells)})
     for code, (stem, text) in sorted(VEC_INVALID.items()):

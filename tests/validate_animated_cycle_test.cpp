@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "validate/context.hpp"
 #include "validate_rules_util.hpp"
+#include "vac/io.hpp"
 
 using namespace vac;
 using test::codes;
@@ -113,4 +115,53 @@ TEST(ValidateAnimatedCycle, StaticRuleCodes) {
     auto p = test::parseAndValidate(disc("[1:(6+,2,2,_,_) 2:(6+,1,1,_,_) 3:(6+,3,3,_,_)]"));
     ASSERT_EQ(p.diags.items().size(), 1u);
     EXPECT_EQ(p.diags.items()[0].time, 5.0);
+}
+
+TEST(ValidateAnimatedCycle, EveryCycleOfAFaceIsChecked) {
+    // A face with several animated cycles: a defect in any one of them is reported once, on
+    // that cycle (fuzz/regressions/vec/face-orbit-open-between-key-times.vec: the last cycle
+    // was skipped, and another checked twice, so only the 6.14 walk saw its open orbit).
+    const std::string good = "[1:(6+,1,1,_,_)]";
+    struct Bad {
+        const char* cycle;
+        const char* code;
+    };
+    const Bad bads[] = {
+        {"[1:(4+,1,2,_,2) 2:(2+,2,2,1,3) 3:(5+,3,3,2,_)]", "SPATIAL_LINK_AT_TIME"},  // 11.6.2
+        {"[1:(6+,1,1,_,2) 2:(3+,2,2,1,_)]", "NODE_OUTSIDE_FACE"},                    // 11.6.1
+    };
+    for (const Bad& bad : bads)
+        for (std::size_t n = 1; n <= 3; ++n)
+            for (std::size_t at = 0; at < n; ++at) {
+                std::string cycles;
+                for (std::size_t k = 0; k < n; ++k) cycles += (k ? " " : "") + (k == at ? std::string(bad.cycle) : good);
+                auto p = test::parseAndValidate(disc(cycles));
+                ASSERT_EQ(test::codeNames(p.diags), codes({bad.code})) << cycles << "\n" << test::dump(p.diags);
+                const Diagnostic& d = p.diags.items()[0];
+                EXPECT_EQ(d.count, 1u) << cycles;
+                EXPECT_NE(d.message.find("animated cycle " + std::to_string(at) + ":"), std::string::npos)
+                    << cycles << "\n" << d.message;
+            }
+}
+
+TEST(ValidateAnimatedCycle, TopologyAndEvaluationAgreeOnTheFuzzedTorus) {
+    // The reproducer itself: its second animated cycle has node 29 (inbetween edge 34 on
+    // (7, 14)) whose next is a key vertex at t=14. 11.6.2 reports it; the 6.14 walk, run
+    // alone, rejects the same cycle (FACE_CYCLE_UNDEFINED), so the two tiers agree.
+    Diagnostics d;
+    ReadResult r = readDocumentFile(test::sourcePath("fuzz/regressions/vec/face-orbit-open-between-key-times.vec"),
+                                    ReadOptions{}, d);
+    ASSERT_TRUE(r.ok()) << test::dump(d);
+    validate(r.document, ValidateOptions{}, d, &r.sourceMap);
+    std::vector<std::string> errors;
+    for (const Diagnostic& x : d.items())
+        if (x.severity == Severity::Error) {
+            errors.push_back(codeInfo(x.code).name);
+            EXPECT_NE(x.message.find("animated cycle 1: at time 10.5"), std::string::npos) << x.message;
+        }
+    EXPECT_EQ(errors, codes({"SPATIAL_LINK_AT_TIME"})) << test::dump(d);
+    Diagnostics alone;
+    detail::LayerContext ctx(r.document, 0, ValidateOptions{}, alone, nullptr);
+    detail::checkEvaluatedGeometry(ctx);
+    EXPECT_EQ(test::codeNames(alone), codes({"FACE_CYCLE_UNDEFINED"})) << test::dump(alone);
 }

@@ -496,8 +496,9 @@ void FaceChecker::run() {
     }
     bool ok = true;
     for (std::size_t k = 0; k < f().cycles.size(); ++k) {
-        // faceTimes() prepared every cycle in order: the last one is still in the scratch space.
-        if (k + 1 != f().cycles.size() && prepare(k, false) != Prep::Ok) return;
+        // faceTimes() prepared every cycle in order, so a lone cycle is still in the scratch
+        // space; with several, each must be prepared again (the scratch holds only the last).
+        if (f().cycles.size() != 1 && prepare(k, false) != Prep::Ok) return;
         if (!nodeRules() || !perTime()) ok = false;
     }
     if (!ok) ctx_.markBroken(face_);
