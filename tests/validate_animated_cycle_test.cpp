@@ -161,7 +161,8 @@ TEST(ValidateAnimatedCycle, TopologyAndEvaluationAgreeOnTheFuzzedTorus) {
         }
     EXPECT_EQ(errors, codes({"SPATIAL_LINK_AT_TIME"})) << test::dump(d);
     Diagnostics alone;
-    detail::LayerContext ctx(r.document, 0, ValidateOptions{}, alone, nullptr);
+    const ValidateOptions options;  // the context keeps a reference
+    detail::LayerContext ctx(r.document, 0, options, alone, nullptr);
     detail::checkEvaluatedGeometry(ctx);
     EXPECT_EQ(test::codeNames(alone), codes({"FACE_CYCLE_UNDEFINED"})) << test::dump(alone);
 }
