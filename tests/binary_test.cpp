@@ -74,7 +74,8 @@ pb::Document oneEdge() {
     pb::KeyEdge* e = l->add_key_edges();
     e->set_id(1);
     e->set_closed(true);
-    for (pb::Numbers* n : {e->mutable_curve_x(), e->mutable_curve_y(), e->mutable_curve_width()}) n->add_deltas(2);
+    e->set_samples(1);  // x, y and width: one delta each, in the layer's curve_deltas
+    for (int i = 0; i < 3; ++i) l->add_curve_deltas(2);
     l->add_order(pb::KEY_EDGE);
     return m;
 }
@@ -159,13 +160,20 @@ TEST(BinaryRoundTrip, EveryDoubleBitForBit) {
     EXPECT_EQ(d.curve_x().raw_size(), 0);
     EXPECT_EQ(d.curve_y().scale(), 2u);
     EXPECT_EQ(d.curve_width().scale(), 0u);
-    EXPECT_LT(d.ByteSizeLong() * 3, m.layers(0).key_edges(0).ByteSizeLong());
+    // Everything but the raw curve (the other curves, their deltas, the vertices) is less
+    // than half of it.
+    const std::size_t rawEdge = m.layers(0).key_edges(0).ByteSizeLong();
+    EXPECT_LT((m.layers(0).ByteSizeLong() - rawEdge) * 2, rawEdge);
     EXPECT_GT(m.layers(0).key_edges(2).curve_x().raw_size(), 0);  // -0.0 has no decimal form
-    const pb::Numbers& line = m.layers(0).key_edges(3).curve_x();
-    EXPECT_TRUE(line.second_order());
-    EXPECT_EQ(line.deltas_size(), 24);  // x0, the step, zeros; `count` says 100 (spec 10.4.2)
-    EXPECT_EQ(line.count(), 100u);
-    EXPECT_FALSE(d.curve_x().second_order());  // random values: first differences are shorter
+    // The steady line: second differences x0, the step, then zeros; y and width constant.
+    // Leaving every zero out would break samples <= 4 (kept + 1): x keeps 22 (spec 10.4.2).
+    const pb::KeyEdge& line = m.layers(0).key_edges(3);
+    EXPECT_EQ(line.samples(), 100u);
+    EXPECT_EQ(line.curve_x().order(), 1u);
+    EXPECT_EQ(line.curve_x().kept(), 22u);
+    EXPECT_EQ(line.curve_y().kept(), 1u);
+    EXPECT_EQ(line.curve_width().kept(), 1u);
+    EXPECT_EQ(d.curve_x().order(), 0u);  // random values: first differences are shorter
 }
 
 TEST(BinaryRoundTrip, StringsExtrasSettingsAndOrder) {
@@ -385,8 +393,8 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
          Code::NonFiniteNumber, "layers[0].key_edges[0].time"},
         {"infinite curve", [](pb::Document& m) {
              pb::Numbers* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
-             x->clear_deltas();
              x->add_raw(INFINITY);
+             m.mutable_layers(0)->mutable_curve_deltas()->RemoveLast();
          }, Code::NonFiniteNumber, "layers[0].key_edges[0].curve_x"},
         {"colour out of range", [](pb::Document& m) {
              auto* e = m.mutable_layers(0)->mutable_key_edges(0);
@@ -403,17 +411,26 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
         {"id too large", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_id(3000000000u); },
          Code::BadId, "layers[0].key_edges[0].id"},
         {"decimal beyond 2^53", [](pb::Document& m) {
-             auto* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
-             x->add_deltas(std::int64_t{1} << 53);
-             auto* y = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y();
-             y->add_deltas(0);
-             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_width()->add_deltas(0);
+             m.mutable_layers(0)->set_curve_deltas(0, std::int64_t{1} << 53);
          }, Code::BadField, "layers[0].key_edges[0].curve_x"},
         {"both raw and deltas", [](pb::Document& m) {
              m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_raw(1.0);
-             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y()->add_deltas(1);
-             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_width()->add_deltas(1);
+             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->set_scale(1);
          }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+        {"exception index beyond the values", [](pb::Document& m) {
+             auto* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
+             x->add_exception_index(1);
+             x->add_exception_value(5 << 5);
+         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+        {"exception without its value", [](pb::Document& m) {
+             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_exception_index(0);
+         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+        {"order above 2", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y()->set_order(3); },
+         Code::BadField, "layers[0].key_edges[0].curve_y"},
+        {"deltas left over", [](pb::Document& m) { m.mutable_layers(0)->add_curve_deltas(1); }, Code::BadField,
+         "layers[0].curve_deltas"},
+        {"deltas missing", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_samples(2); },
+         Code::BadField, "layers[0].key_edges[0].curve_x"},
         {"unknown winding", [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_key_faces();
              f->set_id(9);
@@ -641,13 +658,20 @@ TEST(BinaryWire, MutatedPayloadsAgreeWithLibprotobuf) {
 }
 
 TEST(BinaryWire, UnpackedAndSplitRepeatedFieldsReadLikePacked) {
-    // A key edge whose curve sequences come unpacked, in two packed chunks, and mixed.
-    std::string x = Wire().uint(1, 1).uint(2, zigzag(10)).uint(2, zigzag(5)).uint(2, zigzag(-3)).out;  // unpacked
-    std::string y = Wire().bytes(2, packed({zigzag(7)})).bytes(2, packed({zigzag(1), zigzag(1)})).out;  // two chunks
-    std::string w = Wire().bytes(2, packed({zigzag(2)})).uint(2, zigzag(0)).bytes(2, packed({zigzag(0)})).out;  // mixed
+    // A key edge of 3 samples whose deltas (x: 10 5 -3, y: 7 1 1, width: 2 0 0) come in the
+    // layer's curve_deltas unpacked, in packed chunks that cut across sequences, and mixed.
+    std::string x = Wire().uint(1, 1).out;  // scale 1
+    std::string deltas = Wire()
+                             .uint(12, zigzag(10))
+                             .uint(12, zigzag(5))
+                             .bytes(12, packed({zigzag(-3), zigzag(7)}))
+                             .bytes(12, packed({zigzag(1), zigzag(1)}))
+                             .uint(12, zigzag(2))
+                             .bytes(12, packed({zigzag(0), zigzag(0)}))
+                             .out;
     std::string color = Wire().uint(10, zigzag(10) << 5).bytes(10, packed({zigzag(20) << 5, zigzag(30) << 5})).uint(10, 2 * 32).out;
-    std::string edge = Wire().uint(1, 4).uint(4, 1).bytes(7, x).bytes(8, y).bytes(9, w).out + color;
-    std::string payload = layerWith(Wire().bytes(5, edge).out);
+    std::string edge = Wire().uint(1, 4).uint(4, 1).bytes(7, x).uint(12, 3).out + color;
+    std::string payload = Wire().bytes(4, Wire().bytes(5, edge).out + deltas).out;
     expectLikeLibprotobuf(payload, "unpacked");
     Read r = decode(wrap(payload));
     ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
@@ -666,7 +690,7 @@ TEST(BinaryWire, UnpackedAndSplitRepeatedFieldsReadLikePacked) {
 }
 
 TEST(BinaryWire, RepeatedSubMessagesMergeAndTheLastScalarWins) {
-    // curve_x in two occurrences: the first gives the scale, the second the deltas; the
+    // curve_x in two occurrences: the first gives a scale, the second another (the last wins); the
     // id is written twice (the last wins); time as a decimal then raw (the oneof's last member
     // wins); extras in two occurrences merge their attributes.
     std::string edge = Wire()
@@ -675,14 +699,13 @@ TEST(BinaryWire, RepeatedSubMessagesMergeAndTheLastScalarWins) {
                            .uint(2, (zigzag(5) << 5) | 0)
                            .fixed64(3, 2.5)
                            .uint(4, 1)
+                           .bytes(7, Wire().uint(1, 1).out)
                            .bytes(7, Wire().uint(1, 2).out)
-                           .bytes(8, Wire().bytes(2, packed({zigzag(3)})).out)
-                           .bytes(9, Wire().bytes(2, packed({zigzag(1)})).out)
-                           .bytes(7, Wire().bytes(2, packed({zigzag(125)})).out)
+                           .uint(12, 1)
                            .bytes(15, Wire().bytes(1, Wire().bytes(1, "ext:a").bytes(2, "1").out).out)
                            .bytes(15, Wire().bytes(1, Wire().bytes(1, "ext:b").bytes(2, "2").out).out)
                            .out;
-    std::string payload = layerWith(Wire().bytes(5, edge).out) +
+    std::string payload = Wire().bytes(4, Wire().bytes(5, edge).bytes(12, packed({zigzag(125), zigzag(3), zigzag(1)})).out).out +
                           Wire().bytes(2, Wire().uint(5, zigzag(30) << 5).out).bytes(2, Wire().uint(7, 1).out).out;
     expectLikeLibprotobuf(payload, "merged");
     Read r = decode(wrap(payload));
@@ -746,8 +769,8 @@ TEST(BinaryWire, UnknownFieldsOfEveryWireTypeAreSkippedAndReported) {
 TEST(BinaryWire, MalformedPackedArraysAndOverlongTagsAreBadPayload) {
     const std::string tenContinuations(10, '\x80');
     for (const std::string& curve :
-         {Wire().bytes(2, "\x80").out,                              // a varint cut at the end of its array
-          Wire().bytes(2, tenContinuations + std::string(1, '\x01')).out,  // an 11-byte varint
+         {Wire().bytes(7, "\x80").out,                              // a varint cut at the end of its array
+          Wire().bytes(7, tenContinuations + std::string(1, '\x01')).out,  // an 11-byte varint
           Wire().bytes(3, "1234567").out,                           // 7 bytes of doubles
           std::string("\x88\x80\x80\x80\x80\x00", 6)}) {            // a 6-byte tag
         std::string edge = Wire().uint(1, 1).uint(4, 1).bytes(7, curve).out;
@@ -758,9 +781,16 @@ TEST(BinaryWire, MalformedPackedArraysAndOverlongTagsAreBadPayload) {
         EXPECT_EQ(r.diags.items().front().location.path, "layers[0].key_edges[0]");
         EXPECT_EQ(r.diags.items().front().location.offset, kBinaryHeaderSize + 2);
     }
+    // The layer's curve_deltas cut inside a varint.
+    std::string edge = Wire().uint(1, 1).uint(12, 1).out;
+    std::string p = Wire().bytes(4, Wire().bytes(5, edge).bytes(12, "\x02\x02\x82").out).out;
+    expectLikeLibprotobuf(p, "malformed deltas");
+    Read r = decode(wrap(p));
+    ASSERT_TRUE(test::hasCode(r.diags, Code::BadPayload)) << test::dump(r.diags);
+    EXPECT_EQ(r.diags.items().size(), 1u);
 }
 
-TEST(BinaryWire, TrailingZeroDeltasAreLeftOutWithACount) {
+TEST(BinaryWire, TrailingZeroDeltasAreLeftOut) {
     // A constant width and a stroke at a steady speed: their trailing deltas are 0.
     Document doc;
     doc.layers.emplace_back();
@@ -773,40 +803,62 @@ TEST(BinaryWire, TrailingZeroDeltasAreLeftOutWithACount) {
     pb::Document m;
     ASSERT_TRUE(m.ParseFromString(payloadOf(bytes)));
     const pb::KeyEdge& e = m.layers(0).key_edges(0);
-    // At least count / 4 - 1 deltas stay (spec 10.4.2): 9 of 40.
-    EXPECT_EQ(e.curve_x().count(), 40u);
-    EXPECT_EQ(e.curve_x().deltas_size(), 9);  // second differences: x0, the step, zeros
-    EXPECT_EQ(e.curve_width().count(), 40u);
-    EXPECT_EQ(e.curve_width().deltas_size(), 9);
-    EXPECT_EQ(e.curve_y().count(), 40u);  // y stops: 18 zero second differences at the end
-    EXPECT_EQ(e.curve_y().deltas_size(), 22);
+    EXPECT_EQ(e.samples(), 40u);
+    EXPECT_EQ(e.curve_x().order(), 1u);  // second differences: x0, the step, zeros
+    EXPECT_EQ(e.curve_x().kept(), 2u);
+    EXPECT_EQ(e.curve_y().order(), 1u);  // y stops: 18 zero second differences at the end
+    EXPECT_EQ(e.curve_y().kept(), 22u);
+    EXPECT_EQ(e.curve_width().kept(), 1u);
+    EXPECT_EQ(m.layers(0).curve_deltas_size(), 25);
     expectRoundTrip(doc, "trailing zeros");
-    // A count that does not exceed the deltas, that exceeds 4 (deltas + 1), or that comes
-    // with raw doubles: BAD_FIELD.
+    // `kept` not below the samples, raw doubles with `kept`, or more than 4 samples per
+    // value present plus 4: BAD_FIELD.
     for (int bad = 0; bad < 3; ++bad) {
         pb::Document d = oneEdge();
-        pb::Numbers* n = d.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
+        pb::KeyEdge* edge = d.mutable_layers(0)->mutable_key_edges(0);
         if (bad == 0) {
-            n->set_count(1);
+            edge->mutable_curve_x()->set_kept(1);
         } else if (bad == 1) {
-            n->set_count(9);
+            edge->mutable_curve_x()->add_raw(1.0);
+            edge->mutable_curve_x()->set_kept(1);
         } else {
-            n->clear_deltas();
-            n->add_raw(1.0);
-            n->set_count(2);
+            edge->set_samples(17);  // 3 deltas present: at most 16
+            for (pb::Numbers* n : {edge->mutable_curve_x(), edge->mutable_curve_y(), edge->mutable_curve_width()}) n->set_kept(1);
         }
         Read r = decode(wrap(d));
         EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << bad << test::dump(r.diags);
+        EXPECT_TRUE(r.result.document.layers[0].keyEdges[0].curve.empty()) << bad;
     }
-    // A huge count is caught before anything is allocated for it.
+    // A huge sample count is caught before anything is allocated for it.
     pb::Document huge = oneEdge();
-    for (pb::Numbers* n : {huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x(),
-                           huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y(),
-                           huge.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_width()})
-        n->set_count(std::uint64_t{1} << 40);
+    pb::KeyEdge* edge = huge.mutable_layers(0)->mutable_key_edges(0);
+    edge->set_samples(std::uint64_t{1} << 40);
+    for (pb::Numbers* n : {edge->mutable_curve_x(), edge->mutable_curve_y(), edge->mutable_curve_width()}) n->set_kept(1);
     Read r = decode(wrap(huge));
     EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << test::dump(r.diags);
     EXPECT_TRUE(r.result.document.layers[0].keyEdges[0].curve.empty());
+}
+
+// A value not exact at its sequence's scale is an exception (spec 10.4.2): the others keep
+// the small scale.
+TEST(BinaryWire, ExceptionsKeepTheScaleOfTheOtherValues) {
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers[0]);
+    std::vector<Sample> curve;
+    for (int i = 0; i < 30; ++i) curve.push_back({100.5 + (i * 7) % 11, 7.25, 1});
+    curve[11].x = 111.5000001;  // irregular values: at scale 7 every delta would take 4 bytes
+    curve[20].x = 120.123;
+    b.keyClosedEdge(0, curve);
+    expectRoundTrip(doc, "exceptions");
+    pb::Document m;
+    ASSERT_TRUE(m.ParseFromString(payloadOf(encode(doc))));
+    const pb::Numbers& x = m.layers(0).key_edges(0).curve_x();
+    EXPECT_EQ(x.scale(), 1u);
+    ASSERT_EQ(x.exception_index_size(), 2);
+    EXPECT_EQ(x.exception_index(0), 11u);
+    EXPECT_EQ(x.exception_index(1), 8u);  // 20 = 11 + 1 + 8
+    EXPECT_EQ(x.exception_value(1), (std::uint64_t{120123} * 2) << 5 | 3);  // 120.123: n 120123, k 3
 }
 
 #endif  // VAC_HAVE_BINARY

@@ -59,17 +59,19 @@ def packed(num, values, zigzag=False):
     return field_len(num, body)
 
 
-def numbers(deltas, scale=0):
-    return (field_varint(1, scale) if scale else b"") + packed(2, deltas, zigzag=True)
+def numbers(scale=0, order=0, kept=0):
+    """A decimal Numbers (spec 10.4.2); its deltas are in the layer's curve_deltas."""
+    return ((field_varint(1, scale) if scale else b"") + (field_varint(4, order) if order else b"") +
+            (field_varint(6, kept) if kept else b""))
 
 
-def key_edge(curve_x, curve_y, curve_w, id_=1):
+def key_edge(samples, curve_x=b"", curve_y=b"", curve_w=b"", id_=1):
     return (field_varint(1, id_) + field_varint(4, 1) + field_len(7, curve_x) + field_len(8, curve_y) +
-            field_len(9, curve_w))
+            field_len(9, curve_w) + field_varint(12, samples))
 
 
-def layer_with_edge(edge):
-    return field_len(5, edge) + packed(10, [1])
+def layer_with_edge(edge, deltas):
+    return field_len(5, edge) + packed(10, [1]) + packed(12, deltas, zigzag=True)
 
 
 def document(*layers):
@@ -95,8 +97,7 @@ def main():
     emit("BAD_MAGIC", "last-byte-zero.vacb", base[:7] + b"\x00" + base[8:], 2, "the signature's last byte is 00, not 0A")
     emit("TRUNCATED", "inside-signature.vacb", base[:5], 2, "the file ends inside the 8-byte signature")
     emit("TRUNCATED", "inside-header.vacb", base[:23], 2, "the file ends inside the 40-byte header")
-    big = document(*[layer_with_edge(key_edge(numbers([i, 1, 1]), numbers([0, 1, 1]), numbers([2, 0, 0]), id_=i + 1))
-                     for i in range(50)])
+    big = document(*[layer_with_edge(key_edge(3, id_=i + 1), [i, 1, 1, 0, 1, 1, 2, 0, 0]) for i in range(50)])
     z = zlib.compress(big, 9)
     emit("TRUNCATED", "zlib-stream-cut.vacb", zcontainer(big, stored=z[: len(z) // 2]), 2,
          "the zlib stream is cut in the middle (header lengths and CRC-32 match the cut stream)")
@@ -139,10 +140,20 @@ def main():
     emit("LIMIT_LAYERS", "10001-layers.vacb", container(document(*([b""] * 10001))), 2,
          "10001 empty layers, beyond the limit of 10000")
     emit("TRAILING_BYTES", "junk-after-payload.vacb", base + b"junk", 1, "4 bytes follow the payload")
-    scale = document(layer_with_edge(key_edge(numbers([1], scale=30), numbers([1]), numbers([1]))))
+    scale = document(layer_with_edge(key_edge(1, numbers(scale=30)), [1, 1, 1]))
     emit("BAD_FIELD", "decimal-scale-30.vacb", container(scale), 1, "a curve sequence with decimal scale 30 (at most 22)")
-    counts = document(layer_with_edge(key_edge(numbers([1, 2]), numbers([1]), numbers([1]))))
-    emit("BAD_FIELD", "curve-counts-differ.vacb", container(counts), 1, "curve x has 2 values, y and width 1")
+    short = document(layer_with_edge(key_edge(2), [1, 2, 1, 1]))
+    emit("BAD_FIELD", "curve-deltas-short.vacb", container(short), 1,
+         "a curve of 2 samples needs 6 deltas; the layer's curve_deltas holds 4")
+    over = document(layer_with_edge(key_edge(1), [1, 1, 1, 5]))
+    emit("BAD_FIELD", "curve-deltas-left-over.vacb", container(over), 1,
+         "the layer's curve_deltas holds one delta more than its curves take")
+    kept = document(layer_with_edge(key_edge(2, numbers(kept=2)), [1, 2, 1, 1, 1, 1]))
+    emit("BAD_FIELD", "kept-not-below-samples.vacb", container(kept), 1,
+         "curve_x keeps 2 deltas of a 2-sample curve (kept must be below samples)")
+    ratio = document(layer_with_edge(key_edge(100, numbers(kept=1), numbers(kept=1), numbers(kept=1)), [1, 1, 1]))
+    emit("BAD_FIELD", "samples-beyond-ratio.vacb", container(ratio), 1,
+         "100 samples from 3 deltas: more than 4 per delta present, plus 4 (spec 10.4.2)")
 
     entries.sort(key=lambda e: e["file"])
     with open(os.path.join(HERE, "manifest.json"), "w") as f:

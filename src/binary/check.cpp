@@ -24,7 +24,7 @@ M inside(M m, std::uint64_t f) {
         case M::Layer:
             if (f == 3) return M::Background;
             if (f >= 4 && f <= 9) return static_cast<M>(static_cast<int>(M::KeyVertex) + static_cast<int>(f - 4));
-            return f == 10 || f == 11 ? M::PackedVarint : f == 15 ? M::Extras : M::Opaque;
+            return f == 10 || f == 11 || f == 12 ? M::PackedVarint : f == 15 ? M::Extras : M::Opaque;
         case M::Background: return f == 1 ? M::PackedVarint : f == 2 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
         case M::KeyVertex: return f == 8 ? M::PackedVarint : f == 9 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
         case M::KeyEdge:
@@ -39,7 +39,7 @@ M inside(M m, std::uint64_t f) {
         case M::InbetweenFace:
             return f == 2 || f == 3 || f == 6 ? M::PackedVarint : f == 4 ? M::AnimatedCycle : f == 7 ? M::PackedFixed64
                  : f == 15 ? M::Extras : M::Opaque;
-        case M::Numbers: return f == 2 ? M::PackedVarint : f == 3 ? M::PackedFixed64 : M::Opaque;
+        case M::Numbers: return f == 7 || f == 8 ? M::PackedVarint : f == 3 ? M::PackedFixed64 : M::Opaque;
         case M::Path:
         case M::Cycle:
         case M::AnimatedCycle: return f == 1 ? M::PackedVarint : M::Opaque;
@@ -169,8 +169,11 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
                                     wire::varint(q, ce, x.value);
                                 }
                                 if (!view::layerField(lv, x)) lv.unknown.add(x.number);
-                                if (t == wire::kLen)
+                                // Packed arrays were counted (and checked) by layerField.
+                                if (t == wire::kLen && (f < 10 || f > 12))
                                     s.wellFormed = s.wellFormed && content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - 1);
+                                s.wellFormed = s.wellFormed && !lv.order.malformed && !lv.orderIndex.malformed &&
+                                               !lv.curveDeltas.malformed;
                                 return true;
                             });
     });

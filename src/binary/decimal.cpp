@@ -64,51 +64,119 @@ std::size_t varintSize(std::int64_t v) {
 
 }  // namespace
 
-std::size_t trailingZerosLeftOut(std::size_t zeros, std::size_t count) {
-    // count <= kCountRatio * (deltas + 1) keeps the model within a multiple of the input.
-    const std::size_t minKept = (count + kCountRatio - 1) / kCountRatio - 1;
-    const std::size_t kept = std::max(count - zeros, minKept);
-    std::size_t countBytes = 2;  // the tag of `count` and its varint
-    for (std::uint64_t v = count; v >= 0x80; v >>= 7) ++countBytes;
-    return count - kept > countBytes ? count - kept : 0;
+std::size_t zerosLeftOut(std::size_t zeros) {
+    std::size_t field = 2;  // the tag of `zeros` and its varint
+    for (std::uint64_t v = zeros; v >= 0x80; v >>= 7) ++field;
+    return zeros > field ? zeros : 0;
 }
 
-bool encodeSequence(const double* values, std::size_t count, std::size_t stride, unsigned& scale,
-                    std::int64_t* deltas, bool& secondOrder) {
-    // A value exact at k is exact at every larger k (same real quotient, both operands still
-    // exact), so the smallest common k is the largest of the values' own smallest k.
-    unsigned k = 0;
+namespace {
+
+std::size_t codeSize(std::uint64_t z) {
+    std::size_t n = 1;
+    while (z >= 128) {
+        z >>= 7;
+        ++n;
+    }
+    return n;
+}
+
+// Differences of n of order `order` + 1, in place.
+void difference(std::int64_t* d, std::size_t count, unsigned order) {
+    for (unsigned o = 0; o <= order; ++o)
+        for (std::size_t i = count; i-- > 1;) d[i] -= d[i - 1];
+}
+
+// Bytes of the deltas present plus the `zeros` field when trailing zeros are left out.
+std::size_t deltaBytes(const std::int64_t* d, std::size_t count, std::size_t& leftOut) {
+    std::size_t bytes = 0, zeros = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        bytes += varintSize(d[i]);
+        zeros = d[i] == 0 ? zeros + 1 : 0;
+    }
+    leftOut = zerosLeftOut(zeros < count ? zeros : count - 1);  // at least one delta is kept
+    if (leftOut == 0) return bytes;
+    return bytes - leftOut + 2 + (leftOut >= 0x80) + (leftOut >= 0x4000) + (leftOut >= 0x200000);
+}
+
+}  // namespace
+
+bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
+                    std::vector<std::int64_t>& scratch) {
+    out.zeros = 0;
+    out.scale = 0;
+    out.order = 0;
+    out.deltas.clear();
+    out.exceptionIndex.clear();
+    out.exceptionValue.clear();
+    // Each value's own smallest scale; a value without a decimal code makes it raw.
+    unsigned own[kMaxScale + 2] = {};  // how many values have each smallest scale
+    std::uint64_t code = 0;
     std::int64_t n = 0;
+    unsigned top = 0;
     for (std::size_t i = 0; i < count; ++i) {
-        double v = values[i * stride];
-        while (!exactAt(v, k, n))
-            if (++k > kMaxScale) return false;
+        const double v = values[i * stride];
+        unsigned k = 0;
+        while (k <= kMaxScale && !exactAt(v, k, n)) ++k;
+        if (k > kMaxScale) return false;
+        ++own[k];
+        top = k > top ? k : top;
     }
-    std::int64_t previous = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-        // Verify at the final k (the mantissa bound may fail there).
-        if (!exactAt(values[i * stride], k, n)) return false;
-        deltas[i] = n - previous;
-        previous = n;
+    // Candidate scales: those at which at most a quarter of the values are exceptions (the
+    // largest has none). A value exact at k is exact at every larger k while |n| < 2^53.
+    std::size_t best = ~std::size_t{0};
+    std::size_t above = 0;
+    for (unsigned k = top + 1; k-- > 0;) {
+        if (k < top) above += own[k + 1];
+        if (above * 4 > count) break;
+        if (k < top && own[k] == 0) continue;
+        scratch.resize(2 * count);
+        std::int64_t* base = scratch.data();
+        bool fits = true;
+        std::size_t exceptionBytes = 0, exceptions = 0, last = 0;
+        for (std::size_t i = 0; i < count && fits; ++i) {
+            const double v = values[i * stride];
+            if (exactAt(v, k, n)) {
+                base[i] = n;
+                continue;
+            }
+            // An exception: the nearest n feeds the differences; the value has its own code.
+            const double scaled = v * kPow10[k];
+            fits = std::fabs(scaled) < 9007199254740992.0;
+            if (!fits) break;
+            base[i] = std::llround(scaled);
+            fits = base[i] <= kMaxMantissa && base[i] >= -kMaxMantissa && encodeScalar(v, code);
+            exceptionBytes += codeSize(i - (exceptions ? last + 1 : 0)) + codeSize(code);
+            last = i;
+            ++exceptions;
+        }
+        if (!fits) continue;
+        if (exceptions) exceptionBytes += 4;  // two tags and lengths
+        for (unsigned order = 0; order <= kMaxOrder; ++order) {
+            std::int64_t* d = base + count;
+            std::copy(base, base + count, d);
+            difference(d, count, order);
+            std::size_t leftOut = 0;
+            const std::size_t bytes = deltaBytes(d, count, leftOut) + exceptionBytes + (k ? 2 : 0) + (order ? 2 : 0);
+            if (bytes >= best) continue;
+            best = bytes;
+            out.scale = k;
+            out.order = order;
+            out.deltas.assign(d, d + count);
+            out.zeros = leftOut;
+            out.exceptionIndex.clear();
+            out.exceptionValue.clear();
+            std::size_t previous = 0;
+            for (std::size_t i = 0; i < count; ++i)
+                if (!exactAt(values[i * stride], k, n)) {
+                    encodeScalar(values[i * stride], code);
+                    out.exceptionIndex.push_back(out.exceptionIndex.empty() ? i : i - previous - 1);
+                    out.exceptionValue.push_back(code);
+                    previous = i;
+                }
+        }
     }
-    scale = k;
-    // Second differences when they are shorter: smooth strokes move at a nearly constant
-    // speed, so consecutive first differences are close (spec 10.4.2). Trailing zeros that
-    // the writer leaves out (trailingZerosLeftOut) do not count.
-    std::size_t first = 0, second = 0, zeros1 = 0, zeros2 = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-        const std::int64_t d2 = i == 0 ? deltas[0] : deltas[i] - deltas[i - 1];
-        first += varintSize(deltas[i]);
-        second += varintSize(d2);
-        zeros1 = deltas[i] == 0 ? zeros1 + 1 : 0;
-        zeros2 = d2 == 0 ? zeros2 + 1 : 0;
-    }
-    first -= trailingZerosLeftOut(zeros1, count);
-    second -= trailingZerosLeftOut(zeros2, count);
-    secondOrder = second < first;
-    if (secondOrder)
-        for (std::size_t i = count; i-- > 1;) deltas[i] -= deltas[i - 1];
-    return true;
+    return best != ~std::size_t{0};
 }
 
 }  // namespace vac::binary

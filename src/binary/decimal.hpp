@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <cstddef>
+#include <vector>
 
 namespace vac::binary {
 
@@ -27,19 +28,31 @@ bool encodeScalar(double v, std::uint64_t& code);
 /// False when k > 22 or |n| >= 2^53.
 bool decodeScalar(std::uint64_t code, double& v);
 
-/// A decimal sequence with `count` has at most this many values per delta present, plus
-/// this many (spec 10.4.2): so a payload cannot make the model more than a small multiple
-/// of its own size (spec 8.3).
+/// A curve has at most this many samples per delta and raw value present, plus this many
+/// (spec 10.4.2): so a payload cannot make the model more than a small multiple of its own
+/// size (spec 8.3).
 inline constexpr std::uint64_t kCountRatio = 4;
 
-/// How many of a sequence's `zeros` trailing zero deltas the writer leaves out, writing
-/// `count` instead: as many as kCountRatio allows when that is shorter, else none (spec 10.4.2).
-std::size_t trailingZerosLeftOut(std::size_t zeros, std::size_t count);
+/// The highest `order` of a sequence: third differences (spec 10.4.2).
+inline constexpr unsigned kMaxOrder = 2;
 
-/// A sequence (spec 10.4.2): the smallest k at which every value is exact, and the
-/// delta-coded n. False (use raw doubles) when there is no such k.
-/// `deltas` has room for `count` values; `secondOrder` says they are second differences.
-bool encodeSequence(const double* values, std::size_t count, std::size_t stride, unsigned& scale,
-                    std::int64_t* deltas, bool& secondOrder);
+/// How many of `zeros` trailing zero deltas the writer leaves out: all of them when that is
+/// shorter than the `zeros` field it costs, else none.
+std::size_t zerosLeftOut(std::size_t zeros);
+
+/// The decimal coding of one sequence (spec 10.4.2), as libvac's writer chooses it.
+struct SequenceCode {
+    unsigned scale = 0;
+    unsigned order = 0;                  ///< 0: first differences, 1: second, 2: third
+    std::vector<std::int64_t> deltas;    ///< all of them
+    std::size_t zeros = 0;               ///< trailing zero deltas to leave out (zerosLeftOut)
+    std::vector<std::uint64_t> exceptionIndex, exceptionValue;  ///< gaps, decimal codes
+};
+
+/// The smallest coding of a sequence among the scales at which at most a few values are
+/// exceptions, and the orders 0-2; false (use raw doubles) when some value has no decimal
+/// code at all. `scratch` is reused between calls.
+bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
+                    std::vector<std::int64_t>& scratch);
 
 }  // namespace vac::binary

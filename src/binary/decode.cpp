@@ -265,13 +265,40 @@ private:
         return true;
     }
 
-    // A curve: three sequences of one length (spec 10.4.2), written into every third double.
+    // The layer's curve_deltas (spec 10.4.2): the sequences of its key edges take their
+    // deltas from it in order. A stream in several chunks (or unpacked) is copied into one
+    // run of canonical varints first, no longer than the payload bytes it came from.
+    struct DeltaStream {
+        const v::Byte* p = nullptr;
+        const v::Byte* e = nullptr;
+        std::uint64_t left = 0;  // deltas not yet taken
+        std::string copy;
+    } deltas_;
+    void startDeltas(const v::Layer& in) {
+        deltas_ = DeltaStream{};
+        deltas_.left = in.curveDeltas.count;
+        if (in.curveDeltas.chunks == 1) {
+            deltas_.p = in.curveDeltas.only.b;
+            deltas_.e = in.curveDeltas.only.e;
+            return;
+        }
+        v::elements(in.self, in.curveDeltas, [&](std::uint64_t z) {
+            for (; z >= 0x80; z >>= 7) deltas_.copy.push_back(static_cast<char>((z & 0x7F) | 0x80));
+            deltas_.copy.push_back(static_cast<char>(z));
+        });
+        deltas_.p = reinterpret_cast<const v::Byte*>(deltas_.copy.data());
+        deltas_.e = deltas_.p + deltas_.copy.size();
+    }
+    void skipDeltas(std::uint64_t n) {
+        n = n < deltas_.left ? n : deltas_.left;
+        deltas_.p = skipVarints(deltas_.p, deltas_.e, static_cast<std::size_t>(n));
+        deltas_.left -= n;
+    }
+
+    // One sequence of a curve, written into every third double. Takes exactly its
+    // kept (or count) deltas from the layer's stream (the caller checked that they are there).
     bool sequence(const v::Numbers& n, double* out, std::size_t count, const char* field) {
         unknownFields(n.unknown, field);
-        if (n.deltas.count && n.raw.count) {
-            report(Code::BadField, field, "a sequence has both decimal deltas and raw doubles");
-            return false;
-        }
         if (n.raw.count) {
             std::size_t i = 0;
             bool bad = false;
@@ -287,58 +314,126 @@ private:
             });
             return !bad;
         }
-        if (n.scale > kMaxScale) {
-            report(Code::BadField, field, "the decimal scale " + std::to_string(n.scale) + " is above 22");
+        const std::size_t present = n.kept ? static_cast<std::size_t>(n.kept) : count;
+        if (n.scale > kMaxScale || n.order > kMaxOrder) {
+            skipDeltas(present);
+            report(Code::BadField, field, "scale " + std::to_string(n.scale) + " above 22 or order " +
+                                              std::to_string(n.order) + " above 2");
             return false;
         }
-        if (count == 0) return true;
         DeltaDecoder d;
         d.out = out;
         d.stride = 3;
-        d.left = count;
         d.divisor = kPow10[n.scale];
-        d.second = n.secondOrder;
-        bool ok = true;
-        if (n.deltas.chunks == 1) {
-            ok = d.chunk(n.deltas.only.b, n.deltas.only.e);
+        d.order = n.order;
+        const v::Byte* after = present ? d.run(deltas_.p, deltas_.e, present) : deltas_.p;
+        bool ok = after != nullptr;
+        if (ok) {
+            deltas_.p = after;
+            deltas_.left -= present;
         } else {
-            v::eachField(n.self, [&](const v::Field& x) {
-                if (!ok || x.number != 2) return;
-                if (x.type == wire::kLen) ok = d.chunk(x.bytes.b, x.bytes.e);
-                else if (x.type == wire::kVarint) ok = d.one(x.value);
-            });
+            skipDeltas(present);  // from where this sequence started
         }
-        ok = ok && d.zeros();  // the deltas `count` leaves out
-        if (!ok) report(Code::BadField, field, "value " + std::to_string(d.index) + " has |n| >= 2^53");
-        return ok;
+        ok = ok && d.zeros(count - present);  // the deltas after `kept` are 0
+        if (!ok) {
+            report(Code::BadField, field, "value " + std::to_string(d.index) + " has |n| >= 2^53 or a difference beyond its bound");
+            return false;
+        }
+        return exceptions(n, out, count, field);
     }
-    bool countOk(const v::Numbers& n, const char* field) {
-        if (n.count == 0) return true;
-        if (!n.raw.count && n.count > n.deltas.count && n.count <= kCountRatio * (n.deltas.count + 1)) return true;
-        report(Code::BadField, field, "count " + std::to_string(n.count) + " must exceed the number of deltas (" +
-                                          std::to_string(n.deltas.count) + ") of a decimal sequence, by at most " +
-                                          std::to_string(kCountRatio) + " times their number plus 1");
+    // Values that are not exact at the sequence's scale (spec 10.4.2).
+    bool exceptions(const v::Numbers& n, double* out, std::size_t count, const char* field) {
+        if (n.exceptionIndex.count == 0 && n.exceptionValue.count == 0) return true;
+        if (n.exceptionIndex.count != n.exceptionValue.count) {
+            report(Code::BadField, field, "a sequence has " + std::to_string(n.exceptionIndex.count) +
+                                              " exception indices but " + std::to_string(n.exceptionValue.count) + " values");
+            return false;
+        }
+        // Bounded by the payload: each index is at least one byte of it.
+        std::vector<std::size_t> at;
+        at.reserve(n.exceptionIndex.count);
+        std::uint64_t next = 0;
+        bool bad = false;
+        v::elements(n.self, n.exceptionIndex, [&](std::uint64_t gap) {
+            if (bad) return;
+            if (gap >= count || next + gap >= count) {
+                bad = true;
+                return;
+            }
+            at.push_back(static_cast<std::size_t>(next + gap));
+            next += gap + 1;
+        });
+        if (bad) {
+            report(Code::BadField, field, "an exception index is beyond the sequence's " + std::to_string(count) + " values");
+            return false;
+        }
+        std::size_t j = 0;
+        v::elements(n.self, n.exceptionValue, [&](std::uint64_t code) {
+            if (bad) return;
+            double x = 0;
+            if (!decodeScalar(code, x)) {
+                bad = true;
+                return;
+            }
+            out[3 * at[j++]] = x;
+        });
+        if (bad) report(Code::BadField, field, "an exception's decimal code has a scale above 22 or |n| >= 2^53");
+        return !bad;
+    }
+    // The deltas a sequence of `samples` values takes from the stream.
+    static std::uint64_t takes(const v::Numbers& n, std::uint64_t samples) {
+        return n.raw.count || n.kept >= samples ? 0 : n.kept ? n.kept : samples;
+    }
+    bool numbersOk(const v::Numbers& n, std::uint64_t samples, const char* field) {
+        if (n.raw.count) {
+            if (n.kept || n.scale || n.order || n.exceptionIndex.count || n.exceptionValue.count) {
+                report(Code::BadField, field, "a sequence has both raw doubles and decimal fields");
+                return false;
+            }
+            if (n.raw.count == samples) return true;
+            report(Code::BadField, field, "the curve has " + std::to_string(samples) + " samples but the sequence " +
+                                              std::to_string(n.raw.count) + " raw doubles");
+            return false;
+        }
+        if (n.kept < samples || n.kept == 0) return true;
+        report(Code::BadField, field, "kept " + std::to_string(n.kept) + " is not below the curve's " +
+                                          std::to_string(samples) + " samples");
         return false;
     }
+    // A curve: `samples`, three sequences of that length (spec 10.4.2). The counts are
+    // checked before anything is allocated for them (spec 10.4.2, 8.3).
     void curve(const v::Cell& m, std::vector<Sample>& out) {
         const v::Numbers xs = v::numbers(m.curve[0]), ys = v::numbers(m.curve[1]), ws = v::numbers(m.curve[2]);
         check(xs);
         check(ys);
         check(ws);
-        // A count is checked before anything is allocated for it (spec 10.4.2, 8.3).
-        if (!countOk(xs, "curve_x") || !countOk(ys, "curve_y") || !countOk(ws, "curve_width")) return;
-        const std::uint64_t nx = xs.size(), ny = ys.size(), nw = ws.size();
-        if (nx != ny || nx != nw) {
-            report(Code::BadField, "curve_x", "the curve's x, y and width sequences have " + std::to_string(nx) + ", " +
-                                                  std::to_string(ny) + " and " + std::to_string(nw) + " values");
+        const std::uint64_t n = m.samples, left = deltas_.left;
+        const std::uint64_t tx = takes(xs, n), ty = takes(ys, n), tw = takes(ws, n);
+        if (tx > left || ty > left - tx || tw > left - tx - ty) {
+            report(Code::BadField, "curve_x", "the curve takes more deltas than the " + std::to_string(left) +
+                                                  " left in the layer's curve_deltas");
+            skipDeltas(left);
             return;
         }
-        if (!limit(nx, lim_.maxSamplesPerCurve, Code::LimitSamples, "curve_x", "samples")) return;
-        if (nx == 0) return;  // empty: the validator's EMPTY_CURVE (spec 7.8.2, 10)
-        out.resize(static_cast<std::size_t>(nx));
+        const std::uint64_t target = left - tx - ty - tw;
+        read(m.samples, xs, ys, ws, tx + ty + tw, out);
+        if (deltas_.left > target) skipDeltas(deltas_.left - target);  // after a fault
+    }
+    void read(std::uint64_t n, const v::Numbers& xs, const v::Numbers& ys, const v::Numbers& ws, std::uint64_t taken,
+              std::vector<Sample>& out) {
+        if (!numbersOk(xs, n, "curve_x") || !numbersOk(ys, n, "curve_y") || !numbersOk(ws, n, "curve_width")) return;
+        const std::uint64_t present = taken + xs.raw.count + ys.raw.count + ws.raw.count;
+        if (n > 0 && (n - 1) / kCountRatio > present) {  // n > 4 (present + 1), without overflow
+            report(Code::BadField, "samples", std::to_string(n) + " samples from " + std::to_string(present) +
+                                                  " deltas and raw values: more than 4 per value present, plus 4");
+            return;
+        }
+        if (!limit(n, lim_.maxSamplesPerCurve, Code::LimitSamples, "samples", "samples")) return;
+        if (n == 0) return;  // empty: the validator's EMPTY_CURVE (spec 7.8.2, 10)
+        out.resize(static_cast<std::size_t>(n));
         double* base = &out[0].x;
-        if (!sequence(xs, base, nx, "curve_x") || !sequence(ys, base + 1, nx, "curve_y") ||
-            !sequence(ws, base + 2, nx, "curve_width"))
+        if (!sequence(xs, base, n, "curve_x") || !sequence(ys, base + 1, n, "curve_y") ||
+            !sequence(ws, base + 2, n, "curve_width"))
             out.clear();
     }
 
@@ -561,9 +656,12 @@ void Decoder::layer(const v::Layer& in, Layer& out) {
     std::uint64_t total = 0;
     for (std::size_t n : in.cells) total += n;
     if (!limit(total, lim_.maxCells, Code::LimitCells, "", "cells")) return;
+    startDeltas(in);
     cells(in, out);
     if (stopped_) return;
     kind_ = -1;
+    if (deltas_.left)
+        report(Code::BadField, "curve_deltas", std::to_string(deltas_.left) + " deltas are left over after the key edges' curves");
     order(in, out);
     extras(in.extras, out.extras, "name visible");
 }

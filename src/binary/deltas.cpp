@@ -4,34 +4,46 @@ namespace vac::binary {
 
 namespace {
 
-constexpr std::int64_t kMaxDelta = (kMaxMantissa << 1) + 2;  // |n_i - n_(i-1)| < 2^54
+// |difference of order j| < 2^(53 + j) (spec 10.4.2): each bound keeps the next sum from
+// overflowing; the values must stay below 2^53.
+constexpr std::int64_t kBound1 = (std::int64_t{1} << 54) - 1;
+constexpr std::int64_t kBound2 = (std::int64_t{1} << 55) - 1;
+constexpr std::int64_t kBound3 = (std::int64_t{1} << 56) - 1;
 
 inline std::int64_t unzigzag(std::uint64_t z) {
     return static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1);
 }
+inline bool within(std::int64_t v, std::int64_t bound) { return v <= bound && v >= -bound; }
 
-// Each bound keeps the next sum from overflowing; the values must stay below 2^53.
-template <bool Second>
-inline bool step(std::int64_t delta, std::int64_t& first, std::int64_t& value) {
-    if (Second) {
-        if (delta > 2 * kMaxDelta || delta < -2 * kMaxDelta) return false;
-        delta = (first += delta);
+template <unsigned Order>
+inline bool step(std::int64_t delta, std::int64_t& d1, std::int64_t& d2, std::int64_t& value) {
+    if (Order == 2) {
+        if (!within(delta, kBound3)) return false;
+        delta = (d2 += delta);
     }
-    if (delta > kMaxDelta || delta < -kMaxDelta) return false;
+    if (Order >= 1) {
+        if (!within(delta, kBound2)) return false;
+        delta = (d1 += delta);
+    }
+    if (!within(delta, kBound1)) return false;
     value += delta;
-    return value <= kMaxMantissa && value >= -kMaxMantissa;
+    return within(value, kMaxMantissa);
 }
 
-template <bool Second>
-bool run(DeltaDecoder& d, const unsigned char* p, const unsigned char* e) {
-    std::int64_t value = d.value, first = d.first;
+template <unsigned Order>
+const unsigned char* decode(DeltaDecoder& d, const unsigned char* p, const unsigned char* e, std::size_t n) {
+    std::int64_t value = d.value, d1 = d.d1, d2 = d.d2;
     double* out = d.out;
     const std::size_t stride = d.stride;
     const double divisor = d.divisor;
     std::size_t i = 0;
     bool ok = true;
     // Short varints are the rule (consecutive samples are close): 1 and 2 bytes inline.
-    while (p < e && i < d.left) {
+    for (; i < n; ++i) {
+        if (p >= e) {
+            ok = false;
+            break;
+        }
         std::uint64_t z = p[0];
         if (z < 0x80) {
             p += 1;
@@ -40,59 +52,57 @@ bool run(DeltaDecoder& d, const unsigned char* p, const unsigned char* e) {
             p += 2;
         } else {
             z = 0;
-            int shift = 0;
-            for (;; shift += 7) {
-                if (p >= e || shift >= 64) return false;
+            for (int shift = 0;; shift += 7) {
+                if (p >= e || shift >= 64) return nullptr;
                 const unsigned char b = *p++;
                 z |= static_cast<std::uint64_t>(b & 0x7F) << shift;
                 if (b < 0x80) break;
             }
         }
-        if (!step<Second>(unzigzag(z), first, value)) {
+        if (!step<Order>(unzigzag(z), d1, d2, value)) {
             ok = false;
             break;
         }
         out[i * stride] = static_cast<double>(value) / divisor;
-        ++i;
     }
     d.value = value;
-    d.first = first;
+    d.d1 = d1;
+    d.d2 = d2;
     d.out += i * stride;
-    d.left -= i;
     d.index += i;
-    return ok;
+    return ok ? p : nullptr;
 }
 
 }  // namespace
 
-bool DeltaDecoder::chunk(const unsigned char* b, const unsigned char* e) {
-    return second ? run<true>(*this, b, e) : run<false>(*this, b, e);
+const unsigned char* DeltaDecoder::run(const unsigned char* p, const unsigned char* e, std::size_t n) {
+    switch (order) {
+        case 0: return decode<0>(*this, p, e, n);
+        case 1: return decode<1>(*this, p, e, n);
+        default: return decode<2>(*this, p, e, n);
+    }
 }
 
-bool DeltaDecoder::one(std::uint64_t zigzag) {
-    if (left == 0) return true;
-    const bool ok = second ? step<true>(unzigzag(zigzag), first, value) : step<false>(unzigzag(zigzag), first, value);
-    if (!ok) return false;
-    *out = static_cast<double>(value) / divisor;
-    out += stride;
-    --left;
-    ++index;
-    return true;
-}
-
-bool DeltaDecoder::zeros() {
-    if (left == 0) return true;
-    if (!second) {
+bool DeltaDecoder::zeros(std::size_t n) {
+    if (n == 0) return true;
+    if (order == 0) {
         // The last value repeats (it was checked when it was decoded).
         const double v = static_cast<double>(value) / divisor;
-        for (; left > 0; --left, ++index, out += stride) *out = v;
+        for (; n > 0; --n, ++index, out += stride) *out = v;
         return true;
     }
-    for (; left > 0; --left, ++index, out += stride) {
-        if (!step<true>(0, first, value)) return false;
+    for (; n > 0; --n, ++index, out += stride) {
+        const bool ok = order == 1 ? step<1>(0, d1, d2, value) : step<2>(0, d1, d2, value);
+        if (!ok) return false;
         *out = static_cast<double>(value) / divisor;
     }
     return true;
+}
+
+const unsigned char* skipVarints(const unsigned char* p, const unsigned char* e, std::size_t n) {
+    for (; n > 0 && p < e; ++p)
+        if (*p < 0x80) --n;
+    return p;
 }
 
 }  // namespace vac::binary

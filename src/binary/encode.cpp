@@ -50,33 +50,60 @@ void putExtras(M& m, const Extras& e) {
     for (const std::string& s : e.elements) out->add_elements(s);
 }
 
-// One coordinate of a curve: member `m` of every sample.
-void putNumbers(pb::Numbers& out, const std::vector<Sample>& curve, std::size_t member) {
-    if (curve.empty()) return;
-    const double* values = &curve[0].x + member;
-    const std::size_t stride = sizeof(Sample) / sizeof(double);
-    auto* deltas = out.mutable_deltas();
-    deltas->Resize(static_cast<int>(curve.size()), 0);
-    unsigned scale = 0;
-    bool secondOrder = false;
-    if (encodeSequence(values, curve.size(), stride, scale, deltas->mutable_data(), secondOrder)) {
-        out.set_scale(scale);
-        out.set_second_order(secondOrder);
-        // Trailing zero deltas (one byte each) are left out when `count` costs less (10.4.2).
-        std::size_t zeros = 0;
-        while (zeros < curve.size() && deltas->Get(static_cast<int>(curve.size() - 1 - zeros)) == 0) ++zeros;
-        if (const std::size_t leftOut = trailingZerosLeftOut(zeros, curve.size())) {
-            deltas->Truncate(static_cast<int>(curve.size() - leftOut));
-            out.set_count(curve.size());
+// A curve (spec 10.4.2): `samples`, and per coordinate (member `m` of every sample) a
+// Numbers whose decimal deltas go to the layer's `curve_deltas`, in the order the key edges
+// and their sequences are written.
+struct CurveWriter {
+    google::protobuf::RepeatedField<std::int64_t>* layerDeltas = nullptr;
+    SequenceCode code[3];
+    bool decimal[3] = {};
+    std::vector<std::int64_t> scratch;
+
+    void put(pb::KeyEdge& m, const std::vector<Sample>& curve) {
+        if (curve.empty()) return;
+        const std::size_t n = curve.size(), stride = sizeof(Sample) / sizeof(double);
+        m.set_samples(n);
+        std::size_t present = 0, zeros[3] = {0, 0, 0};
+        for (int j = 0; j < 3; ++j) {
+            decimal[j] = encodeSequence(&curve[0].x + j, n, stride, code[j], scratch);
+            zeros[j] = decimal[j] ? code[j].zeros : 0;
+            present += n - zeros[j];
         }
-        return;
+        // samples <= 4 (present + 1) (spec 10.4.2): when leaving every zero out breaks it,
+        // zeros are kept back, from x first, then y, then width.
+        const std::size_t need = (n + kCountRatio - 1) / kCountRatio - 1;
+        for (int j = 0; j < 3 && present < need; ++j) {
+            const std::size_t back = std::min(zeros[j], need - present);
+            zeros[j] -= back;
+            present += back;
+        }
+        pb::Numbers* (pb::KeyEdge::*out[3])() = {&pb::KeyEdge::mutable_curve_x, &pb::KeyEdge::mutable_curve_y,
+                                                &pb::KeyEdge::mutable_curve_width};
+        for (int j = 0; j < 3; ++j) {
+            const SequenceCode& c = code[j];
+            const std::size_t left = zeros[j];
+            // An absent Numbers is scale 0, order 0, nothing left out: the message is omitted.
+            if (decimal[j] && !c.scale && !c.order && !left && c.exceptionIndex.empty()) {
+                layerDeltas->Add(c.deltas.begin(), c.deltas.end());
+                continue;
+            }
+            pb::Numbers& o = *(m.*out[j])();
+            if (!decimal[j]) {
+                auto* raw = o.mutable_raw();
+                raw->Resize(static_cast<int>(n), 0.0);
+                double* r = raw->mutable_data();
+                for (std::size_t i = 0; i < n; ++i) r[i] = (&curve[0].x)[j + i * stride];
+                continue;
+            }
+            o.set_scale(c.scale);
+            o.set_order(c.order);
+            if (left) o.set_kept(n - left);
+            layerDeltas->Add(c.deltas.begin(), c.deltas.end() - static_cast<std::ptrdiff_t>(left));
+            o.mutable_exception_index()->Add(c.exceptionIndex.begin(), c.exceptionIndex.end());
+            o.mutable_exception_value()->Add(c.exceptionValue.begin(), c.exceptionValue.end());
+        }
     }
-    deltas->Clear();
-    auto* raw = out.mutable_raw();
-    raw->Resize(static_cast<int>(curve.size()), 0.0);
-    double* r = raw->mutable_data();
-    for (std::size_t i = 0; i < curve.size(); ++i) r[i] = values[i * stride];
-}
+};
 
 template <class R>
 void putHalfedges(R* out, const std::vector<Halfedge>& hs) {
@@ -103,6 +130,8 @@ void putIds(R* out, const std::vector<Id>& ids) {
 const Color kBlack;
 
 void putCells(pb::Layer& out, const Layer& l) {
+    CurveWriter curves;
+    curves.layerDeltas = out.mutable_curve_deltas();
     auto* kvs = out.mutable_key_vertices();
     kvs->Reserve(static_cast<int>(l.keyVertices.size()));
     for (const KeyVertex& c : l.keyVertices) {
@@ -123,11 +152,7 @@ void putCells(pb::Layer& out, const Layer& l) {
         m.set_closed(c.closed);
         m.set_start(c.start);
         m.set_end(c.end);
-        if (!c.curve.empty()) {
-            putNumbers(*m.mutable_curve_x(), c.curve, 0);
-            putNumbers(*m.mutable_curve_y(), c.curve, 1);
-            putNumbers(*m.mutable_curve_width(), c.curve, 2);
-        }
+        curves.put(m, c.curve);
         putColor(m, c.color, kBlack);
         putExtras(m, c.extras);
     }

@@ -11,17 +11,18 @@ Numbers numbers(const Msg& m) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = u32(x, n.scale); break;
-            case 2: ok = n.deltas.take(x); break;
             case 3: ok = n.raw.take(x); break;
-            case 4: ok = flag(x, n.secondOrder); break;
-            case 5:
+            case 4: ok = u32(x, n.order); break;
+            case 6:
                 ok = x.type == wire::kVarint;
-                if (ok) n.count = x.value;
+                if (ok) n.kept = x.value;
                 break;
+            case 7: ok = n.exceptionIndex.take(x); break;
+            case 8: ok = n.exceptionValue.take(x); break;
         }
         if (!ok) n.unknown.add(x.number);
     });
-    n.ok = walked && !n.deltas.malformed && !n.raw.malformed;
+    n.ok = walked && !n.raw.malformed && !n.exceptionIndex.malformed && !n.exceptionValue.malformed;
     return n;
 }
 
@@ -105,6 +106,10 @@ bool cellField(int kind, Cell& c, const Field& x) {
                 case 5: return u32(x, c.start);
                 case 6: return u32(x, c.end);
                 case 7: case 8: case 9: return sub(x, c.curve[x.number - 7], c.self);
+                case 12:
+                    if (x.type != wire::kVarint) return false;
+                    c.samples = x.value;
+                    return true;
             }
             return false;
         case 2:
@@ -199,6 +204,7 @@ bool layerField(Layer& l, const Field& x) {
         case 4: case 5: case 6: case 7: case 8: case 9: return count(x, l.cells[kinds[x.number - 4]]);
         case 10: return l.order.take(x);
         case 11: return l.orderIndex.take(x);
+        case 12: return l.curveDeltas.take(x);
         case 15: return sub(x, l.extras, l.self);
     }
     return false;

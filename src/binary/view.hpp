@@ -272,13 +272,10 @@ inline bool count(const Field& x, std::size_t& n) {
 struct Numbers {
     Msg self;
     bool ok = true;  // well-formed
-    std::uint32_t scale = 0;
-    Repeated deltas{2, false}, raw{3, true};
-    bool secondOrder = false;
-    std::uint64_t count = 0;  // 0: as many values as deltas
+    std::uint32_t scale = 0, order = 0;
+    Repeated raw{3, true}, exceptionIndex{7, false}, exceptionValue{8, false};
+    std::uint64_t kept = 0;  // 0: every delta is present; else how many are
     Unknown unknown;
-    /// The number of values (a bad `count` is reported by the decoder).
-    std::uint64_t size() const { return count ? count : deltas.count + raw.count; }
 };
 Numbers numbers(const Msg& m);
 
@@ -324,6 +321,7 @@ struct Cell {
     bool closed = false;
     std::uint32_t start = 0, end = 0, before = 0, after = 0;  // key edge; inbetween vertex
     Msg curve[3];                                             // x, y, width
+    std::uint64_t samples = 0;
     Msg beforePath, afterPath, beforeCycle, afterCycle;
     Repeated startIds{5, false}, endIds{6, false};            // inbetween edge
     Repeated beforeFaces{2, false}, afterFaces{3, false};     // inbetween face
@@ -353,7 +351,7 @@ struct Layer {
     bool hidden = false;
     Msg background;
     std::size_t cells[7] = {};  // by the model's CellKind value
-    Repeated order{10, false}, orderIndex{11, false};
+    Repeated order{10, false}, orderIndex{11, false}, curveDeltas{12, false};
     Msg extras;
     Unknown unknown;
 };
