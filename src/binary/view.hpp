@@ -117,11 +117,7 @@ void Msg::each(F&& f) const {
     down(down, root, 0);
 }
 
-inline std::uint64_t load64(const Byte* p) {
-    std::uint64_t bits = 0;
-    for (int i = 7; i >= 0; --i) bits = (bits << 8) | p[i];  // little-endian on every host
-    return bits;
-}
+inline std::uint64_t load64(const Byte* p) { return wire::loadLittle64(p); }  // little-endian on every host
 inline double asDouble(std::uint64_t bits) {
     double d;
     std::memcpy(&d, &bits, sizeof d);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -47,6 +48,16 @@ inline bool length(const unsigned char*& p, const unsigned char* end, std::uint6
     return varint32(p, end, n, std::uint64_t{1} << 31) && n <= static_cast<std::uint64_t>(end - p);
 }
 
+/// Eight bytes as a little-endian integer, in one load (the byte loop is not always folded).
+inline std::uint64_t loadLittle64(const unsigned char* p) {
+    std::uint64_t w;
+    std::memcpy(&w, p, sizeof w);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+    w = __builtin_bswap64(w);
+#endif
+    return w;
+}
+
 /// Counts the varints of a packed array; false when one is longer than 10 bytes or the
 /// last one is cut. Eight bytes at a time: `run` is the number of continuation bytes (high
 /// bit set) that reach the end of the bytes seen so far.
@@ -54,8 +65,7 @@ inline bool countVarints(const unsigned char* p, const unsigned char* end, std::
     std::size_t n = 0;
     int run = 0;
     for (; end - p >= 8; p += 8) {
-        std::uint64_t w = 0;
-        for (int i = 7; i >= 0; --i) w = (w << 8) | p[i];  // byte i in bits 8i..8i+7
+        const std::uint64_t w = loadLittle64(p);  // byte i in bits 8i..8i+7
         const std::uint64_t ends = ~w & 0x8080808080808080ull;  // bit 8i+7: byte i ends a varint
         if (ends == 0) {
             if ((run += 8) >= 10) return false;
