@@ -402,7 +402,7 @@ private:
     }
     // A curve: `samples`, three sequences of that length (spec 10.4.2). The counts are
     // checked before anything is allocated for them (spec 10.4.2, 8.3).
-    void curve(const v::Cell& m, std::vector<Sample>& out) {
+    void curve(const v::KeyEdgeCell& m, std::vector<Sample>& out) {
         const v::Numbers xs = v::numbers(m.curve[0]), ys = v::numbers(m.curve[1]), ws = v::numbers(m.curve[2]);
         check(xs);
         check(ys);
@@ -520,7 +520,7 @@ private:
     }
 
 
-    void enter(int kind, int index, const v::Cell& m) {
+    void enter(int kind, int index, const v::CellCommon& m) {
         kind_ = kind;
         index_ = index;
         cell_ = m.id;
@@ -543,12 +543,13 @@ private:
             return v::Span{p, p};
         return v::Span{p, p + n};
     }
-    template <class C, class F>
-    void eachCell(int kind, std::vector<C>& out, F&& f) {
+    template <class View, class C, class F>
+    void eachCell(std::vector<C>& out, F&& f) {
+        const int kind = View::kKind;
         const auto& offsets = c_.result.sourceMap.layers[static_cast<std::size_t>(layer_)].cells[kind];
         out.resize(offsets.size());
         for (std::size_t i = 0; i < offsets.size() && !stopped_; ++i) {
-            const v::Cell m = v::cell(kind, cellBytes(offsets[i]));
+            const View m = v::cell<View>(cellBytes(offsets[i]));
             check(m);
             enter(kind, static_cast<int>(i), m);
             out[i].id = m.id;
@@ -688,7 +689,7 @@ void Decoder::background(const v::Msg& bytes, Background& b) {
 
 void Decoder::cells(const v::Layer&, Layer& out) {
     const Color black;
-    eachCell(0, out.keyVertices, [&](const v::Cell& m, KeyVertex& c) {
+    eachCell<v::KeyVertexCell>(out.keyVertices, [&](const v::KeyVertexCell& m, KeyVertex& c) {
         scalar(m.time, c.time, "time");
         scalar(m.x, c.position.x, "x");
         scalar(m.y, c.position.y, "y");
@@ -696,7 +697,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         extras(m.extras, c.extras, kCellAttrs[0]);
         return true;
     });
-    eachCell(1, out.keyEdges, [&](const v::Cell& m, KeyEdge& c) {
+    eachCell<v::KeyEdgeCell>(out.keyEdges, [&](const v::KeyEdgeCell& m, KeyEdge& c) {
         scalar(m.time, c.time, "time");
         c.closed = m.closed;
         c.start = m.start;
@@ -708,7 +709,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         extras(m.extras, c.extras, kCellAttrs[c.closed ? 2 : 1]);
         return true;
     });
-    eachCell(2, out.keyFaces, [&](const v::Cell& m, KeyFace& c) {
+    eachCell<v::KeyFaceCell>(out.keyFaces, [&](const v::KeyFaceCell& m, KeyFace& c) {
         scalar(m.time, c.time, "time");
         if (!limit(m.cycles, lim_.maxListLength, Code::LimitCycleLength, "cycles", "cycles")) return false;
         c.cycles.resize(m.cycles);
@@ -723,7 +724,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         extras(m.extras, c.extras, kCellAttrs[3]);
         return true;
     });
-    eachCell(4, out.inbetweenVertices, [&](const v::Cell& m, InbetweenVertex& c) {
+    eachCell<v::InbetweenVertexCell>(out.inbetweenVertices, [&](const v::InbetweenVertexCell& m, InbetweenVertex& c) {
         c.before = m.before;
         c.after = m.after;
         id(c.before, "before");
@@ -732,7 +733,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         extras(m.extras, c.extras, kCellAttrs[4]);
         return true;
     });
-    eachCell(5, out.inbetweenEdges, [&](const v::Cell& m, InbetweenEdge& c) {
+    eachCell<v::InbetweenEdgeCell>(out.inbetweenEdges, [&](const v::InbetweenEdgeCell& m, InbetweenEdge& c) {
         c.closed = m.closed;
         if (m.beforePath.present()) path(m.beforePath, c.beforePath, "before_path");
         if (m.afterPath.present()) path(m.afterPath, c.afterPath, "after_path");
@@ -744,7 +745,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         extras(m.extras, c.extras, kCellAttrs[c.closed ? 6 : 5]);
         return true;
     });
-    eachCell(6, out.inbetweenFaces, [&](const v::Cell& m, InbetweenFace& c) {
+    eachCell<v::InbetweenFaceCell>(out.inbetweenFaces, [&](const v::InbetweenFaceCell& m, InbetweenFace& c) {
         ids(m.self, m.beforeFaces, c.beforeFaces, "before_faces");
         ids(m.self, m.afterFaces, c.afterFaces, "after_faces");
         if (!limit(m.cycles, lim_.maxListLength, Code::LimitCycleLength, "cycles", "animated cycles")) return false;

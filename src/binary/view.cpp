@@ -84,92 +84,92 @@ AnimatedCycle animatedCycle(Span s) {
 
 namespace {
 
-// The fields common to the cell messages, by number in each (0 = none).
-struct CellFields {
-    std::uint32_t timeDec, color, colorRaw;
-};
-const CellFields kCellFields[7] = {{2, 8, 9}, {2, 10, 11}, {2, 6, 7}, {0, 0, 0}, {0, 4, 5}, {0, 9, 10}, {0, 6, 7}};
-
-bool cellField(int kind, Cell& c, const Field& x) {
-    switch (kind) {
-        case 0:
-            switch (x.number) {
-                case 4: return c.x.take(x, true);
-                case 5: return c.x.take(x, false);
-                case 6: return c.y.take(x, true);
-                case 7: return c.y.take(x, false);
-            }
-            return false;
-        case 1:
-            switch (x.number) {
-                case 4: return flag(x, c.closed);
-                case 5: return u32(x, c.start);
-                case 6: return u32(x, c.end);
-                case 7: case 8: case 9: return sub(x, c.curve[x.number - 7], c.self);
-                case 12:
-                    if (x.type != wire::kVarint) return false;
-                    c.samples = x.value;
-                    return true;
-            }
-            return false;
-        case 2:
-            switch (x.number) {
-                case 4: return count(x, c.cycles);
-                case 5: return i32(x, c.winding);
-            }
-            return false;
-        case 4:
-            switch (x.number) {
-                case 2: return u32(x, c.before);
-                case 3: return u32(x, c.after);
-            }
-            return false;
-        case 5:
-            switch (x.number) {
-                case 2: return flag(x, c.closed);
-                case 3: return sub(x, c.beforePath, c.self);
-                case 4: return sub(x, c.afterPath, c.self);
-                case 5: return c.startIds.take(x);
-                case 6: return c.endIds.take(x);
-                case 7: return sub(x, c.beforeCycle, c.self);
-                case 8: return sub(x, c.afterCycle, c.self);
-            }
-            return false;
-        case 6:
-            switch (x.number) {
-                case 2: return c.beforeFaces.take(x);
-                case 3: return c.afterFaces.take(x);
-                case 4: return count(x, c.cycles);
-                case 5: return i32(x, c.winding);
-            }
-            return false;
+// The fields of each kind beyond those of CellCommon; false: unknown.
+bool cellField(KeyVertexCell& c, const Field& x) {
+    switch (x.number) {
+        case 2: case 3: return c.time.take(x, x.number == 2);
+        case 4: case 5: return c.x.take(x, x.number == 4);
+        case 6: case 7: return c.y.take(x, x.number == 6);
+    }
+    return false;
+}
+bool cellField(KeyEdgeCell& c, const Field& x) {
+    switch (x.number) {
+        case 2: case 3: return c.time.take(x, x.number == 2);
+        case 4: return flag(x, c.closed);
+        case 5: return u32(x, c.start);
+        case 6: return u32(x, c.end);
+        case 7: case 8: case 9: return sub(x, c.curve[x.number - 7], c.self);
+        case 12:
+            if (x.type != wire::kVarint) return false;
+            c.samples = x.value;
+            return true;
+    }
+    return false;
+}
+bool cellField(KeyFaceCell& c, const Field& x) {
+    switch (x.number) {
+        case 2: case 3: return c.time.take(x, x.number == 2);
+        case 4: return count(x, c.cycles);
+        case 5: return i32(x, c.winding);
+    }
+    return false;
+}
+bool cellField(InbetweenVertexCell& c, const Field& x) {
+    switch (x.number) {
+        case 2: return u32(x, c.before);
+        case 3: return u32(x, c.after);
+    }
+    return false;
+}
+bool cellField(InbetweenEdgeCell& c, const Field& x) {
+    switch (x.number) {
+        case 2: return flag(x, c.closed);
+        case 3: return sub(x, c.beforePath, c.self);
+        case 4: return sub(x, c.afterPath, c.self);
+        case 5: return c.startIds.take(x);
+        case 6: return c.endIds.take(x);
+        case 7: return sub(x, c.beforeCycle, c.self);
+        case 8: return sub(x, c.afterCycle, c.self);
+    }
+    return false;
+}
+bool cellField(InbetweenFaceCell& c, const Field& x) {
+    switch (x.number) {
+        case 2: return c.beforeFaces.take(x);
+        case 3: return c.afterFaces.take(x);
+        case 4: return count(x, c.cycles);
+        case 5: return i32(x, c.winding);
     }
     return false;
 }
 
 }  // namespace
 
-Cell cell(int kind, Span s) {
-    Cell c;
+template <class C>
+C cell(Span s) {
+    C c;
     c.self = Msg::of(s);
-    const CellFields& f = kCellFields[kind];
-    c.color.number = f.color;
-    c.colorRaw.number = f.colorRaw;
+    c.color.number = C::kColor;
+    c.colorRaw.number = C::kColor + 1;
     const bool walked = eachField(s, [&](const Field& x) {
         bool ok;
         if (x.number == 1) ok = u32(x, c.id);
-        else if (f.timeDec && x.number == f.timeDec) ok = c.time.take(x, true);
-        else if (f.timeDec && x.number == f.timeDec + 1) ok = c.time.take(x, false);
-        else if (x.number == f.color) ok = c.color.take(x);
-        else if (x.number == f.colorRaw) ok = c.colorRaw.take(x);
+        else if (x.number == static_cast<std::uint32_t>(C::kColor)) ok = c.color.take(x);
+        else if (x.number == static_cast<std::uint32_t>(C::kColor + 1)) ok = c.colorRaw.take(x);
         else if (x.number == 15) ok = sub(x, c.extras, c.self);
-        else ok = cellField(kind, c, x);
+        else ok = cellField(c, x);
         if (!ok) c.unknown.add(x.number);
     });
-    c.ok = walked && !c.color.malformed && !c.colorRaw.malformed && !c.startIds.malformed && !c.endIds.malformed &&
-           !c.beforeFaces.malformed && !c.afterFaces.malformed;
+    c.ok = walked && c.arraysWellFormed();
     return c;
 }
+template KeyVertexCell cell<KeyVertexCell>(Span);
+template KeyEdgeCell cell<KeyEdgeCell>(Span);
+template KeyFaceCell cell<KeyFaceCell>(Span);
+template InbetweenVertexCell cell<InbetweenVertexCell>(Span);
+template InbetweenEdgeCell cell<InbetweenEdgeCell>(Span);
+template InbetweenFaceCell cell<InbetweenFaceCell>(Span);
 
 Background background(const Msg& m) {
     Background b;

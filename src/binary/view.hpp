@@ -308,26 +308,58 @@ struct AnimatedCycle {
 };
 AnimatedCycle animatedCycle(Span s);
 
-/// Every cell message: the union of their fields (`kind` says which are defined).
-struct Cell {
+/// The fields every cell message has; each kind adds its own. One small struct per kind, so
+/// that the view of a key vertex (the most frequent cell) costs little to set up.
+struct CellCommon {
     Msg self;
     bool ok = true;
     std::uint32_t id = 0;
-    Scalar time, x, y;
-    bool closed = false;
-    std::uint32_t start = 0, end = 0, before = 0, after = 0;  // key edge; inbetween vertex
-    Msg curve[3];                                             // x, y, width
-    std::uint64_t samples = 0;
-    Msg beforePath, afterPath, beforeCycle, afterCycle;
-    Repeated startIds{5, false}, endIds{6, false};            // inbetween edge
-    Repeated beforeFaces{2, false}, afterFaces{3, false};     // inbetween face
-    std::size_t cycles = 0;
-    int winding = 0;
     Repeated color{0, false}, colorRaw{0, true};
     Msg extras;
     Unknown unknown;
+    bool arraysWellFormed() const { return !color.malformed && !colorRaw.malformed; }
 };
-Cell cell(int kind, Span s);
+struct KeyVertexCell : CellCommon {
+    static constexpr int kKind = 0, kColor = 8;
+    Scalar time, x, y;
+};
+struct KeyEdgeCell : CellCommon {
+    static constexpr int kKind = 1, kColor = 10;
+    Scalar time;
+    bool closed = false;
+    std::uint32_t start = 0, end = 0;
+    Msg curve[3];  // x, y, width
+    std::uint64_t samples = 0;
+};
+struct KeyFaceCell : CellCommon {
+    static constexpr int kKind = 2, kColor = 6;
+    Scalar time;
+    std::size_t cycles = 0;
+    int winding = 0;
+};
+struct InbetweenVertexCell : CellCommon {
+    static constexpr int kKind = 4, kColor = 4;
+    std::uint32_t before = 0, after = 0;
+};
+struct InbetweenEdgeCell : CellCommon {
+    static constexpr int kKind = 5, kColor = 9;
+    bool closed = false;
+    Msg beforePath, afterPath, beforeCycle, afterCycle;
+    Repeated startIds{5, false}, endIds{6, false};
+    bool arraysWellFormed() const { return CellCommon::arraysWellFormed() && !startIds.malformed && !endIds.malformed; }
+};
+struct InbetweenFaceCell : CellCommon {
+    static constexpr int kKind = 6, kColor = 6;
+    Repeated beforeFaces{2, false}, afterFaces{3, false};
+    std::size_t cycles = 0;
+    int winding = 0;
+    bool arraysWellFormed() const {
+        return CellCommon::arraysWellFormed() && !beforeFaces.malformed && !afterFaces.malformed;
+    }
+};
+/// The view of one cell message of type C (one of the six above).
+template <class C>
+C cell(Span s);
 
 struct Background {
     Msg self;
