@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include "binary/crc.hpp"
 #include "test_util.hpp"
 #include "vac.pb.h"
 #include "vac/binary.hpp"
@@ -263,6 +264,22 @@ TEST(BinaryRoundTrip, ZlibLevelsAllReadBack) {
 }
 
 // --- container (spec 10.2, 10.3) ----------------------------------------------------------
+
+// The folded CRC-32 (crc.cpp) is zlib's on every length and alignment around its block
+// sizes, and on a large buffer.
+TEST(BinaryContainer, FastCrcIsZlibsCrc) {
+    std::mt19937_64 rng(3309);
+    std::string data(1 << 20, '\0');
+    for (char& c : data) c = static_cast<char>(rng());
+    for (std::size_t offset = 0; offset < 17; ++offset)
+        for (std::size_t n = 0; n < 300; ++n) {
+            const std::string_view s(data.data() + offset, n);
+            ASSERT_EQ(binary::crc32Of(s), binary::crc32Zlib(s)) << offset << " " << n;
+        }
+    EXPECT_EQ(binary::crc32Of(data), binary::crc32Zlib(data));
+    EXPECT_EQ(binary::crc32Of("123456789"), 0xCBF43926u);  // the standard check value
+    EXPECT_EQ(binary::crc32Of(std::string(1000, 'a')), binary::crc32Zlib(std::string(1000, 'a')));
+}
 
 TEST(BinaryContainer, HeaderFieldsAreLittleEndianAtFixedOffsets) {
     std::string bytes = encode(sampleDocument());

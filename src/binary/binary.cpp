@@ -12,6 +12,7 @@
 #include "binary/check.hpp"
 #include "binary/codec.hpp"
 #include "binary/container.hpp"
+#include "binary/crc.hpp"
 #include "binary/wire.hpp"
 #include "vac/version.hpp"
 

@@ -47,19 +47,6 @@ void encodeHeader(const Header& h, char* out) {
     putLE(out + kOffPayloadLength, h.payloadLength, 8);
 }
 
-std::uint32_t crc32Of(std::string_view bytes) {
-    uLong crc = crc32(0L, Z_NULL, 0);
-    const char* p = bytes.data();
-    std::size_t left = bytes.size();
-    while (left > 0) {  // zlib takes uInt lengths
-        uInt n = static_cast<uInt>(left > (1u << 30) ? (1u << 30) : left);
-        crc = crc32(crc, reinterpret_cast<const Bytef*>(p), n);
-        p += n;
-        left -= n;
-    }
-    return static_cast<std::uint32_t>(crc);
-}
-
 bool deflateBytes(std::string_view in, int level, std::string& out, std::string& error) {
     z_stream zs;
     std::memset(&zs, 0, sizeof zs);

@@ -37,7 +37,6 @@ inline constexpr std::size_t kOffPayloadLength = 32;
 Header decodeHeader(const char* bytes);
 void encodeHeader(const Header& h, char* out);
 
-std::uint32_t crc32Of(std::string_view bytes);
 
 /// zlib-compresses `in` into `out` (level 0-9). False with a message on failure.
 bool deflateBytes(std::string_view in, int level, std::string& out, std::string& error);
