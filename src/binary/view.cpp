@@ -13,10 +13,7 @@ Numbers numbers(const Msg& m) {
             case 1: ok = u32(x, n.scale); break;
             case 3: ok = n.raw.take(x); break;
             case 4: ok = u32(x, n.order); break;
-            case 6:
-                ok = x.type == wire::kVarint;
-                if (ok) n.kept = x.value;
-                break;
+            case 6: ok = u64(x, n.kept); break;
             case 7: ok = n.exceptionIndex.take(x); break;
             case 8: ok = n.exceptionValue.take(x); break;
         }
@@ -100,10 +97,7 @@ bool cellField(KeyEdgeCell& c, const Field& x) {
         case 5: return u32(x, c.start);
         case 6: return u32(x, c.end);
         case 7: case 8: case 9: return sub(x, c.curve[x.number - 7], c.self);
-        case 12:
-            if (x.type != wire::kVarint) return false;
-            c.samples = x.value;
-            return true;
+        case 12: return u64(x, c.samples);
     }
     return false;
 }

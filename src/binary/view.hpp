@@ -229,6 +229,11 @@ inline bool u32(const Field& x, std::uint32_t& out) {
     out = static_cast<std::uint32_t>(x.value);
     return true;
 }
+inline bool u64(const Field& x, std::uint64_t& out) {
+    if (x.type != wire::kVarint) return false;
+    out = x.value;
+    return true;
+}
 inline bool i32(const Field& x, int& out) {
     if (x.type != wire::kVarint) return false;
     out = static_cast<std::int32_t>(static_cast<std::uint32_t>(x.value));
