@@ -52,26 +52,9 @@ bool decodeScalar(std::uint64_t code, double& v) {
 
 namespace {
 
-std::size_t varintSize(std::int64_t v) {
-    std::uint64_t z = (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
-    std::size_t n = 1;
-    while (z >= 128) {
-        z >>= 7;
-        ++n;
-    }
-    return n;
+std::uint64_t zigzag(std::int64_t v) {
+    return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
 }
-
-}  // namespace
-
-std::size_t zerosLeftOut(std::size_t zeros) {
-    std::size_t field = 2;  // the tag of `zeros` and its varint
-    for (std::uint64_t v = zeros; v >= 0x80; v >>= 7) ++field;
-    return zeros > field ? zeros : 0;
-}
-
-namespace {
-
 std::size_t codeSize(std::uint64_t z) {
     std::size_t n = 1;
     while (z >= 128) {
@@ -80,6 +63,17 @@ std::size_t codeSize(std::uint64_t z) {
     }
     return n;
 }
+std::size_t varintSize(std::int64_t v) { return codeSize(zigzag(v)); }
+
+}  // namespace
+
+std::size_t zerosLeftOut(std::size_t zeros) {
+    std::size_t field = 2;  // about what the `kept` field costs: its tag and varint
+    for (std::uint64_t v = zeros; v >= 0x80; v >>= 7) ++field;
+    return zeros > field ? zeros : 0;
+}
+
+namespace {
 
 // Differences of n of order `order` + 1, in place.
 void difference(std::int64_t* d, std::size_t count, unsigned order) {
@@ -87,17 +81,29 @@ void difference(std::int64_t* d, std::size_t count, unsigned order) {
         for (std::size_t i = count; i-- > 1;) d[i] -= d[i - 1];
 }
 
-// Bytes of the deltas present plus the `zeros` field when trailing zeros are left out.
-std::size_t deltaBytes(const std::int64_t* d, std::size_t count, std::size_t& leftOut) {
-    std::size_t bytes = 0, zeros = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-        bytes += varintSize(d[i]);
-        zeros = d[i] == 0 ? zeros + 1 : 0;
-    }
-    leftOut = zerosLeftOut(zeros < count ? zeros : count - 1);  // at least one delta is kept
-    if (leftOut == 0) return bytes;
-    return bytes - leftOut + 2 + (leftOut >= 0x80) + (leftOut >= 0x4000) + (leftOut >= 0x200000);
+// The `kept` field the writer pays for leaving `leftOut` zeros out (about: tag and varint).
+std::size_t zerosFieldBytes(std::size_t leftOut) {
+    return leftOut == 0 ? 0 : 2 + (leftOut >= 0x80) + (leftOut >= 0x4000) + (leftOut >= 0x200000);
 }
+
+const std::int64_t kPow10Int[kMaxScale + 1] = {1,
+                                               10,
+                                               100,
+                                               1000,
+                                               10000,
+                                               100000,
+                                               1000000,
+                                               10000000,
+                                               100000000,
+                                               1000000000,
+                                               10000000000,
+                                               100000000000,
+                                               1000000000000,
+                                               10000000000000,
+                                               100000000000000,
+                                               1000000000000000,
+                                               10000000000000000,
+                                               0, 0, 0, 0, 0, 0};  // beyond 2^53: never a factor
 
 }  // namespace
 
@@ -109,74 +115,94 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
     out.deltas.clear();
     out.exceptionIndex.clear();
     out.exceptionValue.clear();
-    // Each value's own smallest scale; a value without a decimal code makes it raw.
+    // Each value's own smallest scale and n there; a value without a decimal code makes the
+    // sequence raw. scratch: [0, count) own n, [count, 2 count) own scale, [2 count, 3 count)
+    // the n of a candidate scale.
+    scratch.resize(3 * count);
+    std::int64_t* ownN = scratch.data();
+    std::int64_t* ownK = ownN + count;
+    std::int64_t* ns = ownK + count;
     unsigned own[kMaxScale + 2] = {};  // how many values have each smallest scale
-    std::uint64_t code = 0;
-    std::int64_t n = 0;
     unsigned top = 0;
     for (std::size_t i = 0; i < count; ++i) {
         const double v = values[i * stride];
         unsigned k = 0;
-        while (k <= kMaxScale && !exactAt(v, k, n)) ++k;
+        while (k <= kMaxScale && !exactAt(v, k, ownN[i])) ++k;
         if (k > kMaxScale) return false;
+        ownK[i] = k;
         ++own[k];
         top = k > top ? k : top;
     }
     // Candidate scales: those at which at most a quarter of the values are exceptions (the
-    // largest has none). A value exact at k is exact at every larger k while |n| < 2^53.
+    // largest has none). A value exact at k with n is exact at k + j with n 10^j while
+    // |n 10^j| < 2^53: the real quotient is the same, both operands still exact doubles.
     std::size_t best = ~std::size_t{0};
     std::size_t above = 0;
     for (unsigned k = top + 1; k-- > 0;) {
         if (k < top) above += own[k + 1];
         if (above * 4 > count) break;
         if (k < top && own[k] == 0) continue;
-        scratch.resize(2 * count);
-        std::int64_t* base = scratch.data();
         bool fits = true;
         std::size_t exceptionBytes = 0, exceptions = 0, last = 0;
         for (std::size_t i = 0; i < count && fits; ++i) {
-            const double v = values[i * stride];
-            if (exactAt(v, k, n)) {
-                base[i] = n;
+            const unsigned ki = static_cast<unsigned>(ownK[i]);
+            if (ki <= k) {
+                const std::int64_t f = kPow10Int[k - ki];
+                fits = ownN[i] == 0 || (f != 0 && ownN[i] <= kMaxMantissa / f && ownN[i] >= -kMaxMantissa / f);
+                ns[i] = fits ? ownN[i] * f : 0;
                 continue;
             }
             // An exception: the nearest n feeds the differences; the value has its own code.
-            const double scaled = v * kPow10[k];
+            const double scaled = values[i * stride] * kPow10[k];
             fits = std::fabs(scaled) < 9007199254740992.0;
             if (!fits) break;
-            base[i] = std::llround(scaled);
-            fits = base[i] <= kMaxMantissa && base[i] >= -kMaxMantissa && encodeScalar(v, code);
+            ns[i] = std::llround(scaled);
+            fits = ns[i] <= kMaxMantissa && ns[i] >= -kMaxMantissa;
+            const std::uint64_t code = (zigzag(ownN[i]) << 5) | ki;  // encodeScalar's code
             exceptionBytes += codeSize(i - (exceptions ? last + 1 : 0)) + codeSize(code);
             last = i;
             ++exceptions;
         }
         if (!fits) continue;
         if (exceptions) exceptionBytes += 4;  // two tags and lengths
+        // The three orders in one pass: the differences of each level, their varint bytes
+        // and their trailing zeros.
+        std::size_t bytes[kMaxOrder + 1] = {}, zeros[kMaxOrder + 1] = {};
+        std::int64_t p0 = 0, p1 = 0, p2 = 0;
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::int64_t d1 = ns[i] - p0, d2 = d1 - p1, d3 = d2 - p2;
+            p0 = ns[i];
+            p1 = d1;
+            p2 = d2;
+            const std::int64_t d[kMaxOrder + 1] = {d1, d2, d3};
+            for (unsigned o = 0; o <= kMaxOrder; ++o) {
+                bytes[o] += varintSize(d[o]);
+                zeros[o] = d[o] == 0 ? zeros[o] + 1 : 0;
+            }
+        }
+        bool improved = false;
         for (unsigned order = 0; order <= kMaxOrder; ++order) {
-            std::int64_t* d = base + count;
-            std::copy(base, base + count, d);
-            difference(d, count, order);
-            std::size_t leftOut = 0;
-            const std::size_t bytes = deltaBytes(d, count, leftOut) + exceptionBytes + (k ? 2 : 0) + (order ? 2 : 0);
-            if (bytes >= best) continue;
-            best = bytes;
+            const std::size_t leftOut = zerosLeftOut(zeros[order] < count ? zeros[order] : count - 1);
+            const std::size_t total = bytes[order] - leftOut + zerosFieldBytes(leftOut) + exceptionBytes +
+                                      (k ? 2 : 0) + (order ? 2 : 0);
+            if (total >= best) continue;
+            best = total;
             out.scale = k;
             out.order = order;
-            out.deltas.assign(d, d + count);
             out.zeros = leftOut;
-            out.exceptionIndex.clear();
-            out.exceptionValue.clear();
-            std::size_t previous = 0;
-            for (std::size_t i = 0; i < count; ++i)
-                if (!exactAt(values[i * stride], k, n)) {
-                    encodeScalar(values[i * stride], code);
-                    out.exceptionIndex.push_back(out.exceptionIndex.empty() ? i : i - previous - 1);
-                    out.exceptionValue.push_back(code);
-                    previous = i;
-                }
+            improved = true;
         }
+        if (improved) out.deltas.assign(ns, ns + count);  // a smaller scale may still win
     }
-    return best != ~std::size_t{0};
+    if (best == ~std::size_t{0}) return false;
+    difference(out.deltas.data(), count, out.order);
+    for (std::size_t i = 0, previous = 0; i < count; ++i)
+        if (static_cast<unsigned>(ownK[i]) > out.scale) {
+            out.exceptionIndex.push_back(out.exceptionIndex.empty() ? i : i - previous - 1);
+            out.exceptionValue.push_back((zigzag(ownN[i]) << 5) | static_cast<std::uint64_t>(ownK[i]));
+            previous = i;
+        }
+    return true;
 }
 
 }  // namespace vac::binary
