@@ -123,12 +123,21 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
     std::int64_t* ownK = ownN + count;
     std::int64_t* ns = ownK + count;
     unsigned own[kMaxScale + 2] = {};  // how many values have each smallest scale
-    unsigned top = 0;
+    unsigned top = 0, guess = 0;
     for (std::size_t i = 0; i < count; ++i) {
         const double v = values[i * stride];
-        unsigned k = 0;
-        while (k <= kMaxScale && !exactAt(v, k, ownN[i])) ++k;
-        if (k > kMaxScale) return false;
+        // Neighbours mostly have the same number of decimals: from the previous value's
+        // scale down while exact (exact at k - 1 implies exact at k), else up from 0.
+        unsigned k = guess;
+        std::int64_t n = 0;
+        if (exactAt(v, k, ownN[i])) {
+            while (k > 0 && exactAt(v, k - 1, n)) ownN[i] = n, --k;
+        } else {
+            k = 0;
+            while (k <= kMaxScale && !exactAt(v, k, ownN[i])) ++k;
+            if (k > kMaxScale) return false;
+        }
+        guess = k;
         ownK[i] = k;
         ++own[k];
         top = k > top ? k : top;
