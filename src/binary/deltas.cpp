@@ -44,12 +44,13 @@ const unsigned char* decode(DeltaDecoder& d, const unsigned char* p, const unsig
             ok = false;
             break;
         }
-        std::uint64_t z = p[0];
-        if (z < 0x80) {
-            p += 1;
-        } else if (e - p >= 2 && p[1] < 0x80) {
-            z = (z & 0x7F) | (static_cast<std::uint64_t>(p[1]) << 7);
-            p += 2;
+        std::uint64_t z;
+        // One or two bytes without a branch on which (their mix is not predictable).
+        const std::uint64_t b0 = p[0], b1 = e - p >= 2 ? p[1] : 0x80;
+        const std::uint64_t two = b0 >> 7;
+        if (!(two & (b1 >> 7))) {
+            z = (b0 & 0x7F) | ((b1 << 7) & (0 - two));
+            p += 1 + two;
         } else {
             z = 0;
             for (int shift = 0;; shift += 7) {
