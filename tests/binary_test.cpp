@@ -475,7 +475,17 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
         {"node label too large", [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_inbetween_faces();
              f->set_id(5);
-             for (std::uint32_t v : {3000000000u, 1u, 1u, 1u, 1u, 0u, 0u}) f->add_cycles()->add_nodes(v);
+             pb::AnimatedCycle* c = f->add_cycles();
+             // label 3000000000 (the first gap), forward; cell 1; links 0 and none
+             for (std::uint64_t v : {std::uint64_t{3000000000u} * 3 + 1, std::uint64_t{1}, std::uint64_t{1},
+                                     std::uint64_t{1}, std::uint64_t{0}, std::uint64_t{0}})
+                 c->add_nodes(v);
+             m.mutable_layers(0)->add_order(pb::INBETWEEN_FACE);
+         }, Code::BadId, "layers[0].inbetween_faces[0].cycles[0].nodes"},
+        {"animated cycle not 6 numbers per node", [](pb::Document& m) {
+             auto* f = m.mutable_layers(0)->add_inbetween_faces();
+             f->set_id(5);
+             for (std::uint64_t v : {1u, 1u, 1u, 1u, 1u}) f->add_cycles()->add_nodes(v);
              m.mutable_layers(0)->add_order(pb::INBETWEEN_FACE);
          }, Code::BadField, "layers[0].inbetween_faces[0].cycles[0].nodes"},
     };
@@ -854,6 +864,39 @@ TEST(BinaryWire, TrailingZeroDeltasAreLeftOut) {
     Read r = decode(wrap(huge));
     EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << test::dump(r.diags);
     EXPECT_TRUE(r.result.document.layers[0].keyEdges[0].curve.empty());
+}
+
+// Animated-cycle nodes (spec 10.4.3): label gaps with the orientation folded in, any labels.
+TEST(BinaryWire, AnimatedCycleLabelsAreGapCoded) {
+    Document doc;
+    doc.layers.emplace_back();
+    InbetweenFace f;
+    f.id = 9;
+    AnimatedCycle c;
+    const NodeLabel labels[5] = {1, 2, 3, 0x7FFFFFFFu, 0};
+    for (int i = 0; i < 5; ++i) {
+        AnimatedCycleNode n;
+        n.label = labels[i];
+        n.cell = static_cast<Id>(10 + i);
+        n.orientation = static_cast<Orientation>(i % 3);
+        n.previous = i ? labels[i - 1] : kNullLabel;
+        n.after = 0x7FFFFFFFu;
+        c.nodes.push_back(n);
+    }
+    f.cycles.push_back(c);
+    doc.layers[0].inbetweenFaces.push_back(f);
+    doc.layers[0].order.push_back(CellRef{CellKind::InbetweenFace, 0});
+    expectRoundTrip(doc, "animated cycle");
+    pb::Document m;
+    ASSERT_TRUE(m.ParseFromString(payloadOf(encode(doc))));
+    const pb::AnimatedCycle& a = m.layers(0).inbetween_faces(0).cycles(0);
+    ASSERT_EQ(a.nodes_size(), 30);
+    EXPECT_EQ(a.nodes(0), 1u * 3 + 0);   // label 1: gap 1 from "before the first"
+    EXPECT_EQ(a.nodes(6), 0u * 3 + 1);   // label 2: gap 0, forward
+    EXPECT_EQ(a.nodes(12), 0u * 3 + 2);  // label 3: gap 0, backward
+    EXPECT_EQ(a.nodes(24), 0x80000000ull * 3 + 1);  // label 0 after 2^31 - 1: gap 2^31 (mod 2^32)
+    EXPECT_EQ(a.nodes(2), 0u);           // previous: none
+    EXPECT_EQ(a.nodes(8), 2u);           // previous: label 1, + 1
 }
 
 // A value not exact at its sequence's scale is an exception (spec 10.4.2): the others keep

@@ -41,8 +41,8 @@ M inside(M m, std::uint64_t f) {
                  : f == 15 ? M::Extras : M::Opaque;
         case M::Numbers: return f == 7 || f == 8 ? M::PackedVarint : f == 3 ? M::PackedFixed64 : M::Opaque;
         case M::Path:
-        case M::Cycle:
-        case M::AnimatedCycle: return f == 1 ? M::PackedVarint : M::Opaque;
+        case M::Cycle: return f == 1 ? M::PackedVarint : M::Opaque;
+        case M::AnimatedCycle: return f == 2 ? M::PackedVarint : M::Opaque;
         case M::Extras: return f == 1 ? M::Attribute : M::Opaque;
         default: return M::Opaque;
     }

@@ -764,41 +764,42 @@ void Decoder::cells(const v::Layer&, Layer& out) {
     });
 }
 
-// 7 numbers per node (spec 10.4.3). False when the node count is over the limit.
+// 6 numbers per node (spec 10.4.3). False when the node count is over the limit.
 bool Decoder::animatedCycle(v::Span bytes, AnimatedCycle& out, const std::string& field) {
     const v::AnimatedCycle ac = v::animatedCycle(bytes);
     check(ac);
     unknownFields(ac.unknown, field.c_str());
-    if (ac.nodes.count % 7 != 0) {
-        report(Code::BadField, field + ".nodes", "an animated cycle has 7 numbers per node; found " +
+    if (ac.nodes.count % 6 != 0) {
+        report(Code::BadField, field + ".nodes", "an animated cycle has 6 numbers per node; found " +
                                                      std::to_string(ac.nodes.count));
         return true;
     }
-    const std::size_t count = ac.nodes.count / 7;
+    const std::size_t count = ac.nodes.count / 6;
     if (!limit(count, lim_.maxNodesPerCycle, Code::LimitNodes, field + ".nodes", "nodes")) return false;
     out.nodes.resize(count);
-    std::uint32_t v7[7];
+    std::uint64_t v6[6];
     std::size_t at = 0, k = 0;
-    bool badLabel = false;
+    std::uint32_t label = ~std::uint32_t{0};  // the first gap is the label itself
+    bool badLabel = false, badGap = false;
     v::elements(ac.self, ac.nodes, [&](std::uint64_t x) {
-        v7[at++] = static_cast<std::uint32_t>(x);
-        if (at < 7) return;
+        v6[at++] = x;
+        if (at < 6) return;
         at = 0;
-        AnimatedCycleNode& n = out.nodes[k];
-        n.label = v7[0];
-        n.cell = v7[1];
-        n.orientation = v7[2] <= 2 ? static_cast<Orientation>(v7[2]) : Orientation::None;
-        if (v7[2] > 2) report(Code::BadField, field + ".nodes", "node " + std::to_string(k) + " has orientation " +
-                                                                   std::to_string(v7[2]) + " (0, 1 or 2)");
-        n.previous = v7[3] - 1u;
-        n.next = v7[4] - 1u;
-        n.before = v7[5] - 1u;
-        n.after = v7[6] - 1u;
-        badLabel = badLabel || n.label > kMaxId || n.cell > kMaxId;
-        for (NodeLabel l : {n.previous, n.next, n.before, n.after}) badLabel = badLabel || (l > kMaxId && l != kNullLabel);
-        ++k;
+        AnimatedCycleNode& n = out.nodes[k++];
+        if (v6[0] >= std::uint64_t{3} << 32) badGap = true;
+        label = label + 1u + static_cast<std::uint32_t>(v6[0] / 3);
+        n.label = label;
+        n.orientation = static_cast<Orientation>(v6[0] % 3);
+        n.cell = static_cast<std::uint32_t>(v6[1]);
+        n.previous = static_cast<std::uint32_t>(v6[2]) - 1u;
+        n.next = static_cast<std::uint32_t>(v6[3]) - 1u;
+        n.before = static_cast<std::uint32_t>(v6[4]) - 1u;
+        n.after = static_cast<std::uint32_t>(v6[5]) - 1u;
+        badLabel = badLabel || n.label > kMaxId || v6[1] > kMaxId;
+        for (int j = 2; j < 6; ++j) badLabel = badLabel || (v6[j] > std::uint64_t{kMaxId} + 1);
     });
-    if (badLabel) report(Code::BadId, field + ".nodes", "a node label or cell id is larger than 2147483647");
+    if (badGap) report(Code::BadField, field + ".nodes", "a node's first number is at or above 3 * 2^32");
+    if (badLabel) report(Code::BadId, field + ".nodes", "a node label, cell id or link is larger than 2147483647");
     return true;
 }
 

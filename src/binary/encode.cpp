@@ -129,7 +129,7 @@ void putIds(R* out, const std::vector<Id>& ids) {
 
 const Color kBlack;
 
-void putCells(pb::Layer& out, const Layer& l) {
+bool putCells(pb::Layer& out, const Layer& l, std::string& error) {
     CurveWriter curves;
     curves.layerDeltas = out.mutable_curve_deltas();
     auto* kvs = out.mutable_key_vertices();
@@ -195,19 +195,28 @@ void putCells(pb::Layer& out, const Layer& l) {
         putIds(m.mutable_after_faces(), c.afterFaces);
         for (const AnimatedCycle& ac : c.cycles) {
             auto* nodes = m.add_cycles()->mutable_nodes();
-            nodes->Reserve(static_cast<int>(7 * ac.nodes.size()));
+            nodes->Reserve(static_cast<int>(6 * ac.nodes.size()));
+            std::uint32_t previous = ~std::uint32_t{0};  // so that the first gap is the label
             for (const AnimatedCycleNode& n : ac.nodes) {
-                // Links are stored as label + 1 (mod 2^32): kNullLabel becomes 0.
-                const std::uint32_t v[7] = {n.label,         n.cell,         static_cast<std::uint32_t>(n.orientation),
-                                            n.previous + 1u, n.next + 1u,    n.before + 1u,
-                                            n.after + 1u};
-                nodes->Add(v, v + 7);
+                if (static_cast<unsigned>(n.orientation) > 2) {
+                    error = "an animated-cycle node has an orientation (" +
+                            std::to_string(static_cast<unsigned>(n.orientation)) + ") the format does not define";
+                    return false;
+                }
+                // Label gaps (mod 2^32) with the orientation; links as label + 1 (mod 2^32):
+                // kNullLabel becomes 0 (spec 10.4.3).
+                const std::uint32_t gap = n.label - previous - 1u;
+                previous = n.label;
+                const std::uint64_t v[6] = {std::uint64_t{gap} * 3 + static_cast<std::uint64_t>(n.orientation),
+                                            n.cell, n.previous + 1u, n.next + 1u, n.before + 1u, n.after + 1u};
+                nodes->Add(v, v + 6);
             }
         }
         m.set_winding(static_cast<pb::Winding>(c.winding));
         putColor(m, c.color, kBlack);
         putExtras(m, c.extras);
     }
+    return true;
 }
 
 bool putOrder(pb::Layer& out, const Layer& l, std::string& error) {
@@ -282,8 +291,7 @@ bool toMessage(const Document& doc, pb::Document& out, std::string& error) {
         m.set_name(l.name);
         m.set_hidden(!l.visible);
         if (l.background) putBackground(*m.mutable_background(), *l.background);
-        putCells(m, l);
-        if (!putOrder(m, l, error)) return false;
+        if (!putCells(m, l, error) || !putOrder(m, l, error)) return false;
         putExtras(m, l.extras);
     }
     putExtras(out, doc.extras);

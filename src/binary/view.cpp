@@ -73,7 +73,7 @@ AnimatedCycle animatedCycle(Span s) {
     AnimatedCycle c;
     c.self = Msg::of(s);
     const bool walked = eachField(s, [&](const Field& x) {
-        if (!(x.number == 1 && c.nodes.take(x))) c.unknown.add(x.number);
+        if (!(x.number == 2 && c.nodes.take(x))) c.unknown.add(x.number);
     });
     c.ok = walked && !c.nodes.malformed;
     return c;

@@ -308,7 +308,7 @@ Path path(const Msg& m, bool cycle);
 struct AnimatedCycle {
     Msg self;
     bool ok = true;
-    Repeated nodes{1, false};
+    Repeated nodes{2, false};
     Unknown unknown;
 };
 AnimatedCycle animatedCycle(Span s);
