@@ -117,11 +117,7 @@ void Msg::each(F&& f) const {
     down(down, root, 0);
 }
 
-inline std::uint64_t load64(const Byte* p) {
-    std::uint64_t bits = 0;
-    for (int i = 7; i >= 0; --i) bits = (bits << 8) | p[i];  // little-endian on every host
-    return bits;
-}
+inline std::uint64_t load64(const Byte* p) { return wire::loadLittle64(p); }  // little-endian on every host
 inline double asDouble(std::uint64_t bits) {
     double d;
     std::memcpy(&d, &bits, sizeof d);
@@ -233,6 +229,11 @@ inline bool u32(const Field& x, std::uint32_t& out) {
     out = static_cast<std::uint32_t>(x.value);
     return true;
 }
+inline bool u64(const Field& x, std::uint64_t& out) {
+    if (x.type != wire::kVarint) return false;
+    out = x.value;
+    return true;
+}
 inline bool i32(const Field& x, int& out) {
     if (x.type != wire::kVarint) return false;
     out = static_cast<std::int32_t>(static_cast<std::uint32_t>(x.value));
@@ -272,13 +273,10 @@ inline bool count(const Field& x, std::size_t& n) {
 struct Numbers {
     Msg self;
     bool ok = true;  // well-formed
-    std::uint32_t scale = 0;
-    Repeated deltas{2, false}, raw{3, true};
-    bool secondOrder = false;
-    std::uint64_t count = 0;  // 0: as many values as deltas
+    std::uint32_t scale = 0, order = 0;
+    Repeated raw{3, true}, exceptionIndex{7, false}, exceptionValue{8, false};
+    std::uint64_t kept = 0;  // 0: every delta is present; else how many are
     Unknown unknown;
-    /// The number of values (a bad `count` is reported by the decoder).
-    std::uint64_t size() const { return count ? count : deltas.count + raw.count; }
 };
 Numbers numbers(const Msg& m);
 
@@ -310,30 +308,63 @@ Path path(const Msg& m, bool cycle);
 struct AnimatedCycle {
     Msg self;
     bool ok = true;
-    Repeated nodes{1, false};
+    Repeated nodes{2, false};
     Unknown unknown;
 };
 AnimatedCycle animatedCycle(Span s);
 
-/// Every cell message: the union of their fields (`kind` says which are defined).
-struct Cell {
+/// The fields every cell message has; each kind adds its own. One small struct per kind, so
+/// that the view of a key vertex (the most frequent cell) costs little to set up.
+struct CellCommon {
     Msg self;
     bool ok = true;
     std::uint32_t id = 0;
-    Scalar time, x, y;
-    bool closed = false;
-    std::uint32_t start = 0, end = 0, before = 0, after = 0;  // key edge; inbetween vertex
-    Msg curve[3];                                             // x, y, width
-    Msg beforePath, afterPath, beforeCycle, afterCycle;
-    Repeated startIds{5, false}, endIds{6, false};            // inbetween edge
-    Repeated beforeFaces{2, false}, afterFaces{3, false};     // inbetween face
-    std::size_t cycles = 0;
-    int winding = 0;
     Repeated color{0, false}, colorRaw{0, true};
     Msg extras;
     Unknown unknown;
+    bool arraysWellFormed() const { return !color.malformed && !colorRaw.malformed; }
 };
-Cell cell(int kind, Span s);
+struct KeyVertexCell : CellCommon {
+    static constexpr int kKind = 0, kColor = 8;
+    Scalar time, x, y;
+};
+struct KeyEdgeCell : CellCommon {
+    static constexpr int kKind = 1, kColor = 10;
+    Scalar time;
+    bool closed = false;
+    std::uint32_t start = 0, end = 0;
+    Msg curve[3];  // x, y, width
+    std::uint64_t samples = 0;
+};
+struct KeyFaceCell : CellCommon {
+    static constexpr int kKind = 2, kColor = 6;
+    Scalar time;
+    std::size_t cycles = 0;
+    int winding = 0;
+};
+struct InbetweenVertexCell : CellCommon {
+    static constexpr int kKind = 4, kColor = 4;
+    std::uint32_t before = 0, after = 0;
+};
+struct InbetweenEdgeCell : CellCommon {
+    static constexpr int kKind = 5, kColor = 9;
+    bool closed = false;
+    Msg beforePath, afterPath, beforeCycle, afterCycle;
+    Repeated startIds{5, false}, endIds{6, false};
+    bool arraysWellFormed() const { return CellCommon::arraysWellFormed() && !startIds.malformed && !endIds.malformed; }
+};
+struct InbetweenFaceCell : CellCommon {
+    static constexpr int kKind = 6, kColor = 6;
+    Repeated beforeFaces{2, false}, afterFaces{3, false};
+    std::size_t cycles = 0;
+    int winding = 0;
+    bool arraysWellFormed() const {
+        return CellCommon::arraysWellFormed() && !beforeFaces.malformed && !afterFaces.malformed;
+    }
+};
+/// The view of one cell message of type C (one of the six above).
+template <class C>
+C cell(Span s);
 
 struct Background {
     Msg self;
@@ -353,7 +384,7 @@ struct Layer {
     bool hidden = false;
     Msg background;
     std::size_t cells[7] = {};  // by the model's CellKind value
-    Repeated order{10, false}, orderIndex{11, false};
+    Repeated order{10, false}, orderIndex{11, false}, curveDeltas{12, false};
     Msg extras;
     Unknown unknown;
 };
