@@ -71,9 +71,15 @@ std::optional<double> animatedCycleEnd(const Layer& layer, const IdIndex& index,
 
 IdIndex::IdIndex(const Layer& layer) {
     // Handles that name no cell are skipped (the validator reports them as BAD_DEPTH_ORDER).
+    // The ids are read once (each read touches a cell) and kept for the insertion pass.
     Id maxId = 0;
+    std::vector<Id> ids;
+    ids.reserve(layer.order.size());
     for (CellRef r : layer.order)
-        if (layer.contains(r)) maxId = std::max(maxId, layer.idOf(r));
+        if (layer.contains(r)) {
+            ids.push_back(layer.idOf(r));
+            maxId = std::max(maxId, ids.back());
+        }
     std::size_t n = layer.order.size();
     dense_ = static_cast<std::uint64_t>(maxId) < 4 * static_cast<std::uint64_t>(n) + 1024;
     if (dense_) {
@@ -84,8 +90,9 @@ IdIndex::IdIndex(const Layer& layer) {
         table_.assign(cap, 0);
         keys_.assign(cap, 0);
     }
+    std::size_t k = 0;
     for (CellRef r : layer.order)
-        if (layer.contains(r)) insert(layer.idOf(r), r);
+        if (layer.contains(r)) insert(ids[k++], r);
 }
 
 void IdIndex::insert(Id id, CellRef ref) {

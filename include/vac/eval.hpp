@@ -7,6 +7,7 @@
 // It keeps a reference to the layer: the layer must outlive it and must not change.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -18,8 +19,11 @@
 
 namespace vac {
 
+class Evaluator;
 namespace detail {
 struct CycleIndex;  // per animated cycle: label index, resolved nodes, temporal chains
+struct FixedEnds;   // the ends of an edge that do not depend on t
+void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex& out);
 }
 
 /// The sampling rule of 6.4. The defaults are normative: changing them gives results that
@@ -30,6 +34,11 @@ struct EvalOptions {
     /// Build the interval index and the key-time list. Without them (a one-pass user such as
     /// the validator) cellsAt() scans every cell and keyTimes() is empty.
     bool timeIndex = true;
+    /// Cache every cell's time span, every edge's edgeBound() and every animated cycle's
+    /// index at construction. Without (a one-pass user such as the validator, which asks about
+    /// each cell once and prepares the cycles it walks, prepareCycle()) they are computed when
+    /// asked, with the same results; only the tangents (6.5) are built.
+    bool cellCache = true;
 };
 
 /// Kind of the closed curve an animated or key cycle yields at one time (6.10).
@@ -54,6 +63,10 @@ struct FaceCycle {
 /// known finite.
 inline constexpr double kSafeMagnitude = 1e150;
 
+/// The largest |x|, |y| and width of a curve's samples, +inf when one is not finite (0 for
+/// none): a key edge's edgeBound().
+double curveMagnitude(const std::vector<Sample>& curve);
+
 /// Why an evaluation failed (invalid input only: a valid VAC always evaluates).
 enum class EvalError : std::uint8_t {
     None,
@@ -75,9 +88,11 @@ struct VertexAt {
 class Evaluator {
 public:
     explicit Evaluator(const Layer& layer, EvalOptions options = {});
-    /// The same with an id index of the layer that the caller already has (it must outlive
-    /// the evaluator).
-    Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options = {});
+    /// The same with an id index of the layer that the caller already has and, optionally,
+    /// curveMagnitude() of every key edge in array order (both must outlive the evaluator;
+    /// magnitudes of another size are ignored). What is given is not computed again.
+    Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options = {},
+              const std::vector<double>* keyEdgeMagnitudes = nullptr);
     ~Evaluator();
     Evaluator(const Evaluator&) = delete;
     Evaluator& operator=(const Evaluator&) = delete;
@@ -130,12 +145,25 @@ public:
     /// is not finite; nullopt when the edge is not proven evaluable at every t (unresolved or
     /// mistyped references, bad times): then only evaluating tells.
     std::optional<double> edgeBound(CellRef edge) const;
+    /// At least edgeBound(e) for every edge e, key or inbetween, for which it is not empty,
+    /// from the layer's largest magnitudes (positions, samples, tangents, inbetween-vertex
+    /// durations) without resolving any edge; +inf when one of them is not finite.
+    double layerEdgeBound() const { return layerEdgeBound_; }
+    /// edgeBound(edge) exists and is below kSafeMagnitude: the curve is evaluable and finite
+    /// at every t of its span. Without resolving curves when layerEdgeBound() is below it.
+    bool provenFinite(CellRef edge) const;
 
     /// What a validator needs from an animated cycle at t (6.14): kind, halfedges and maxGap
     /// exactly as animatedCycleAt, but `points` holds only each piece's first point, except
     /// for pieces that edgeBound() cannot prove finite, which are sampled in full.
     bool animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
                                 EvalError* error = nullptr) const;
+    /// Indexes an animated cycle once for walks at many times (labels, node cells and spans,
+    /// which edge nodes edgeBound() proves finite); `out` is reused storage.
+    void prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& out) const;
+    /// animatedCycleJunctions() with a cycle prepared by prepareCycle(): the same result.
+    bool animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
+                                FaceCycle& out, EvalError* error = nullptr) const;
 
     /// Number of samples N an inbetween edge gets (6.4), or 0 when it cannot be evaluated.
     std::size_t sampleCount(CellRef inbetweenEdge) const;
@@ -151,9 +179,12 @@ private:
     const IdIndex& index_;
     std::vector<std::optional<TimeSpan>> spans_[7];
     std::vector<Vec2> tangents_;
-    std::vector<double> keyEdgeMagnitude_;  // largest |x|, |y|, width of each key edge
+    std::vector<double> keyEdgeMagnitude_;  // curveMagnitude() of each key edge (cached)
+    const std::vector<double>* keyMagnitudes_ = nullptr;  // keyEdgeMagnitude_, the caller's, or none
     std::vector<std::optional<double>> inbetweenEdgeBound_;  // edgeBound() of each inbetween edge
-    std::optional<double> computeEdgeBound(const InbetweenEdge& e) const;
+    double layerEdgeBound_ = INFINITY;
+    double keyMagnitude(std::uint32_t keyEdge) const;  // cached or computed
+    std::optional<double> computeEdgeBound(const InbetweenEdge& e, bool curves = true) const;
     void build();
     std::vector<double> keyTimes_;
     std::vector<std::pair<double, std::uint32_t>> keyIndex_;  // (time, depth), sorted
@@ -170,13 +201,15 @@ private:
                            Walk mode) const;
     bool walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
                      EvalError* error, Walk mode) const;
-    bool provenEnds(CellRef edge, double t, Vec2& first, Vec2& last) const;
+    bool exactEnds(CellRef edge, double t, Vec2& first, Vec2& last) const;
+    bool fixedEnds(CellRef edge, detail::FixedEnds& out) const;
     std::optional<double> animatedVertexBound(const AnimatedVertex& av) const;
     std::optional<double> vertexBound(CellRef vertex) const;  // edgeBound() for a vertex
     bool closedStart(const Cycle& side, Sample& out, double& time) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
     friend struct EvalAccess;
+    friend void detail::buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, detail::CycleIndex& out);
 };
 
 }  // namespace vac

@@ -12,11 +12,24 @@
 
 namespace vac::detail {
 
+/// What Evaluator::exactEnds() reads of a key edge (its curve's ends) or a closed inbetween
+/// edge (each side's sample 0 and time; the ends blend them at t, 6.9).
+struct FixedEnds {
+    bool closed = false;
+    Vec2 first, last;
+    double tb = 0.0, ta = 0.0;
+};
+/// The ends at t, bit for bit those of exactEnds().
+bool endsAt(const FixedEnds& f, double t, Vec2& first, Vec2& last);
+
 struct NodeView {
     CellRef cell;
     TimeSpan span;
     bool ok = false;
     bool isVertex = false;
+    bool proven = false;  // an edge that Evaluator::provenFinite() accepts
+    bool fixed = false;   // a proven edge whose ends are `ends` (not an open inbetween edge)
+    FixedEnds ends;
 };
 
 struct CycleIndex {
@@ -30,6 +43,7 @@ struct CycleIndex {
     long find(NodeLabel l) const;
 };
 
+/// Reuses `out`'s storage.
 void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex& out);
 
 }  // namespace vac::detail

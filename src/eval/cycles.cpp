@@ -27,6 +27,14 @@ void appendPiece(const std::vector<Sample>& c, bool forward, std::vector<Vec2>& 
     for (std::size_t k = 0; k + 1 < n; ++k) pts.push_back(pos(forward ? c[k] : c[n - 1 - k]));
 }
 
+struct WalkScratch {
+    std::vector<long> orbit;
+    std::vector<std::pair<Vec2, Vec2>> ends;             // per piece
+    std::vector<bool> inbetween;                          // per piece
+    std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
+    std::vector<Sample> curve;
+};
+
 // The junction gaps of a closed sequence of pieces: end of i to start of i + 1.
 double closingGap(const std::vector<std::pair<Vec2, Vec2>>& ends) {
     double g = 0.0;
@@ -92,7 +100,15 @@ void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex
             out.resolved = false;
             continue;
         }
-        out.view[i] = NodeView{*r, *sp, true, spatialDimension(r->kind) == 0};
+        NodeView& v = out.view[i];
+        v.cell = *r;
+        v.span = *sp;
+        v.ok = true;
+        v.isVertex = spatialDimension(r->kind) == 0;
+        v.proven = !v.isVertex && ev.provenFinite(*r);
+        // An open inbetween edge's ends move with its animated vertices; others are fixed.
+        bool moving = r->kind == CellKind::InbetweenEdge && !ev.layer().inbetweenEdges[r->index].closed;
+        v.fixed = v.proven && !moving && ev.fixedEnds(*r, v.ends);
     }
     // The chains 6.10.1 can walk from n0, each at most K nodes long; monotone when every
     // step goes strictly on in time (spans touch at most at one key time).
@@ -132,6 +148,15 @@ bool Evaluator::animatedCycleJunctions(const AnimatedCycle& cycle, double t, Fac
     return walkAnimatedCycle(cycle, t, out, error, Walk::Junctions);
 }
 
+void Evaluator::prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& out) const {
+    detail::buildCycleIndex(*this, cycle, out);
+}
+
+bool Evaluator::animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
+                                       FaceCycle& out, EvalError* error) const {
+    return walkIndexed(cycle, prepared, t, out, error, Walk::Junctions);
+}
+
 bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
                                   Walk mode) const {
     auto it = cycleSlot_.find(&cycle);
@@ -144,7 +169,22 @@ bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycl
 bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
                             EvalError* error, Walk mode) const {
     const bool geometry = mode != Walk::Cells;
-    out = FaceCycle{};
+    out.kind = CycleKind::NonSimple;  // as FaceCycle{}, keeping the storage
+    out.halfedges.clear();
+    out.vertex = 0;
+    out.points.clear();
+    out.maxGap = 0.0;
+    // Scratch space reused by every walk of the thread (no allocation per walk once warm).
+    static thread_local WalkScratch scratch;
+    auto& orbit = scratch.orbit;
+    auto& ends = scratch.ends;
+    auto& inbetween = scratch.inbetween;
+    auto& vertexAt = scratch.vertexAt;
+    auto& curve = scratch.curve;
+    orbit.clear();
+    ends.clear();
+    inbetween.clear();
+    vertexAt.clear();
     const auto& nodes = cycle.nodes;
     if (nodes.empty()) return fail(error, EvalError::EmptyCycle);
     if (!ci.resolved) return fail(error, EvalError::BadReference);
@@ -190,7 +230,7 @@ bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex
         }
         return m;
     };
-    std::vector<long> orbit{n};
+    orbit.push_back(n);
     for (long m = nextAt(n); m != n; m = nextAt(m)) {
         if (m < 0 || static_cast<long>(orbit.size()) > limit) return fail(error, EvalError::OpenOrbit);
         orbit.push_back(m);
@@ -215,10 +255,6 @@ bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex
     auto firstEdge = std::find_if(orbit.begin(), orbit.end(), [&](long i) { return !view[i].isVertex; });
     std::rotate(orbit.begin(), firstEdge, orbit.end());
     bool allClosed = true;
-    std::vector<std::pair<Vec2, Vec2>> ends;
-    std::vector<bool> inbetween;                          // per piece
-    std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
-    std::vector<Sample> curve;
     for (long i : orbit) {
         if (view[i].isVertex && !geometry) continue;
         if (view[i].isVertex) {
@@ -235,7 +271,9 @@ bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex
         out.halfedges.push_back(Halfedge{layer_.idOf(c), forward});
         if (!geometry) continue;
         Vec2 a, b;
-        if (mode == Walk::Junctions && provenEnds(c, t, a, b)) {
+        bool exact = mode == Walk::Junctions && view[i].proven &&
+                     (view[i].fixed ? detail::endsAt(view[i].ends, t, a, b) : exactEnds(c, t, a, b));
+        if (exact) {
             if (!forward) std::swap(a, b);
             out.points.push_back(a);
         } else {

@@ -2,8 +2,10 @@
 // vertex trajectories (6.6, 6.7) and edge curves (6.8, 6.9).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "eval/cycle_index.hpp"
+#include "eval/prefetch.hpp"
 #include "eval/sampling.hpp"
 #include "vac/eval.hpp"
 
@@ -46,16 +48,27 @@ std::size_t kindSize(const Layer& l, CellKind k) {
 // |a| for finite a, +inf otherwise: a NaN must never vanish in a max().
 double magnitude(double a) { return std::isfinite(a) ? std::fabs(a) : INFINITY; }
 double magnitude(Vec2 p) { return std::max(magnitude(p.x), magnitude(p.y)); }
-// Branch-free over the samples (this scan reads every sample of the layer): v * 0 is 0 for
-// finite v and NaN otherwise, so one sum tells whether all were finite.
+// Branch-free over the samples (this scan reads every sample of the layer): the bit
+// patterns of |v| order like the numbers and every non-finite one lies above the finite
+// ones, so three independent integer maxima give the largest |x|, |y|, width, or +inf.
+std::uint64_t absBits(double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    return b & 0x7FFFFFFFFFFFFFFFull;
+}
 double magnitude(const std::vector<Sample>& c) {
-    double m = 0.0, nonFinite = 0.0;
+    constexpr std::uint64_t kInfBits = 0x7FF0000000000000ull;
+    std::uint64_t mx = 0, my = 0, mw = 0;
     for (const Sample& s : c) {
-        double a = std::max(std::fabs(s.x), std::fabs(s.y));
-        m = std::max(m, std::max(a, std::fabs(s.width)));
-        nonFinite += s.x * 0.0 + s.y * 0.0 + s.width * 0.0;
+        mx = std::max(mx, absBits(s.x));
+        my = std::max(my, absBits(s.y));
+        mw = std::max(mw, absBits(s.width));
     }
-    return nonFinite == 0.0 ? m : INFINITY;
+    std::uint64_t m = std::max(mx, std::max(my, mw));
+    if (m >= kInfBits) return INFINITY;
+    double v;
+    std::memcpy(&v, &m, sizeof v);
+    return v;
 }
 
 constexpr CellKind kAllKinds[] = {CellKind::KeyVertex,       CellKind::KeyEdge,
@@ -69,18 +82,26 @@ Evaluator::Evaluator(const Layer& layer, EvalOptions options)
     build();
 }
 
-Evaluator::Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options)
+Evaluator::Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options,
+                     const std::vector<double>* keyEdgeMagnitudes)
     : layer_(layer), options_(options), index_(index) {
+    if (keyEdgeMagnitudes && keyEdgeMagnitudes->size() == layer.keyEdges.size()) keyMagnitudes_ = keyEdgeMagnitudes;
     build();
 }
 
+double curveMagnitude(const std::vector<Sample>& curve) { return magnitude(curve); }
+
 void Evaluator::build() {
     const Layer& layer = layer_;
+    const bool cache = options_.cellCache || options_.timeIndex;  // the interval index reads spans
     // Spans of inbetween cells (a key cell's is its time, read when asked), each computed in
     // the same pass as the other per-cell data, while the cells it reads are in cache.
-    for (CellKind k : {CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace})
-        spans_[slot(k)].resize(kindSize(layer, k));
-    auto setSpan = [&](CellKind k, std::uint32_t i) { spans_[slot(k)][i] = timeSpan(layer, index_, CellRef{k, i}); };
+    if (cache)
+        for (CellKind k : {CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace})
+            spans_[slot(k)].resize(kindSize(layer, k));
+    auto setSpan = [&](CellKind k, std::uint32_t i) {
+        if (cache) spans_[slot(k)][i] = timeSpan(layer, index_, CellRef{k, i});
+    };
     std::vector<std::uint8_t> seen[7];
     for (CellKind k : kAllKinds) seen[slot(k)].assign(options_.timeIndex ? kindSize(layer, k) : 0, 0);
     byDepth_.reserve(options_.timeIndex ? layer.order.size() : 0);
@@ -93,8 +114,10 @@ void Evaluator::build() {
         byDepth_.push_back(r);
     }
     // Tangents (6.5): every inbetween vertex adds its slope to both of its key vertices.
+    // dtMax: the longest inbetween vertex, for layerEdgeBound().
     tangents_.assign(layer.keyVertices.size(), Vec2{});
     std::vector<std::uint32_t> count(layer.keyVertices.size(), 0);
+    double dtMax = 0.0;
     for (std::uint32_t i = 0; i < layer.inbetweenVertices.size(); ++i) {
         setSpan(CellKind::InbetweenVertex, i);
         const InbetweenVertex& iv = layer.inbetweenVertices[i];
@@ -103,7 +126,9 @@ void Evaluator::build() {
         const KeyVertex& va = layer.keyVertices[a->index];
         const KeyVertex& vb = layer.keyVertices[b->index];
         double dt = vb.time - va.time;
-        if (!(dt > 0.0) || a->index == b->index) continue;
+        if (!(dt > 0.0)) continue;
+        dtMax = std::max(dtMax, magnitude(dt));
+        if (a->index == b->index) continue;
         Vec2 slope{(vb.position.x - va.position.x) / dt, (vb.position.y - va.position.y) / dt};
         for (std::uint32_t k : {a->index, b->index}) {
             tangents_[k].x += slope.x;
@@ -111,25 +136,52 @@ void Evaluator::build() {
             ++count[k];
         }
     }
-    for (std::size_t k = 0; k < tangents_.size(); ++k)
+    double tangentMax = 0.0, positionMax = 0.0, keyEdgeMax = 0.0;
+    for (std::size_t k = 0; k < tangents_.size(); ++k) {
         if (count[k] > 1) {
             tangents_[k].x /= count[k];
             tangents_[k].y /= count[k];
         }
-    keyEdgeMagnitude_.reserve(layer.keyEdges.size());
-    for (const KeyEdge& e : layer.keyEdges) keyEdgeMagnitude_.push_back(magnitude(e.curve));
-    inbetweenEdgeBound_.reserve(layer.inbetweenEdges.size());
-    for (std::uint32_t i = 0; i < layer.inbetweenEdges.size(); ++i) {
-        setSpan(CellKind::InbetweenEdge, i);
-        inbetweenEdgeBound_.push_back(computeEdgeBound(layer.inbetweenEdges[i]));
+        tangentMax = std::max(tangentMax, magnitude(tangents_[k]));
+        positionMax = std::max(positionMax, magnitude(layer.keyVertices[k].position));
+    }
+    if (keyMagnitudes_) {
+        for (double m : *keyMagnitudes_) keyEdgeMax = std::max(keyEdgeMax, m);
+    } else {
+        if (options_.cellCache) keyEdgeMagnitude_.reserve(layer.keyEdges.size());
+        for (std::size_t i = 0; i < layer.keyEdges.size(); ++i) {
+            detail::prefetchAhead(layer.keyEdges, i);
+            double m = magnitude(layer.keyEdges[i].curve);
+            keyEdgeMax = std::max(keyEdgeMax, m);
+            if (options_.cellCache) keyEdgeMagnitude_.push_back(m);
+        }
+        if (options_.cellCache) keyMagnitudes_ = &keyEdgeMagnitude_;
+    }
+    // Every term of vertexBound() and computeEdgeBound() is at most its layer-wide maximum,
+    // and rounded sums and products of non-negative numbers grow with their operands, so the
+    // same expression of the maxima bounds every edge's edgeBound() (6.14).
+    double sides = std::max(positionMax, keyEdgeMax);
+    double motion = magnitude(Vec2{dtMax * tangentMax, 0.0});
+    double vertices = positionMax + positionMax + motion + motion;
+    layerEdgeBound_ = std::max(sides, 3.0 * sides + 2.0 * vertices);
+    if (std::isnan(layerEdgeBound_)) layerEdgeBound_ = INFINITY;
+    if (options_.cellCache) {
+        inbetweenEdgeBound_.reserve(layer.inbetweenEdges.size());
+        for (std::uint32_t i = 0; i < layer.inbetweenEdges.size(); ++i) {
+            setSpan(CellKind::InbetweenEdge, i);
+            inbetweenEdgeBound_.push_back(computeEdgeBound(layer.inbetweenEdges[i]));
+        }
+    } else {
+        for (std::uint32_t i = 0; i < layer.inbetweenEdges.size(); ++i) setSpan(CellKind::InbetweenEdge, i);
     }
     for (std::uint32_t i = 0; i < layer.inbetweenFaces.size(); ++i) setSpan(CellKind::InbetweenFace, i);
-    for (const InbetweenFace& f : layer.inbetweenFaces)
-        for (const AnimatedCycle& c : f.cycles) {
-            cycleSlot_.emplace(&c, cycleIndex_.size());
-            cycleIndex_.push_back(std::make_unique<detail::CycleIndex>());
-            detail::buildCycleIndex(*this, c, *cycleIndex_.back());
-        }
+    if (options_.cellCache)
+        for (const InbetweenFace& f : layer.inbetweenFaces)
+            for (const AnimatedCycle& c : f.cycles) {
+                cycleSlot_.emplace(&c, cycleIndex_.size());
+                cycleIndex_.push_back(std::make_unique<detail::CycleIndex>());
+                detail::buildCycleIndex(*this, c, *cycleIndex_.back());
+            }
     if (!options_.timeIndex) return;
     // Interval index.
     for (std::uint32_t pos = 0; pos < byDepth_.size(); ++pos) {
@@ -184,8 +236,9 @@ std::optional<TimeSpan> Evaluator::span(CellRef ref) const {
         return TimeSpan{t, t};
     }
     const auto& v = spans_[slot(ref.kind)];
-    if (ref.index >= v.size()) return std::nullopt;
-    return v[ref.index];
+    if (ref.index < v.size()) return v[ref.index];
+    if (!layer_.contains(ref) || options_.cellCache || options_.timeIndex) return std::nullopt;
+    return timeSpan(layer_, index_, ref);  // no cache: the same computation, when asked
 }
 
 bool Evaluator::aliveAt(CellRef ref, double t) const {
@@ -357,7 +410,8 @@ struct EvalAccess {
 namespace {
 
 // The magnitude and time of one side of an inbetween edge, resolved as resolveChain does.
-bool sideBound(const Layer& layer, const IdIndex& index, const std::vector<double>& keyEdgeMagnitude,
+template <class KeyMagnitude>
+bool sideBound(const Layer& layer, const IdIndex& index, const KeyMagnitude& keyMagnitude,
                const std::vector<Halfedge>& hs, Id vertex, double& bound, double& time) {
     bound = 0.0;
     if (hs.empty()) {
@@ -371,7 +425,7 @@ bool sideBound(const Layer& layer, const IdIndex& index, const std::vector<doubl
         auto r = index.find(hs[k].edge);
         if (!r || r->kind != CellKind::KeyEdge) return false;
         if (k == 0) time = layer.keyEdges[r->index].time;
-        bound = std::max(bound, keyEdgeMagnitude[r->index]);
+        bound = std::max(bound, keyMagnitude(r->index));
     }
     return true;
 }
@@ -416,14 +470,32 @@ std::optional<double> Evaluator::animatedVertexBound(const AnimatedVertex& av) c
 // Blends are convex (|S_i| <= S for sides of magnitude S) and the warp moves a sample by at
 // most |Ps - S_0| + |Pe - S_(N-1)| <= 2 (V + S) for vertices of magnitude V: 3 S + 2 V.
 std::optional<double> Evaluator::edgeBound(CellRef ref) const {
-    if (ref.kind == CellKind::KeyEdge && ref.index < keyEdgeMagnitude_.size()) return keyEdgeMagnitude_[ref.index];
-    if (ref.kind != CellKind::InbetweenEdge || ref.index >= inbetweenEdgeBound_.size()) return std::nullopt;
-    return inbetweenEdgeBound_[ref.index];
+    if (ref.kind == CellKind::KeyEdge && ref.index < layer_.keyEdges.size()) return keyMagnitude(ref.index);
+    if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return std::nullopt;
+    if (options_.cellCache) return inbetweenEdgeBound_[ref.index];
+    return computeEdgeBound(layer_.inbetweenEdges[ref.index]);
 }
 
-std::optional<double> Evaluator::computeEdgeBound(const InbetweenEdge& e) const {
+bool Evaluator::provenFinite(CellRef ref) const {
+    if (layerEdgeBound_ < kSafeMagnitude) {
+        // Every existing edgeBound() is below it: only whether it exists is left, which does
+        // not depend on the curves' magnitudes (they are not scanned).
+        if (ref.kind == CellKind::KeyEdge) return ref.index < layer_.keyEdges.size();
+        if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return false;
+        if (options_.cellCache) return inbetweenEdgeBound_[ref.index].has_value();
+        return computeEdgeBound(layer_.inbetweenEdges[ref.index], false).has_value();
+    }
+    auto bound = edgeBound(ref);
+    return bound && *bound < kSafeMagnitude;
+}
+
+double Evaluator::keyMagnitude(std::uint32_t i) const {
+    return keyMagnitudes_ ? (*keyMagnitudes_)[i] : magnitude(layer_.keyEdges[i].curve);
+}
+
+std::optional<double> Evaluator::computeEdgeBound(const InbetweenEdge& e, bool curves) const {
     double sb = 0.0, sa = 0.0, tb = 0.0, ta = 0.0;
-    const auto& km = keyEdgeMagnitude_;
+    auto km = [this, curves](std::uint32_t i) { return curves ? keyMagnitude(i) : 0.0; };
     bool ok = e.closed ? sideBound(layer_, index_, km, e.beforeCycle.halfedges, e.beforeCycle.vertex, sb, tb) &&
                              sideBound(layer_, index_, km, e.afterCycle.halfedges, e.afterCycle.vertex, sa, ta)
                        : sideBound(layer_, index_, km, e.beforePath.halfedges, e.beforePath.vertex, sb, tb) &&
@@ -436,37 +508,59 @@ std::optional<double> Evaluator::computeEdgeBound(const InbetweenEdge& e) const 
     return 3.0 * sides + 2.0 * std::max(*vs, *ve);
 }
 
-// The first and last points edgeCurve(edge, t) would give, when they and every other sample
-// are proven finite; false means "sample it". Bit-identical to the full evaluation: open
-// inbetween edges end exactly at their animated vertices (6.8.3), a closed one starts and
-// ends at its blended sample 0 (6.9).
-bool Evaluator::provenEnds(CellRef ref, double t, Vec2& first, Vec2& last) const {
-    auto bound = edgeBound(ref);
-    if (!bound || !(*bound < kSafeMagnitude)) return false;
-    if (ref.kind == CellKind::KeyEdge) {
-        const auto& c = layer_.keyEdges[ref.index].curve;
-        if (c.empty()) return false;
-        first = Vec2{c.front().x, c.front().y};
-        last = Vec2{c.back().x, c.back().y};
-        return true;
-    }
-    const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
-    if (!e.closed) {
+// The first and last points edgeCurve(edge, t) gives, for an edge whose edgeBound() is
+// below kSafeMagnitude (the caller checks it); false means "sample it". Bit-identical to the
+// full evaluation: open inbetween edges end exactly at their animated vertices (6.8.3), a
+// closed one starts and ends at its blended sample 0 (6.9).
+bool Evaluator::exactEnds(CellRef ref, double t, Vec2& first, Vec2& last) const {
+    if (ref.kind == CellKind::InbetweenEdge && !layer_.inbetweenEdges[ref.index].closed) {
+        const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
         auto vs = animatedVertexAt(e.start, t), ve = animatedVertexAt(e.end, t);
         if (!vs || !ve) return false;
         first = vs->position;
         last = ve->position;
         return true;
     }
+    detail::FixedEnds f;
+    return fixedEnds(ref, f) && detail::endsAt(f, t, first, last);
+}
+
+// What exactEnds() reads of a key edge or a closed inbetween edge: nothing depends on t but
+// the blend of the two sample 0s.
+bool Evaluator::fixedEnds(CellRef ref, detail::FixedEnds& out) const {
+    if (ref.kind == CellKind::KeyEdge) {
+        const auto& c = layer_.keyEdges[ref.index].curve;
+        if (c.empty()) return false;
+        out.closed = false;
+        out.first = Vec2{c.front().x, c.front().y};
+        out.last = Vec2{c.back().x, c.back().y};
+        return true;
+    }
+    const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
     Sample p, q;
-    double tb = 0.0, ta = 0.0;
-    if (!closedStart(e.beforeCycle, p, tb) || !closedStart(e.afterCycle, q, ta)) return false;
-    double u = (t - tb) / (ta - tb);
-    if (!(u > 0.0)) u = 0.0;
-    if (u > 1.0) u = 1.0;
-    first = last = Vec2{lerp(p.x, q.x, u), lerp(p.y, q.y, u)};
+    if (!e.closed || !closedStart(e.beforeCycle, p, out.tb) || !closedStart(e.afterCycle, q, out.ta)) return false;
+    out.closed = true;
+    out.first = Vec2{p.x, p.y};
+    out.last = Vec2{q.x, q.y};
     return true;
 }
+
+namespace detail {
+
+bool endsAt(const FixedEnds& f, double t, Vec2& first, Vec2& last) {
+    if (!f.closed) {
+        first = f.first;
+        last = f.last;
+        return true;
+    }
+    double u = (t - f.tb) / (f.ta - f.tb);
+    if (!(u > 0.0)) u = 0.0;
+    if (u > 1.0) u = 1.0;
+    first = last = Vec2{lerp(f.first.x, f.last.x, u), lerp(f.first.y, f.last.y, u)};
+    return true;
+}
+
+}  // namespace detail
 
 // Sample 0 of one side of a closed inbetween edge (6.3, 6.9) and the side's time. At a whole
 // s0 it is the chain's first point, found without building the chain.

@@ -27,6 +27,12 @@ struct LayerContext {
     /// The topological rule families (checkCells, checkAnimatedCycles) have run on this
     /// layer: a cell they did not mark broken meets their invariants.
     bool topologyChecked = false;
+    /// Per key edge, filled by checkStructure, which reads every sample: curveMagnitude()
+    /// (eval.hpp; +inf for a non-finite number), which the evaluated tier hands to its
+    /// evaluator, and the count of negative widths, which checkGeometry reports. Each curve
+    /// is then read once.
+    std::vector<double> keyEdgeMagnitude;
+    std::vector<std::uint32_t> negativeWidths;
 
     /// Reports an issue about `cell` (first subject), with optional related cells.
     void report(Code code, CellRef cell, std::string message, std::vector<Id> related = {},
@@ -52,6 +58,13 @@ private:
     static constexpr std::uint8_t kReaderBroken = 2;  // the reader reported an error on the cell
     std::vector<std::uint8_t> broken_[7];
 };
+
+/// Samples of a curve with a negative width (spec 5.1).
+inline std::uint32_t countNegativeWidths(const std::vector<Sample>& curve) {
+    std::uint32_t n = 0;
+    for (const Sample& s : curve) n += s.width < 0;
+    return n;
+}
 
 /// Shortest round-trip text of a number, for messages (times, coordinates).
 std::string num(double v);

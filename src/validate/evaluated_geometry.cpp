@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "eval/cycle_index.hpp"
 #include "validate/context.hpp"
 #include "vac/eval.hpp"
 
@@ -150,11 +151,6 @@ std::optional<Vec2> pathVertex(const LayerContext& ctx, const Path& p, bool end)
     return ctx.layer.keyVertices[k->index].position;
 }
 
-bool provenFinite(const Evaluator& ev, CellRef edge) {
-    auto bound = ev.edgeBound(edge);
-    return bound && *bound < kSafeMagnitude;
-}
-
 // An open edge's ends at t1 or t2 against the ends of its before or after path.
 void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bool atStart, Vec2 a, Vec2 b,
                    Worst& w) {
@@ -194,7 +190,7 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;  // the time checks report it
     Worst w(ctx.options.tolerance);
-    bool finite = provenFinite(ev, r);
+    bool finite = ev.provenFinite(r);
     std::vector<double> keys;
     if (!e.closed) {
         animatedVertexJumps(ctx.layer, ctx.index, e.start, w, keys);
@@ -229,19 +225,27 @@ std::vector<double> nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f
     return t;
 }
 
-void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+// Storage reused by every face of a layer: its cycles prepared once for all its checkpoints.
+struct FaceScratch {
+    std::vector<detail::CycleIndex> cycles;
+    FaceCycle cycle;
+};
+
+void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceScratch& scratch) {
     const InbetweenFace& f = ctx.layer.inbetweenFaces[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;
     Worst w(ctx.options.tolerance);
-    FaceCycle c;
+    if (scratch.cycles.size() < f.cycles.size()) scratch.cycles.resize(f.cycles.size());
+    for (std::size_t k = 0; k < f.cycles.size(); ++k) ev.prepareCycle(f.cycles[k], scratch.cycles[k]);
+    FaceCycle& c = scratch.cycle;
     // Every checkpoint is walked, also for faces the topological rules accepted: the walk is
     // the safety net for orbits those rules do not see (fuzz: a face accepted by them whose
     // next links do not close between key times, fuzz/regressions/vec/).
     for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             EvalError err = EvalError::None;
-            if (!ev.animatedCycleJunctions(f.cycles[k], t, c, &err)) {
+            if (!ev.animatedCycleJunctions(f.cycles[k], scratch.cycles[k], t, c, &err)) {
                 // Unresolved cells and bad times are the reference and time checks' to report.
                 if (err == EvalError::BadReference || err == EvalError::BadTime) return;
                 ctx.report(Code::FaceCycleUndefined, r,
@@ -270,16 +274,24 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     if (!ctx.options.geometry || !ctx.options.evaluated || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
     EvalOptions options;
     options.timeIndex = false;  // one pass over the cells: no query by time
-    Evaluator ev(ctx.layer, ctx.index, options);
+    options.cellCache = false;  // each cell is asked about once; faces prepare their cycles
+    // The curves' magnitudes, when checkStructure has read them, are not read again.
+    Evaluator ev(ctx.layer, ctx.index, options, &ctx.keyEdgeMagnitude);
+    // Every edge of the layer is proven finite at once when the layer's largest magnitudes
+    // are small enough (Evaluator::layerEdgeBound() bounds every edgeBound()).
+    const bool allProven = ev.layerEdgeBound() < kSafeMagnitude;
+    FaceScratch scratch;
     for (CellRef r : ctx.layer.order) {
         if (!ctx.layer.contains(r)) continue;
         // An edge the topological rules accepted has chained animated vertices that start and
         // end at its paths' vertices (3.1, 11.4): its jumps and its deviations at t1 and t2 are
-        // distances from a key vertex to itself. Proven finite, nothing is left to see.
-        if (r.kind == CellKind::InbetweenEdge && ctx.topologyChecked && provenFinite(ev, r)) continue;
+        // distances from a key vertex to itself. Proven finite, nothing is left to see. Such
+        // an edge's references resolve and its times increase, so its edgeBound() exists and
+        // is at most layerEdgeBound(); a broken edge is skipped by brokenAround() either way.
+        if (r.kind == CellKind::InbetweenEdge && ctx.topologyChecked && (allProven || ev.provenFinite(r))) continue;
         if (brokenAround(ctx, r)) continue;
         if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
-        else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r);
+        else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r, scratch);
     }
 }
 

@@ -37,8 +37,7 @@ void checkGeometry(LayerContext& ctx) {
             ctx.report(Code::EmptyCurve, c, "the curve has no sample");
             continue;
         }
-        std::size_t negative = 0;
-        for (const Sample& s : e.curve) negative += s.width < 0;
+        std::size_t negative = i < ctx.negativeWidths.size() ? ctx.negativeWidths[i] : countNegativeWidths(e.curve);
         if (negative)
             ctx.report(Code::NegativeWidth, c,
                        std::to_string(negative) + " of " + std::to_string(e.curve.size()) +

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "eval/prefetch.hpp"
 #include "util/number.hpp"
 #include "validate/context.hpp"
+#include "vac/eval.hpp"
 
 namespace vac::detail {
 
@@ -114,18 +116,21 @@ void checkStructure(LayerContext& ctx) {
         colorRange(ctx, c, v.color);
         extrasStrings(ctx, c, v.extras);
     }
+    ctx.keyEdgeMagnitude.assign(l.keyEdges.size(), 0.0);
+    ctx.negativeWidths.assign(l.keyEdges.size(), 0);
     for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
         CellRef c{CellKind::KeyEdge, i};
         const KeyEdge& e = l.keyEdges[i];
+        prefetchAhead(l.keyEdges, i);
         finite(ctx, c, e.time, "time");
         if (!e.closed) {
             ctx.resolve(c, e.start, kVertex, "start");
             ctx.resolve(c, e.end, kVertex, "end");
         }
-        bool nonFinite = false;
-        for (const Sample& s : e.curve)
-            nonFinite |= !std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.width);
-        if (nonFinite) {
+        // +inf exactly when a number of the curve is not finite.
+        ctx.keyEdgeMagnitude[i] = curveMagnitude(e.curve);
+        ctx.negativeWidths[i] = countNegativeWidths(e.curve);
+        if (ctx.keyEdgeMagnitude[i] == INFINITY) {
             ctx.report(Code::NonFiniteNumber, c, "the curve holds a number that is not finite");
             ctx.markBroken(c);
         }
