@@ -5,6 +5,7 @@
 #include <random>
 
 #include "test_util.hpp"
+#include "eval/cycle_index.hpp"
 #include "validate/context.hpp"
 #include "vac/builder.hpp"
 #include "vac/gen.hpp"
@@ -258,9 +259,22 @@ TEST(EvaluatedGeometry, AnimatedCycleWithoutANodeAtSomeTime) {
 }
 
 // The validator's fast paths (6.14) give what full evaluation gives: the junction walk the
-// same kind, cells and gaps as animatedCycleAt, and edgeBound() a true bound of every curve.
+// same kind, cells and gaps as animatedCycleAt (also through a prepared cycle and from an
+// evaluator without cell caches, as the validator builds it), edgeBound() a true bound of
+// every curve, layerEdgeBound() at least every edgeBound(), and provenFinite() the same answer
+// with and without the layer-wide proof.
 void expectFastPathsAgree(const Layer& l, const std::string& what) {
     Evaluator ev(l);
+    IdIndex index(l);
+    EvalOptions lazyOptions;
+    lazyOptions.timeIndex = false;
+    lazyOptions.cellCache = false;
+    std::vector<double> magnitudes;
+    for (const KeyEdge& e : l.keyEdges) magnitudes.push_back(curveMagnitude(e.curve));
+    Evaluator lazy(l, index, lazyOptions), given(l, index, lazyOptions, &magnitudes);
+    EXPECT_EQ(ev.layerEdgeBound(), lazy.layerEdgeBound()) << what;
+    EXPECT_EQ(ev.layerEdgeBound(), given.layerEdgeBound()) << what;
+    detail::CycleIndex prepared;
     std::vector<double> times;
     for (double k : ev.keyTimes()) {
         times.push_back(k);
@@ -285,6 +299,39 @@ void expectFastPathsAgree(const Layer& l, const std::string& what) {
                 EXPECT_EQ(full.maxGap, fast.maxGap) << what << " face " << f.id << " t=" << t;
                 EXPECT_LE(fast.points.size(), full.points.size()) << what;
             }
+    for (const InbetweenFace& f : l.inbetweenFaces)
+        for (const AnimatedCycle& c : f.cycles) {
+            lazy.prepareCycle(c, prepared);
+            for (double t : times) {
+                EvalError e1 = EvalError::None, e2 = EvalError::None;
+                bool ok1 = ev.animatedCycleAt(c, t, full, &e1);
+                bool ok2 = lazy.animatedCycleJunctions(c, prepared, t, fast, &e2);
+                ASSERT_EQ(ok1, ok2) << what << " face " << f.id << " t=" << t << " (prepared)";
+                EXPECT_EQ(e1, e2) << what << " face " << f.id << " t=" << t << " (prepared)";
+                if (!ok1) continue;
+                EXPECT_EQ(full.kind, fast.kind) << what << " face " << f.id << " (prepared)";
+                EXPECT_EQ(full.halfedges, fast.halfedges) << what << " face " << f.id << " (prepared)";
+                EXPECT_EQ(full.vertex, fast.vertex) << what << " face " << f.id << " (prepared)";
+                EXPECT_EQ(full.maxGap, fast.maxGap) << what << " face " << f.id << " t=" << t << " (prepared)";
+            }
+        }
+    for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
+        CellRef r{CellKind::KeyEdge, i};
+        EXPECT_EQ(ev.edgeBound(r), lazy.edgeBound(r)) << what;
+        EXPECT_LE(*ev.edgeBound(r), ev.layerEdgeBound()) << what;
+        EXPECT_EQ(ev.provenFinite(r), lazy.provenFinite(r)) << what;
+    }
+    for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
+        CellRef r{CellKind::InbetweenEdge, i};
+        auto bound = ev.edgeBound(r);
+        EXPECT_EQ(bound, lazy.edgeBound(r)) << what;
+        EXPECT_EQ(bound, given.edgeBound(r)) << what;
+        if (bound) EXPECT_LE(*bound, ev.layerEdgeBound()) << what << " edge " << l.inbetweenEdges[i].id;
+        bool proven = bound && *bound < kSafeMagnitude;
+        EXPECT_EQ(proven, ev.provenFinite(r)) << what << " edge " << l.inbetweenEdges[i].id;
+        EXPECT_EQ(proven, lazy.provenFinite(r)) << what << " edge " << l.inbetweenEdges[i].id;
+        EXPECT_EQ(ev.span(r).has_value(), lazy.span(r).has_value()) << what;
+    }
     std::vector<Sample> curve;
     for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
         CellRef r{CellKind::InbetweenEdge, i};
@@ -321,6 +368,16 @@ TEST(EvaluatedGeometry, FastPathsAgreeWithFullEvaluation) {
         o.seed = 7;
         Document doc = generateDocument(o);
         expectFastPathsAgree(doc.layers[0], "generated");
+        // One far key vertex defeats the layer-wide proof (layerEdgeBound() >= 10^150): every
+        // edge is then proven on its own, with the same validation result.
+        Diagnostics before(DiagnosticsOptions{});
+        std::uint64_t errors = validate(doc, ValidateOptions{}, before).errors;
+        LayerBuilder(doc.layers[0]).keyVertex(0, {1e200, 0});
+        EXPECT_GE(Evaluator(doc.layers[0]).layerEdgeBound(), kSafeMagnitude);
+        expectFastPathsAgree(doc.layers[0], "generated, far vertex");
+        Diagnostics after(DiagnosticsOptions{});
+        EXPECT_EQ(validate(doc, ValidateOptions{}, after).errors, errors) << test::dump(after);
+        EXPECT_EQ(before.items().size(), after.items().size()) << test::dump(after);
     }
     // Invalid geometry with gaps (run alone, 6.14).
     auto p = test::parseAndValidate(offPathMorph());
