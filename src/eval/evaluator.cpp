@@ -5,7 +5,6 @@
 #include <cstring>
 
 #include "eval/cycle_index.hpp"
-#include "eval/prefetch.hpp"
 #include "eval/sampling.hpp"
 #include "vac/eval.hpp"
 
@@ -150,7 +149,6 @@ void Evaluator::build() {
     } else {
         if (options_.cellCache) keyEdgeMagnitude_.reserve(layer.keyEdges.size());
         for (std::size_t i = 0; i < layer.keyEdges.size(); ++i) {
-            detail::prefetchAhead(layer.keyEdges, i);
             double m = magnitude(layer.keyEdges[i].curve);
             keyEdgeMax = std::max(keyEdgeMax, m);
             if (options_.cellCache) keyEdgeMagnitude_.push_back(m);

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <unordered_map>
 
-#include "eval/prefetch.hpp"
 #include "util/number.hpp"
 #include "validate/context.hpp"
 #include "vac/eval.hpp"
@@ -121,7 +120,6 @@ void checkStructure(LayerContext& ctx) {
     for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
         CellRef c{CellKind::KeyEdge, i};
         const KeyEdge& e = l.keyEdges[i];
-        prefetchAhead(l.keyEdges, i);
         finite(ctx, c, e.time, "time");
         if (!e.closed) {
             ctx.resolve(c, e.start, kVertex, "start");
