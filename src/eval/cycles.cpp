@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "eval/cycle_index.hpp"
+#include "eval/distance.hpp"
 #include "vac/eval.hpp"
 
 namespace vac {
@@ -16,7 +17,7 @@ bool fail(EvalError* error, EvalError e) {
     return false;
 }
 
-double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+using detail::distance;
 Vec2 pos(const Sample& s) { return Vec2{s.x, s.y}; }
 
 // Appends an oriented curve minus its last point; returns its first and last points.
@@ -39,7 +40,7 @@ struct WalkScratch {
 double closingGap(const std::vector<std::pair<Vec2, Vec2>>& ends) {
     double g = 0.0;
     for (std::size_t i = 0; i < ends.size(); ++i)
-        g = std::max(g, dist(ends[i].second, ends[(i + 1) % ends.size()].first));
+        g = std::max(g, distance(ends[i].second, ends[(i + 1) % ends.size()].first));
     return g;
 }
 
@@ -247,7 +248,7 @@ bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex
         for (long i : orbit) {
             auto q = vertexPosition(view[i].cell, t, error);
             if (!q) return false;
-            out.maxGap = std::max(out.maxGap, dist(*p, *q));
+            out.maxGap = std::max(out.maxGap, distance(*p, *q));
         }
         return true;
     }
@@ -291,13 +292,13 @@ bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex
     for (std::size_t k = 0; k < m; ++k) {
         std::size_t next = (k + 1) % m;
         if (inbetween[k] || inbetween[next])
-            out.maxGap = std::max(out.maxGap, dist(ends[k].second, ends[next].first));
+            out.maxGap = std::max(out.maxGap, distance(ends[k].second, ends[next].first));
     }
     for (const auto& [k, p] : vertexAt) {
         if (m == 0) break;
         std::size_t before = (k + m - 1) % m, after = k % m;
-        if (inbetween[before]) out.maxGap = std::max(out.maxGap, dist(p, ends[before].second));
-        if (inbetween[after]) out.maxGap = std::max(out.maxGap, dist(p, ends[after].first));
+        if (inbetween[before]) out.maxGap = std::max(out.maxGap, distance(p, ends[before].second));
+        if (inbetween[after]) out.maxGap = std::max(out.maxGap, distance(p, ends[after].first));
     }
     return true;
 }

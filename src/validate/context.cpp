@@ -62,16 +62,8 @@ void LayerContext::reportLayer(Code code, std::string message) {
     diags.report(code, "layer " + std::to_string(layerIndex) + ": " + message, std::move(loc), layerIndex);
 }
 
-std::optional<CellRef> LayerContext::lookup(Id id, std::initializer_list<CellKind> allowed) const {
-    auto r = index.find(id);
-    if (!r) return std::nullopt;
-    for (CellKind k : allowed)
-        if (r->kind == k) return r;
-    return std::nullopt;
-}
-
-std::optional<CellRef> LayerContext::resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
-                                             const char* what) {
+std::optional<CellRef> LayerContext::resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
+                                                 const char* what) {
     if (broken_[static_cast<int>(from.kind)][from.index] & kReaderBroken) return lookup(id, allowed);
     auto r = index.find(id);
     if (!r) {

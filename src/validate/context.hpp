@@ -42,10 +42,22 @@ struct LayerContext {
 
     /// Resolves a reference made by `from`. Reports UNRESOLVED_REFERENCE or WRONG_CELL_TYPE
     /// (and marks `from` broken) when it fails. `what` names the attribute, e.g. "start".
+    /// Inline for the common case (resolved, of an allowed kind), the rest out of line.
     std::optional<CellRef> resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
-                                   const char* what);
+                                   const char* what) {
+        if (!(broken_[static_cast<int>(from.kind)][from.index] & kReaderBroken))
+            if (auto r = lookup(id, allowed)) return r;
+        return resolveSlow(from, id, allowed, what);
+    }
     /// Like resolve() but silent: for checks that run after the references were reported.
-    std::optional<CellRef> lookup(Id id, std::initializer_list<CellKind> allowed) const;
+    /// Inline: the innermost operation of most rules.
+    std::optional<CellRef> lookup(Id id, std::initializer_list<CellKind> allowed) const {
+        auto r = index.find(id);
+        if (!r) return std::nullopt;
+        for (CellKind k : allowed)
+            if (r->kind == k) return r;
+        return std::nullopt;
+    }
 
     /// Cascade suppression: a broken cell's dependent checks are skipped.
     void markBroken(CellRef c);
@@ -55,6 +67,8 @@ struct LayerContext {
     std::string describe(CellRef c) const;
 
 private:
+    std::optional<CellRef> resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
+                                       const char* what);
     static constexpr std::uint8_t kReaderBroken = 2;  // the reader reported an error on the cell
     std::vector<std::uint8_t> broken_[7];
 };

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "eval/cycle_index.hpp"
+#include "eval/distance.hpp"
 #include "validate/context.hpp"
 #include "vac/eval.hpp"
 
@@ -20,7 +21,6 @@ constexpr int kSamplesPerGap = 4;
 // Checkpoints beyond this are thinned (evenly) so one cell costs a bounded number of times.
 constexpr std::size_t kMaxCheckpoints = 512;
 
-double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
 std::string number(double v) {
     char buf[32];
@@ -92,7 +92,7 @@ void animatedVertexJumps(const Layer& l, const IdIndex& index, const AnimatedVer
         const KeyVertex* b = keyEnd(l, index, av.vertices[j + 1], false);
         if (!a || !b) continue;
         times.push_back(a->time);
-        w.add(dist(a->position, b->position), a->position, a->time, "the animated vertex jumps");
+        w.add(distance(a->position, b->position), a->position, a->time, "the animated vertex jumps");
     }
 }
 
@@ -156,8 +156,8 @@ void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bo
                    Worst& w) {
     const Path& p = atStart ? e.beforePath : e.afterPath;
     auto ps = pathVertex(ctx, p, false), pe = pathVertex(ctx, p, true);
-    if (ps) w.add(dist(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
-    if (pe) w.add(dist(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
+    if (ps) w.add(distance(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
+    if (pe) w.add(distance(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
 }
 
 // Every checkpoint sampled: for edges whose finiteness cannot be proven (or evaluation fails).
@@ -179,8 +179,8 @@ void sampleInbetweenEdge(const LayerContext& ctx, const Evaluator& ev, CellRef r
         // are the ends of the before and after paths.
         Vec2 a{curve.front().x, curve.front().y}, b{curve.back().x, curve.back().y};
         auto vs = ev.animatedVertexAt(e.start, t), ve = ev.animatedVertexAt(e.end, t);
-        if (vs) w.add(dist(a, vs->position), vs->position, t, "the edge's start is off its start animated vertex");
-        if (ve) w.add(dist(b, ve->position), ve->position, t, "the edge's end is off its end animated vertex");
+        if (vs) w.add(distance(a, vs->position), vs->position, t, "the edge's start is off its start animated vertex");
+        if (ve) w.add(distance(b, ve->position), ve->position, t, "the edge's end is off its end animated vertex");
         if (t == span.first || t == span.last) checkPathEnds(ctx, e, t, t == span.first, a, b, w);
     }
 }

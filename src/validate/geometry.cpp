@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "eval/distance.hpp"
 #include "validate/context.hpp"
 
 namespace vac::detail {
@@ -16,7 +17,7 @@ namespace {
 // reference point (spec 5.3, invariants.md 11.6): relative for large coordinates, absolute near the origin.
 bool near(double x, double y, double rx, double ry, double tolerance) {
     double scale = std::max({1.0, std::fabs(rx), std::fabs(ry)});
-    return std::hypot(x - rx, y - ry) <= tolerance * scale;
+    return distance(x - rx, y - ry) <= tolerance * scale;
 }
 
 void startingPoint(LayerContext& ctx, CellRef c, const Cycle& cy, const std::string& what) {
