@@ -37,7 +37,8 @@ struct EvalOptions {
     /// Cache every cell's time span, every edge's edgeBound() and every animated cycle's
     /// index at construction. Without (a one-pass user such as the validator, which asks about
     /// each cell once and prepares the cycles it walks, prepareCycle()) they are computed when
-    /// asked, with the same results; only the tangents (6.5) are built.
+    /// asked, with the same results; with timeIndex also false only the tangents (6.5) and
+    /// layerEdgeBound() are built.
     bool cellCache = true;
 };
 
