@@ -13,6 +13,7 @@
 //   xml_write       vac::writeXml into a reused string
 //   validate        vac::validate (all rules, geometry on)
 //   validate_rules  the rule families without the evaluation-based geometry (spec 6.14)
+//   validate_cold   vac::validate after evicting the caches (untimed), for the scaling check
 // After the runs: a table of MB/s, cells/s and ratios to the limits, the targets, the heap a
 // loaded document holds per cell and per XML byte, and the per-cell scaling over sizes.
 #include <cmath>
@@ -136,7 +137,26 @@ void validateDoc(benchmark::State& state, CorpusSpec spec) {
     setCounters(state, c, static_cast<double>(c.bytes.size()));
 }
 
-// The rule families without the evaluation-based geometry (spec 6.14), which dominates.
+// vac::validate with the caches evicted before each run (untimed): what a document that is not
+// already in cache costs. The warm stage runs a 1 MB document from cache, so its time per cell
+// is not comparable with the larger sizes'; this one is (the scaling check).
+void validateCold(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    std::vector<std::uint64_t> junk((64u << 20) / 8, 1);  // 64 MB, more than this machine's cache
+    std::uint64_t errors = 0, sum = 0;
+    for (auto _ : state) {
+        state.PauseTiming();
+        for (std::size_t i = 0; i < junk.size(); i += 8) sum += junk[i]++;
+        state.ResumeTiming();
+        vac::Diagnostics diags;
+        errors = vac::validate(c.doc, vac::ValidateOptions{}, diags).errors;
+    }
+    benchmark::DoNotOptimize(sum);
+    if (errors) state.SkipWithError("the corpus has validation errors");
+    setCounters(state, c, static_cast<double>(c.bytes.size()));
+}
+
+// The rule families without the evaluation-based geometry (spec 6.14).
 void validateRules(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     vac::ValidateOptions options;
@@ -163,7 +183,7 @@ struct Stage {
 const Stage kStages[] = {
     {"mem_read", memRead},           {"pugixml_parse", pugixmlParse}, {"parse_convert", parseConvert},
     {"xml_read", xmlRead},           {"to_chars_write", toCharsWrite}, {"xml_write", xmlWrite},
-    {"validate", validateDoc},       {"validate_rules", validateRules},
+    {"validate", validateDoc},       {"validate_rules", validateRules}, {"validate_cold", validateCold},
 };
 
 const Sample* find(const std::map<std::string, Sample>& s, const std::string& stage, const CorpusSpec& spec) {
@@ -184,7 +204,8 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
     const Limit limits[] = {{"mem_read", nullptr},          {"pugixml_parse", "mem_read"},
                             {"parse_convert", "mem_read"},  {"xml_read", "parse_convert"},
                             {"to_chars_write", "mem_read"}, {"xml_write", "to_chars_write"},
-                            {"validate", nullptr},          {"validate_rules", nullptr}};
+                            {"validate", nullptr},          {"validate_rules", nullptr},
+                            {"validate_cold", nullptr}};
     std::map<std::string, std::vector<double>> perCell;  // stage -> ns/cell over the huge sizes
     for (const CorpusSpec& spec : specs) {
         for (const Limit& l : limits) {
@@ -213,7 +234,7 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
         }
     }
     std::printf("\n== Scaling: ns per cell over the huge sizes (max/min; flat = within noise, ~1.2) ==\n");
-    for (const char* st : {"xml_read", "validate", "validate_rules", "xml_write", "parse_convert"}) {
+    for (const char* st : {"xml_read", "validate", "validate_rules", "validate_cold", "xml_write", "parse_convert"}) {
         auto it = perCell.find(st);
         if (it == perCell.end() || it->second.empty()) continue;
         auto [lo, hi] = std::minmax_element(it->second.begin(), it->second.end());
