@@ -21,7 +21,6 @@ constexpr int kSamplesPerGap = 4;
 // Checkpoints beyond this are thinned (evenly) so one cell costs a bounded number of times.
 constexpr std::size_t kMaxCheckpoints = 512;
 
-
 std::string number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
