@@ -258,6 +258,32 @@ TEST(EvaluatedGeometry, AnimatedCycleWithoutANodeAtSomeTime) {
     EXPECT_TRUE(test::hasCode(d, Code::FaceCycleUndefined)) << test::dump(d);
 }
 
+// curveMagnitude() (integer maxima of the bit patterns) is the largest |v| of every x, y and
+// width, or +inf as soon as one is not finite, for every length and position.
+TEST(Eval, CurveMagnitudeIsTheLargestAbsoluteValue) {
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> value(-1e6, 1e6);
+    const double odd[] = {INFINITY, -INFINITY, NAN, -0.0, 1e308, -1e-310};
+    for (int trial = 0; trial < 2000; ++trial) {
+        std::vector<Sample> c(static_cast<std::size_t>(trial % 11));
+        for (Sample& s : c) s = Sample{value(rng), value(rng), value(rng)};
+        if (!c.empty() && trial % 3 == 0) {
+            double* v = &c[static_cast<std::size_t>(rng()) % c.size()].x;
+            v[rng() % 3] = odd[rng() % 6];
+        }
+        double want = 0.0;
+        bool finite = true;
+        for (const Sample& s : c)
+            for (double v : {s.x, s.y, s.width}) {
+                finite = finite && std::isfinite(v);
+                want = std::max(want, std::fabs(v));
+            }
+        double got = curveMagnitude(c);
+        if (!finite) EXPECT_EQ(got, INFINITY) << trial;
+        else EXPECT_TRUE(sameBits(got, want)) << trial << ": " << got << " != " << want;
+    }
+}
+
 // The validator's fast paths (6.14) give what full evaluation gives: the junction walk the
 // same kind, cells and gaps as animatedCycleAt (also through a prepared cycle and from an
 // evaluator without cell caches, as the validator builds it), edgeBound() a true bound of
