@@ -50,6 +50,28 @@ TEST(ValidateStructure, DuplicateIdsAndNodeLabels) {
     EXPECT_EQ(p.diags.items()[0].location.line, 4u);  // the second use is blamed
 }
 
+// Every repeat of an earlier node's label, and every null label, is one DUPLICATE_NODE_LABEL;
+// every link to a label no node has is one UNRESOLVED_NODE_LABEL (spec 3.8).
+TEST(ValidateStructure, EveryRepeatedLabelAndDanglingLinkCounts) {
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers.back());
+    Id v = b.keyVertex(0, {0, 0});
+    AnimatedCycle cycle;
+    for (NodeLabel label : {3u, 1u, 3u, 3u, kNullLabel, 1u, 2u})
+        cycle.nodes.push_back(AnimatedCycleNode{label, v, Orientation::None, 1, label == 2u ? 7u : 3u, kNullLabel, 9u});
+    b.inbetweenFace({}, {}, {cycle});
+    Diagnostics d(DiagnosticsOptions{});
+    validate(doc, ValidateOptions{}, d);
+    std::uint64_t duplicates = 0, dangling = 0;
+    for (const Diagnostic& x : d.items()) {
+        if (x.code == Code::DuplicateNodeLabel) duplicates += x.count;
+        if (x.code == Code::UnresolvedNodeLabel) dangling += x.count;
+    }
+    EXPECT_EQ(duplicates, 4u) << test::dump(d);  // 3, 3, null, 1 after their first use
+    EXPECT_EQ(dangling, 8u) << test::dump(d);    // after = 9 on every node, next = 7 once
+}
+
 TEST(ValidateStructure, GroupsRepeatedIssuesOfOneCell) {
     std::string cycles = "[";
     for (int i = 0; i < 20; ++i) cycles += std::to_string(100 + i) + "+ ";

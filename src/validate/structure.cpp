@@ -1,8 +1,8 @@
 // Structural rules (spec 3.2, 3.8, 3.10): depth order, unique ids, references that resolve
 // to a cell of an allowed type, animated-cycle node labels, finite numbers and valid strings
 // (the last two matter for documents built in code; the readers reject them at the source).
+#include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "util/number.hpp"
 #include "validate/context.hpp"
@@ -50,25 +50,40 @@ void extrasStrings(LayerContext& ctx, CellRef c, const Extras& e) {
         if (!goodString(s)) ctx.report(Code::BadString, c, "kept element is not valid UTF-8 XML text");
 }
 
-void nodeLabels(LayerContext& ctx, CellRef c, const AnimatedCycle& cycle, std::size_t which) {
-    std::unordered_map<NodeLabel, std::size_t> labels;
-    labels.reserve(cycle.nodes.size());
-    std::string where = "animated cycle " + std::to_string(which);
-    for (const AnimatedCycleNode& n : cycle.nodes) {
-        if (n.label == kNullLabel || !labels.emplace(n.label, 0).second) {
-            ctx.report(Code::DuplicateNodeLabel, c,
-                       where + ": node label " + std::to_string(n.label) + " is used twice");
-            ctx.markBroken(c);
-        }
+// One animated cycle's labels sorted with their node positions; storage reused by every cycle.
+struct LabelScratch {
+    std::vector<std::pair<NodeLabel, std::uint32_t>> sorted;
+    std::vector<std::uint8_t> repeated;  // per node: null, or the label of an earlier node
+};
+
+void nodeLabels(LayerContext& ctx, CellRef c, const AnimatedCycle& cycle, std::size_t which, LabelScratch& s) {
+    const auto& nodes = cycle.nodes;
+    auto where = [&] { return "animated cycle " + std::to_string(which); };
+    s.sorted.clear();
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) s.sorted.emplace_back(nodes[i].label, i);
+    std::sort(s.sorted.begin(), s.sorted.end());  // by label, then by position
+    s.repeated.assign(nodes.size(), 0);
+    for (std::size_t k = 0; k < s.sorted.size(); ++k)
+        if (s.sorted[k].first == kNullLabel || (k > 0 && s.sorted[k - 1].first == s.sorted[k].first))
+            s.repeated[s.sorted[k].second] = 1;
+    for (std::uint32_t i = 0; i < nodes.size(); ++i) {
+        if (!s.repeated[i]) continue;
+        ctx.report(Code::DuplicateNodeLabel, c,
+                   where() + ": node label " + std::to_string(nodes[i].label) + " is used twice");
+        ctx.markBroken(c);
     }
+    auto known = [&](NodeLabel l) {
+        auto it = std::lower_bound(s.sorted.begin(), s.sorted.end(), std::make_pair(l, std::uint32_t{0}));
+        return it != s.sorted.end() && it->first == l;
+    };
     auto link = [&](NodeLabel l, const char* name, NodeLabel from) {
-        if (l == kNullLabel || labels.count(l)) return;
+        if (l == kNullLabel || known(l)) return;
         ctx.report(Code::UnresolvedNodeLabel, c,
-                   where + ": node " + std::to_string(from) + " has " + name + " = " + std::to_string(l) +
+                   where() + ": node " + std::to_string(from) + " has " + name + " = " + std::to_string(l) +
                        ", which is no node of this animated cycle");
         ctx.markBroken(c);
     };
-    for (const AnimatedCycleNode& n : cycle.nodes) {
+    for (const AnimatedCycleNode& n : nodes) {
         link(n.previous, "previous", n.label);
         link(n.next, "next", n.label);
         link(n.before, "before", n.label);
@@ -171,12 +186,13 @@ void checkStructure(LayerContext& ctx) {
         colorRange(ctx, c, e.color);
         extrasStrings(ctx, c, e.extras);
     }
+    LabelScratch labels;
     for (std::uint32_t i = 0; i < l.inbetweenFaces.size(); ++i) {
         CellRef c{CellKind::InbetweenFace, i};
         const InbetweenFace& f = l.inbetweenFaces[i];
         for (Id b : f.beforeFaces) ctx.resolve(c, b, kFace, "before");
         for (Id a : f.afterFaces) ctx.resolve(c, a, kFace, "after");
-        for (std::size_t k = 0; k < f.cycles.size(); ++k) nodeLabels(ctx, c, f.cycles[k], k);
+        for (std::size_t k = 0; k < f.cycles.size(); ++k) nodeLabels(ctx, c, f.cycles[k], k, labels);
         colorRange(ctx, c, f.color);
         extrasStrings(ctx, c, f.extras);
     }
