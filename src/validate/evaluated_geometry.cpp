@@ -28,7 +28,8 @@ std::string number(double v) {
 }
 
 // Sorted distinct checkpoints in [t1, t2] plus sampled times inside each gap.
-std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, bool includeEnds) {
+// `keys` is scratch (sorted and thinned in place); the times go to `out`.
+void checkTimes(std::vector<double>& keys, double t1, double t2, bool includeEnds, std::vector<double>& out) {
     keys.push_back(t1);
     keys.push_back(t2);
     std::sort(keys.begin(), keys.end());
@@ -39,7 +40,7 @@ std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, b
         for (std::size_t k = 0; k < kMaxCheckpoints; ++k) thin.push_back(keys[k * (keys.size() - 1) / (kMaxCheckpoints - 1)]);
         keys.swap(thin);
     }
-    std::vector<double> out;
+    out.clear();
     for (std::size_t k = 0; k < keys.size(); ++k) {
         bool end = keys[k] == t1 || keys[k] == t2;
         if (!end || includeEnds) out.push_back(keys[k]);
@@ -47,7 +48,6 @@ std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, b
             for (int j = 1; j <= kSamplesPerGap; ++j)
                 out.push_back(keys[k] + (keys[k + 1] - keys[k]) * j / (kSamplesPerGap + 1));
     }
-    return out;
 }
 
 // The worst deviation of one cell. Points agree when |p - q| <= tolerance * max(1, |q.x|,
@@ -164,7 +164,9 @@ void sampleInbetweenEdge(const LayerContext& ctx, const Evaluator& ev, CellRef r
                          const std::vector<double>& keys, Worst& w) {
     const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
     std::vector<Sample> curve;
-    for (double t : checkTimes(keys, span.first, span.last, true)) {
+    std::vector<double> checkpoints = keys, times;
+    checkTimes(checkpoints, span.first, span.last, true, times);
+    for (double t : times) {
         if (!ev.edgeCurve(r, t, curve)) {  // unevaluable: the reference checks report it
             w = Worst(w.tolerance);
             return;
@@ -212,8 +214,8 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
 }
 
 // Key times of the cells an inbetween face's animated cycles run through.
-std::vector<double> nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f) {
-    std::vector<double> t;
+void nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f, std::vector<double>& t) {
+    t.clear();
     for (const AnimatedCycle& c : f.cycles)
         for (const AnimatedCycleNode& n : c.nodes) {
             auto r = ctx.index.find(n.cell);
@@ -221,13 +223,13 @@ std::vector<double> nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f
             if (r->kind == CellKind::KeyVertex) t.push_back(ctx.layer.keyVertices[r->index].time);
             else if (r->kind == CellKind::KeyEdge) t.push_back(ctx.layer.keyEdges[r->index].time);
         }
-    return t;
 }
 
 // Storage reused by every face of a layer: its cycles prepared once for all its checkpoints.
 struct FaceScratch {
     std::vector<detail::CycleIndex> cycles;
     FaceCycle cycle;
+    std::vector<double> keys, times;
 };
 
 void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceScratch& scratch) {
@@ -241,7 +243,9 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceS
     // Every checkpoint is walked, also for faces the topological rules accepted: the walk is
     // the safety net for orbits those rules do not see (fuzz: a face accepted by them whose
     // next links do not close between key times, fuzz/regressions/vec/).
-    for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
+    nodeKeyTimes(ctx, f, scratch.keys);
+    checkTimes(scratch.keys, span->first, span->last, false, scratch.times);
+    for (double t : scratch.times) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             EvalError err = EvalError::None;
             if (!ev.animatedCycleJunctions(f.cycles[k], scratch.cycles[k], t, c, &err)) {

@@ -20,9 +20,11 @@ bool near(double x, double y, double rx, double ry, double tolerance) {
     return distance(x - rx, y - ry) <= tolerance * scale;
 }
 
-void startingPoint(LayerContext& ctx, CellRef c, const Cycle& cy, const std::string& what) {
+// `what` names the cycle in the message; it is built only for a report.
+template <class What>
+void startingPoint(LayerContext& ctx, CellRef c, const Cycle& cy, const What& what) {
     if (!std::isfinite(cy.s0) || (cy.s0 >= 0.0 && cy.s0 < 1.0)) return;
-    ctx.report(Code::StartOutOfRange, c, what + " has starting point s0 = " + num(cy.s0) + ", not in [0, 1)");
+    ctx.report(Code::StartOutOfRange, c, what() + " has starting point s0 = " + num(cy.s0) + ", not in [0, 1)");
 }
 
 }  // namespace
@@ -70,13 +72,13 @@ void checkGeometry(LayerContext& ctx) {
     for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
         const KeyFace& f = l.keyFaces[i];
         for (std::size_t k = 0; k < f.cycles.size(); ++k)
-            startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k], "cycle " + std::to_string(k));
+            startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k], [k] { return "cycle " + std::to_string(k); });
     }
     for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
         const InbetweenEdge& e = l.inbetweenEdges[i];
         if (!e.closed) continue;
-        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle, "the before cycle");
-        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle, "the after cycle");
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle, [] { return std::string("the before cycle"); });
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle, [] { return std::string("the after cycle"); });
     }
 }
 
