@@ -27,6 +27,12 @@ struct LayerContext {
     /// The topological rule families (checkCells, checkAnimatedCycles) have run on this
     /// layer: a cell they did not mark broken meets their invariants.
     bool topologyChecked = false;
+    /// Per key edge, filled by checkStructure, which reads every sample: curveMagnitude()
+    /// (eval.hpp; +inf for a non-finite number), which the evaluated tier hands to its
+    /// evaluator, and the count of negative widths, which checkGeometry reports. Each curve
+    /// is then read once.
+    std::vector<double> keyEdgeMagnitude;
+    std::vector<std::uint32_t> negativeWidths;
 
     /// Reports an issue about `cell` (first subject), with optional related cells.
     void report(Code code, CellRef cell, std::string message, std::vector<Id> related = {},
@@ -36,10 +42,22 @@ struct LayerContext {
 
     /// Resolves a reference made by `from`. Reports UNRESOLVED_REFERENCE or WRONG_CELL_TYPE
     /// (and marks `from` broken) when it fails. `what` names the attribute, e.g. "start".
+    /// Inline for the common case (resolved, of an allowed kind), the rest out of line.
     std::optional<CellRef> resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
-                                   const char* what);
+                                   const char* what) {
+        if (!(broken_[static_cast<int>(from.kind)][from.index] & kReaderBroken))
+            if (auto r = lookup(id, allowed)) return r;
+        return resolveSlow(from, id, allowed, what);
+    }
     /// Like resolve() but silent: for checks that run after the references were reported.
-    std::optional<CellRef> lookup(Id id, std::initializer_list<CellKind> allowed) const;
+    /// Inline: the innermost operation of most rules.
+    std::optional<CellRef> lookup(Id id, std::initializer_list<CellKind> allowed) const {
+        auto r = index.find(id);
+        if (!r) return std::nullopt;
+        for (CellKind k : allowed)
+            if (r->kind == k) return r;
+        return std::nullopt;
+    }
 
     /// Cascade suppression: a broken cell's dependent checks are skipped.
     void markBroken(CellRef c);
@@ -49,9 +67,18 @@ struct LayerContext {
     std::string describe(CellRef c) const;
 
 private:
+    std::optional<CellRef> resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
+                                       const char* what);
     static constexpr std::uint8_t kReaderBroken = 2;  // the reader reported an error on the cell
     std::vector<std::uint8_t> broken_[7];
 };
+
+/// Samples of a curve with a negative width (spec 5.1).
+inline std::uint32_t countNegativeWidths(const std::vector<Sample>& curve) {
+    std::uint32_t n = 0;
+    for (const Sample& s : curve) n += s.width < 0;
+    return n;
+}
 
 /// Shortest round-trip text of a number, for messages (times, coordinates).
 std::string num(double v);

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <optional>
 
+#include "eval/cycle_index.hpp"
+#include "eval/distance.hpp"
 #include "validate/context.hpp"
 #include "vac/eval.hpp"
 
@@ -19,8 +21,6 @@ constexpr int kSamplesPerGap = 4;
 // Checkpoints beyond this are thinned (evenly) so one cell costs a bounded number of times.
 constexpr std::size_t kMaxCheckpoints = 512;
 
-double dist(Vec2 a, Vec2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
-
 std::string number(double v) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -28,7 +28,8 @@ std::string number(double v) {
 }
 
 // Sorted distinct checkpoints in [t1, t2] plus sampled times inside each gap.
-std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, bool includeEnds) {
+// `keys` is scratch (sorted and thinned in place); the times go to `out`.
+void checkTimes(std::vector<double>& keys, double t1, double t2, bool includeEnds, std::vector<double>& out) {
     keys.push_back(t1);
     keys.push_back(t2);
     std::sort(keys.begin(), keys.end());
@@ -39,7 +40,7 @@ std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, b
         for (std::size_t k = 0; k < kMaxCheckpoints; ++k) thin.push_back(keys[k * (keys.size() - 1) / (kMaxCheckpoints - 1)]);
         keys.swap(thin);
     }
-    std::vector<double> out;
+    out.clear();
     for (std::size_t k = 0; k < keys.size(); ++k) {
         bool end = keys[k] == t1 || keys[k] == t2;
         if (!end || includeEnds) out.push_back(keys[k]);
@@ -47,7 +48,6 @@ std::vector<double> checkTimes(std::vector<double> keys, double t1, double t2, b
             for (int j = 1; j <= kSamplesPerGap; ++j)
                 out.push_back(keys[k] + (keys[k + 1] - keys[k]) * j / (kSamplesPerGap + 1));
     }
-    return out;
 }
 
 // The worst deviation of one cell. Points agree when |p - q| <= tolerance * max(1, |q.x|,
@@ -91,7 +91,7 @@ void animatedVertexJumps(const Layer& l, const IdIndex& index, const AnimatedVer
         const KeyVertex* b = keyEnd(l, index, av.vertices[j + 1], false);
         if (!a || !b) continue;
         times.push_back(a->time);
-        w.add(dist(a->position, b->position), a->position, a->time, "the animated vertex jumps");
+        w.add(distance(a->position, b->position), a->position, a->time, "the animated vertex jumps");
     }
 }
 
@@ -150,18 +150,13 @@ std::optional<Vec2> pathVertex(const LayerContext& ctx, const Path& p, bool end)
     return ctx.layer.keyVertices[k->index].position;
 }
 
-bool provenFinite(const Evaluator& ev, CellRef edge) {
-    auto bound = ev.edgeBound(edge);
-    return bound && *bound < kSafeMagnitude;
-}
-
 // An open edge's ends at t1 or t2 against the ends of its before or after path.
 void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bool atStart, Vec2 a, Vec2 b,
                    Worst& w) {
     const Path& p = atStart ? e.beforePath : e.afterPath;
     auto ps = pathVertex(ctx, p, false), pe = pathVertex(ctx, p, true);
-    if (ps) w.add(dist(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
-    if (pe) w.add(dist(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
+    if (ps) w.add(distance(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
+    if (pe) w.add(distance(b, *pe), *pe, t, "the edge's end is off its path's end vertex");
 }
 
 // Every checkpoint sampled: for edges whose finiteness cannot be proven (or evaluation fails).
@@ -169,7 +164,9 @@ void sampleInbetweenEdge(const LayerContext& ctx, const Evaluator& ev, CellRef r
                          const std::vector<double>& keys, Worst& w) {
     const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
     std::vector<Sample> curve;
-    for (double t : checkTimes(keys, span.first, span.last, true)) {
+    std::vector<double> checkpoints = keys, times;
+    checkTimes(checkpoints, span.first, span.last, true, times);
+    for (double t : times) {
         if (!ev.edgeCurve(r, t, curve)) {  // unevaluable: the reference checks report it
             w = Worst(w.tolerance);
             return;
@@ -183,8 +180,8 @@ void sampleInbetweenEdge(const LayerContext& ctx, const Evaluator& ev, CellRef r
         // are the ends of the before and after paths.
         Vec2 a{curve.front().x, curve.front().y}, b{curve.back().x, curve.back().y};
         auto vs = ev.animatedVertexAt(e.start, t), ve = ev.animatedVertexAt(e.end, t);
-        if (vs) w.add(dist(a, vs->position), vs->position, t, "the edge's start is off its start animated vertex");
-        if (ve) w.add(dist(b, ve->position), ve->position, t, "the edge's end is off its end animated vertex");
+        if (vs) w.add(distance(a, vs->position), vs->position, t, "the edge's start is off its start animated vertex");
+        if (ve) w.add(distance(b, ve->position), ve->position, t, "the edge's end is off its end animated vertex");
         if (t == span.first || t == span.last) checkPathEnds(ctx, e, t, t == span.first, a, b, w);
     }
 }
@@ -194,7 +191,7 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;  // the time checks report it
     Worst w(ctx.options.tolerance);
-    bool finite = provenFinite(ev, r);
+    bool finite = ev.provenFinite(r);
     std::vector<double> keys;
     if (!e.closed) {
         animatedVertexJumps(ctx.layer, ctx.index, e.start, w, keys);
@@ -217,8 +214,8 @@ void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
 }
 
 // Key times of the cells an inbetween face's animated cycles run through.
-std::vector<double> nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f) {
-    std::vector<double> t;
+void nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f, std::vector<double>& t) {
+    t.clear();
     for (const AnimatedCycle& c : f.cycles)
         for (const AnimatedCycleNode& n : c.nodes) {
             auto r = ctx.index.find(n.cell);
@@ -226,22 +223,32 @@ std::vector<double> nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f
             if (r->kind == CellKind::KeyVertex) t.push_back(ctx.layer.keyVertices[r->index].time);
             else if (r->kind == CellKind::KeyEdge) t.push_back(ctx.layer.keyEdges[r->index].time);
         }
-    return t;
 }
 
-void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+// Storage reused by every face of a layer: its cycles prepared once for all its checkpoints.
+struct FaceScratch {
+    std::vector<detail::CycleIndex> cycles;
+    FaceCycle cycle;
+    std::vector<double> keys, times;
+};
+
+void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceScratch& scratch) {
     const InbetweenFace& f = ctx.layer.inbetweenFaces[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;
     Worst w(ctx.options.tolerance);
-    FaceCycle c;
+    if (scratch.cycles.size() < f.cycles.size()) scratch.cycles.resize(f.cycles.size());
+    for (std::size_t k = 0; k < f.cycles.size(); ++k) ev.prepareCycle(f.cycles[k], scratch.cycles[k]);
+    FaceCycle& c = scratch.cycle;
     // Every checkpoint is walked, also for faces the topological rules accepted: the walk is
     // the safety net for orbits those rules do not see (fuzz: a face accepted by them whose
     // next links do not close between key times, fuzz/regressions/vec/).
-    for (double t : checkTimes(nodeKeyTimes(ctx, f), span->first, span->last, false)) {
+    nodeKeyTimes(ctx, f, scratch.keys);
+    checkTimes(scratch.keys, span->first, span->last, false, scratch.times);
+    for (double t : scratch.times) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             EvalError err = EvalError::None;
-            if (!ev.animatedCycleJunctions(f.cycles[k], t, c, &err)) {
+            if (!ev.animatedCycleJunctions(f.cycles[k], scratch.cycles[k], t, c, &err)) {
                 // Unresolved cells and bad times are the reference and time checks' to report.
                 if (err == EvalError::BadReference || err == EvalError::BadTime) return;
                 ctx.report(Code::FaceCycleUndefined, r,
@@ -270,16 +277,24 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     if (!ctx.options.geometry || !ctx.options.evaluated || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
     EvalOptions options;
     options.timeIndex = false;  // one pass over the cells: no query by time
-    Evaluator ev(ctx.layer, ctx.index, options);
+    options.cellCache = false;  // each cell is asked about once; faces prepare their cycles
+    // The curves' magnitudes, when checkStructure has read them, are not read again.
+    Evaluator ev(ctx.layer, ctx.index, options, &ctx.keyEdgeMagnitude);
+    // Every edge of the layer is proven finite at once when the layer's largest magnitudes
+    // are small enough (Evaluator::layerEdgeBound() bounds every edgeBound()).
+    const bool allProven = ev.layerEdgeBound() < kSafeMagnitude;
+    FaceScratch scratch;
     for (CellRef r : ctx.layer.order) {
         if (!ctx.layer.contains(r)) continue;
         // An edge the topological rules accepted has chained animated vertices that start and
         // end at its paths' vertices (3.1, 11.4): its jumps and its deviations at t1 and t2 are
-        // distances from a key vertex to itself. Proven finite, nothing is left to see.
-        if (r.kind == CellKind::InbetweenEdge && ctx.topologyChecked && provenFinite(ev, r)) continue;
+        // distances from a key vertex to itself. Proven finite, nothing is left to see. Such
+        // an edge's references resolve and its times increase, so its edgeBound() exists and
+        // is at most layerEdgeBound(); a broken edge is skipped by brokenAround() either way.
+        if (r.kind == CellKind::InbetweenEdge && ctx.topologyChecked && (allProven || ev.provenFinite(r))) continue;
         if (brokenAround(ctx, r)) continue;
         if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
-        else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r);
+        else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r, scratch);
     }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "eval/distance.hpp"
 #include "validate/context.hpp"
 
 namespace vac::detail {
@@ -16,12 +17,14 @@ namespace {
 // reference point (spec 5.3, invariants.md 11.6): relative for large coordinates, absolute near the origin.
 bool near(double x, double y, double rx, double ry, double tolerance) {
     double scale = std::max({1.0, std::fabs(rx), std::fabs(ry)});
-    return std::hypot(x - rx, y - ry) <= tolerance * scale;
+    return distance(x - rx, y - ry) <= tolerance * scale;
 }
 
-void startingPoint(LayerContext& ctx, CellRef c, const Cycle& cy, const std::string& what) {
+// `what` names the cycle in the message; it is built only for a report.
+template <class What>
+void startingPoint(LayerContext& ctx, CellRef c, const Cycle& cy, const What& what) {
     if (!std::isfinite(cy.s0) || (cy.s0 >= 0.0 && cy.s0 < 1.0)) return;
-    ctx.report(Code::StartOutOfRange, c, what + " has starting point s0 = " + num(cy.s0) + ", not in [0, 1)");
+    ctx.report(Code::StartOutOfRange, c, what() + " has starting point s0 = " + num(cy.s0) + ", not in [0, 1)");
 }
 
 }  // namespace
@@ -37,8 +40,7 @@ void checkGeometry(LayerContext& ctx) {
             ctx.report(Code::EmptyCurve, c, "the curve has no sample");
             continue;
         }
-        std::size_t negative = 0;
-        for (const Sample& s : e.curve) negative += s.width < 0;
+        std::size_t negative = i < ctx.negativeWidths.size() ? ctx.negativeWidths[i] : countNegativeWidths(e.curve);
         if (negative)
             ctx.report(Code::NegativeWidth, c,
                        std::to_string(negative) + " of " + std::to_string(e.curve.size()) +
@@ -70,13 +72,13 @@ void checkGeometry(LayerContext& ctx) {
     for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
         const KeyFace& f = l.keyFaces[i];
         for (std::size_t k = 0; k < f.cycles.size(); ++k)
-            startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k], "cycle " + std::to_string(k));
+            startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k], [k] { return "cycle " + std::to_string(k); });
     }
     for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
         const InbetweenEdge& e = l.inbetweenEdges[i];
         if (!e.closed) continue;
-        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle, "the before cycle");
-        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle, "the after cycle");
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle, [] { return std::string("the before cycle"); });
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle, [] { return std::string("the after cycle"); });
     }
 }
 
