@@ -164,5 +164,7 @@ TEST(ValidateAnimatedCycle, TopologyAndEvaluationAgreeOnTheFuzzedTorus) {
     const ValidateOptions options;  // the context keeps a reference
     detail::LayerContext ctx(r.document, 0, options, alone, nullptr);
     detail::checkEvaluatedGeometry(ctx);
-    EXPECT_EQ(test::codeNames(alone), codes({"FACE_CYCLE_UNDEFINED"})) << test::dump(alone);
+    ASSERT_EQ(test::codeNames(alone), codes({"FACE_CYCLE_UNDEFINED"})) << test::dump(alone);
+    // Both tiers number a face's cycles from 0, so they name the same cycle.
+    EXPECT_NE(alone.items()[0].message.find("animated cycle 1 at t="), std::string::npos) << alone.items()[0].message;
 }

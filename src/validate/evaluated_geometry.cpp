@@ -252,7 +252,7 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceS
                 // Unresolved cells and bad times are the reference and time checks' to report.
                 if (err == EvalError::BadReference || err == EvalError::BadTime) return;
                 ctx.report(Code::FaceCycleUndefined, r,
-                           "animated cycle " + std::to_string(k + 1) + " at t=" + number(t) + ": " + evalErrorName(err),
+                           "animated cycle " + std::to_string(k) + " at t=" + number(t) + ": " + evalErrorName(err),
                            {}, t);
                 return;
             }
