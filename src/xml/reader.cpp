@@ -47,6 +47,16 @@ private:
     // The cell type of each child of the layer being read, found once by reserveCells().
     static constexpr std::uint8_t kNotACell = 0xFF;
     std::vector<std::uint8_t> childTypes_;
+    // One cell of each type, reused: readCell resets only the one it reads (building and
+    // destroying all six, 900 bytes, for every cell was a few percent of the read).
+    struct CellScratch {
+        KeyVertex kv;
+        KeyEdge ke;
+        KeyFace kf;
+        InbetweenVertex iv;
+        InbetweenEdge ie;
+        InbetweenFace iff;
+    } scratch_;
 
     // --- locations ---------------------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -758,12 +768,20 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
         if (id(n, idAttr, cellId)) cells.push_back(cellId);
     }
 
-    KeyVertex kv;
-    KeyEdge ke;
-    KeyFace kf;
-    InbetweenVertex iv;
-    InbetweenEdge ie;
-    InbetweenFace iff;
+    KeyVertex& kv = scratch_.kv;
+    KeyEdge& ke = scratch_.ke;
+    KeyFace& kf = scratch_.kf;
+    InbetweenVertex& iv = scratch_.iv;
+    InbetweenEdge& ie = scratch_.ie;
+    InbetweenFace& iff = scratch_.iff;
+    switch (kindOf(type)) {  // the cell read starts from its defaults (the others are never read)
+        case CellKind::KeyVertex: kv = KeyVertex{}; break;
+        case CellKind::KeyEdge: ke = KeyEdge{}; break;
+        case CellKind::KeyFace: kf = KeyFace{}; break;
+        case CellKind::InbetweenVertex: iv = InbetweenVertex{}; break;
+        case CellKind::InbetweenEdge: ie = InbetweenEdge{}; break;
+        case CellKind::InbetweenFace: iff = InbetweenFace{}; break;
+    }
     Extras extras;
     Color col;
     double time = 0.0;
