@@ -13,6 +13,7 @@
 
 #include <pugixml.hpp>
 
+#include "util/cell_scratch.hpp"
 #include "util/number.hpp"
 #include "vac/builder.hpp"
 #include "vac/query.hpp"
@@ -673,12 +674,13 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
     double time = 0.0;
     Color color;
     Extras extras;
-    KeyVertex kv;
-    KeyEdge ke;
-    KeyFace kf;
-    InbetweenVertex iv;
-    InbetweenEdge ie;
-    InbetweenFace iff;
+    detail::CellScratch scratch;
+    KeyVertex& kv = scratch.kv;
+    KeyEdge& ke = scratch.ke;
+    KeyFace& kf = scratch.kf;
+    InbetweenVertex& iv = scratch.iv;
+    InbetweenEdge& ie = scratch.ie;
+    InbetweenFace& iff = scratch.iff;
     ke.closed = closedEdge;
     ie.closed = closedInbetween;
     bool havePosition = false, haveCurve = false, haveStart = false, haveEnd = false, haveBefore = false,

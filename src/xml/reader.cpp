@@ -7,6 +7,7 @@
 
 #include <pugixml.hpp>
 
+#include "util/cell_scratch.hpp"
 #include "util/number.hpp"
 #include "vac/version.hpp"
 #include "vac/xml.hpp"
@@ -47,16 +48,9 @@ private:
     // The cell type of each child of the layer being read, found once by reserveCells().
     static constexpr std::uint8_t kNotACell = 0xFF;
     std::vector<std::uint8_t> childTypes_;
-    // One cell of each type, reused: readCell resets only the one it reads (building and
-    // destroying all six, 900 bytes, for every cell was a few percent of the read).
-    struct CellScratch {
-        KeyVertex kv;
-        KeyEdge ke;
-        KeyFace kf;
-        InbetweenVertex iv;
-        InbetweenEdge ie;
-        InbetweenFace iff;
-    } scratch_;
+    // Reused: readCell resets only the cell it reads (building and destroying all six, 900
+    // bytes, for every cell was a few percent of the read).
+    detail::CellScratch scratch_;
 
     // --- locations ---------------------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
