@@ -9,6 +9,7 @@
 
 #include "slice_times.hpp"
 #include "test_util.hpp"
+#include "vpaint_util.hpp"
 #include "vac/gen.hpp"
 #include "vac/io.hpp"
 #include "vac/slice.hpp"
@@ -189,9 +190,8 @@ TEST(Slice, VertexSplitAndMerge) {
 // changes kind as the reference describes (a slit, a tree-like slit at 7, a non-simple cycle,
 // two halfedges at 23, one closed edge after).
 TEST(Slice, TorusFramesValidateAndTheHoleChangesKind) {
-    std::string path = std::string(VAC_SHARED_DIR) + "/data/vpaint/1.6/torus.vec";
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
-    Document doc = load(path);
+    VAC_REQUIRE_TORUS();
+    Document doc = load(test::torusPath("1.6"));
     DocumentEvaluator ev(doc);
     for (int f = 0; f <= 47; ++f) {
         for (double t : {static_cast<double>(f), f + 0.5}) {
