@@ -4,32 +4,22 @@ namespace vac {
 
 const char* cellTypeName(CellType type) {
     switch (type) {
-        case CellType::KeyVertex: return "key-vertex";
-        case CellType::KeyOpenEdge: return "key-open-edge";
-        case CellType::KeyClosedEdge: return "key-closed-edge";
-        case CellType::KeyFace: return "key-face";
-        case CellType::InbetweenVertex: return "inbetween-vertex";
-        case CellType::InbetweenOpenEdge: return "inbetween-open-edge";
-        case CellType::InbetweenClosedEdge: return "inbetween-closed-edge";
-        case CellType::InbetweenFace: return "inbetween-face";
+#define VAC_CELL_TYPE(Type, Kind, closed, xmlName) \
+    case CellType::Type: return xmlName;
+#include "vac/cells.def"
     }
     return "?";
 }
 
-
 CellType Layer::typeOf(CellRef ref) const {
-    switch (ref.kind) {
-        case CellKind::KeyVertex: return CellType::KeyVertex;
-        case CellKind::KeyEdge:
-            return keyEdges[ref.index].closed ? CellType::KeyClosedEdge : CellType::KeyOpenEdge;
-        case CellKind::KeyFace: return CellType::KeyFace;
-        case CellKind::InbetweenVertex: return CellType::InbetweenVertex;
-        case CellKind::InbetweenEdge:
-            return inbetweenEdges[ref.index].closed ? CellType::InbetweenClosedEdge
-                                                    : CellType::InbetweenOpenEdge;
-        case CellKind::InbetweenFace: return CellType::InbetweenFace;
-    }
-    return CellType::KeyVertex;
+    return visit(*this, ref, [&](const auto& c) {
+        using C = std::decay_t<decltype(c)>;
+        constexpr bool edge = std::is_same_v<C, KeyEdge> || std::is_same_v<C, InbetweenEdge>;
+        if constexpr (edge)
+            return cellTypeOf(ref.kind, c.closed);
+        else
+            return cellTypeOf(ref.kind, false);
+    });
 }
 
 std::size_t Document::cellCount() const {

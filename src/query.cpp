@@ -248,9 +248,10 @@ void directRefs(const Layer& layer, const IdIndex& index, CellRef ref, std::vect
 
 std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef ref) {
     std::vector<CellRef> result, stack, refs;
-    std::vector<bool> seen[7];
+    if (!isCellKind(ref.kind)) return result;  // names no cell
+    PerKind<std::vector<bool>> seen;
     auto mark = [&](CellRef r) {
-        auto& s = seen[static_cast<int>(r.kind)];
+        auto& s = seen[r.kind];
         if (s.empty()) s.resize(layer.order.size() + 1, false);
         if (r.index >= s.size()) s.resize(r.index + 1, false);
         if (s[r.index]) return false;
@@ -274,20 +275,16 @@ std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef 
 }
 
 StarIndex::StarIndex(const Layer& layer, const IdIndex& index) {
-    star_[0].resize(layer.keyVertices.size());
-    star_[1].resize(layer.keyEdges.size());
-    star_[2].resize(layer.keyFaces.size());
-    star_[4].resize(layer.inbetweenVertices.size());
-    star_[5].resize(layer.inbetweenEdges.size());
-    star_[6].resize(layer.inbetweenFaces.size());
+    for (CellKind k : kCellKinds) star_[k].resize(layer.count(k));
     for (CellRef r : layer.order)
         for (CellRef b : boundary(layer, index, r))
-            star_[static_cast<int>(b.kind)][b.index].push_back(r);
+            star_[b.kind][b.index].push_back(r);
 }
 
 const std::vector<CellRef>& StarIndex::star(CellRef ref) const {
     static const std::vector<CellRef> none;
-    const auto& v = star_[static_cast<int>(ref.kind)];
+    if (!isCellKind(ref.kind)) return none;
+    const auto& v = star_[ref.kind];
     return ref.index < v.size() ? v[ref.index] : none;
 }
 
@@ -305,20 +302,18 @@ namespace {
 
 // One flag per cell of each kind (indexed by CellKind), to see each handle once.
 struct CellFlags {
-    std::vector<std::uint8_t> seen[7];
+    PerKind<std::vector<std::uint8_t>> seen;
     std::size_t total = 0;
     explicit CellFlags(const Layer& l) {
-        const std::size_t sizes[7] = {l.keyVertices.size(), l.keyEdges.size(), l.keyFaces.size(), 0,
-                                      l.inbetweenVertices.size(), l.inbetweenEdges.size(), l.inbetweenFaces.size()};
-        for (int k = 0; k < 7; ++k) {
-            seen[k].assign(sizes[k], 0);
-            total += sizes[k];
+        for (CellKind k : kCellKinds) {
+            seen[k].assign(l.count(k), 0);
+            total += l.count(k);
         }
     }
     // True the first time a handle that names a cell is seen.
     bool first(const Layer& l, CellRef r) {
         if (!l.contains(r)) return false;
-        auto& f = seen[static_cast<int>(r.kind)][r.index];
+        auto& f = seen[r.kind][r.index];
         return !f && (f = 1);
     }
 };
@@ -338,9 +333,9 @@ std::vector<CellRef> cellsInDepthOrder(const Layer& layer) {
     out.reserve(flags.total);
     for (CellRef r : layer.order)
         if (flags.first(layer, r)) out.push_back(r);
-    for (int k = 0; k < 7; ++k)
+    for (CellKind k : kCellKinds)
         for (std::uint32_t i = 0; i < flags.seen[k].size(); ++i)
-            if (!flags.seen[k][i]) out.push_back(CellRef{static_cast<CellKind>(k), i});
+            if (!flags.seen[k][i]) out.push_back(CellRef{k, i});
     return out;
 }
 

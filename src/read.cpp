@@ -41,8 +41,8 @@ Location SourceMap::locateOffset(std::uint64_t offset) const {
 }
 
 Location SourceMap::locate(int layer, CellRef ref) const {
-    if (layer < 0 || static_cast<std::size_t>(layer) >= layers.size()) return {};
-    const auto& v = layers[static_cast<std::size_t>(layer)].cells[static_cast<int>(ref.kind)];
+    if (layer < 0 || static_cast<std::size_t>(layer) >= layers.size() || !isCellKind(ref.kind)) return {};
+    const auto& v = layers[static_cast<std::size_t>(layer)].cells[ref.kind];
     if (ref.index >= v.size()) return {};
     return locateOffset(v[ref.index]);
 }

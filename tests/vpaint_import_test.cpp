@@ -445,7 +445,7 @@ TEST(VpaintImport, RepeatedObjectsKeepOnlyTheLast) {
     const Layer& l = p.result.document.layers[0];
     ASSERT_EQ(l.cellCount(), 1u);
     EXPECT_EQ(l.keyVertices[0].id, 2u);
-    EXPECT_EQ(p.result.sourceMap.layers[0].cells[0].size(), 1u);
+    EXPECT_EQ(p.result.sourceMap.layers[0].cells[vac::CellKind::KeyVertex].size(), 1u);
     EXPECT_TRUE(test::hasCode(p.diags, Code::VecRepeatedElement));
 }
 

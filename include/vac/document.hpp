@@ -39,8 +39,68 @@ enum class CellType : std::uint8_t {
 
 /// XML element name of a cell type, e.g. "key-open-edge".
 const char* cellTypeName(CellType type);
-inline bool isKey(CellKind k) { return (static_cast<unsigned>(k) & 4u) == 0; }
-inline int spatialDimension(CellKind k) { return static_cast<int>(static_cast<unsigned>(k) & 3u); }
+constexpr bool isKey(CellKind k) { return (static_cast<unsigned>(k) & 4u) == 0; }
+constexpr int spatialDimension(CellKind k) { return static_cast<int>(static_cast<unsigned>(k) & 3u); }
+
+/// The two halves of a cell type (spec 3.1): its spatial and its temporal dimension.
+enum class CellSpatialType : std::uint8_t { Vertex, Edge, Face };
+enum class CellTemporalType : std::uint8_t { Key, Inbetween };
+
+/// Lower-case names of the halves: "vertex", "edge", "face"; "key", "inbetween".
+constexpr const char* spatialTypeName(CellSpatialType s) {
+    return s == CellSpatialType::Vertex ? "vertex" : s == CellSpatialType::Edge ? "edge" : "face";
+}
+constexpr const char* temporalTypeName(CellTemporalType t) { return t == CellTemporalType::Key ? "key" : "inbetween"; }
+
+/// The six storage kinds in CellKind order (the order of vac/cells.def).
+inline constexpr CellKind kCellKinds[6] = {CellKind::KeyVertex,       CellKind::KeyEdge,
+                                           CellKind::KeyFace,         CellKind::InbetweenVertex,
+                                           CellKind::InbetweenEdge,   CellKind::InbetweenFace};
+/// True for the six values CellKind names (a handle read from a file may hold another).
+constexpr bool isCellKind(CellKind k) {
+    unsigned v = static_cast<unsigned>(k);
+    return v <= 6 && v != 3;
+}
+/// Position 0..5 of a kind in kCellKinds (the kind must be one of the six).
+constexpr int kindSlot(CellKind k) {
+    unsigned v = static_cast<unsigned>(k);
+    return static_cast<int>(v - (v >> 2));
+}
+constexpr CellSpatialType spatialType(CellKind k) {
+    return static_cast<CellSpatialType>(static_cast<unsigned>(k) & 3u);
+}
+constexpr CellTemporalType temporalType(CellKind k) {
+    return isKey(k) ? CellTemporalType::Key : CellTemporalType::Inbetween;
+}
+/// Storage kind of a cell type.
+constexpr CellKind kindOf(CellType t) {
+    switch (t) {
+#define VAC_CELL_TYPE(Type, Kind, closed, xmlName) \
+    case CellType::Type: return CellKind::Kind;
+#include "vac/cells.def"
+    }
+    return CellKind::KeyVertex;
+}
+/// The cell type stored as `kind`; `closed` picks between the open and closed edge types.
+constexpr CellType cellTypeOf(CellKind kind, bool closed) {
+#define VAC_CELL_TYPE(Type, Kind, isClosed, xmlName) \
+    if (kind == CellKind::Kind && (closed == isClosed || spatialType(kind) != CellSpatialType::Edge)) \
+        return CellType::Type;
+#include "vac/cells.def"
+    return CellType::KeyVertex;
+}
+
+/// One value per storage kind, indexed by CellKind (no slot for the unused value 3).
+template <class T>
+struct PerKind {
+    T slots[6] = {};
+    constexpr T& operator[](CellKind k) { return slots[kindSlot(k)]; }
+    constexpr const T& operator[](CellKind k) const { return slots[kindSlot(k)]; }
+    T* begin() { return slots; }
+    T* end() { return slots + 6; }
+    const T* begin() const { return slots; }
+    const T* end() const { return slots + 6; }
+};
 
 /// A handle to a cell inside one layer: its kind and its index in that kind's array.
 struct CellRef {
@@ -142,6 +202,8 @@ struct Layer {
     Extras extras;
 
     std::size_t cellCount() const { return order.size(); }
+    /// Number of cells of one kind (the size of that kind's array).
+    std::size_t count(CellKind kind) const;
     /// True when the handle names an existing cell.
     bool contains(CellRef ref) const;
     /// Id of the cell a handle names (the handle must be in range).
@@ -150,29 +212,65 @@ struct Layer {
     CellType typeOf(CellRef ref) const;
 };
 
+/// The storage kind of a cell struct and its array in a Layer: CellTraits<KeyEdge>::kind is
+/// CellKind::KeyEdge, CellTraits<KeyEdge>::cells(layer) is layer.keyEdges.
+template <class C>
+struct CellTraits;
+#define VAC_CELL_KIND(Kind, member, Spatial, Temporal, vecName, pbField, pbNumber, pbMessage) \
+    template <>                                                                                \
+    struct CellTraits<Kind> {                                                                  \
+        static constexpr CellKind kind = CellKind::Kind;                                       \
+        static std::vector<Kind>& cells(Layer& l) { return l.member; }                         \
+        static const std::vector<Kind>& cells(const Layer& l) { return l.member; }             \
+    };
+#include "vac/cells.def"
+
+/// A value that names a cell struct type: what visitKind passes.
+template <class C>
+struct CellTag {
+    using type = C;
+};
+
+/// Calls f(CellTag<C>{}) with the cell struct C stored as `kind` and returns what f returns.
+/// The one switch on the kind; `kind` must be one of the six.
+template <class F>
+decltype(auto) visitKind(CellKind kind, F&& f) {
+    switch (kind) {
+#define VAC_CELL_KIND(Kind, member, Spatial, Temporal, vecName, pbField, pbNumber, pbMessage) \
+    case CellKind::Kind: return f(CellTag<Kind>{});
+#include "vac/cells.def"
+    }
+    return f(CellTag<InbetweenFace>{});
+}
+
+/// Calls f on the array of `layer` (a Layer, const or not) that holds cells of `kind`
+/// and returns what f returns; f is called with each of the six array types, so it is
+/// usually a generic lambda. `kind` must be one of the six.
+template <class L, class F>
+decltype(auto) visitCells(L& layer, CellKind kind, F&& f) {
+    return visitKind(kind, [&](auto tag) -> decltype(auto) {
+        return f(CellTraits<typename decltype(tag)::type>::cells(layer));
+    });
+}
+
+/// Calls f on the cell a handle names (the handle must be in range) and returns what f
+/// returns: the one place that turns a handle into a typed cell.
+template <class L, class F>
+decltype(auto) visit(L& layer, CellRef ref, F&& f) {
+    return visitCells(layer, ref.kind, [&](auto& cells) -> decltype(auto) { return f(cells[ref.index]); });
+}
+
 // Inline: called for every reference the validator and evaluator follow.
 inline Id Layer::idOf(CellRef ref) const {
-    switch (ref.kind) {
-        case CellKind::KeyVertex: return keyVertices[ref.index].id;
-        case CellKind::KeyEdge: return keyEdges[ref.index].id;
-        case CellKind::KeyFace: return keyFaces[ref.index].id;
-        case CellKind::InbetweenVertex: return inbetweenVertices[ref.index].id;
-        case CellKind::InbetweenEdge: return inbetweenEdges[ref.index].id;
-        case CellKind::InbetweenFace: return inbetweenFaces[ref.index].id;
-    }
-    return 0;
+    return visit(*this, ref, [](const auto& c) { return c.id; });
+}
+
+inline std::size_t Layer::count(CellKind kind) const {
+    return visitCells(*this, kind, [](const auto& v) { return v.size(); });
 }
 
 inline bool Layer::contains(CellRef ref) const {
-    switch (ref.kind) {
-        case CellKind::KeyVertex: return ref.index < keyVertices.size();
-        case CellKind::KeyEdge: return ref.index < keyEdges.size();
-        case CellKind::KeyFace: return ref.index < keyFaces.size();
-        case CellKind::InbetweenVertex: return ref.index < inbetweenVertices.size();
-        case CellKind::InbetweenEdge: return ref.index < inbetweenEdges.size();
-        case CellKind::InbetweenFace: return ref.index < inbetweenFaces.size();
-    }
-    return false;
+    return isCellKind(ref.kind) && visitCells(*this, ref.kind, [&](const auto& v) { return ref.index < v.size(); });
 }
 
 enum class PlayMode : std::uint8_t { Normal, Loop, Bounce };

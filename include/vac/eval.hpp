@@ -178,7 +178,7 @@ private:
     EvalOptions options_;
     IdIndex ownIndex_;       // empty when the caller's index is borrowed
     const IdIndex& index_;
-    std::vector<std::optional<TimeSpan>> spans_[7];
+    PerKind<std::vector<std::optional<TimeSpan>>> spans_;
     std::vector<Vec2> tangents_;
     std::vector<double> keyEdgeMagnitude_;  // curveMagnitude() of each key edge (cached)
     const std::vector<double>* keyMagnitudes_ = nullptr;  // keyEdgeMagnitude_, the caller's, or none

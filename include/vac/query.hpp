@@ -63,7 +63,7 @@ public:
     const std::vector<CellRef>& star(CellRef ref) const;
 
 private:
-    std::vector<std::vector<CellRef>> star_[7];
+    PerKind<std::vector<std::vector<CellRef>>> star_;
 };
 
 /// Sorted distinct times of all key cells of the layer.

@@ -50,7 +50,7 @@ private:
 struct SourceMap {
     struct LayerMap {
         std::uint64_t offset = kNoOffset;
-        std::vector<std::uint64_t> cells[7];  // indexed by CellKind value
+        PerKind<std::vector<std::uint64_t>> cells;  ///< offsets of the cells of each kind
     };
     std::vector<LayerMap> layers;
     LineIndex lines;  ///< empty for binary input

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
+#include <type_traits>
 
 #include <google/protobuf/arena.h>
 
@@ -22,8 +23,8 @@ namespace {
 
 using namespace binary;
 
-// The default zlib level (spec 10.3.2): on decimal-coded payloads level 6 saves about 2 % over
-// level 1 and deflates several times slower; see binary.md 10.7.
+// The default zlib level (spec 10.3.2): on decimal-coded payloads a higher level saves little
+// over level 1 and deflates much slower (figures: binary.md 10.7).
 constexpr int kDefaultLevel = 1;
 
 google::protobuf::ArenaOptions arenaOptions() {
@@ -40,22 +41,16 @@ bool parses(std::string_view bytes) {
     return m->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()));
 }
 
-bool cellParses(int kind, std::string_view bytes) {
-    switch (kind) {
-        case 0: return parses<pb::KeyVertex>(bytes);
-        case 1: return parses<pb::KeyEdge>(bytes);
-        case 2: return parses<pb::KeyFace>(bytes);
-        case 4: return parses<pb::InbetweenVertex>(bytes);
-        case 5: return parses<pb::InbetweenEdge>(bytes);
-        case 6: return parses<pb::InbetweenFace>(bytes);
-        default: return true;
-    }
+// The generated message of each kind is named as in vac/cells.def.
+bool cellParses(CellKind kind, std::string_view bytes) {
+    return visitKind(kind, [&](auto tag) {
+        using C = typename decltype(tag)::type;
+#define VAC_CELL_KIND(Kind, member, Spatial, Temporal, vecName, pbField, pbNumber, pbMessage) \
+    if constexpr (std::is_same_v<C, Kind>) return parses<pb::Kind>(bytes);
+#include "vac/cells.def"
+        return true;
+    });
 }
-
-const char* const kCellField[7] = {"key_vertices", "key_edges", "key_faces", "?", "inbetween_vertices",
-                                   "inbetween_edges", "inbetween_faces"};
-const char* const kCellMessage[7] = {"KeyVertex", "KeyEdge", "KeyFace", "?", "InbetweenVertex", "InbetweenEdge",
-                                     "InbetweenFace"};
 
 // Protobuf says only "failed": find the smallest part that does not parse (spec 10.5).
 void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnostics& diags) {
@@ -64,7 +59,7 @@ void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnost
     std::uint64_t at = base;
     bool found = false;
     auto noLayer = [](std::size_t, std::string_view, std::uint64_t) { return true; };
-    auto cell = [&](std::size_t li, int kind, std::size_t index, std::string_view bytes, std::uint64_t offset) {
+    auto cell = [&](std::size_t li, CellKind kind, std::size_t index, std::string_view bytes, std::uint64_t offset) {
         if (cellParses(kind, bytes)) return true;
         path = "layers[" + std::to_string(li) + "]." + kCellField[kind] + "[" + std::to_string(index) + "]";
         message = std::string("the cell is not a well-formed vac.pb.") + kCellMessage[kind] + " message";
@@ -88,7 +83,7 @@ void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnost
             found = true;
             return false;
         };
-        auto anyCell = [](std::size_t, int, std::size_t, std::string_view, std::uint64_t) { return true; };
+        auto anyCell = [](std::size_t, CellKind, std::size_t, std::string_view, std::uint64_t) { return true; };
         walkPayload(payload, layer, anyCell, err);
     }
     if (!found) message = "the payload is not a well-formed vac.pb.Document message";

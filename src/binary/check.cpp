@@ -97,10 +97,10 @@ const Byte* bytesOf(std::string_view s) { return reinterpret_cast<const Byte*>(s
 
 }  // namespace
 
-bool cellWellFormed(int kind, std::string_view bytes) {
-    static const M kinds[7] = {M::KeyVertex,     M::KeyEdge,       M::KeyFace,      M::Opaque,
-                               M::InbetweenVertex, M::InbetweenEdge, M::InbetweenFace};
-    if (kind < 0 || kind > 6) return true;
+bool cellWellFormed(CellKind kind, std::string_view bytes) {
+    static constexpr PerKind<M> kinds = {{M::KeyVertex, M::KeyEdge, M::KeyFace, M::InbetweenVertex, M::InbetweenEdge,
+                                          M::InbetweenFace}};
+    if (!isCellKind(kind)) return true;
     return wellFormed(kinds[kind], bytesOf(bytes), bytesOf(bytes) + bytes.size(), wire::kMaxDepth - 2);
 }
 
@@ -108,7 +108,7 @@ bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceM
     const Byte* b = bytesOf(payload);
     const Byte* end = b + payload.size();
     for (const SourceMap::LayerMap& lm : map.layers)
-        for (int kind = 0; kind < 7; ++kind)
+        for (CellKind kind : kCellKinds)
             for (std::uint64_t at : lm.cells[kind]) {
                 const Byte* p = b + (at - base);
                 std::uint64_t tag = 0, n = 0;
@@ -119,7 +119,6 @@ bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceM
 }
 
 Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim, SourceMap& map) {
-    static const int kinds[6] = {0, 1, 2, 4, 5, 6};
     Scan s;
     const Byte* begin = bytesOf(payload);
     auto limitHit = [&](Code code, std::string msg, std::uint64_t at) {
@@ -150,14 +149,15 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
         lv.self = view::Msg::of(view::Span{b, e});
         return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
                             [&](std::uint64_t f, unsigned t, const Byte* cb, const Byte* ce, std::uint64_t cellAt) {
-                                if (t == wire::kLen && f >= 4 && f <= 9) {  // a cell: the hot case
-                                    ++lv.cells[kinds[f - 4]];
+                                if (t == wire::kLen && isCellField(f)) {  // a cell: the hot case
+                                    const CellKind kind = kindOfField(f);
+                                    ++lv.cells[kind];
                                     if (++cells > lim.maxCells)
                                         return limitHit(Code::LimitCells, "layer " + std::to_string(li) +
                                                                               " has more cells than the limit of " +
                                                                               std::to_string(lim.maxCells), cellAt);
                                     // The decoder checks the cell's content as it reads it.
-                                    lm.cells[kinds[f - 4]].push_back(base + cellAt);
+                                    lm.cells[kind].push_back(base + cellAt);
                                     return true;
                                 }
                                 view::Field x;

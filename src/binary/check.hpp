@@ -27,8 +27,8 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
 /// True when every cell of `map` is well-formed (`payload` starts at file offset `base`).
 bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceMap& map);
 
-/// True when `bytes` is a well-formed message of the given cell kind (the model's CellKind
-/// value), with every sub-message and packed array of vac.proto well-formed.
-bool cellWellFormed(int kind, std::string_view bytes);
+/// True when `bytes` is a well-formed message of the given cell kind, with every
+/// sub-message and packed array of vac.proto well-formed.
+bool cellWellFormed(CellKind kind, std::string_view bytes);
 
 }  // namespace vac::binary

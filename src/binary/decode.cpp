@@ -5,6 +5,7 @@
 // BAD_FIELD. Limits are checked before the model's storage is allocated.
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 #include <pugixml.hpp>
 
@@ -13,6 +14,7 @@
 #include "binary/decimal.hpp"
 #include "binary/deltas.hpp"
 #include "binary/view.hpp"
+#include "util/cell_attributes.hpp"
 #include "util/number.hpp"
 
 namespace vac::binary {
@@ -20,15 +22,6 @@ namespace vac::binary {
 namespace {
 
 namespace v = view;
-
-const char* const kKindField[7] = {"key_vertices",       "key_edges",       "key_faces", "?",
-                                   "inbetween_vertices", "inbetween_edges", "inbetween_faces"};
-
-// Attribute names the XML writer emits for each element: a kept attribute must not use one.
-const char* const kCellAttrs[8] = {
-    "id time position color",          "id time start end curve color", "id time curve color",
-    "id time cycles winding color",    "id before after color",         "id before after start end color",
-    "id before after color",           "id before after cycles winding color"};
 
 bool inList(const char* list, std::string_view name) {
     const char* p = list;
@@ -40,6 +33,19 @@ bool inList(const char* list, std::string_view name) {
     }
     return false;
 }
+
+// The attribute names the XML writer emits for an element: a kept attribute must not use
+// one. Outside cells a space-separated list; for a cell, its type's attributes.
+struct KnownNames {
+    const char* list = "";
+    bool cell = false;
+    CellType type = CellType::KeyVertex;
+    KnownNames(const char* l) : list(l) {}
+    KnownNames(CellType t) : cell(true), type(t) {}
+    bool has(std::string_view name) const {
+        return cell ? (detail::attributeBit(name) & detail::specOf(type).allowed) != 0 : inList(list, name);
+    }
+};
 
 bool isNameStart(unsigned char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':' || c >= 0x80; }
 bool isNameChar(unsigned char c) { return isNameStart(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
@@ -79,7 +85,7 @@ private:
     const v::Byte* payloadEnd_;
     bool stopped_ = false;
     int layer_ = -1;
-    int kind_ = -1;      // cell kind being read, -1 when not in a cell
+    std::optional<CellKind> kind_;  // cell kind being read, none when not in a cell
     int index_ = -1;     // its index in the layer's array
     Id cell_ = 0;
     const char* owner_ = "";  // message being read outside cells ("playback", ...)
@@ -98,7 +104,7 @@ private:
         std::string p;
         if (layer_ >= 0) {
             p = "layers[" + std::to_string(layer_) + "]";
-            if (kind_ >= 0) p += std::string(".") + kKindField[kind_] + "[" + std::to_string(index_) + "]";
+            if (kind_) p += std::string(".") + kCellField[*kind_] + "[" + std::to_string(index_) + "]";
             else if (*owner_) p += std::string(".") + owner_;
         } else if (*owner_) {
             p = owner_;
@@ -110,7 +116,7 @@ private:
         const SourceMap& m = c_.result.sourceMap;
         if (layer_ >= 0 && static_cast<std::size_t>(layer_) < m.layers.size()) {
             const auto& lm = m.layers[static_cast<std::size_t>(layer_)];
-            if (kind_ >= 0 && static_cast<std::size_t>(index_) < lm.cells[kind_].size()) return lm.cells[kind_][static_cast<std::size_t>(index_)];
+            if (kind_ && static_cast<std::size_t>(index_) < lm.cells[*kind_].size()) return lm.cells[*kind_][static_cast<std::size_t>(index_)];
             if (lm.offset != kNoOffset) return lm.offset;
         }
         return c_.payloadOffset;
@@ -125,7 +131,7 @@ private:
         d.location.path = where(field);
         d.message = d.location.path.empty() ? msg : d.location.path + ": " + msg;
         d.layer = layer_;
-        if (kind_ >= 0) d.cells.push_back(cell_);
+        if (kind_) d.cells.push_back(cell_);
         if (d.severity == Severity::Fatal) {
             stopped_ = true;
             if (c_.result.status == ReadStatus::Ok) c_.result.status = ReadStatus::LimitExceeded;
@@ -448,7 +454,7 @@ private:
     }
 
     // Kept XML (spec 10.4.4): checked so that writing it as XML gives well-formed XML.
-    void extras(const v::Msg& m, Extras& out, const char* knownNames) {
+    void extras(const v::Msg& m, Extras& out, const KnownNames& knownNames) {
         if (!m.present()) return;
         const v::Extras e = v::extras(m);
         check(e);
@@ -463,7 +469,7 @@ private:
             unknownFields(a.unknown, field.c_str());
             ExtraAttribute x;
             if (!string(a.name, x.name, field + ".name") || !string(a.value, x.value, field + ".value")) return;
-            bool clash = inList(knownNames, x.name);
+            bool clash = knownNames.has(x.name);
             for (const ExtraAttribute& o : out.attributes) clash = clash || o.name == x.name;
             if (!isXmlName(x.name) || clash) {
                 report(Code::BadField, field, "kept attribute '" + x.name + "' is not an XML name or repeats an attribute of its element");
@@ -520,7 +526,7 @@ private:
     }
 
 
-    void enter(int kind, int index, const v::CellCommon& m) {
+    void enter(CellKind kind, int index, const v::CellCommon& m) {
         kind_ = kind;
         index_ = index;
         cell_ = m.id;
@@ -545,7 +551,7 @@ private:
     }
     template <class View, class C, class F>
     void eachCell(std::vector<C>& out, F&& f) {
-        const int kind = View::kKind;
+        const CellKind kind = View::kKind;
         const auto& offsets = c_.result.sourceMap.layers[static_cast<std::size_t>(layer_)].cells[kind];
         out.resize(offsets.size());
         for (std::size_t i = 0; i < offsets.size() && !stopped_; ++i) {
@@ -636,7 +642,7 @@ void Decoder::read() {
         layer((*c_.layers)[i], doc.layers[i]);
         ++i;
         layer_ = -1;
-        kind_ = -1;
+        kind_.reset();
         owner_ = "";
     });
     if (stopped_) return;
@@ -660,7 +666,7 @@ void Decoder::layer(const v::Layer& in, Layer& out) {
     startDeltas(in);
     cells(in, out);
     if (stopped_) return;
-    kind_ = -1;
+    kind_.reset();
     if (deltas_.left)
         report(Code::BadField, "curve_deltas", std::to_string(deltas_.left) + " deltas are left over after the key edges' curves");
     order(in, out);
@@ -694,7 +700,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         scalar(m.x, c.position.x, "x");
         scalar(m.y, c.position.y, "y");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[0]);
+        extras(m.extras, c.extras, CellType::KeyVertex);
         return true;
     });
     eachCell<v::KeyEdgeCell>(out.keyEdges, [&](const v::KeyEdgeCell& m, KeyEdge& c) {
@@ -706,7 +712,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         id(c.end, "end");
         curve(m, c.curve);
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[c.closed ? 2 : 1]);
+        extras(m.extras, c.extras, c.closed ? CellType::KeyClosedEdge : CellType::KeyOpenEdge);
         return true;
     });
     eachCell<v::KeyFaceCell>(out.keyFaces, [&](const v::KeyFaceCell& m, KeyFace& c) {
@@ -721,7 +727,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         });
         c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[3]);
+        extras(m.extras, c.extras, CellType::KeyFace);
         return true;
     });
     eachCell<v::InbetweenVertexCell>(out.inbetweenVertices, [&](const v::InbetweenVertexCell& m, InbetweenVertex& c) {
@@ -730,7 +736,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         id(c.before, "before");
         id(c.after, "after");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[4]);
+        extras(m.extras, c.extras, CellType::InbetweenVertex);
         return true;
     });
     eachCell<v::InbetweenEdgeCell>(out.inbetweenEdges, [&](const v::InbetweenEdgeCell& m, InbetweenEdge& c) {
@@ -742,7 +748,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         if (m.beforeCycle.present()) cycle(m.beforeCycle, c.beforeCycle, "before_cycle");
         if (m.afterCycle.present()) cycle(m.afterCycle, c.afterCycle, "after_cycle");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[c.closed ? 6 : 5]);
+        extras(m.extras, c.extras, c.closed ? CellType::InbetweenClosedEdge : CellType::InbetweenOpenEdge);
         return true;
     });
     eachCell<v::InbetweenFaceCell>(out.inbetweenFaces, [&](const v::InbetweenFaceCell& m, InbetweenFace& c) {
@@ -759,7 +765,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         });
         c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[7]);
+        extras(m.extras, c.extras, CellType::InbetweenFace);
         return true;
     });
 }

@@ -190,12 +190,11 @@ Background background(const Msg& m) {
 }
 
 bool layerField(Layer& l, const Field& x) {
-    static const int kinds[6] = {0, 1, 2, 4, 5, 6};
+    if (isCellField(x.number)) return count(x, l.cells[kindOfField(x.number)]);
     switch (x.number) {
         case 1: return bytes(x, l.name);
         case 2: return flag(x, l.hidden);
         case 3: return sub(x, l.background, l.self);
-        case 4: case 5: case 6: case 7: case 8: case 9: return count(x, l.cells[kinds[x.number - 4]]);
         case 10: return l.order.take(x);
         case 11: return l.orderIndex.take(x);
         case 12: return l.curveDeltas.take(x);

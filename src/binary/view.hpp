@@ -16,6 +16,7 @@
 #include <string_view>
 #include <vector>
 
+#include "binary/kinds.hpp"
 #include "binary/wire.hpp"
 
 namespace vac::binary::view {
@@ -325,11 +326,13 @@ struct CellCommon {
     bool arraysWellFormed() const { return !color.malformed && !colorRaw.malformed; }
 };
 struct KeyVertexCell : CellCommon {
-    static constexpr int kKind = 0, kColor = 8;
+    static constexpr CellKind kKind = CellKind::KeyVertex;
+    static constexpr int kColor = 8;
     Scalar time, x, y;
 };
 struct KeyEdgeCell : CellCommon {
-    static constexpr int kKind = 1, kColor = 10;
+    static constexpr CellKind kKind = CellKind::KeyEdge;
+    static constexpr int kColor = 10;
     Scalar time;
     bool closed = false;
     std::uint32_t start = 0, end = 0;
@@ -337,24 +340,28 @@ struct KeyEdgeCell : CellCommon {
     std::uint64_t samples = 0;
 };
 struct KeyFaceCell : CellCommon {
-    static constexpr int kKind = 2, kColor = 6;
+    static constexpr CellKind kKind = CellKind::KeyFace;
+    static constexpr int kColor = 6;
     Scalar time;
     std::size_t cycles = 0;
     int winding = 0;
 };
 struct InbetweenVertexCell : CellCommon {
-    static constexpr int kKind = 4, kColor = 4;
+    static constexpr CellKind kKind = CellKind::InbetweenVertex;
+    static constexpr int kColor = 4;
     std::uint32_t before = 0, after = 0;
 };
 struct InbetweenEdgeCell : CellCommon {
-    static constexpr int kKind = 5, kColor = 9;
+    static constexpr CellKind kKind = CellKind::InbetweenEdge;
+    static constexpr int kColor = 9;
     bool closed = false;
     Msg beforePath, afterPath, beforeCycle, afterCycle;
     Repeated startIds{5, false}, endIds{6, false};
     bool arraysWellFormed() const { return CellCommon::arraysWellFormed() && !startIds.malformed && !endIds.malformed; }
 };
 struct InbetweenFaceCell : CellCommon {
-    static constexpr int kKind = 6, kColor = 6;
+    static constexpr CellKind kKind = CellKind::InbetweenFace;
+    static constexpr int kColor = 6;
     Repeated beforeFaces{2, false}, afterFaces{3, false};
     std::size_t cycles = 0;
     int winding = 0;
@@ -383,7 +390,7 @@ struct Layer {
     Span name;
     bool hidden = false;
     Msg background;
-    std::size_t cells[7] = {};  // by the model's CellKind value
+    PerKind<std::size_t> cells;
     Repeated order{10, false}, orderIndex{11, false}, curveDeltas{12, false};
     Msg extras;
     Unknown unknown;

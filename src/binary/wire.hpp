@@ -8,6 +8,8 @@
 #include <string>
 #include <string_view>
 
+#include "binary/kinds.hpp"
+
 namespace vac::binary {
 
 struct WireError {
@@ -172,12 +174,11 @@ inline std::string_view view(const unsigned char* b, const unsigned char* e) {
 }  // namespace wire
 
 /// Calls layer(index, bytes, offset) for each layer and cell(layer, kind, index, bytes,
-/// offset) for each cell (kind = the model's CellKind value, index within its kind), with
+/// offset) for each cell (its CellKind, and its index within its kind), with
 /// payload offsets of their field tags. False, with the first problem found, when the two
 /// outer levels (document, layer) are malformed or a callback returns false.
 template <class L, class C>
 bool walkPayload(std::string_view payload, L&& layer, C&& cell, WireError& err) {
-    static const int kinds[6] = {0, 1, 2, 4, 5, 6};
     const auto* begin = reinterpret_cast<const unsigned char*>(payload.data());
     std::size_t layers = 0;
     return wire::fields(payload, 0, "", err, [&](std::uint64_t field, unsigned type, const unsigned char* b,
@@ -185,13 +186,14 @@ bool walkPayload(std::string_view payload, L&& layer, C&& cell, WireError& err) 
         if (field != 4 || type != wire::kLen) return true;  // Document.layers
         std::size_t li = layers++;
         if (!layer(li, wire::view(b, e), at)) return false;
-        std::size_t counts[6] = {0, 0, 0, 0, 0, 0};
+        PerKind<std::size_t> counts;
         std::string path = "layers[" + std::to_string(li) + "]";
         return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
                             [&](std::uint64_t f, unsigned t, const unsigned char* cb, const unsigned char* ce,
                                 std::uint64_t cellAt) {
-                                if (t != wire::kLen || f < 4 || f > 9) return true;  // Layer.key_vertices .. inbetween_faces
-                                return cell(li, kinds[f - 4], counts[f - 4]++, wire::view(cb, ce), cellAt);
+                                if (t != wire::kLen || !isCellField(f)) return true;
+                                const CellKind kind = kindOfField(f);
+                                return cell(li, kind, counts[kind]++, wire::view(cb, ce), cellAt);
                             });
     });
 }

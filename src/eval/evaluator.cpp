@@ -25,23 +25,9 @@ const char* evalErrorName(EvalError e) {
 
 namespace {
 
-int slot(CellKind k) { return static_cast<int>(k); }
-
 bool fail(EvalError* error, EvalError e) {
     if (error) *error = e;
     return false;
-}
-
-std::size_t kindSize(const Layer& l, CellKind k) {
-    switch (k) {
-        case CellKind::KeyVertex: return l.keyVertices.size();
-        case CellKind::KeyEdge: return l.keyEdges.size();
-        case CellKind::KeyFace: return l.keyFaces.size();
-        case CellKind::InbetweenVertex: return l.inbetweenVertices.size();
-        case CellKind::InbetweenEdge: return l.inbetweenEdges.size();
-        case CellKind::InbetweenFace: return l.inbetweenFaces.size();
-    }
-    return 0;
 }
 
 // |a| for finite a, +inf otherwise: a NaN must never vanish in a max().
@@ -70,10 +56,6 @@ double magnitude(const std::vector<Sample>& c) {
     return v;
 }
 
-constexpr CellKind kAllKinds[] = {CellKind::KeyVertex,       CellKind::KeyEdge,
-                                  CellKind::KeyFace,         CellKind::InbetweenVertex,
-                                  CellKind::InbetweenEdge,   CellKind::InbetweenFace};
-
 }  // namespace
 
 Evaluator::Evaluator(const Layer& layer, EvalOptions options)
@@ -97,17 +79,17 @@ void Evaluator::build() {
     // the same pass as the other per-cell data, while the cells it reads are in cache.
     if (cache)
         for (CellKind k : {CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace})
-            spans_[slot(k)].resize(kindSize(layer, k));
+            spans_[k].resize(layer.count(k));
     auto setSpan = [&](CellKind k, std::uint32_t i) {
-        if (cache) spans_[slot(k)][i] = timeSpan(layer, index_, CellRef{k, i});
+        if (cache) spans_[k][i] = timeSpan(layer, index_, CellRef{k, i});
     };
-    std::vector<std::uint8_t> seen[7];
-    for (CellKind k : kAllKinds) seen[slot(k)].assign(options_.timeIndex ? kindSize(layer, k) : 0, 0);
+    PerKind<std::vector<std::uint8_t>> seen;
+    for (CellKind k : kCellKinds) seen[k].assign(options_.timeIndex ? layer.count(k) : 0, 0);
     byDepth_.reserve(options_.timeIndex ? layer.order.size() : 0);
     for (CellRef r : layer.order) {
         if (!options_.timeIndex) break;  // only cellsAt() needs the depth order
         if (!layer.contains(r)) continue;
-        auto& d = seen[slot(r.kind)][r.index];
+        auto& d = seen[r.kind][r.index];
         if (d) continue;  // listed twice: keep the first place
         d = 1;
         byDepth_.push_back(r);
@@ -233,7 +215,7 @@ std::optional<TimeSpan> Evaluator::span(CellRef ref) const {
                                                    : layer_.keyFaces[ref.index].time;
         return TimeSpan{t, t};
     }
-    const auto& v = spans_[slot(ref.kind)];
+    const auto& v = spans_[ref.kind];
     if (ref.index < v.size()) return v[ref.index];
     if (!layer_.contains(ref) || options_.cellCache || options_.timeIndex) return std::nullopt;
     return timeSpan(layer_, index_, ref);  // no cache: the same computation, when asked
@@ -251,11 +233,11 @@ std::vector<CellRef> Evaluator::cellsAt(double t) const {
     if (!std::isfinite(t)) return out;
     std::vector<std::uint32_t> pos;
     if (!options_.timeIndex) {  // a scan of the depth order, each cell at its first place
-        std::vector<std::uint8_t> seen[7];
-        for (CellKind k : kAllKinds) seen[slot(k)].assign(kindSize(layer_, k), 0);
+        PerKind<std::vector<std::uint8_t>> seen;
+        for (CellKind k : kCellKinds) seen[k].assign(layer_.count(k), 0);
         for (CellRef r : layer_.order) {
-            if (!layer_.contains(r) || seen[slot(r.kind)][r.index]) continue;
-            seen[slot(r.kind)][r.index] = 1;
+            if (!layer_.contains(r) || seen[r.kind][r.index]) continue;
+            seen[r.kind][r.index] = 1;
             if (aliveAt(r, t)) out.push_back(r);
         }
         return out;

@@ -28,17 +28,12 @@ LayerContext::LayerContext(const Document& d, int li, const ValidateOptions& o, 
                            const SourceMap* m)
     : doc(d), layerIndex(li), layer(d.layers[static_cast<std::size_t>(li)]), options(o), diags(sink),
       map(m), index(layer) {
-    broken_[0].resize(layer.keyVertices.size());
-    broken_[1].resize(layer.keyEdges.size());
-    broken_[2].resize(layer.keyFaces.size());
-    broken_[4].resize(layer.inbetweenVertices.size());
-    broken_[5].resize(layer.inbetweenEdges.size());
-    broken_[6].resize(layer.inbetweenFaces.size());
+    for (CellKind k : kCellKinds) broken_[k].resize(layer.count(k));
     // Cascade suppression across the reader: a cell the reader already reported an error for
     // (its attribute was unreadable and got a default) is not blamed again for the default.
     for (const Diagnostic& x : sink.items()) {
         if (x.layer != li || x.cells.empty() || (x.severity != Severity::Error && x.severity != Severity::Fatal)) continue;
-        if (auto r = index.find(x.cells.front())) broken_[static_cast<int>(r->kind)][r->index] |= kReaderBroken;
+        if (auto r = index.find(x.cells.front())) broken_[r->kind][r->index] |= kReaderBroken;
     }
 }
 
@@ -64,7 +59,7 @@ void LayerContext::reportLayer(Code code, std::string message) {
 
 std::optional<CellRef> LayerContext::resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
                                                  const char* what) {
-    if (broken_[static_cast<int>(from.kind)][from.index] & kReaderBroken) return lookup(id, allowed);
+    if (broken_[from.kind][from.index] & kReaderBroken) return lookup(id, allowed);
     auto r = index.find(id);
     if (!r) {
         report(Code::UnresolvedReference, from,
@@ -88,7 +83,7 @@ std::string num(double v) {
     return s;
 }
 
-void LayerContext::markBroken(CellRef c) { broken_[static_cast<int>(c.kind)][c.index] |= 1; }
+void LayerContext::markBroken(CellRef c) { broken_[c.kind][c.index] |= 1; }
 
 std::string LayerContext::describe(CellRef c) const {
     return std::string(cellTypeName(layer.typeOf(c))) + " " + std::to_string(layer.idOf(c));

@@ -33,6 +33,9 @@ struct LayerContext {
     /// is then read once.
     std::vector<double> keyEdgeMagnitude;
     std::vector<std::uint32_t> negativeWidths;
+    /// Scratch space of checkChain (the edges of the chain being checked), kept here so
+    /// that the chains of a layer reuse one allocation.
+    std::vector<const KeyEdge*> chainEdges;
 
     /// Reports an issue about `cell` (first subject), with optional related cells.
     void report(Code code, CellRef cell, std::string message, std::vector<Id> related = {},
@@ -45,7 +48,7 @@ struct LayerContext {
     /// Inline for the common case (resolved, of an allowed kind), the rest out of line.
     std::optional<CellRef> resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
                                    const char* what) {
-        if (!(broken_[static_cast<int>(from.kind)][from.index] & kReaderBroken))
+        if (!(broken_[from.kind][from.index] & kReaderBroken))
             if (auto r = lookup(id, allowed)) return r;
         return resolveSlow(from, id, allowed, what);
     }
@@ -61,7 +64,7 @@ struct LayerContext {
 
     /// Cascade suppression: a broken cell's dependent checks are skipped.
     void markBroken(CellRef c);
-    bool broken(CellRef c) const { return broken_[static_cast<int>(c.kind)][c.index] != 0; }
+    bool broken(CellRef c) const { return broken_[c.kind][c.index] != 0; }
 
     /// Human-readable name of a cell for messages: "key-open-edge 12".
     std::string describe(CellRef c) const;
@@ -70,7 +73,7 @@ private:
     std::optional<CellRef> resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
                                        const char* what);
     static constexpr std::uint8_t kReaderBroken = 2;  // the reader reported an error on the cell
-    std::vector<std::uint8_t> broken_[7];
+    PerKind<std::vector<std::uint8_t>> broken_;
 };
 
 /// Samples of a curve with a negative width (spec 5.1).

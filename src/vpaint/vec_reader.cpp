@@ -33,14 +33,19 @@ bool eq(const char* a, const char* b) { return std::strcmp(a, b) == 0; }
 
 std::string_view sv(pugi::xml_attribute a) { return std::string_view(a.value(), std::strlen(a.value())); }
 
+// The .vec element of each storage kind, in kind order (vac/cells.def); None: not a cell.
 enum class VecCell { Vertex, Edge, Face, InbetweenVertex, InbetweenEdge, InbetweenFace, None };
 
 VecCell vecCellOf(const char* name) {
-    static const char* const names[] = {"vertex", "edge", "face", "inbetweenvertex", "inbetweenedge", "inbetweenface"};
+    static const char* const names[] = {
+#define VAC_CELL_KIND(Kind, member, Spatial, Temporal, vecName, pbField, pbNumber, pbMessage) vecName,
+#include "vac/cells.def"
+    };
     for (int i = 0; i < 6; ++i)
         if (eq(name, names[i])) return static_cast<VecCell>(i);
     return VecCell::None;
 }
+CellKind kindOf(VecCell c) { return kCellKinds[static_cast<int>(c)]; }
 
 // An animated-cycle node whose orientation depends on the kind of its cell, known only once
 // the whole layer is read.
@@ -521,29 +526,21 @@ void Reader::readLayer(pugi::xml_node n) {
 void Reader::readObjects(pugi::xml_node n, Layer& layer, bool& started) {
     for (pugi::xml_attribute a : n.attributes()) unknownAttribute(n, a, layer.extras);
     // Count the cells of each kind first, so that the arrays are allocated once.
-    std::size_t count[6] = {0, 0, 0, 0, 0, 0};
+    PerKind<std::size_t> count;
     for (pugi::xml_node c = n.first_child(); c; c = c.next_sibling()) {
         VecCell t = c.type() == pugi::node_element ? vecCellOf(c.name()) : VecCell::None;
-        if (t != VecCell::None) ++count[static_cast<int>(t)];
+        if (t != VecCell::None) ++count[kindOf(t)];
     }
     std::size_t total = 0;
     for (std::size_t k : count) total += k;
     if (total <= opt_.limits.maxCells) {
-        layer.keyVertices.reserve(layer.keyVertices.size() + count[0]);
-        layer.keyEdges.reserve(layer.keyEdges.size() + count[1]);
-        layer.keyFaces.reserve(layer.keyFaces.size() + count[2]);
-        layer.inbetweenVertices.reserve(layer.inbetweenVertices.size() + count[3]);
-        layer.inbetweenEdges.reserve(layer.inbetweenEdges.size() + count[4]);
-        layer.inbetweenFaces.reserve(layer.inbetweenFaces.size() + count[5]);
-        layer.order.reserve(layer.order.size() + total);
-        edgeCurveOffsets_.reserve(edgeCurveOffsets_.size() + count[1]);
         auto& offsets = res_.sourceMap.layers.back().cells;
-        const CellKind kinds[6] = {CellKind::KeyVertex,       CellKind::KeyEdge,       CellKind::KeyFace,
-                                   CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace};
-        for (int k = 0; k < 6; ++k) {
-            auto& v = offsets[static_cast<int>(kinds[k])];
-            v.reserve(v.size() + count[k]);
+        for (CellKind k : kCellKinds) {
+            visitCells(layer, k, [&](auto& cells) { cells.reserve(cells.size() + count[k]); });
+            offsets[k].reserve(offsets[k].size() + count[k]);
         }
+        layer.order.reserve(layer.order.size() + total);
+        edgeCurveOffsets_.reserve(edgeCurveOffsets_.size() + count[CellKind::KeyEdge]);
     }
     forChildren(n, [&](pugi::xml_node c) {
         VecCell type = vecCellOf(c.name());
@@ -675,12 +672,12 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
     Color color;
     Extras extras;
     detail::CellScratch scratch;
-    KeyVertex& kv = scratch.kv;
-    KeyEdge& ke = scratch.ke;
-    KeyFace& kf = scratch.kf;
-    InbetweenVertex& iv = scratch.iv;
-    InbetweenEdge& ie = scratch.ie;
-    InbetweenFace& iff = scratch.iff;
+    KeyVertex& kv = scratch.get<KeyVertex>();
+    KeyEdge& ke = scratch.get<KeyEdge>();
+    KeyFace& kf = scratch.get<KeyFace>();
+    InbetweenVertex& iv = scratch.get<InbetweenVertex>();
+    InbetweenEdge& ie = scratch.get<InbetweenEdge>();
+    InbetweenFace& iff = scratch.get<InbetweenFace>();
     ke.closed = closedEdge;
     ie.closed = closedInbetween;
     bool havePosition = false, haveCurve = false, haveStart = false, haveEnd = false, haveBefore = false,
@@ -939,7 +936,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
         cell.color = color;
         cell.extras = std::move(extras);
         CellRef r = builder_->add(std::move(cell));
-        res_.sourceMap.layers.back().cells[static_cast<int>(r.kind)].push_back(nodeOffset(n));
+        res_.sourceMap.layers.back().cells[r.kind].push_back(nodeOffset(n));
     };
     switch (type) {
         case VecCell::Vertex: kv.time = time; push(std::move(kv)); break;
@@ -963,7 +960,7 @@ void Reader::finishLayer(Layer& layer) {
         if (layer.keyEdges[i].closed) fixClosedEdge(layer, i);
         else fixOpenEdge(layer, index, i);
     }
-    const auto& faceOffsets = res_.sourceMap.layers.back().cells[static_cast<int>(CellKind::InbetweenFace)];
+    const auto& faceOffsets = res_.sourceMap.layers.back().cells[CellKind::InbetweenFace];
     for (const PendingNode& p : pending_) {
         InbetweenFace& f = layer.inbetweenFaces[p.face];
         AnimatedCycleNode& node = f.cycles[p.cycle].nodes[p.node];

@@ -7,6 +7,7 @@
 
 #include <pugixml.hpp>
 
+#include "util/cell_attributes.hpp"
 #include "util/cell_scratch.hpp"
 #include "util/number.hpp"
 #include "vac/version.hpp"
@@ -48,8 +49,8 @@ private:
     // The cell type of each child of the layer being read, found once by reserveCells().
     static constexpr std::uint8_t kNotACell = 0xFF;
     std::vector<std::uint8_t> childTypes_;
-    // Reused: readCell resets only the cell it reads (building and destroying all six, 900
-    // bytes, for every cell was a few percent of the read).
+    // Reused: readCell resets only the cell it reads, so no cell is built and destroyed per
+    // element.
     detail::CellScratch scratch_;
 
     // --- locations ---------------------------------------------------------------------
@@ -293,13 +294,10 @@ const char* const kWinding[] = {"evenodd", "nonzero", "positive", "negative"};
 const char* const kPlayMode[] = {"normal", "loop", "bounce"};
 const char* const kRepeat[] = {"norepeat", "repeatx", "repeaty", "repeat"};
 
-// name == lit, comparing no further than the first difference (so never past name's NUL);
-// with a literal the compiler unrolls it, unlike a call to strcmp.
+// name == lit (util/cell_attributes.hpp).
 template <std::size_t N>
 bool is(const char* name, const char (&lit)[N]) {
-    for (std::size_t i = 0; i < N; ++i)
-        if (name[i] != lit[i]) return false;
-    return true;
+    return detail::sameName(name, lit);
 }
 
 // name starts with lit (without its NUL).
@@ -599,22 +597,8 @@ void Reader::readLayer(pugi::xml_node n) {
 // Sizes the layer's arrays (and its source map) once, from a count of the cell elements:
 // growing them by doubling copies them and touches fresh memory several times over, which
 // costs more than the count on large files (fresh pages are slow, perf-limits.md).
-CellKind kindOf(CellType t) {
-    switch (t) {
-        case CellType::KeyVertex: return CellKind::KeyVertex;
-        case CellType::KeyOpenEdge:
-        case CellType::KeyClosedEdge: return CellKind::KeyEdge;
-        case CellType::KeyFace: return CellKind::KeyFace;
-        case CellType::InbetweenVertex: return CellKind::InbetweenVertex;
-        case CellType::InbetweenOpenEdge:
-        case CellType::InbetweenClosedEdge: return CellKind::InbetweenEdge;
-        case CellType::InbetweenFace: return CellKind::InbetweenFace;
-    }
-    return CellKind::KeyVertex;
-}
-
 void Reader::reserveCells(pugi::xml_node n, Layer& layer) {
-    std::size_t counts[7] = {};
+    PerKind<std::size_t> counts;
     std::size_t total = 0;
     childTypes_.clear();
     for (pugi::xml_node c = n.first_child(); c && total < opt_.limits.maxCells; c = c.next_sibling()) {
@@ -622,18 +606,15 @@ void Reader::reserveCells(pugi::xml_node n, Layer& layer) {
         bool cell = c.type() == pugi::node_element && cellTypeFromName(c.name(), type);
         childTypes_.push_back(cell ? static_cast<std::uint8_t>(type) : kNotACell);
         if (!cell) continue;
-        ++counts[static_cast<int>(kindOf(type))];
+        ++counts[kindOf(type)];
         ++total;
     }
-    layer.keyVertices.reserve(counts[static_cast<int>(CellKind::KeyVertex)]);
-    layer.keyEdges.reserve(counts[static_cast<int>(CellKind::KeyEdge)]);
-    layer.keyFaces.reserve(counts[static_cast<int>(CellKind::KeyFace)]);
-    layer.inbetweenVertices.reserve(counts[static_cast<int>(CellKind::InbetweenVertex)]);
-    layer.inbetweenEdges.reserve(counts[static_cast<int>(CellKind::InbetweenEdge)]);
-    layer.inbetweenFaces.reserve(counts[static_cast<int>(CellKind::InbetweenFace)]);
-    layer.order.reserve(total);
     auto& offsets = res_.sourceMap.layers.back().cells;
-    for (int k = 0; k < 7; ++k) offsets[k].reserve(counts[k]);
+    for (CellKind k : kCellKinds) {
+        visitCells(layer, k, [&](auto& cells) { cells.reserve(counts[k]); });
+        offsets[k].reserve(counts[k]);
+    }
+    layer.order.reserve(total);
 }
 
 void Reader::readBackground(pugi::xml_node n, Layer& layer) {
@@ -669,82 +650,13 @@ void Reader::readBackground(pugi::xml_node n, Layer& layer) {
     layer.background = std::move(b);
 }
 
-// Attribute slots of all cell types; each type allows a subset (spec 7.5).
-namespace attr {
-constexpr unsigned A_ID = 1u << 0;
-constexpr unsigned A_TIME = 1u << 1;
-constexpr unsigned A_POSITION = 1u << 2;
-constexpr unsigned A_START = 1u << 3;
-constexpr unsigned A_END = 1u << 4;
-constexpr unsigned A_CURVE = 1u << 5;
-constexpr unsigned A_CYCLES = 1u << 6;
-constexpr unsigned A_WINDING = 1u << 7;
-constexpr unsigned A_BEFORE = 1u << 8;
-constexpr unsigned A_AFTER = 1u << 9;
-constexpr unsigned A_COLOR = 1u << 10;
-}  // namespace attr
-using namespace attr;
-
-struct CellSpec {
-    unsigned allowed;
-    unsigned required;
-};
-
-CellSpec specOf(CellType t) {
-    switch (t) {
-        case CellType::KeyVertex: return {A_ID | A_TIME | A_POSITION | A_COLOR, A_ID | A_TIME | A_POSITION};
-        case CellType::KeyOpenEdge:
-            return {A_ID | A_TIME | A_START | A_END | A_CURVE | A_COLOR, A_ID | A_TIME | A_START | A_END | A_CURVE};
-        case CellType::KeyClosedEdge: return {A_ID | A_TIME | A_CURVE | A_COLOR, A_ID | A_TIME | A_CURVE};
-        case CellType::KeyFace: return {A_ID | A_TIME | A_CYCLES | A_WINDING | A_COLOR, A_ID | A_TIME};
-        case CellType::InbetweenVertex: return {A_ID | A_BEFORE | A_AFTER | A_COLOR, A_ID | A_BEFORE | A_AFTER};
-        case CellType::InbetweenOpenEdge:
-            return {A_ID | A_BEFORE | A_AFTER | A_START | A_END | A_COLOR, A_ID | A_BEFORE | A_AFTER | A_START | A_END};
-        case CellType::InbetweenClosedEdge: return {A_ID | A_BEFORE | A_AFTER | A_COLOR, A_ID | A_BEFORE | A_AFTER};
-        case CellType::InbetweenFace:
-            return {A_ID | A_BEFORE | A_AFTER | A_CYCLES | A_WINDING | A_COLOR, A_ID};
-    }
-    return {0, 0};
-}
-
-unsigned attrBit(const char* name) {
-    switch (name[0]) {
-        case 'i': return is(name, "id") ? A_ID : 0;
-        case 't': return is(name, "time") ? A_TIME : 0;
-        case 'p': return is(name, "position") ? A_POSITION : 0;
-        case 's': return is(name, "start") ? A_START : 0;
-        case 'e': return is(name, "end") ? A_END : 0;
-        case 'c':
-            if (is(name, "curve")) return A_CURVE;
-            if (is(name, "cycles")) return A_CYCLES;
-            if (is(name, "color")) return A_COLOR;
-            return 0;
-        case 'w': return is(name, "winding") ? A_WINDING : 0;
-        case 'b': return is(name, "before") ? A_BEFORE : 0;
-        case 'a': return is(name, "after") ? A_AFTER : 0;
-        default: return 0;
-    }
-}
-
-const char* attrName(unsigned bit) {
-    switch (bit) {
-        case A_ID: return "id";
-        case A_TIME: return "time";
-        case A_POSITION: return "position";
-        case A_START: return "start";
-        case A_END: return "end";
-        case A_CURVE: return "curve";
-        case A_CYCLES: return "cycles";
-        case A_WINDING: return "winding";
-        case A_BEFORE: return "before";
-        case A_AFTER: return "after";
-        case A_COLOR: return "color";
-        default: return "?";
-    }
-}
+using namespace detail::attr;
+using detail::attributeBit;
+using detail::attributeName;
+using detail::specOf;
 
 void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
-    const CellSpec spec = specOf(type);
+    const detail::CellSpec& spec = specOf(type);
     const Limits& lim = opt_.limits;
     // The id first, so that every later diagnostic names the cell.
     Id cellId = 0;
@@ -762,20 +674,15 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
         if (id(n, idAttr, cellId)) cells.push_back(cellId);
     }
 
-    KeyVertex& kv = scratch_.kv;
-    KeyEdge& ke = scratch_.ke;
-    KeyFace& kf = scratch_.kf;
-    InbetweenVertex& iv = scratch_.iv;
-    InbetweenEdge& ie = scratch_.ie;
-    InbetweenFace& iff = scratch_.iff;
-    switch (kindOf(type)) {  // the cell read starts from its defaults (the others are never read)
-        case CellKind::KeyVertex: kv = KeyVertex{}; break;
-        case CellKind::KeyEdge: ke = KeyEdge{}; break;
-        case CellKind::KeyFace: kf = KeyFace{}; break;
-        case CellKind::InbetweenVertex: iv = InbetweenVertex{}; break;
-        case CellKind::InbetweenEdge: ie = InbetweenEdge{}; break;
-        case CellKind::InbetweenFace: iff = InbetweenFace{}; break;
-    }
+    KeyVertex& kv = scratch_.get<KeyVertex>();
+    KeyEdge& ke = scratch_.get<KeyEdge>();
+    KeyFace& kf = scratch_.get<KeyFace>();
+    InbetweenVertex& iv = scratch_.get<InbetweenVertex>();
+    InbetweenEdge& ie = scratch_.get<InbetweenEdge>();
+    InbetweenFace& iff = scratch_.get<InbetweenFace>();
+    const CellKind kind = kindOf(type);
+    // The cell read starts from its defaults (the others are never read).
+    scratch_.visit(kind, [](auto& c) { c = std::decay_t<decltype(c)>{}; });
     Extras extras;
     Color col;
     double time = 0.0;
@@ -792,7 +699,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     bool checkedNames = false;
     for (pugi::xml_attribute a : n.attributes()) {
         if (stopped_) return;
-        unsigned bit = attrBit(a.name());
+        unsigned bit = attributeBit(a.name());
         if (!(bit & spec.allowed)) {
             if (!checkedNames) {
                 checkedNames = true;
@@ -804,29 +711,29 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
         if ((seen & bit) && repeated(n, a.name())) return;
         seen |= bit;
         switch (bit) {
-            case A_ID: break;
-            case A_TIME: number(n, a, time, cells); break;
-            case A_COLOR: color(n, a, col, cells); break;
-            case A_WINDING: {
+            case A_id: break;
+            case A_time: number(n, a, time, cells); break;
+            case A_color: color(n, a, col, cells); break;
+            case A_winding: {
                 WindingRule w = WindingRule::EvenOdd;
                 keyword(n, a, w, kWinding, cells);
                 kf.winding = iff.winding = w;
                 break;
             }
-            case A_POSITION: vec2(n, a, kv.position, cells); break;
-            case A_CURVE:
+            case A_position: vec2(n, a, kv.position, cells); break;
+            case A_curve:
                 list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCurve(s, ke.curve, lim, e); });
                 break;
-            case A_START:
-            case A_END:
+            case A_start:
+            case A_end:
                 if (type == CellType::KeyOpenEdge) {
-                    id(n, a, bit == A_START ? ke.start : ke.end, cells);
+                    id(n, a, bit == A_start ? ke.start : ke.end, cells);
                 } else {
-                    AnimatedVertex& av = bit == A_START ? ie.start : ie.end;
+                    AnimatedVertex& av = bit == A_start ? ie.start : ie.end;
                     list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseAnimatedVertex(s, av, lim, e); });
                 }
                 break;
-            case A_CYCLES:
+            case A_cycles:
                 if (type == CellType::KeyFace)
                     list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCycleList(s, kf.cycles, lim, e); });
                 else
@@ -834,9 +741,9 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
                         return xml::parseAnimatedCycleList(s, iff.cycles, lim, e);
                     });
                 break;
-            case A_BEFORE:
-            case A_AFTER: {
-                bool before = bit == A_BEFORE;
+            case A_before:
+            case A_after: {
+                bool before = bit == A_before;
                 switch (type) {
                     case CellType::InbetweenVertex: id(n, a, before ? iv.before : iv.after, cells); break;
                     case CellType::InbetweenOpenEdge:
@@ -865,7 +772,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     unsigned absent = spec.required & ~seen;
     for (unsigned bit = 1; absent; bit <<= 1)
         if (absent & bit) {
-            missing(n, attrName(bit), cells);
+            missing(n, attributeName(bit), cells);
             absent &= ~bit;
         }
     for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
@@ -878,38 +785,20 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     }
 
     // A cell whose id is missing or unreadable is not added: nothing could reference it.
-    if (!(seen & A_ID) || cells.empty()) return;
+    if (!(seen & A_id) || cells.empty()) return;
     auto& offsets = res_.sourceMap.layers.back().cells;
     std::uint64_t offset = nodeOffset(n);
-    auto push = [&](auto& vec, CellKind kind, auto&& cell) {
+    scratch_.visit(kind, [&](auto& cell) {
+        using C = std::decay_t<decltype(cell)>;
+        if constexpr (isKey(CellTraits<C>::kind)) cell.time = time;
         cell.id = cellId;
         cell.color = col;
         cell.extras = std::move(extras);
+        auto& vec = CellTraits<C>::cells(layer);
         layer.order.push_back(CellRef{kind, static_cast<std::uint32_t>(vec.size())});
         vec.push_back(std::move(cell));
-        offsets[static_cast<int>(kind)].push_back(offset);
-    };
-    switch (type) {
-        case CellType::KeyVertex:
-            kv.time = time;
-            push(layer.keyVertices, CellKind::KeyVertex, std::move(kv));
-            break;
-        case CellType::KeyOpenEdge:
-        case CellType::KeyClosedEdge:
-            ke.time = time;
-            push(layer.keyEdges, CellKind::KeyEdge, std::move(ke));
-            break;
-        case CellType::KeyFace:
-            kf.time = time;
-            push(layer.keyFaces, CellKind::KeyFace, std::move(kf));
-            break;
-        case CellType::InbetweenVertex: push(layer.inbetweenVertices, CellKind::InbetweenVertex, std::move(iv)); break;
-        case CellType::InbetweenOpenEdge:
-        case CellType::InbetweenClosedEdge:
-            push(layer.inbetweenEdges, CellKind::InbetweenEdge, std::move(ie));
-            break;
-        case CellType::InbetweenFace: push(layer.inbetweenFaces, CellKind::InbetweenFace, std::move(iff)); break;
-    }
+        offsets[kind].push_back(offset);
+    });
 }
 
 ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags) {
