@@ -59,20 +59,20 @@ const char* readStatusName(ReadStatus s) {
     return "?";
 }
 
-bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
-                   Diagnostics& diags) {
+ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
+                    Diagnostics& diags) {
     out.clear();
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
         diags.report(Code::IoError, "'" + path + "' is a directory, not a file");
-        return false;
+        return ReadStatus::IoError;
     }
     std::FILE* f = std::fopen(path.c_str(), "rb");
     if (!f) {
         diags.report(Code::IoError, "cannot open '" + path + "': " + std::strerror(errno));
-        return false;
+        return ReadStatus::IoError;
     }
-    bool ok = true;
+    ReadStatus status = ReadStatus::Ok;
     if (std::fseek(f, 0, SEEK_END) == 0) {
         long size = std::ftell(f);
         if (size >= 0 && static_cast<std::uint64_t>(size) > maxBytes) {
@@ -80,7 +80,7 @@ bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_
                                                " bytes, more than the limit of " +
                                                std::to_string(maxBytes));
             std::fclose(f);
-            return false;
+            return ReadStatus::LimitExceeded;
         }
         if (size > 0) out.resize(static_cast<std::size_t>(size) + 1);  // +1 sees EOF at once
         std::fseek(f, 0, SEEK_SET);
@@ -100,20 +100,25 @@ bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_
         if (used > maxBytes) {
             diags.report(Code::LimitBytes, "'" + path + "' is larger than the limit of " +
                                                std::to_string(maxBytes) + " bytes");
-            ok = false;
+            status = ReadStatus::LimitExceeded;
             break;
         }
         if (n < want) {
             if (std::ferror(f)) {
                 diags.report(Code::IoError, "error reading '" + path + "': " + std::strerror(errno));
-                ok = false;
+                status = ReadStatus::IoError;
             }
             break;
         }
     }
     out.resize(used);
     std::fclose(f);
-    return ok;
+    return status;
+}
+
+bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
+                   Diagnostics& diags) {
+    return readFile(path, out, maxBytes, diags) == ReadStatus::Ok;
 }
 
 }  // namespace vac

@@ -1,9 +1,14 @@
 // Every resource limit has its own fatal code (spec 8, spec/invariants.md 11.8). The default
 // limits are too large for conformance files except LIMIT_DEPTH and LIMIT_LAYERS; these tests
 // lower each limit instead.
+#include <cstdio>
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "validate_rules_util.hpp"
+#include "vac/io.hpp"
+#include "vac/vpaint.hpp"
 #include "vac/xml.hpp"
 
 using namespace vac;
@@ -43,4 +48,28 @@ TEST(Limits, EachLimitHasItsCode) {
                              [](Limits& l) { l.maxStringBytes = 50; }),
                     "LIMIT_STRING"));
     EXPECT_TRUE(has(readWith(test::layerXml("<a><b><c><d/></c></b></a>"), [](Limits& l) { l.maxDepth = 3; }), "LIMIT_DEPTH"));
+}
+
+// The reader that finds a file too large says so in its status: what the caller's sink keeps
+// (here LIMIT_BYTES is ignored) does not change it (spec 8).
+TEST(Limits, OversizedFileIsLimitExceededEvenWhenItsCodeIsIgnored) {
+    const std::string path = std::string(VAC_BINARY_DIR) + "/limits_test_oversized.vac";
+    std::ofstream(path, std::ios::binary) << test::layerXml("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>");
+    ReadOptions o;
+    o.limits.maxBytes = 20;
+    DiagnosticsOptions quiet;
+    quiet.ignore.push_back(Code::LimitBytes);
+    for (int reader = 0; reader < 3; ++reader) {
+        Diagnostics d(quiet);
+        ReadResult r = reader == 0   ? readXmlFile(path, o, d)
+                       : reader == 1 ? readDocumentFile(path, o, d)
+                                     : readVecFile(path, o, d);
+        EXPECT_EQ(r.status, ReadStatus::LimitExceeded) << "reader " << reader << ": " << test::dump(d);
+        EXPECT_FALSE(d.has(Code::LimitBytes));
+    }
+    std::vector<char> bytes;
+    Diagnostics d(quiet);
+    EXPECT_EQ(readFile(path, bytes, 20, d), ReadStatus::LimitExceeded);
+    EXPECT_EQ(readFile(path + ".absent", bytes, 20, d), ReadStatus::IoError);
+    std::remove(path.c_str());
 }

@@ -78,7 +78,13 @@ struct ReadResult {
     bool ok() const { return status == ReadStatus::Ok; }
 };
 
-/// Reads a whole file into memory (fails with IoError through `diags`).
+/// Reads a whole file into memory. Returns Ok; IoError when the file cannot be opened or
+/// read (an IO_ERROR diagnostic says why); LimitExceeded when it has more than `maxBytes`
+/// bytes (a LIMIT_BYTES diagnostic). The status does not depend on which codes `diags`
+/// keeps. Thread-safe for distinct `out` and `diags`.
+ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
+                    Diagnostics& diags);
+/// readFile() == ReadStatus::Ok.
 bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
                    Diagnostics& diags);
 

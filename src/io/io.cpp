@@ -106,9 +106,9 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
 ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
                             Format* detected) {
     std::vector<char> bytes;
-    if (!readFileBytes(path, bytes, options.limits.maxBytes, diags)) {
+    if (ReadStatus s = readFile(path, bytes, options.limits.maxBytes, diags); s != ReadStatus::Ok) {
         ReadResult r;
-        r.status = diags.has(Code::LimitBytes) ? ReadStatus::LimitExceeded : ReadStatus::IoError;
+        r.status = s;
         return r;
     }
     return readDocument(std::move(bytes), options, diags, detected);

@@ -1106,9 +1106,9 @@ ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagno
 
 ReadResult readVecFile(const std::string& path, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info) {
     std::vector<char> bytes;
-    if (!readFileBytes(path, bytes, options.limits.maxBytes, diags)) {
+    if (ReadStatus s = readFile(path, bytes, options.limits.maxBytes, diags); s != ReadStatus::Ok) {
         ReadResult r;
-        r.status = diags.has(Code::LimitBytes) ? ReadStatus::LimitExceeded : ReadStatus::IoError;
+        r.status = s;
         return r;
     }
     return readVec(std::move(bytes), options, diags, info);

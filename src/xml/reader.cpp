@@ -864,9 +864,9 @@ ReadResult readXml(std::string_view bytes, const ReadOptions& options, Diagnosti
 
 ReadResult readXmlFile(const std::string& path, const ReadOptions& options, Diagnostics& diags) {
     std::vector<char> bytes;
-    if (!readFileBytes(path, bytes, options.limits.maxBytes, diags)) {
+    if (ReadStatus s = readFile(path, bytes, options.limits.maxBytes, diags); s != ReadStatus::Ok) {
         ReadResult r;
-        r.status = diags.has(Code::LimitBytes) ? ReadStatus::LimitExceeded : ReadStatus::IoError;
+        r.status = s;
         return r;
     }
     return readXml(std::move(bytes), options, diags);
