@@ -20,8 +20,8 @@ std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std:
         return ChainInfo{vertex, vertex, l.keyVertices[v->index].time};
     }
     // Resolve first: a chain through a broken edge is that edge's problem, not the owner's.
-    // One lookup per halfedge, into scratch space reused by every chain of the thread.
-    static thread_local std::vector<const KeyEdge*> edges;
+    // One lookup per halfedge, into scratch space reused by every chain of the layer.
+    std::vector<const KeyEdge*>& edges = ctx.chainEdges;
     edges.clear();
     for (const Halfedge& h : hs) {
         auto e = ctx.lookup(h.edge, {CellKind::KeyEdge});

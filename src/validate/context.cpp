@@ -5,22 +5,16 @@
 namespace vac::detail {
 
 namespace {
-const char* kindList(std::initializer_list<CellKind> kinds) {
-    // Names used in WRONG_CELL_TYPE messages.
-    static thread_local std::string s;
-    s.clear();
+// Names used in WRONG_CELL_TYPE messages: "key vertex or key edge".
+std::string kindList(std::initializer_list<CellKind> kinds) {
+    std::string s;
     for (CellKind k : kinds) {
         if (!s.empty()) s += " or ";
-        switch (k) {
-            case CellKind::KeyVertex: s += "key vertex"; break;
-            case CellKind::KeyEdge: s += "key edge"; break;
-            case CellKind::KeyFace: s += "key face"; break;
-            case CellKind::InbetweenVertex: s += "inbetween vertex"; break;
-            case CellKind::InbetweenEdge: s += "inbetween edge"; break;
-            case CellKind::InbetweenFace: s += "inbetween face"; break;
-        }
+        s += temporalTypeName(temporalType(k));
+        s += ' ';
+        s += spatialTypeName(spatialType(k));
     }
-    return s.c_str();
+    return s;
 }
 }  // namespace
 
