@@ -16,7 +16,7 @@ struct ValidateOptions {
     bool geometry = true;
     /// Also check geometry over time by evaluating every inbetween cell at the key times of
     /// its boundary and between them (spec 6.14). This tier costs far more than the others
-    /// (about 0.2-1 M cells/s against 5-10 M cells/s for the rest, bench/README.md): tools
+    /// (figures in bench/README.md): tools
     /// that only need the combinatorial invariants can turn it off. Needs `geometry`.
     bool evaluated = true;
     double tolerance = 1e-3;
