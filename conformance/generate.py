@@ -478,10 +478,29 @@ INVALID_MORE = [
      ['11.6.2']),
 ]
 
-# Codes no file can trigger with the default limits, or that the XML encoding cannot express.
-UNIT_TEST_ONLY = {
-    'IO_ERROR': 'the input cannot be read; tests/cli_tests.cmake cli.validate_missing_file and tests/validate_rules_test.cpp',
-    'BAD_DEPTH_ORDER': 'XML depth order is element order; tests/validate_structure_test.cpp builds documents in code',
+# Files that reach a limit of chapter 8 at a small limit the manifest declares (entry
+# "limits"; conformance/README.md says how a runner passes them): (code, stem, limits, text).
+def triangle_face():
+    return [KV(1), KV(2, 0, 10, 0), KV(3, 0, 5, 8), OE(4, 1, 2, 0, (0, 0), (10, 0)),
+            OE(5, 2, 3, 0, (10, 0), (5, 8)), OE(6, 3, 1, 0, (5, 8), (0, 0)),
+            '<key-face id="7" time="0" cycles="[4+ 5+ 6+]"/>']
+
+
+LIMIT_FILES = [
+    ('LIMIT_BYTES', 'over-100-bytes', {'bytes': 100}, wrap([KV(1), KV(2, 0, 10, 0)])),
+    ('LIMIT_LAYERS', '3-layers', {'layers': 2},
+     HEADER + '<vac version="1.0">\n  <layer/>\n  <layer/>\n  <layer/>\n</vac>\n'),
+    ('LIMIT_CELLS', '4-cells', {'cells': 3}, wrap([KV(1), KV(2, 0, 1, 0), KV(3, 0, 2, 0), KV(4, 0, 3, 0)])),
+    ('LIMIT_SAMPLES', '5-samples', {'samples': 4}, wrap([KV(1), KV(2, 0, 10, 0), OE(3, 1, 2)])),
+    ('LIMIT_CYCLE_LENGTH', '3-halfedges', {'cycle-length': 2}, wrap(triangle_face())),
+    ('LIMIT_NODES', '3-nodes', {'nodes': 2}, wrap(moving_disc([], '[1:(4+,1,1,_,2) 2:(2+,2,2,1,3) 3:(5+,3,3,2,_)]'))),
+    ('LIMIT_DEPTH', 'depth-12', {'depth': 8},
+     HEADER + '<vac version="1.0">\n  <layer>' + '<x>' * 12 + '</x>' * 12 + '</layer>\n</vac>\n'),
+    ('LIMIT_STRING', 'name-9-bytes', {'string': 8}, HEADER + '<vac version="1.0">\n  <layer name="abcdefghi"/>\n</vac>\n'),
+]
+
+# Codes still without a file, and why: the check is only reached in code (tests/ says where).
+NO_FILE = {
     'INBETWEEN_BOUNDARY_DEVIATION': 'evaluated geometry (6.14): every cause found so far is caught first by a '
                                     'static code (ANIMATED_VERTEX_MISMATCH, EDGE_END_OFF_VERTEX), which suppresses it '
                                     '(cascade, 11.1); tests/eval_test.cpp runs the check alone',
@@ -489,13 +508,16 @@ UNIT_TEST_ONLY = {
                       'tests/eval_test.cpp runs the check alone',
     'FACE_CYCLE_UNDEFINED': 'evaluated geometry (6.10): the static and per-time rules of 11.6 catch every cause '
                             'first (FACE_TIME_MISMATCH, CYCLE_ORBIT); tests/eval_test.cpp runs the check alone',
-    'LIMIT_BYTES': 'default limit 4 GiB; tests/limits_test.cpp',
-    'LIMIT_CELLS': 'default limit 50 M cells; tests/limits_test.cpp',
-    'LIMIT_SAMPLES': 'default limit 10 M samples; tests/limits_test.cpp',
-    'LIMIT_CYCLE_LENGTH': 'default limit 10 M items; tests/limits_test.cpp',
-    'LIMIT_NODES': 'default limit 10 M nodes; tests/limits_test.cpp',
-    'LIMIT_STRING': 'default limit 16 MiB; tests/limits_test.cpp',
+    'BAD_DEPTH_ORDER': 'XML depth order is element order; tests/validate_structure_test.cpp builds documents in code',
 }
+
+# A file named in the manifest that does not exist: reading it is IO_ERROR (7.1).
+ABSENT = [('IO_ERROR', 'no-such-file.vac')]
+
+# Where XML 1.0 itself decides, another code than the folder's is right too: (code, stem) ->
+# the codes a conforming validator may report instead (spec 7.1: a character reference to a
+# character that is not an XML Char is not well-formed).
+ACCEPTED_INSTEAD = {('BAD_STRING', 'control-character'): ['XML_SYNTAX']}
 
 
 # --- VPaint .vec files for the 8xx codes (appendix A) and a binary file for UNKNOWN_FIELD ---
@@ -553,22 +575,118 @@ def unknown_field_vacb():
                                                  len(payload), len(payload)) + payload
 
 
+# --- the manifest (conformance/README.md describes every field) ---------------------
+
+SUITE_VERSION = '1.0.0'      # conformance/README.md, "Versions and releases"
+FORMAT_VERSION = '1.0'       # of this manifest's layout
+VAC_VERSION = '1.0'          # of the .vac format the files are written in
+
+
+def catalogue():
+    """code -> {severity, clause, summary}, from include/vac/codes.def (what spec/codes.json holds)."""
+    import sys
+    sys.path.insert(0, os.path.join(HERE, 'tools'))
+    import codes_json
+    return {c['code']: c for c in codes_json.from_codes_def()}
+
+
 def severities():
+    return {code: c['severity'].capitalize() for code, c in CODES.items()}
+
+
+CODES = catalogue()
+BAD = ('error', 'fatal')
+
+
+def content_features(path, data):
+    """The features (README: "Features") a file needs beyond its encoding."""
+    feats = set()
+    if data is None:
+        return feats
+    if path.endswith('.vac'):
+        if b'<inbetween-' in data:
+            feats.add('inbetween')
+        if b'<inbetween-face' in data and b':(' in data:
+            feats.add('animated-cycles')
+    elif path.endswith('.vec'):
+        if b'<inbetween' in data:
+            feats.add('inbetween')
+        if b'<inbetweenface' in data and b':(' in data:
+            feats.add('animated-cycles')
+    return feats
+
+
+def code_features(codes):
+    feats = set()
+    for c in codes:
+        clause = CODES[c]['clause']
+        if clause.startswith('5.'):
+            feats.add('geometry')
+        elif clause.startswith('6.'):
+            feats.add('evaluation')
+    return feats
+
+
+def blamed_line(data, cell):
+    """The line of the element of `cell` (9.2: validator diagnostics point at it), in a file
+    written one element per line; None when the id is not found once."""
+    if data is None or cell is None or not data.startswith(b'<?xml'):
+        return None
     import re
-    out = {}
-    with open(os.path.join(HERE, '..', 'include', 'vac', 'codes.def')) as f:
-        for line in f:
-            m = re.match(r'VAC_CODE\(\w+, "(\w+)", (\w+),', line)
-            if m:
-                out[m.group(1)] = m.group(2)
-    return out
+    lines = [i + 1 for i, l in enumerate(data.split(b'\n')) if re.search(rb'<[a-z-]+ id="%d"' % cell, l)]
+    return lines[0] if len(lines) == 1 else None
+
+
+def entry(path, covers, clauses, codes, cells, data, optional=(), instead=(), limits=None, exit_codes=None,
+          golden=True, line=None, absent=False):
+    """One manifest entry. `codes` is the exact set a validator that follows every SHOULD
+    reports; `optional` codes may be reported beside them (order-dependent extras next to a
+    fatal one); `instead` codes may replace the covered code (both are accepted)."""
+    codes = sorted(set(codes))
+    bad = [c for c in codes if CODES[c]['severity'] in BAD]
+    valid = not bad
+    encoding = 'binary' if path.endswith('.vacb') else 'vec' if path.endswith('.vec') else 'xml'
+    feats = {encoding} | content_features(path, data) | code_features(codes)
+    if limits:
+        feats.add('limits')
+    if not clauses:
+        clauses = sorted({CODES[c]['clause'] for c in codes}) or ['1']
+    if exit_codes is None:
+        exit_codes = [2 if any(CODES[c]['severity'] == 'fatal' for c in codes) else 1 if bad else 0]
+        for c in instead:
+            exit_codes.append(2 if CODES[c]['severity'] == 'fatal' else 1)
+    main = [covers] if covers in CODES and covers in bad else bad[:1]
+    cell = cells[0] if cells and len(cells) == 1 and main else None
+    if line is None and cell is not None:
+        line = blamed_line(data, cell)
+    sets = [codes] + [sorted(set(codes) - set(main) | {c}) for c in instead]
+    e = {'file': path, 'encoding': encoding, 'features': sorted(feats), 'covers': covers, 'clauses': clauses}
+    if limits:
+        e['limits'] = limits
+    if absent:
+        e['absent'] = True
+    e['expect'] = {
+        'must': {'valid': valid, 'codes': sorted(main + list(instead)) if not valid else [], 'cell': cell,
+                 'exit': sorted(set(exit_codes))},
+        'should': {'codeSets': sets, 'optional': sorted(optional), 'cells': cells, 'line': line},
+        'reference': {'golden': path + '.report.json'} if golden else None,
+    }
+    return e
+
+
+def read_bytes(rel):
+    p = os.path.join(HERE, rel)
+    if not os.path.exists(p):
+        return None
+    with open(p, 'rb') as f:
+        return f.read()
 
 
 # What the importer reports besides the code a vpaint/invalid file states (its own follow-on).
 IMPORTER_ALSO = {'curve-type.vec': ['VEC_EMPTY_CURVE'], 'missing-curve.vec': ['VEC_EMPTY_CURVE']}
 
 
-def foreign_entries(sev):
+def foreign_entries():
     """Files other parts of the suite keep in their own folders (binary/, vpaint/, and the
     evaluation files in valid/), with the code each one is for. Blamed cells are not checked
     for them ("cells": null) and they have no golden report."""
@@ -578,8 +696,16 @@ def foreign_entries(sev):
     if os.path.exists(bman):
         with open(bman) as f:
             for e in json.load(f)['files']:
-                entries.append({'file': 'binary/' + e['file'], 'covers': e['code'], 'clauses': ['10'],
-                                'codes': [e['code']]})
+                rel = 'binary/' + e['file']
+                entries.append(entry(rel, e['code'], [], [e['code']], None, read_bytes(rel),
+                                     exit_codes=[e['exit']], golden=False))
+    d = os.path.join(HERE, 'binary', 'valid')
+    if os.path.isdir(d):
+        for name in sorted(os.listdir(d)):
+            if name.endswith('.vacb'):
+                rel = 'binary/valid/' + name
+                entries.append(entry(rel, 'binary encoding of valid/%s' % name[:-1], ['10.2', '10.4', '10.5'],
+                                     [], [], read_bytes(rel), golden=False))
     for kind in ('valid', 'invalid'):
         d = os.path.join(HERE, 'vpaint', kind)
         if not os.path.isdir(d):
@@ -587,63 +713,125 @@ def foreign_entries(sev):
         for name in sorted(os.listdir(d)):
             if not name.endswith('.vec'):
                 continue
-            with open(os.path.join(d, name)) as f:
-                expect = re.findall(r'<!-- expect ([A-Z_0-9]+)', f.read())
+            rel = 'vpaint/%s/%s' % (kind, name)
+            data = read_bytes(rel)
+            expect = re.findall(rb'<!-- expect ([A-Z_0-9]+)(?: (\d+))?', data)
+            codes = [c.decode() for c, _ in expect]
+            line = int(expect[0][1]) if expect and expect[0][1] else None
             # VEC_IMPORTED is reported once the file is read, i.e. unless reading stops (fatal).
-            read = not any(sev.get(c) == 'Fatal' for c in expect)
-            codes = set(expect + (['VEC_IMPORTED'] if read else []) + IMPORTER_ALSO.get(name, []))
-            entries.append({'file': 'vpaint/%s/%s' % (kind, name), 'covers': expect[0] if expect else 'A.2',
-                            'clauses': ['A.2'], 'codes': sorted(codes)})
+            read = not any(CODES[c]['severity'] == 'fatal' for c in codes)
+            all_codes = set(codes + (['VEC_IMPORTED'] if read else []) + IMPORTER_ALSO.get(name, []))
+            entries.append(entry(rel, codes[0] if codes else 'A.2', ['A.2'], all_codes, None, data,
+                                 golden=False, line=line))
     mine = {name for name, _, _, _ in VALID}
     for name in sorted(os.listdir(os.path.join(HERE, 'valid'))):
         if name.endswith('.vac') and name not in mine:
-            entries.append({'file': 'valid/' + name, 'covers': 'evaluation', 'clauses': ['6'], 'codes': []})
-    for e in entries:
-        e['valid'] = not any(sev.get(c) in ('Error', 'Fatal') for c in e['codes'])
-        e['cells'] = None
-        e['golden'] = False
+            rel = 'valid/' + name
+            entries.append(entry(rel, 'evaluation', ['6'], [], None, read_bytes(rel), golden=False))
     return entries
 
 
+def write(rel, text):
+    d = os.path.dirname(os.path.join(HERE, rel))
+    os.makedirs(d, exist_ok=True)
+    data = text.encode('utf-8') if isinstance(text, str) else text
+    with open(os.path.join(HERE, rel), 'wb') as f:
+        f.write(data)
+    return data
+
+
+def roundtrips(files):
+    """XML -> binary -> XML (README: "Round trips"): every valid XML file, and its binary copy
+    in binary/valid/ where there is one."""
+    out = []
+    for e in files:
+        if e['file'].startswith('valid/') and e['encoding'] == 'xml':
+            binary = 'binary/valid/' + os.path.basename(e['file']) + 'b'
+            rt = {'file': e['file'], 'features': sorted(set(e['features']) | {'binary', 'roundtrip'}),
+                  'clauses': ['7.10', '10.5', '12.1']}
+            if os.path.exists(os.path.join(HERE, binary)):
+                rt['binary'] = binary
+            canonical = 'canonical/' + os.path.basename(e['file'])
+            if os.path.exists(os.path.join(HERE, canonical)):
+                rt['canonical'] = canonical
+            out.append(rt)
+    return out
+
+
+def slice_manifest(files):
+    """slices/manifest.json: every golden slice (spec 6.16) with the file, the time (as the
+    golden's name writes it) and the binary copy where there is one."""
+    feats = {e['file']: e['features'] for e in files}
+    out = []
+    d = os.path.join(HERE, 'slices')
+    for name in sorted(os.listdir(d)):
+        if not os.path.isdir(os.path.join(d, name)):
+            continue
+        src = 'valid/%s.vac' % name
+        assert src in feats, 'slices/%s has no valid/%s.vac' % (name, name)
+        times = [t[1:-4] for t in os.listdir(os.path.join(d, name)) if t.startswith('t') and t.endswith('.txt')]
+        for t in sorted(times, key=float):
+            e = {'file': src, 'time': t, 'golden': 'slices/%s/t%s.txt' % (name, t),
+                 'features': sorted(set(feats[src]) - {'xml'}), 'clauses': ['6.12', '6.16']}
+            binary = 'binary/valid/%s.vacb' % name
+            if os.path.exists(os.path.join(HERE, binary)):
+                e['binary'] = binary
+            out.append(e)
+    return {'suiteVersion': SUITE_VERSION, 'formatVersion': FORMAT_VERSION, 'vacVersion': VAC_VERSION,
+            'description': 'Golden slices (spec 6.16): the canonical slice text of each file at each time; '
+                           'conformance/README.md describes the fields and the tolerance.',
+            'tolerance': {'absolute': 1e-6, 'relative': 1e-9}, 'slices': out}
+
+
 def main():
-    manifest = {'description': 'libvac conformance suite: each file, the clauses it covers and the expected '
-                               'result. "codes" is the exact set of codes a conforming validator reports '
-                               '(any severity); "cells" the exact set of blamed cell ids (first cell of each issue).',
-                'files': [], 'unitTestOnly': UNIT_TEST_ONLY}
-    sev = severities()
+    manifest = {'suiteVersion': SUITE_VERSION, 'formatVersion': FORMAT_VERSION, 'vacVersion': VAC_VERSION,
+                'description': 'The VAC conformance suite: each file, the clauses it covers and the expected '
+                               'result at each conformance level (must, should, reference). '
+                               'conformance/README.md describes every field.',
+                'codes': '../spec/codes.json', 'files': [], 'noFile': NO_FILE}
     for name, make, clauses, covers in VALID:
-        if make:
-            with open(os.path.join(HERE, 'valid', name), 'w') as f:
-                f.write(make())
-        manifest['files'].append({'file': 'valid/' + name, 'covers': covers, 'clauses': clauses,
-                                  'valid': True, 'codes': [], 'cells': []})
+        rel = 'valid/' + name
+        data = write(rel, make()) if make else read_bytes(rel)
+        manifest['files'].append(entry(rel, covers, clauses, [], [], data))
+    instead_used = set()
     invalid = [(code, stem, text, also, cells, []) for code, (stem, text, also, cells) in sorted(INVALID.items())]
     for code, stem, text, also, cells, clauses in sorted(invalid + INVALID_MORE, key=lambda e: e[0]):
-        d = os.path.join(HERE, 'invalid', code)
-        os.makedirs(d, exist_ok=True)
-        with open(os.path.join(d, stem + '.vac'), 'w') as f:
-            f.write(text)
-        manifest['files'].append({'file': 'invalid/%s/%s.vac' % (code, stem), 'covers': code, 'clauses': clauses,
-                                  'valid': all(sev[c] not in ('Error', 'Fatal') for c in [code] + also),
-                                  'codes': sorted(set([code] + also)), 'cells': sorted(cells)})
+        rel = 'invalid/%s/%s.vac' % (code, stem)
+        data = write(rel, text)
+        # Warnings beside a fatal code depend on how far the reader got: optional.
+        fatal = CODES[code]['severity'] == 'fatal'
+        optional = [c for c in also if fatal and CODES[c]['severity'] not in BAD]
+        instead = ACCEPTED_INSTEAD.get((code, stem), [])
+        if instead:
+            instead_used.add((code, stem))
+        manifest['files'].append(entry(rel, code, clauses, [code] + [c for c in also if c not in optional],
+                                       sorted(cells), data, optional=optional, instead=instead))
+    for code, stem, limits, text in LIMIT_FILES:
+        rel = 'invalid/%s/%s.vac' % (code, stem)
+        data = write(rel, text)
+        optional = ['UNKNOWN_ELEMENT'] if code == 'LIMIT_DEPTH' else []
+        manifest['files'].append(entry(rel, code, ['8.1'], [code], None, data, optional=optional, limits=limits))
+    for code, name in ABSENT:
+        rel = 'invalid/%s/%s' % (code, name)
+        assert not os.path.exists(os.path.join(HERE, rel)), rel
+        write('invalid/%s/README.md' % code, '# %s\n\n`%s` is named in the manifest and does not exist: '
+              'reading it is `%s` (spec %s). Do not create it.\n' % (code, name, code, CODES[code]['clause']))
+        manifest['files'].append(entry(rel, code, [], [code], [], None, absent=True))
     for code, (stem, text) in sorted(VEC_INVALID.items()):
-        d = os.path.join(HERE, 'invalid', code)
-        os.makedirs(d, exist_ok=True)
-        with open(os.path.join(d, stem + '.vec'), 'w') as f:
-            f.write(text)
-        manifest['files'].append({'file': 'invalid/%s/%s.vec' % (code, stem), 'covers': code, 'clauses': ['A.2'],
-                                  'valid': sev[code] not in ('Error', 'Fatal'),
-                                  'codes': sorted({code, 'VEC_IMPORTED'}), 'cells': None})
-    d = os.path.join(HERE, 'invalid', 'UNKNOWN_FIELD')
-    os.makedirs(d, exist_ok=True)
-    with open(os.path.join(d, 'field-999.vacb'), 'wb') as f:
-        f.write(unknown_field_vacb())
-    manifest['files'].append({'file': 'invalid/UNKNOWN_FIELD/field-999.vacb', 'covers': 'UNKNOWN_FIELD',
-                              'clauses': ['10.6'], 'valid': True, 'codes': ['UNKNOWN_FIELD'], 'cells': []})
-    manifest['files'] += foreign_entries(sev)
-    with open(os.path.join(HERE, 'manifest.json'), 'w') as f:
-        json.dump(manifest, f, indent=1)
-        f.write('\n')
+        rel = 'invalid/%s/%s.vec' % (code, stem)
+        data = write(rel, text)
+        manifest['files'].append(entry(rel, code, ['A.2'], {code, 'VEC_IMPORTED'}, None, data))
+    rel = 'invalid/UNKNOWN_FIELD/field-999.vacb'
+    data = write(rel, unknown_field_vacb())
+    manifest['files'].append(entry(rel, 'UNKNOWN_FIELD', ['10.6'], ['UNKNOWN_FIELD'], [], data))
+    manifest['files'] += foreign_entries()
+    manifest['roundtrip'] = roundtrips(manifest['files'])
+    stale = set(ACCEPTED_INSTEAD) - instead_used
+    assert not stale, 'ACCEPTED_INSTEAD names files that are no longer generated: %s' % sorted(stale)
+    for rel, data in (('manifest.json', manifest), ('slices/manifest.json', slice_manifest(manifest['files']))):
+        with open(os.path.join(HERE, rel), 'w') as f:
+            json.dump(data, f, indent=1)
+            f.write('\n')
 
 
 if __name__ == '__main__':

@@ -1,33 +1,36 @@
 #!/usr/bin/env python3
-"""Runs the libvac conformance suite against any validator.
+"""Runs the VAC conformance suite (conformance/manifest.json) against a validator.
 
     python3 conformance/run_conformance.py [options] -- COMMAND [ARGS...]
 
-For every file of conformance/manifest.json the runner calls COMMAND ARGS... FILE from the
-conformance folder (FILE is relative, e.g. invalid/TIME_ORDER/backward.vac) and reads a JSON
-report on stdout in the schema of spec/report.schema.json; it needs, per issue, "code" and
-"cells" (the first cell is the one blamed). A file passes when the set of codes reported equals
-the manifest's "codes" and the set of blamed cells equals its "cells" (unless "cells" is
-null); a valid file must get nothing at Error or Fatal severity, an invalid one something.
+For every selected file the runner calls COMMAND ARGS... [LIMIT ARGS] FILE in the current
+directory (FILE is an absolute path; write {file} in ARGS to put it elsewhere) and reads a JSON
+report in the schema of spec/report.schema.json on standard output. conformance/README.md is
+the contract: the levels, the manifest fields, profiles, limits and exit statuses.
 
-Options:
-  --write-golden   write each report to FILE.report.json (our implementation only)
-  --check-golden   also compare each report with FILE.report.json: code, severity, cells,
-                   time, count and line of every issue (messages may change)
-  --filter TEXT    run only files whose path contains TEXT
-  -v               print every file, not only failures
-Exit status: 0 when every file passes, 1 otherwise, 2 on usage errors.
+Validator options:
+  --limit-format TEXT    how a limit of the manifest is passed (default '--limit {name}={value}';
+                         the text is split on spaces)
+  --write-golden         (libvac only) write each report as FILE.report.json; refuses unless
+                         COMMAND is libvac's vac-validate
+  --check-golden         the same as --level reference
+
 """
-import json
 import os
-import subprocess
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), 'tools'))
+import harness  # noqa: E402
+import schema_check  # noqa: E402
+
+from harness import PASS, FAIL, NOT_IMPLEMENTED  # noqa: E402
+
+__doc__ += harness.COMMON_HELP
+BAD = ('error', 'fatal')
 
 
-def essence(report):
-    """The parts of a report that must stay stable, for golden comparisons."""
+def essence(report, path):
+    """The parts of a report that must stay stable, for golden comparisons (Reference level)."""
     out = []
     for f in report.get('files', []):
         issues = []
@@ -35,85 +38,233 @@ def essence(report):
             kept = {k: i.get(k) for k in ('code', 'severity', 'cells', 'time', 'count')}
             kept['line'] = i.get('location', {}).get('line')
             issues.append(kept)
-        out.append({'file': f.get('file'), 'readable': f.get('readable'), 'valid': f.get('valid'),
-                    'issues': issues})
+        out.append({'file': path, 'readable': f.get('readable'), 'valid': f.get('valid'), 'issues': issues})
     return out
 
 
-def main(argv):
-    if '--' not in argv:
-        print(__doc__, file=sys.stderr)
-        return 2
-    sep = argv.index('--')
-    opts, command = argv[1:sep], argv[sep + 1:]
-    if not command:
-        print('run_conformance: no command after --', file=sys.stderr)
-        return 2
-    write_golden = '--write-golden' in opts
-    check_golden = '--check-golden' in opts
-    verbose = '-v' in opts
-    filt = None
-    if '--filter' in opts:
-        k = opts.index('--filter')
-        if k + 1 >= len(opts):
-            print('run_conformance: --filter needs a value', file=sys.stderr)
-            return 2
-        filt = opts[k + 1]
-    # Resolve a relative program path against the caller's directory, since we run elsewhere.
+def codes_of(e):
+    ex = e['expect']
+    return sorted(set(ex['must']['codes']) | {c for s in ex['should']['codeSets'] for c in s})
+
+
+def profile_gaps(e, o, level):
+    """Why `e` is outside the profile at `level` (empty: inside)."""
+    why = ['feature %s is not in the profile' % f for f in harness.missing_features(e, o)]
+    if o.codes is None:
+        return why
+    ex = e['expect']
+    if level == 'must':
+        if not ex['must']['valid'] and not set(ex['must']['codes']) & o.codes:
+            why.append('code %s is not in the profile' % ' or '.join(ex['must']['codes']))
+    else:
+        if not any(set(s) <= o.codes for s in ex['should']['codeSets']):
+            best = min(ex['should']['codeSets'], key=lambda s: len(set(s) - o.codes))
+            why.append('codes %s are not in the profile' % ' '.join(sorted(set(best) - o.codes)))
+    return why
+
+
+def check_must(e, run, report, schema, codes):
+    """MUST: a schema-valid report of one file, the right exit status; a valid file gets no
+    error or fatal; an invalid one gets one of its codes at error/fatal, blaming its cell."""
+    must = e['expect']['must']
+    probs = []
+    if run.status not in must['exit']:
+        probs.append('exit status %s, expected %s' % (run.status, ' or '.join(map(str, must['exit']))))
+    if report is None:
+        return probs
+    try:
+        bad_schema = schema_check.errors(schema, report)
+    except schema_check.SchemaError as err:
+        bad_schema = [str(err)]
+    probs += ['report does not follow spec/report.schema.json: ' + p for p in bad_schema[:5]]
+    files = report.get('files') if isinstance(report, dict) else None
+    if not isinstance(files, list) or len(files) != 1:
+        probs.append('the report must hold exactly one file, it holds %s'
+                     % (len(files) if isinstance(files, list) else 'none'))
+        return probs
+    f = files[0] if isinstance(files[0], dict) else {}
+    issues = [i for i in f.get('issues', []) if isinstance(i, dict)]
+    for i in issues:
+        c = i.get('code')
+        if c not in codes and ':' not in str(c):
+            probs.append('code %s is neither in spec/codes.json nor namespaced (vendor:NAME)' % c)
+    errors = [i for i in issues if i.get('severity') in BAD and ':' not in str(i.get('code'))]
+    if must['valid']:
+        if errors:
+            probs.append('a valid file got %s' % ', '.join(sorted({'%s (%s)' % (i.get('code'), i.get('severity'))
+                                                                     for i in errors})))
+        if f.get('valid') is not True:
+            probs.append('"valid" is %s for a valid file' % json_text(f.get('valid')))
+        return probs
+    if f.get('valid') is not False:
+        probs.append('"valid" is %s for an invalid file' % json_text(f.get('valid')))
+    mine = [i for i in errors if i.get('code') in must['codes']]
+    if not mine:
+        probs.append('expected %s at error or fatal severity, got %s'
+                     % (' or '.join(must['codes']), ', '.join(sorted({str(i.get('code')) for i in issues})) or 'nothing'))
+    elif must['cell'] is not None:
+        blamed = sorted({i['cells'][0] for i in mine if i.get('cells')})
+        if must['cell'] not in blamed:
+            probs.append('%s blames cells %s, expected cell %d first' % (mine[0].get('code'), blamed, must['cell']))
+    return probs
+
+
+def json_text(v):
+    import json
+    return json.dumps(v)
+
+
+def check_should(e, report, codes):
+    """SHOULD: the exact set of codes (one of the accepted sets, optional codes aside), the
+    exact blamed cells, default severities, one issue per (code, layer, blamed cell), the line."""
+    should = e['expect']['should']
+    issues = [i for i in report['files'][0].get('issues', []) if ':' not in str(i.get('code'))]
+    got = {i.get('code') for i in issues}
+    core = got - set(should['optional'])
+    probs = []
+    if not any(core == set(s) for s in should['codeSets']):
+        probs.append('codes %s, expected %s%s' % (sorted(got), ' or '.join(str(sorted(s)) for s in should['codeSets']),
+                                                  ' (and optionally %s)' % should['optional'] if should['optional'] else ''))
+    if should['cells'] is not None:
+        cells = sorted({i['cells'][0] for i in issues if i.get('cells') and i.get('code') not in should['optional']})
+        if cells != sorted(should['cells']):
+            probs.append('blamed cells %s, expected %s' % (cells, sorted(should['cells'])))
+    seen = set()
+    for i in issues:
+        c = i.get('code')
+        if c in codes and i.get('severity') != codes[c]['severity']:
+            probs.append('%s reported as %s, its default severity is %s' % (c, i.get('severity'), codes[c]['severity']))
+        key = (c, i.get('layer'), (i.get('cells') or [None])[0])
+        if key in seen:
+            probs.append('%s on layer %s, cell %s is reported more than once (fold it, spec 9.3)' % key)
+        seen.add(key)
+    if should['line'] is not None:
+        lines = sorted({i.get('location', {}).get('line') for i in issues if i.get('code') == e['covers']} - {None})
+        if lines and should['line'] not in lines:
+            probs.append('%s points at line %s, expected line %d' % (e['covers'], lines, should['line']))
+    return probs
+
+
+def check_reference(e, report):
+    golden = os.path.join(harness.HERE, e['expect']['reference']['golden'])
+    if not os.path.exists(golden):
+        return ['no golden report ' + e['expect']['reference']['golden']]
+    want = essence(harness.load_json(golden), e['file'])
+    got = essence(report, e['file'])
+    if got != want:
+        import json
+        return ['report differs from the golden one:', 'got  ' + json.dumps(got), 'want ' + json.dumps(want)]
+    return []
+
+
+def is_libvac(command):
+    r = harness.run(command[:1] + ['--version'], 30)
+    return r.status == 0 and r.stdout.decode('utf-8', 'replace').startswith('vac-validate (libvac ')
+
+
+def write_golden(manifest, o, entries):
+    """Reference implementation only: writes each report next to its file."""
+    command = list(o.command)
     if os.sep in command[0] and not os.path.isabs(command[0]):
         command[0] = os.path.abspath(command[0])
-    with open(os.path.join(HERE, 'manifest.json')) as f:
-        manifest = json.load(f)
-
-    failures = 0
-    count = 0
-    for entry in manifest['files']:
-        path = entry['file']
-        if filt and filt not in path:
+    if not is_libvac(command):
+        raise harness.UsageError('--write-golden writes the reference reports: COMMAND must be libvac\'s '
+                                 'vac-validate (its --version starts with "vac-validate (libvac ")')
+    n = 0
+    for e in entries:
+        if not e['expect']['reference']:
             continue
-        count += 1
-        proc = subprocess.run(command + [path], cwd=HERE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-        problems = []
+        # Run where the golden reports say the file is: they name it relative to conformance/.
+        r = harness.run(command_for(e, o, command, e['file']), o.timeout, cwd=harness.HERE)
+        with open(os.path.join(harness.HERE, e['expect']['reference']['golden']), 'wb') as g:
+            g.write(r.stdout)
+        n += 1
+    print('wrote %d golden reports' % n)
+    return 0
+
+
+def limit_args(e, o):
+    fmt = (o.extra.get('--limit-format') or ['--limit {name}={value}'])[-1]
+    out = []
+    for name, value in sorted(e.get('limits', {}).items()):
+        out += [a.format(name=name, value=value) for a in fmt.split()]
+    return out
+
+
+def command_for(e, o, command, path):
+    """COMMAND ARGS [LIMIT ARGS] FILE, or the limit arguments and FILE where ARGS say {file}."""
+    extra = limit_args(e, o) + [path]
+    if '{file}' not in command:
+        return command + extra
+    k = command.index('{file}')
+    return command[:k] + extra + command[k + 1:]
+
+
+def main(argv):
+    o = harness.parse(argv[1:], __doc__, flags=('--write-golden', '--check-golden'), valued=('--limit-format',))
+    if o.extra.get('--check-golden'):
+        o.level = 'reference'
+    manifest = harness.load_json(os.path.join(harness.HERE, 'manifest.json'))
+    entries = harness.select(manifest['files'], o, codes_of)
+    if o.list:
+        for e in entries:
+            print(e['file'])
+        return 0
+    if o.extra.get('--write-golden'):
+        return write_golden(manifest, o, entries)
+    schema = harness.load_json(os.path.join(harness.ROOT, 'spec', 'report.schema.json'))
+    codes = harness.catalogue()
+    levels = o.levels()
+    results = harness.Results('run_conformance', manifest, o, levels)
+    import json
+    for e in entries:
+        gaps = {l: profile_gaps(e, o, l) for l in levels}
+        outcomes = {}
+        if all(gaps.values()):
+            for l in levels:
+                if l != 'reference' or e['expect']['reference']:
+                    outcomes[l] = (NOT_IMPLEMENTED, gaps[l])
+            results.add(e, outcomes)
+            continue
+        r = harness.run(command_for(e, o, o.command, os.path.join(harness.HERE, e['file'])), o.timeout)
+        if r.timed_out:
+            failed = (FAIL, ['timed out after %g s' % o.timeout])
+            results.add(e, {l: failed if not gaps[l] else (NOT_IMPLEMENTED, gaps[l]) for l in levels
+                            if l != 'reference' or e['expect']['reference']})
+            continue
+        if r.status is None:
+            failed = (FAIL, ['cannot run the command: ' + r.stderr.decode('utf-8', 'replace')])
+            results.add(e, {l: failed if not gaps[l] else (NOT_IMPLEMENTED, gaps[l]) for l in levels
+                            if l != 'reference' or e['expect']['reference']})
+            continue
+        if r.status == harness.NOT_IMPLEMENTED_EXIT:
+            results.add(e, {l: (NOT_IMPLEMENTED, ['the implementation exited 3 (not implemented)'])
+                            for l in levels if l != 'reference' or e['expect']['reference']})
+            continue
+        report, probs = None, []
         try:
-            report = json.loads(proc.stdout.decode('utf-8'))
-        except (ValueError, UnicodeDecodeError) as e:
-            report = None
-            problems.append('no JSON report on stdout (%s); exit status %d; stderr: %s'
-                            % (e, proc.returncode, proc.stderr.decode('utf-8', 'replace').strip()[:300]))
-        if report is not None:
-            issues = [i for f in report.get('files', []) for i in f.get('issues', [])]
-            codes = sorted({i.get('code') for i in issues})
-            cells = sorted({i['cells'][0] for i in issues if i.get('cells')})
-            if codes != sorted(entry['codes']):
-                problems.append('codes %s, expected %s' % (codes, sorted(entry['codes'])))
-            if entry.get('cells') is not None and cells != sorted(entry['cells']):
-                problems.append('blamed cells %s, expected %s' % (cells, sorted(entry['cells'])))
-            errors = [i for i in issues if i.get('severity') in ('error', 'fatal')]
-            if entry['valid'] and errors:
-                problems.append('a valid file got %d errors' % len(errors))
-            if not entry['valid'] and not errors:
-                problems.append('an invalid file got no error')
-            golden = os.path.join(HERE, path + '.report.json')
-            if write_golden and entry.get('golden', True):
-                with open(golden, 'w') as g:
-                    g.write(proc.stdout.decode('utf-8'))
-            elif check_golden and entry.get('golden', True):
-                if not os.path.exists(golden):
-                    problems.append('no golden report ' + path + '.report.json')
-                else:
-                    with open(golden) as g:
-                        want = essence(json.load(g))
-                    if essence(report) != want:
-                        problems.append('report differs from the golden one:\n    got  %s\n    want %s'
-                                        % (json.dumps(essence(report)), json.dumps(want)))
-        if problems:
-            failures += 1
-            print('FAIL %s\n  %s' % (path, '\n  '.join(problems)))
-        elif verbose:
-            print('ok   %s' % path)
-    print('%d of %d conformance files passed' % (count - failures, count))
-    return 1 if failures else 0
+            report = json.loads(r.stdout.decode('utf-8'))
+        except (ValueError, UnicodeDecodeError) as err:
+            probs.append('no JSON report on standard output (%s); %s' % (err, r.describe()))
+        probs = check_must(e, r, report, schema, codes) + probs
+        below_failed = bool(probs)
+        for l in levels:
+            if l == 'reference' and not e['expect']['reference']:
+                continue
+            if gaps[l]:
+                outcomes[l] = (NOT_IMPLEMENTED, gaps[l])
+                continue
+            if l == 'should' and not below_failed:
+                probs = check_should(e, report, codes)
+            elif l == 'reference' and not below_failed:
+                probs = check_reference(e, report)
+            elif l != 'must':
+                probs = ['fails the level below']
+            outcomes[l] = (FAIL if probs else PASS, probs)
+            below_failed = below_failed or bool(probs)
+        results.add(e, outcomes)
+    return results.emit()
 
 
 if __name__ == '__main__':
-    sys.exit(main(sys.argv))
+    sys.exit(harness.main_wrapper('run_conformance', __doc__, lambda: main(sys.argv)))

@@ -1,8 +1,10 @@
 // The conformance suite covers the catalogue: every code has an invalid file or a documented
-// unit-test-only exemption (conformance/manifest.json), and every file reports exactly the
-// codes and blamed cells the manifest expects (the same check as conformance/run_conformance.py,
-// in process, so that it runs under the sanitizers too).
+// "noFile" reason (conformance/manifest.json), and every file reports exactly the codes and
+// blamed cells the manifest's SHOULD level expects, read with the limits the entry declares
+// (the check of conformance/run_conformance.py, in process, so that it runs under the
+// sanitizers too).
 #include <cctype>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <set>
@@ -121,20 +123,21 @@ TEST(ConformanceCoverage, EveryCodeHasAnInvalidFileOrAnExemption) {
     Json m = manifest();
     std::set<std::string> covered;
     for (const Json& f : m["files"].a) {
-        for (const Json& c : f["codes"].a) covered.insert(c.s);
+        for (const Json& set : f["expect"]["should"]["codeSets"].a)
+            for (const Json& c : set.a) covered.insert(c.s);
         if (f["file"].s.rfind("invalid/", 0) != 0) continue;
         // Each of our invalid files sits in the folder of the code it is for.
         std::string dir = f["file"].s.substr(8, f["file"].s.find('/', 8) - 8);
         EXPECT_EQ(dir, f["covers"].s) << f["file"].s;
     }
     for (const CodeInfo& c : allCodes()) {
-        bool exempt = m["unitTestOnly"].o.count(c.name) > 0;
+        bool exempt = m["noFile"].o.count(c.name) > 0;
         EXPECT_TRUE(covered.count(c.name) || exempt)
-            << c.name << " has no conformance/invalid file and no unitTestOnly entry in the manifest";
+            << c.name << " has no conformance/invalid file and no noFile entry in the manifest";
         EXPECT_FALSE(covered.count(c.name) && exempt) << c.name << " has a file and an exemption";
     }
-    for (const auto& [name, why] : m["unitTestOnly"].o) {
-        EXPECT_TRUE(findCode(name).has_value()) << "unitTestOnly names an unknown code " << name;
+    for (const auto& [name, why] : m["noFile"].o) {
+        EXPECT_TRUE(findCode(name).has_value()) << "noFile names an unknown code " << name;
         EXPECT_FALSE(why.s.empty()) << name;
     }
 }
@@ -144,19 +147,40 @@ TEST(ConformanceCoverage, EveryFileReportsExactlyTheExpectedCodesAndCells) {
     ASSERT_GT(m["files"].a.size(), 50u);
     for (const Json& f : m["files"].a) {
         std::string path = test::sourcePath("conformance/" + f["file"].s);
+        ReadOptions options;
+        for (const auto& [name, value] : f["limits"].o) {
+            auto n = static_cast<std::uint64_t>(value.n);
+            if (name == "bytes") options.limits.maxBytes = n;
+            else if (name == "layers") options.limits.maxLayers = static_cast<std::uint32_t>(n);
+            else if (name == "cells") options.limits.maxCells = n;
+            else if (name == "samples") options.limits.maxSamplesPerCurve = n;
+            else if (name == "cycle-length") options.limits.maxListLength = n;
+            else if (name == "nodes") options.limits.maxNodesPerCycle = n;
+            else if (name == "depth") options.limits.maxDepth = static_cast<std::uint32_t>(n);
+            else if (name == "string") options.limits.maxStringBytes = n;
+            else ADD_FAILURE() << f["file"].s << ": unknown limit " << name;
+        }
+        const Json& should = f["expect"]["should"];
         Diagnostics diags;
-        ReadResult r = readDocumentFile(path, ReadOptions{}, diags);
+        ReadResult r = readDocumentFile(path, options, diags);
         if (r.ok()) validate(r.document, ValidateOptions{}, diags, &r.sourceMap);
-        std::set<std::string> codes, want;
+        std::set<std::string> codes, optional;
         std::set<Id> cells, wantCells;
+        for (const Json& c : should["optional"].a) optional.insert(c.s);
         for (const Diagnostic& d : diags.items()) {
+            if (optional.count(codeInfo(d.code).name)) continue;
             codes.insert(codeInfo(d.code).name);
             if (!d.cells.empty()) cells.insert(d.cells.front());
         }
-        for (const Json& c : f["codes"].a) want.insert(c.s);
-        for (const Json& c : f["cells"].a) wantCells.insert(static_cast<Id>(c.n));
-        EXPECT_EQ(codes, want) << f["file"].s << "\n" << test::dump(diags);
-        if (f["cells"].type == Json::Array) EXPECT_EQ(cells, wantCells) << f["file"].s << "\n" << test::dump(diags);
-        EXPECT_EQ(diags.hasErrors(), !f["valid"].b) << f["file"].s << "\n" << test::dump(diags);
+        bool oneOfTheSets = false;
+        for (const Json& set : should["codeSets"].a) {
+            std::set<std::string> want;
+            for (const Json& c : set.a) want.insert(c.s);
+            oneOfTheSets = oneOfTheSets || want == codes;
+        }
+        EXPECT_TRUE(oneOfTheSets) << f["file"].s << "\n" << test::dump(diags);
+        for (const Json& c : should["cells"].a) wantCells.insert(static_cast<Id>(c.n));
+        if (should["cells"].type == Json::Array) EXPECT_EQ(cells, wantCells) << f["file"].s << "\n" << test::dump(diags);
+        EXPECT_EQ(diags.hasErrors(), !f["expect"]["must"]["valid"].b) << f["file"].s << "\n" << test::dump(diags);
     }
 }

@@ -1,6 +1,7 @@
 // vac-validate FILE...: reads each file (any encoding), checks every invariant, prints the
 // issues. Exit 0 when every file is valid, 1 when any has an error, 2 when a file cannot be
 // read or the arguments are wrong.
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -31,6 +32,8 @@ const char* kUsage =
     "  --no-evaluated       skip the geometric checks that evaluate inbetween cells over\n"
     "                       time (spec 6.14), the slowest tier\n"
     "  --tolerance T        relative geometric tolerance (default 1e-3, spec 5.3)\n"
+    "  --limit NAME=N       lower or raise a reader limit (spec 8.1): bytes, layers, cells,\n"
+    "                       samples, cycle-length, nodes, depth, string, compression-ratio\n"
     "  --quiet              print only the summary lines\n"
     "  --list-codes         print the catalogue of issue codes and exit\n"
     "  --version            print the library and format versions and exit\n"
@@ -61,12 +64,35 @@ bool codes(const char* list, std::vector<vac::Code>& out) {
     return true;
 }
 
+// --limit NAME=N: the names are those of conformance/README.md (spec 8.1's table).
+bool setLimit(const char* arg, vac::Limits& limits) {
+    std::string s(arg);
+    std::size_t eq = s.find('=');
+    if (eq == std::string::npos) return false;
+    std::string name = s.substr(0, eq), value = s.substr(eq + 1);
+    char* end = nullptr;
+    unsigned long long n = std::strtoull(value.c_str(), &end, 10);
+    if (value.empty() || *end || value[0] == '-') return false;
+    if (name == "bytes") limits.maxBytes = n;
+    else if (name == "layers" && n <= UINT32_MAX) limits.maxLayers = static_cast<std::uint32_t>(n);
+    else if (name == "cells") limits.maxCells = n;
+    else if (name == "samples") limits.maxSamplesPerCurve = n;
+    else if (name == "cycle-length") limits.maxListLength = n;
+    else if (name == "nodes") limits.maxNodesPerCycle = n;
+    else if (name == "depth" && n <= UINT32_MAX) limits.maxDepth = static_cast<std::uint32_t>(n);
+    else if (name == "string") limits.maxStringBytes = n;
+    else if (name == "compression-ratio") limits.maxCompressionRatio = n;
+    else return false;
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     vac::DiagnosticsOptions dopt;
     dopt.maxIssues = 100;
     vac::ValidateOptions vopt;
+    vac::ReadOptions ropt;
     bool json = false, quiet = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
@@ -122,6 +148,10 @@ int main(int argc, char** argv) {
             if (!v) return usage("--tolerance needs a value");
             vopt.tolerance = std::strtod(v, &end);
             if (!*v || *end || !(vopt.tolerance >= 0)) return usage("--tolerance needs a non-negative number");
+        } else if (a == "--limit") {
+            const char* v = next("limit");
+            if (!v) return usage("--limit needs NAME=N");
+            if (!setLimit(v, ropt.limits)) return usage((std::string("bad limit '") + v + "'").c_str());
         } else if (a == "--quiet" || a == "-q") {
             quiet = true;
         } else if (a == "--") {
@@ -139,7 +169,7 @@ int main(int argc, char** argv) {
     std::vector<vac::FileReport> reports;
     for (std::size_t i = 0; i < files.size(); ++i) {
         vac::Format format = vac::Format::Unknown;
-        vac::ReadResult r = vac::readDocumentFile(files[i], vac::ReadOptions{}, diags[i], &format);
+        vac::ReadResult r = vac::readDocumentFile(files[i], ropt, diags[i], &format);
         if (r.ok()) vac::validate(r.document, vopt, diags[i], &r.sourceMap);
         int fileStatus = !r.ok() || diags[i].hasFatal() ? 2 : diags[i].hasErrors() ? 1 : 0;
         status = std::max(status, fileStatus);
