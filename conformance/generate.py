@@ -508,7 +508,6 @@ NO_FILE = {
                       'tests/eval_test.cpp runs the check alone',
     'FACE_CYCLE_UNDEFINED': 'evaluated geometry (6.10): the static and per-time rules of 11.6 catch every cause '
                             'first (FACE_TIME_MISMATCH, CYCLE_ORBIT); tests/eval_test.cpp runs the check alone',
-    'BAD_DEPTH_ORDER': 'XML depth order is element order; tests/validate_structure_test.cpp builds documents in code',
 }
 
 # A file named in the manifest that does not exist: reading it is IO_ERROR (7.1).
@@ -564,6 +563,26 @@ def varint(n):
         out.append(b | 0x80 if n else b)
         if not n:
             return bytes(out)
+
+
+def vacb(payload):
+    """A binary container (spec 10.2) around an uncompressed payload."""
+    import struct
+    import zlib
+    return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
+                                                 len(payload), len(payload)) + payload
+
+
+def pb_len(field, data):
+    return varint(field << 3 | 2) + varint(len(data)) + data
+
+
+def bad_depth_order_vacb():
+    """Key vertices 1 and 2 whose depth order (10.4.3: order 10, order_index 11) names the
+    first one twice and the second one never: BAD_DEPTH_ORDER (3.10), which XML cannot express."""
+    vertex = lambda i: pb_len(4, varint(1 << 3) + varint(i))    # Layer.key_vertices { id }
+    layer = vertex(1) + vertex(2) + pb_len(10, b'\x00\x00') + pb_len(11, b'\x00\x00')
+    return vacb(pb_len(4, layer))                                # Document.layers
 
 
 def unknown_field_vacb():
@@ -821,6 +840,9 @@ def main():
         rel = 'invalid/%s/%s.vec' % (code, stem)
         data = write(rel, text)
         manifest['files'].append(entry(rel, code, ['A.2'], {code, 'VEC_IMPORTED'}, None, data))
+    rel = 'invalid/BAD_DEPTH_ORDER/first-twice.vacb'
+    data = write(rel, bad_depth_order_vacb())
+    manifest['files'].append(entry(rel, 'BAD_DEPTH_ORDER', [], ['BAD_DEPTH_ORDER'], None, data))
     rel = 'invalid/UNKNOWN_FIELD/field-999.vacb'
     data = write(rel, unknown_field_vacb())
     manifest['files'].append(entry(rel, 'UNKNOWN_FIELD', ['10.6'], ['UNKNOWN_FIELD'], [], data))

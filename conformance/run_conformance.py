@@ -204,7 +204,7 @@ def main(argv):
     o = harness.parse(argv[1:], __doc__, flags=('--write-golden', '--check-golden'), valued=('--limit-format',))
     if o.extra.get('--check-golden'):
         o.level = 'reference'
-    manifest = harness.load_json(os.path.join(harness.HERE, 'manifest.json'))
+    manifest = harness.load_manifest('manifest.json')
     entries = harness.select(manifest['files'], o, codes_of)
     if o.list:
         for e in entries:

@@ -67,7 +67,7 @@ def first_difference(a, b):
 
 def main(argv):
     o = harness.parse(argv[1:], __doc__, levels=('must', 'reference'))
-    manifest = harness.load_json(os.path.join(harness.HERE, 'manifest.json'))
+    manifest = harness.load_manifest('manifest.json')
     entries = harness.select(manifest['roundtrip'], o, lambda e: [])
     if o.list:
         for e in entries:

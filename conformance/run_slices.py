@@ -69,7 +69,7 @@ def rows(manifest):
 
 def main(argv):
     o = harness.parse(argv[1:], __doc__, levels=('must',))
-    manifest = harness.load_json(os.path.join(harness.HERE, 'slices', 'manifest.json'))
+    manifest = harness.load_manifest('slices/manifest.json')
     entries = harness.select(rows(manifest), o, lambda e: [])
     if o.list:
         for e in entries:

@@ -30,6 +30,17 @@ def load_json(path):
         return json.load(f)
 
 
+FORMAT_MAJOR = '1'   # the manifest layout these runners read (README: "Versions and releases")
+
+
+def load_manifest(rel):
+    m = load_json(os.path.join(HERE, rel))
+    if str(m.get('formatVersion', '')).split('.')[0] != FORMAT_MAJOR:
+        raise UsageError('%s has formatVersion %s; this runner reads %s.x' % (rel, m.get('formatVersion'),
+                                                                            FORMAT_MAJOR))
+    return m
+
+
 def catalogue():
     return {c['code']: c for c in load_json(os.path.join(ROOT, 'spec', 'codes.json'))['codes']}
 
