@@ -16,6 +16,7 @@ Validator options:
   --check-golden         the same as --level reference
 
 """
+import json
 import os
 import sys
 
@@ -94,10 +95,10 @@ def check_must(e, run, report, schema, codes):
             probs.append('a valid file got %s' % ', '.join(sorted({'%s (%s)' % (i.get('code'), i.get('severity'))
                                                                      for i in errors})))
         if f.get('valid') is not True:
-            probs.append('"valid" is %s for a valid file' % json_text(f.get('valid')))
+            probs.append('"valid" is %s for a valid file' % json.dumps(f.get('valid')))
         return probs
     if f.get('valid') is not False:
-        probs.append('"valid" is %s for an invalid file' % json_text(f.get('valid')))
+        probs.append('"valid" is %s for an invalid file' % json.dumps(f.get('valid')))
     mine = [i for i in errors if i.get('code') in must['codes']]
     if not mine:
         probs.append('expected %s at error or fatal severity, got %s'
@@ -107,11 +108,6 @@ def check_must(e, run, report, schema, codes):
         if must['cell'] not in blamed:
             probs.append('%s blames cells %s, expected cell %d first' % (mine[0].get('code'), blamed, must['cell']))
     return probs
-
-
-def json_text(v):
-    import json
-    return json.dumps(v)
 
 
 def check_should(e, report, codes):
@@ -152,7 +148,6 @@ def check_reference(e, report):
     want = essence(harness.load_json(golden), e['file'])
     got = essence(report, e['file'])
     if got != want:
-        import json
         return ['report differs from the golden one:', 'got  ' + json.dumps(got), 'want ' + json.dumps(want)]
     return []
 
@@ -200,6 +195,47 @@ def command_for(e, o, command, path):
     return command[:k] + extra + command[k + 1:]
 
 
+def every_level(e, levels, gaps, outcome):
+    """`outcome` at each level the entry has and the profile covers; NOT-IMPLEMENTED elsewhere."""
+    return {l: (NOT_IMPLEMENTED, gaps[l]) if gaps[l] else outcome for l in levels
+            if l != 'reference' or e['expect']['reference']}
+
+
+def judge(e, o, levels, gaps, schema, codes):
+    """Runs the implementation on one entry (unless no level is in the profile) and applies
+    the checks of each level in order."""
+    if all(gaps.values()):
+        return every_level(e, levels, gaps, None)
+    r = harness.run(command_for(e, o, o.command, os.path.join(harness.HERE, e['file'])), o.timeout)
+    if r.timed_out:
+        return every_level(e, levels, gaps, (FAIL, ['timed out after %g s' % o.timeout]))
+    if r.status is None:
+        return every_level(e, levels, gaps, (FAIL, ['cannot run the command: ' + r.stderr.decode('utf-8', 'replace')]))
+    if r.status == harness.NOT_IMPLEMENTED_EXIT:
+        return every_level(e, levels, {l: [] for l in levels},
+                           (NOT_IMPLEMENTED, ['the implementation exited 3 (not implemented)']))
+    report, probs = None, []
+    try:
+        report = json.loads(r.stdout.decode('utf-8'))
+    except (ValueError, UnicodeDecodeError) as err:
+        probs.append('no JSON report on standard output (%s); %s' % (err, r.describe()))
+    probs = check_must(e, r, report, schema, codes) + probs
+    outcomes, below_failed = {}, False
+    for l in every_level(e, levels, gaps, None):
+        if gaps[l]:
+            outcomes[l] = (NOT_IMPLEMENTED, gaps[l])
+            continue
+        if below_failed:
+            probs = probs if l == 'must' else ['fails the level below']
+        elif l == 'should':
+            probs = check_should(e, report, codes)
+        elif l == 'reference':
+            probs = check_reference(e, report)
+        outcomes[l] = (FAIL if probs else PASS, probs)
+        below_failed = below_failed or bool(probs)
+    return outcomes
+
+
 def main(argv):
     o = harness.parse(argv[1:], __doc__, flags=('--write-golden', '--check-golden'), valued=('--limit-format',))
     if o.extra.get('--check-golden'):
@@ -216,53 +252,9 @@ def main(argv):
     codes = harness.catalogue()
     levels = o.levels()
     results = harness.Results('run_conformance', manifest, o, levels)
-    import json
     for e in entries:
         gaps = {l: profile_gaps(e, o, l) for l in levels}
-        outcomes = {}
-        if all(gaps.values()):
-            for l in levels:
-                if l != 'reference' or e['expect']['reference']:
-                    outcomes[l] = (NOT_IMPLEMENTED, gaps[l])
-            results.add(e, outcomes)
-            continue
-        r = harness.run(command_for(e, o, o.command, os.path.join(harness.HERE, e['file'])), o.timeout)
-        if r.timed_out:
-            failed = (FAIL, ['timed out after %g s' % o.timeout])
-            results.add(e, {l: failed if not gaps[l] else (NOT_IMPLEMENTED, gaps[l]) for l in levels
-                            if l != 'reference' or e['expect']['reference']})
-            continue
-        if r.status is None:
-            failed = (FAIL, ['cannot run the command: ' + r.stderr.decode('utf-8', 'replace')])
-            results.add(e, {l: failed if not gaps[l] else (NOT_IMPLEMENTED, gaps[l]) for l in levels
-                            if l != 'reference' or e['expect']['reference']})
-            continue
-        if r.status == harness.NOT_IMPLEMENTED_EXIT:
-            results.add(e, {l: (NOT_IMPLEMENTED, ['the implementation exited 3 (not implemented)'])
-                            for l in levels if l != 'reference' or e['expect']['reference']})
-            continue
-        report, probs = None, []
-        try:
-            report = json.loads(r.stdout.decode('utf-8'))
-        except (ValueError, UnicodeDecodeError) as err:
-            probs.append('no JSON report on standard output (%s); %s' % (err, r.describe()))
-        probs = check_must(e, r, report, schema, codes) + probs
-        below_failed = bool(probs)
-        for l in levels:
-            if l == 'reference' and not e['expect']['reference']:
-                continue
-            if gaps[l]:
-                outcomes[l] = (NOT_IMPLEMENTED, gaps[l])
-                continue
-            if l == 'should' and not below_failed:
-                probs = check_should(e, report, codes)
-            elif l == 'reference' and not below_failed:
-                probs = check_reference(e, report)
-            elif l != 'must':
-                probs = ['fails the level below']
-            outcomes[l] = (FAIL if probs else PASS, probs)
-            below_failed = below_failed or bool(probs)
-        results.add(e, outcomes)
+        results.add(e, judge(e, o, levels, gaps, schema, codes))
     return results.emit()
 
 

@@ -42,6 +42,14 @@ vac_cli_test(validate_demote EXIT 0 MATCH "warning UNRESOLVED_REFERENCE"
   COMMAND $<TARGET_FILE:vac-validate> --warning UNRESOLVED_REFERENCE ${DATA}/unresolved.vac)
 vac_cli_test(validate_unknown_code EXIT 2 MATCH "unknown issue code"
   COMMAND $<TARGET_FILE:vac-validate> --ignore NO_SUCH_CODE ${DATA}/unresolved.vac)
+vac_cli_test(validate_limit EXIT 2 MATCH "fatal LIMIT_CELLS"
+  COMMAND $<TARGET_FILE:vac-validate> --limit cells=3 ${CONF}/invalid/LIMIT_CELLS/4-cells.vac)
+vac_cli_test(validate_limit_at EXIT 0 MATCH "valid"
+  COMMAND $<TARGET_FILE:vac-validate> --limit cells=4 ${CONF}/invalid/LIMIT_CELLS/4-cells.vac)
+vac_cli_test(validate_limit_unknown EXIT 2 MATCH "bad limit 'speed=1'"
+  COMMAND $<TARGET_FILE:vac-validate> --limit speed=1 ${CONF}/valid/key-cells.vac)
+vac_cli_test(validate_limit_negative EXIT 2 MATCH "bad limit"
+  COMMAND $<TARGET_FILE:vac-validate> --limit cells=-1 ${CONF}/valid/key-cells.vac)
 vac_cli_test(convert_missing_args EXIT 2 MATCH "IN and OUT are required"
   COMMAND $<TARGET_FILE:vac-convert> ${CONF}/valid/key-cells.vac)
 vac_cli_test(convert_refuses_errors EXIT 1 MATCH "nothing written"
