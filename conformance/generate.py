@@ -609,10 +609,6 @@ def catalogue():
     return {c['code']: c for c in codes_json.from_codes_def()}
 
 
-def severities():
-    return {code: c['severity'].capitalize() for code, c in CODES.items()}
-
-
 CODES = catalogue()
 BAD = ('error', 'fatal')
 
