@@ -41,6 +41,11 @@ def as_json(name, args, command, **kw):
     return status, json.loads(out), err
 
 
+def results_errors(res):
+    with open(os.path.join(HERE, 'results.schema.json')) as f:
+        return schema_check.errors(json.load(f), res)
+
+
 def script(tmp, name, body):
     path = os.path.join(tmp, name)
     with open(path, 'w') as f:
@@ -173,9 +178,7 @@ class Runner(unittest.TestCase):
         partial = [PY, os.path.join(TOOLS, 'partial_impl.py')]
         args = ['--profile', os.path.join(TOOLS, 'partial_impl.profile.json'), '--include', 'invalid/[A-D]*']
         _, res, _ = as_json('run_conformance.py', args + ['--level', 'must'], partial)
-        with open(os.path.join(HERE, 'results.schema.json')) as f:
-            schema = json.load(f)
-        self.assertEqual(schema_check.errors(schema, res), [])
+        self.assertEqual(results_errors(res), [])
         self.assertTrue(all(f['clauses'] and f['covers'] for f in res['files']))
         status, out, _ = runner('run_conformance.py', args + ['--format', 'junit'], partial)
         doc = xml.dom.minidom.parseString(out)
@@ -199,6 +202,7 @@ class Runner(unittest.TestCase):
         self.assertEqual(status, 0, err)
         self.assertEqual(res['summary']['must']['FAIL'], 0)
         self.assertEqual({f['file'].split('@')[0] for f in res['files']}, {'valid/faces.vac', 'binary/valid/faces.vacb'})
+        self.assertEqual(results_errors(res), [])
         # Numbers moved by 1e-7 still agree; by 1e-3 they do not; exit 3 is NOT-IMPLEMENTED.
         shift = ('import os, re, subprocess, sys, tempfile\nout = os.path.join(tempfile.mkdtemp(), "s.txt")\n'
                  'subprocess.run([%r, sys.argv[1], "--time", sys.argv[2], "-o", out])\ntext = open(out).read()\n'
@@ -221,6 +225,7 @@ class Runner(unittest.TestCase):
         status, res, err = as_json('run_roundtrip.py', ['--level', 'reference', '--include', 'valid/[a-f]*'], [CONVERT])
         self.assertEqual(status, 0, err)
         self.assertEqual(res['summary']['reference']['PASS'], len(res['files']))
+        self.assertEqual(results_errors(res), [])
         # A converter whose binary path drops the layer names is caught.
         lossy = script(self.tmp, 'lossy.py', 'import re, subprocess, sys\nsrc, dst = sys.argv[1:]\n'
                        'subprocess.run([%r, src, dst], check=True)\n'
