@@ -66,7 +66,7 @@ def first_difference(a, b):
 
 
 def main(argv):
-    o = harness.parse(argv[1:], __doc__, levels=('must', 'reference'))
+    o = harness.parse(argv[1:], __doc__)
     manifest = harness.load_manifest('manifest.json')
     entries = harness.select(manifest['roundtrip'], o, lambda e: [])
     if o.list:

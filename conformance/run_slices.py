@@ -68,7 +68,7 @@ def rows(manifest):
 
 
 def main(argv):
-    o = harness.parse(argv[1:], __doc__, levels=('must',))
+    o = harness.parse(argv[1:], __doc__)
     manifest = harness.load_manifest('slices/manifest.json')
     entries = harness.select(rows(manifest), o, lambda e: [])
     if o.list:

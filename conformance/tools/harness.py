@@ -4,7 +4,6 @@ JSON and JUnit XML outputs. Python 3 standard library only."""
 import fnmatch
 import json
 import os
-import shlex
 import signal
 import subprocess
 import sys
@@ -90,11 +89,12 @@ class Options:
         self.extra = {}
         self.command = []
 
-    def levels(self, available=LEVELS):
-        return [l for l in available if LEVELS.index(l) <= LEVELS.index(self.level)]
+    def levels(self):
+        """The levels checked: the one claimed and those below it."""
+        return list(LEVELS[:LEVELS.index(self.level) + 1])
 
 
-def parse(argv, doc, flags=(), valued=(), levels=LEVELS):
+def parse(argv, doc, flags=(), valued=()):
     """Parses runner options up to `--`; the rest is the command. `flags` and `valued` are
     the runner's own options (stored in Options.extra)."""
     o = Options()
@@ -187,8 +187,8 @@ def parse(argv, doc, flags=(), valued=(), levels=LEVELS):
         if bad:
             raise UsageError('unknown codes %s (see spec/codes.json)' % sorted(bad))
     o.level = profile.get('level', 'must')
-    if o.level not in levels:
-        raise UsageError('--level must be one of %s' % ', '.join(levels))
+    if o.level not in LEVELS:
+        raise UsageError('--level must be one of %s' % ', '.join(LEVELS))
     for f in o.only_features + o.no_features:
         if f not in FEATURES:
             raise UsageError('unknown feature %s (known: %s)' % (f, ', '.join(FEATURES)))
@@ -224,15 +224,6 @@ def missing_features(entry, o):
     if o.features is None:
         return []
     return sorted(set(entry.get('features', [])) - o.features)
-
-
-def build_command(template, fields):
-    """The command for one run: placeholders {name} in the arguments are replaced by the
-    fields; without any placeholder, the values of `fields` marked positional are appended."""
-    has = any('{' + k + '}' in a for a in template for k in fields)
-    if has:
-        return [a.format(**fields) if '{' in a else a for a in template]
-    return list(template) + [v for k, v in fields.items() if not k.startswith('_')]
 
 
 class Run:
@@ -370,7 +361,3 @@ def main_wrapper(name, doc, body):
     except UsageError as e:
         print('%s: %s (see --help)' % (name, e), file=sys.stderr)
         return 2
-
-
-def quote(command):
-    return ' '.join(shlex.quote(c) for c in command)
