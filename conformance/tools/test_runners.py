@@ -185,6 +185,29 @@ class Runner(unittest.TestCase):
         self.assertEqual(len(doc.getElementsByTagName('testsuite')), 2)
         self.assertTrue(doc.getElementsByTagName('skipped'))
 
+    def test_manifests_are_complete(self):
+        with open(os.path.join(HERE, 'manifest.json')) as f:
+            m = json.load(f)
+        with open(os.path.join(ROOT, 'spec', 'codes.json')) as f:
+            codes = {c['code'] for c in json.load(f)['codes']}
+        covered = set()
+        for e in m['files']:
+            self.assertTrue(e['clauses'], e['file'])
+            self.assertIn(e['encoding'], e['features'], e['file'])
+            self.assertEqual(os.path.exists(os.path.join(HERE, e['file'])), not e.get('absent'), e['file'])
+            if e['expect']['reference']:
+                self.assertTrue(os.path.exists(os.path.join(HERE, e['expect']['reference']['golden'])), e['file'])
+            for s in e['expect']['should']['codeSets']:
+                covered |= set(s)
+            self.assertLessEqual(set(e['expect']['must']['codes']), covered, e['file'])
+        self.assertEqual(covered - codes, set())
+        self.assertEqual(codes - covered, set(m['noFile']), 'every code has a file or a noFile reason')
+        with open(os.path.join(HERE, 'slices', 'manifest.json')) as f:
+            for e in json.load(f)['slices']:
+                for k in ('file', 'golden', 'binary'):
+                    if k in e:
+                        self.assertTrue(os.path.exists(os.path.join(HERE, e[k])), e[k])
+
     def test_schema_checker(self):
         with open(os.path.join(ROOT, 'spec', 'report.schema.json')) as f:
             schema = json.load(f)
