@@ -40,7 +40,8 @@ endif()
 configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/version.hpp @ONLY)
 
 # vac_core: the model, queries, validator and evaluator. No third-party dependency.
-file(GLOB VAC_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/util/*.cpp src/validate/*.cpp src/eval/*.cpp src/gen/*.cpp)
+file(GLOB VAC_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/util/*.cpp src/validate/*.cpp src/eval/*.cpp src/gen/*.cpp
+  src/render/*.cpp src/anim/*.cpp)
 add_library(vac_core ${VAC_CORE_SOURCES})
 add_library(vac::core ALIAS vac_core)
 target_include_directories(vac_core PUBLIC

@@ -1,5 +1,4 @@
-// SVG of key cells (spec 6.15). Strokes are filled outlines: every sample is offset by half
-// its width along the normal of the bisector of its two segments, as VPaint draws them.
+// SVG of key cells (spec 6.15): the drawables of render.hpp written as SVG elements.
 #include "vac/svg.hpp"
 
 #include <algorithm>
@@ -8,7 +7,7 @@
 #include <limits>
 
 #include "util/number.hpp"
-#include "vac/eval.hpp"
+#include "vac/render.hpp"
 
 namespace vac {
 
@@ -69,40 +68,6 @@ struct Box {
     bool empty() const { return !(x0 <= x1 && y0 <= y1); }
 };
 
-// Consecutive duplicate points removed (they have no direction).
-std::vector<Sample> distinct(const std::vector<Sample>& c) {
-    std::vector<Sample> d;
-    d.reserve(c.size());
-    for (const Sample& s : c)
-        if (d.empty() || s.x != d.back().x || s.y != d.back().y) d.push_back(s);
-        else d.back().width = std::max(d.back().width, s.width);
-    return d;
-}
-
-Vec2 unit(double x, double y) {
-    double l = std::hypot(x, y);
-    return l > 0 ? Vec2{x / l, y / l} : Vec2{0, 0};
-}
-
-// Left and right offsets of every sample.
-void offsets(const std::vector<Sample>& p, bool closed, std::vector<Vec2>& left, std::vector<Vec2>& right) {
-    std::size_t n = p.size();
-    left.resize(n);
-    right.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        Vec2 din{0, 0}, dout{0, 0};
-        if (i > 0) din = unit(p[i].x - p[i - 1].x, p[i].y - p[i - 1].y);
-        else if (closed && n > 2) din = unit(p[0].x - p[n - 2].x, p[0].y - p[n - 2].y);
-        if (i + 1 < n) dout = unit(p[i + 1].x - p[i].x, p[i + 1].y - p[i].y);
-        else if (closed && n > 2) dout = unit(p[1].x - p[0].x, p[1].y - p[0].y);
-        Vec2 d = unit(din.x + dout.x, din.y + dout.y);
-        if (d.x == 0 && d.y == 0) d = (din.x != 0 || din.y != 0) ? din : dout;  // a reversal
-        double h = std::max(0.0, std::isfinite(p[i].width) ? p[i].width : 0.0) / 2;
-        left[i] = Vec2{p[i].x - d.y * h, p[i].y + d.x * h};
-        right[i] = Vec2{p[i].x + d.y * h, p[i].y - d.x * h};
-    }
-}
-
 // ` x=".." y=".." width=".." height=".."` of a rectangle.
 void rectAttributes(Writer& w, double x, double y, double width, double height) {
     std::string& s = w.out();
@@ -128,53 +93,43 @@ void circle(Writer& w, double x, double y, double r) {
     s += "\"/>";
 }
 
-void polyline(Writer& w, const std::vector<Vec2>& pts, bool reverse) {
+void polyline(Writer& w, const std::vector<Vec2>& pts) {
     std::string& s = w.out();
     for (std::size_t k = 0; k < pts.size(); ++k) {
-        const Vec2& q = pts[reverse ? pts.size() - 1 - k : k];
         s += k == 0 ? "M" : " L";
-        w.pt(q.x, q.y);
+        w.pt(pts[k].x, pts[k].y);
     }
     s += " Z";
 }
 
-void stroke(Writer& w, const KeyEdge& e, Box& box) {
-    std::vector<Sample> p = distinct(e.curve);
-    if (p.empty()) return;
-    for (const Sample& q : p) box.add(q.x, q.y, q.width / 2);
+void rings(Writer& w, const std::vector<std::vector<Vec2>>& rs) {
+    for (std::size_t k = 0; k < rs.size(); ++k) {
+        if (k > 0) w.out() += ' ';
+        polyline(w, rs[k]);
+    }
+}
+
+void stroke(Writer& w, const Drawable& d, Box& box) {
+    const StrokeShape& st = d.stroke;
+    if (st.centreLine.empty()) return;
+    for (const Sample& q : st.centreLine) box.add(q.x, q.y, q.width / 2);
     std::string& s = w.out();
     s += "<g fill=\"";
-    rgb(s, e.color);
+    rgb(s, d.color);
     s += '"';
-    double a = alpha(e.color);
+    double a = alpha(d.color);
     if (a < 1) {
         s += " opacity=\"";
         w.num(a);
         s += '"';
     }
     s += '>';
-    bool closed = e.closed && p.size() > 2;
-    if (p.size() >= 2) {
-        std::vector<Vec2> left, right;
-        offsets(p, closed, left, right);
+    if (!st.outline.empty()) {
         s += "<path fill-rule=\"nonzero\" d=\"";
-        if (closed) {
-            left.pop_back();
-            right.pop_back();
-            polyline(w, left, false);
-            s += ' ';
-            polyline(w, right, true);
-        } else {
-            std::vector<Vec2> ring(left);
-            ring.insert(ring.end(), right.rbegin(), right.rend());
-            polyline(w, ring, false);
-        }
+        rings(w, st.outline);
         s += "\"/>";
     }
-    if (!closed) {  // round caps (6.15); a single point draws as a dot
-        circle(w, p.front().x, p.front().y, std::max(0.0, p.front().width / 2));
-        if (p.size() >= 2) circle(w, p.back().x, p.back().y, std::max(0.0, p.back().width / 2));
-    }
+    for (const Disc& c : st.caps) circle(w, c.centre.x, c.centre.y, c.radius);
     s += "</g>\n";
 }
 
@@ -184,25 +139,21 @@ const char* fillRule(WindingRule r) {
     return r == WindingRule::EvenOdd ? "evenodd" : "nonzero";
 }
 
-void face(Writer& w, const Evaluator& ev, const KeyFace& f, Box& box) {
+void face(Writer& w, const Drawable& d, Box& box) {
+    if (d.face.rings.empty()) return;
     std::string& s = w.out();
-    std::string d;
-    Writer dw(d, 3);
-    FaceCycle c;
-    for (const Cycle& cy : f.cycles) {
-        if (!ev.keyCycle(cy, c) || c.points.size() < 3) continue;
-        if (!d.empty()) d += ' ';
-        for (const Vec2& q : c.points) box.add(q.x, q.y);
-        polyline(dw, c.points, false);
-    }
-    if (d.empty()) return;
+    for (const auto& ring : d.face.rings)
+        for (const Vec2& q : ring) box.add(q.x, q.y);
     s += "<path fill=\"";
-    rgb(s, f.color);
+    rgb(s, d.color);
     s += "\" fill-opacity=\"";
-    w.num(alpha(f.color));
+    w.num(alpha(d.color));
     s += "\" fill-rule=\"";
-    s += fillRule(f.winding);
-    s += "\" d=\"" + d + "\"/>\n";
+    s += fillRule(d.face.winding);
+    s += "\" d=\"";
+    Writer dw(s, 3);
+    rings(dw, d.face.rings);
+    s += "\"/>\n";
 }
 
 // Everything drawn for one document, without the <svg> wrapper.
@@ -219,12 +170,14 @@ void content(Writer& w, const Document& doc, const SvgOptions& options, Box& box
             w.num(alpha(l.background->color));
             s += "\"/>\n";
         }
-        Evaluator ev(l);
-        for (CellRef r : l.order) {
-            if (!l.contains(r)) continue;
-            if (r.kind == CellKind::KeyEdge) stroke(w, l.keyEdges[r.index], box);
-            else if (r.kind == CellKind::KeyFace) face(w, ev, l.keyFaces[r.index], box);
-            else if (r.kind == CellKind::KeyVertex) box.add(l.keyVertices[r.index].position.x, l.keyVertices[r.index].position.y);
+        for (const KeyVertex& v : l.keyVertices) box.add(v.position.x, v.position.y);
+        std::vector<Drawable> drawables;
+        RenderOptions ro;
+        ro.capSegments = 0;  // caps as discs
+        appendKeyCellDrawables(l, 0, ro, drawables);
+        for (const Drawable& d : drawables) {
+            if (d.kind == DrawableKind::Stroke) stroke(w, d, box);
+            else face(w, d, box);
         }
     }
 }

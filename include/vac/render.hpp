@@ -1,0 +1,141 @@
+// What a renderer draws at a time t: the visible cells of a document, in depth order, as plain
+// drawables (spec/evaluation.md 6.19, informative). A stroke is its centre line with widths and
+// the variable-width outline polygon of 6.15 (bisector joins, round caps); a face is its rings
+// with the winding rule. Everything comes from the time slice (6.12): the drawables of a valid
+// VAC are exactly what its slice draws. renderSvg() (svg.hpp) writes these drawables.
+//
+// Typical use, for a player:
+//
+//     vac::FrameBuilder frames(doc);            // evaluators built once
+//     vac::Frame f;
+//     for (double t : frames.playbackTimes()) {
+//         frames.frameAt(t, f);                  // reuses f's storage
+//         for (const vac::Drawable& d : f.drawables) draw(d);
+//     }
+//
+// Errors: a cell that cannot be evaluated (invalid input only) is left out and listed in
+// Frame::skipped; nothing throws except std::bad_alloc. Run vac::validate() first to know the
+// input is valid.
+//
+// Lifetimes and threads: a FrameBuilder keeps a reference to the document, which must outlive
+// it and must not change while it exists. frameAt() is const and touches no shared mutable
+// state: several threads may call it on one FrameBuilder at once, each with its own Frame.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "vac/document.hpp"
+#include "vac/eval.hpp"
+#include "vac/slice.hpp"
+
+namespace vac {
+
+struct RenderOptions {
+    /// Target distance between the samples of interpolated curves (6.4). The default is
+    /// the normative one; a larger step draws faster and coarser.
+    double ds = 2.0;
+    /// Round caps of open strokes also as half-circles of this many segments inside the
+    /// outline polygon, so that one polygon fills the whole stroke. 0: the outline stops
+    /// at the end samples and the caps are only given as discs (Stroke::caps), as the SVG
+    /// renderer draws them. At most 256.
+    int capSegments = 8;
+    /// Skip layers whose `visible` is false.
+    bool visibleLayersOnly = true;
+};
+
+/// A disc (a round cap, or a stroke of one sample).
+struct Disc {
+    Vec2 centre;
+    double radius = 0.0;
+};
+
+/// A stroke: an edge at t drawn as a filled variable-width outline (6.15).
+struct StrokeShape {
+    /// Centre line: the edge's samples at t (x, y, full width). A closed edge repeats its
+    /// first sample at the end.
+    std::vector<Sample> centreLine;
+    bool closed = false;
+    /// The outline, to be filled with the nonzero rule: one ring for an open edge (left side
+    /// forward, then the right side back, with the caps when capSegments > 0), two rings for
+    /// a closed edge (left forward, right backward). Every ring closes implicitly (its last
+    /// point is not a copy of its first). A stroke of one distinct point has no outline, or
+    /// with capSegments > 0 its disc as a polygon of 2·capSegments points.
+    std::vector<std::vector<Vec2>> outline;
+    /// Round caps of an open edge: a disc of the end width at each end (one disc for a
+    /// stroke of one distinct point). Empty for closed edges.
+    std::vector<Disc> caps;
+};
+
+/// A filled region: a face at t.
+struct FaceShape {
+    /// One ring per cycle of the face with at least three points (Steiner cycles and
+    /// degenerate cycles enclose nothing and are left out); rings close implicitly.
+    std::vector<std::vector<Vec2>> rings;
+    /// The winding rule applied to all rings together (5.4).
+    WindingRule winding = WindingRule::EvenOdd;
+};
+
+enum class DrawableKind : std::uint8_t { Stroke, Face };
+
+/// One visible cell at t. Vertices are not drawn and have no drawable.
+struct Drawable {
+    DrawableKind kind = DrawableKind::Stroke;
+    int layer = 0;           ///< index in Document::layers
+    Id cell = 0;             ///< id of the source cell
+    CellType type = CellType::KeyOpenEdge;  ///< type of the source cell (key or inbetween)
+    Color color;             ///< stroke colour of edges, fill colour of faces
+    StrokeShape stroke;      ///< kind == Stroke
+    FaceShape face;          ///< kind == Face
+};
+
+/// Everything drawn at one time: drawables back to front, layers bottom to top.
+struct Frame {
+    double time = 0.0;
+    std::vector<Drawable> drawables;
+    /// Cells that could not be evaluated (invalid input only), as the slice reports them.
+    std::vector<SliceSkip> skipped;
+    bool complete() const { return skipped.empty(); }
+};
+
+/// The drawables of every key edge and key face of a layer, whatever their times, in depth
+/// order: what renderSvg() draws for a slice. Every edge and face gives one drawable, even
+/// when it has nothing to fill (no samples, only Steiner cycles); the layer's `visible`
+/// flag is not looked at. `layerIndex` tags them; they are appended to `out`.
+void appendKeyCellDrawables(const Layer& layer, int layerIndex, const RenderOptions& options,
+                            std::vector<Drawable>& out);
+
+/// Evaluators of a document built once, for frames at many times.
+class FrameBuilder {
+public:
+    explicit FrameBuilder(const Document& doc, RenderOptions options = {});
+    ~FrameBuilder();
+    FrameBuilder(const FrameBuilder&) = delete;
+    FrameBuilder& operator=(const FrameBuilder&) = delete;
+
+    const Document& document() const;
+    const RenderOptions& options() const { return options_; }
+
+    /// The drawables at t; `out` is overwritten and its storage reused.
+    void frameAt(double t, Frame& out) const;
+    Frame frameAt(double t) const;
+    /// The same for one layer only (index in Document::layers; out of range: an empty frame).
+    void layerFrameAt(std::size_t layer, double t, Frame& out) const;
+
+    /// The times of the playback's frames (spec 2.4; a time unit is one frame): start,
+    /// start + 1, ... up to end (subframes are not listed). Without playback settings (or
+    /// with end < start): every whole time from the first to the last key time of the
+    /// document, rounded outwards; empty for a document without key cells. At most 10^7 times.
+    std::vector<double> playbackTimes() const;
+
+private:
+    DocumentEvaluator evaluator_;
+    RenderOptions options_;
+    void appendLayer(std::size_t layer, double t, Frame& out) const;
+};
+
+/// The drawables of a document at t, building the evaluators once for this call.
+Frame frameAt(const Document& doc, double t, const RenderOptions& options = {});
+
+}  // namespace vac

@@ -1,0 +1,121 @@
+// Drawables at a time (spec/evaluation.md 6.19): the slice at t (6.12), then each of its key
+// edges and faces as a drawable, in the slice's depth order.
+#include <algorithm>
+#include <cmath>
+
+#include "render/outline.hpp"
+#include "vac/render.hpp"
+
+namespace vac {
+
+namespace {
+
+EvalOptions evalOptions(const RenderOptions& o) {
+    EvalOptions e;
+    if (std::isfinite(o.ds) && o.ds > 0) e.ds = o.ds;
+    return e;
+}
+
+}  // namespace
+
+void appendKeyCellDrawables(const Layer& layer, int layerIndex, const RenderOptions& options,
+                            std::vector<Drawable>& out) {
+    // Only key cycles are asked for: neither the time index nor the caches are needed.
+    EvalOptions eo = evalOptions(options);
+    eo.timeIndex = false;
+    eo.cellCache = false;
+    Evaluator ev(layer, eo);
+    FaceCycle c;
+    for (CellRef r : layer.order) {
+        if (!layer.contains(r) || r.kind == CellKind::KeyVertex || !isKey(r.kind)) continue;
+        out.emplace_back();
+        Drawable& d = out.back();
+        d.layer = layerIndex;
+        d.type = layer.typeOf(r);
+        if (r.kind == CellKind::KeyEdge) {
+            const KeyEdge& e = layer.keyEdges[r.index];
+            d.kind = DrawableKind::Stroke;
+            d.cell = e.id;
+            d.color = e.color;
+            d.stroke.centreLine = e.curve;
+            d.stroke.closed = e.closed;
+            render::strokeOutline(e.curve, e.closed, options.capSegments, d.stroke);
+        } else {
+            const KeyFace& f = layer.keyFaces[r.index];
+            d.kind = DrawableKind::Face;
+            d.cell = f.id;
+            d.color = f.color;
+            d.face.winding = f.winding;
+            for (const Cycle& cy : f.cycles)
+                if (ev.keyCycle(cy, c) && c.points.size() >= 3) d.face.rings.push_back(std::move(c.points));
+        }
+    }
+}
+
+FrameBuilder::FrameBuilder(const Document& doc, RenderOptions options)
+    : evaluator_(doc, evalOptions(options)), options_(options) {}
+
+FrameBuilder::~FrameBuilder() = default;
+
+const Document& FrameBuilder::document() const { return evaluator_.document(); }
+
+void FrameBuilder::appendLayer(std::size_t i, double t, Frame& out) const {
+    const Evaluator& ev = evaluator_.layer(i);
+    if (options_.visibleLayersOnly && !ev.layer().visible) return;
+    std::vector<CellRef> sources;
+    Layer s = sliceLayer(ev, t, &sources, &out.skipped, static_cast<int>(i));
+    std::size_t first = out.drawables.size();
+    appendKeyCellDrawables(s, static_cast<int>(i), options_, out.drawables);
+    // The drawables name the type of the cell they come from, inbetween or key.
+    std::size_t j = first;
+    for (std::size_t k = 0; k < s.order.size(); ++k)
+        if (s.order[k].kind != CellKind::KeyVertex) out.drawables[j++].type = ev.layer().typeOf(sources[k]);
+}
+
+void FrameBuilder::frameAt(double t, Frame& out) const {
+    out.time = t;
+    out.drawables.clear();
+    out.skipped.clear();
+    for (std::size_t i = 0; i < evaluator_.layerCount(); ++i) appendLayer(i, t, out);
+}
+
+Frame FrameBuilder::frameAt(double t) const {
+    Frame f;
+    frameAt(t, f);
+    return f;
+}
+
+void FrameBuilder::layerFrameAt(std::size_t layer, double t, Frame& out) const {
+    out.time = t;
+    out.drawables.clear();
+    out.skipped.clear();
+    if (layer < evaluator_.layerCount()) appendLayer(layer, t, out);
+}
+
+std::vector<double> FrameBuilder::playbackTimes() const {
+    constexpr double kMaxFrames = 1e7;
+    std::vector<double> times;
+    const Document& doc = document();
+    double a = INFINITY, b = -INFINITY;
+    if (doc.playback && std::isfinite(doc.playback->start) && std::isfinite(doc.playback->end) &&
+        doc.playback->start <= doc.playback->end) {
+        a = doc.playback->start;
+        b = doc.playback->end;
+    } else {
+        for (std::size_t i = 0; i < evaluator_.layerCount(); ++i) {
+            const std::vector<double>& k = evaluator_.layer(i).keyTimes();
+            if (k.empty()) continue;
+            a = std::min(a, std::floor(k.front()));
+            b = std::max(b, std::ceil(k.back()));
+        }
+        if (!(a <= b) || !std::isfinite(a) || !std::isfinite(b)) return times;
+    }
+    for (double k = 0; k < kMaxFrames && a + k <= b; ++k) times.push_back(a + k);
+    return times;
+}
+
+Frame frameAt(const Document& doc, double t, const RenderOptions& options) {
+    return FrameBuilder(doc, options).frameAt(t);
+}
+
+}  // namespace vac
