@@ -13,6 +13,8 @@
 #include <cmath>
 
 #include "vac/builder.hpp"
+#include "vac/gen.hpp"
+#include "vac/render.hpp"
 #include "vac/slice.hpp"
 
 namespace {
@@ -140,6 +142,55 @@ void BM_EvaluatorBuild(benchmark::State& state) {
         static_cast<double>(doc.cellCount()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_EvaluatorBuild)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// A player's work: every frame of a 43-frame animation of about 2 000 cells (the size of
+// VPaint's hullabaloo example), generated with every unit alive over the whole playback. The
+// bare slices and the drawables (slices plus stroke outlines and face rings) in the same run.
+Document playbackDocument() {
+    GenOptions o;
+    o.preset = GenPreset::Huge;
+    o.keys = 8;  // key times 0, 6, ..., 42: playback 0..42
+    o.strokes = 50;
+    o.faces = 12;
+    o.events = 12;
+    return generateDocument(o);
+}
+
+void BM_Playback43Slices(benchmark::State& state) {
+    Document doc = playbackDocument();
+    DocumentEvaluator ev(doc);
+    std::size_t frames = 0;
+    for (auto _ : state) {
+        frames = 0;
+        for (double t = doc.playback->start; t <= doc.playback->end; ++t, ++frames) {
+            SliceResult s = ev.slice(t);
+            benchmark::DoNotOptimize(s);
+        }
+    }
+    state.counters["cells"] = static_cast<double>(doc.cellCount());
+    state.counters["frames"] = static_cast<double>(frames);
+}
+BENCHMARK(BM_Playback43Slices)->Unit(benchmark::kMillisecond);
+
+void BM_Playback43Drawables(benchmark::State& state) {
+    Document doc = playbackDocument();
+    FrameBuilder builder(doc);
+    std::vector<double> times = builder.playbackTimes();
+    Frame f;
+    std::size_t drawables = 0;
+    for (auto _ : state) {
+        drawables = 0;
+        for (double t : times) {
+            builder.frameAt(t, f);
+            drawables += f.drawables.size();
+        }
+        benchmark::DoNotOptimize(f);
+    }
+    state.counters["cells"] = static_cast<double>(doc.cellCount());
+    state.counters["frames"] = static_cast<double>(times.size());
+    state.counters["drawables"] = static_cast<double>(drawables);
+}
+BENCHMARK(BM_Playback43Drawables)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

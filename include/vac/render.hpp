@@ -117,7 +117,8 @@ public:
     const Document& document() const;
     const RenderOptions& options() const { return options_; }
 
-    /// The drawables at t; `out` is overwritten and its storage reused.
+    /// The drawables at t; `out` is overwritten, and the storage of its drawables reused (a
+    /// player that keeps one Frame allocates little after the first frames).
     void frameAt(double t, Frame& out) const;
     Frame frameAt(double t) const;
     /// The same for one layer only (index in Document::layers; out of range: an empty frame).
@@ -132,7 +133,7 @@ public:
 private:
     DocumentEvaluator evaluator_;
     RenderOptions options_;
-    void appendLayer(std::size_t layer, double t, Frame& out) const;
+    void appendLayer(std::size_t layer, double t, Frame& out, std::size_t& used) const;
 };
 
 /// The drawables of a document at t, building the evaluators once for this call.

@@ -18,18 +18,24 @@ EvalOptions evalOptions(const RenderOptions& o) {
 
 }  // namespace
 
-void appendKeyCellDrawables(const Layer& layer, int layerIndex, const RenderOptions& options,
-                            std::vector<Drawable>& out) {
+namespace {
+
+// Fills out[used...] with the drawables of a layer's key cells, reusing the storage of
+// drawables left from an earlier frame. With `owned`, the layer is a temporary whose curves
+// are moved into the drawables instead of copied.
+void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions& options, std::vector<Drawable>& out,
+          std::size_t& used) {
     // Only key cycles are asked for: neither the time index nor the caches are needed.
     EvalOptions eo = evalOptions(options);
     eo.timeIndex = false;
     eo.cellCache = false;
     Evaluator ev(layer, eo);
     FaceCycle c;
+    const render::CapArc cap(options.capSegments);
     for (CellRef r : layer.order) {
         if (!layer.contains(r) || r.kind == CellKind::KeyVertex || !isKey(r.kind)) continue;
-        out.emplace_back();
-        Drawable& d = out.back();
+        if (used == out.size()) out.emplace_back();
+        Drawable& d = out[used++];
         d.layer = layerIndex;
         d.type = layer.typeOf(r);
         if (r.kind == CellKind::KeyEdge) {
@@ -37,19 +43,33 @@ void appendKeyCellDrawables(const Layer& layer, int layerIndex, const RenderOpti
             d.kind = DrawableKind::Stroke;
             d.cell = e.id;
             d.color = e.color;
-            d.stroke.centreLine = e.curve;
+            d.face.rings.clear();
             d.stroke.closed = e.closed;
-            render::strokeOutline(e.curve, e.closed, options.capSegments, d.stroke);
+            render::strokeOutline(e.curve, e.closed, cap, d.stroke);
+            if (owned) d.stroke.centreLine = std::move(owned->keyEdges[r.index].curve);
+            else d.stroke.centreLine = e.curve;
         } else {
             const KeyFace& f = layer.keyFaces[r.index];
             d.kind = DrawableKind::Face;
             d.cell = f.id;
             d.color = f.color;
+            d.stroke = StrokeShape{};
             d.face.winding = f.winding;
+            d.face.rings.clear();
             for (const Cycle& cy : f.cycles)
                 if (ev.keyCycle(cy, c) && c.points.size() >= 3) d.face.rings.push_back(std::move(c.points));
         }
     }
+}
+
+}  // namespace
+
+void appendKeyCellDrawables(const Layer& layer, int layerIndex, const RenderOptions& options,
+                            std::vector<Drawable>& out) {
+    std::vector<Drawable> added;
+    std::size_t used = 0;
+    fill(layer, nullptr, layerIndex, options, added, used);
+    out.insert(out.end(), std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
 }
 
 FrameBuilder::FrameBuilder(const Document& doc, RenderOptions options)
@@ -59,24 +79,24 @@ FrameBuilder::~FrameBuilder() = default;
 
 const Document& FrameBuilder::document() const { return evaluator_.document(); }
 
-void FrameBuilder::appendLayer(std::size_t i, double t, Frame& out) const {
+void FrameBuilder::appendLayer(std::size_t i, double t, Frame& out, std::size_t& used) const {
     const Evaluator& ev = evaluator_.layer(i);
     if (options_.visibleLayersOnly && !ev.layer().visible) return;
     std::vector<CellRef> sources;
     Layer s = sliceLayer(ev, t, &sources, &out.skipped, static_cast<int>(i));
-    std::size_t first = out.drawables.size();
-    appendKeyCellDrawables(s, static_cast<int>(i), options_, out.drawables);
+    std::size_t j = used;
+    fill(s, &s, static_cast<int>(i), options_, out.drawables, used);
     // The drawables name the type of the cell they come from, inbetween or key.
-    std::size_t j = first;
     for (std::size_t k = 0; k < s.order.size(); ++k)
         if (s.order[k].kind != CellKind::KeyVertex) out.drawables[j++].type = ev.layer().typeOf(sources[k]);
 }
 
 void FrameBuilder::frameAt(double t, Frame& out) const {
     out.time = t;
-    out.drawables.clear();
     out.skipped.clear();
-    for (std::size_t i = 0; i < evaluator_.layerCount(); ++i) appendLayer(i, t, out);
+    std::size_t used = 0;
+    for (std::size_t i = 0; i < evaluator_.layerCount(); ++i) appendLayer(i, t, out, used);
+    out.drawables.resize(used);
 }
 
 Frame FrameBuilder::frameAt(double t) const {
@@ -87,9 +107,10 @@ Frame FrameBuilder::frameAt(double t) const {
 
 void FrameBuilder::layerFrameAt(std::size_t layer, double t, Frame& out) const {
     out.time = t;
-    out.drawables.clear();
     out.skipped.clear();
-    if (layer < evaluator_.layerCount()) appendLayer(layer, t, out);
+    std::size_t used = 0;
+    if (layer < evaluator_.layerCount()) appendLayer(layer, t, out, used);
+    out.drawables.resize(used);
 }
 
 std::vector<double> FrameBuilder::playbackTimes() const {

@@ -6,7 +6,15 @@
 
 namespace vac::render {
 
-/// Fills `out` (outline rings and caps) for a curve; capSegments as RenderOptions.
-void strokeOutline(const std::vector<Sample>& curve, bool closed, int capSegments, StrokeShape& out);
+/// The directions of the inner points of a round cap of `capSegments` segments (as
+/// RenderOptions, clamped to 0..256), computed once for many strokes.
+struct CapArc {
+    explicit CapArc(int capSegments);
+    int segments = 0;
+    std::vector<Vec2> turn;  ///< cos, sin of pi·k/segments for k = 1..segments-1
+};
+
+/// Fills `out` (outline rings and caps) for a curve, reusing out's storage.
+void strokeOutline(const std::vector<Sample>& curve, bool closed, const CapArc& cap, StrokeShape& out);
 
 }  // namespace vac::render
