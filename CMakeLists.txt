@@ -80,6 +80,16 @@ if(VAC_VPAINT_SOURCES)
   list(APPEND VAC_LIBRARIES vac_vpaint)
 endif()
 
+# vac_svgin: static SVG pictures as key drawings for the animation builder (pugixml private).
+file(GLOB VAC_SVGIN_SOURCES CONFIGURE_DEPENDS src/svgin/*.cpp)
+add_library(vac_svgin ${VAC_SVGIN_SOURCES})
+add_library(vac::svgin ALIAS vac_svgin)
+target_link_libraries(vac_svgin PUBLIC vac_core PRIVATE pugixml::pugixml)
+target_include_directories(vac_svgin PRIVATE ${PROJECT_SOURCE_DIR}/src)
+vac_set_warnings(vac_svgin)
+set_target_properties(vac_svgin PROPERTIES EXPORT_NAME svgin OUTPUT_NAME vac_svgin)
+list(APPEND VAC_LIBRARIES vac_svgin)
+
 # vac_io: one entry point that reads or writes any encoding, detected from the content.
 file(GLOB VAC_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
 add_library(vac_io ${VAC_IO_SOURCES})

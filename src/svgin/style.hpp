@@ -1,0 +1,29 @@
+// SVG paint, colours and lengths for the SVG reader (spec 13.5).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "vac/types.hpp"
+
+namespace vac::svgin {
+
+/// A fill or stroke: none, a colour, currentColor, or a paint server (url) with an optional
+/// fallback colour.
+struct Paint {
+    enum Kind : std::uint8_t { None, Rgb, Current, Url } kind = None;
+    Color color;            ///< Rgb, and Url with a fallback (hasFallback)
+    bool hasFallback = false;
+};
+
+/// Parses a colour (#rgb, #rrggbb, rgb(), rgba(), a CSS colour name); alpha from rgba().
+bool parseColor(std::string_view text, Color& out);
+/// Parses a paint; false for text that is neither.
+bool parsePaint(std::string_view text, Paint& out);
+/// Parses a length in user units (px, or mm, cm, in, pt, pc at 96 per inch); false for
+/// other units (em, ex, %) and for text that is not a number.
+bool parseLength(std::string_view text, double& out);
+
+std::string_view trim(std::string_view s);
+
+}  // namespace vac::svgin
