@@ -17,7 +17,7 @@ target_compile_definitions(vac_tests PRIVATE
   VAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
   VAC_SHARED_DIR="${VAC_SHARED_DIR}")
 if(TARGET vac-validate)
-  add_dependencies(vac_tests vac-validate vac-convert vac-slice vac-gen)
+  add_dependencies(vac_tests vac-validate vac-convert vac-slice vac-gen vac-svg)
 endif()
 # The VPaint render comparison (vpaint_render_test.cpp) decodes PNG files when libpng is there.
 find_package(PNG QUIET)

@@ -124,6 +124,21 @@ TEST(Render, InbetweenCellsAreDrawnWithTheirSourceTypeInDepthOrder) {
     EXPECT_EQ(frames.playbackTimes().size(), 11u);  // playback 0..10
 }
 
+TEST(Render, FacesInFrontOfTheirEdgesKeepTheirRings) {
+    // Faces 4 and 5 come after their closed edges 1 and 2 in depth order.
+    Document doc = load(test::sourcePath("conformance/valid/faces.vac"));
+    for (double t : {0.0, 5.0}) {
+        Frame f = frameAt(doc, t);
+        std::size_t faces = 0;
+        for (const Drawable& d : f.drawables)
+            if (d.kind == DrawableKind::Face && d.cell != 27 && d.cell != 26) {
+                ++faces;
+                EXPECT_EQ(d.face.rings.size(), 1u) << "t=" << t << " face " << d.cell;
+            }
+        EXPECT_GE(faces, 2u);
+    }
+}
+
 TEST(Render, SamplingStepAndLayersAndPlaybackWithoutSettings) {
     Document doc = load(test::sourcePath("conformance/valid/event-hole-appear.vac"));
     RenderOptions coarse;

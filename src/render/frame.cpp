@@ -32,6 +32,7 @@ void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions&
     Evaluator ev(layer, eo);
     FaceCycle c;
     const render::CapArc cap(options.capSegments);
+    std::vector<std::pair<std::size_t, std::uint32_t>> moves;  // (drawable, key edge): after the faces
     for (CellRef r : layer.order) {
         if (!layer.contains(r) || r.kind == CellKind::KeyVertex || !isKey(r.kind)) continue;
         if (used == out.size()) out.emplace_back();
@@ -46,7 +47,7 @@ void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions&
             d.face.rings.clear();
             d.stroke.closed = e.closed;
             render::strokeOutline(e.curve, e.closed, cap, d.stroke);
-            if (owned) d.stroke.centreLine = std::move(owned->keyEdges[r.index].curve);
+            if (owned) moves.emplace_back(used - 1, r.index);  // faces further on still read the curve
             else d.stroke.centreLine = e.curve;
         } else {
             const KeyFace& f = layer.keyFaces[r.index];
@@ -60,6 +61,7 @@ void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions&
                 if (ev.keyCycle(cy, c) && c.points.size() >= 3) d.face.rings.push_back(std::move(c.points));
         }
     }
+    for (const auto& m : moves) out[m.first].stroke.centreLine = std::move(owned->keyEdges[m.second].curve);
 }
 
 }  // namespace
