@@ -5,7 +5,6 @@
 
 #include "test_util.hpp"
 #include "vac/builder.hpp"
-#include "vac/io.hpp"
 #include "vac/render.hpp"
 #include "vac/slice.hpp"
 
@@ -13,10 +12,9 @@ namespace vac {
 namespace {
 
 Document load(const std::string& path) {
-    Diagnostics d(DiagnosticsOptions{});
-    ReadResult r = readDocumentFile(path, ReadOptions{}, d);
-    EXPECT_TRUE(r.ok()) << path;
-    return std::move(r.document);
+    test::Parsed p = test::parseXml(test::readText(path));
+    EXPECT_TRUE(p.result.ok()) << path;
+    return std::move(p.result.document);
 }
 
 // A straight stroke from (0, 0) to (10, 0), width 2.
