@@ -234,6 +234,31 @@ TEST(SvgImport, WhatVacCannotHoldIsWarnedNeverDropped) {
     EXPECT_NE(readSvgDrawing("<html/>").error.find("not <svg>"), std::string::npos);
 }
 
+TEST(SvgImport, HostileGeometryIsBoundedNotHung) {
+    // Many huge curves at the finest tolerance would make billions of points.
+    std::string d = "M0 0";
+    for (int i = 0; i < 2000; ++i) d += " C1e12 -1e12 -1e12 1e12 0 0";
+    SvgImportOptions o;
+    o.tolerance = 1e-6;
+    o.maxPoints = 20000;
+    SvgImport in = readSvgDrawing("<svg xmlns='http://www.w3.org/2000/svg'><path id='p' stroke='red' fill='none' d='" + d +
+                                      "'/><path id='q' stroke='red' fill='none' d='" + d + "'/></svg>",
+                                  o);
+    ASSERT_TRUE(in.ok());
+    std::string w = formatSvgWarnings(in.warnings);
+    EXPECT_NE(w.find("<path id=\"p\">: path data: more points than the reader's budget"), std::string::npos) << w;
+    EXPECT_NE(w.find("<path id=\"q\">"), std::string::npos) << w;
+    std::size_t points = 0;
+    for (const KeyStroke& s : in.drawing.strokes) points += s.points.size();
+    EXPECT_LE(points, o.maxPoints + 65536u);  // one cubic may overshoot by its own points
+    // Transforms that overflow give points the builder rejects clearly.
+    in = readSvgDrawing("<svg xmlns='http://www.w3.org/2000/svg'><path id='big' stroke='red' "
+                        "transform='scale(1e200)' d='M0 0 L 1e200 1e200'/></svg>");
+    AnimationResult r = buildAnimation({in.drawing});
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(formatAnimationErrors(r.errors).find("big: point 0 is not finite"), std::string::npos);
+}
+
 TEST(SvgImport, ASequenceOfFilesBuildsAnAnimationByIds) {
     std::string a = inkscape(R"SVG(<g id="layer1" inkscape:groupmode="layer">
       <path id="stroke1" style="fill:none;stroke:#000000;stroke-width:2" d="M 10,10 C 20,0 30,20 40,10"/>

@@ -45,6 +45,9 @@ struct SvgImportOptions {
     /// Largest distance between a flattened curve or arc and the true one, in the drawing's
     /// final coordinates (the root viewBox's units). At least 1e-6.
     double tolerance = 0.1;
+    /// Largest number of points flattening may make for the whole picture (a bound on memory
+    /// and time for hostile input); past it, paths are cut with a warning.
+    std::size_t maxPoints = 10000000;
 };
 
 struct SvgWarning {

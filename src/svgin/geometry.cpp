@@ -71,7 +71,7 @@ double distanceToSegment(Vec2 p, Vec2 a, Vec2 b) {
 
 // Appends the points of a cubic after p0 (p0 itself is already there).
 void cubic(std::vector<Vec2>& out, Vec2 p0, Vec2 p1, Vec2 p2, Vec2 p3, double tol, int depth) {
-    if (depth >= 18 || std::max(distanceToSegment(p1, p0, p3), distanceToSegment(p2, p0, p3)) <= tol) {
+    if (depth >= 16 || std::max(distanceToSegment(p1, p0, p3), distanceToSegment(p2, p0, p3)) <= tol) {
         out.push_back(p3);
         return;
     }
@@ -186,12 +186,15 @@ bool parseTransform(std::string_view text, Matrix& out, std::string& why) {
     return true;
 }
 
-bool flattenPath(std::string_view d, const Matrix& m, double tol, std::vector<Polyline>& subpaths, std::string& why) {
+bool flattenPath(std::string_view d, const Matrix& m, double tol, std::size_t budget, std::vector<Polyline>& subpaths,
+                 std::string& why) {
     Scanner sc{d};
     Vec2 cur{0, 0}, start{0, 0}, lastCtrl{0, 0};
     char prev = 0, cmd = 0;
     Polyline* open = nullptr;
+    std::size_t done = 0;  // points of the subpaths before the open one
     auto begin = [&](Vec2 p) {
+        if (open) done += open->points.size();
         subpaths.emplace_back();
         open = &subpaths.back();
         open->points.push_back(m.apply(p));
@@ -228,6 +231,7 @@ bool flattenPath(std::string_view d, const Matrix& m, double tol, std::vector<Po
                 break;
             case 'Z':
                 if (open) {
+                    done += open->points.size();
                     open->closed = true;
                     open = nullptr;
                 }
@@ -304,6 +308,11 @@ bool flattenPath(std::string_view d, const Matrix& m, double tol, std::vector<Po
                 return false;
         }
         prev = cmd;
+        std::size_t used = done + (open ? open->points.size() : 0);
+        if (used > budget) {
+            why = "path data: more points than the reader's budget (SvgImportOptions::maxPoints)";
+            return false;
+        }
         if (up == 'Z') {
             // Z takes no arguments; numbers after it are an error.
             if (sc.peekNumber()) {

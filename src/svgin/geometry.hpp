@@ -30,10 +30,11 @@ struct Polyline {
     bool closed = false;
 };
 
-/// Flattens path data through `m` within `tolerance`. Returns false when the data has an
-/// error; `subpaths` then holds what came before it and `why` says where.
-bool flattenPath(std::string_view d, const Matrix& m, double tolerance, std::vector<Polyline>& subpaths,
-                 std::string& why);
+/// Flattens path data through `m` within `tolerance` into `subpaths` (empty on entry), making
+/// at most about `budget` points. Returns false when the data has an error or the budget runs
+/// out; `subpaths` then holds what came before and `why` says what happened.
+bool flattenPath(std::string_view d, const Matrix& m, double tolerance, std::size_t budget,
+                 std::vector<Polyline>& subpaths, std::string& why);
 
 /// Path data of an ellipse (cx, cy, rx, ry) as two arcs, and of a rounded rectangle.
 std::string ellipsePath(double cx, double cy, double rx, double ry);

@@ -76,7 +76,10 @@ double unitValue(const std::string& s, double fallback) {
 class Reader {
 public:
     Reader(SvgImport& out, const SvgImportOptions& options, const std::string& text)
-        : out_(out), tol_(std::max(1e-6, std::isfinite(options.tolerance) ? options.tolerance : 0.1)), text_(text) {}
+        : out_(out),
+          tol_(std::max(1e-6, std::isfinite(options.tolerance) ? options.tolerance : 0.1)),
+          budget_(options.maxPoints),
+          text_(text) {}
 
     void root(const pugi::xml_node& svg) {
         std::string_view vb = svg.attribute("viewBox").value();
@@ -102,6 +105,7 @@ public:
 private:
     SvgImport& out_;
     double tol_;
+    std::size_t budget_;
     const std::string& text_;
     std::unordered_set<std::string> ids_;
     int anonymous_ = 0;
@@ -300,7 +304,8 @@ private:
         if (!s.visible) return;
         std::vector<svgin::Polyline> subs;
         std::string why;
-        if (!svgin::flattenPath(d, m, tol_, subs, why)) warn(n, why + "; the path is kept up to there");
+        if (!svgin::flattenPath(d, m, tol_, budget_, subs, why)) warn(n, why + "; the path is kept up to there");
+        for (const svgin::Polyline& sp : subs) budget_ -= std::min(budget_, sp.points.size());
         const std::string id = idOf(n);
         auto resolve = [&](const Paint& p, Color& c) {
             if (p.kind == Paint::None || (p.kind == Paint::Url && !p.hasFallback)) return false;
