@@ -18,8 +18,9 @@
 // input is valid.
 //
 // Lifetimes and threads: a FrameBuilder keeps a reference to the document, which must outlive
-// it and must not change while it exists. frameAt() is const and touches no shared mutable
-// state: several threads may call it on one FrameBuilder at once, each with its own Frame.
+// it and must not change while it exists. frameAt() is const and keeps nothing between calls
+// beyond what the Evaluator's const queries keep (per-thread scratch only): several threads
+// may call it on one FrameBuilder at once, each with its own Frame.
 #pragma once
 
 #include <cstddef>
