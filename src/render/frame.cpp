@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "render/outline.hpp"
+#include "vac/query.hpp"
 #include "vac/render.hpp"
 
 namespace vac {
@@ -25,11 +26,14 @@ namespace {
 // are moved into the drawables instead of copied.
 void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions& options, std::vector<Drawable>& out,
           std::size_t& used) {
-    // Only key cycles are asked for: neither the time index nor the caches are needed.
+    // Only key cycles are asked for: neither the time index nor the caches are needed, nor
+    // the edges' magnitudes (+inf is a true upper bound and spares scanning every sample).
     EvalOptions eo = evalOptions(options);
     eo.timeIndex = false;
     eo.cellCache = false;
-    Evaluator ev(layer, eo);
+    IdIndex index(layer);
+    const std::vector<double> unbounded(layer.keyEdges.size(), INFINITY);
+    Evaluator ev(layer, index, eo, &unbounded);
     FaceCycle c;
     const render::CapArc cap(options.capSegments);
     std::vector<std::pair<std::size_t, std::uint32_t>> moves;  // (drawable, key edge): after the faces
