@@ -1,9 +1,16 @@
 # Each tools/<name>.cpp is one command-line program, a thin main over the library.
+# tools/view/ holds what the HTML player, the HTML report and the animated SVG share.
+find_package(Threads REQUIRED)
+file(GLOB VAC_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+add_library(vac_view STATIC ${VAC_VIEW_SOURCES})
+target_link_libraries(vac_view PUBLIC vac::vac)
+target_include_directories(vac_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+vac_set_warnings(vac_view)
 file(GLOB VAC_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src IN LISTS VAC_TOOL_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE vac::vac)
+  target_link_libraries(${name} PRIVATE vac::vac vac_view Threads::Threads)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   vac_set_warnings(${name})
   if(VAC_INSTALL)

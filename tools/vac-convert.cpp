@@ -1,27 +1,37 @@
 // vac-convert IN OUT: reads any encoding (detected from the content) and writes the output
 // encoding chosen by --to or by OUT's extension. Writes atomically; refuses to write a
-// document with errors unless --force.
+// document with errors unless --force. `-d DIR IN...` converts many files into a folder;
+// OUT.svg is an animated SVG of the playback.
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "vac/io.hpp"
 #include "vac/report.hpp"
 #include "vac/validate.hpp"
 #include "vac/version.hpp"
+#include "view/animated_svg.hpp"
 
 namespace {
 
 const char* kUsage =
     "usage: vac-convert [options] IN OUT\n"
+    "       vac-convert [options] -d DIR IN...\n"
     "\n"
     "Converts between the .vac encodings (and VPaint .vec where built in). The input encoding\n"
     "is detected from the content; the output encoding comes from --to, else from OUT's\n"
-    "extension (.vac = XML, .vacb = binary, .vec = VPaint), else XML.\n"
+    "extension (.vac = XML, .vacb = binary, .vec = VPaint), else XML. OUT.svg is an animated\n"
+    "SVG that plays the playback's frames without script (SMIL; once, loop or bounce).\n"
+    "With -d, every IN is written into DIR under its own name with the extension of the\n"
+    "output encoding (.vac, .vacb, .vec or .svg); the exit status is the worst file's.\n"
     "\n"
     "options:\n"
-    "  --to xml|binary|vec  output encoding\n"
+    "  --to xml|binary|vec|svg  output encoding\n"
+    "  -d, --output-dir DIR convert every IN into DIR\n"
     "  --compress zlib      compress the binary payload\n"
     "  --level N            zlib level 0-9\n"
     "  --force              write even when the input has errors\n"
@@ -41,12 +51,16 @@ bool endsWith(const std::string& s, const char* suffix) {
     return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
 }
 
+int convert(const std::string& in, const std::string& out, const vac::WriteOptions& wopt, bool svg, bool force,
+            bool check);
+
 }  // namespace
 
 int main(int argc, char** argv) {
     vac::WriteOptions wopt;
-    bool haveFormat = false, force = false, check = true;
-    std::string in, out;
+    bool haveFormat = false, force = false, check = true, svg = false;
+    std::string dir;
+    std::vector<std::string> inputs;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         if (a == "--help" || a == "-h") {
@@ -63,7 +77,11 @@ int main(int argc, char** argv) {
             if (v == "xml") wopt.format = vac::Format::Xml;
             else if (v == "binary") wopt.format = vac::Format::Binary;
             else if (v == "vec") wopt.format = vac::Format::Vec;
-            else return usage("--to must be xml, binary or vec");
+            else if (v == "svg") svg = true;
+            else return usage("--to must be xml, binary, vec or svg");
+        } else if (a == "-d" || a == "--output-dir") {
+            if (++i >= argc) return usage("-d needs a folder");
+            dir = argv[i];
         } else if (a == "--compress") {
             if (++i >= argc || std::strcmp(argv[i], "zlib") != 0) return usage("--compress takes zlib");
             wopt.compress = true;
@@ -79,22 +97,50 @@ int main(int argc, char** argv) {
             check = false;
         } else if (!a.empty() && a[0] == '-') {
             return usage(("unknown option " + a).c_str());
-        } else if (in.empty()) {
-            in = a;
-        } else if (out.empty()) {
-            out = a;
         } else {
-            return usage("too many arguments");
+            inputs.push_back(a);
         }
     }
-    if (in.empty() || out.empty()) return usage("IN and OUT are required");
-    if (!haveFormat) {
-        if (endsWith(out, ".vacb")) wopt.format = vac::Format::Binary;
-        else if (endsWith(out, ".vec")) wopt.format = vac::Format::Vec;
-        else wopt.format = vac::Format::Xml;
+    if (dir.empty()) {
+        if (inputs.size() < 2) return usage("IN and OUT are required");
+        if (inputs.size() > 2) return usage("too many arguments (many files need -d DIR)");
+        const std::string out = inputs[1];
+        if (!haveFormat) {
+            if (endsWith(out, ".vacb")) wopt.format = vac::Format::Binary;
+            else if (endsWith(out, ".vec")) wopt.format = vac::Format::Vec;
+            else if (endsWith(out, ".svg")) svg = true;
+            else wopt.format = vac::Format::Xml;
+        }
+        if (wopt.compress && (svg || wopt.format != vac::Format::Binary))
+            return usage("--compress applies to the binary encoding");
+        return convert(inputs[0], out, wopt, svg, force, check);
     }
-    if (wopt.compress && wopt.format != vac::Format::Binary) return usage("--compress applies to the binary encoding");
+    if (inputs.empty()) return usage("no input file");
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (wopt.compress && (svg || wopt.format != vac::Format::Binary))
+        return usage("--compress applies to the binary encoding");
+    const char* ext = svg ? ".svg" : wopt.format == vac::Format::Binary ? ".vacb" : wopt.format == vac::Format::Vec ? ".vec" : ".vac";
+    int status = 0;
+    for (const std::string& in : inputs) {
+        std::string name = in.substr(in.find_last_of("/\\") + 1);
+        std::size_t dot = name.find_last_of('.');
+        if (dot != std::string::npos && dot > 0) name.resize(dot);
+        std::string out = dir + "/" + name + ext;
+        if (out == in) {
+            std::fprintf(stderr, "vac-convert: '%s' would overwrite its input; skipped\n", in.c_str());
+            status = 2;
+            continue;
+        }
+        status = std::max(status, convert(in, out, wopt, svg, force, check));
+    }
+    return status;
+}
 
+namespace {
+
+int convert(const std::string& in, const std::string& out, const vac::WriteOptions& wopt, bool svg, bool force,
+            bool check) {
     vac::Diagnostics diags;
     vac::ReadResult r = vac::readDocumentFile(in, vac::ReadOptions{}, diags);
     if (r.ok() && check) vac::validate(r.document, vac::ValidateOptions{}, diags, &r.sourceMap);
@@ -106,9 +152,21 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::string error;
+    if (svg) {
+        const vac::Document& doc = r.document;
+        std::string bytes = vacview::animatedSvg(doc, vacview::buildMovie(doc, vacview::playbackTimes(doc, 1)),
+                                                 vacview::playbackFps(doc), vacview::playbackMode(doc));
+        if (!vac::writeFileAtomic(out, bytes, error)) {
+            std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
+            return 2;
+        }
+        return 0;
+    }
     if (!vac::writeDocumentFile(r.document, out, wopt, error)) {
         std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
         return 2;
     }
     return 0;
 }
+
+}  // namespace

@@ -30,6 +30,10 @@ const char* kUsage =
     "  --time T               the time to slice at\n"
     "  --frames A:B[:STEP]    times A, A+STEP, ... <= B (STEP default 1); OUT must contain a\n"
     "                         printf pattern such as out_%04d.svg (the frame number)\n"
+    "  --shard I/N            with --frames: write only shard I (0 <= I < N) of N: the frame\n"
+    "                         blocks I, I+N, I+2N, ... (blocks of --block frames); the N\n"
+    "                         shards together write exactly the frames of the whole range\n"
+    "  --block K              frames per block of --shard (default 1)\n"
     "  --contact-sheet A:B[:STEP]  those frames side by side in one SVG (OUT)\n"
     "  --columns N            frames per row of a contact sheet (default 6)\n"
     "  --ds D                 sampling step (default 2, spec 6.4)\n"
@@ -59,6 +63,17 @@ bool parseRange(const std::string& s, double& a, double& b, double& step) {
     if (!parseNumber(s.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), b)) return false;
     if (c2 != std::string::npos && !parseNumber(s.substr(c2 + 1), step)) return false;
     return step > 0 && a <= b && (b - a) / step < 100000;
+}
+
+bool parseShard(const std::string& s, long& shard, long& shards) {
+    std::size_t slash = s.find('/');
+    double i = 0, n = 0;
+    if (slash == std::string::npos || !parseNumber(s.substr(0, slash), i) || !parseNumber(s.substr(slash + 1), n))
+        return false;
+    if (std::floor(i) != i || std::floor(n) != n || n < 1 || n > 1e6 || i < 0 || i >= n) return false;
+    shard = static_cast<long>(i);
+    shards = static_cast<long>(n);
+    return true;
 }
 
 bool endsWith(const std::string& s, const char* suffix) {
@@ -112,6 +127,7 @@ int main(int argc, char** argv) {
     double time = 0;
     bool haveTime = false, check = true;
     int columns = 6;
+    long shard = 0, shards = 1, block = 1;
     vac::EvalOptions eopt;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -127,6 +143,14 @@ int main(int argc, char** argv) {
             const char* v = value();
             if (!v) return usage("--frames needs A:B[:STEP]");
             frames = v;
+        } else if (a == "--shard") {
+            const char* v = value();
+            if (!v || !parseShard(v, shard, shards)) return usage("--shard needs I/N with 0 <= I < N");
+        } else if (a == "--block") {
+            const char* v = value();
+            double k = 0;
+            if (!v || !parseNumber(v, k) || k < 1 || k > 1e6 || std::floor(k) != k) return usage("--block needs an integer >= 1");
+            block = static_cast<long>(k);
         } else if (a == "--contact-sheet") {
             const char* v = value();
             if (!v) return usage("--contact-sheet needs A:B[:STEP]");
@@ -159,6 +183,7 @@ int main(int argc, char** argv) {
     double a = 0, b = 0, step = 1;
     if (!frames.empty() && !parseRange(frames, a, b, step)) return usage("--frames needs A:B[:STEP] with A <= B, STEP > 0");
     if (!sheet.empty() && !parseRange(sheet, a, b, step)) return usage("--contact-sheet needs A:B[:STEP] with A <= B, STEP > 0");
+    if (shards > 1 && frames.empty()) return usage("--shard applies to --frames");
     if (!frames.empty() && !validPattern(out)) return usage("--frames needs -o with one %d pattern, e.g. out_%04d.svg");
     if (!sheet.empty() && !endsWith(out, ".svg")) return usage("--contact-sheet needs -o FILE.svg");
 
@@ -210,6 +235,7 @@ int main(int argc, char** argv) {
     // Frames are named by their time when the times are whole numbers, else by their rank.
     bool wholeTimes = std::floor(a) == a && std::floor(step) == step;
     for (std::size_t k = 0; k < times.size(); ++k) {
+        if ((static_cast<long>(k) / block) % shards != shard) continue;
         double t = times[k];
         vac::SliceResult s = ev.slice(t);
         reportSkipped(s, t);

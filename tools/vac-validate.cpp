@@ -1,16 +1,23 @@
 // vac-validate FILE...: reads each file (any encoding), checks every invariant, prints the
-// issues. Exit 0 when every file is valid, 1 when any has an error, 2 when a file cannot be
-// read or the arguments are wrong.
+// issues (text, JSON, one JSON line per file, or an HTML page with pictures). Exit 0 when
+// every file is valid, 1 when any has an error, 2 when a file cannot be read or the
+// arguments are wrong.
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "vac/io.hpp"
 #include "vac/report.hpp"
 #include "vac/validate.hpp"
 #include "vac/version.hpp"
+#include "view/movie.hpp"
+#include "view/player.hpp"
+#include "view/report_html.hpp"
 
 namespace {
 
@@ -21,7 +28,12 @@ const char* kUsage =
     "checks every invariant of the .vac 1.0 specification and prints the issues found.\n"
     "\n"
     "options:\n"
-    "  --format text|json   output format (default text)\n"
+    "  --format F           output format: text (default), json, jsonl (one JSON report per\n"
+    "                       file, one line each, in the order of the files) or html (a page\n"
+    "                       with a picture of the slice for every issue with a cell and a\n"
+    "                       time, linked to a player page OUT-N.html written beside it)\n"
+    "  -o, --output OUT     write the report to OUT (required for html)\n"
+    "  --jobs N             check N files at once (default 1)\n"
     "  --max-issues N       keep at most N distinct issues per file (default 100; 0 = all)\n"
     "  --ignore CODE[,..]   do not report these codes\n"
     "  --error CODE[,..]    report these codes as errors\n"
@@ -61,13 +73,48 @@ bool codes(const char* list, std::vector<vac::Code>& out) {
     return true;
 }
 
+// The HTML report, and beside it a player page for each file with pictured issues.
+bool writeHtml(const std::string& output, const std::vector<std::string>& files,
+               const std::vector<vac::Format>& formats, const std::vector<vac::ReadResult>& results,
+               const std::vector<vac::Diagnostics>& diags) {
+    std::string stem = output.size() > 5 && output.compare(output.size() - 5, 5, ".html") == 0
+                           ? output.substr(0, output.size() - 5) : output;
+    std::string base = stem.substr(stem.find_last_of("/\\") + 1);
+    std::vector<vacview::ReportFile> rf(files.size());
+    std::string error;
+    for (std::size_t i = 0; i < files.size(); ++i) {
+        rf[i].file = files[i];
+        rf[i].format = vac::formatName(formats[i]);
+        rf[i].document = results[i].ok() ? &results[i].document : nullptr;
+        rf[i].diagnostics = &diags[i];
+        if (!vacview::wantsPictures(rf[i])) continue;
+        std::string name = "-player-" + std::to_string(i + 1) + ".html";
+        vacview::PlayerOptions po;
+        po.title = files[i];
+        const vac::Document& doc = results[i].document;
+        std::string page = vacview::playerHtml(doc, vacview::buildMovie(doc, vacview::playbackTimes(doc, 1)), po);
+        if (!vac::writeFileAtomic(stem + name, page, error)) {
+            std::fprintf(stderr, "vac-validate: %s\n", error.c_str());
+            return false;
+        }
+        rf[i].player = base + name;
+    }
+    if (!vac::writeFileAtomic(output, vacview::reportHtml(rf), error)) {
+        std::fprintf(stderr, "vac-validate: %s\n", error.c_str());
+        return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     vac::DiagnosticsOptions dopt;
     dopt.maxIssues = 100;
     vac::ValidateOptions vopt;
-    bool json = false, quiet = false;
+    bool quiet = false;
+    std::string format = "text", output;
+    unsigned jobs = 1;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -90,9 +137,20 @@ int main(int argc, char** argv) {
         } else if (a == "--format") {
             const char* v = next("format");
             if (!v) return usage("--format needs a value");
-            if (std::strcmp(v, "json") == 0) json = true;
-            else if (std::strcmp(v, "text") == 0) json = false;
-            else return usage("--format must be text or json");
+            if (std::strcmp(v, "text") == 0 || std::strcmp(v, "json") == 0 || std::strcmp(v, "jsonl") == 0 ||
+                std::strcmp(v, "html") == 0)
+                format = v;
+            else return usage("--format must be text, json, jsonl or html");
+        } else if (a == "-o" || a == "--output") {
+            const char* v = next("output");
+            if (!v) return usage("-o needs a file name");
+            output = v;
+        } else if (a == "--jobs" || a == "-j") {
+            const char* v = next("jobs");
+            char* end = nullptr;
+            long n = v ? std::strtol(v, &end, 10) : 0;
+            if (!v || !*v || *end || n < 1 || n > 1024) return usage("--jobs needs an integer in 1..1024");
+            jobs = static_cast<unsigned>(n);
         } else if (a == "--max-issues") {
             const char* v = next("max-issues");
             char* end = nullptr;
@@ -134,39 +192,84 @@ int main(int argc, char** argv) {
     }
     if (files.empty()) return usage("no input file");
 
-    int status = 0;
+    if (format == "html" && output.empty()) return usage("--format html needs -o OUT.html");
+    const bool json = format == "json", jsonl = format == "jsonl", html = format == "html";
+
+    // Files are checked in parallel; reports are printed in the order of the files.
     std::vector<vac::Diagnostics> diags(files.size(), vac::Diagnostics(dopt));
-    std::vector<vac::FileReport> reports;
+    std::vector<vac::ReadResult> results(files.size());
+    std::vector<vac::Format> formats(files.size(), vac::Format::Unknown);
+    std::vector<std::size_t> cellCounts(files.size(), 0);
+    std::vector<vac::FileReport> reports(files.size());
+    std::atomic<std::size_t> nextFile{0};
+    auto work = [&]() {
+        for (std::size_t i; (i = nextFile++) < files.size();) {
+            vac::ReadResult& r = results[i];
+            r = vac::readDocumentFile(files[i], vac::ReadOptions{}, diags[i], &formats[i]);
+            if (r.ok()) vac::validate(r.document, vopt, diags[i], &r.sourceMap);
+            r.sourceMap = vac::SourceMap{};
+            vac::FileReport& rep = reports[i];
+            rep.file = files[i];
+            rep.format = vac::formatName(formats[i]);
+            rep.readable = r.ok();
+            rep.diagnostics = &diags[i];
+            if (r.ok()) {
+                rep.statistics = vac::computeStatistics(r.document);
+                cellCounts[i] = r.document.cellCount();
+                if (!html) r.document = vac::Document{};  // only the HTML report draws it
+            }
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned k = 1; k < std::min<std::size_t>(jobs, files.size()); ++k) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+
+    std::FILE* out = stdout;
+    if (!output.empty() && !html) {
+        out = std::fopen(output.c_str(), "wb");
+        if (!out) {
+            std::fprintf(stderr, "vac-validate: cannot write '%s'\n", output.c_str());
+            return 2;
+        }
+    }
+    int status = 0;
     for (std::size_t i = 0; i < files.size(); ++i) {
-        vac::Format format = vac::Format::Unknown;
-        vac::ReadResult r = vac::readDocumentFile(files[i], vac::ReadOptions{}, diags[i], &format);
-        if (r.ok()) vac::validate(r.document, vopt, diags[i], &r.sourceMap);
+        const vac::ReadResult& r = results[i];
         int fileStatus = !r.ok() || diags[i].hasFatal() ? 2 : diags[i].hasErrors() ? 1 : 0;
         status = std::max(status, fileStatus);
-        vac::FileReport rep;
-        rep.file = files[i];
-        rep.format = vac::formatName(format);
-        rep.readable = r.ok();
-        rep.diagnostics = &diags[i];
-        if (r.ok()) rep.statistics = vac::computeStatistics(r.document);
-        reports.push_back(rep);
-        if (json) continue;
+        if (jsonl) {
+            // The JSON report of one file on one line: its line breaks are only layout
+            // (strings escape theirs), so dropping them with their indentation keeps it JSON.
+            std::string j = vac::reportJson({reports[i]}), line;
+            for (std::size_t k = 0; k < j.size(); ++k) {
+                if (j[k] != '\n') line += j[k];
+                else while (k + 1 < j.size() && j[k + 1] == ' ') ++k;
+            }
+            std::fprintf(out, "%s\n", line.c_str());
+        }
+        if (json || jsonl || html) continue;
         if (!quiet)
             for (const vac::Diagnostic& d : diags[i].items())
-                std::printf("%s\n", vac::formatDiagnostic(files[i], d).c_str());
+                std::fprintf(out, "%s\n", vac::formatDiagnostic(files[i], d).c_str());
         if (diags[i].truncated())
-            std::printf("%s: %llu more issues not shown (--max-issues)\n", files[i].c_str(),
-                        static_cast<unsigned long long>(diags[i].dropped()));
+            std::fprintf(out, "%s: %llu more issues not shown (--max-issues)\n", files[i].c_str(),
+                         static_cast<unsigned long long>(diags[i].dropped()));
         const auto& d = diags[i];
         unsigned long long errors = d.count(vac::Severity::Error) + d.count(vac::Severity::Fatal);
         unsigned long long warnings = d.count(vac::Severity::Warning);
         if (!r.ok())
-            std::printf("%s: unreadable\n", files[i].c_str());
+            std::fprintf(out, "%s: unreadable\n", files[i].c_str());
         else
-            std::printf("%s: %s (%llu error%s, %llu warning%s, %zu cells)\n", files[i].c_str(),
-                        errors ? "invalid" : "valid", errors, errors == 1 ? "" : "s", warnings,
-                        warnings == 1 ? "" : "s", r.document.cellCount());
+            std::fprintf(out, "%s: %s (%llu error%s, %llu warning%s, %zu cells)\n", files[i].c_str(),
+                         errors ? "invalid" : "valid", errors, errors == 1 ? "" : "s", warnings,
+                         warnings == 1 ? "" : "s", cellCounts[i]);
     }
-    if (json) std::fputs(vac::reportJson(reports).c_str(), stdout);
+    if (json) std::fputs(vac::reportJson(reports).c_str(), out);
+    if (out != stdout && std::fclose(out) != 0) {
+        std::fprintf(stderr, "vac-validate: cannot write '%s'\n", output.c_str());
+        return 2;
+    }
+    if (html && !writeHtml(output, files, formats, results, diags)) return 2;
     return status;
 }
