@@ -5,7 +5,6 @@
 
 #include "test_util.hpp"
 #include "vac/builder.hpp"
-#include "vac/io.hpp"
 #include "vac/render.hpp"
 #include "vac/slice.hpp"
 
@@ -13,10 +12,9 @@ namespace vac {
 namespace {
 
 Document load(const std::string& path) {
-    Diagnostics d(DiagnosticsOptions{});
-    ReadResult r = readDocumentFile(path, ReadOptions{}, d);
-    EXPECT_TRUE(r.ok()) << path;
-    return std::move(r.document);
+    test::Parsed p = test::parseXml(test::readText(path));
+    EXPECT_TRUE(p.result.ok()) << path;
+    return std::move(p.result.document);
 }
 
 // A straight stroke from (0, 0) to (10, 0), width 2.
@@ -122,6 +120,21 @@ TEST(Render, InbetweenCellsAreDrawnWithTheirSourceTypeInDepthOrder) {
         EXPECT_EQ(f.drawables[k].stroke.outline.size(), g.drawables[k].stroke.outline.size());
     }
     EXPECT_EQ(frames.playbackTimes().size(), 11u);  // playback 0..10
+}
+
+TEST(Render, FacesInFrontOfTheirEdgesKeepTheirRings) {
+    // Faces 4 and 5 come after their closed edges 1 and 2 in depth order.
+    Document doc = load(test::sourcePath("conformance/valid/faces.vac"));
+    for (double t : {0.0, 5.0}) {
+        Frame f = frameAt(doc, t);
+        std::size_t faces = 0;
+        for (const Drawable& d : f.drawables)
+            if (d.kind == DrawableKind::Face && d.cell != 27 && d.cell != 26) {
+                ++faces;
+                EXPECT_EQ(d.face.rings.size(), 1u) << "t=" << t << " face " << d.cell;
+            }
+        EXPECT_GE(faces, 2u);
+    }
 }
 
 TEST(Render, SamplingStepAndLayersAndPlaybackWithoutSettings) {
