@@ -51,3 +51,20 @@ if(TARGET vac_binary)
   target_include_directories(vac_tests PRIVATE ${VAC_BINARY_PROTO_DIR})
   target_compile_definitions(vac_tests PRIVATE VAC_HAVE_BINARY=1)
 endif()
+
+# The HTML player, the HTML report and the animated SVG in headless Chromium (skipped when
+# chromium is absent; scripts/deps.sh installs it), and sharded batch runs.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND TARGET vac-view)
+  add_test(NAME browser.player
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/player_test.py
+      --tools $<TARGET_FILE_DIR:vac-view> --work ${CMAKE_CURRENT_BINARY_DIR}/browser
+      --conformance ${PROJECT_SOURCE_DIR}/conformance
+      --torus ${VAC_SHARED_DIR}/data/vpaint/1.6/torus.vec)
+  set_tests_properties(browser.player PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
+  add_test(NAME cli.batch
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.py
+      --tools $<TARGET_FILE_DIR:vac-view> --work ${CMAKE_CURRENT_BINARY_DIR}/batch
+      --conformance ${PROJECT_SOURCE_DIR}/conformance)
+  set_tests_properties(cli.batch PROPERTIES TIMEOUT 120 LABELS cli)
+endif()
