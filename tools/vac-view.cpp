@@ -1,7 +1,9 @@
 // vac-view FILE -o OUT.html: a self-contained HTML page that plays the animation with its
-// playback settings (page format: tools/view/README.md). Exit 0 written, 1 some cell could
+// playback settings (page format: spec/viewing.md B.2). Exit 0 written, 1 some cell could
 // not be drawn (invalid input; the page is written anyway), 2 unreadable input or bad usage.
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <string>
 
@@ -24,6 +26,8 @@ const char* kUsage =
     "options:\n"
     "  -o, --output OUT     the HTML file to write (required)\n"
     "  --subframes N        N steps per frame (default 1)\n"
+    "  --precision D        digits kept after the point in coordinates, 0-3 (default 1:\n"
+    "                       a tenth of a scene unit, a tenth of a pixel at scale 1)\n"
     "  --title TEXT         page title (default: the input's file name)\n"
     "  --stats              print the page's size per frame and per shape\n"
     "  --help               print this help and exit\n"
@@ -42,6 +46,7 @@ int main(int argc, char** argv) {
     std::string file, out;
     vacview::PlayerOptions po;
     bool stats = false;
+    int precision = 1;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
         auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
@@ -58,6 +63,10 @@ int main(int argc, char** argv) {
             long n = v ? std::strtol(v, &end, 10) : 0;
             if (!v || !*v || *end || n < 1 || n > 1000) return usage("--subframes needs an integer in 1..1000");
             po.subframes = static_cast<int>(n);
+        } else if (a == "--precision") {
+            const char* v = value();
+            if (!v || std::strlen(v) != 1 || v[0] < '0' || v[0] > '3') return usage("--precision needs a digit 0-3");
+            precision = v[0] - '0';
         } else if (a == "--title") {
             const char* v = value();
             if (!v) return usage("--title needs a text");
@@ -83,7 +92,8 @@ int main(int argc, char** argv) {
             if (d.severity != vac::Severity::Info) std::fprintf(stderr, "%s\n", vac::formatDiagnostic(file, d).c_str());
         return 2;
     }
-    vacview::Movie movie = vacview::buildMovie(r.document, vacview::playbackTimes(r.document, po.subframes));
+    vacview::Movie movie = vacview::buildMovie(r.document, vacview::playbackTimes(r.document, po.subframes),
+                                                 std::pow(10.0, precision));
     vacview::PageStats st;
     std::string page = vacview::playerHtml(r.document, movie, po, &st);
     std::string error;

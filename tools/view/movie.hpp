@@ -19,11 +19,11 @@ struct Box {
 
 struct Movie {
     Box box;                    ///< the canvas, else the extent of everything drawn
-    double scale = 100;         ///< fixed-point units per scene unit
+    double scale = 10;          ///< fixed-point units per scene unit
     std::vector<double> times;  ///< one per frame
     /// Distinct drawables, coordinates already rounded to the grid.
     std::vector<vac::Drawable> shapes;
-    /// Each shape's record in the player's byte encoding (tools/view/README.md).
+    /// Each shape's record in the player's byte encoding (spec/viewing.md B.2).
     std::vector<std::string> records;
     /// Per frame, the shapes drawn back to front.
     std::vector<std::vector<std::uint32_t>> frames;
@@ -32,7 +32,7 @@ struct Movie {
 
 /// Frames of `doc` at `times`, every layer included (visible or not), caps as discs (as
 /// renderSvg() draws them).
-Movie buildMovie(const vac::Document& doc, const std::vector<double>& times, double scale = 100);
+Movie buildMovie(const vac::Document& doc, const std::vector<double>& times, double scale = 10);
 
 /// The playback's frame times (FrameBuilder::playbackTimes), each split into `subframes` steps.
 std::vector<double> playbackTimes(const vac::Document& doc, int subframes);

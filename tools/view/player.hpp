@@ -1,4 +1,4 @@
-// The self-contained HTML player of vac-view (page format: tools/view/README.md).
+// The self-contained HTML player of vac-view (page format: spec/viewing.md B.2).
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // Style, markup and script of the vac-view page. The script reads the data block
-// (tools/view/README.md), decodes shapes and frames once and draws a frame as SVG elements
+// (spec/viewing.md B.2), decodes shapes and frames once and draws a frame as SVG elements
 // with the attributes renderSvg() writes, so a frame looks like `vac-slice` SVG.
 #pragma once
 
@@ -41,33 +41,43 @@ Reader.prototype.u = function () {
 Reader.prototype.s = function () { var v = this.u(); return v % 2 ? -(v + 1) / 2 : v / 2; };
 var q = D.scale;
 function num(v) { return String(v / q); }
-// Shapes: one record each (see the page format).
-var shapes = [];
+// Shapes: one record each (see the page format). The header of every record is read at
+// once; its path only when the shape is first drawn.
+var shapeBytes = bytes(D.shapes), shapes = [];
 (function () {
-  var r = new Reader(bytes(D.shapes));
+  var r = new Reader(shapeBytes);
   for (var i = 0; i < D.shapeCount; i++) {
     var h = r.u(), s = {face: h & 1, evenodd: (h >> 1) & 1, layer: r.u(), cell: r.u(), type: r.u()};
     s.fill = 'rgb(' + r.u() + ',' + r.u() + ',' + r.u() + ')';
     s.alpha = r.u() / 1000;
-    var x = 0, y = 0, d = [], nr = r.u();
-    for (var k = 0; k < nr; k++) {
-      var n = r.u();
-      if (k) d.push(' ');
-      for (var j = 0; j < n; j++) {
-        x += r.s(); y += r.s();
-        d.push((j ? ' L' : 'M') + num(x) + ',' + num(y));
-      }
-      d.push(' Z');
-    }
-    s.d = d.join('');
-    s.caps = [];
-    if (!s.face) {
-      var nc = r.u();
-      for (var c = 0; c < nc; c++) { x += r.s(); y += r.s(); s.caps.push([num(x), num(y), num(r.u())]); }
-    }
+    s.at = r.p;
+    var nr = r.u();
+    for (var k = 0; k < nr; k++) for (var n = 2 * r.u(); n > 0; n--) r.u();
+    if (!s.face) for (var c = 3 * r.u(); c > 0; c--) r.u();
     shapes.push(s);
   }
 })();
+function geometry(s) {
+  if (s.d !== undefined) return;
+  var r = new Reader(shapeBytes);
+  r.p = s.at;
+  var x = 0, y = 0, d = [], nr = r.u();
+  for (var k = 0; k < nr; k++) {
+    var n = r.u();
+    if (k) d.push(' ');
+    for (var j = 0; j < n; j++) {
+      x += r.s(); y += r.s();
+      d.push((j ? ' L' : 'M') + num(x) + ',' + num(y));
+    }
+    d.push(' Z');
+  }
+  s.d = d.join('');
+  s.caps = [];
+  if (!s.face) {
+    var nc = r.u();
+    for (var c = 0; c < nc; c++) { x += r.s(); y += r.s(); s.caps.push([num(x), num(y), num(r.u())]); }
+  }
+}
 var frames = [];
 (function () {
   var r = new Reader(bytes(D.frames)), prev = [];
@@ -90,6 +100,7 @@ function el(name, attrs) {
 }
 function make(i) {
   var s = shapes[i], e;
+  geometry(s);
   if (s.face) {
     e = el('path', {fill: s.fill, 'fill-opacity': s.alpha, 'fill-rule': s.evenodd ? 'evenodd' : 'nonzero', d: s.d});
   } else {
