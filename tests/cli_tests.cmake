@@ -96,3 +96,23 @@ if(EXISTS ${VPAINT}/1.6/torus.vec AND TARGET vac_vpaint)
   vac_cli_test(vpaint_invalid EXIT 1 MATCH "empty-cycle.vec:9:28: error VEC_EMPTY_LIST"
     COMMAND $<TARGET_FILE:vac-validate> ${CONF}/vpaint/invalid/empty-cycle.vec)
 endif()
+
+# vac-view, the HTML report, the animated SVG and batch options (spec B).
+vac_cli_test(view_help EXIT 0 MATCH "usage: vac-view"
+  COMMAND $<TARGET_FILE:vac-view> --help)
+vac_cli_test(view_needs_output EXIT 2 MATCH "-o OUT.html is required"
+  COMMAND $<TARGET_FILE:vac-view> ${CONF}/valid/key-cells.vac)
+vac_cli_test(view_missing_file EXIT 2 MATCH "IO_ERROR"
+  COMMAND $<TARGET_FILE:vac-view> ${DATA}/does-not-exist.vac -o ${CMAKE_CURRENT_BINARY_DIR}/missing.html)
+vac_cli_test(view_writes EXIT 0 MATCH "bytes, [0-9]+ frames"
+  COMMAND $<TARGET_FILE:vac-view> ${CONF}/valid/key-cells.vac -o ${CMAKE_CURRENT_BINARY_DIR}/key-cells.html --stats)
+vac_cli_test(validate_html_needs_output EXIT 2 MATCH "--format html needs -o"
+  COMMAND $<TARGET_FILE:vac-validate> --format html ${CONF}/valid/key-cells.vac)
+vac_cli_test(validate_bad_jobs EXIT 2 MATCH "--jobs needs an integer"
+  COMMAND $<TARGET_FILE:vac-validate> --jobs 0 ${CONF}/valid/key-cells.vac)
+vac_cli_test(slice_bad_shard EXIT 2 MATCH "--shard needs I/N"
+  COMMAND $<TARGET_FILE:vac-slice> ${CONF}/valid/key-cells.vac --frames 0:3 --shard 2/2 -o f_%d.svg)
+vac_cli_test(convert_animated_svg EXIT 0 MATCH ""
+  COMMAND $<TARGET_FILE:vac-convert> ${CONF}/valid/key-cells.vac ${CMAKE_CURRENT_BINARY_DIR}/key-cells.anim.svg)
+vac_cli_test(convert_many_needs_dir EXIT 2 MATCH "many files need -d DIR"
+  COMMAND $<TARGET_FILE:vac-convert> a.vac b.vac c.vac)
