@@ -24,19 +24,9 @@ void background(std::string& s, const vac::Document& doc, std::size_t layer) {
 }  // namespace
 
 std::string animatedSvg(const vac::Document& doc, const Movie& m, double fps, int mode) {
-    std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"";
-    appendNum(s, m.box.x);
-    s += ' ';
-    appendNum(s, m.box.y);
-    s += ' ';
-    appendNum(s, m.box.width);
-    s += ' ';
-    appendNum(s, m.box.height);
-    s += "\" width=\"";
-    appendNum(s, m.box.width);
-    s += "\" height=\"";
-    appendNum(s, m.box.height);
-    s += "\">\n<defs>\n";
+    std::string s = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    appendSvgOpen(s, m.box);
+    s += "\n<defs>\n";
     for (std::size_t i = 0; i < doc.layers.size(); ++i) {
         const vac::Layer& l = doc.layers[i];
         if (!l.background || alpha(l.background->color) <= 0) continue;

@@ -17,17 +17,8 @@ double snap(double v, double scale) {
     return std::clamp(std::round(v * scale), -kMaxGrid, kMaxGrid) / scale;
 }
 
-void putU(std::string& s, std::uint64_t v) {
-    while (v >= 0x80) {
-        s += static_cast<char>((v & 0x7f) | 0x80);
-        v >>= 7;
-    }
-    s += static_cast<char>(v);
-}
-
-void putS(std::string& s, std::int64_t v) {
-    putU(s, v >= 0 ? static_cast<std::uint64_t>(v) * 2 : static_cast<std::uint64_t>(-(v + 1)) * 2 + 1);
-}
+void putU(std::string& s, std::uint64_t v) { appendVarint(s, v); }
+void putS(std::string& s, std::int64_t v) { appendZigzag(s, v); }
 
 int channel(double c) { return static_cast<int>(std::lround(std::clamp(std::isfinite(c) ? c : 0.0, 0.0, 255.0))); }
 
@@ -84,6 +75,35 @@ struct Extent {
 };
 
 }  // namespace
+
+void appendVarint(std::string& s, std::uint64_t v) {
+    while (v >= 0x80) {
+        s += static_cast<char>((v & 0x7f) | 0x80);
+        v >>= 7;
+    }
+    s += static_cast<char>(v);
+}
+
+void appendZigzag(std::string& s, std::int64_t v) {
+    appendVarint(s, v >= 0 ? static_cast<std::uint64_t>(v) * 2 : static_cast<std::uint64_t>(-(v + 1)) * 2 + 1);
+}
+
+void appendSvgOpen(std::string& s, const Box& b, double width, double height) {
+    double k = width > 0 && height > 0 ? std::min(width / b.width, height / b.height) : 1.0;
+    s += "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"";
+    appendNum(s, b.x);
+    s += ' ';
+    appendNum(s, b.y);
+    s += ' ';
+    appendNum(s, b.width);
+    s += ' ';
+    appendNum(s, b.height);
+    s += "\" width=\"";
+    appendNum(s, b.width * k);
+    s += "\" height=\"";
+    appendNum(s, b.height * k);
+    s += "\">";
+}
 
 bool canvasBox(const vac::Document& doc, Box& box) {
     if (!doc.canvas) return false;

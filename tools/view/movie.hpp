@@ -49,6 +49,13 @@ void appendNum(std::string& s, double v, int decimals = 3);
 std::string escape(const std::string& s);
 std::string base64(const std::string& bytes);
 
+/// `<svg xmlns=".." viewBox=".." width=".." height="..">` of a box: one unit one pixel, or
+/// scaled to fit width × height when both are positive.
+void appendSvgOpen(std::string& s, const Box& box, double width = 0, double height = 0);
+/// LEB128 unsigned and zigzag signed integers, as the player's data stores them.
+void appendVarint(std::string& s, std::uint64_t v);
+void appendZigzag(std::string& s, std::int64_t v);
+
 /// The SVG elements of one shape, as renderSvg() writes a drawable; `extra` is added as
 /// attributes of the outer element.
 void appendShapeSvg(std::string& s, const vac::Drawable& d, const std::string& extra = {});

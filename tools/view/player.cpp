@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "vac/report.hpp"
 #include "view/player_script.hpp"
 
 namespace vacview {
@@ -13,23 +14,17 @@ void jsonNum(std::string& s, double v) {
     appendNum(s, v, 6);
 }
 
+// A JSON string that cannot end the data block: '<', '>' and '&' as \u escapes too (they
+// stand only inside strings of vac::jsonString's output).
 std::string jsonStr(const std::string& in) {
-    std::string s = "\"";
-    for (unsigned char c : in) {
-        if (c == '"' || c == '\\') {
-            s += '\\';
-            s += static_cast<char>(c);
-        } else if (c < 0x20 || c == '<' || c == '>' || c == '&') {
-            // '<' escaped too, so that "</script>" cannot end the data block
-            static const char hex[] = "0123456789abcdef";
-            s += "\\u00";
-            s += hex[c >> 4];
-            s += hex[c & 15];
-        } else {
-            s += static_cast<char>(c);
-        }
+    std::string s;
+    for (char c : vac::jsonString(in)) {
+        if (c == '<') s += "\\u003c";
+        else if (c == '>') s += "\\u003e";
+        else if (c == '&') s += "\\u0026";
+        else s += c;
     }
-    return s + "\"";
+    return s;
 }
 
 const char* modeName(const vac::Document& doc) {
@@ -49,21 +44,14 @@ std::string playerHtml(const vac::Document& doc, const Movie& m, const PlayerOpt
     std::string frames;
     std::size_t drawables = 0;
     {
-        auto putU = [&](std::uint64_t v) {
-            while (v >= 0x80) {
-                frames += static_cast<char>((v & 0x7f) | 0x80);
-                v >>= 7;
-            }
-            frames += static_cast<char>(v);
-        };
         const std::vector<std::uint32_t>* prev = nullptr;
         for (const auto& f : m.frames) {
-            putU(f.size());
+            appendVarint(frames, f.size());
             drawables += f.size();
             for (std::size_t k = 0; k < f.size(); ++k) {
                 std::int64_t d = static_cast<std::int64_t>(f[k]) -
                                  (prev && k < prev->size() ? static_cast<std::int64_t>((*prev)[k]) : 0);
-                putU(d >= 0 ? static_cast<std::uint64_t>(d) * 2 : static_cast<std::uint64_t>(-(d + 1)) * 2 + 1);
+                appendZigzag(frames, d);
             }
             prev = &f;
         }

@@ -16,7 +16,7 @@ h1{font-size:1.4em}h2{font-size:1.15em;margin-top:1.6em}
 .valid{color:#070}.invalid{color:#b00}
 table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ccc;padding:3px 6px;vertical-align:top;text-align:left}
 th{background:#f0f0f0}.fatal,.error{color:#b00;font-weight:bold}.warning{color:#a60}.info{color:#357}
-.pic svg{border:1px solid #999;background:#fff;max-width:320px;max-height:240px;width:auto;height:auto}
+.pic svg{border:1px solid #999;background:#fff;display:block}
 .key{font-size:12px;color:#555}.key b{display:inline-block;width:10px;height:10px;margin:0 3px 0 8px}
 )CSS";
 
@@ -38,22 +38,14 @@ std::string picture(const vac::Document& doc, const vac::Diagnostic& d) {
         if (id == d.cells.front()) return 1;
         return std::find(d.cells.begin() + 1, d.cells.end(), id) != d.cells.end() ? 2 : 0;
     };
-    std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"";
-    appendNum(s, m.box.x);
-    s += ' ';
-    appendNum(s, m.box.y);
-    s += ' ';
-    appendNum(s, m.box.width);
-    s += ' ';
-    appendNum(s, m.box.height);
-    s += "\" width=\"";
-    appendNum(s, m.box.width);
-    s += "\" height=\"";
-    appendNum(s, m.box.height);
-    s += "\">";
+    Box view = m.box;  // a margin, so that rings at the border show whole
+    double margin = std::max(view.width, view.height) * 0.05;
+    view = Box{view.x - margin, view.y - margin, view.width + 2 * margin, view.height + 2 * margin};
+    std::string s;
+    appendSvgOpen(s, view, 320, 240);
     std::string marked;
     static const char* colour[3] = {"", "rgb(220,0,0)", "rgb(0,90,220)"};
-    double line = std::max(m.box.width, m.box.height) / 200;
+    double line = std::max(view.width, view.height) / 160;
     for (const auto& f : m.frames)
         for (std::uint32_t id : f) {
             vac::Drawable dr = m.shapes[id];
