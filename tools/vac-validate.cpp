@@ -4,6 +4,7 @@
 // arguments are wrong.
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -43,6 +44,8 @@ const char* kUsage =
     "  --no-evaluated       skip the geometric checks that evaluate inbetween cells over\n"
     "                       time (spec 6.14), the slowest tier\n"
     "  --tolerance T        relative geometric tolerance (default 1e-3, spec 5.3)\n"
+    "  --limit NAME=N       lower or raise a reader limit (spec 8.1): bytes, layers, cells,\n"
+    "                       samples, cycle-length, nodes, depth, string, compression-ratio\n"
     "  --quiet              print only the summary lines\n"
     "  --list-codes         print the catalogue of issue codes and exit\n"
     "  --version            print the library and format versions and exit\n"
@@ -70,6 +73,28 @@ bool codes(const char* list, std::vector<vac::Code>& out) {
         if (comma == std::string::npos) break;
         start = comma + 1;
     }
+    return true;
+}
+
+// --limit NAME=N: the names are those of conformance/README.md (spec 8.1's table).
+bool setLimit(const char* arg, vac::Limits& limits) {
+    std::string s(arg);
+    std::size_t eq = s.find('=');
+    if (eq == std::string::npos) return false;
+    std::string name = s.substr(0, eq), value = s.substr(eq + 1);
+    char* end = nullptr;
+    unsigned long long n = std::strtoull(value.c_str(), &end, 10);
+    if (value.empty() || *end || value[0] == '-') return false;
+    if (name == "bytes") limits.maxBytes = n;
+    else if (name == "layers" && n <= UINT32_MAX) limits.maxLayers = static_cast<std::uint32_t>(n);
+    else if (name == "cells") limits.maxCells = n;
+    else if (name == "samples") limits.maxSamplesPerCurve = n;
+    else if (name == "cycle-length") limits.maxListLength = n;
+    else if (name == "nodes") limits.maxNodesPerCycle = n;
+    else if (name == "depth" && n <= UINT32_MAX) limits.maxDepth = static_cast<std::uint32_t>(n);
+    else if (name == "string") limits.maxStringBytes = n;
+    else if (name == "compression-ratio") limits.maxCompressionRatio = n;
+    else return false;
     return true;
 }
 
@@ -112,6 +137,7 @@ int main(int argc, char** argv) {
     vac::DiagnosticsOptions dopt;
     dopt.maxIssues = 100;
     vac::ValidateOptions vopt;
+    vac::ReadOptions ropt;
     bool quiet = false;
     std::string format = "text", output;
     unsigned jobs = 1;
@@ -180,6 +206,10 @@ int main(int argc, char** argv) {
             if (!v) return usage("--tolerance needs a value");
             vopt.tolerance = std::strtod(v, &end);
             if (!*v || *end || !(vopt.tolerance >= 0)) return usage("--tolerance needs a non-negative number");
+        } else if (a == "--limit") {
+            const char* v = next("limit");
+            if (!v) return usage("--limit needs NAME=N");
+            if (!setLimit(v, ropt.limits)) return usage((std::string("bad limit '") + v + "'").c_str());
         } else if (a == "--quiet" || a == "-q") {
             quiet = true;
         } else if (a == "--") {
@@ -205,7 +235,7 @@ int main(int argc, char** argv) {
     auto work = [&]() {
         for (std::size_t i; (i = nextFile++) < files.size();) {
             vac::ReadResult& r = results[i];
-            r = vac::readDocumentFile(files[i], vac::ReadOptions{}, diags[i], &formats[i]);
+            r = vac::readDocumentFile(files[i], ropt, diags[i], &formats[i]);
             if (r.ok()) vac::validate(r.document, vopt, diags[i], &r.sourceMap);
             r.sourceMap = vac::SourceMap{};
             vac::FileReport& rep = reports[i];
