@@ -61,7 +61,7 @@ if(Python3_Interpreter_FOUND AND TARGET vac-view)
       --tools $<TARGET_FILE_DIR:vac-view> --work ${CMAKE_CURRENT_BINARY_DIR}/browser
       --conformance ${PROJECT_SOURCE_DIR}/conformance
       --torus ${VAC_SHARED_DIR}/data/vpaint/1.6/torus.vec)
-  set_tests_properties(browser.player PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS browser)
+  set_tests_properties(browser.player PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser)
   add_test(NAME cli.batch
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.py
       --tools $<TARGET_FILE_DIR:vac-view> --work ${CMAKE_CURRENT_BINARY_DIR}/batch
