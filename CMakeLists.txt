@@ -6,30 +6,42 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(VAC_TOP_LEVEL ON)
 endif()
 
+# A shared build (BUILD_SHARED_LIBS) exports only the public API: the unit tests and the
+# fuzzers reach internals, so there the tests are the installed-package checks only
+# (tests/install.cmake) and the fuzzers are off.
+option(BUILD_SHARED_LIBS "Build shared libraries" OFF)
+set(_vac_in_tree ${VAC_TOP_LEVEL})
+if(BUILD_SHARED_LIBS)
+  set(_vac_in_tree OFF)
+endif()
 option(VAC_BUILD_TOOLS "Build the command-line tools" ${VAC_TOP_LEVEL})
 option(VAC_BUILD_TESTS "Build the tests" ${VAC_TOP_LEVEL})
 option(VAC_BUILD_BINARY "Build the binary encoding (needs Protobuf and zlib)" ON)
-option(VAC_BUILD_FUZZERS "Build the fuzz targets (libFuzzer with clang, replay main otherwise)" ${VAC_TOP_LEVEL})
+option(VAC_BUILD_FUZZERS "Build the fuzz targets (libFuzzer with clang, replay main otherwise)" ${_vac_in_tree})
 option(VAC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(VAC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(VAC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+  "The team's shared material (VPaint files and renders); the tests that need it skip without it")
 option(VAC_WERROR "Treat warnings as errors" OFF)
 option(VAC_INSTALL "Generate install rules" ON)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# C++17 reaches every target through the libraries' usage requirements
+# (target_compile_features), in this build and in consumers of the installed package.
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# Before 1.0 every minor release may change the ABI; from 1.0 on only a major release does.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(VAC_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+else()
+  set(VAC_SOVERSION ${PROJECT_VERSION_MAJOR})
+endif()
 
 include(GNUInstallDirs)
 include(cmake/VacWarnings.cmake)
-
-if(VAC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
-endif()
+include(cmake/VacTargets.cmake)
 
 find_package(pugixml 1.13 REQUIRED)
 if(VAC_BUILD_BINARY)
@@ -39,59 +51,83 @@ endif()
 
 configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/version.hpp @ONLY)
 
-# vac_core: the model, queries, validator and evaluator. No third-party dependency.
-file(GLOB VAC_CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp src/util/*.cpp src/validate/*.cpp src/eval/*.cpp src/gen/*.cpp)
-add_library(vac_core ${VAC_CORE_SOURCES})
-add_library(vac::core ALIAS vac_core)
-target_include_directories(vac_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
-vac_set_warnings(vac_core)
-set_target_properties(vac_core PROPERTIES EXPORT_NAME core OUTPUT_NAME vac_core)
+# Each library is one component of the installed package (cmake/VacInstall.cmake). Sources
+# are listed by hand; the configuration fails when a file under src/ is in no list.
 
-# vac_xml: the XML encoding (pugixml stays private).
-file(GLOB VAC_XML_SOURCES CONFIGURE_DEPENDS src/xml/*.cpp)
-add_library(vac_xml ${VAC_XML_SOURCES})
-add_library(vac::xml ALIAS vac_xml)
-target_link_libraries(vac_xml PUBLIC vac_core PRIVATE pugixml::pugixml)
-target_include_directories(vac_xml PRIVATE ${PROJECT_SOURCE_DIR}/src)
-vac_set_warnings(vac_xml)
-set_target_properties(vac_xml PROPERTIES EXPORT_NAME xml OUTPUT_NAME vac_xml)
-set(VAC_LIBRARIES vac_core vac_xml)
+# vac_util: internal code that several libraries use (cmake/VacTargets.cmake says how).
+vac_add_library(util INTERNAL
+  src/util/number.cpp)
 
-# vac_binary: the binary encoding (Protobuf and zlib stay private).
-if(VAC_BUILD_BINARY AND EXISTS ${PROJECT_SOURCE_DIR}/src/binary/CMakeLists.txt)
+# vac::core: the model, queries, validator and evaluator. No third-party dependency.
+vac_add_library(core
+  src/builder.cpp
+  src/diagnostics.cpp
+  src/document.cpp
+  src/query.cpp
+  src/read.cpp
+  src/report.cpp
+  src/types.cpp
+  src/version.cpp
+  src/validate/animated_cycle.cpp
+  src/validate/cells.cpp
+  src/validate/chains.cpp
+  src/validate/context.cpp
+  src/validate/evaluated_geometry.cpp
+  src/validate/geometry.cpp
+  src/validate/structure.cpp
+  src/validate/validate.cpp
+  src/eval/cycles.cpp
+  src/eval/evaluator.cpp
+  src/eval/sampling.cpp
+  src/eval/slice.cpp
+  src/eval/slice_text.cpp
+  src/eval/svg.cpp
+  src/gen/faces.cpp
+  src/gen/generate.cpp
+  src/gen/strokes.cpp)
+target_link_libraries(vac_core PRIVATE vac_util)
+set(VAC_LIBRARIES vac_core)
+
+# vac::xml: the XML encoding (pugixml stays private).
+vac_add_library(xml
+  src/xml/reader.cpp
+  src/xml/syntax.cpp
+  src/xml/writer.cpp)
+target_link_libraries(vac_xml PUBLIC vac_core PRIVATE vac_util pugixml::pugixml)
+list(APPEND VAC_LIBRARIES vac_xml)
+
+# vac::binary: the binary encoding (Protobuf and zlib stay private).
+if(VAC_BUILD_BINARY)
   add_subdirectory(src/binary)
   list(APPEND VAC_LIBRARIES vac_binary)
 endif()
 
-# vac_vpaint: import and export of VPaint .vec files.
-file(GLOB VAC_VPAINT_SOURCES CONFIGURE_DEPENDS src/vpaint/*.cpp)
-if(VAC_VPAINT_SOURCES)
-  add_library(vac_vpaint ${VAC_VPAINT_SOURCES})
-  add_library(vac::vpaint ALIAS vac_vpaint)
-  target_link_libraries(vac_vpaint PUBLIC vac_core PRIVATE vac_xml pugixml::pugixml)
-  target_include_directories(vac_vpaint PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  vac_set_warnings(vac_vpaint)
-  set_target_properties(vac_vpaint PROPERTIES EXPORT_NAME vpaint OUTPUT_NAME vac_vpaint)
-  list(APPEND VAC_LIBRARIES vac_vpaint)
-endif()
+# vac::vpaint: import and export of VPaint .vec files.
+vac_add_library(vpaint
+  src/vpaint/vec_reader.cpp
+  src/vpaint/vec_syntax.cpp
+  src/vpaint/vec_writer.cpp)
+target_link_libraries(vac_vpaint PUBLIC vac_core PRIVATE vac_xml vac_util pugixml::pugixml)
+list(APPEND VAC_LIBRARIES vac_vpaint)
 
-# vac_io: one entry point that reads or writes any encoding, detected from the content.
-file(GLOB VAC_IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
-add_library(vac_io ${VAC_IO_SOURCES})
-add_library(vac::io ALIAS vac_io)
+# vac::io: one entry point that reads or writes any encoding built here, detected from the
+# content. It links every encoding, so it is its own component: an XML-only consumer
+# uses vac::xml and needs neither Protobuf nor zlib.
+vac_add_library(io
+  src/io/io.cpp)
 target_link_libraries(vac_io PUBLIC ${VAC_LIBRARIES})
-target_include_directories(vac_io PRIVATE ${PROJECT_SOURCE_DIR}/src)
 foreach(lib IN LISTS VAC_LIBRARIES)
   string(TOUPPER ${lib} _def)
   target_compile_definitions(vac_io PRIVATE VAC_HAVE_${_def}=1)
 endforeach()
-vac_set_warnings(vac_io)
-set_target_properties(vac_io PROPERTIES EXPORT_NAME io OUTPUT_NAME vac_io)
 list(APPEND VAC_LIBRARIES vac_io)
+
+get_property(_vac_listed GLOBAL PROPERTY VAC_LISTED_SOURCES)
+if(NOT VAC_BUILD_BINARY)
+  file(GLOB _vac_unbuilt ${PROJECT_SOURCE_DIR}/src/binary/*.cpp)
+  list(APPEND _vac_listed ${_vac_unbuilt})
+endif()
+vac_check_listed("src/*.cpp" ${_vac_listed})
 
 # vac::vac: everything.
 add_library(vac INTERFACE)
@@ -108,11 +144,11 @@ if(VAC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-if(VAC_BUILD_FUZZERS AND EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+if(VAC_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
-if(VAC_BUILD_BENCH AND EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(VAC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 

@@ -1,14 +1,17 @@
-# Benchmarks (Google Benchmark): each bench/<name>_bench.cpp is one program. Built with
-# -DVAC_BUILD_BENCH=ON; never run by CI as a timed test. See bench/README.md.
+# Benchmarks (Google Benchmark): each bench/<name>_bench.cpp is one program, listed below.
+# Built with -DVAC_BUILD_BENCH=ON; never run by CI as a timed test. See bench/README.md.
 find_package(benchmark REQUIRED)
 find_package(pugixml REQUIRED)  # the bare-parse reference limits
-file(GLOB VAC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-foreach(src IN LISTS VAC_BENCH_SOURCES)
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+set(VAC_BENCHMARKS binary_bench first_load_bench slice_bench validate_bench xml_bench)
+set(_listed)
+foreach(name IN LISTS VAC_BENCHMARKS)
+  add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE vac::vac benchmark::benchmark pugixml::pugixml)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  vac_set_sanitizers(${name})
+  list(APPEND _listed ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)
 endforeach()
+vac_check_listed("bench/*_bench.cpp" ${_listed})
 
 # binary_bench also times a bare Protobuf parse and a bare pugixml parse as reference limits.
 if(TARGET binary_bench AND TARGET vac_binary)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the seed corpora of every fuzz target into a directory (default build-fuzz/corpus):
-# each .vac of conformance/ and each .vec of conformance/vpaint and /work/shared/data/vpaint,
+# each .vac of conformance/ and each .vec of conformance/vpaint and of the team's shared VPaint
+# files ($VAC_SHARED_DIR/data/vpaint, by default ../shared beside the checkout),
 # as written and re-encoded in every encoding (canonical XML, binary, compressed binary,
 # .vec), plus the regression files. Needs a regular build of vac_fuzz_seeds (build/).
 #   fuzz/build_corpus.sh [OUT_DIR] [BUILD_DIR]
@@ -10,9 +11,8 @@ out="${1:-build-fuzz/corpus}"
 build="${2:-build}"
 cmake --build "$build" --target vac_fuzz_seeds >/dev/null
 inputs=(conformance tests/data)
-for d in ../shared/data/vpaint /work/shared/data/vpaint; do
-  if [ -d "$d" ]; then inputs+=("$d"); break; fi
-done
+shared="${VAC_SHARED_DIR:-../shared}"
+if [ -d "$shared/data/vpaint" ]; then inputs+=("$shared/data/vpaint"); fi
 "$build/fuzz/vac_fuzz_seeds" "$out" "${inputs[@]}"
 for t in fuzz/regressions/*/; do
   name="$(basename "$t")"

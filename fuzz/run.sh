@@ -10,9 +10,10 @@ seconds="${1:-60}"
 regular="${2:-build}"
 jobs="$(nproc)"
 
+# VAC_WERROR=ON in the environment (CI) treats warnings as errors.
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DVAC_SANITIZE=ON -DVAC_FUZZ_LIBFUZZER=ON -DVAC_BUILD_TESTS=OFF -DVAC_BUILD_TOOLS=OFF \
-  -DVAC_INSTALL=OFF >/dev/null
+  -DVAC_INSTALL=OFF -DVAC_WERROR="${VAC_WERROR:-OFF}" >/dev/null
 cmake --build build-fuzz -j"$jobs"
 
 corpus=build-fuzz/ci-corpus

@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages libvac needs to build and test (only those missing).
 set -euo pipefail
 packages=(
-  g++ clang cmake ninja-build pkg-config
+  g++ clang cmake ninja-build pkg-config ccache binutils
   libpugixml-dev libprotobuf-dev protobuf-compiler zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils librsvg2-bin libpng-dev python3

@@ -1,20 +1,44 @@
 #!/usr/bin/env bash
-# Every test: a release build (including the install test) and an AddressSanitizer +
-# UndefinedBehaviorSanitizer build, each running the whole CTest suite.
+# Every test: a release build (including the installed-package tests), a shared-library
+# build (its installed-package tests: components, pkg-config, exported symbols, examples), an
+# AddressSanitizer + UndefinedBehaviorSanitizer build, each running its CTest suite, and a
+# short bounded libFuzzer run of every fuzz target. Every build treats warnings as errors.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 jobs="$(nproc)"
+start=$SECONDS
+phase() { echo "test.sh: $1 after $((SECONDS - start)) s"; }
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+# ccache, when there, lets the shared build reuse the release build's objects (same flags).
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$PWD"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
+# TODO(coordinator): once `bash scripts/spdx.sh --fix` has run over the merged tree,
+# uncomment the next line so that CI fails on a source file without its licence line.
+# bash scripts/spdx.sh --check
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVAC_WERROR=ON "${launcher[@]}"
 cmake --build build -j"$jobs"
 (cd build && ctest -j"$jobs" --output-on-failure --timeout 900)
+phase "release build and tests"
 
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVAC_SANITIZE=ON
+cmake -S . -B build-shared -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED_LIBS=ON -DVAC_WERROR=ON \
+  "${launcher[@]}"
+cmake --build build-shared -j"$jobs"
+(cd build-shared && ctest -j"$jobs" --output-on-failure --timeout 900)
+phase "shared build and installed-package tests"
+
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DVAC_SANITIZE=ON -DVAC_WERROR=ON "${launcher[@]}"
 cmake --build build-asan -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd build-asan && ctest -j"$jobs" --output-on-failure --timeout 900)
+phase "sanitizer build and tests"
 
 # A short bounded libFuzzer run of every fuzz target (clang; fuzz/README.md).
-bash fuzz/run.sh 60
+VAC_WERROR=ON bash fuzz/run.sh 60
+phase "fuzzing"

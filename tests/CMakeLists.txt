@@ -1,17 +1,45 @@
+# The installed package as a third party sees it (consumers, pkg-config, exported symbols,
+# examples). A shared build has only these: the unit tests reach internals it does not export.
+include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/packaging.cmake)
+if(BUILD_SHARED_LIBS)
+  return()
+endif()
+
 find_package(GTest 1.10 REQUIRED CONFIG)
 include(GoogleTest)
 
-# All unit tests in one executable: tests/*_test.cpp.
-file(GLOB VAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(vac_tests ${VAC_TEST_SOURCES} test_util.cpp)
+# All unit tests in one executable (every tests/*_test.cpp must be listed here).
+set(VAC_TEST_SOURCES
+  binary_test.cpp
+  conformance_coverage_test.cpp
+  eval_test.cpp
+  gen_test.cpp
+  hostile_test.cpp
+  invariants_catalogue_test.cpp
+  limits_test.cpp
+  number_fast_test.cpp
+  query_test.cpp
+  slice_test.cpp
+  svg_test.cpp
+  validate_animated_cycle_test.cpp
+  validate_geometry_test.cpp
+  validate_structure_test.cpp
+  validate_time_test.cpp
+  validate_topology_test.cpp
+  vpaint_export_test.cpp
+  vpaint_import_test.cpp
+  vpaint_render_test.cpp
+  xml_reader_test.cpp
+  xml_roundtrip_test.cpp
+  test_util.cpp)
+add_executable(vac_tests ${VAC_TEST_SOURCES})
+list(TRANSFORM VAC_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+vac_check_listed("tests/*_test.cpp" ${VAC_TEST_SOURCES})
 target_link_libraries(vac_tests PRIVATE vac::vac GTest::gtest_main)
 target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-# The team's shared material (VPaint's torus and its renders): beside the checkout, or at the
-# workplace's fixed place for a checkout made elsewhere (as fuzz/build_corpus.sh looks).
-set(VAC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")
-if(NOT EXISTS "${VAC_SHARED_DIR}/data/vpaint" AND EXISTS "/work/shared/data/vpaint")
-  set(VAC_SHARED_DIR "/work/shared")
-endif()
+vac_set_sanitizers(vac_tests)
+# VAC_SHARED_DIR (top-level CMakeLists.txt): the team's VPaint torus and its renders.
 target_compile_definitions(vac_tests PRIVATE
   VAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
@@ -32,18 +60,6 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/conformance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/schema.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
-
-# A third-party project that find_package(vac)s the installed tree.
-if(VAC_INSTALL AND NOT VAC_SANITIZE)
-  add_test(NAME install.find_package
-    COMMAND ${CMAKE_COMMAND}
-      -DVAC_BINARY_DIR=${PROJECT_BINARY_DIR}
-      -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
-      -DEXAMPLE=${PROJECT_SOURCE_DIR}/conformance/valid/key-cells.vac
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
-  set_tests_properties(install.find_package PROPERTIES LABELS install TIMEOUT 600)
-endif()
 
 # The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code.
 if(TARGET vac_binary)

@@ -8,6 +8,7 @@
 
 #include "vac/read.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Size of the fixed container header (spec 10.2).
@@ -31,3 +32,4 @@ bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::st
                  std::string& error);
 
 }  // namespace vac
+VAC_API_END

@@ -6,6 +6,7 @@
 
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Appends cells to a layer, keeping its depth order (each new cell goes in front) and
@@ -53,3 +54,4 @@ Cycle steinerCycle(Id vertex);
 Cycle halfedgeCycle(std::vector<Halfedge> halfedges, double s0 = 0.0);
 
 }  // namespace vac
+VAC_API_END

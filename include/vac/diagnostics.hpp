@@ -11,6 +11,7 @@
 
 #include "vac/types.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Fatal: the input could not be read into a document at all. Error: the document violates
@@ -104,3 +105,4 @@ private:
 };
 
 }  // namespace vac
+VAC_API_END

@@ -12,6 +12,7 @@
 
 #include "vac/types.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Storage kind of a cell. Values follow the layout bits 0-1 = spatial dimension,
@@ -231,3 +232,4 @@ bool operator==(const Document& a, const Document& b);
 inline bool operator!=(const Document& a, const Document& b) { return !(a == b); }
 
 }  // namespace vac
+VAC_API_END

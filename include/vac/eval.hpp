@@ -17,6 +17,7 @@
 #include "vac/document.hpp"
 #include "vac/query.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 class Evaluator;
@@ -214,3 +215,4 @@ private:
 };
 
 }  // namespace vac
+VAC_API_END

@@ -22,6 +22,7 @@
 
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 enum class GenPreset : std::uint8_t {
@@ -74,3 +75,4 @@ GenOptions scaleGenOptions(const GenOptions& base, std::uint64_t targetBytes,
                            const std::function<std::uint64_t(const Document&)>& measure);
 
 }  // namespace vac
+VAC_API_END

@@ -7,6 +7,7 @@
 
 #include "vac/read.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 enum class Format : std::uint8_t { Unknown, Xml, Binary, Vec };
@@ -40,3 +41,4 @@ bool writeDocumentFile(const Document& doc, const std::string& path, const Write
 bool writeFileAtomic(const std::string& path, const std::string& bytes, std::string& error);
 
 }  // namespace vac
+VAC_API_END

@@ -7,6 +7,7 @@
 
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Resolves ids of one layer to handles in O(1). Build it once per layer; it is
@@ -83,3 +84,4 @@ std::vector<CellRef> cellsInDepthOrder(const Layer& layer);
 std::vector<CellRef> cellsAt(const Layer& layer, const IdIndex& index, double t);
 
 }  // namespace vac
+VAC_API_END

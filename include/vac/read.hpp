@@ -9,6 +9,7 @@
 #include "vac/diagnostics.hpp"
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Resource limits a reader enforces before it allocates (spec 8). Exceeding one is a
@@ -83,3 +84,4 @@ bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_
                    Diagnostics& diags);
 
 }  // namespace vac
+VAC_API_END

@@ -10,6 +10,7 @@
 #include "vac/diagnostics.hpp"
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Counts and times of a document, for reports and `vac-info`.
@@ -41,3 +42,4 @@ std::string reportJson(const std::vector<FileReport>& files);
 std::string jsonString(const std::string& s);
 
 }  // namespace vac
+VAC_API_END

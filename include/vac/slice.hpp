@@ -10,6 +10,7 @@
 
 #include "vac/eval.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// A cell the slice had to leave out because it cannot be evaluated (invalid input only;
@@ -65,3 +66,4 @@ bool sameSliceText(const std::string& expected, const std::string& actual, std::
 std::string sliceJson(const Document& slice, double t);
 
 }  // namespace vac
+VAC_API_END

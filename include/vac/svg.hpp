@@ -8,6 +8,7 @@
 
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 struct SvgOptions {
@@ -30,3 +31,4 @@ std::string renderContactSheet(const std::vector<ContactFrame>& frames, int colu
                                const SvgOptions& options = {});
 
 }  // namespace vac
+VAC_API_END

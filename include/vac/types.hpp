@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "vac/export.hpp"
+
+VAC_API_BEGIN
 namespace vac {
 
 /// A cell identifier as written in the file. Unique within one layer (spec 3.2).
@@ -115,3 +118,4 @@ bool operator==(const Extras& a, const Extras& b);
 bool sameBits(double a, double b);
 
 }  // namespace vac
+VAC_API_END

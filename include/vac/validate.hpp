@@ -6,6 +6,7 @@
 #include "vac/document.hpp"
 #include "vac/read.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 struct ValidateOptions {
@@ -36,3 +37,4 @@ ValidateSummary validate(const Document& doc, const ValidateOptions& options, Di
                          const SourceMap* sourceMap = nullptr);
 
 }  // namespace vac
+VAC_API_END

@@ -9,6 +9,7 @@
 
 #include "vac/read.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// What the importer learnt about the .vec file itself.
@@ -56,3 +57,4 @@ bool writeVec(const Document& doc, const VecWriteOptions& options, std::string& 
 bool writeVec(const Document& doc, std::string& out, std::string& error);
 
 }  // namespace vac
+VAC_API_END

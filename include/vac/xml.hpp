@@ -7,6 +7,7 @@
 
 #include "vac/read.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// Reads a .vac XML document. Never throws for bad input: syntax errors are a Fatal
@@ -27,3 +28,4 @@ std::string writeXml(const Document& doc);
 void formatNumber(double value, std::string& out);
 
 }  // namespace vac
+VAC_API_END

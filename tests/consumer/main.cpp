@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reads a file with the installed SDK and prints its cell count: proves the package works.
 #include <cstdio>
 

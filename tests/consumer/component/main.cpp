@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+// Uses one component of the installed package (VAC_CONSUMER_<COMPONENT>): a document built
+// in code goes through that component's encoding and back. Prints "<component>: ok".
+#include <cstdio>
+#include <string>
+
+#include <vac/builder.hpp>
+#include <vac/validate.hpp>
+#if VAC_CONSUMER_XML
+#include <vac/xml.hpp>
+#elif VAC_CONSUMER_BINARY
+#include <vac/binary.hpp>
+#elif VAC_CONSUMER_VPAINT
+#include <vac/vpaint.hpp>
+#elif VAC_CONSUMER_IO
+#include <vac/io.hpp>
+#endif
+
+int main() {
+    vac::Document doc;
+    doc.layers.emplace_back();
+    vac::LayerBuilder b(doc.layers[0]);
+    vac::Id a = b.keyVertex(0, {0, 0});
+    vac::Id c = b.keyVertex(0, {10, 5});
+    b.keyOpenEdge(0, a, c, {{0, 0, 1}, {10, 5, 1}});
+    vac::Diagnostics diags;
+    if (!vac::validate(doc, {}, diags).valid()) return 1;
+
+    vac::ReadResult back;
+    vac::Diagnostics readDiags;
+#if VAC_CONSUMER_CORE
+    const char* name = "core";
+    back.document = doc;
+#elif VAC_CONSUMER_XML
+    const char* name = "xml";
+    back = vac::readXml(vac::writeXml(doc), {}, readDiags);
+#elif VAC_CONSUMER_BINARY
+    const char* name = "binary";
+    std::string bytes, error;
+    if (!vac::writeBinary(doc, {}, bytes, error)) return 1;
+    back = vac::readBinary(bytes, {}, readDiags);
+#elif VAC_CONSUMER_VPAINT
+    const char* name = "vpaint";
+    std::string bytes, error;
+    if (!vac::writeVec(doc, bytes, error)) return 1;
+    back = vac::readVec(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
+#elif VAC_CONSUMER_IO
+    const char* name = "io";
+    std::string bytes, error;
+    vac::WriteOptions options;
+    options.format = vac::Format::Binary;
+    if (!vac::encodeDocument(doc, options, bytes, error)) return 1;
+    back = vac::readDocument(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
+#endif
+    if (!back.ok() || readDiags.hasErrors() || back.document.cellCount() != doc.cellCount()) {
+        std::printf("%s: FAILED\n", name);
+        return 1;
+    }
+    std::printf("%s: ok\n", name);
+    return 0;
+}
