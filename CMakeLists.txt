@@ -25,8 +25,10 @@ set(VAC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
 option(VAC_WERROR "Treat warnings as errors" OFF)
 option(VAC_INSTALL "Generate install rules" ON)
 
-# C++17 reaches every target through the libraries' usage requirements
-# (target_compile_features), in this build and in consumers of the installed package.
+# Consumers of the installed package get C++17 from the libraries' usage requirements
+# (target_compile_features); this build's own targets are compiled as strict C++17.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
