@@ -86,7 +86,10 @@ vac_add_library(core
   src/eval/svg.cpp
   src/gen/faces.cpp
   src/gen/generate.cpp
-  src/gen/strokes.cpp)
+  src/gen/strokes.cpp
+  src/render/frame.cpp
+  src/render/outline.cpp
+  src/anim/animation.cpp)
 target_link_libraries(vac_core PRIVATE vac_util)
 set(VAC_LIBRARIES vac_core)
 
@@ -111,6 +114,15 @@ vac_add_library(vpaint
   src/vpaint/vec_writer.cpp)
 target_link_libraries(vac_vpaint PUBLIC vac_core PRIVATE vac_xml vac_util pugixml::pugixml)
 list(APPEND VAC_LIBRARIES vac_vpaint)
+
+# vac::svgin: static SVG pictures as key drawings for the animation builder (pugixml
+# stays private).
+vac_add_library(svgin
+  src/svgin/geometry.cpp
+  src/svgin/reader.cpp
+  src/svgin/style.cpp)
+target_link_libraries(vac_svgin PUBLIC vac_core PRIVATE pugixml::pugixml)
+list(APPEND VAC_LIBRARIES vac_svgin)
 
 # vac::io: one entry point that reads or writes any encoding built here, detected from the
 # content. It links every encoding, so it is its own component: an XML-only consumer

@@ -11,3 +11,6 @@ foreach(name importer exporter batch_validator)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE vac::vac)
 endforeach()
+
+# The drawables and the animation builder (examples/render).
+add_subdirectory(render)

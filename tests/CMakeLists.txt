@@ -11,6 +11,7 @@ include(GoogleTest)
 
 # All unit tests in one executable (every tests/*_test.cpp must be listed here).
 set(VAC_TEST_SOURCES
+  animation_test.cpp
   binary_test.cpp
   conformance_coverage_test.cpp
   eval_test.cpp
@@ -20,7 +21,9 @@ set(VAC_TEST_SOURCES
   limits_test.cpp
   number_fast_test.cpp
   query_test.cpp
+  render_test.cpp
   slice_test.cpp
+  svg_import_test.cpp
   svg_test.cpp
   validate_animated_cycle_test.cpp
   validate_geometry_test.cpp
@@ -45,7 +48,7 @@ target_compile_definitions(vac_tests PRIVATE
   VAC_BINARY_DIR="${PROJECT_BINARY_DIR}"
   VAC_SHARED_DIR="${VAC_SHARED_DIR}")
 if(TARGET vac-validate)
-  add_dependencies(vac_tests vac-validate vac-convert vac-slice vac-gen)
+  add_dependencies(vac_tests vac-validate vac-convert vac-slice vac-gen vac-svg)
 endif()
 # The VPaint render comparison (vpaint_render_test.cpp) decodes PNG files when libpng is there.
 find_package(PNG QUIET)

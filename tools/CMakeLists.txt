@@ -1,5 +1,5 @@
 # Each tool is one command-line program, a thin main over the library (tools/NAME.cpp).
-set(VAC_TOOLS vac-convert vac-gen vac-info vac-slice vac-validate)
+set(VAC_TOOLS vac-convert vac-gen vac-info vac-slice vac-svg vac-validate)
 set(_listed)
 foreach(name IN LISTS VAC_TOOLS)
   add_executable(${name} ${name}.cpp)

@@ -12,6 +12,9 @@
 #include <vac/binary.hpp>
 #elif VAC_CONSUMER_VPAINT
 #include <vac/vpaint.hpp>
+#elif VAC_CONSUMER_SVGIN
+#include <vac/animation.hpp>
+#include <vac/svg_import.hpp>
 #elif VAC_CONSUMER_IO
 #include <vac/io.hpp>
 #endif
@@ -44,6 +47,16 @@ int main() {
     std::string bytes, error;
     if (!vac::writeVec(doc, bytes, error)) return 1;
     back = vac::readVec(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
+#elif VAC_CONSUMER_SVGIN
+    // An SVG picture becomes a key drawing, and the animation builder makes a VAC of it.
+    const char* name = "svgin";
+    vac::SvgImport in = vac::readSvgDrawing(
+        "<svg xmlns='http://www.w3.org/2000/svg'><line x1='0' y1='0' x2='10' y2='5' stroke='black'/></svg>");
+    if (!in.ok() || in.drawing.strokes.size() != 1) return 1;
+    vac::AnimationResult a = vac::buildAnimation({in.drawing});
+    if (!a.ok() || a.layer.keyEdges.size() != 1) return 1;
+    back.document.layers.push_back(a.layer);
+    doc = back.document;
 #elif VAC_CONSUMER_IO
     const char* name = "io";
     std::string bytes, error;
@@ -52,7 +65,8 @@ int main() {
     if (!vac::encodeDocument(doc, options, bytes, error)) return 1;
     back = vac::readDocument(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
 #endif
-    if (!back.ok() || readDiags.hasErrors() || back.document.cellCount() != doc.cellCount()) {
+    if (!back.ok() || readDiags.hasErrors() || back.document.cellCount() != doc.cellCount() ||
+        !vac::validate(back.document, {}, readDiags).valid()) {
         std::printf("%s: FAILED\n", name);
         return 1;
     }
