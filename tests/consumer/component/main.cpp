@@ -53,9 +53,9 @@ int main() {
     vac::SvgImport in = vac::readSvgDrawing(
         "<svg xmlns='http://www.w3.org/2000/svg'><line x1='0' y1='0' x2='10' y2='5' stroke='black'/></svg>");
     if (!in.ok() || in.drawing.strokes.size() != 1) return 1;
-    vac::AnimationResult a = vac::buildAnimation({in.drawing});
-    if (!a.ok() || a.layer.keyEdges.size() != 1) return 1;
-    back.document.layers.push_back(a.layer);
+    vac::AnimationResult anim = vac::buildAnimation({in.drawing});
+    if (!anim.ok() || anim.layer.keyEdges.size() != 1) return 1;
+    back.document.layers.push_back(anim.layer);
     doc = back.document;
 #elif VAC_CONSUMER_IO
     const char* name = "io";
