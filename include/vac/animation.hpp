@@ -27,6 +27,7 @@
 
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 /// One stroke of a key drawing (13.2).
@@ -125,3 +126,4 @@ AnimatedCycle timeChainCycle(const std::vector<CycleCell>& cells);
 AnimatedCycle ringCycle(const std::vector<CycleCell>& cells);
 
 }  // namespace vac
+VAC_API_END

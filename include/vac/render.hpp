@@ -31,6 +31,7 @@
 #include "vac/eval.hpp"
 #include "vac/slice.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 struct RenderOptions {
@@ -141,3 +142,4 @@ private:
 Frame frameAt(const Document& doc, double t, const RenderOptions& options = {});
 
 }  // namespace vac
+VAC_API_END

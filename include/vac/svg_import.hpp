@@ -39,6 +39,7 @@
 #include "vac/animation.hpp"
 #include "vac/document.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 struct SvgImportOptions {
@@ -75,3 +76,4 @@ SvgImport readSvgDrawingFile(const std::string& path, const SvgImportOptions& op
 std::string formatSvgWarnings(const std::vector<SvgWarning>& warnings);
 
 }  // namespace vac
+VAC_API_END
