@@ -386,7 +386,9 @@ INVALID = {
     'BAD_VALUE': ('winding', wrap([KV(1), '<key-face id="2" time="0" cycles="[1]" winding="sideways"/>']), [], [2]),
     'ELEMENT_ORDER': ('canvas-in-layer', wrap([KV(1), '<canvas x="0" y="0" width="1" height="1"/>']), [], []),
     'UNEXPECTED_TEXT': ('text-in-layer', wrap(['hello']), [], []),
-    'BAD_STRING': ('control-character', HEADER + '<vac version="1.0">\n  <layer name="a&#1;b"/>\n</vac>\n', [], []),
+    'XML_DTD': ('internal-subset', HEADER + '<!DOCTYPE vac [<!ENTITY e "expanded">]>\n<vac version="1.0">\n'
+                '  <layer name="&e;"/>\n</vac>\n', [], []),
+    'XML_ENCODING': ('latin-1', '<?xml version="1.0" encoding="ISO-8859-1"?>\n<vac version="1.0"/>\n', [], []),
     'COLOR_OUT_OF_RANGE': ('red-300', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(300,0,0,1)"/>']),
                            [], [1]),
     # references
@@ -476,6 +478,21 @@ INVALID_MORE = [
     # fuzz/regressions/vec/face-orbit-open-between-key-times.vec, whose last cycle went unchecked).
     ('SPATIAL_LINK_AT_TIME', 'second-cycle', wrap(moving_disc([], '[1:(6+,1,1,_,_)] ' + NEXT_IS_LATER)), [], [20],
      ['11.6.2']),
+    # 7.1: not well-formed XML is never read with another meaning (a character reference to a
+    # character XML forbids, an entity no DTD declares, a second XML declaration).
+    ('XML_SYNTAX', 'control-character', HEADER + '<vac version="1.0">\n  <layer name="a&#1;b"/>\n</vac>\n', [], [],
+     ['7.1']),
+    ('XML_SYNTAX', 'undeclared-entity', HEADER + '<vac version="1.0">\n  <layer name="a&nbsp;b"/>\n</vac>\n', [], [],
+     ['7.1']),
+    ('XML_SYNTAX', 'misplaced-declaration', HEADER + HEADER + '<vac version="1.0"/>\n', [], [], ['7.1']),
+    # Lexical forms the schema (spec/vac.xsd) and the reader must both refuse: the version,
+    # booleans and keywords are exact (no surrounding whitespace), each version part <= 1000000.
+    ('BAD_VERSION', 'padded', HEADER + '<vac version=" 1.0"/>\n', [], [], ['7.3']),
+    ('BAD_VERSION', 'minor-beyond-range', HEADER + '<vac version="1.1000001"/>\n', [], [], ['7.3']),
+    ('BAD_VALUE', 'padded-keyword', wrap([KV(1), '<key-face id="2" time="0" cycles="[1]" winding=" evenodd"/>']), [],
+     [2], ['7.7']),
+    ('BAD_VALUE', 'padded-boolean', HEADER + '<vac version="1.0">\n  <layer visible="true "/>\n</vac>\n', [], [],
+     ['7.7']),
 ]
 
 # Codes no file can trigger with the default limits, or that the XML encoding cannot express.
@@ -495,6 +512,9 @@ UNIT_TEST_ONLY = {
     'LIMIT_CYCLE_LENGTH': 'default limit 10 M items; tests/limits_test.cpp',
     'LIMIT_NODES': 'default limit 10 M nodes; tests/limits_test.cpp',
     'LIMIT_STRING': 'default limit 16 MiB; tests/limits_test.cpp',
+    'BAD_STRING': 'well-formed XML (7.1) cannot carry such a string: a character reference to a character XML '
+                  'forbids is XML_SYNTAX (invalid/XML_SYNTAX/control-character.vac); the binary reader reports it, '
+                  'tests/binary_test.cpp',
 }
 
 

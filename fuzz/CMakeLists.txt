@@ -77,6 +77,15 @@ if(TARGET vac_vpaint)
   vac_add_fuzzer(vec)
 endif()
 
+# The XML parse stage against libxml2 (an independent XML 1.0 processor), when it is there.
+find_package(LibXml2 QUIET)
+if(LibXml2_FOUND)
+  vac_add_fuzzer(xml_differential)
+  target_sources(fuzz_xml_differential PRIVATE xml_differential.cpp)
+  target_include_directories(fuzz_xml_differential PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(fuzz_xml_differential PRIVATE vac_xml LibXml2::LibXml2 pugixml::pugixml)
+endif()
+
 # The list of targets this build has, for scripts/fuzz.sh.
 get_property(_vac_fuzz_targets GLOBAL PROPERTY VAC_FUZZ_TARGETS)
 string(REPLACE ";" "\n" _vac_fuzz_list "${_vac_fuzz_targets}")

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     fs::path out(argv[1]);
-    const char* targets[] = {"xml", "binary", "roundtrip", "vec"};
+    const char* targets[] = {"xml", "binary", "roundtrip", "vec", "xml_differential"};
     for (const char* t : targets) fs::create_directories(out / t);
     std::vector<fs::path> inputs;
     for (int i = 2; i < argc; ++i) {
@@ -62,6 +62,8 @@ int main(int argc, char** argv) {
         const char* own = f == vac::Format::Vec ? "vec" : f == vac::Format::Binary ? "binary" : "xml";
         written += save(out / own / (stem + in.extension().string()), bytes);
         written += save(out / "roundtrip" / (stem + in.extension().string()), bytes);
+        // .vac XML and VPaint's .vec are both XML: both seed the comparison with libxml2.
+        if (f != vac::Format::Binary) written += save(out / "xml_differential" / (stem + in.extension().string()), bytes);
         if (!r.ok()) continue;
         struct Encoding {
             vac::Format format;
@@ -80,6 +82,7 @@ int main(int argc, char** argv) {
             std::string encoded, error;
             if (!vac::encodeDocument(r.document, wo, encoded, error)) continue;
             written += save(out / e.target / (stem + e.suffix), encoded);
+            if (e.format != vac::Format::Binary) written += save(out / "xml_differential" / (stem + e.suffix), encoded);
             if (e.format == vac::Format::Binary) written += save(out / "roundtrip" / (stem + e.suffix), encoded);
         }
     }

@@ -25,6 +25,14 @@ if(PNG_FOUND)
   target_link_libraries(vac_tests PRIVATE PNG::PNG)
   target_compile_definitions(vac_tests PRIVATE VAC_HAVE_PNG=1)
 endif()
+# The XML parse stage against libxml2 (xml_differential_test.cpp, fuzz/xml_differential.cpp).
+find_package(LibXml2 QUIET)
+if(LibXml2_FOUND)
+  target_sources(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/xml_differential.cpp)
+  target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+  target_link_libraries(vac_tests PRIVATE vac_xml LibXml2::LibXml2 pugixml::pugixml)
+  target_compile_definitions(vac_tests PRIVATE VAC_HAVE_LIBXML2=1)
+endif()
 gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line behaviour, through CTest (exit codes and key output).

@@ -177,8 +177,9 @@ TEST(XmlReader, ColorsAndStrings) {
     auto p = parseXml(wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\" color=\"rgba(256,0,0,1)\"/>\n"
                            "<key-vertex id=\"2\" time=\"0\" position=\"0 0\" color=\"rgb(1,2,3)\"/>\n"));
     EXPECT_EQ(test::codeNames(p.diags), (std::vector<std::string>{"COLOR_OUT_OF_RANGE", "BAD_VALUE"}));
+    // A string XML cannot carry is not well-formed XML (spec 7.1), reported before any value.
     auto q = parseXml("<vac version=\"1.0\"><meta key=\"k\" value=\"a&#1;b\"/><layer name=\"\xC3\x28\"/></vac>");
-    EXPECT_EQ(test::codeNames(q.diags), (std::vector<std::string>{"BAD_STRING", "BAD_STRING"}));
+    EXPECT_EQ(test::codeNames(q.diags), (std::vector<std::string>{"XML_SYNTAX"}));
 }
 
 TEST(XmlReader, EnforcesLimits) {

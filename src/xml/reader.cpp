@@ -13,6 +13,7 @@
 #include "vac/xml.hpp"
 #include "xml/dom_checks.hpp"
 #include "xml/syntax.hpp"
+#include "xml/wellformed.hpp"
 
 namespace vac {
 
@@ -35,10 +36,7 @@ private:
     Diagnostics& diags_;
     ReadResult& res_;
     bool newerMinor_ = false;
-    bool stopped_ = false;  // a limit was exceeded, or the XML is malformed: stop reading
-    // A repeated attribute found while reading (not well-formed XML): the read fails.
-    pugi::xml_node repeatedAt_;
-    std::string repeatedName_;
+    bool stopped_ = false;  // a limit was exceeded: stop reading
     int layer_ = -1;
     std::string path_;      // element path of the element being read, for diagnostics
     // The cell element being read: its path suffix is built only when a diagnostic needs it.
@@ -170,38 +168,6 @@ private:
         return false;
     }
 
-    // --- well-formedness -----------------------------------------------------------------
-    // The children of <layer> are checked for repeated attributes here, as they are read
-    // (the pre-pass in parse() skips them: that pass would cost a tenth of the read).
-    bool repeated(pugi::xml_node n, const char* name) {
-        repeatedAt_ = n;
-        repeatedName_ = name;
-        stopped_ = true;
-        return true;
-    }
-    bool repeatsIn(pugi::xml_node subtree) {
-        const char* name = nullptr;
-        pugi::xml_node n = xml::repeatedAttribute(subtree, name, nullptr, true);
-        return n && repeated(n, name);
-    }
-    // All attributes of one element (a cell with unknown attributes: known names repeat only
-    // with themselves, which the reader's bit set catches).
-    bool repeatsOn(pugi::xml_node n) {
-        std::vector<const char*> names;
-        const char* name = xml::repeatedName(n, names);
-        return name && repeated(n, name);
-    }
-
-public:
-    bool malformed(std::string& name, std::uint64_t& offset) const {
-        if (!repeatedAt_) return false;
-        name = std::string("attribute '") + repeatedName_ + "' appears twice on <" + repeatedAt_.name() + ">";
-        std::ptrdiff_t o = repeatedAt_.offset_debug();
-        offset = o > 0 ? static_cast<std::uint64_t>(o - 1) : 0;
-        return true;
-    }
-
-private:
     // --- unknown content ---------------------------------------------------------------
     void unknownAttribute(pugi::xml_node n, pugi::xml_attribute a, Extras& extras,
                           const std::vector<Id>& cells = {}) {
@@ -577,7 +543,6 @@ void Reader::readLayer(pugi::xml_node n) {
             readCell(c, layer, type);
             continue;
         }
-        if (repeatsIn(c)) break;
         std::string saved = path_;
         if (std::strcmp(name, "background") == 0) {
             path_ += "/background";
@@ -789,19 +754,13 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     };
 
     unsigned seen = 0;
-    bool checkedNames = false;
     for (pugi::xml_attribute a : n.attributes()) {
         if (stopped_) return;
         unsigned bit = attrBit(a.name());
         if (!(bit & spec.allowed)) {
-            if (!checkedNames) {
-                checkedNames = true;
-                if (repeatsOn(n)) return;
-            }
             unknownAttribute(n, a, extras, cells);
             continue;
         }
-        if ((seen & bit) && repeated(n, a.name())) return;
         seen |= bit;
         switch (bit) {
             case A_ID: break;
@@ -870,7 +829,6 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
         }
     for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
         if (!isElement(c, cells)) continue;
-        if (repeatsIn(c)) return;
         if (isKnownElementName(c.name()))
             report(Code::ElementOrder, std::string("<") + c.name() + "> cannot be inside a cell", atNode(c), cells);
         else
@@ -928,36 +886,20 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
         return std::move(result);
     };
     if (size == 0) return fail(Code::XmlSyntax, ReadStatus::SyntaxError, 0, "the input is empty");
-    if (size >= 2 && ((buffer[0] == '\xFE' && buffer[1] == '\xFF') || (buffer[0] == '\xFF' && buffer[1] == '\xFE')))
-        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, 0, "the input is UTF-16: .vac XML must be UTF-8");
-    if (std::memchr(buffer, '\0', size))
-        return fail(Code::XmlSyntax, ReadStatus::SyntaxError,
-                    static_cast<std::uint64_t>(static_cast<const char*>(std::memchr(buffer, '\0', size)) - buffer),
-                    "the input holds a NUL byte: it is binary, not XML");
-
+    // pugixml is not a conforming XML processor: it parses only what our own pass calls
+    // well-formed (spec 7.1), so that nothing is read with another meaning.
+    xml::WellFormedError wf;
     pugi::xml_document dom;
-    pugi::xml_parse_result pr = dom.load_buffer_inplace(buffer, size, pugi::parse_default, pugi::encoding_utf8);
-    if (!pr) {
-        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, static_cast<std::uint64_t>(pr.offset),
-                    std::string("not well-formed XML: ") + pr.description());
+    if (!xml::parseWellFormed(buffer, size, dom, wf)) {
+        if (wf.openOffset != SIZE_MAX) {
+            Location open = result.sourceMap.locateOffset(wf.openOffset);
+            wf.message += " (opened at line " + std::to_string(open.line) + ", column " + std::to_string(open.column) + ")";
+        }
+        return fail(wf.code, ReadStatus::SyntaxError, wf.offset, std::move(wf.message));
     }
-    // Repeated attribute names (not well-formed, and pugixml does not check): everything but
-    // the children of <layer> here, those while the reader reads them.
-    const char* repeated = nullptr;
-    if (pugi::xml_node n = xml::repeatedAttribute(dom.first_child(), repeated, "layer")) {
-        std::ptrdiff_t o = n.offset_debug();
-        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, o > 0 ? static_cast<std::uint64_t>(o - 1) : 0,
-                    std::string("not well-formed XML: attribute '") + repeated + "' appears twice on <" + n.name() + ">");
-    }
+
     Reader reader(buffer, size, options, diags, result);
     reader.run(dom);
-    std::string what;
-    std::uint64_t offset = 0;
-    if (reader.malformed(what, offset)) {
-        result.document = Document{};
-        result.sourceMap.layers.clear();
-        return fail(Code::XmlSyntax, ReadStatus::SyntaxError, offset, "not well-formed XML: " + what);
-    }
     return result;
 }
 

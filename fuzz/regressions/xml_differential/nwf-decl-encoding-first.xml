@@ -1,0 +1,1 @@
+<?xml encoding="UTF-8"?><a/>

@@ -1,0 +1,1 @@
+<a><!DOCTYPE b></a>

@@ -1,0 +1,1 @@
+<!doctype a><a/>

@@ -1,0 +1,1 @@
+<a b="&lt;&gt;&amp;&apos;&quot;"/>

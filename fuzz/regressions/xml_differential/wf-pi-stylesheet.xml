@@ -1,0 +1,1 @@
+<a><?xml-stylesheet href="a"?></a>

@@ -1,0 +1,1 @@
+<a>&lt;&gt;&amp;&apos;&quot;</a>
