@@ -108,7 +108,12 @@ private:
     const uchar* e_;
     WellFormedError& err_;
     std::vector<Open> open_;
-    std::vector<std::pair<std::string_view, const uchar*>> attrs_;  // of the start tag being read
+    struct Attribute {
+        const uchar* name;
+        std::size_t len;
+        std::string_view view() const { return {reinterpret_cast<const char*>(name), len}; }
+    };
+    std::vector<Attribute> attrs_;  // of the start tag being read
 
     std::size_t off(const uchar* p) const { return static_cast<std::size_t>(p - b_); }
     bool fail(const uchar* at, std::string msg, Code code = Code::XmlSyntax) {
@@ -308,18 +313,21 @@ bool Scanner::uniqueAttributes() {
     if (attrs_.size() <= 16) {
         for (std::size_t i = 1; i < attrs_.size(); ++i)
             for (std::size_t j = 0; j < i; ++j)
-                if (attrs_[i].first == attrs_[j].first)
-                    return fail(attrs_[i].second, "attribute '" + quoted(attrs_[i].second, attrs_[i].first.size()) +
-                                                      "' appears twice on one element");
+                if (attrs_[i].len == attrs_[j].len && std::memcmp(attrs_[i].name, attrs_[j].name, attrs_[i].len) == 0)
+                    return fail(attrs_[i].name,
+                                "attribute '" + quoted(attrs_[i].name, attrs_[i].len) + "' appears twice on one element");
         return true;
     }
-    std::sort(attrs_.begin(), attrs_.end());
+    // By name, then by position: of equal names, the later ones follow the first.
+    std::sort(attrs_.begin(), attrs_.end(), [](const Attribute& x, const Attribute& y) {
+        return x.view() < y.view() || (x.view() == y.view() && x.name < y.name);
+    });
     std::size_t first = 0;  // the earliest second occurrence
     for (std::size_t i = 1; i < attrs_.size(); ++i)
-        if (attrs_[i].first == attrs_[i - 1].first && (!first || attrs_[i].second < attrs_[first].second)) first = i;
+        if (attrs_[i].view() == attrs_[i - 1].view() && (!first || attrs_[i].name < attrs_[first].name)) first = i;
     if (!first) return true;
-    return fail(attrs_[first].second,
-                "attribute '" + quoted(attrs_[first].second, attrs_[first].first.size()) + "' appears twice on one element");
+    return fail(attrs_[first].name,
+                "attribute '" + quoted(attrs_[first].name, attrs_[first].len) + "' appears twice on one element");
 }
 
 // '<' NameStartChar at p_: the start tag, pushed on the open elements unless empty.
@@ -352,16 +360,16 @@ bool Scanner::startTag() {
         if (!space) return fail(p_, "expected whitespace, '>' or '/>' in " + tag());
         const uchar* a = p_;
         if (!name("an attribute name")) return false;
-        std::string_view an(reinterpret_cast<const char*>(a), off(p_) - off(a));
-        attrs_.push_back({an, a});
+        std::size_t an = off(p_) - off(a);
+        attrs_.push_back({a, an});
         skipSpace();
         if (p_ == e_) return endedInTag();
-        if (*p_ != '=') return fail(p_, "attribute '" + quoted(a, an.size()) + "' must be followed by '='");
+        if (*p_ != '=') return fail(p_, "attribute '" + quoted(a, an) + "' must be followed by '='");
         ++p_;
         skipSpace();
         if (p_ == e_) return endedInTag();
         if (*p_ != '"' && *p_ != '\'')
-            return fail(p_, "the value of attribute '" + quoted(a, an.size()) + "' must be quoted");
+            return fail(p_, "the value of attribute '" + quoted(a, an) + "' must be quoted");
         if (!attributeValue()) return false;
     }
 }
