@@ -44,7 +44,7 @@ def check(data):
                 issues.append(issue('NOT_VAC', 'the root element is <%s>, not <vac>' % name, line, col))
                 raise StopIteration
             m = re.fullmatch(r'(\d+)\.(\d+)', attrs.get('version', ''))
-            if not m:
+            if not m or int(m.group(1)) > 1000000 or int(m.group(2)) > 1000000:  # 7.3: each part 0..1000000
                 issues.append(issue('BAD_VERSION', 'version is not MAJOR.MINOR', line, col))
                 raise StopIteration
             if m.group(1) != '1':
