@@ -97,6 +97,7 @@ set(VAC_LIBRARIES vac_core)
 vac_add_library(xml
   src/xml/reader.cpp
   src/xml/syntax.cpp
+  src/xml/wellformed.cpp
   src/xml/writer.cpp)
 target_link_libraries(vac_xml PUBLIC vac_core PRIVATE vac_util pugixml::pugixml)
 list(APPEND VAC_LIBRARIES vac_xml)

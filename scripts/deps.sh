@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils librsvg2-bin libpng-dev python3
   chromium
+  libxml2-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -33,8 +33,10 @@ set(VAC_TEST_SOURCES
   vpaint_export_test.cpp
   vpaint_import_test.cpp
   vpaint_render_test.cpp
+  xml_differential_test.cpp
   xml_reader_test.cpp
   xml_roundtrip_test.cpp
+  xml_wellformed_test.cpp
   test_util.cpp)
 add_executable(vac_tests ${VAC_TEST_SOURCES})
 list(TRANSFORM VAC_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
@@ -55,6 +57,14 @@ find_package(PNG QUIET)
 if(PNG_FOUND)
   target_link_libraries(vac_tests PRIVATE PNG::PNG)
   target_compile_definitions(vac_tests PRIVATE VAC_HAVE_PNG=1)
+endif()
+# The XML parse stage against libxml2 (xml_differential_test.cpp, fuzz/xml_differential.cpp).
+find_package(LibXml2 QUIET)
+if(LibXml2_FOUND)
+  target_sources(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/xml_differential.cpp)
+  target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+  target_link_libraries(vac_tests PRIVATE vac_xml LibXml2::LibXml2 pugixml::pugixml)
+  target_compile_definitions(vac_tests PRIVATE VAC_HAVE_LIBXML2=1)
 endif()
 gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
