@@ -127,13 +127,13 @@ void toCharsWrite(benchmark::State& state, CorpusSpec spec) {
 void xmlWrite(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     std::string out;
-    vac::writeXml(c.doc, out);  // warm-up
+    bool ok = vac::writeXml(c.doc, out).ok();  // warm-up
     for (auto _ : state) {
         out.clear();
-        vac::writeXml(c.doc, out);
+        ok = vac::writeXml(c.doc, out).ok() && ok;
         benchmark::DoNotOptimize(out.data());
     }
-    if (out != c.bytes) state.SkipWithError("writer output differs from the corpus");
+    if (!ok || out != c.bytes) state.SkipWithError("writer output differs from the corpus");
     setCounters(state, c, static_cast<double>(c.bytes.size()));
 }
 

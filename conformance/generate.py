@@ -476,6 +476,21 @@ INVALID_MORE = [
     # fuzz/regressions/vec/face-orbit-open-between-key-times.vec, whose last cycle went unchecked).
     ('SPATIAL_LINK_AT_TIME', 'second-cycle', wrap(moving_disc([], '[1:(6+,1,1,_,_)] ' + NEXT_IS_LATER)), [], [20],
      ['11.6.2']),
+    # 6.14.1: finite positions whose tangent (6.5) overflows: (1e308 - (-1e308)) / 1 is not finite.
+    ('EVALUATION_OVERFLOW', 'tangent', wrap([KV(1, 0, '1e308', 0), KV(2, 1, '-1e308', 0),
+                                             '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3], ['6.14.1']),
+    # 6.14.1: the same motion of huge but not overflowing positions over a tiny span.
+    ('EVALUATION_OVERFLOW', 'tiny-span', wrap([KV(1, 0, '1e300', 0), KV(2, '1e-300', '-1e300', 0),
+                                               '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3], ['6.14.1']),
+    # 9.6 precedence: a value is checked against the number grammar first (7.6): a hexadecimal,
+    # signed or bare-fraction form is BAD_NUMBER and nothing else.
+    ('BAD_NUMBER', 'precedence-hex-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(0x10,0,0,1)"/>']),
+     [], [1], ['7.6', '9.6']),
+    ('BAD_NUMBER', 'precedence-plus-sign', wrap(['<key-vertex id="1" time="+1" position="0 0"/>']), [], [1], ['7.6', '9.6']),
+    # 9.6 precedence: a number of the grammar that overflows is NON_FINITE_NUMBER, and its range
+    # rules (here COLOR_OUT_OF_RANGE) are not applied to it.
+    ('NON_FINITE_NUMBER', 'precedence-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(1e999,0,0,1)"/>']),
+     [], [1], ['7.6', '9.6']),
 ]
 
 # Codes no file can trigger with the default limits, or that the XML encoding cannot express.
@@ -491,10 +506,13 @@ UNIT_TEST_ONLY = {
                             'first (FACE_TIME_MISMATCH, CYCLE_ORBIT); tests/eval_test.cpp runs the check alone',
     'LIMIT_BYTES': 'default limit 4 GiB; tests/limits_test.cpp',
     'LIMIT_CELLS': 'default limit 50 M cells; tests/limits_test.cpp',
-    'LIMIT_SAMPLES': 'default limit 10 M samples; tests/limits_test.cpp',
     'LIMIT_CYCLE_LENGTH': 'default limit 10 M items; tests/limits_test.cpp',
     'LIMIT_NODES': 'default limit 10 M nodes; tests/limits_test.cpp',
     'LIMIT_STRING': 'default limit 16 MiB; tests/limits_test.cpp',
+    'UNWRITABLE_VALUE': 'a writer code (7.11), not a reader one; tests/extreme_values_test.cpp',
+    'UNWRITABLE_DEPTH_ORDER': 'a writer code (7.11); tests/extreme_values_test.cpp',
+    'UNWRITABLE_CELL': 'a writer code (7.11); tests/extreme_values_test.cpp',
+    'UNSUPPORTED_FORMAT': 'a writer code (7.11); tests/cli_tests.cmake and tests/extreme_values_test.cpp',
 }
 
 
@@ -549,6 +567,18 @@ def unknown_field_vacb():
     import struct
     import zlib
     payload = varint(999 << 3) + varint(1)
+    return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
+                                                 len(payload), len(payload)) + payload
+
+
+def samples_beyond_limit_vacb():
+    """A binary container (spec 10.2) whose one key edge declares 10 000 001 samples and holds no
+    value: LIMIT_SAMPLES, not the BAD_FIELD of the bounds after it (10.4.2 precedence)."""
+    import struct
+    import zlib
+    edge = varint(12 << 3) + varint(10000001)                # KeyEdge.samples
+    layer = varint(5 << 3 | 2) + varint(len(edge)) + edge    # Layer.key_edges
+    payload = varint(4 << 3 | 2) + varint(len(layer)) + layer  # Document.layers
     return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
                                                  len(payload), len(payload)) + payload
 
@@ -640,6 +670,12 @@ def main():
         f.write(unknown_field_vacb())
     manifest['files'].append({'file': 'invalid/UNKNOWN_FIELD/field-999.vacb', 'covers': 'UNKNOWN_FIELD',
                               'clauses': ['10.6'], 'valid': True, 'codes': ['UNKNOWN_FIELD'], 'cells': []})
+    d = os.path.join(HERE, 'invalid', 'LIMIT_SAMPLES')
+    os.makedirs(d, exist_ok=True)
+    with open(os.path.join(d, 'declared-beyond-limit.vacb'), 'wb') as f:
+        f.write(samples_beyond_limit_vacb())
+    manifest['files'].append({'file': 'invalid/LIMIT_SAMPLES/declared-beyond-limit.vacb', 'covers': 'LIMIT_SAMPLES',
+                              'clauses': ['8', '10.4.2'], 'valid': False, 'codes': ['LIMIT_SAMPLES'], 'cells': None})
     manifest['files'] += foreign_entries(sev)
     with open(os.path.join(HERE, 'manifest.json'), 'w') as f:
         json.dump(manifest, f, indent=1)

@@ -54,7 +54,15 @@ ReadResult reread(const std::string& bytes, Diagnostics& d) {
 }
 
 void checkXmlRoundTrip(const Document& doc, bool clean, std::string* xmlOut) {
-    std::string xml = writeXml(doc);
+    std::string xml;
+    WriteResult w = writeXml(doc, xml);
+    if (!w.ok()) {
+        // A refusal (spec 7.11) only for what XML cannot hold: never for a clean document
+        // whose order XML lists, and always with nothing written.
+        check(!clean, ("writeXml refused a clean document: " + w.message()).c_str());
+        check(xml.empty() && !w.diagnostics.empty(), "writeXml refused without a code or wrote bytes");
+        return;
+    }
     Diagnostics d = quietDiagnostics();
     ReadResult back = reread(xml, d);
     // Whatever the reader accepted (status Ok), the writer must turn into well-formed .vac.
@@ -143,6 +151,10 @@ void checkSlices(const Document& doc, bool valid) {
         check(s.sources.size() == s.document.layers.size(), "slice: sources do not match the layers");
         for (std::size_t l = 0; l < s.document.layers.size(); ++l)
             check(s.sources[l].size() == s.document.layers[l].order.size(), "slice: sources do not match the cells");
+        // Valid input or not, a slice holds only finite key cells (spec 6.12): its text is writable.
+        std::string text;
+        WriteResult wt = sliceText(s.document, t, text);
+        check(wt.ok(), ("the slice holds what its text cannot: " + wt.message()).c_str());
         if (!strict) continue;
         if (!s.complete()) {
             const SliceSkip& k = s.skipped.front();
@@ -179,7 +191,7 @@ bool readClean(const ReadResult& r, const Diagnostics& d) { return r.ok() && !d.
 
 // XML lists cells in document order, so it holds only depth orders that name every cell
 // once; a binary file (or code) can hold any order, which the validator reports
-// (BAD_DEPTH_ORDER) and the XML writer writes repaired (spec 7.10).
+// (BAD_DEPTH_ORDER) and the XML writer refuses (UNWRITABLE_DEPTH_ORDER, spec 7.11).
 bool xmlHoldsOrder(const Document& doc) {
     for (const Layer& l : doc.layers)
         if (depthOrderProblem(l) != DepthOrderProblem::None) return false;

@@ -3,6 +3,7 @@
 // every encoding this build has, into <out>/<target>/. Used by build_corpus.sh and by the
 // fuzz.seeds CTest fixture.
 //   vac_fuzz_seeds OUT_DIR INPUT_DIR...
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -27,6 +28,54 @@ std::string slurp(const fs::path& path) {
     return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// Documents of extreme but finite numbers (spec 6.14.1): positions near the largest double
+// over ordinary and tiny time spans, whose interpolation overflows; and byte strings that
+// steer fuzz_extreme's draws to its extreme pools.
+std::size_t extremeSeeds(const fs::path& out) {
+    const char* head = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<vac version=\"1.0\">\n  <layer>\n";
+    const char* tail = "  </layer>\n</vac>\n";
+    struct Seed {
+        const char* name;
+        std::string cells;
+    };
+    const Seed seeds[] = {
+        {"extreme-tangent.vac",
+         "    <key-vertex id=\"1\" time=\"0\" position=\"1e308 0\"/>\n"
+         "    <key-vertex id=\"2\" time=\"1\" position=\"-1e308 0\"/>\n"
+         "    <inbetween-vertex id=\"3\" before=\"1\" after=\"2\"/>\n"},
+        {"extreme-tiny-span.vac",
+         "    <key-vertex id=\"1\" time=\"0\" position=\"1e300 -1e300\"/>\n"
+         "    <key-vertex id=\"2\" time=\"1e-300\" position=\"-1e300 1e300\"/>\n"
+         "    <inbetween-vertex id=\"3\" before=\"1\" after=\"2\"/>\n"},
+        {"extreme-edge.vac",
+         "    <key-vertex id=\"1\" time=\"0\" position=\"1.7976931348623157e308 0\"/>\n"
+         "    <key-vertex id=\"2\" time=\"0\" position=\"-1.7976931348623157e308 4.9e-324\"/>\n"
+         "    <key-open-edge id=\"3\" time=\"0\" start=\"1\" end=\"2\" curve=\"1.7976931348623157e308,0,1 "
+         "-1.7976931348623157e308,4.9e-324,-0\"/>\n"
+         "    <key-vertex id=\"4\" time=\"1\" position=\"-1e308 1e-308\"/>\n"
+         "    <key-vertex id=\"5\" time=\"1\" position=\"1e308 0\"/>\n"
+         "    <key-open-edge id=\"6\" time=\"1\" start=\"4\" end=\"5\" curve=\"-1e308,1e-308,1 1e308,0,1\"/>\n"
+         "    <inbetween-vertex id=\"7\" before=\"1\" after=\"4\"/>\n"
+         "    <inbetween-vertex id=\"8\" before=\"2\" after=\"5\"/>\n"
+         "    <inbetween-open-edge id=\"9\" before=\"3+\" after=\"6+\" start=\"7\" end=\"8\"/>\n"},
+    };
+    std::size_t n = 0;
+    for (const Seed& s : seeds) {
+        std::string text = head + s.cells + tail;
+        n += save(out / "xml" / s.name, text) + save(out / "roundtrip" / s.name, text);
+    }
+    // fuzz_extreme draws four bytes at a time; small values pick its pools of extremes.
+    for (unsigned k = 0; k < 20; ++k) {
+        std::string bytes;
+        for (unsigned j = 0; j < 96; ++j) {
+            std::uint32_t v = (k * 7 + j * 13) % 41;
+            bytes.append(reinterpret_cast<const char*>(&v), 4);
+        }
+        n += save(out / "extreme" / ("pools-" + std::to_string(k)), bytes);
+    }
+    return n;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,7 +84,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     fs::path out(argv[1]);
-    const char* targets[] = {"xml", "binary", "roundtrip", "vec"};
+    const char* targets[] = {"xml", "binary", "roundtrip", "vec", "extreme"};
     for (const char* t : targets) fs::create_directories(out / t);
     std::vector<fs::path> inputs;
     for (int i = 2; i < argc; ++i) {
@@ -83,6 +132,7 @@ int main(int argc, char** argv) {
             if (e.format == vac::Format::Binary) written += save(out / "roundtrip" / (stem + e.suffix), encoded);
         }
     }
+    written += extremeSeeds(out);
     std::printf("%zu inputs, %zu seed files in %s\n", inputs.size(), written, out.string().c_str());
     return inputs.empty() ? 1 : 0;
 }

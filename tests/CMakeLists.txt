@@ -5,7 +5,7 @@ include(GoogleTest)
 file(GLOB VAC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(vac_tests ${VAC_TEST_SOURCES} test_util.cpp)
 target_link_libraries(vac_tests PRIVATE vac::vac GTest::gtest_main)
-target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 # The team's shared material (VPaint's torus and its renders): beside the checkout, or at the
 # workplace's fixed place for a checkout made elsewhere (as fuzz/build_corpus.sh looks).
 set(VAC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared")

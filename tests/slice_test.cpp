@@ -114,10 +114,10 @@ TEST(Slice, RoundTripsThroughXml) {
 // 6.13: at a key time only the key cells at that time and the inbetween cells across it.
 TEST(Slice, EdgeGrowingFromAVertex) {
     Document doc = loadValid("event-edge-grow.vac");
-    Layer at0 = slice(doc, 0).layers[0];
+    Layer at0 = slice(doc, 0).document.layers[0];
     ASSERT_EQ(at0.order.size(), 1u);
     EXPECT_EQ(at0.keyVertices[0].id, 1u);
-    Layer after = slice(doc, test::kJustAway).layers[0];
+    Layer after = slice(doc, test::kJustAway).document.layers[0];
     ASSERT_EQ(after.keyEdges.size(), 1u);
     const KeyEdge& e = after.keyEdges[0];
     EXPECT_EQ(e.id, 7u);
@@ -126,10 +126,10 @@ TEST(Slice, EdgeGrowingFromAVertex) {
     // A growing edge keeps the after path's widths (6.8.4) and starts almost as a point.
     for (const Sample& q : e.curve) EXPECT_EQ(q.width, 4.0);
     EXPECT_LT(std::hypot(e.curve.front().x - e.curve.back().x, e.curve.front().y - e.curve.back().y), 1.0);
-    Layer before10 = slice(doc, 10 - test::kJustAway).layers[0];
+    Layer before10 = slice(doc, 10 - test::kJustAway).document.layers[0];
     ASSERT_EQ(before10.keyEdges.size(), 1u);
     EXPECT_NEAR(before10.keyEdges[0].curve.front().x, 100.0, 10.0 / 64 + 1e-3);  // speed 10 at t=10
-    Layer at10 = slice(doc, 10).layers[0];
+    Layer at10 = slice(doc, 10).document.layers[0];
     ASSERT_EQ(at10.keyEdges.size(), 1u);
     EXPECT_EQ(at10.keyEdges[0].id, 4u);
     EXPECT_EQ(at10.keyVertices.size(), 2u);
@@ -143,9 +143,9 @@ TEST(Slice, EdgeCutByAnAppearingVertex) {
         std::sort(v.begin(), v.end());
         return v;
     };
-    EXPECT_EQ(ids(slice(doc, 10 - test::kJustAway).layers[0]), (std::vector<Id>{14, 15, 19}));
-    EXPECT_EQ(ids(slice(doc, 10).layers[0]), (std::vector<Id>{4, 5, 6, 7, 8}));
-    Layer after = slice(doc, 10 + test::kJustAway).layers[0];
+    EXPECT_EQ(ids(slice(doc, 10 - test::kJustAway).document.layers[0]), (std::vector<Id>{14, 15, 19}));
+    EXPECT_EQ(ids(slice(doc, 10).document.layers[0]), (std::vector<Id>{4, 5, 6, 7, 8}));
+    Layer after = slice(doc, 10 + test::kJustAway).document.layers[0];
     EXPECT_EQ(ids(after), (std::vector<Id>{16, 17, 18, 20, 21}));
     // The two halves share the moving vertex 17.
     for (const KeyEdge& e : after.keyEdges) EXPECT_TRUE(e.start == 17 || e.end == 17);
@@ -153,35 +153,35 @@ TEST(Slice, EdgeCutByAnAppearingVertex) {
 
 TEST(Slice, HoleAppearsAndClosedEdgeShrinks) {
     Document hole = loadValid("event-hole-appear.vac");
-    Layer l = slice(hole, 5).layers[0];
+    Layer l = slice(hole, 5).document.layers[0];
     ASSERT_EQ(l.keyFaces.size(), 1u);
     ASSERT_EQ(l.keyFaces[0].cycles.size(), 2u);
     EXPECT_EQ(l.keyFaces[0].cycles[1].halfedges.size(), 1u);
     EXPECT_EQ(l.keyFaces[0].cycles[1].halfedges[0].edge, 8u);
     Document shrink = loadValid("event-closed-edge-shrink.vac");
-    Layer s = slice(shrink, 10 - test::kJustAway).layers[0];
+    Layer s = slice(shrink, 10 - test::kJustAway).document.layers[0];
     ASSERT_EQ(s.keyEdges.size(), 1u);
     ASSERT_TRUE(s.keyEdges[0].closed);
     for (const Sample& q : s.keyEdges[0].curve) {
         EXPECT_NEAR(q.x, 230, 0.2);  // (30 + 80) / 640 away at most
         EXPECT_EQ(q.width, 3.0);  // a shrinking edge keeps the before cycle's widths
     }
-    Layer at10 = slice(shrink, 10).layers[0];
+    Layer at10 = slice(shrink, 10).document.layers[0];
     ASSERT_EQ(at10.keyFaces.size(), 1u);
     EXPECT_TRUE(at10.keyFaces[0].cycles[0].isVertex());
 }
 
 TEST(Slice, VertexSplitAndMerge) {
     Document split = loadValid("event-vertex-split.vac");
-    Layer l = slice(split, 5).layers[0];
+    Layer l = slice(split, 5).document.layers[0];
     EXPECT_EQ(l.keyVertices.size(), 3u);  // 9, 10, 11
     EXPECT_EQ(l.keyEdges.size(), 2u);
-    Layer l0 = slice(split, test::kJustAway).layers[0];
+    Layer l0 = slice(split, test::kJustAway).document.layers[0];
     // Just after the split the two ends are almost where vertex 2 was.
     for (const KeyVertex& v : l0.keyVertices)
         if (v.id != 9) EXPECT_LT(std::hypot(v.position.x - 200, v.position.y - 150), 2.0);
     Document merge = loadValid("event-vertex-merge.vac");
-    Layer m = slice(merge, 10 - test::kJustAway).layers[0];
+    Layer m = slice(merge, 10 - test::kJustAway).document.layers[0];
     for (const KeyVertex& v : m.keyVertices)
         if (v.id != 9) EXPECT_LT(std::hypot(v.position.x - 200, v.position.y - 150), 2.0);
 }

@@ -28,7 +28,7 @@ std::size_t count(const std::string& s, const std::string& what) {
 
 TEST(Svg, DrawsFacesWithTheirWindingRuleAndStrokesWithCaps) {
     Document doc = load(test::sourcePath("conformance/valid/key-cells.vac"));
-    std::string svg = renderSvg(slice(doc, 0));
+    std::string svg = renderSvg(slice(doc, 0).document);
     EXPECT_NE(svg.find("viewBox=\"0 0 400 300\""), std::string::npos);
     EXPECT_EQ(count(svg, "fill-rule=\"evenodd\""), 2u);  // faces 20 and 22
     EXPECT_EQ(count(svg, "fill-rule=\"nonzero\" d="), 6u);  // 5 open and 1 closed stroke outlines

@@ -29,7 +29,8 @@ const char* kUsage =
     "  --version, --help\n"
     "\n"
     "exit status: 0 written, 1 input has errors (nothing written), 2 unreadable input, bad\n"
-    "usage or write failure\n";
+    "usage, or a document the output encoding cannot hold or a write failure (nothing\n"
+    "written; the message names the code, cell and value)\n";
 
 int usage(const char* msg) {
     std::fprintf(stderr, "vac-convert: %s\n\n%s", msg, kUsage);
@@ -105,9 +106,10 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "vac-convert: '%s' has errors; nothing written (use --force to write anyway)\n", in.c_str());
         return 1;
     }
-    std::string error;
-    if (!vac::writeDocumentFile(r.document, out, wopt, error)) {
-        std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
+    vac::WriteResult w = vac::writeDocumentFile(r.document, out, wopt);
+    if (!w.ok()) {
+        // Each problem with its code, cell and value (spec 7.11); '%s' is untouched.
+        std::fprintf(stderr, "vac-convert: cannot write '%s':\n%s\n", out.c_str(), w.message().c_str());
         return 2;
     }
     return 0;

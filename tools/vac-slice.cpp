@@ -1,8 +1,8 @@
 // vac-slice FILE --time T [-o OUT]: the time slice of a VAC (spec/evaluation.md 6.12) as
 // .vac (XML, or binary for .vacb), SVG, JSON samples or canonical text (.txt); --frames
 // writes one file per frame, --contact-sheet several frames side by side in one SVG.
-// Exit 0 ok, 1 the input has errors (or a cell could not be evaluated), 2 unreadable input
-// or bad usage.
+// Exit 0 ok, 1 the input has errors (or a cell could not be evaluated), 2 unreadable input,
+// bad usage, or a slice the output format cannot hold (spec 7.11).
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -37,7 +37,8 @@ const char* kUsage =
     "  --help                 print this help and exit\n"
     "\n"
     "exit status: 0 ok, 1 the input has errors or a cell could not be evaluated,\n"
-    "             2 unreadable input or bad usage\n";
+    "             2 unreadable input, bad usage, or a slice the output format cannot\n"
+    "             hold (a number that is not finite: the message names the cell)\n";
 
 int usage(const char* msg) {
     std::fprintf(stderr, "vac-slice: %s\n\n%s", msg, kUsage);
@@ -66,17 +67,22 @@ bool endsWith(const std::string& s, const char* suffix) {
     return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
 }
 
-// The bytes of one slice in the format OUT's extension names.
-bool encode(const vac::SliceResult& r, double t, const std::string& out, std::string& bytes, std::string& error) {
-    if (endsWith(out, ".svg")) bytes = vac::renderSvg(r.document);
-    else if (endsWith(out, ".json")) bytes = vac::sliceJson(r.document, t);
-    else if (endsWith(out, ".txt")) bytes = vac::sliceText(r.document, t);
-    else {
-        vac::WriteOptions wo;
-        wo.format = endsWith(out, ".vacb") ? vac::Format::Binary : vac::Format::Xml;
-        return vac::encodeDocument(r.document, wo, bytes, error);
-    }
-    return true;
+// The bytes of one slice in the format OUT's extension names; a refusal (spec 7.11) names
+// each cell and value.
+vac::WriteResult encode(const vac::SliceResult& r, double t, const std::string& out, std::string& bytes) {
+    bytes.clear();
+    if (endsWith(out, ".svg")) return vac::renderSvg(r.document, vac::SvgOptions{}, bytes);
+    if (endsWith(out, ".json")) return vac::sliceJson(r.document, t, bytes);
+    if (endsWith(out, ".txt")) return vac::sliceText(r.document, t, bytes);
+    vac::WriteOptions wo;
+    wo.format = endsWith(out, ".vacb") ? vac::Format::Binary : vac::Format::Xml;
+    return vac::encodeDocument(r.document, wo, bytes);
+}
+
+int refused(const std::string& target, const vac::WriteResult& w) {
+    std::fprintf(stderr, "vac-slice: cannot write %s:\n%s\n", target.empty() ? "the slice" : target.c_str(),
+                 w.message().c_str());
+    return 2;
 }
 
 std::string frameName(const std::string& pattern, long frame) {
@@ -200,8 +206,10 @@ int main(int argc, char** argv) {
             if (!slices.back().complete()) status = 1;
         }
         for (std::size_t k = 0; k < times.size(); ++k) cf.push_back(vac::ContactFrame{&slices[k].document, times[k]});
-        std::string error;
-        if (!vac::writeFileAtomic(out, vac::renderContactSheet(cf, columns), error)) {
+        std::string bytes, error;
+        vac::WriteResult w = vac::renderContactSheet(cf, columns, vac::SvgOptions{}, bytes);
+        if (!w.ok()) return refused(out, w);
+        if (!vac::writeFileAtomic(out, bytes, error)) {
             std::fprintf(stderr, "vac-slice: %s\n", error.c_str());
             return 2;
         }
@@ -216,10 +224,8 @@ int main(int argc, char** argv) {
         if (!s.complete()) status = 1;
         std::string bytes, error;
         std::string target = frames.empty() ? out : frameName(out, wholeTimes ? std::lround(t) : static_cast<long>(k));
-        if (!encode(s, t, target.empty() ? std::string(".vac") : target, bytes, error)) {
-            std::fprintf(stderr, "vac-slice: %s\n", error.c_str());
-            return 2;
-        }
+        vac::WriteResult w = encode(s, t, target.empty() ? std::string(".vac") : target, bytes);
+        if (!w.ok()) return refused(target, w);
         if (target.empty()) {
             std::fwrite(bytes.data(), 1, bytes.size(), stdout);
         } else if (!vac::writeFileAtomic(target, bytes, error)) {

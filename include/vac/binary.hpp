@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "vac/read.hpp"
+#include "vac/write.hpp"
 
 namespace vac {
 
@@ -24,9 +25,14 @@ struct BinaryWriteOptions {
 /// the limits (options.limits) before allocating.
 ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagnostics& diags);
 
-/// Writes the document as a binary container. Deterministic: the same document and options
-/// always give the same bytes. Returns false with a message when the document cannot be
-/// encoded (e.g. a depth-order entry of an unknown kind).
+/// Writes the document as a binary container into `out` (replacing its content).
+/// Deterministic: the same document and options always give the same bytes, and readBinary()
+/// of them gives back an identical document. A document the payload cannot hold so (spec
+/// 7.11: a number that is not finite, an id beyond 2147483647, a string XML cannot carry, a
+/// depth-order entry naming no cell, a payload over 2 GiB) is refused with each problem named
+/// (UNWRITABLE_*); a zlib level outside 0-9 is UNSUPPORTED_FORMAT. On failure `out` is empty.
+WriteResult writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out);
+/// The same with the diagnostics as one message (kept for existing callers).
 bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out,
                  std::string& error);
 

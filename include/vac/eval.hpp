@@ -64,6 +64,11 @@ struct FaceCycle {
 /// known finite.
 inline constexpr double kSafeMagnitude = 1e150;
 
+/// 2^1000: an inbetween vertex or edge whose evaluation bound (vertexBound(), edgeBound()) is
+/// not below it is invalid (EVALUATION_OVERFLOW, spec 6.14.1); below it, every number its
+/// evaluation computes is finite.
+inline constexpr double kEvaluationLimit = 0x1p1000;
+
 /// The largest |x|, |y| and width of a curve's samples, +inf when one is not finite (0 for
 /// none): a key edge's edgeBound().
 double curveMagnitude(const std::vector<Sample>& curve);
@@ -77,6 +82,7 @@ enum class EvalError : std::uint8_t {
     NoNodeAtTime,      ///< no node of an animated cycle exists at t (6.10.1)
     OpenOrbit,         ///< next_t does not return to the first node within the node count
     EmptyCycle,        ///< an animated cycle without nodes, or a cycle with nothing alive
+    NonFinite,         ///< the result holds a number that is not finite (6.14.1: invalid input)
 };
 const char* evalErrorName(EvalError e);
 
@@ -146,7 +152,13 @@ public:
     /// is not finite; nullopt when the edge is not proven evaluable at every t (unresolved or
     /// mistyped references, bad times): then only evaluating tells.
     std::optional<double> edgeBound(CellRef edge) const;
-    /// At least edgeBound(e) for every edge e, key or inbetween, for which it is not empty,
+    /// A bound on |x| and |y| of vertexPosition(vertex, t) at every t (spec 6.14.1): a key
+    /// vertex's largest coordinate; |p1| + |p2| + |dt m1| + |dt m2| for an inbetween vertex.
+    /// +inf when an input (or the tangent, 6.5) is not finite; nullopt when the vertex cannot
+    /// be evaluated (unresolved references, bad times).
+    std::optional<double> vertexBound(CellRef vertex) const;
+    /// At least edgeBound(e) for every edge e, key or inbetween, and vertexBound(v) for every
+    /// vertex v, for which it is not empty,
     /// from the layer's largest magnitudes (positions, samples, tangents, inbetween-vertex
     /// durations) without resolving any edge; +inf when one of them is not finite.
     double layerEdgeBound() const { return layerEdgeBound_; }
@@ -205,7 +217,6 @@ private:
     bool exactEnds(CellRef edge, double t, Vec2& first, Vec2& last) const;
     bool fixedEnds(CellRef edge, detail::FixedEnds& out) const;
     std::optional<double> animatedVertexBound(const AnimatedVertex& av) const;
-    std::optional<double> vertexBound(CellRef vertex) const;  // edgeBound() for a vertex
     bool closedStart(const Cycle& side, Sample& out, double& time) const;
     void buildIntervalTree(std::size_t lo, std::size_t hi);
     void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;

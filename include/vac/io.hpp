@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vac/read.hpp"
+#include "vac/write.hpp"
 
 namespace vac {
 
@@ -28,12 +29,18 @@ struct WriteOptions {
     int level = -1;          ///< zlib level 0-9, -1 = the encoding's default
 };
 
-/// Encodes a document. Returns false with a message when the format cannot hold it or is
-/// not built into this library.
+/// Encodes a document into `out` (replacing its content) in options.format. Refuses, writing
+/// nothing, a document the encoding cannot hold so that its reader reads it back equal
+/// (spec 7.11, UNWRITABLE_* codes naming the layer, cell and value), and an encoding not built
+/// into this library (UNSUPPORTED_FORMAT).
+WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std::string& out);
+/// The same with the diagnostics as one message (kept for existing callers).
 bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error);
 
 /// Encodes and writes atomically: a temporary file beside `path`, flushed, then renamed over
-/// it. On failure `path` is untouched and `error` says why.
+/// it. On failure `path` is untouched; a file that cannot be written is IO_ERROR.
+WriteResult writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options);
+/// The same with the diagnostics as one message (kept for existing callers).
 bool writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
                        std::string& error);
 /// Writes bytes atomically (same guarantees).

@@ -9,18 +9,23 @@
 #include <vector>
 
 #include "vac/eval.hpp"
+#include "vac/write.hpp"
 
 namespace vac {
 
 /// A cell the slice had to leave out because it cannot be evaluated (invalid input only;
-/// the slice of a valid VAC leaves nothing out).
+/// the slice of a valid VAC leaves nothing out): its reference or time does not resolve, its
+/// evaluation gives a number that is not finite (EvalError::NonFinite, spec 6.14.1), or a
+/// cell its boundary needs was left out.
 struct SliceSkip {
     int layer = 0;
     Id cell = 0;
     EvalError error = EvalError::None;
 };
 
-struct SliceResult {
+/// The slice and what it left out. Never holds a number that is not finite: a cell whose
+/// slice would is in `skipped` instead (spec 6.12).
+struct [[nodiscard]] SliceResult {
     Document document;
     /// sources[l][k]: the source cell of document.layers[l].order[k].
     std::vector<std::vector<CellRef>> sources;
@@ -28,10 +33,10 @@ struct SliceResult {
     bool complete() const { return skipped.empty(); }
 };
 
-/// The slice of one layer at t; `sources` and `skipped` (may be null) receive the mapping
-/// back and the cells left out (tagged with `layerIndex`).
-Layer sliceLayer(const Evaluator& ev, double t, std::vector<CellRef>* sources = nullptr,
-                 std::vector<SliceSkip>* skipped = nullptr, int layerIndex = 0);
+/// The slice of one layer at t. Every cell left out is appended to `skipped` (tagged with
+/// `layerIndex`); `sources` (may be null) receives the source cell of each slice cell.
+Layer sliceLayer(const Evaluator& ev, double t, std::vector<SliceSkip>& skipped,
+                 std::vector<CellRef>* sources = nullptr, int layerIndex = 0);
 
 /// Evaluators of every layer of a document, built once, for slicing at many times.
 class DocumentEvaluator {
@@ -50,10 +55,16 @@ private:
 /// The slice of a whole document at t (builds the evaluators; use DocumentEvaluator to slice
 /// the same document at many times).
 SliceResult sliceDocument(const Document& doc, double t, EvalOptions options = {});
-Document slice(const Document& doc, double t);
+/// sliceDocument() with the normative sampling options: the slice and what it left out.
+SliceResult slice(const Document& doc, double t);
 
-/// Canonical text form of a slice (6.16): one line per vertex, edge header, sample and
-/// face cycle, numbers in shortest round-trip form. The golden slices use it.
+/// Canonical text form of a slice (6.16), appended to `out`: one line per vertex, edge header,
+/// sample and face cycle, numbers in shortest round-trip form. The golden slices use it.
+/// Refuses, appending nothing (spec 7.11), a document with a number that is not finite
+/// (UNWRITABLE_VALUE), an inbetween cell (UNWRITABLE_CELL) or a depth order that does not list
+/// every cell once (UNWRITABLE_DEPTH_ORDER).
+WriteResult sliceText(const Document& slice, double t, std::string& out);
+/// The same as a string: empty (never a slice text) when refused.
 std::string sliceText(const Document& slice, double t);
 
 /// Compares two canonical texts token by token: words exactly, numbers within
@@ -61,7 +72,10 @@ std::string sliceText(const Document& slice, double t);
 bool sameSliceText(const std::string& expected, const std::string& actual, std::string& why,
                    double absTol = 1e-6, double relTol = 1e-9);
 
-/// The slice as JSON: every cell with its id, type and sampled geometry.
+/// The slice as JSON, appended to `out`: every cell with its id, type and sampled geometry.
+/// Refused as sliceText() (JSON has no number that is not finite).
+WriteResult sliceJson(const Document& slice, double t, std::string& out);
+/// The same as a string: empty when refused.
 std::string sliceJson(const Document& slice, double t);
 
 }  // namespace vac

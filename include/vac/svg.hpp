@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "vac/document.hpp"
+#include "vac/write.hpp"
 
 namespace vac {
 
@@ -15,7 +16,11 @@ struct SvgOptions {
     int decimals = 3;        ///< digits after the point in coordinates
 };
 
-/// SVG of a document's key cells (normally a slice; inbetween cells are not drawn).
+/// SVG of a document's key cells (normally a slice; inbetween cells are not drawn), appended
+/// to `out`. Refuses, appending nothing, a document whose key cells hold a number that is not
+/// finite or whose outlines overflow (UNWRITABLE_VALUE, spec 7.11).
+WriteResult renderSvg(const Document& slice, const SvgOptions& options, std::string& out);
+/// The same as a string: empty (never an SVG) when refused.
 std::string renderSvg(const Document& slice, const SvgOptions& options = {});
 
 /// One frame of a contact sheet.
@@ -25,7 +30,10 @@ struct ContactFrame {
 };
 
 /// Several slices side by side in one SVG, in rows of `columns`, each labelled with its time
-/// (like the film strips of the paper's figures).
+/// (like the film strips of the paper's figures), appended to `out`; refused as renderSvg().
+WriteResult renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options,
+                               std::string& out);
+/// The same as a string: empty when refused.
 std::string renderContactSheet(const std::vector<ContactFrame>& frames, int columns = 6,
                                const SvgOptions& options = {});
 

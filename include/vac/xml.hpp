@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vac/read.hpp"
+#include "vac/write.hpp"
 
 namespace vac {
 
@@ -17,10 +18,15 @@ ReadResult readXml(std::string_view bytes, const ReadOptions& options, Diagnosti
 ReadResult readXml(std::vector<char>&& buffer, const ReadOptions& options, Diagnostics& diags);
 ReadResult readXmlFile(const std::string& path, const ReadOptions& options, Diagnostics& diags);
 
-/// Writes the canonical XML form (spec 7.10): the same document always gives the same
-/// bytes, and readXml() of the result gives back an identical document (every double bit
-/// for bit). Appends to `out`.
-void writeXml(const Document& doc, std::string& out);
+/// Writes the canonical XML form (spec 7.10) and appends it to `out`: the same document
+/// always gives the same bytes, and readXml() of the result gives back an identical document
+/// (every double bit for bit). A document XML cannot hold so (spec 7.11: a number that is not
+/// finite, an id beyond 2147483647, a string XML cannot carry, a depth order that does not
+/// list every cell once) is refused: nothing is appended and the result names each problem
+/// (UNWRITABLE_VALUE, UNWRITABLE_DEPTH_ORDER). Thread-safe for distinct outputs.
+WriteResult writeXml(const Document& doc, std::string& out);
+/// The same as a string, for documents known to be writable: the empty string (never a
+/// document) when writeXml(doc, out) refuses.
 std::string writeXml(const Document& doc);
 
 /// Shortest decimal form that reads back as the same double (spec 7.6). Appends to `out`.

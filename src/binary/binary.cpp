@@ -14,6 +14,7 @@
 #include "binary/container.hpp"
 #include "binary/crc.hpp"
 #include "binary/wire.hpp"
+#include "util/write_check.hpp"
 #include "vac/version.hpp"
 
 namespace vac {
@@ -114,6 +115,11 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
     };
     const std::size_t size = bytes.size();
     const char* b = bytes.data();
+    // Chapter 8: the input as given counts against the byte limit, as in XML.
+    if (size > lim.maxBytes)
+        return fail(Code::LimitBytes, ReadStatus::LimitExceeded, 0,
+                    "the input has " + std::to_string(size) + " bytes, more than the limit of " +
+                        std::to_string(lim.maxBytes));
 
     // 10.2: signature, then the fixed header.
     if (size < sizeof kMagic || std::memcmp(b, kMagic, sizeof kMagic) != 0) {
@@ -230,13 +236,11 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
     return r;
 }
 
-bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out, std::string& error) {
-    out.clear();
-    int level = options.level < 0 ? kDefaultLevel : options.level;
-    if (level > 9) {
-        error = "the zlib level must be 0-9";
-        return false;
-    }
+namespace {
+
+// The container around a checked document; `error` says why when the encoder itself fails.
+bool encodeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out, std::string& error) {
+    const int level = options.level < 0 ? kDefaultLevel : options.level;  // 0-9: writeBinary checked it
     if (doc.versionMajor > 0xFFFF || doc.versionMinor > 0xFFFF) {
         error = "the format version does not fit the binary header (16 bits each)";
         return false;
@@ -272,6 +276,34 @@ bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::st
     encodeHeader(h, &out[0]);
     out += compressed;
     return true;
+}
+
+}  // namespace
+
+WriteResult writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out) {
+    WriteResult result;
+    out.clear();
+    int level = options.level < 0 ? kDefaultLevel : options.level;
+    if (level > 9) {
+        result.fail(Code::UnsupportedFormat, "the zlib level must be 0-9, not " + std::to_string(options.level), -1, {},
+                    WriteStatus::Unsupported);
+        return result;
+    }
+    detail::WriteRules rules;
+    rules.orderIsPermutation = false;  // the payload holds any order of existing cells (10.4.3)
+    if (!detail::checkWritable(doc, rules, result)) return result;
+    std::string error;
+    if (!encodeBinary(doc, options, out, error)) {
+        out.clear();
+        result.fail(Code::UnwritableValue, error);
+    }
+    return result;
+}
+
+bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out, std::string& error) {
+    WriteResult r = writeBinary(doc, options, out);
+    if (!r.ok()) error = r.message();
+    return r.ok();
 }
 
 }  // namespace vac

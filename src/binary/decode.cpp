@@ -408,6 +408,8 @@ private:
         check(ys);
         check(ws);
         const std::uint64_t n = m.samples, left = deltas_.left;
+        // The limit first: a count beyond it is LIMIT_SAMPLES whatever else is wrong (10.4.2).
+        if (!limit(n, lim_.maxSamplesPerCurve, Code::LimitSamples, "samples", "samples")) return;
         const std::uint64_t tx = takes(xs, n), ty = takes(ys, n), tw = takes(ws, n);
         if (tx > left || ty > left - tx || tw > left - tx - ty) {
             report(Code::BadField, "curve_x", "the curve takes more deltas than the " + std::to_string(left) +
@@ -428,7 +430,6 @@ private:
                                                   " deltas and raw values: more than 4 per value present, plus 4");
             return;
         }
-        if (!limit(n, lim_.maxSamplesPerCurve, Code::LimitSamples, "samples", "samples")) return;
         if (n == 0) return;  // empty: the validator's EMPTY_CURVE (spec 7.8.2, 10)
         out.resize(static_cast<std::size_t>(n));
         double* base = &out[0].x;
@@ -448,7 +449,8 @@ private:
     }
 
     // Kept XML (spec 10.4.4): checked so that writing it as XML gives well-formed XML.
-    void extras(const v::Msg& m, Extras& out, const char* knownNames) {
+    // `depth`: the nesting depth (spec 8, <vac> = 1) the kept elements have in XML.
+    void extras(const v::Msg& m, Extras& out, const char* knownNames, std::uint32_t depth) {
         if (!m.present()) return;
         const v::Extras e = v::extras(m);
         check(e);
@@ -480,13 +482,13 @@ private:
             std::string text;
             if (!string(s, text, field)) return;
             std::string name;
-            if (!element(text, name, field)) return;
+            if (!element(text, name, field, depth)) return;
             if (name.find(':') == std::string::npos || c_.newerMinor || !keep)
                 report(Code::UnknownElement, field, "unknown element <" + name + ">" + (keep ? " (kept)" : " (dropped)"));
             if (keep) out.elements.push_back(std::move(text));
         });
     }
-    bool element(const std::string& text, std::string& name, const Field& field) {
+    bool element(const std::string& text, std::string& name, const Field& field, std::uint32_t elementDepth) {
         pugi::xml_document d;
         unsigned flags = pugi::parse_default | pugi::parse_fragment | pugi::parse_comments | pugi::parse_pi |
                          pugi::parse_declaration | pugi::parse_doctype | pugi::parse_ws_pcdata;
@@ -497,8 +499,8 @@ private:
             return false;
         }
         name = n.name();
-        // Nesting limit (our own elements are at most 3 deep, spec 8).
-        std::uint32_t depth = 3, deepest = 3;
+        // Nesting limit (spec 8), counted as in the XML the element belongs to.
+        std::uint32_t depth = elementDepth, deepest = elementDepth;
         for (pugi::xml_node x = n; x;) {
             if (x.first_child()) {
                 x = x.first_child();
@@ -603,7 +605,7 @@ void Decoder::read() {
         }
         p.mode = enumValue(m.mode, 3, PlayMode::Normal, "mode");
         p.subframes = m.subframes;
-        extras(m.extras, p.extras, "start end fps mode subframes");
+        extras(m.extras, p.extras, "start end fps mode subframes", 3);
         doc.playback = std::move(p);
     }
     if (in.canvas.present() && !stopped_) {
@@ -622,7 +624,7 @@ void Decoder::read() {
             if (h >= 0.0) cv.height = h;
             else report(Code::BadValue, "height", "height must not be negative");
         }
-        extras(m.extras, cv.extras, "x y width height");
+        extras(m.extras, cv.extras, "x y width height", 3);
         doc.canvas = std::move(cv);
     }
     owner_ = "";
@@ -640,7 +642,7 @@ void Decoder::read() {
         owner_ = "";
     });
     if (stopped_) return;
-    extras(in.extras, doc.extras, "version");
+    extras(in.extras, doc.extras, "version", 2);
 }
 
 void Decoder::layer(const v::Layer& in, Layer& out) {
@@ -664,7 +666,7 @@ void Decoder::layer(const v::Layer& in, Layer& out) {
     if (deltas_.left)
         report(Code::BadField, "curve_deltas", std::to_string(deltas_.left) + " deltas are left over after the key edges' curves");
     order(in, out);
-    extras(in.extras, out.extras, "name visible");
+    extras(in.extras, out.extras, "name visible", 3);
 }
 
 void Decoder::background(const v::Msg& bytes, Background& b) {
@@ -684,7 +686,7 @@ void Decoder::background(const v::Msg& bytes, Background& b) {
         else report(Code::BadValue, "opacity", "opacity must be in [0, 1]");
     }
     b.hold = !m.noHold;
-    extras(m.extras, b.extras, "color image position size repeat opacity hold");
+    extras(m.extras, b.extras, "color image position size repeat opacity hold", 4);
 }
 
 void Decoder::cells(const v::Layer&, Layer& out) {
@@ -694,7 +696,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         scalar(m.x, c.position.x, "x");
         scalar(m.y, c.position.y, "y");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[0]);
+        extras(m.extras, c.extras, kCellAttrs[0], 4);
         return true;
     });
     eachCell<v::KeyEdgeCell>(out.keyEdges, [&](const v::KeyEdgeCell& m, KeyEdge& c) {
@@ -706,7 +708,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         id(c.end, "end");
         curve(m, c.curve);
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[c.closed ? 2 : 1]);
+        extras(m.extras, c.extras, kCellAttrs[c.closed ? 2 : 1], 4);
         return true;
     });
     eachCell<v::KeyFaceCell>(out.keyFaces, [&](const v::KeyFaceCell& m, KeyFace& c) {
@@ -721,7 +723,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         });
         c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[3]);
+        extras(m.extras, c.extras, kCellAttrs[3], 4);
         return true;
     });
     eachCell<v::InbetweenVertexCell>(out.inbetweenVertices, [&](const v::InbetweenVertexCell& m, InbetweenVertex& c) {
@@ -730,7 +732,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         id(c.before, "before");
         id(c.after, "after");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[4]);
+        extras(m.extras, c.extras, kCellAttrs[4], 4);
         return true;
     });
     eachCell<v::InbetweenEdgeCell>(out.inbetweenEdges, [&](const v::InbetweenEdgeCell& m, InbetweenEdge& c) {
@@ -742,7 +744,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         if (m.beforeCycle.present()) cycle(m.beforeCycle, c.beforeCycle, "before_cycle");
         if (m.afterCycle.present()) cycle(m.afterCycle, c.afterCycle, "after_cycle");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[c.closed ? 6 : 5]);
+        extras(m.extras, c.extras, kCellAttrs[c.closed ? 6 : 5], 4);
         return true;
     });
     eachCell<v::InbetweenFaceCell>(out.inbetweenFaces, [&](const v::InbetweenFaceCell& m, InbetweenFace& c) {
@@ -759,7 +761,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         });
         c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");
         color(m.self, m.color, m.colorRaw, c.color, black);
-        extras(m.extras, c.extras, kCellAttrs[7]);
+        extras(m.extras, c.extras, kCellAttrs[7], 4);
         return true;
     });
 }

@@ -19,6 +19,7 @@ const char* evalErrorName(EvalError e) {
         case EvalError::NoNodeAtTime: return "no node of the animated cycle exists at this time";
         case EvalError::OpenOrbit: return "the next links do not return to the first node";
         case EvalError::EmptyCycle: return "the cycle has no node alive at this time";
+        case EvalError::NonFinite: return "the evaluation gives a number that is not finite";
     }
     return "unknown";
 }
@@ -186,7 +187,10 @@ void Evaluator::build() {
         CellRef r = byDepth_[pos];
         auto s = span(r);
         if (!s) continue;
-        if (isKey(r.kind)) keyIndex_.emplace_back(s->first, pos);
+        // A time that is not a number is never t (and would break the ordering).
+        if (isKey(r.kind)) {
+            if (!std::isnan(s->first)) keyIndex_.emplace_back(s->first, pos);
+        }
         else if (s->first < s->last) intervals_.push_back(Interval{s->first, s->last, pos});
     }
     std::sort(keyIndex_.begin(), keyIndex_.end());

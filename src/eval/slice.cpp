@@ -3,6 +3,7 @@
 #include "vac/slice.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 namespace vac {
@@ -19,9 +20,24 @@ struct Piece {
     bool ok = false;
 };
 
+bool finite(double v) { return std::isfinite(v); }
+bool finite(const Color& c) { return finite(c.r) && finite(c.g) && finite(c.b) && finite(c.a); }
+
+// A slice cell holds only finite numbers (6.12): a key cell of the source that does not
+// (invalid input, NON_FINITE_NUMBER) or an evaluation that overflowed (6.14.1) is left out.
+bool finiteCell(const KeyVertex& v) { return finite(v.position.x) && finite(v.position.y) && finite(v.color); }
+bool finiteCell(const KeyEdge& e) {
+    return finite(e.color) && curveMagnitude(e.curve) < INFINITY;
+}
+bool finiteCell(const KeyFace& f) {
+    for (const Cycle& c : f.cycles)
+        if (!c.isVertex() && !finite(c.s0)) return false;
+    return finite(f.color);
+}
+
 }  // namespace
 
-Layer sliceLayer(const Evaluator& ev, double t, std::vector<CellRef>* sources, std::vector<SliceSkip>* skipped,
+Layer sliceLayer(const Evaluator& ev, double t, std::vector<SliceSkip>& skipped, std::vector<CellRef>* sources,
                  int layerIndex) {
     const Layer& src = ev.layer();
     Layer out;
@@ -31,9 +47,7 @@ Layer sliceLayer(const Evaluator& ev, double t, std::vector<CellRef>* sources, s
     out.extras = src.extras;
     std::vector<CellRef> alive = ev.cellsAt(t);
     std::vector<Piece> pieces(alive.size());
-    auto skip = [&](CellRef r, EvalError e) {
-        if (skipped) skipped->push_back(SliceSkip{layerIndex, src.idOf(r), e});
-    };
+    auto skip = [&](CellRef r, EvalError e) { skipped.push_back(SliceSkip{layerIndex, src.idOf(r), e}); };
     // Vertices and edges first, so faces can check that their cycles' cells made it.
     std::vector<std::pair<Id, std::size_t>> madeIds;
     for (std::size_t k = 0; k < alive.size(); ++k) {
@@ -82,6 +96,10 @@ Layer sliceLayer(const Evaluator& ev, double t, std::vector<CellRef>* sources, s
             }
             case CellKind::KeyFace:
             case CellKind::InbetweenFace: p.kind = CellKind::KeyFace; continue;  // second pass
+        }
+        if (p.ok && !(p.kind == CellKind::KeyVertex ? finiteCell(p.vertex) : finiteCell(p.edge))) {
+            p.ok = false;
+            err = EvalError::NonFinite;
         }
         if (p.ok) madeIds.emplace_back(src.idOf(r), k);
         else skip(r, err);
@@ -134,6 +152,10 @@ Layer sliceLayer(const Evaluator& ev, double t, std::vector<CellRef>* sources, s
             skip(r, EvalError::BadReference);
             continue;
         }
+        if (!finiteCell(p.face)) {
+            skip(r, EvalError::NonFinite);
+            continue;
+        }
         p.ok = true;
     }
     for (const Piece& p : pieces) {
@@ -175,7 +197,7 @@ SliceResult DocumentEvaluator::slice(double t) const {
     r.document.extras = doc_.extras;
     r.sources.resize(layers_.size());
     for (std::size_t i = 0; i < layers_.size(); ++i)
-        r.document.layers.push_back(sliceLayer(*layers_[i], t, &r.sources[i], &r.skipped, static_cast<int>(i)));
+        r.document.layers.push_back(sliceLayer(*layers_[i], t, r.skipped, &r.sources[i], static_cast<int>(i)));
     return r;
 }
 
@@ -183,6 +205,6 @@ SliceResult sliceDocument(const Document& doc, double t, EvalOptions options) {
     return DocumentEvaluator(doc, options).slice(t);
 }
 
-Document slice(const Document& doc, double t) { return sliceDocument(doc, t).document; }
+SliceResult slice(const Document& doc, double t) { return sliceDocument(doc, t); }
 
 }  // namespace vac

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "util/number.hpp"
+#include "util/write_check.hpp"
 #include "vac/slice.hpp"
 
 namespace vac {
@@ -57,8 +58,22 @@ void cycleText(std::string& s, const Cycle& c) {
 
 }  // namespace
 
-std::string sliceText(const Document& slice, double t) {
-    std::string s = "vac-slice-text 1\ntime";
+namespace {
+
+// The slice formats hold key cells with finite numbers, in an order that lists each once.
+bool sliceWritable(const Document& slice, double t, WriteResult& result) {
+    detail::WriteRules rules;
+    rules.keyCellsOnly = true;
+    rules.strings = false;  // no string is written
+    rules.documentValues = false;  // nor anything but the cells
+    rules.readerRanges = false;    // numbers are written as they are
+    detail::checkWritable(slice, rules, result);
+    if (!std::isfinite(t)) result.fail(Code::UnwritableValue, "the slice time is not finite");
+    return result.ok();
+}
+
+void textOf(const Document& slice, double t, std::string& s) {
+    s += "vac-slice-text 1\ntime";
     num(s, t);
     s += '\n';
     for (std::size_t li = 0; li < slice.layers.size(); ++li) {
@@ -114,10 +129,37 @@ std::string sliceText(const Document& slice, double t) {
                     for (const Cycle& c : f.cycles) cycleText(s, c);
                     break;
                 }
-                default: s += "inbetween-cell\n"; break;  // never in a slice
+                default: break;  // refused by sliceWritable()
             }
         }
     }
+}
+
+void jsonOf(const Document& slice, double t, std::string& s);
+
+}  // namespace
+
+WriteResult sliceText(const Document& slice, double t, std::string& out) {
+    WriteResult result;
+    if (sliceWritable(slice, t, result)) textOf(slice, t, out);
+    return result;
+}
+
+std::string sliceText(const Document& slice, double t) {
+    std::string s;
+    if (!sliceText(slice, t, s).ok()) s.clear();
+    return s;
+}
+
+WriteResult sliceJson(const Document& slice, double t, std::string& out) {
+    WriteResult result;
+    if (sliceWritable(slice, t, result)) jsonOf(slice, t, out);
+    return result;
+}
+
+std::string sliceJson(const Document& slice, double t) {
+    std::string s;
+    if (!sliceJson(slice, t, s).ok()) s.clear();
     return s;
 }
 
@@ -160,8 +202,10 @@ bool sameSliceText(const std::string& expected, const std::string& actual, std::
     }
 }
 
-std::string sliceJson(const Document& slice, double t) {
-    std::string s = "{\"time\":";
+namespace {
+
+void jsonOf(const Document& slice, double t, std::string& s) {
+    s += "{\"time\":";
     appendNumber(s, t);
     s += ",\"layers\":[";
     auto pt = [&](double x, double y) {
@@ -239,7 +283,8 @@ std::string sliceJson(const Document& slice, double t) {
         s += "]}";
     }
     s += "]}\n";
-    return s;
 }
+
+}  // namespace
 
 }  // namespace vac

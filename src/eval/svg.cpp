@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "util/number.hpp"
+#include "util/write_check.hpp"
 #include "vac/eval.hpp"
 
 namespace vac {
@@ -19,7 +20,10 @@ public:
     Writer(std::string& out, int decimals) : out_(out), decimals_(std::clamp(decimals, 0, 12)) {}
 
     void num(double v) {
-        if (!std::isfinite(v)) v = 0.0;
+        if (!std::isfinite(v)) {  // an outline computed from coordinates near the largest double
+            ++nonFinite_;
+            v = 0.0;
+        }
         char buf[64];
         auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals_);
         if (r.ec != std::errc()) {
@@ -41,11 +45,32 @@ public:
         num(y);
     }
     std::string& out() { return out_; }
+    /// Numbers that were not finite (the output is then refused).
+    std::size_t nonFinite() const { return nonFinite_; }
 
 private:
     std::string& out_;
     int decimals_;
+    std::size_t nonFinite_ = 0;
 };
+
+// What SVG cannot draw faithfully: the key cells' numbers must be finite (inbetween cells are
+// not drawn), and so must every coordinate computed from them.
+detail::WriteRules svgRules() {
+    detail::WriteRules r;
+    r.orderIsPermutation = false;
+    r.strings = false;
+    r.documentValues = false;
+    r.readerRanges = false;  // drawn clamped, as VPaint does  // the canvas and backgrounds are checked as computed numbers
+    return r;
+}
+
+void refuseComputed(const Writer& w, WriteResult& r) {
+    if (w.nonFinite())
+        r.fail(Code::UnwritableValue, std::to_string(w.nonFinite()) +
+                                          " computed coordinates of the picture are not finite (magnitudes near the "
+                                          "largest double)");
+}
 
 int channel(double c) { return static_cast<int>(std::lround(std::clamp(std::isfinite(c) ? c : 0.0, 0.0, 255.0))); }
 
@@ -267,7 +292,9 @@ void viewBox(Writer& w, const Box& b) {
 
 }  // namespace
 
-std::string renderSvg(const Document& doc, const SvgOptions& options) {
+WriteResult renderSvg(const Document& doc, const SvgOptions& options, std::string& out) {
+    WriteResult result;
+    if (!detail::checkWritable(doc, svgRules(), result)) return result;
     std::string s;
     Writer w(s, options.decimals);
     Box frame = frameOf(doc, options);
@@ -281,10 +308,25 @@ std::string renderSvg(const Document& doc, const SvgOptions& options) {
     Box drawn;
     content(w, doc, options, drawn, &frame);
     s += "</svg>\n";
+    refuseComputed(w, result);
+    if (result.ok()) out += s;
+    return result;
+}
+
+std::string renderSvg(const Document& doc, const SvgOptions& options) {
+    std::string s;
+    if (!renderSvg(doc, options, s).ok()) s.clear();
     return s;
 }
 
-std::string renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options) {
+WriteResult renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options,
+                               std::string& out) {
+    WriteResult result;
+    for (const ContactFrame& f : frames) {
+        if (f.slice) detail::checkWritable(*f.slice, svgRules(), result);
+        if (!std::isfinite(f.time)) result.fail(Code::UnwritableValue, "a frame's time is not finite");
+    }
+    if (!result.ok()) return result;
     std::string s;
     Writer w(s, options.decimals);
     columns = std::max(1, columns);
@@ -332,6 +374,14 @@ std::string renderContactSheet(const std::vector<ContactFrame>& frames, int colu
         s += "</text>\n";
     }
     s += "</svg>\n";
+    refuseComputed(w, result);
+    if (result.ok()) out += s;
+    return result;
+}
+
+std::string renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options) {
+    std::string s;
+    if (!renderContactSheet(frames, columns, options, s).ok()) s.clear();
     return s;
 }
 

@@ -114,20 +114,36 @@ ReadResult readDocumentFile(const std::string& path, const ReadOptions& options,
     return readDocument(std::move(bytes), options, diags, detected);
 }
 
-bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error) {
+WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std::string& out) {
     out.clear();
+    WriteResult r;
     switch (options.format) {
-        case Format::Xml: writeXml(doc, out); return true;
+        case Format::Xml: return writeXml(doc, out);
 #if VAC_HAVE_VAC_BINARY
-        case Format::Binary: return writeBinary(doc, BinaryWriteOptions{options.compress, options.level}, out, error);
+        case Format::Binary: return writeBinary(doc, BinaryWriteOptions{options.compress, options.level}, out);
 #endif
 #if VAC_HAVE_VAC_VPAINT
-        case Format::Vec: return writeVec(doc, out, error);
+        case Format::Vec: {
+            std::string error;
+            if (!writeVec(doc, out, error)) {
+                out.clear();
+                r.fail(Code::UnwritableValue, error);
+            }
+            return r;
+        }
 #endif
         default: break;
     }
-    error = std::string("this build of libvac cannot write the ") + formatName(options.format) + " encoding";
-    return false;
+    r.fail(Code::UnsupportedFormat,
+           std::string("this build of libvac cannot write the ") + formatName(options.format) + " encoding", -1, {},
+           WriteStatus::Unsupported);
+    return r;
+}
+
+bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error) {
+    WriteResult r = encodeDocument(doc, options, out);
+    if (!r.ok()) error = r.message();
+    return r.ok();
 }
 
 bool writeFileAtomic(const std::string& path, const std::string& bytes, std::string& error) {
@@ -175,11 +191,18 @@ bool writeFileAtomic(const std::string& path, const std::string& bytes, std::str
     return ok;
 }
 
+WriteResult writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options) {
+    std::string bytes, error;
+    WriteResult r = encodeDocument(doc, options, bytes);
+    if (r.ok() && !writeFileAtomic(path, bytes, error)) r.fail(Code::IoError, error, -1, {}, WriteStatus::IoError);
+    return r;
+}
+
 bool writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
                        std::string& error) {
-    std::string bytes;
-    if (!encodeDocument(doc, options, bytes, error)) return false;
-    return writeFileAtomic(path, bytes, error);
+    WriteResult r = writeDocumentFile(doc, path, options);
+    if (!r.ok()) error = r.message();
+    return r.ok();
 }
 
 }  // namespace vac

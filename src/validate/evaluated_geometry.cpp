@@ -271,10 +271,27 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceS
                    {}, w.time);
 }
 
+// 6.14.1: an inbetween vertex or edge whose evaluation bound is not below 2^1000 can overflow
+// (finite inputs, non-finite results: huge positions over a tiny time span, tangents that
+// overflow). It is reported instead of the deviation rules, and marked broken so that the
+// cells built on it (edges through its animated vertices, faces through its nodes) are not
+// evaluated in turn. Below the limit every number of 6.6-6.10 is finite.
+void checkEvaluationRange(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+    if (brokenAround(ctx, r)) return;
+    std::optional<double> bound = r.kind == CellKind::InbetweenVertex ? ev.vertexBound(r) : ev.edgeBound(r);
+    if (!bound || *bound < kEvaluationLimit) return;  // unevaluable: the reference and time rules say why
+    ctx.report(Code::EvaluationOverflow, r,
+               "the evaluation bound " + num(*bound) + " is not below 2^1000: evaluating the cell can give a "
+               "number that is not finite");
+    ctx.markBroken(r);
+}
+
 }  // namespace
 
 void checkEvaluatedGeometry(LayerContext& ctx) {
-    if (!ctx.options.geometry || !ctx.options.evaluated || (ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty())) return;
+    if (!ctx.options.geometry || !ctx.options.evaluated ||
+        (ctx.layer.inbetweenVertices.empty() && ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty()))
+        return;
     EvalOptions options;
     options.timeIndex = false;  // one pass over the cells: no query by time
     options.cellCache = false;  // each cell is asked about once; faces prepare their cycles
@@ -283,6 +300,15 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     // Every edge of the layer is proven finite at once when the layer's largest magnitudes
     // are small enough (Evaluator::layerEdgeBound() bounds every edgeBound()).
     const bool allProven = ev.layerEdgeBound() < kSafeMagnitude;
+    // The range rule first, so that its cells are broken before any cell built on them is
+    // checked. layerEdgeBound() bounds every vertexBound() and edgeBound(): below the limit
+    // it proves the whole layer at once.
+    if (!(ev.layerEdgeBound() < kEvaluationLimit)) {
+        for (std::uint32_t i = 0; i < ctx.layer.inbetweenVertices.size(); ++i)
+            checkEvaluationRange(ctx, ev, CellRef{CellKind::InbetweenVertex, i});
+        for (std::uint32_t i = 0; i < ctx.layer.inbetweenEdges.size(); ++i)
+            checkEvaluationRange(ctx, ev, CellRef{CellKind::InbetweenEdge, i});
+    }
     FaceScratch scratch;
     for (CellRef r : ctx.layer.order) {
         if (!ctx.layer.contains(r)) continue;

@@ -230,7 +230,7 @@ private:
             report(Code::UnknownElement,
                    std::string("unknown element <") + child.name() + ">" + (opt_.keepExtras ? " (kept)" : " (dropped)"),
                    atNode(child), cells);
-        if (opt_.keepExtras && checkDepth(child, cells)) {
+        if (checkDepth(child, cells) && opt_.keepExtras) {
             std::string text = xml::keptElementText(child);
             if (text.size() > opt_.limits.maxStringBytes)
                 report(Code::LimitString, "kept element is longer than the limit of " +
@@ -246,9 +246,12 @@ private:
         cellName_ = savedCell;
     }
 
-    // Nesting limit for kept subtrees (our own elements are at most 3 deep).
+    // Nesting limit (spec 8) for an unknown element, kept or dropped, and its subtree: depth
+    // counted from <vac> = 1, so that an element is as deep here as anywhere else.
     bool checkDepth(pugi::xml_node root, const std::vector<Id>& cells) {
-        pugi::xml_node deep = xml::tooDeep(root, 3, opt_.limits.maxDepth);
+        std::uint32_t depth = 0;
+        for (pugi::xml_node p = root; p && p.type() == pugi::node_element; p = p.parent()) ++depth;
+        pugi::xml_node deep = depth > opt_.limits.maxDepth ? root : xml::tooDeep(root, depth, opt_.limits.maxDepth);
         if (!deep) return true;
         report(Code::LimitDepth, "elements are nested deeper than the limit of " + std::to_string(opt_.limits.maxDepth),
                atNode(deep), cells);
@@ -363,6 +366,16 @@ void Reader::run(pugi::xml_document& dom) {
         return;
     }
     path_ = std::string("/") + root.name();
+    // Our own elements are at most 3 deep (<vac>, <layer>, a cell); unknown ones are checked
+    // where they are met (checkDepth). Below 3 the limit can cut our own elements too.
+    if (opt_.limits.maxDepth < 3) {
+        pugi::xml_node deep = opt_.limits.maxDepth == 0 ? root : xml::tooDeep(root, 1, opt_.limits.maxDepth);
+        if (deep) {
+            report(Code::LimitDepth,
+                   "elements are nested deeper than the limit of " + std::to_string(opt_.limits.maxDepth), atNode(deep));
+            return;
+        }
+    }
     if (std::strcmp(root.name(), "vac") != 0) {
         report(Code::NotVac, std::string("the root element is <") + root.name() + ">, not <vac>",
                atNode(root));

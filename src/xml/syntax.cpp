@@ -73,8 +73,15 @@ struct Cursor {
     bool number(double& v, const char* what) {
         const char* at = p;
         NumberStatus st = detail::scanNumber(p, end, v);
+        // A number ends at a separator: "0x10" or "1e5x" is one token outside the grammar,
+        // BAD_NUMBER, not a number followed by a syntax error (spec 9.6, rule 2).
+        if (st == NumberStatus::Ok && p < end && continuesToken(*p)) st = NumberStatus::Bad;
         if (st == NumberStatus::Ok) return true;
         return numberFailed(st, what, at);
+    }
+    static bool continuesToken(char c) {
+        return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '.' || c == '_' ||
+               c == '+' || c == '-';
     }
     VAC_COLD bool numberFailed(NumberStatus st, const char* what, const char* at) {
         if (st == NumberStatus::NonFinite)

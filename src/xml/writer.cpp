@@ -1,6 +1,7 @@
 // The canonical XML writer (spec 7.10): fixed element and attribute order, defaults
 // omitted, shortest round-trip numbers, one element per line.
 #include "util/number.hpp"
+#include "util/write_check.hpp"
 #include "vac/query.hpp"
 #include "vac/xml.hpp"
 #include "xml/syntax.hpp"
@@ -165,9 +166,8 @@ void Writer::layer(const Layer& l) {
         if (!b.hold) attr("hold", "false");
         close(2, "background", b.extras);
     }
-    // Each cell once, also for an order that is not a permutation (BAD_DEPTH_ORDER, which
-    // code or a binary file can make): nothing is read out of bounds, no cell is lost.
-    for (CellRef r : cellsInDepthOrder(l)) cell(l, r);
+    // checkWritable() has refused an order that does not list every cell once.
+    for (CellRef r : l.order) cell(l, r);
     for (const std::string& e : l.extras.elements) {
         indent(2);
         out_ += e;
@@ -265,14 +265,17 @@ std::size_t estimateSize(const Document& doc) {
 
 }  // namespace
 
-void writeXml(const Document& doc, std::string& out) {
+WriteResult writeXml(const Document& doc, std::string& out) {
+    WriteResult result;
+    if (!detail::checkWritable(doc, detail::WriteRules{}, result)) return result;
     out.reserve(out.size() + estimateSize(doc));
     Writer(out).document(doc);
+    return result;
 }
 
 std::string writeXml(const Document& doc) {
     std::string s;
-    writeXml(doc, s);
+    if (!writeXml(doc, s).ok()) s.clear();
     return s;
 }
 

@@ -1,0 +1,45 @@
+// What every writer returns (spec 7.11): a writer either writes bytes that its own reader
+// reads back as an equal document, or writes nothing and says why, with stable codes
+// (UNWRITABLE_VALUE, UNWRITABLE_DEPTH_ORDER, UNWRITABLE_CELL, UNSUPPORTED_FORMAT, IO_ERROR)
+// that name the layer, the cell and the value.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "vac/diagnostics.hpp"
+
+namespace vac {
+
+enum class WriteStatus : std::uint8_t {
+    Ok,           ///< the bytes were written
+    Unwritable,   ///< the document holds something the encoding cannot hold faithfully
+    Unsupported,  ///< the encoding is unknown or not built into this library
+    IoError,      ///< the file could not be written (writeDocumentFile)
+};
+const char* writeStatusName(WriteStatus s);
+
+/// The result of a writer. On failure nothing was appended to the output (and no file was
+/// touched), and `diagnostics` holds one Fatal diagnostic per problem found, each with its
+/// code, message, layer and cell (the first kWriteDiagnosticsMax problems; `dropped` counts
+/// the rest). A plain value: copy it, keep it, compare it.
+struct [[nodiscard]] WriteResult {
+    WriteStatus status = WriteStatus::Ok;
+    std::vector<Diagnostic> diagnostics;
+    std::uint64_t dropped = 0;
+    bool ok() const { return status == WriteStatus::Ok; }
+    /// True when a diagnostic with this code was recorded.
+    bool has(Code code) const;
+    /// One line per diagnostic, "CODE: message", for tools and logs ("" when ok).
+    std::string message() const;
+    /// Records a problem: status becomes `s` (unless already failed) and a Fatal diagnostic
+    /// with `code` is added.
+    void fail(Code code, std::string message, int layer = -1, std::vector<Id> cells = {},
+              WriteStatus s = WriteStatus::Unwritable);
+};
+
+/// Diagnostics a WriteResult keeps; further problems are only counted.
+inline constexpr std::size_t kWriteDiagnosticsMax = 100;
+
+}  // namespace vac

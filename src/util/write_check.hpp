@@ -1,0 +1,34 @@
+// The checks a writer runs before it writes a byte (spec 7.11): what the encoding cannot hold
+// so that its reader reads back an equal document. One pass over the document; every
+// problem is recorded in the WriteResult with the layer, the cell and the value.
+#pragma once
+
+#include "vac/document.hpp"
+#include "vac/write.hpp"
+
+namespace vac::detail {
+
+struct WriteRules {
+    /// The encoding lists cells in depth order (XML, the slice formats): the order must name
+    /// every cell exactly once. Otherwise only an entry naming no cell is refused.
+    bool orderIsPermutation = true;
+    /// A slice format: key cells only.
+    bool keyCellsOnly = false;
+    /// Strings (names, meta, kept attributes) must be UTF-8 that XML can carry.
+    bool strings = true;
+    /// The encoding writes the document's and layers' own values (meta, playback, canvas,
+    /// background, extensions), not only the cells.
+    bool documentValues = true;
+    /// The ranges the readers hold (XML and binary readers keep nothing outside them): colour
+    /// channels (3.9), a positive fps, a canvas size not negative, a background opacity in [0, 1].
+    bool readerRanges = true;
+};
+
+/// Appends to `out` every problem of `doc` under `rules`: numbers that are not finite, ids
+/// beyond kMaxId, depth orders, cell kinds, strings. Returns out.ok().
+bool checkWritable(const Document& doc, const WriteRules& rules, WriteResult& out);
+
+/// "layer 0 key-vertex 3" style prefix of writer messages.
+std::string writeSubject(const Layer& layer, int layerIndex, CellRef cell);
+
+}  // namespace vac::detail

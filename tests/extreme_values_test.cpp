@@ -1,0 +1,110 @@
+// Spec 7.11 and 6.12 over documents with extreme numbers, built through the public API: every
+// writer refuses (with a code) or is read back bit for bit; every slice holds only finite
+// numbers; the slice of a valid document is complete. A fixed seed, many documents
+// (fuzz/fuzz_extreme.cpp runs the same check on fuzzer bytes).
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "extreme_model.hpp"
+
+using namespace vac;
+
+TEST(ExtremeValues, WritersRefuseOrReadBackEqualAndSlicesStayFinite) {
+    std::mt19937 rng(20261217);
+    int refused = 0, written = 0;
+    for (int k = 0; k < 1500; ++k) {
+        fuzz::ExtremeModel m = fuzz::makeExtremeModel([&] { return static_cast<std::uint32_t>(rng()); });
+        std::string broke = fuzz::checkExtremeModel(m);
+        ASSERT_EQ(broke, "") << "model " << k;
+        (m.unwritable() ? refused : written) += 1;
+    }
+    // Both outcomes are exercised in quantity.
+    EXPECT_GT(refused, 150);
+    EXPECT_GT(written, 150);
+}
+
+// Finite positions whose tangents overflow (1e308 and -1e308 over one unit of time): the
+// evaluated tier reports the inbetween vertex, and the slice leaves it out instead of
+// emitting nan.
+TEST(ExtremeValues, OverflowingInbetweenVertexIsInvalidAndLeftOutOfTheSlice) {
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers.back());
+    Id a = b.keyVertex(0, Vec2{1e308, 0}), c = b.keyVertex(1, Vec2{-1e308, 0});
+    Id iv = b.inbetweenVertex(a, c);
+    Diagnostics d;
+    EXPECT_FALSE(validate(doc, ValidateOptions{}, d).valid());
+    EXPECT_TRUE(d.has(Code::EvaluationOverflow));
+    SliceResult s = slice(doc, 0.5);
+    ASSERT_EQ(s.skipped.size(), 1u);
+    EXPECT_EQ(s.skipped[0].cell, iv);
+    EXPECT_EQ(s.skipped[0].error, EvalError::NonFinite);
+    std::string text;
+    EXPECT_TRUE(sliceText(s.document, 0.5, text).ok());
+    EXPECT_EQ(text.find("nan"), std::string::npos);
+}
+
+// Below the limit of 6.14.1 nothing is reported, whatever the magnitude of the inputs.
+TEST(ExtremeValues, LargeButBoundedInbetweenVertexIsValid) {
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers.back());
+    Id a = b.keyVertex(0, Vec2{1e300, 0}), c = b.keyVertex(1, Vec2{-1e300, 0});
+    b.inbetweenVertex(a, c);
+    Diagnostics d;
+    EXPECT_TRUE(validate(doc, ValidateOptions{}, d).valid());
+    EXPECT_TRUE(slice(doc, 0.5).complete());
+}
+
+TEST(ExtremeValues, WritersNameTheCellAndTheValue) {
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers.back());
+    Id v = b.keyVertex(0, Vec2{NAN, 1});
+    for (int format = 0; format < 3; ++format) {
+        std::string out = "kept";
+        WriteResult w = format == 0   ? writeXml(doc, out)
+                        : format == 1 ? sliceText(doc, 0, out)
+                                      : renderSvg(doc, SvgOptions{}, out);
+        ASSERT_FALSE(w.ok());
+        EXPECT_EQ(out, "kept");  // nothing appended
+        ASSERT_EQ(w.diagnostics.size(), 1u);
+        EXPECT_EQ(w.diagnostics[0].code, Code::UnwritableValue);
+        EXPECT_EQ(w.diagnostics[0].cells, std::vector<Id>{v});
+        EXPECT_NE(w.message().find("key-vertex"), std::string::npos) << w.message();
+        EXPECT_NE(w.message().find("nan"), std::string::npos) << w.message();
+    }
+    std::string bin;
+    WriteResult wb = writeBinary(doc, BinaryWriteOptions{}, bin);
+    EXPECT_TRUE(wb.has(Code::UnwritableValue));
+    EXPECT_TRUE(bin.empty());
+}
+
+TEST(ExtremeValues, DepthOrderNamingNoCellIsRefusedByEveryWriter) {
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers.back());
+    b.keyVertex(0, Vec2{0, 0});
+    doc.layers[0].order.push_back(CellRef{CellKind::KeyEdge, 7});
+    std::string out, bin;
+    EXPECT_TRUE(writeXml(doc, out).has(Code::UnwritableDepthOrder));
+    EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{}, bin).has(Code::UnwritableDepthOrder));
+    EXPECT_TRUE(sliceText(doc, 0, out).has(Code::UnwritableDepthOrder));
+    EXPECT_TRUE(sliceJson(doc, 0, out).has(Code::UnwritableDepthOrder));
+    // A repeated entry: XML lists cells in depth order and cannot hold it; binary can.
+    doc.layers[0].order.back() = doc.layers[0].order.front();
+    EXPECT_TRUE(writeXml(doc, out).has(Code::UnwritableDepthOrder));
+    EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{}, bin).ok());
+}
+
+TEST(ExtremeValues, SliceFormatsRefuseInbetweenCells) {
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc.layers.back());
+    Id a = b.keyVertex(0, Vec2{0, 0}), c = b.keyVertex(1, Vec2{1, 0});
+    b.inbetweenVertex(a, c);
+    std::string out;
+    EXPECT_TRUE(sliceText(doc, 0, out).has(Code::UnwritableCell));
+    EXPECT_TRUE(sliceJson(doc, 0, out).has(Code::UnwritableCell));
+}
