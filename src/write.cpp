@@ -269,12 +269,13 @@ private:
                l.inbetweenEdges.size() + l.inbetweenFaces.size();
     }
     void order(const Layer& l) {
+        if (!rules_.orderIsPermutation) return;  // the binary payload holds any order (10.4.3)
         for (std::size_t k = 0; k < l.order.size(); ++k)
             if (!l.contains(l.order[k])) {
                 fail(Code::UnwritableDepthOrder, "depth-order entry " + std::to_string(k) + " names no cell");
                 return;
             }
-        if (rules_.orderIsPermutation && depthOrderProblem(l) != DepthOrderProblem::None)
+        if (depthOrderProblem(l) != DepthOrderProblem::None)
             fail(Code::UnwritableDepthOrder, "the depth order does not list every cell exactly once (" +
                                                  std::to_string(l.order.size()) + " entries for " +
                                                  std::to_string(cells(l)) + " cells)");

@@ -366,9 +366,12 @@ TEST(BinaryContainer, DecompressionLimits) {
     Document doc = sampleDocument();
     std::string z = encode(doc, true, 9);
     ReadOptions tight;
-    tight.limits.maxBytes = 100;
+    tight.limits.maxBytes = z.size();  // the file fits, its payload does not
     Read r = decode(z, tight);
     EXPECT_TRUE(test::hasCode(r.diags, Code::LimitDecompressed)) << test::dump(r.diags);
+    tight.limits.maxBytes = z.size() - 1;  // the input as given counts too (chapter 8)
+    r = decode(z, tight);
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitBytes)) << test::dump(r.diags);
     ReadOptions ratio;
     ratio.limits.maxCompressionRatio = 1;
     r = decode(z, ratio);
@@ -856,14 +859,16 @@ TEST(BinaryWire, TrailingZeroDeltasAreLeftOut) {
         EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << bad << test::dump(r.diags);
         EXPECT_TRUE(r.result.document.layers[0].keyEdges[0].curve.empty()) << bad;
     }
-    // A huge sample count is caught before anything is allocated for it.
+    // A huge sample count is caught before anything is allocated for it: beyond the sample
+    // limit it is LIMIT_SAMPLES, whatever its other bounds say (10.4.2, 9.6 rule 1).
     pb::Document huge = oneEdge();
     pb::KeyEdge* edge = huge.mutable_layers(0)->mutable_key_edges(0);
     edge->set_samples(std::uint64_t{1} << 40);
     for (pb::Numbers* n : {edge->mutable_curve_x(), edge->mutable_curve_y(), edge->mutable_curve_width()}) n->set_kept(1);
     Read r = decode(wrap(huge));
-    EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << test::dump(r.diags);
-    EXPECT_TRUE(r.result.document.layers[0].keyEdges[0].curve.empty());
+    EXPECT_TRUE(test::hasCode(r.diags, Code::LimitSamples)) << test::dump(r.diags);
+    EXPECT_FALSE(test::hasCode(r.diags, Code::BadField)) << test::dump(r.diags);
+    EXPECT_EQ(r.result.status, ReadStatus::LimitExceeded);
 }
 
 // Animated-cycle nodes (spec 10.4.3): label gaps with the orientation folded in, any labels.

@@ -96,3 +96,10 @@ if(EXISTS ${VPAINT}/1.6/torus.vec AND TARGET vac_vpaint)
   vac_cli_test(vpaint_invalid EXIT 1 MATCH "empty-cycle.vec:9:28: error VEC_EMPTY_LIST"
     COMMAND $<TARGET_FILE:vac-validate> ${CONF}/vpaint/invalid/empty-cycle.vec)
 endif()
+
+# 6.12 and 6.14.1: finite positions whose evaluation overflows are invalid (exit 1); sliced
+# anyway, the cell is left out and reported (exit 1), and no 'nan' is written.
+vac_cli_test(slice_overflow_invalid EXIT 1 MATCH "EVALUATION_OVERFLOW|has errors"
+  COMMAND $<TARGET_FILE:vac-slice> ${CONF}/invalid/EVALUATION_OVERFLOW/tangent.vac --time 0.5)
+vac_cli_test(slice_overflow_left_out EXIT 1 MATCH "cell 3 left out: the evaluation gives a number that is not finite"
+  COMMAND $<TARGET_FILE:vac-slice> --no-validate ${CONF}/invalid/EVALUATION_OVERFLOW/tangent.vac --time 0.5)

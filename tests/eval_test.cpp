@@ -426,10 +426,15 @@ TEST(EvaluatedGeometry, OverflowingInterpolationIsReported) {
     Id e = b.inbetweenOpenEdge(halfedgePath({forward(e0)}), halfedgePath({forward(e1)}), {{va}}, {{vb}});
     Diagnostics d(DiagnosticsOptions{});
     validate(doc, ValidateOptions{}, d);
-    ASSERT_TRUE(test::hasCode(d, Code::InbetweenBoundaryDeviation)) << test::dump(d);
-    EXPECT_EQ(d.items().size(), 1u) << test::dump(d);
-    EXPECT_EQ(d.items()[0].cells.front(), e);
+    // 6.14.1: the inbetween vertices' bounds are not finite; they are reported, and the edge
+    // built on them is not evaluated (9.6, rule 4).
+    ASSERT_TRUE(test::hasCode(d, Code::EvaluationOverflow)) << test::dump(d);
+    ASSERT_EQ(d.items().size(), 2u) << test::dump(d);
+    EXPECT_EQ(d.items()[0].cells.front(), va);
+    EXPECT_EQ(d.items()[1].cells.front(), vb);
+    EXPECT_FALSE(test::hasCode(d, Code::InbetweenBoundaryDeviation)) << test::dump(d);
     EXPECT_NE(d.items()[0].message.find("not finite"), std::string::npos);
+    (void)e;
 
     // The evaluated tier can be turned off on its own (ValidateOptions::evaluated).
     Diagnostics quiet(DiagnosticsOptions{});
@@ -437,6 +442,7 @@ TEST(EvaluatedGeometry, OverflowingInterpolationIsReported) {
     noEval.evaluated = false;
     validate(doc, noEval, quiet);
     EXPECT_FALSE(test::hasCode(quiet, Code::InbetweenBoundaryDeviation)) << test::dump(quiet);
+    EXPECT_FALSE(test::hasCode(quiet, Code::EvaluationOverflow)) << test::dump(quiet);
 }
 
 }  // namespace

@@ -36,6 +36,11 @@ TEST(ExtremeValues, OverflowingInbetweenVertexIsInvalidAndLeftOutOfTheSlice) {
     Diagnostics d;
     EXPECT_FALSE(validate(doc, ValidateOptions{}, d).valid());
     EXPECT_TRUE(d.has(Code::EvaluationOverflow));
+    // The evaluation itself gives NaN (what the slice held before 6.14.1 and the check of 6.12).
+    Evaluator ev(doc.layers[0]);
+    auto p = ev.vertexPosition(CellRef{CellKind::InbetweenVertex, 0}, 0.5);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_FALSE(std::isfinite(p->x));
     SliceResult s = slice(doc, 0.5);
     ASSERT_EQ(s.skipped.size(), 1u);
     EXPECT_EQ(s.skipped[0].cell, iv);
@@ -81,7 +86,9 @@ TEST(ExtremeValues, WritersNameTheCellAndTheValue) {
     EXPECT_TRUE(bin.empty());
 }
 
-TEST(ExtremeValues, DepthOrderNamingNoCellIsRefusedByEveryWriter) {
+// XML and the slice formats list cells in depth order; the binary payload holds any order, as
+// its reader does (10.4.3), and is read back equal.
+TEST(ExtremeValues, DepthOrderNamingNoCellIsRefusedWhereCellsAreListed) {
     Document doc;
     doc.layers.emplace_back();
     LayerBuilder b(doc.layers.back());
@@ -89,10 +96,12 @@ TEST(ExtremeValues, DepthOrderNamingNoCellIsRefusedByEveryWriter) {
     doc.layers[0].order.push_back(CellRef{CellKind::KeyEdge, 7});
     std::string out, bin;
     EXPECT_TRUE(writeXml(doc, out).has(Code::UnwritableDepthOrder));
-    EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{}, bin).has(Code::UnwritableDepthOrder));
     EXPECT_TRUE(sliceText(doc, 0, out).has(Code::UnwritableDepthOrder));
     EXPECT_TRUE(sliceJson(doc, 0, out).has(Code::UnwritableDepthOrder));
-    // A repeated entry: XML lists cells in depth order and cannot hold it; binary can.
+    ASSERT_TRUE(writeBinary(doc, BinaryWriteOptions{}, bin).ok());
+    Diagnostics d;
+    EXPECT_TRUE(readBinary(bin, ReadOptions{}, d).document == doc);
+    // A repeated entry, the same.
     doc.layers[0].order.back() = doc.layers[0].order.front();
     EXPECT_TRUE(writeXml(doc, out).has(Code::UnwritableDepthOrder));
     EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{}, bin).ok());

@@ -111,20 +111,21 @@ TEST(XmlRoundTrip, CanonicalBytesOfASmallDocument) {
 // A model whose depth order is not a permutation of its cells (code or a binary file can make
 // one, BAD_DEPTH_ORDER) is written without reading out of bounds and without losing a cell
 // (7.10; fuzz: the binary reader kept such an order and the XML writer overflowed).
-TEST(XmlRoundTrip, OrderThatIsNotAPermutationIsWrittenSafely) {
+// XML lists cells in depth order: an order that is not a permutation of the cells cannot be
+// written faithfully and is refused, nothing written (spec 7.10, 7.11).
+TEST(XmlRoundTrip, OrderThatIsNotAPermutationIsRefused) {
     vac::Document doc;
     doc.layers.emplace_back();
     vac::LayerBuilder b(doc.layers[0]);
-    vac::Id v1 = b.keyVertex(0, {0, 0}), v2 = b.keyVertex(0, {1, 0}), v3 = b.keyVertex(0, {2, 0});
+    b.keyVertex(0, {0, 0});
+    b.keyVertex(0, {1, 0});
+    b.keyVertex(0, {2, 0});
     auto& order = doc.layers[0].order;
     order = {order[2], order[0], order[2], vac::CellRef{vac::CellKind::KeyEdge, 7}};  // v2 missing
-    std::string xml = vac::writeXml(doc);
-    vac::test::Parsed p = vac::test::parseXml(xml);
-    ASSERT_TRUE(p.result.ok()) << vac::test::dump(p.diags);
-    EXPECT_FALSE(p.diags.hasErrors()) << vac::test::dump(p.diags);
-    const auto& kv = p.result.document.layers.at(0).keyVertices;
-    ASSERT_EQ(kv.size(), 3u);
-    EXPECT_EQ(kv[0].id, v3);  // listed first
-    EXPECT_EQ(kv[1].id, v1);
-    EXPECT_EQ(kv[2].id, v2);  // unlisted, after the others
+    std::string xml;
+    vac::WriteResult w = vac::writeXml(doc, xml);
+    EXPECT_FALSE(w.ok());
+    EXPECT_TRUE(w.has(vac::Code::UnwritableDepthOrder)) << w.message();
+    EXPECT_TRUE(xml.empty());
+    EXPECT_EQ(vac::writeXml(doc), "");
 }

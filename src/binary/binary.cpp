@@ -290,7 +290,7 @@ WriteResult writeBinary(const Document& doc, const BinaryWriteOptions& options, 
         return result;
     }
     detail::WriteRules rules;
-    rules.orderIsPermutation = false;  // the payload holds any order of existing cells (10.4.3)
+    rules.orderIsPermutation = false;  // the payload holds any order, as the reader does (10.4.3)
     if (!detail::checkWritable(doc, rules, result)) return result;
     std::string error;
     if (!encodeBinary(doc, options, out, error)) {

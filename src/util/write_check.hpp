@@ -10,7 +10,7 @@ namespace vac::detail {
 
 struct WriteRules {
     /// The encoding lists cells in depth order (XML, the slice formats): the order must name
-    /// every cell exactly once. Otherwise only an entry naming no cell is refused.
+    /// every cell exactly once. Otherwise (binary) any order is held as it is.
     bool orderIsPermutation = true;
     /// A slice format: key cells only.
     bool keyCellsOnly = false;
