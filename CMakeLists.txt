@@ -69,6 +69,7 @@ vac_add_library(core
   src/read.cpp
   src/report.cpp
   src/types.cpp
+  src/write.cpp
   src/version.cpp
   src/validate/animated_cycle.cpp
   src/validate/cells.cpp

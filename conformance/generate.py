@@ -493,6 +493,21 @@ INVALID_MORE = [
      [2], ['7.7']),
     ('BAD_VALUE', 'padded-boolean', HEADER + '<vac version="1.0">\n  <layer visible="true "/>\n</vac>\n', [], [],
      ['7.7']),
+    # 6.14.1: finite positions whose tangent (6.5) overflows: (1e308 - (-1e308)) / 1 is not finite.
+    ('EVALUATION_OVERFLOW', 'tangent', wrap([KV(1, 0, '1e308', 0), KV(2, 1, '-1e308', 0),
+                                             '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3], ['6.14.1']),
+    # 6.14.1: the same motion of huge but not overflowing positions over a tiny span.
+    ('EVALUATION_OVERFLOW', 'tiny-span', wrap([KV(1, 0, '1e300', 0), KV(2, '1e-300', '-1e300', 0),
+                                               '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3], ['6.14.1']),
+    # 9.6 precedence: a value is checked against the number grammar first (7.6): a hexadecimal,
+    # signed or bare-fraction form is BAD_NUMBER and nothing else.
+    ('BAD_NUMBER', 'precedence-hex-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(0x10,0,0,1)"/>']),
+     [], [1], ['7.6', '9.6']),
+    ('BAD_NUMBER', 'precedence-plus-sign', wrap(['<key-vertex id="1" time="+1" position="0 0"/>']), [], [1], ['7.6', '9.6']),
+    # 9.6 precedence: a number of the grammar that overflows is NON_FINITE_NUMBER, and its range
+    # rules (here COLOR_OUT_OF_RANGE) are not applied to it.
+    ('NON_FINITE_NUMBER', 'precedence-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(1e999,0,0,1)"/>']),
+     [], [1], ['7.6', '9.6']),
 ]
 
 # Files that reach a limit of chapter 8 at a small limit the manifest declares (entry
@@ -528,6 +543,10 @@ NO_FILE = {
     'BAD_STRING': 'well-formed XML (7.1) cannot carry such a string: a character reference to a character XML '
                   'forbids is XML_SYNTAX (invalid/XML_SYNTAX/control-character.vac); the binary reader reports it, '
                   'tests/binary_test.cpp',
+    'UNWRITABLE_VALUE': 'a writer code (7.11), not a reader one; tests/extreme_values_test.cpp',
+    'UNWRITABLE_DEPTH_ORDER': 'a writer code (7.11); tests/extreme_values_test.cpp',
+    'UNWRITABLE_CELL': 'a writer code (7.11); tests/extreme_values_test.cpp',
+    'UNSUPPORTED_FORMAT': 'a writer code (7.11); tests/extreme_values_test.cpp',
 }
 
 # A file named in the manifest that does not exist: reading it is IO_ERROR (7.1).
@@ -610,6 +629,18 @@ def unknown_field_vacb():
     import struct
     import zlib
     payload = varint(999 << 3) + varint(1)
+    return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
+                                                 len(payload), len(payload)) + payload
+
+
+def samples_beyond_limit_vacb():
+    """A binary container (spec 10.2) whose one key edge declares 10 000 001 samples and holds no
+    value: LIMIT_SAMPLES, not the BAD_FIELD of the bounds after it (10.4.2 precedence)."""
+    import struct
+    import zlib
+    edge = varint(12 << 3) + varint(10000001)                # KeyEdge.samples
+    layer = varint(5 << 3 | 2) + varint(len(edge)) + edge    # Layer.key_edges
+    payload = varint(4 << 3 | 2) + varint(len(layer)) + layer  # Document.layers
     return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
                                                  len(payload), len(payload)) + payload
 
@@ -862,6 +893,9 @@ def main():
     rel = 'invalid/UNKNOWN_FIELD/field-999.vacb'
     data = write(rel, unknown_field_vacb())
     manifest['files'].append(entry(rel, 'UNKNOWN_FIELD', ['10.6'], ['UNKNOWN_FIELD'], [], data))
+    rel = 'invalid/LIMIT_SAMPLES/declared-beyond-limit.vacb'
+    data = write(rel, samples_beyond_limit_vacb())
+    manifest['files'].append(entry(rel, 'LIMIT_SAMPLES', ['8.1', '10.4.2'], ['LIMIT_SAMPLES'], None, data))
     manifest['files'] += foreign_entries()
     manifest['roundtrip'] = roundtrips(manifest['files'])
     stale = set(ACCEPTED_INSTEAD) - instead_used

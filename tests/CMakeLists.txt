@@ -15,9 +15,11 @@ set(VAC_TEST_SOURCES
   binary_test.cpp
   conformance_coverage_test.cpp
   eval_test.cpp
+  extreme_values_test.cpp
   gen_test.cpp
   hostile_test.cpp
   invariants_catalogue_test.cpp
+  limits_exact_test.cpp
   limits_test.cpp
   number_fast_test.cpp
   query_test.cpp
@@ -42,7 +44,7 @@ add_executable(vac_tests ${VAC_TEST_SOURCES})
 list(TRANSFORM VAC_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 vac_check_listed("tests/*_test.cpp" ${VAC_TEST_SOURCES})
 target_link_libraries(vac_tests PRIVATE vac::vac GTest::gtest_main)
-target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fuzz)
 vac_set_sanitizers(vac_tests)
 # VAC_SHARED_DIR (top-level CMakeLists.txt): the team's VPaint torus and its renders.
 target_compile_definitions(vac_tests PRIVATE

@@ -124,3 +124,9 @@ vac_cli_test(convert_animated_svg EXIT 0 MATCH ""
   COMMAND $<TARGET_FILE:vac-convert> ${CONF}/valid/key-cells.vac ${CMAKE_CURRENT_BINARY_DIR}/key-cells.anim.svg)
 vac_cli_test(convert_many_needs_dir EXIT 2 MATCH "many files need -d DIR"
   COMMAND $<TARGET_FILE:vac-convert> a.vac b.vac c.vac)
+# 6.12 and 6.14.1: finite positions whose evaluation overflows are invalid (exit 1); sliced
+# anyway, the cell is left out and reported (exit 1), and no 'nan' is written.
+vac_cli_test(slice_overflow_invalid EXIT 1 MATCH "EVALUATION_OVERFLOW|has errors"
+  COMMAND $<TARGET_FILE:vac-slice> ${CONF}/invalid/EVALUATION_OVERFLOW/tangent.vac --time 0.5)
+vac_cli_test(slice_overflow_left_out EXIT 1 MATCH "cell 3 left out: the evaluation gives a number that is not finite"
+  COMMAND $<TARGET_FILE:vac-slice> --no-validate ${CONF}/invalid/EVALUATION_OVERFLOW/tangent.vac --time 0.5)

@@ -39,7 +39,8 @@ const char* kUsage =
     "  --version, --help\n"
     "\n"
     "exit status: 0 written, 1 input has errors (nothing written), 2 unreadable input, bad\n"
-    "usage or write failure\n";
+    "usage, or a document the output encoding cannot hold or a write failure (nothing\n"
+    "written; the message names the code, cell and value)\n";
 
 int usage(const char* msg) {
     std::fprintf(stderr, "vac-convert: %s\n\n%s", msg, kUsage);
@@ -151,19 +152,24 @@ int convert(const std::string& in, const std::string& out, const vac::WriteOptio
         std::fprintf(stderr, "vac-convert: '%s' has errors; nothing written (use --force to write anyway)\n", in.c_str());
         return 1;
     }
-    std::string error;
     if (svg) {
         const vac::Document& doc = r.document;
         std::string bytes = vacview::animatedSvg(doc, vacview::buildMovie(doc, vacview::playbackTimes(doc, 1)),
                                                  vacview::playbackFps(doc), vacview::playbackMode(doc));
+        std::string error;
         if (!vac::writeFileAtomic(out, bytes, error)) {
-            std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
+            std::fprintf(stderr, "vac-convert: %s
+", error.c_str());
             return 2;
         }
         return 0;
     }
-    if (!vac::writeDocumentFile(r.document, out, wopt, error)) {
-        std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
+    vac::WriteResult w = vac::writeDocumentFile(r.document, out, wopt);
+    if (!w.ok()) {
+        // Each problem with its code, cell and value (spec 7.11); '%s' is untouched.
+        std::fprintf(stderr, "vac-convert: cannot write '%s':
+%s
+", out.c_str(), w.message().c_str());
         return 2;
     }
     return 0;

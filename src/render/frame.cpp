@@ -89,7 +89,7 @@ void FrameBuilder::appendLayer(std::size_t i, double t, Frame& out, std::size_t&
     const Evaluator& ev = evaluator_.layer(i);
     if (options_.visibleLayersOnly && !ev.layer().visible) return;
     std::vector<CellRef> sources;
-    Layer s = sliceLayer(ev, t, &sources, &out.skipped, static_cast<int>(i));
+    Layer s = sliceLayer(ev, t, out.skipped, &sources, static_cast<int>(i));
     std::size_t j = used;
     fill(s, &s, static_cast<int>(i), options_, out.drawables, used);
     // The drawables name the type of the cell they come from, inbetween or key.
