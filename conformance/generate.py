@@ -386,7 +386,9 @@ INVALID = {
     'BAD_VALUE': ('winding', wrap([KV(1), '<key-face id="2" time="0" cycles="[1]" winding="sideways"/>']), [], [2]),
     'ELEMENT_ORDER': ('canvas-in-layer', wrap([KV(1), '<canvas x="0" y="0" width="1" height="1"/>']), [], []),
     'UNEXPECTED_TEXT': ('text-in-layer', wrap(['hello']), [], []),
-    'BAD_STRING': ('control-character', HEADER + '<vac version="1.0">\n  <layer name="a&#1;b"/>\n</vac>\n', [], []),
+    'XML_DTD': ('internal-subset', HEADER + '<!DOCTYPE vac [<!ENTITY e "expanded">]>\n<vac version="1.0">\n'
+                '  <layer name="&e;"/>\n</vac>\n', [], []),
+    'XML_ENCODING': ('latin-1', '<?xml version="1.0" encoding="ISO-8859-1"?>\n<vac version="1.0"/>\n', [], []),
     'COLOR_OUT_OF_RANGE': ('red-300', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(300,0,0,1)"/>']),
                            [], [1]),
     # references
@@ -476,6 +478,36 @@ INVALID_MORE = [
     # fuzz/regressions/vec/face-orbit-open-between-key-times.vec, whose last cycle went unchecked).
     ('SPATIAL_LINK_AT_TIME', 'second-cycle', wrap(moving_disc([], '[1:(6+,1,1,_,_)] ' + NEXT_IS_LATER)), [], [20],
      ['11.6.2']),
+    # 7.1: not well-formed XML is never read with another meaning (a character reference to a
+    # character XML forbids, an entity no DTD declares, a second XML declaration).
+    ('XML_SYNTAX', 'control-character', HEADER + '<vac version="1.0">\n  <layer name="a&#1;b"/>\n</vac>\n', [], [],
+     ['7.1']),
+    ('XML_SYNTAX', 'undeclared-entity', HEADER + '<vac version="1.0">\n  <layer name="a&nbsp;b"/>\n</vac>\n', [], [],
+     ['7.1']),
+    ('XML_SYNTAX', 'misplaced-declaration', HEADER + HEADER + '<vac version="1.0"/>\n', [], [], ['7.1']),
+    # Lexical forms the schema (spec/vac.xsd) and the reader must both refuse: the version,
+    # booleans and keywords are exact (no surrounding whitespace), each version part <= 1000000.
+    ('BAD_VERSION', 'padded', HEADER + '<vac version=" 1.0"/>\n', [], [], ['7.3']),
+    ('BAD_VERSION', 'minor-beyond-range', HEADER + '<vac version="1.1000001"/>\n', [], [], ['7.3']),
+    ('BAD_VALUE', 'padded-keyword', wrap([KV(1), '<key-face id="2" time="0" cycles="[1]" winding=" evenodd"/>']), [],
+     [2], ['7.7']),
+    ('BAD_VALUE', 'padded-boolean', HEADER + '<vac version="1.0">\n  <layer visible="true "/>\n</vac>\n', [], [],
+     ['7.7']),
+    # 6.14.1: finite positions whose tangent (6.5) overflows: (1e308 - (-1e308)) / 1 is not finite.
+    ('EVALUATION_OVERFLOW', 'tangent', wrap([KV(1, 0, '1e308', 0), KV(2, 1, '-1e308', 0),
+                                             '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3], ['6.14.1']),
+    # 6.14.1: the same motion of huge but not overflowing positions over a tiny span.
+    ('EVALUATION_OVERFLOW', 'tiny-span', wrap([KV(1, 0, '1e300', 0), KV(2, '1e-300', '-1e300', 0),
+                                               '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3], ['6.14.1']),
+    # 9.6 precedence: a value is checked against the number grammar first (7.6): a hexadecimal,
+    # signed or bare-fraction form is BAD_NUMBER and nothing else.
+    ('BAD_NUMBER', 'precedence-hex-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(0x10,0,0,1)"/>']),
+     [], [1], ['7.6', '9.6']),
+    ('BAD_NUMBER', 'precedence-plus-sign', wrap(['<key-vertex id="1" time="+1" position="0 0"/>']), [], [1], ['7.6', '9.6']),
+    # 9.6 precedence: a number of the grammar that overflows is NON_FINITE_NUMBER, and its range
+    # rules (here COLOR_OUT_OF_RANGE) are not applied to it.
+    ('NON_FINITE_NUMBER', 'precedence-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(1e999,0,0,1)"/>']),
+     [], [1], ['7.6', '9.6']),
 ]
 
 # Files that reach a limit of chapter 8 at a small limit the manifest declares (entry
@@ -508,6 +540,13 @@ NO_FILE = {
                       'tests/eval_test.cpp runs the check alone',
     'FACE_CYCLE_UNDEFINED': 'evaluated geometry (6.10): the static and per-time rules of 11.6 catch every cause '
                             'first (FACE_TIME_MISMATCH, CYCLE_ORBIT); tests/eval_test.cpp runs the check alone',
+    'BAD_STRING': 'well-formed XML (7.1) cannot carry such a string: a character reference to a character XML '
+                  'forbids is XML_SYNTAX (invalid/XML_SYNTAX/control-character.vac); the binary reader reports it, '
+                  'tests/binary_test.cpp',
+    'UNWRITABLE_VALUE': 'a writer code (7.11), not a reader one; tests/extreme_values_test.cpp',
+    'UNWRITABLE_DEPTH_ORDER': 'a writer code (7.11); tests/extreme_values_test.cpp',
+    'UNWRITABLE_CELL': 'a writer code (7.11); tests/extreme_values_test.cpp',
+    'UNSUPPORTED_FORMAT': 'a writer code (7.11); tests/extreme_values_test.cpp',
 }
 
 # A file named in the manifest that does not exist: reading it is IO_ERROR (7.1).
@@ -516,7 +555,7 @@ ABSENT = [('IO_ERROR', 'no-such-file.vac')]
 # Where XML 1.0 itself decides, another code than the folder's is right too: (code, stem) ->
 # the codes a conforming validator may report instead (spec 7.1: a character reference to a
 # character that is not an XML Char is not well-formed).
-ACCEPTED_INSTEAD = {('BAD_STRING', 'control-character'): ['XML_SYNTAX']}
+ACCEPTED_INSTEAD = {}  # the file it named is now invalid/XML_SYNTAX/control-character.vac
 
 
 # --- VPaint .vec files for the 8xx codes (appendix A) and a binary file for UNKNOWN_FIELD ---
@@ -590,6 +629,18 @@ def unknown_field_vacb():
     import struct
     import zlib
     payload = varint(999 << 3) + varint(1)
+    return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
+                                                 len(payload), len(payload)) + payload
+
+
+def samples_beyond_limit_vacb():
+    """A binary container (spec 10.2) whose one key edge declares 10 000 001 samples and holds no
+    value: LIMIT_SAMPLES, not the BAD_FIELD of the bounds after it (10.4.2 precedence)."""
+    import struct
+    import zlib
+    edge = varint(12 << 3) + varint(10000001)                # KeyEdge.samples
+    layer = varint(5 << 3 | 2) + varint(len(edge)) + edge    # Layer.key_edges
+    payload = varint(4 << 3 | 2) + varint(len(layer)) + layer  # Document.layers
     return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
                                                  len(payload), len(payload)) + payload
 
@@ -842,6 +893,9 @@ def main():
     rel = 'invalid/UNKNOWN_FIELD/field-999.vacb'
     data = write(rel, unknown_field_vacb())
     manifest['files'].append(entry(rel, 'UNKNOWN_FIELD', ['10.6'], ['UNKNOWN_FIELD'], [], data))
+    rel = 'invalid/LIMIT_SAMPLES/declared-beyond-limit.vacb'
+    data = write(rel, samples_beyond_limit_vacb())
+    manifest['files'].append(entry(rel, 'LIMIT_SAMPLES', ['8.1', '10.4.2'], ['LIMIT_SAMPLES'], None, data))
     manifest['files'] += foreign_entries()
     manifest['roundtrip'] = roundtrips(manifest['files'])
     stale = set(ACCEPTED_INSTEAD) - instead_used

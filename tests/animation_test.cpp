@@ -80,7 +80,7 @@ TEST(Animation, ContinuingStrokesAndRegionsGetInbetweenCells) {
     // Default order: regions behind strokes, at every time.
     Document doc;
     doc.layers.push_back(l);
-    Layer mid = slice(doc, 5).layers[0];
+    Layer mid = slice(doc, 5).document.layers[0];
     std::vector<CellKind> kinds;
     for (CellRef c : mid.order)
         if (c.kind != CellKind::KeyVertex) kinds.push_back(c.kind);

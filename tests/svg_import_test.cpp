@@ -314,7 +314,9 @@ TEST(SvgImport, SvgOutOfTheRendererReadsBackAsTheSameDrawing) {
         ReadResult rr = readDocumentFile(test::sourcePath(file), ReadOptions{}, diags);
         ASSERT_TRUE(rr.ok());
         for (double t : {0.0, 3.5, 10.0, 27.5}) {
-            Document s = slice(rr.document, t);
+            SliceResult sr = slice(rr.document, t);
+            ASSERT_TRUE(sr.complete());
+            const Document& s = sr.document;
             SvgOptions so;
             so.background = false;
             SvgImportOptions io;
