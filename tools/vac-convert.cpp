@@ -158,8 +158,7 @@ int convert(const std::string& in, const std::string& out, const vac::WriteOptio
                                                  vacview::playbackFps(doc), vacview::playbackMode(doc));
         std::string error;
         if (!vac::writeFileAtomic(out, bytes, error)) {
-            std::fprintf(stderr, "vac-convert: %s
-", error.c_str());
+            std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
             return 2;
         }
         return 0;
@@ -167,9 +166,7 @@ int convert(const std::string& in, const std::string& out, const vac::WriteOptio
     vac::WriteResult w = vac::writeDocumentFile(r.document, out, wopt);
     if (!w.ok()) {
         // Each problem with its code, cell and value (spec 7.11); '%s' is untouched.
-        std::fprintf(stderr, "vac-convert: cannot write '%s':
-%s
-", out.c_str(), w.message().c_str());
+        std::fprintf(stderr, "vac-convert: cannot write '%s':\n%s\n", out.c_str(), w.message().c_str());
         return 2;
     }
     return 0;
