@@ -6,6 +6,7 @@ packages=(
   libpugixml-dev libprotobuf-dev protobuf-compiler zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils librsvg2-bin libpng-dev python3
+  python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do

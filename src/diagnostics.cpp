@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "util/utf8.hpp"
+
 namespace vac {
 
 namespace {
@@ -78,6 +80,9 @@ void Diagnostics::report(Code code, std::string message, Location location, int 
 void Diagnostics::add(Diagnostic d) {
     if (std::find(options_.ignore.begin(), options_.ignore.end(), d.code) != options_.ignore.end())
         return;
+    // Messages and paths quote the input, which may hold any bytes: reports stay UTF-8.
+    detail::makeReportText(d.message);
+    detail::makeReportText(d.location.path);
     for (const auto& [code, sev] : options_.overrides)
         if (code == d.code && d.severity != Severity::Fatal) d.severity = sev;
     std::size_t ci = static_cast<std::size_t>(d.code);

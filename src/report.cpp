@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "util/number.hpp"
+#include "util/utf8.hpp"
 #include "vac/query.hpp"
 #include "vac/version.hpp"
 
@@ -40,7 +41,7 @@ static std::string number(double v) {
 }
 
 std::string formatDiagnostic(const std::string& file, const Diagnostic& d) {
-    std::string s = file;
+    std::string s = detail::reportText(file);
     if (d.location.line) {
         s += ':' + std::to_string(d.location.line) + ':' + std::to_string(d.location.column);
     } else if (d.location.offset != kNoOffset) {
@@ -67,9 +68,28 @@ std::string formatDiagnostic(const std::string& file, const Diagnostic& d) {
     return s;
 }
 
+std::string reportText(std::string_view s) { return detail::reportText(s); }
+
 std::string jsonString(const std::string& in) {
+    static const char hex[] = "0123456789ABCDEF";
     std::string s = "\"";
-    for (unsigned char c : in) {
+    const auto* p = reinterpret_cast<const unsigned char*>(in.data());
+    const auto* end = p + in.size();
+    for (; p < end; ++p) {
+        unsigned char c = *p;
+        if (c >= 0x80) {
+            // Not UTF-8: the text \xNN (spec 9.6), so that the report is still JSON.
+            std::size_t n = detail::utf8SequenceLength(p, end);
+            if (n == 0) {
+                s += "\\\\x";
+                s += hex[c >> 4];
+                s += hex[c & 15];
+            } else {
+                s.append(reinterpret_cast<const char*>(p), n);
+                p += n - 1;
+            }
+            continue;
+        }
         switch (c) {
             case '"': s += "\\\""; break;
             case '\\': s += "\\\\"; break;
@@ -78,7 +98,6 @@ std::string jsonString(const std::string& in) {
             case '\t': s += "\\t"; break;
             default:
                 if (c < 0x20) {
-                    static const char hex[] = "0123456789abcdef";
                     s += "\\u00";
                     s += hex[c >> 4];
                     s += hex[c & 15];

@@ -32,6 +32,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/conformance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/schema.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reports.cmake)
 
 # A third-party project that find_package(vac)s the installed tree.
 if(VAC_INSTALL AND NOT VAC_SANITIZE)

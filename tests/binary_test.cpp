@@ -386,7 +386,7 @@ TEST(BinaryContainer, NewerMinorVersionIsReadWithAWarningAndUnknownFieldsAreIgno
     ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
     ASSERT_TRUE(test::hasCode(r.diags, Code::UnknownField));
     EXPECT_EQ(r.diags.items().front().severity, Severity::Warning);
-    EXPECT_EQ(r.diags.items().front().location.path, "layers[0].key_edges[0]");
+    EXPECT_EQ(r.diags.items().front().location.path, "/layers[0]/key_edges[0]");
     EXPECT_EQ(r.diags.items().front().location.offset, kBinaryHeaderSize + 2);
     r = decode(wrap(withUnknown, 7));
     ASSERT_TRUE(r.result.ok());
@@ -407,71 +407,71 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
     };
     const Case cases[] = {
         {"raw NaN time", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_time_raw(NAN); },
-         Code::NonFiniteNumber, "layers[0].key_edges[0].time"},
+         Code::NonFiniteNumber, "/layers[0]/key_edges[0]/time"},
         {"infinite curve", [](pb::Document& m) {
              pb::Numbers* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
              x->add_raw(INFINITY);
              m.mutable_layers(0)->mutable_curve_deltas()->RemoveLast();
-         }, Code::NonFiniteNumber, "layers[0].key_edges[0].curve_x"},
+         }, Code::NonFiniteNumber, "/layers[0]/key_edges[0]/curve_x"},
         {"colour out of range", [](pb::Document& m) {
              auto* e = m.mutable_layers(0)->mutable_key_edges(0);
              for (double v : {256.0, 0.0, 0.0, 1.0}) e->add_color_raw(v);
-         }, Code::ColorOutOfRange, "layers[0].key_edges[0].color"},
+         }, Code::ColorOutOfRange, "/layers[0]/key_edges[0]/color"},
         {"alpha out of range", [](pb::Document& m) {
              auto* e = m.mutable_layers(0)->mutable_key_edges(0);
              for (std::uint64_t v : {0u, 0u, 0u, 4u << 5}) e->add_color(v);  // alpha 2: zigzag(2) = 4
-         }, Code::ColorOutOfRange, "layers[0].key_edges[0].color"},
+         }, Code::ColorOutOfRange, "/layers[0]/key_edges[0]/color"},
         {"three colour channels", [](pb::Document& m) {
              auto* e = m.mutable_layers(0)->mutable_key_edges(0);
              for (double v : {1.0, 2.0, 3.0}) e->add_color_raw(v);
-         }, Code::BadField, "layers[0].key_edges[0].color"},
+         }, Code::BadField, "/layers[0]/key_edges[0]/color"},
         {"id too large", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_id(3000000000u); },
-         Code::BadId, "layers[0].key_edges[0].id"},
+         Code::BadId, "/layers[0]/key_edges[0]/id"},
         {"decimal beyond 2^53", [](pb::Document& m) {
              m.mutable_layers(0)->set_curve_deltas(0, std::int64_t{1} << 53);
-         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
         {"both raw and deltas", [](pb::Document& m) {
              m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_raw(1.0);
              m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->set_scale(1);
-         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
         {"exception index beyond the values", [](pb::Document& m) {
              auto* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
              x->add_exception_index(1);
              x->add_exception_value(5 << 5);
-         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
         {"exception without its value", [](pb::Document& m) {
              m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_exception_index(0);
-         }, Code::BadField, "layers[0].key_edges[0].curve_x"},
+         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
         {"order above 2", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y()->set_order(3); },
-         Code::BadField, "layers[0].key_edges[0].curve_y"},
+         Code::BadField, "/layers[0]/key_edges[0]/curve_y"},
         {"deltas left over", [](pb::Document& m) { m.mutable_layers(0)->add_curve_deltas(1); }, Code::BadField,
-         "layers[0].curve_deltas"},
+         "/layers[0]/curve_deltas"},
         {"deltas missing", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_samples(2); },
-         Code::BadField, "layers[0].key_edges[0].curve_x"},
+         Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
         {"unknown winding", [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_key_faces();
              f->set_id(9);
              f->set_winding(static_cast<pb::Winding>(9));
              m.mutable_layers(0)->add_order(pb::KEY_FACE);
-         }, Code::BadField, "layers[0].key_faces[0].winding"},
+         }, Code::BadField, "/layers[0]/key_faces[0]/winding"},
         {"unknown cell kind in the order", [](pb::Document& m) { m.mutable_layers(0)->add_order(static_cast<pb::CellKind>(3)); },
-         Code::BadField, "layers[0].order"},
+         Code::BadField, "/layers[0]/order"},
         {"bad UTF-8 layer name", [](pb::Document& m) { m.mutable_layers(0)->set_name("\xC3("); }, Code::BadString,
-         "layers[0].name"},
-        {"fps zero", [](pb::Document& m) { m.mutable_playback()->set_fps_dec(0); }, Code::BadValue, "playback.fps"},
+         "/layers[0]/name"},
+        {"fps zero", [](pb::Document& m) { m.mutable_playback()->set_fps_dec(0); }, Code::BadValue, "/playback/fps"},
         {"unknown attribute kept", [](pb::Document& m) {
              auto* a = m.mutable_layers(0)->mutable_key_edges(0)->mutable_extras()->add_attributes();
              a->set_name("weight");
              a->set_value("1");
-         }, Code::UnknownAttribute, "layers[0].key_edges[0].extras.attributes[0]"},
+         }, Code::UnknownAttribute, "/layers[0]/key_edges[0]/extras/attributes[0]"},
         {"kept attribute repeating a known one", [](pb::Document& m) {
              auto* a = m.mutable_layers(0)->mutable_key_edges(0)->mutable_extras()->add_attributes();
              a->set_name("curve");
              a->set_value("1");
-         }, Code::BadField, "layers[0].key_edges[0].extras.attributes[0]"},
+         }, Code::BadField, "/layers[0]/key_edges[0]/extras/attributes[0]"},
         {"kept element not XML", [](pb::Document& m) {
              m.mutable_layers(0)->mutable_extras()->add_elements("</layer><layer>");
-         }, Code::BadField, "layers[0].extras.elements[0]"},
+         }, Code::BadField, "/layers[0]/extras/elements[0]"},
         {"node label too large", [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_inbetween_faces();
              f->set_id(5);
@@ -481,13 +481,13 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
                                      std::uint64_t{1}, std::uint64_t{0}, std::uint64_t{0}})
                  c->add_nodes(v);
              m.mutable_layers(0)->add_order(pb::INBETWEEN_FACE);
-         }, Code::BadId, "layers[0].inbetween_faces[0].cycles[0].nodes"},
+         }, Code::BadId, "/layers[0]/inbetween_faces[0]/cycles[0]/nodes"},
         {"animated cycle not 6 numbers per node", [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_inbetween_faces();
              f->set_id(5);
              for (std::uint64_t v : {1u, 1u, 1u, 1u, 1u}) f->add_cycles()->add_nodes(v);
              m.mutable_layers(0)->add_order(pb::INBETWEEN_FACE);
-         }, Code::BadField, "layers[0].inbetween_faces[0].cycles[0].nodes"},
+         }, Code::BadField, "/layers[0]/inbetween_faces[0]/cycles[0]/nodes"},
     };
     for (const Case& c : cases) {
         pb::Document m = oneEdge();
@@ -777,12 +777,12 @@ TEST(BinaryWire, UnknownFieldsOfEveryWireTypeAreSkippedAndReported) {
     std::vector<std::string> paths;
     for (const Diagnostic& d : r.diags.items()) {
         EXPECT_EQ(d.code, Code::UnknownField) << test::dump(r.diags);
-        const bool cell = d.location.path == "layers[0].key_vertices[0]";
+        const bool cell = d.location.path == "/layers[0]/key_vertices[0]";
         EXPECT_NE(d.message.find(cell ? "100, 101, 102, 103, 104, 1 are" : "100, 101, 102, 103, 104 are"), std::string::npos)
             << d.message;
         paths.push_back(d.location.path);
     }
-    EXPECT_EQ(paths, (std::vector<std::string>{"", "layers[0]", "layers[0].key_vertices[0]"}));
+    EXPECT_EQ(paths, (std::vector<std::string>{"", "/layers[0]", "/layers[0]/key_vertices[0]"}));
     // Groups that do not close, or close with another number, and an end tag without a
     // start: malformed, as for libprotobuf.
     for (const std::string& bad : {Wire().tag(103, 3).uint(1, 5).out, Wire().tag(103, 3).tag(104, 4).out,
@@ -805,7 +805,7 @@ TEST(BinaryWire, MalformedPackedArraysAndOverlongTagsAreBadPayload) {
         expectLikeLibprotobuf(p, "malformed");
         Read r = decode(wrap(p));
         ASSERT_TRUE(test::hasCode(r.diags, Code::BadPayload)) << test::dump(r.diags);
-        EXPECT_EQ(r.diags.items().front().location.path, "layers[0].key_edges[0]");
+        EXPECT_EQ(r.diags.items().front().location.path, "/layers[0]/key_edges[0]");
         EXPECT_EQ(r.diags.items().front().location.offset, kBinaryHeaderSize + 2);
     }
     // The layer's curve_deltas cut inside a varint.

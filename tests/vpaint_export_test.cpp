@@ -299,7 +299,12 @@ TEST(VpaintExport, ExtrasTravelUnlessTheirNameIsTaken) {
     EXPECT_TRUE(back.layers[0].keyVertices[0].extras == doc.layers[0].keyVertices[0].extras);
 
     doc.layers[0].keyVertices[0].extras.attributes.push_back({"position", "9 9"});
-    ASSERT_TRUE(writeVec(doc, VecWriteOptions{}, out, rep));
+    // Strict export refuses to drop it (A.3.2); the lossy one drops it and says so.
+    EXPECT_FALSE(writeVec(doc, VecWriteOptions{}, out, rep));
+    EXPECT_NE(rep.error.find("kept attributes"), std::string::npos) << rep.error;
+    VecWriteOptions lossy;
+    lossy.lossy = true;
+    ASSERT_TRUE(writeVec(doc, lossy, out, rep));
     EXPECT_TRUE(contains(rep.lost, "kept attributes"));
     Diagnostics d2;
     Document again = reimport(out, d2);

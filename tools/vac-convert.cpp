@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "vac/io.hpp"
 #include "vac/report.hpp"
@@ -24,6 +25,10 @@ const char* kUsage =
     "  --to xml|binary|vec  output encoding\n"
     "  --compress zlib      compress the binary payload\n"
     "  --level N            zlib level 0-9\n"
+    "  --lossy              .vec only: approximate or drop what .vec cannot hold (key times\n"
+    "                       off whole frames, winding rules, meta entries, curve samples\n"
+    "                       VPaint would thin, ...) instead of refusing; each loss is\n"
+    "                       printed as a warning (spec A.3.2)\n"
     "  --force              write even when the input has errors\n"
     "  --no-validate        do not run the validator before writing\n"
     "  --version, --help\n"
@@ -73,6 +78,8 @@ int main(int argc, char** argv) {
             long n = std::strtol(argv[i], &end, 10);
             if (!*argv[i] || *end || n < 0 || n > 9) return usage("--level must be 0-9");
             wopt.level = static_cast<int>(n);
+        } else if (a == "--lossy") {
+            wopt.lossy = true;
         } else if (a == "--force") {
             force = true;
         } else if (a == "--no-validate") {
@@ -94,6 +101,7 @@ int main(int argc, char** argv) {
         else wopt.format = vac::Format::Xml;
     }
     if (wopt.compress && wopt.format != vac::Format::Binary) return usage("--compress applies to the binary encoding");
+    if (wopt.lossy && wopt.format != vac::Format::Vec) return usage("--lossy applies to the .vec encoding");
 
     vac::Diagnostics diags;
     vac::ReadResult r = vac::readDocumentFile(in, vac::ReadOptions{}, diags);
@@ -106,9 +114,11 @@ int main(int argc, char** argv) {
         return 1;
     }
     std::string error;
-    if (!vac::writeDocumentFile(r.document, out, wopt, error)) {
+    std::vector<std::string> lost;
+    if (!vac::writeDocumentFile(r.document, out, wopt, error, &lost)) {
         std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
         return 2;
     }
+    for (const std::string& l : lost) std::fprintf(stderr, "vac-convert: warning: lost in .vec: %s\n", l.c_str());
     return 0;
 }

@@ -140,7 +140,10 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < files.size(); ++i) {
         vac::Format format = vac::Format::Unknown;
         vac::ReadResult r = vac::readDocumentFile(files[i], vac::ReadOptions{}, diags[i], &format);
-        if (r.ok()) vac::validate(r.document, vopt, diags[i], &r.sourceMap);
+        // The summary covers the reader's diagnostics too: a file the reader found errors
+        // in is never "valid" (spec 9.5.1).
+        vac::ValidateSummary summary;
+        if (r.ok()) summary = vac::validate(r.document, vopt, diags[i], &r.sourceMap);
         int fileStatus = !r.ok() || diags[i].hasFatal() ? 2 : diags[i].hasErrors() ? 1 : 0;
         status = std::max(status, fileStatus);
         vac::FileReport rep;
@@ -154,17 +157,17 @@ int main(int argc, char** argv) {
         if (!quiet)
             for (const vac::Diagnostic& d : diags[i].items())
                 std::printf("%s\n", vac::formatDiagnostic(files[i], d).c_str());
+        std::string name = vac::reportText(files[i]);
         if (diags[i].truncated())
-            std::printf("%s: %llu more issues not shown (--max-issues)\n", files[i].c_str(),
+            std::printf("%s: %llu more issues not shown (--max-issues)\n", name.c_str(),
                         static_cast<unsigned long long>(diags[i].dropped()));
-        const auto& d = diags[i];
-        unsigned long long errors = d.count(vac::Severity::Error) + d.count(vac::Severity::Fatal);
-        unsigned long long warnings = d.count(vac::Severity::Warning);
+        unsigned long long errors = summary.errors;
+        unsigned long long warnings = summary.warnings;
         if (!r.ok())
-            std::printf("%s: unreadable\n", files[i].c_str());
+            std::printf("%s: unreadable\n", name.c_str());
         else
-            std::printf("%s: %s (%llu error%s, %llu warning%s, %zu cells)\n", files[i].c_str(),
-                        errors ? "invalid" : "valid", errors, errors == 1 ? "" : "s", warnings,
+            std::printf("%s: %s (%llu error%s, %llu warning%s, %zu cells)\n", name.c_str(),
+                        summary.valid() ? "valid" : "invalid", errors, errors == 1 ? "" : "s", warnings,
                         warnings == 1 ? "" : "s", r.document.cellCount());
     }
     if (json) std::fputs(vac::reportJson(reports).c_str(), stdout);

@@ -12,11 +12,15 @@ namespace vac {
 enum class Format : std::uint8_t { Unknown, Xml, Binary, Vec };
 const char* formatName(Format f);
 
-/// Looks at the first bytes: the binary signature, or an XML document whose root element is
-/// <vac> (Xml) or <vec> (VPaint). Anything else is Unknown.
+/// Looks at the first bytes (spec 7.1.1): the binary signature, its first four bytes (a
+/// damaged signature) or a non-empty input cut inside them (Binary), or an XML document whose
+/// root element is <vac> (Xml) or <vec> (VPaint). Anything else is Unknown.
 Format detectFormat(const char* data, std::size_t size);
 
-/// Reads any supported encoding. An Unknown format is a Fatal diagnostic.
+/// Reads any supported encoding. An Unknown format is Fatal (spec 7.1.1): NOT_VAC for input
+/// that is not a .vac at all (empty, only whitespace, not starting with '<' such as a PNG or
+/// plain text, or XML whose root element is another one such as <svg>), else the XML reader's
+/// diagnostic (XML_SYNTAX for malformed XML).
 ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags,
                         Format* detected = nullptr);
 ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
@@ -26,16 +30,22 @@ struct WriteOptions {
     Format format = Format::Xml;
     bool compress = false;   ///< binary only: zlib
     int level = -1;          ///< zlib level 0-9, -1 = the encoding's default
+    /// .vec only (VecWriteOptions::lossy): approximate or drop what .vec cannot hold instead
+    /// of refusing, and list each loss in `lost`. The .vac encodings never lose anything.
+    bool lossy = false;
 };
 
-/// Encodes a document. Returns false with a message when the format cannot hold it or is
-/// not built into this library.
-bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error);
+/// Encodes a document. Returns false with a message when the format cannot hold it (for
+/// .vec without `lossy`: anything it would lose) or is not built into this library. When
+/// `lost` is given it receives one line per kind of content that was approximated or
+/// dropped (only a lossy .vec export has any).
+bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error,
+                    std::vector<std::string>* lost = nullptr);
 
 /// Encodes and writes atomically: a temporary file beside `path`, flushed, then renamed over
-/// it. On failure `path` is untouched and `error` says why.
+/// it. On failure `path` is untouched and `error` says why. `lost` as for encodeDocument.
 bool writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
-                       std::string& error);
+                       std::string& error, std::vector<std::string>* lost = nullptr);
 /// Writes bytes atomically (same guarantees).
 bool writeFileAtomic(const std::string& path, const std::string& bytes, std::string& error);
 

@@ -5,6 +5,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vac/diagnostics.hpp"
@@ -37,7 +38,13 @@ struct FileReport {
 };
 std::string reportJson(const std::vector<FileReport>& files);
 
-/// JSON string literal of s (quotes included).
+/// JSON string literal of s (quotes included). Bytes of s that are not UTF-8 are written as
+/// the text `\xNN` (spec 9.6), so the result is always valid JSON.
 std::string jsonString(const std::string& s);
+
+/// s as reports print it (spec 9.6): valid UTF-8, with every byte that is not part of a
+/// well-formed UTF-8 sequence, and every C0 control character and DEL, shown as `\xNN`.
+/// Diagnostics already hold report text; use this for other input-derived text (file names).
+std::string reportText(std::string_view s);
 
 }  // namespace vac

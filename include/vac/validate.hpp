@@ -22,9 +22,14 @@ struct ValidateOptions {
     double tolerance = 1e-3;
 };
 
+/// The verdict on a document (spec 9.5.1). The counts are those of the whole sink after
+/// validation: what the reader reported into it before (a malformed value read as its
+/// default, a cell dropped because its id was unreadable, ...) counts as much as what the
+/// validator found, so a document whose reading produced an error is never `valid()`.
 struct ValidateSummary {
-    std::uint64_t errors = 0;
-    std::uint64_t warnings = 0;
+    std::uint64_t errors = 0;        ///< Fatal and Error occurrences in the sink
+    std::uint64_t warnings = 0;      ///< Warning occurrences in the sink
+    std::uint64_t readerErrors = 0;  ///< of `errors`, those already in the sink before the call
     bool valid() const { return errors == 0; }
 };
 
@@ -32,6 +37,9 @@ struct ValidateSummary {
 /// means `doc` is what a libvac reader produced: the readers check the document-level values
 /// (playback, canvas, meta strings) themselves, with their locations, so the validator does
 /// not report them a second time; without one (a document built in memory) it checks them.
+/// Pass the sink the reader reported into: the summary covers all of it (a sink that also
+/// holds other documents' issues gives their verdict too). Thread-safety: concurrent calls
+/// need distinct sinks; `doc` is only read.
 ValidateSummary validate(const Document& doc, const ValidateOptions& options, Diagnostics& diags,
                          const SourceMap* sourceMap = nullptr);
 

@@ -31,13 +31,16 @@ ReadResult readVecFile(const std::string& path, const ReadOptions& options, Diag
                        VecFileInfo* info = nullptr);
 
 struct VecWriteOptions {
-    /// false: content .vec cannot express (non-integer key times, winding rules other than
-    /// even-odd, a starting point on a before cycle, ...) is an error and nothing is written.
-    /// true: it is approximated or dropped, and each loss is listed in the report.
+    /// false: content .vec cannot hold as it is (non-integer key times, winding rules other
+    /// than even-odd, a starting point on a before cycle, meta entries, non-integer colour
+    /// channels, curves VPaint would thin on load, ...) is an error and nothing is written.
+    /// true: it is approximated or dropped, and each loss is listed in the report's `lost`.
     bool lossy = false;
-    /// Insert evenly spaced samples on the straight line of every curve segment longer than
-    /// VPaint's sampling step (5), so that VPaint's load-time resampling keeps the polyline
-    /// as it is (appendix A.3). Curves written by VPaint are left unchanged by this.
+    /// Write every curve so that VPaint's load-time resampling keeps it as written (appendix
+    /// A.3.4): segments longer than VPaint's sampling step (5) are split into equal pieces on
+    /// their straight line (lossless, noted), and samples VPaint would drop (closer than 2.5
+    /// to the previous one) are left out (a loss, listed with the largest displacement).
+    /// Curves VPaint itself wrote are left unchanged. false: curves are written as they are.
     bool densify = true;
 };
 
@@ -49,10 +52,13 @@ struct VecWriteReport {
     std::string error;                  ///< why nothing was written (when writeVec returns false)
 };
 
-/// Exports to .vec. Returns false (and nothing useful in `out`) when the document cannot
-/// be expressed and options.lossy is false, or holds non-finite numbers.
+/// Exports to .vec. Returns false (and nothing useful in `out`; `report.error` says why) when
+/// options.lossy is false and anything would be lost or approximated, or when the document
+/// holds a number that is not finite (in either mode; the error names where). Never writes
+/// a file the .vec reader rejects. Thread-safe for distinct outputs; `doc` is only read.
 bool writeVec(const Document& doc, const VecWriteOptions& options, std::string& out, VecWriteReport& report);
-/// Strict export (options.lossy = false) with the default options; `error` says why not.
+/// Strict export (options.lossy = false) with the default options: writes only what .vec holds
+/// without loss; `error` says why not.
 bool writeVec(const Document& doc, std::string& out, std::string& error);
 
 }  // namespace vac

@@ -66,7 +66,7 @@ void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnost
     auto noLayer = [](std::size_t, std::string_view, std::uint64_t) { return true; };
     auto cell = [&](std::size_t li, int kind, std::size_t index, std::string_view bytes, std::uint64_t offset) {
         if (cellParses(kind, bytes)) return true;
-        path = "layers[" + std::to_string(li) + "]." + kCellField[kind] + "[" + std::to_string(index) + "]";
+        path = "/layers[" + std::to_string(li) + "]/" + kCellField[kind] + "[" + std::to_string(index) + "]";
         message = std::string("the cell is not a well-formed vac.pb.") + kCellMessage[kind] + " message";
         at = base + offset;
         found = true;
@@ -82,7 +82,7 @@ void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnost
     if (!found) {
         auto layer = [&](std::size_t li, std::string_view bytes, std::uint64_t offset) {
             if (parses<pb::Layer>(bytes)) return true;
-            path = "layers[" + std::to_string(li) + "]";
+            path = "/layers[" + std::to_string(li) + "]";
             message = "the layer is not a well-formed vac.pb.Layer message";
             at = base + offset;
             found = true;

@@ -144,7 +144,7 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
         SourceMap::LayerMap& lm = map.layers.back();
         lm.offset = base + at;
         std::uint64_t cells = 0;
-        std::string path = "layers[" + std::to_string(li) + "]";
+        std::string path = "/layers[" + std::to_string(li) + "]";
         s.layers.emplace_back();
         view::Layer& lv = s.layers.back();
         lv.self = view::Msg::of(view::Span{b, e});

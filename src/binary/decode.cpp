@@ -3,6 +3,7 @@
 // codes as in the XML reader (BAD_ID, NON_FINITE_NUMBER, COLOR_OUT_OF_RANGE, BAD_STRING,
 // UNKNOWN_ATTRIBUTE/ELEMENT, LIMIT_*); what only the binary coding can get wrong is
 // BAD_FIELD. Limits are checked before the model's storage is allocated.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -104,6 +105,11 @@ private:
             p = owner_;
         }
         if (!field.empty()) p += (p.empty() ? "" : ".") + field;
+        // The location path syntax of spec 9.2.1: "/" before every step.
+        if (!p.empty()) {
+            std::replace(p.begin(), p.end(), '.', '/');
+            p.insert(p.begin(), '/');
+        }
         return p;
     }
     std::uint64_t offset() const {

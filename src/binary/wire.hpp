@@ -12,7 +12,7 @@ namespace vac::binary {
 
 struct WireError {
     std::uint64_t offset = 0;  ///< inside the payload
-    std::string path;          ///< e.g. "layers[0]"
+    std::string path;          ///< e.g. "/layers[0]" (spec 9.2.1)
     std::string message;
 };
 
@@ -186,7 +186,7 @@ bool walkPayload(std::string_view payload, L&& layer, C&& cell, WireError& err) 
         std::size_t li = layers++;
         if (!layer(li, wire::view(b, e), at)) return false;
         std::size_t counts[6] = {0, 0, 0, 0, 0, 0};
-        std::string path = "layers[" + std::to_string(li) + "]";
+        std::string path = "/layers[" + std::to_string(li) + "]";
         return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
                             [&](std::uint64_t f, unsigned t, const unsigned char* cb, const unsigned char* ce,
                                 std::uint64_t cellAt) {

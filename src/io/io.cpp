@@ -57,6 +57,45 @@ std::string rootName(const char* p, const char* end) {
     return {};
 }
 
+bool startsWith(const char* data, std::size_t size, const char* sig, std::size_t n) {
+    return size >= n && std::memcmp(data, sig, n) == 0;
+}
+
+// Why the input is not a .vac document (spec 7.1.1), or "" when the XML reader decides: the
+// input starts with '<' after an optional UTF-8 byte-order mark and whitespace, or with a
+// UTF-16 or UTF-32 byte-order mark (an encoding 7.1 refuses with its own code).
+std::string notVacReason(const char* data, std::size_t size) {
+    if (size == 0) return "the input is empty: it is not a .vac document";
+    const char* p = data;
+    const char* end = data + size;
+    if (startsWith(p, size, "\xEF\xBB\xBF", 3)) p += 3;
+    else if (startsWith(p, size, "\xFE\xFF", 2) || startsWith(p, size, "\xFF\xFE", 2) ||
+             startsWith(p, size, "\0\0\xFE\xFF", 4))
+        return {};
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
+    if (p == end) return "the input holds only whitespace: it is not a .vac document";
+    if (*p == '<') {
+        std::string root = rootName(p, data + std::min<std::size_t>(size, 1 << 20));
+        if (root.empty()) return {};  // no start tag found: malformed or cut-short XML
+        return "the root element is <" + root + ">, not <vac>: the input is XML but not a .vac document";
+    }
+    struct Known {
+        const char* signature;
+        std::size_t size;
+        const char* name;
+    };
+    static const Known kKnown[] = {
+        {"\x89PNG\r\n\x1a\n", 8, "a PNG image"}, {"\xFF\xD8\xFF", 3, "a JPEG image"},
+        {"GIF8", 4, "a GIF image"},               {"%PDF-", 5, "a PDF document"},
+        {"PK\x03\x04", 4, "a ZIP archive"},       {"\x1F\x8B", 2, "a gzip stream"},
+    };
+    for (const Known& k : kKnown)
+        if (startsWith(data, size, k.signature, k.size))
+            return std::string("the input is ") + k.name + ", not a .vac document";
+    return "the input is neither XML (it does not start with '<') nor a .vac binary container (no "
+           "signature): it is not a .vac document";
+}
+
 }  // namespace
 
 Format detectFormat(const char* data, std::size_t size) {
@@ -65,6 +104,8 @@ Format detectFormat(const char* data, std::size_t size) {
     // A damaged signature (text-mode transfer, truncation) still starts with 89 'V' 'A' 'C':
     // the binary reader explains what happened (spec 10.2).
     if (size >= 4 && std::memcmp(data, kBinaryMagic, 4) == 0) return Format::Binary;
+    // So does an input cut inside the signature (spec 7.1.1).
+    if (size > 0 && size < 4 && std::memcmp(data, kBinaryMagic, size) == 0) return Format::Binary;
     std::string root = rootName(data, data + std::min<std::size_t>(size, 1 << 20));
     if (root == "vac") return Format::Xml;
     if (root == "vec") return Format::Vec;
@@ -84,14 +125,13 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
         case Format::Vec: return readVec(std::move(bytes), options, diags);
 #endif
         case Format::Unknown: {
-            // Let the XML reader explain what is wrong (empty, not XML, wrong root, ...).
-            if (bytes.empty() || std::memchr(bytes.data(), '<', std::min<std::size_t>(bytes.size(), 64)))
-                return readXml(std::move(bytes), options, diags);
+            // Spec 7.1.1: what is XML (or may be, in an encoding the XML reader refuses) is the
+            // XML reader's to explain; everything else is not a .vac at all.
+            std::string why = notVacReason(bytes.data(), bytes.size());
+            if (why.empty()) return readXml(std::move(bytes), options, diags);
             ReadResult r;
-            r.status = ReadStatus::SyntaxError;
-            diags.report(Code::XmlSyntax,
-                         "the input is neither a .vac XML document, a .vac binary container nor a VPaint .vec file",
-                         Location{0, 1, 1, ""});
+            r.status = ReadStatus::NotVac;
+            diags.report(Code::NotVac, std::move(why), Location{0, 1, 1, ""});
             return r;
         }
         default: break;
@@ -114,15 +154,25 @@ ReadResult readDocumentFile(const std::string& path, const ReadOptions& options,
     return readDocument(std::move(bytes), options, diags, detected);
 }
 
-bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error) {
+bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error,
+                    std::vector<std::string>* lost) {
     out.clear();
+    if (lost) lost->clear();
     switch (options.format) {
         case Format::Xml: writeXml(doc, out); return true;
 #if VAC_HAVE_VAC_BINARY
         case Format::Binary: return writeBinary(doc, BinaryWriteOptions{options.compress, options.level}, out, error);
 #endif
 #if VAC_HAVE_VAC_VPAINT
-        case Format::Vec: return writeVec(doc, out, error);
+        case Format::Vec: {
+            VecWriteOptions vo;
+            vo.lossy = options.lossy;
+            VecWriteReport report;
+            bool ok = writeVec(doc, vo, out, report);
+            if (!ok) error = report.error;
+            else if (lost) *lost = std::move(report.lost);
+            return ok;
+        }
 #endif
         default: break;
     }
@@ -176,9 +226,9 @@ bool writeFileAtomic(const std::string& path, const std::string& bytes, std::str
 }
 
 bool writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
-                       std::string& error) {
+                       std::string& error, std::vector<std::string>* lost) {
     std::string bytes;
-    if (!encodeDocument(doc, options, bytes, error)) return false;
+    if (!encodeDocument(doc, options, bytes, error, lost)) return false;
     return writeFileAtomic(path, bytes, error);
 }
 

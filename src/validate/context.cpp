@@ -49,7 +49,7 @@ void LayerContext::report(Code code, CellRef cell, std::string message, std::vec
     cells.push_back(layer.idOf(cell));
     cells.insert(cells.end(), related.begin(), related.end());
     Location loc = map ? map->locate(layerIndex, cell) : Location{};
-    loc.path = "layer[" + std::to_string(layerIndex) + "]/" + cellTypeName(layer.typeOf(cell)) +
+    loc.path = "/vac/layer[" + std::to_string(layerIndex) + "]/" + cellTypeName(layer.typeOf(cell)) +
                "[@id=" + std::to_string(layer.idOf(cell)) + "]";
     diags.report(code, describe(cell) + ": " + message, std::move(loc), layerIndex, std::move(cells), time);
 }
@@ -58,7 +58,7 @@ void LayerContext::reportLayer(Code code, std::string message) {
     Location loc;
     if (map && static_cast<std::size_t>(layerIndex) < map->layers.size())
         loc = map->locateOffset(map->layers[static_cast<std::size_t>(layerIndex)].offset);
-    loc.path = "layer[" + std::to_string(layerIndex) + "]";
+    loc.path = "/vac/layer[" + std::to_string(layerIndex) + "]";
     diags.report(code, "layer " + std::to_string(layerIndex) + ": " + message, std::move(loc), layerIndex);
 }
 

@@ -40,7 +40,6 @@ void documentChecks(const Document& doc, Diagnostics& diags) {
 ValidateSummary validate(const Document& doc, const ValidateOptions& options, Diagnostics& diags,
                          const SourceMap* sourceMap) {
     std::uint64_t errors0 = diags.count(Severity::Error) + diags.count(Severity::Fatal);
-    std::uint64_t warnings0 = diags.count(Severity::Warning);
     if (!sourceMap) documentChecks(doc, diags);  // else the reader did, with locations
     for (std::size_t i = 0; i < doc.layers.size(); ++i) {
         detail::LayerContext ctx(doc, static_cast<int>(i), options, diags, sourceMap);
@@ -53,8 +52,9 @@ ValidateSummary validate(const Document& doc, const ValidateOptions& options, Di
         detail::checkEvaluatedGeometry(ctx);
     }
     ValidateSummary s;
-    s.errors = diags.count(Severity::Error) + diags.count(Severity::Fatal) - errors0;
-    s.warnings = diags.count(Severity::Warning) - warnings0;
+    s.errors = diags.count(Severity::Error) + diags.count(Severity::Fatal);
+    s.warnings = diags.count(Severity::Warning);
+    s.readerErrors = errors0;
     return s;
 }
 

@@ -15,6 +15,7 @@
 
 #include "util/cell_scratch.hpp"
 #include "util/number.hpp"
+#include "util/utf8.hpp"
 #include "vac/builder.hpp"
 #include "vac/query.hpp"
 #include "vac/vpaint.hpp"
@@ -654,7 +655,9 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
     path_ += std::string("/") + n.name();
     pugi::xml_attribute idAttr = n.attribute("id");
     if (idAttr) {
-        path_ += std::string("[@id=") + idAttr.value() + "]";
+        path_ += "[@id=";
+        detail::appendPathText(path_, idAttr.value());
+        path_ += "]";
         Issues is;
         std::size_t base = 0;
         std::string_view v = sv(idAttr);

@@ -2,13 +2,15 @@
 // version 1.6 (1.7 when the document needs what only 1.7 reads), playback, canvas, one
 // <layer> with <background> and <objects> per layer, cells in depth order, integer frames,
 // curves as xywdense(5 ...), rgba colours with integer channels, signed halfedges.
-// Everything .vec cannot say is collected first; in strict mode any loss that changes the
-// animation stops the export, otherwise it is approximated and listed in the report.
+// Everything .vec cannot say is collected first; in strict mode any loss stops the export,
+// otherwise it is approximated and listed in the report. Curves are written so that VPaint's
+// load-time resampling keeps them as written (vec_curves.hpp).
 #include <cmath>
 #include <map>
 #include <set>
 
 #include "util/number.hpp"
+#include "vpaint/vec_curves.hpp"
 #include "vac/query.hpp"
 #include "vac/vpaint.hpp"
 
@@ -19,7 +21,7 @@ namespace {
 using detail::appendNumber;
 using detail::appendUnsigned;
 
-constexpr double kStep = 5.0;  // VPaint's sampling step (appendix A.3.4)
+constexpr double kStep = detail::kVecStep;
 
 void escaped(std::string& out, std::string_view s) { detail::appendXmlAttribute(out, s); }
 
@@ -78,6 +80,13 @@ private:
     LossLog lost_;   // content .vec cannot hold
     LossLog notes_;  // lossless changes, and what VPaint will do on load
     bool nonFinite_ = false;
+    double maxMoved_ = 0.0;  // the farthest a curve sample moved (thinned curves)
+    std::string where_;         // what is being written, for the error on a non-finite number
+    std::string nonFiniteWhere_;
+    void markNonFinite() {
+        if (!nonFinite_) nonFiniteWhere_ = where_.empty() ? "document" : where_;
+        nonFinite_ = true;
+    }
     int layer_ = 0;
     std::set<std::string> written_;  // attribute names of the element being written
 
@@ -105,7 +114,7 @@ private:
     }
     void number(double v) {
         if (!std::isfinite(v)) {
-            nonFinite_ = true;
+            markNonFinite();
             v = 0.0;
         }
         appendNumber(out_, v == 0.0 ? 0.0 : v);  // never "-0"
@@ -134,7 +143,7 @@ private:
         } else {
             lost_.add("key times that are not whole frames (rounded to the nearest frame)", true, layer_, id);
             if (std::isfinite(t)) f = std::llround(std::max(-2147483647.0, std::min(2147483647.0, t)));
-            else nonFinite_ = true;
+            else markNonFinite();
         }
         if (f == 0) return;  // VPaint omits frame 0
         attrStart(level, "frame");
@@ -147,7 +156,7 @@ private:
         const double ch[3] = {c.r, c.g, c.b};
         for (int k = 0; k < 3; ++k) {
             double v = ch[k];
-            if (!std::isfinite(v)) nonFinite_ = true;
+            if (!std::isfinite(v)) markNonFinite();
             double r = std::isfinite(v) ? std::round(std::max(0.0, std::min(255.0, v))) : 0.0;
             if (r != v) {
                 if (cell) lost_.add("colour channels that are not integers (rounded)", false, layer_, id);
@@ -279,12 +288,21 @@ bool Writer::run() {
     lost_.flush(rep_.lost, blocking);
     std::vector<std::string> ignored;
     notes_.flush(rep_.notes, ignored);
+    if (maxMoved_ > 0) {
+        std::string m;
+        appendNumber(m, maxMoved_);
+        rep_.lost.push_back("thinned curves moved by at most " + m + " units");
+    }
     if (nonFinite_) {
-        rep_.error = "the document holds numbers that are not finite; .vec cannot hold them";
-    } else if (!blocking.empty() && !opt_.lossy) {
-        rep_.error = "the document cannot be written as .vec without changing the animation:";
+        rep_.error = "the document holds numbers that are not finite (" + nonFiniteWhere_ +
+                     "); .vec cannot hold them";
+    } else if ((!blocking.empty() || !rep_.lost.empty()) && !opt_.lossy) {
+        // Strict: nothing is lost or approximated without the caller asking (A.3.2).
+        rep_.error = "the document cannot be written as .vec without losing or changing content:";
         for (const std::string& b : blocking) rep_.error += "\n  " + b;
-        rep_.error += "\n(export with lossy = true to approximate, or change the document)";
+        for (const std::string& b : rep_.lost) rep_.error += "\n  " + b;
+        rep_.error += "\n(export with lossy = true, vac-convert --lossy, to approximate and list the losses)";
+        rep_.lost.clear();
     } else {
         for (std::string& b : blocking) rep_.lost.push_back(std::move(b));
         return true;
@@ -294,6 +312,7 @@ bool Writer::run() {
 }
 
 void Writer::playback() {
+    where_ = "playback";
     Playback p;
     if (doc_.playback) {
         p = *doc_.playback;
@@ -340,6 +359,7 @@ void Writer::playback() {
 }
 
 void Writer::canvas() {
+    where_ = "canvas";
     Canvas c{0.0, 0.0, 1280.0, 720.0, {}};
     if (doc_.canvas) c = *doc_.canvas;
     else notes_.add("no canvas: VPaint's default 0 0 1280 720 written", false);
@@ -352,6 +372,7 @@ void Writer::canvas() {
 
 void Writer::layer(const Layer& l) {
     IdIndex index(l);
+    where_ = "layer " + std::to_string(layer_);
     open(1, "layer");
     if (!l.name.empty()) attr(1, "name", l.name);
     if (!l.visible) attr(1, "visible", "false");
@@ -410,41 +431,29 @@ void Writer::curve(const KeyEdge& e, const Layer& l, const IdIndex& index) {
             notes_.add("open curves that do not end on their vertices (VPaint warps them onto the vertices on load)",
                        false, layer_, e.id);
     }
-    // Densifying could multiply the size of a document without bound: a curve that needs
-    // more samples than the document's budget has left is written as it is.
+    // Curves VPaint keeps as written (A.3.4.2). Splitting long segments could multiply the
+    // size of a document without bound: a curve that needs more samples than the document's
+    // budget has left is written as it is.
     double added = 0.0;
     for (std::size_t k = 1; opt_.densify && k < c.size(); ++k) {
         double len = std::hypot(c[k].x - c[k - 1].x, c[k].y - c[k - 1].y);
         added += len > kStep ? (std::isfinite(len) ? std::ceil(len / kStep) - 1.0 : 1e300) : 0.0;
     }
-    if (added > densifyBudget_)
+    if (added > densifyBudget_) {
         notes_.add("curves too long to be given extra samples (VPaint will resample them)", false, layer_, e.id);
-    if (opt_.densify && c.size() >= 2 && added > 0.0 && added <= densifyBudget_) {
+    } else if (opt_.densify && c.size() >= 2) {
         densifyBudget_ -= added;
-        std::vector<Sample> d;
-        bool changed = false;
-        d.reserve(c.size() + static_cast<std::size_t>(added));
-        d.push_back(c[0]);
-        for (std::size_t k = 1; k < c.size(); ++k) {
-            const Sample& a = c[k - 1];
-            const Sample& b = c[k];
-            double len = std::hypot(b.x - a.x, b.y - a.y);
-            if (len > kStep && std::isfinite(len)) {
-                // Pieces of length len/m in (2.5, 5]: VPaint's cleaning and subdivision keep them.
-                auto m = static_cast<std::size_t>(std::ceil(len / kStep));
-                for (std::size_t j = 1; j < m; ++j) {
-                    double u = static_cast<double>(j) / static_cast<double>(m);
-                    d.push_back(Sample{a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.width + u * (b.width - a.width)});
-                }
-                changed = true;
-            }
-            d.push_back(b);
-        }
-        if (changed) {
+        detail::StableCurve st = detail::makeVpaintStable(c, e.closed);
+        if (st.split)
             notes_.add("curves given extra samples on their straight segments, so that VPaint's resampling keeps them",
                        false, layer_, e.id);
-            c = std::move(d);
+        if (st.thinned) {
+            maxMoved_ = std::max(maxMoved_, st.moved);
+            lost_.add("curves with samples closer than 2.5 (half VPaint's step), which VPaint drops on load: "
+                      "written without them, so that VPaint keeps the curve as written",
+                      false, layer_, e.id);
         }
+        c = std::move(st.samples);
     }
     if (c.empty()) notes_.add("curves without samples (VPaint draws a zero-width segment or nothing)", false, layer_, e.id);
     attrStart(3, "curve");
@@ -509,6 +518,7 @@ void Writer::cell(const Layer& l, const IdIndex& index, CellRef r) {
         for (const Cycle& c : cs)
             if (c.s0 != 0.0) notes_.add("starting points of key-face cycles (dropped: they do not change the fill)", false, layer_, id);
     };
+    where_ = "layer " + std::to_string(layer_) + ", cell " + std::to_string(l.idOf(r));
     if (l.idOf(r) >= 16384)
         notes_.add("ids of 16384 or more (VPaint loads them, but its mouse picking confuses them)", false, layer_, l.idOf(r));
     switch (r.kind) {

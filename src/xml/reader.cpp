@@ -9,6 +9,7 @@
 
 #include "util/cell_scratch.hpp"
 #include "util/number.hpp"
+#include "util/utf8.hpp"
 #include "vac/version.hpp"
 #include "vac/xml.hpp"
 #include "xml/dom_checks.hpp"
@@ -77,7 +78,7 @@ private:
             constexpr std::size_t kMaxIdInPath = 24;
             std::string_view id(cellId_, strnlen(cellId_, kMaxIdInPath + 1));
             p += "[@id=";
-            p += id.substr(0, kMaxIdInPath);
+            detail::appendPathText(p, id.substr(0, kMaxIdInPath));
             if (id.size() > kMaxIdInPath) p += "...";
             p += "]";
         }
