@@ -323,7 +323,31 @@ VALID = [
     ('event-hole-appear.vac', None, ['6.9', '6.10', '6.13'], 'a hole appearing in a face'),
     ('event-closed-edge-shrink.vac', None, ['6.9', '6.10', '6.13'], 'a closed edge (and its face) shrinking to a point'),
     ('eval-face-morph.vac', None, ['6.10', '6.11'], 'a face bounded by a non-simple animated cycle of moving open edges'),
+    ('kept-content.vac', lambda: kept_content(), ['7.4', '10.4.4', '12.1'],
+     'kept content on every element (prefixed attributes, extension elements with text, nested '
+     'elements and CDATA), meta entries with escaped characters: XML -> binary -> XML gives the same bytes'),
 ]
+
+
+def kept_content():
+    x = 'xmlns:x="urn:example:x"'
+    return (HEADER + '<!-- Valid: every kind of content a 1.0 reader keeps (7.4, 12.1). -->\n'
+            '<vac version="1.0" %s x:root="r&amp;1">\n' % x +
+            '  <meta key="title &amp; more" value="tab&#9;lf&#10;cr&#13; &lt;&gt;&quot; \u00e9 \U0001f642"/>\n'
+            '  <meta key="title &amp; more" value=""/>\n'
+            '  <x:tool name="t">text inside <x:b>bold</x:b> &amp; a tail<![CDATA[<raw>]]></x:tool>\n'
+            '  <playback start="0" end="1" fps="24" x:pb="2"/>\n'
+            '  <canvas x="0" y="0" width="10" height="10" x:cv="3"/>\n'
+            '  <layer name="L" x:layer="4">\n'
+            '    <background color="rgba(1,2,3,1)" x:bg="5"/>\n'
+            '    <key-vertex id="1" time="0" position="0 0" x:weight="6"><x:note lang="en">vertex note</x:note></key-vertex>\n'
+            '    <key-vertex id="2" time="0" position="10 0"/>\n'
+            '    <key-open-edge id="3" time="0" start="1" end="2" curve="0,0,1 10,0,1" x:e="7">'
+            '<x:deep><x:deeper a="1">  spaced  </x:deeper></x:deep></key-open-edge>\n'
+            '    <x:layer-ext>layer text</x:layer-ext>\n'
+            '  </layer>\n'
+            '  <x:after>after the layers</x:after>\n'
+            '</vac>\n')
 
 
 # --- invalid files: one per code ----------------------------------------------------
@@ -544,13 +568,48 @@ def varint(n):
             return bytes(out)
 
 
-def unknown_field_vacb():
-    """A binary container (spec 10.2) whose payload is one field number 999 unknown to 1.0."""
+def container(payload):
+    """A binary container (spec 10.2) around an uncompressed payload."""
     import struct
     import zlib
-    payload = varint(999 << 3) + varint(1)
     return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
                                                  len(payload), len(payload)) + payload
+
+
+def unknown_field_vacb():
+    """A binary container (spec 10.2) whose payload is one field number 999 unknown to 1.0."""
+    return container(varint(999 << 3) + varint(1))
+
+
+# Files that are bytes rather than text (code, name, bytes, also, cells, clauses, what): input
+# that is not a .vac at all (7.1.1), and bytes that are not UTF-8 where reports quote the input
+# (9.6: the report must still be UTF-8 and JSON).
+def _bytes_invalid():
+    png = b'\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x00\x01\x00\x00\x00\x01\x08\x06\x00\x00\x00'
+    layer = lambda name: varint(4 << 3 | 2) + varint(len(name) + 2) + varint(1 << 3 | 2) + varint(len(name)) + name
+    vac = lambda cells: (HEADER + '<vac version="1.0">\n  <layer>\n').encode() + cells + b'\n  </layer>\n</vac>\n'
+    return [
+        ('NOT_VAC', 'empty.vac', b'', [], [], ['7.1.1'], 'an empty file'),
+        ('NOT_VAC', 'whitespace.vac', b' \n\t\n', [], [], ['7.1.1'], 'a file of whitespace only'),
+        ('NOT_VAC', 'png.vac', png, [], [], ['7.1.1'], 'a PNG image named .vac'),
+        ('NOT_VAC', 'plain-text.vac', b'key-vertex 1 at 0 0\n', [], [], ['7.1.1'], 'plain text'),
+        ('NOT_VAC', 'svg-not-well-formed.vac', (HEADER + '<svg xmlns="http://www.w3.org/2000/svg"><g></svg>\n').encode(),
+         [], [], ['7.1.1'], 'another XML vocabulary, even when it is not well-formed'),
+        ('NOT_VAC', 'root-not-utf8.vac', HEADER.encode() + b'<r\xffoot/>\n', [], [], ['7.1.1', '9.6'],
+         'a root element whose name is not UTF-8'),
+        ('TRUNCATED', 'signature-3-bytes.vacb', b'\x89VA', [], [], ['7.1.1', '10.1.1'], 'a binary file cut inside its signature'),
+        ('BAD_VALUE', 'id-not-utf8.vac', vac(b'    <key-vertex id="1\xff\xfe" time="0" position="0 0"/>'), [], [],
+         ['7.7', '9.6'], 'an id holding bytes that are not UTF-8 (quoted in the message and path)'),
+        ('BAD_VALUE', 'number-not-utf8.vac', vac(b'    <key-vertex id="1" time="0\xc3" position="0 0"/>'), [], [1],
+         ['7.6', '9.6'], 'a number followed by a cut UTF-8 sequence'),
+        ('UNKNOWN_ELEMENT', 'name-not-utf8.vac', vac(b'    <key-vertex id="1" time="0" position="0 0"/>\n    <z\xed\xa0\x80/>'),
+         ['BAD_STRING'], [], ['7.4', '9.6'], 'an unknown element whose name is a surrogate (not UTF-8)'),
+        ('BAD_STRING', 'layer-name-not-utf8.vacb', container(layer(b'n\xc0\xaf')), [], [], ['10.5.2', '9.6'],
+         'a binary layer name that is an overlong form (not UTF-8)'),
+    ]
+
+
+BYTES_INVALID = _bytes_invalid()
 
 
 def severities():
@@ -640,6 +699,14 @@ def main():
         f.write(unknown_field_vacb())
     manifest['files'].append({'file': 'invalid/UNKNOWN_FIELD/field-999.vacb', 'covers': 'UNKNOWN_FIELD',
                               'clauses': ['10.6'], 'valid': True, 'codes': ['UNKNOWN_FIELD'], 'cells': []})
+    for code, name, data, also, cells, clauses, _what in BYTES_INVALID:
+        d = os.path.join(HERE, 'invalid', code)
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, name), 'wb') as f:
+            f.write(data)
+        manifest['files'].append({'file': 'invalid/%s/%s' % (code, name), 'covers': code, 'clauses': clauses,
+                                  'valid': all(sev[c] not in ('Error', 'Fatal') for c in [code] + also),
+                                  'codes': sorted(set([code] + also)), 'cells': sorted(cells)})
     manifest['files'] += foreign_entries(sev)
     with open(os.path.join(HERE, 'manifest.json'), 'w') as f:
         json.dump(manifest, f, indent=1)

@@ -22,13 +22,13 @@ vac_cli_test(validate_bad_option EXIT 2 MATCH "unknown option"
   COMMAND $<TARGET_FILE:vac-validate> --frobnicate x.vac)
 vac_cli_test(validate_missing_file EXIT 2 MATCH "IO_ERROR"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/does-not-exist.vac)
-vac_cli_test(validate_empty EXIT 2 MATCH "XML_SYNTAX: the input is empty"
+vac_cli_test(validate_empty EXIT 2 MATCH "NOT_VAC: the input is empty"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/empty.vac)
 vac_cli_test(validate_truncated EXIT 2 MATCH "truncated.vac:[0-9]+:[0-9]+: fatal XML_SYNTAX"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/truncated.vac)
-vac_cli_test(validate_not_xml EXIT 2 MATCH "fatal XML_SYNTAX"
+vac_cli_test(validate_not_xml EXIT 2 MATCH "1:1: fatal NOT_VAC: the input is neither XML"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/not-xml.vac)
-vac_cli_test(validate_garbage EXIT 2 MATCH "fatal XML_SYNTAX"
+vac_cli_test(validate_garbage EXIT 2 MATCH "fatal NOT_VAC"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/garbage.bin)
 vac_cli_test(validate_wrong_root EXIT 2 MATCH "fatal NOT_VAC"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/wrong-root.vac)

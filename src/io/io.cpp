@@ -33,8 +33,9 @@ namespace {
 // The 8-byte signature of the binary container (spec 10.2).
 constexpr char kBinaryMagic[8] = {'\x89', 'V', 'A', 'C', '\r', '\n', '\x1a', '\n'};
 
-// Name of the root element, skipping the XML declaration, comments, PIs and a DOCTYPE.
-std::string rootName(const char* p, const char* end) {
+// Name of the root element, skipping the XML declaration, comments, PIs and a DOCTYPE;
+// `tag` is set to the '<' of its start tag.
+std::string rootName(const char* p, const char* end, const char*& tag) {
     if (end - p >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
     for (int guard = 0; guard < 10000 && p < end; ++guard) {
         while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
@@ -48,7 +49,7 @@ std::string rootName(const char* p, const char* end) {
             if (!q) return {};
             p = q + 1;
         } else {
-            ++p;
+            tag = p++;
             const char* s = p;
             while (p < end && *p != ' ' && *p != '>' && *p != '/' && *p != '\t' && *p != '\r' && *p != '\n') ++p;
             return std::string(s, p);
@@ -64,7 +65,8 @@ bool startsWith(const char* data, std::size_t size, const char* sig, std::size_t
 // Why the input is not a .vac document (spec 7.1.1), or "" when the XML reader decides: the
 // input starts with '<' after an optional UTF-8 byte-order mark and whitespace, or with a
 // UTF-16 or UTF-32 byte-order mark (an encoding 7.1 refuses with its own code).
-std::string notVacReason(const char* data, std::size_t size) {
+std::string notVacReason(const char* data, std::size_t size, std::uint64_t& at) {
+    at = 0;
     if (size == 0) return "the input is empty: it is not a .vac document";
     const char* p = data;
     const char* end = data + size;
@@ -75,8 +77,10 @@ std::string notVacReason(const char* data, std::size_t size) {
     while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
     if (p == end) return "the input holds only whitespace: it is not a .vac document";
     if (*p == '<') {
-        std::string root = rootName(p, data + std::min<std::size_t>(size, 1 << 20));
+        const char* tag = p;
+        std::string root = rootName(p, data + std::min<std::size_t>(size, 1 << 20), tag);
         if (root.empty()) return {};  // no start tag found: malformed or cut-short XML
+        at = static_cast<std::uint64_t>(tag - data);
         return "the root element is <" + root + ">, not <vac>: the input is XML but not a .vac document";
     }
     struct Known {
@@ -92,8 +96,8 @@ std::string notVacReason(const char* data, std::size_t size) {
     for (const Known& k : kKnown)
         if (startsWith(data, size, k.signature, k.size))
             return std::string("the input is ") + k.name + ", not a .vac document";
-    return "the input is neither XML (it does not start with '<') nor a .vac binary container (no "
-           "signature): it is not a .vac document";
+    return "the input is neither XML (it does not start with '<') nor a .vac binary container (it has "
+           "no signature): it is not a .vac document";
 }
 
 }  // namespace
@@ -106,7 +110,8 @@ Format detectFormat(const char* data, std::size_t size) {
     if (size >= 4 && std::memcmp(data, kBinaryMagic, 4) == 0) return Format::Binary;
     // So does an input cut inside the signature (spec 7.1.1).
     if (size > 0 && size < 4 && std::memcmp(data, kBinaryMagic, size) == 0) return Format::Binary;
-    std::string root = rootName(data, data + std::min<std::size_t>(size, 1 << 20));
+    const char* tag = data;
+    std::string root = rootName(data, data + std::min<std::size_t>(size, 1 << 20), tag);
     if (root == "vac") return Format::Xml;
     if (root == "vec") return Format::Vec;
     return Format::Unknown;
@@ -127,11 +132,15 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
         case Format::Unknown: {
             // Spec 7.1.1: what is XML (or may be, in an encoding the XML reader refuses) is the
             // XML reader's to explain; everything else is not a .vac at all.
-            std::string why = notVacReason(bytes.data(), bytes.size());
+            std::uint64_t at = 0;
+            std::string why = notVacReason(bytes.data(), bytes.size(), at);
             if (why.empty()) return readXml(std::move(bytes), options, diags);
             ReadResult r;
             r.status = ReadStatus::NotVac;
-            diags.report(Code::NotVac, std::move(why), Location{0, 1, 1, ""});
+            Location loc;
+            loc.offset = at;
+            LineIndex(bytes.data(), static_cast<std::size_t>(at)).locate(at, loc.line, loc.column);
+            diags.report(Code::NotVac, std::move(why), std::move(loc));
             return r;
         }
         default: break;
