@@ -335,9 +335,8 @@ def kept_content():
             '<vac version="1.0" %s x:root="r&amp;1">\n' % x +
             '  <meta key="title &amp; more" value="tab&#9;lf&#10;cr&#13; &lt;&gt;&quot; \u00e9 \U0001f642"/>\n'
             '  <meta key="title &amp; more" value=""/>\n'
-            '  <x:tool name="t">text inside <x:b>bold</x:b> &amp; a tail<![CDATA[<raw>]]></x:tool>\n'
             '  <playback start="0" end="1" fps="24" x:pb="2"/>\n'
-            '  <canvas x="0" y="0" width="10" height="10" x:cv="3"/>\n'
+            '  <canvas x="0" y="0" width="200" height="100" x:cv="3"/>\n'
             '  <layer name="L" x:layer="4">\n'
             '    <background color="rgba(1,2,3,1)" x:bg="5"/>\n'
             '    <key-vertex id="1" time="0" position="0 0" x:weight="6"><x:note lang="en">vertex note</x:note></key-vertex>\n'
@@ -347,6 +346,7 @@ def kept_content():
             '    <x:layer-ext>layer text</x:layer-ext>\n'
             '  </layer>\n'
             '  <x:after>after the layers</x:after>\n'
+            '  <x:tool name="t">text inside <x:b>bold</x:b> &amp; a tail<![CDATA[<raw>]]></x:tool>\n'
             '</vac>\n')
 
 
