@@ -58,7 +58,6 @@ bool wouldSubdivide(const std::vector<Sample>& c) {
 }  // namespace
 
 bool vpaintKeeps(const std::vector<Sample>& c, bool closed) {
-    (void)closed;
     if (c.size() < 2) return false;  // VPaint replaces empty and one-sample curves
     if (c.size() <= 4)
         for (std::size_t i = 1; i < c.size(); ++i)
