@@ -24,6 +24,7 @@ const char* kUsage =
     "keeping the id of the cell it comes from. The output format follows OUT's extension:\n"
     "  .vac  XML     .vacb binary     .svg  picture     .json  sampled geometry\n"
     "  .txt  canonical text (the golden-slice form)\n"
+    "The JSON form is specified in spec 6.12.1 (schema: spec/slice.schema.json).\n"
     "Without -o, --time writes the XML slice to standard output.\n"
     "\n"
     "options:\n"

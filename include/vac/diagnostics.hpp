@@ -41,7 +41,9 @@ std::optional<Code> findCode(std::string_view name);
 inline constexpr std::uint64_t kNoOffset = ~std::uint64_t{0};
 
 /// Where in the source: byte offset, and for XML 1-based line and column (in bytes).
-/// `path` is an element path (XML) or a field path (binary), e.g. "layer[0]/key-face[@id=3]/@cycles".
+/// `path` follows spec 9.2.1: an element path for XML input ("/vac/layer[0]/key-face[@id=3]/@cycles"),
+/// a field path for binary input ("/layers[0]/key_faces[2]/cycles"); the validator names the
+/// cell blamed as "/vac/layer[N]/TYPE[@id=ID]" whatever the encoding. Empty when unknown.
 struct Location {
     std::uint64_t offset = kNoOffset;
     std::uint32_t line = 0;    ///< 0 = unknown
@@ -76,7 +78,9 @@ public:
     Diagnostics() = default;
     explicit Diagnostics(DiagnosticsOptions options);
 
-    /// Reports one issue; its severity is taken from the catalogue unless overridden.
+    /// Reports one issue; its severity is taken from the catalogue unless overridden. The
+    /// message and the path are stored as report text (spec 9.6): bytes that are not UTF-8,
+    /// and control characters, become "\xNN", so every stored diagnostic is valid UTF-8.
     void report(Code code, std::string message, Location location = {}, int layer = -1,
                 std::vector<Id> cells = {}, std::optional<double> time = std::nullopt);
     void add(Diagnostic d);
