@@ -78,6 +78,9 @@ if(TARGET vac_binary)
     COMMAND $<TARGET_FILE:vac-validate> ${CONF}/binary/invalid/BAD_CHECKSUM/flipped-bit.vacb)
   vac_cli_test(binary_validate_json EXIT 2 MATCH "\"code\": \"LENGTH_BEYOND_FILE\""
     COMMAND $<TARGET_FILE:vac-validate> --format json ${CONF}/binary/invalid/LENGTH_BEYOND_FILE/payload-cut.vacb)
+  # The text line of a binary diagnostic (spec 9.2.2): FILE:@OFFSET: SEVERITY CODE: PATH: MESSAGE.
+  vac_cli_test(binary_text_line EXIT 1 MATCH "layer-name-not-utf8.vacb:@40: error BAD_STRING: /layers\\[0\\]/name: "
+    COMMAND $<TARGET_FILE:vac-validate> ${CONF}/invalid/BAD_STRING/layer-name-not-utf8.vacb)
   vac_cli_test(binary_compress_needs_binary EXIT 2 MATCH "--compress applies to the binary encoding"
     COMMAND $<TARGET_FILE:vac-convert> --compress zlib ${SRC} ${BIN}/never.vac)
 endif()
