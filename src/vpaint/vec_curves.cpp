@@ -67,7 +67,8 @@ bool vpaintKeeps(const std::vector<Sample>& c, bool closed) {
     // Cleaning removed samples: VPaint's own files still come back the same when the
     // subdivision re-creates each removed sample where it was (the four-point midpoint).
     std::vector<Sample> s = k;
-    for (int pass = 0; pass < 64 && wouldSubdivide(s); ++pass) {
+    // Each pass only adds samples: once there are more than c has, c is not a fixed point.
+    for (int pass = 0; pass < 64 && s.size() <= c.size() && wouldSubdivide(s); ++pass) {
         std::vector<Sample> t{s.front()};
         const std::size_t n = s.size();
         for (std::size_t i = 1; i < n; ++i) {
