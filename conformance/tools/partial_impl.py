@@ -31,7 +31,19 @@ def issue(code, message, line=None, column=None, layer=None, cells=()):
     return i
 
 
+def not_vac(data):
+    """Spec 7.1.1: input that is no .vac at all (empty, not XML, another root element)."""
+    text = data[3:] if data.startswith(b'\xef\xbb\xbf') else data
+    text = text.lstrip(b' \t\r\n')
+    if not text or not text.startswith(b'<'):
+        return True
+    m = re.search(rb'<([^?!\s/>][^\s/>]*)', re.sub(rb'<!--.*?-->', b'', text, flags=re.S))
+    return bool(m) and m.group(1) != b'vac'
+
+
 def check(data):
+    if not_vac(data):
+        return [issue('NOT_VAC', 'the input is not a .vac document', 1, 1)]
     issues = []
     layers = []          # per layer: {id: line}, [(edge id, attribute, referenced id, line)]
     stack = []
