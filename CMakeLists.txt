@@ -58,7 +58,8 @@ configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/vers
 
 # vac_util: internal code that several libraries use (cmake/VacTargets.cmake says how).
 vac_add_library(util INTERNAL
-  src/util/number.cpp)
+  src/util/number.cpp
+  src/util/utf8.cpp)
 
 # vac::core: the model, queries, validator and evaluator. No third-party dependency.
 vac_add_library(core
@@ -111,6 +112,7 @@ endif()
 
 # vac::vpaint: import and export of VPaint .vec files.
 vac_add_library(vpaint
+  src/vpaint/vec_curves.cpp
   src/vpaint/vec_reader.cpp
   src/vpaint/vec_syntax.cpp
   src/vpaint/vec_writer.cpp)

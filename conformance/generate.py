@@ -323,7 +323,31 @@ VALID = [
     ('event-hole-appear.vac', None, ['6.9', '6.10', '6.13'], 'a hole appearing in a face'),
     ('event-closed-edge-shrink.vac', None, ['6.9', '6.10', '6.13'], 'a closed edge (and its face) shrinking to a point'),
     ('eval-face-morph.vac', None, ['6.10', '6.11'], 'a face bounded by a non-simple animated cycle of moving open edges'),
+    ('kept-content.vac', lambda: kept_content(), ['7.4', '10.4.4', '12.1'],
+     'kept content on every element (prefixed attributes, extension elements with text, nested '
+     'elements and CDATA), meta entries with escaped characters: XML -> binary -> XML gives the same bytes'),
 ]
+
+
+def kept_content():
+    x = 'xmlns:x="urn:example:x"'
+    return (HEADER + '<!-- Valid: every kind of content a 1.0 reader keeps (7.4, 12.1). -->\n'
+            '<vac version="1.0" %s x:root="r&amp;1">\n' % x +
+            '  <meta key="title &amp; more" value="tab&#9;lf&#10;cr&#13; &lt;&gt;&quot; \u00e9 \U0001f642"/>\n'
+            '  <meta key="title &amp; more" value=""/>\n'
+            '  <playback start="0" end="1" fps="24" x:pb="2"/>\n'
+            '  <canvas x="0" y="0" width="200" height="100" x:cv="3"/>\n'
+            '  <layer name="L" x:layer="4">\n'
+            '    <background color="rgba(1,2,3,1)" x:bg="5"/>\n'
+            '    <key-vertex id="1" time="0" position="0 0" x:weight="6"><x:note lang="en">vertex note</x:note></key-vertex>\n'
+            '    <key-vertex id="2" time="0" position="10 0"/>\n'
+            '    <key-open-edge id="3" time="0" start="1" end="2" curve="0,0,1 10,0,1" x:e="7">'
+            '<x:deep><x:deeper a="1">  spaced  </x:deeper></x:deep></key-open-edge>\n'
+            '    <x:layer-ext>layer text</x:layer-ext>\n'
+            '  </layer>\n'
+            '  <x:after>after the layers</x:after>\n'
+            '  <x:tool name="t">text inside <x:b>bold</x:b> &amp; a tail<![CDATA[<raw>]]></x:tool>\n'
+            '</vac>\n')
 
 
 # --- invalid files: one per code ----------------------------------------------------
@@ -499,15 +523,15 @@ INVALID_MORE = [
     # 6.14.1: the same motion of huge but not overflowing positions over a tiny span.
     ('EVALUATION_OVERFLOW', 'tiny-span', wrap([KV(1, 0, '1e300', 0), KV(2, '1e-300', '-1e300', 0),
                                                '<inbetween-vertex id="3" before="1" after="2"/>']), [], [3], ['6.14.1']),
-    # 9.6 precedence: a value is checked against the number grammar first (7.6): a hexadecimal,
+    # 9.7 precedence: a value is checked against the number grammar first (7.6): a hexadecimal,
     # signed or bare-fraction form is BAD_NUMBER and nothing else.
     ('BAD_NUMBER', 'precedence-hex-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(0x10,0,0,1)"/>']),
-     [], [1], ['7.6', '9.6']),
-    ('BAD_NUMBER', 'precedence-plus-sign', wrap(['<key-vertex id="1" time="+1" position="0 0"/>']), [], [1], ['7.6', '9.6']),
-    # 9.6 precedence: a number of the grammar that overflows is NON_FINITE_NUMBER, and its range
+     [], [1], ['7.6', '9.7']),
+    ('BAD_NUMBER', 'precedence-plus-sign', wrap(['<key-vertex id="1" time="+1" position="0 0"/>']), [], [1], ['7.6', '9.7']),
+    # 9.7 precedence: a number of the grammar that overflows is NON_FINITE_NUMBER, and its range
     # rules (here COLOR_OUT_OF_RANGE) are not applied to it.
     ('NON_FINITE_NUMBER', 'precedence-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(1e999,0,0,1)"/>']),
-     [], [1], ['7.6', '9.6']),
+     [], [1], ['7.6', '9.7']),
 ]
 
 # Files that reach a limit of chapter 8 at a small limit the manifest declares (entry
@@ -643,6 +667,34 @@ def samples_beyond_limit_vacb():
     payload = varint(4 << 3 | 2) + varint(len(layer)) + layer  # Document.layers
     return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
                                                  len(payload), len(payload)) + payload
+# Files that are bytes rather than text (code, name, bytes, also, cells, clauses, what): input
+# that is not a .vac at all (7.1.1), and bytes that are not UTF-8 where reports quote the input
+# (9.6: the report must still be UTF-8 and JSON).
+def _bytes_invalid():
+    png = b'\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDR\x00\x00\x00\x01\x00\x00\x00\x01\x08\x06\x00\x00\x00'
+    vac = lambda cells: (HEADER + '<vac version="1.0">\n  <layer>\n').encode() + cells + b'\n  </layer>\n</vac>\n'
+    return [
+        ('NOT_VAC', 'empty.vac', b'', [], [], ['7.1.1'], 'an empty file'),
+        ('NOT_VAC', 'whitespace.vac', b' \n\t\n', [], [], ['7.1.1'], 'a file of whitespace only'),
+        ('NOT_VAC', 'png.vac', png, [], [], ['7.1.1'], 'a PNG image named .vac'),
+        ('NOT_VAC', 'plain-text.vac', b'key-vertex 1 at 0 0\n', [], [], ['7.1.1'], 'plain text'),
+        ('NOT_VAC', 'svg-not-well-formed.vac', (HEADER + '<svg xmlns="http://www.w3.org/2000/svg"><g></svg>\n').encode(),
+         [], [], ['7.1.1'], 'another XML vocabulary, even when it is not well-formed'),
+        ('NOT_VAC', 'root-not-utf8.vac', HEADER.encode() + b'<r\xffoot/>\n', [], [], ['7.1.1', '9.6'],
+         'a root element whose name is not UTF-8'),
+        ('TRUNCATED', 'signature-3-bytes.vacb', b'\x89VA', [], [], ['7.1.1', '10.1.1'], 'a binary file cut inside its signature'),
+        ('BAD_VALUE', 'id-not-utf8.vac', vac(b'    <key-vertex id="1\xff\xfe" time="0" position="0 0"/>'), [], [],
+         ['7.7', '9.6'], 'an id holding bytes that are not UTF-8 (quoted in the message and path)'),
+        ('BAD_VALUE', 'number-not-utf8.vac', vac(b'    <key-vertex id="1" time="0\xc3" position="0 0"/>'), [], [1],
+         ['7.6', '9.6'], 'a number followed by a cut UTF-8 sequence'),
+        ('UNKNOWN_ELEMENT', 'name-not-utf8.vac', vac(b'    <key-vertex id="1" time="0" position="0 0"/>\n    <z\xed\xa0\x80/>'),
+         ['BAD_STRING'], [], ['7.4', '9.6'], 'an unknown element whose name is a surrogate (not UTF-8)'),
+        ('BAD_STRING', 'layer-name-not-utf8.vacb', vacb(pb_len(4, pb_len(1, b'n\xc0\xaf'))), [], [], ['10.5.2', '9.6'],
+         'a binary layer name that is an overlong form (not UTF-8)'),
+    ]
+
+
+BYTES_INVALID = _bytes_invalid()
 
 
 # --- the manifest (conformance/README.md describes every field) ---------------------
@@ -896,6 +948,10 @@ def main():
     rel = 'invalid/LIMIT_SAMPLES/declared-beyond-limit.vacb'
     data = write(rel, samples_beyond_limit_vacb())
     manifest['files'].append(entry(rel, 'LIMIT_SAMPLES', ['8.1', '10.4.2'], ['LIMIT_SAMPLES'], None, data))
+    for code, name, data, also, cells, clauses, _what in BYTES_INVALID:
+        rel = 'invalid/%s/%s' % (code, name)
+        write(rel, data)
+        manifest['files'].append(entry(rel, code, clauses, [code] + also, sorted(cells), data))
     manifest['files'] += foreign_entries()
     manifest['roundtrip'] = roundtrips(manifest['files'])
     stale = set(ACCEPTED_INSTEAD) - instead_used

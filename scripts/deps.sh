@@ -8,6 +8,7 @@ packages=(
   libxml2-utils librsvg2-bin libpng-dev python3
   chromium
   libxml2-dev
+  python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do

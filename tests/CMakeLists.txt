@@ -18,12 +18,14 @@ set(VAC_TEST_SOURCES
   extreme_values_test.cpp
   gen_test.cpp
   hostile_test.cpp
+  kept_content_test.cpp
   invariants_catalogue_test.cpp
   limits_exact_test.cpp
   limits_test.cpp
   number_fast_test.cpp
   query_test.cpp
   render_test.cpp
+  reports_test.cpp
   slice_test.cpp
   svg_import_test.cpp
   svg_test.cpp
@@ -32,6 +34,7 @@ set(VAC_TEST_SOURCES
   validate_structure_test.cpp
   validate_time_test.cpp
   validate_topology_test.cpp
+  vpaint_curves_test.cpp
   vpaint_export_test.cpp
   vpaint_import_test.cpp
   vpaint_render_test.cpp
@@ -75,6 +78,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/conformance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/schema.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reports.cmake)
 
 # The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code.
 if(TARGET vac_binary)

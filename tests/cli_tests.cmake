@@ -22,13 +22,13 @@ vac_cli_test(validate_bad_option EXIT 2 MATCH "unknown option"
   COMMAND $<TARGET_FILE:vac-validate> --frobnicate x.vac)
 vac_cli_test(validate_missing_file EXIT 2 MATCH "IO_ERROR"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/does-not-exist.vac)
-vac_cli_test(validate_empty EXIT 2 MATCH "XML_SYNTAX: the input is empty"
+vac_cli_test(validate_empty EXIT 2 MATCH "NOT_VAC: the input is empty"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/empty.vac)
 vac_cli_test(validate_truncated EXIT 2 MATCH "truncated.vac:[0-9]+:[0-9]+: fatal XML_SYNTAX"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/truncated.vac)
-vac_cli_test(validate_not_xml EXIT 2 MATCH "fatal XML_SYNTAX"
+vac_cli_test(validate_not_xml EXIT 2 MATCH "1:1: fatal NOT_VAC: the input is neither XML"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/not-xml.vac)
-vac_cli_test(validate_garbage EXIT 2 MATCH "fatal XML_SYNTAX"
+vac_cli_test(validate_garbage EXIT 2 MATCH "fatal NOT_VAC"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/garbage.bin)
 vac_cli_test(validate_wrong_root EXIT 2 MATCH "fatal NOT_VAC"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/wrong-root.vac)
@@ -86,6 +86,9 @@ if(TARGET vac_binary)
     COMMAND $<TARGET_FILE:vac-validate> ${CONF}/binary/invalid/BAD_CHECKSUM/flipped-bit.vacb)
   vac_cli_test(binary_validate_json EXIT 2 MATCH "\"code\": \"LENGTH_BEYOND_FILE\""
     COMMAND $<TARGET_FILE:vac-validate> --format json ${CONF}/binary/invalid/LENGTH_BEYOND_FILE/payload-cut.vacb)
+  # The text line of a binary diagnostic (spec 9.2.2): FILE:@OFFSET: SEVERITY CODE: PATH: MESSAGE.
+  vac_cli_test(binary_text_line EXIT 1 MATCH "layer-name-not-utf8.vacb:@40: error BAD_STRING: /layers\\[0\\]/name: "
+    COMMAND $<TARGET_FILE:vac-validate> ${CONF}/invalid/BAD_STRING/layer-name-not-utf8.vacb)
   vac_cli_test(binary_compress_needs_binary EXIT 2 MATCH "--compress applies to the binary encoding"
     COMMAND $<TARGET_FILE:vac-convert> --compress zlib ${SRC} ${BIN}/never.vac)
 endif()

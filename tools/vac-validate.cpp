@@ -230,13 +230,14 @@ int main(int argc, char** argv) {
     std::vector<vac::ReadResult> results(files.size());
     std::vector<vac::Format> formats(files.size(), vac::Format::Unknown);
     std::vector<std::size_t> cellCounts(files.size(), 0);
+    std::vector<vac::ValidateSummary> summaries(files.size());
     std::vector<vac::FileReport> reports(files.size());
     std::atomic<std::size_t> nextFile{0};
     auto work = [&]() {
         for (std::size_t i; (i = nextFile++) < files.size();) {
             vac::ReadResult& r = results[i];
             r = vac::readDocumentFile(files[i], ropt, diags[i], &formats[i]);
-            if (r.ok()) vac::validate(r.document, vopt, diags[i], &r.sourceMap);
+            if (r.ok()) summaries[i] = vac::validate(r.document, vopt, diags[i], &r.sourceMap);
             r.sourceMap = vac::SourceMap{};
             vac::FileReport& rep = reports[i];
             rep.file = files[i];
@@ -266,6 +267,9 @@ int main(int argc, char** argv) {
     int status = 0;
     for (std::size_t i = 0; i < files.size(); ++i) {
         const vac::ReadResult& r = results[i];
+        // The summary covers the reader's diagnostics too: a file the reader found errors
+        // in is never "valid" (spec 9.5.1).
+        const vac::ValidateSummary& summary = summaries[i];
         int fileStatus = !r.ok() || diags[i].hasFatal() ? 2 : diags[i].hasErrors() ? 1 : 0;
         status = std::max(status, fileStatus);
         if (jsonl) {
@@ -282,17 +286,17 @@ int main(int argc, char** argv) {
         if (!quiet)
             for (const vac::Diagnostic& d : diags[i].items())
                 std::fprintf(out, "%s\n", vac::formatDiagnostic(files[i], d).c_str());
+        std::string name = vac::reportText(files[i]);
         if (diags[i].truncated())
-            std::fprintf(out, "%s: %llu more issues not shown (--max-issues)\n", files[i].c_str(),
+            std::fprintf(out, "%s: %llu more issues not shown (--max-issues)\n", name.c_str(),
                          static_cast<unsigned long long>(diags[i].dropped()));
-        const auto& d = diags[i];
-        unsigned long long errors = d.count(vac::Severity::Error) + d.count(vac::Severity::Fatal);
-        unsigned long long warnings = d.count(vac::Severity::Warning);
+        unsigned long long errors = summary.errors;
+        unsigned long long warnings = summary.warnings;
         if (!r.ok())
-            std::fprintf(out, "%s: unreadable\n", files[i].c_str());
+            std::fprintf(out, "%s: unreadable\n", name.c_str());
         else
-            std::fprintf(out, "%s: %s (%llu error%s, %llu warning%s, %zu cells)\n", files[i].c_str(),
-                         errors ? "invalid" : "valid", errors, errors == 1 ? "" : "s", warnings,
+            std::fprintf(out, "%s: %s (%llu error%s, %llu warning%s, %zu cells)\n", name.c_str(),
+                         summary.valid() ? "valid" : "invalid", errors, errors == 1 ? "" : "s", warnings,
                          warnings == 1 ? "" : "s", cellCounts[i]);
     }
     if (json) std::fputs(vac::reportJson(reports).c_str(), out);

@@ -33,8 +33,9 @@ namespace {
 // The 8-byte signature of the binary container (spec 10.2).
 constexpr char kBinaryMagic[8] = {'\x89', 'V', 'A', 'C', '\r', '\n', '\x1a', '\n'};
 
-// Name of the root element, skipping the XML declaration, comments, PIs and a DOCTYPE.
-std::string rootName(const char* p, const char* end) {
+// Name of the root element, skipping the XML declaration, comments, PIs and a DOCTYPE;
+// `tag` is set to the '<' of its start tag.
+std::string rootName(const char* p, const char* end, const char*& tag) {
     if (end - p >= 3 && std::memcmp(p, "\xEF\xBB\xBF", 3) == 0) p += 3;
     for (int guard = 0; guard < 10000 && p < end; ++guard) {
         while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
@@ -48,13 +49,55 @@ std::string rootName(const char* p, const char* end) {
             if (!q) return {};
             p = q + 1;
         } else {
-            ++p;
+            tag = p++;
             const char* s = p;
             while (p < end && *p != ' ' && *p != '>' && *p != '/' && *p != '\t' && *p != '\r' && *p != '\n') ++p;
             return std::string(s, p);
         }
     }
     return {};
+}
+
+bool startsWith(const char* data, std::size_t size, const char* sig, std::size_t n) {
+    return size >= n && std::memcmp(data, sig, n) == 0;
+}
+
+// Why the input is not a .vac document (spec 7.1.1), or "" when the XML reader decides: the
+// input starts with '<' after an optional UTF-8 byte-order mark and whitespace, or with a
+// UTF-16 or UTF-32 byte-order mark (an encoding 7.1 refuses with its own code).
+std::string notVacReason(const char* data, std::size_t size, std::uint64_t& at) {
+    at = 0;
+    if (size == 0) return "the input is empty: it is not a .vac document";
+    const char* p = data;
+    const char* end = data + size;
+    if (startsWith(p, size, "\xEF\xBB\xBF", 3)) p += 3;
+    else if (startsWith(p, size, "\xFE\xFF", 2) || startsWith(p, size, "\xFF\xFE", 2) ||
+             startsWith(p, size, "\0\0\xFE\xFF", 4))
+        return {};
+    while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
+    if (p == end) return "the input holds only whitespace: it is not a .vac document";
+    if (*p == '<') {
+        const char* tag = p;
+        std::string root = rootName(p, data + std::min<std::size_t>(size, 1 << 20), tag);
+        if (root.empty()) return {};  // no start tag found: malformed or cut-short XML
+        at = static_cast<std::uint64_t>(tag - data);
+        return "the root element is <" + root + ">, not <vac>: the input is XML but not a .vac document";
+    }
+    struct Known {
+        const char* signature;
+        std::size_t size;
+        const char* name;
+    };
+    static const Known kKnown[] = {
+        {"\x89PNG\r\n\x1a\n", 8, "a PNG image"}, {"\xFF\xD8\xFF", 3, "a JPEG image"},
+        {"GIF8", 4, "a GIF image"},               {"%PDF-", 5, "a PDF document"},
+        {"PK\x03\x04", 4, "a ZIP archive"},       {"\x1F\x8B", 2, "a gzip stream"},
+    };
+    for (const Known& k : kKnown)
+        if (startsWith(data, size, k.signature, k.size))
+            return std::string("the input is ") + k.name + ", not a .vac document";
+    return "the input is neither XML (it does not start with '<') nor a .vac binary container (it has "
+           "no signature): it is not a .vac document";
 }
 
 }  // namespace
@@ -65,7 +108,10 @@ Format detectFormat(const char* data, std::size_t size) {
     // A damaged signature (text-mode transfer, truncation) still starts with 89 'V' 'A' 'C':
     // the binary reader explains what happened (spec 10.2).
     if (size >= 4 && std::memcmp(data, kBinaryMagic, 4) == 0) return Format::Binary;
-    std::string root = rootName(data, data + std::min<std::size_t>(size, 1 << 20));
+    // So does an input cut inside the signature (spec 7.1.1).
+    if (size > 0 && size < 4 && std::memcmp(data, kBinaryMagic, size) == 0) return Format::Binary;
+    const char* tag = data;
+    std::string root = rootName(data, data + std::min<std::size_t>(size, 1 << 20), tag);
     if (root == "vac") return Format::Xml;
     if (root == "vec") return Format::Vec;
     return Format::Unknown;
@@ -84,14 +130,17 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
         case Format::Vec: return readVec(std::move(bytes), options, diags);
 #endif
         case Format::Unknown: {
-            // Let the XML reader explain what is wrong (empty, not XML, wrong root, ...).
-            if (bytes.empty() || std::memchr(bytes.data(), '<', std::min<std::size_t>(bytes.size(), 64)))
-                return readXml(std::move(bytes), options, diags);
+            // Spec 7.1.1: what is XML (or may be, in an encoding the XML reader refuses) is the
+            // XML reader's to explain; everything else is not a .vac at all.
+            std::uint64_t at = 0;
+            std::string why = notVacReason(bytes.data(), bytes.size(), at);
+            if (why.empty()) return readXml(std::move(bytes), options, diags);
             ReadResult r;
-            r.status = ReadStatus::SyntaxError;
-            diags.report(Code::XmlSyntax,
-                         "the input is neither a .vac XML document, a .vac binary container nor a VPaint .vec file",
-                         Location{0, 1, 1, ""});
+            r.status = ReadStatus::NotVac;
+            Location loc;
+            loc.offset = at;
+            LineIndex(bytes.data(), static_cast<std::size_t>(at)).locate(at, loc.line, loc.column);
+            diags.report(Code::NotVac, std::move(why), std::move(loc));
             return r;
         }
         default: break;
@@ -114,8 +163,10 @@ ReadResult readDocumentFile(const std::string& path, const ReadOptions& options,
     return readDocument(std::move(bytes), options, diags, detected);
 }
 
-WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std::string& out) {
+WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std::string& out,
+                           std::vector<std::string>* lost) {
     out.clear();
+    if (lost) lost->clear();
     WriteResult r;
     switch (options.format) {
         case Format::Xml: return writeXml(doc, out);
@@ -124,10 +175,14 @@ WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std
 #endif
 #if VAC_HAVE_VAC_VPAINT
         case Format::Vec: {
-            std::string error;
-            if (!writeVec(doc, out, error)) {
+            VecWriteOptions vo;
+            vo.lossy = options.lossy;
+            VecWriteReport report;
+            if (!writeVec(doc, vo, out, report)) {
                 out.clear();
-                r.fail(Code::UnwritableValue, error);
+                r.fail(Code::UnwritableValue, report.error);
+            } else if (lost) {
+                *lost = std::move(report.lost);
             }
             return r;
         }
@@ -140,8 +195,9 @@ WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std
     return r;
 }
 
-bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error) {
-    WriteResult r = encodeDocument(doc, options, out);
+bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error,
+                    std::vector<std::string>* lost) {
+    WriteResult r = encodeDocument(doc, options, out, lost);
     if (!r.ok()) error = r.message();
     return r.ok();
 }
@@ -191,16 +247,17 @@ bool writeFileAtomic(const std::string& path, const std::string& bytes, std::str
     return ok;
 }
 
-WriteResult writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options) {
+WriteResult writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
+                              std::vector<std::string>* lost) {
     std::string bytes, error;
-    WriteResult r = encodeDocument(doc, options, bytes);
+    WriteResult r = encodeDocument(doc, options, bytes, lost);
     if (r.ok() && !writeFileAtomic(path, bytes, error)) r.fail(Code::IoError, error, -1, {}, WriteStatus::IoError);
     return r;
 }
 
 bool writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
-                       std::string& error) {
-    WriteResult r = writeDocumentFile(doc, path, options);
+                       std::string& error, std::vector<std::string>* lost) {
+    WriteResult r = writeDocumentFile(doc, path, options, lost);
     if (!r.ok()) error = r.message();
     return r.ok();
 }

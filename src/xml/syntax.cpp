@@ -74,7 +74,7 @@ struct Cursor {
         const char* at = p;
         NumberStatus st = detail::scanNumber(p, end, v);
         // A number ends at a separator: "0x10" or "1e5x" is one token outside the grammar,
-        // BAD_NUMBER, not a number followed by a syntax error (spec 9.6, rule 2).
+        // BAD_NUMBER, not a number followed by a syntax error (spec 9.7, rule 2).
         if (st == NumberStatus::Ok && p < end && continuesToken(*p)) st = NumberStatus::Bad;
         if (st == NumberStatus::Ok) return true;
         return numberFailed(st, what, at);
