@@ -9,6 +9,7 @@ packages=(
   chromium
   clang-format clang-tidy
   libxml2-dev
+  python3-jsonschema
 )
 missing=()
 for p in "${packages[@]}"; do

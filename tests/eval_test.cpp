@@ -427,7 +427,7 @@ TEST(EvaluatedGeometry, OverflowingInterpolationIsReported) {
     Diagnostics d(DiagnosticsOptions{});
     validate(doc, ValidateOptions{}, d);
     // 6.14.1: the inbetween vertices' bounds are not finite; they are reported, and the edge
-    // built on them is not evaluated (9.6, rule 4).
+    // built on them is not evaluated (9.7, rule 4).
     ASSERT_TRUE(test::hasCode(d, Code::EvaluationOverflow)) << test::dump(d);
     ASSERT_EQ(d.items().size(), 2u) << test::dump(d);
     EXPECT_EQ(d.items()[0].cells.front(), va);

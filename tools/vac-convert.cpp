@@ -34,6 +34,10 @@ const char* kUsage =
     "  -d, --output-dir DIR convert every IN into DIR\n"
     "  --compress zlib      compress the binary payload\n"
     "  --level N            zlib level 0-9\n"
+    "  --lossy              .vec only: approximate or drop what .vec cannot hold (key times\n"
+    "                       off whole frames, winding rules, meta entries, curve samples\n"
+    "                       VPaint would thin, ...) instead of refusing; each loss is\n"
+    "                       printed as a warning (spec A.3.2)\n"
     "  --force              write even when the input has errors\n"
     "  --no-validate        do not run the validator before writing\n"
     "  --version, --help\n"
@@ -92,6 +96,8 @@ int main(int argc, char** argv) {
             long n = std::strtol(argv[i], &end, 10);
             if (!*argv[i] || *end || n < 0 || n > 9) return usage("--level must be 0-9");
             wopt.level = static_cast<int>(n);
+        } else if (a == "--lossy") {
+            wopt.lossy = true;
         } else if (a == "--force") {
             force = true;
         } else if (a == "--no-validate") {
@@ -114,6 +120,7 @@ int main(int argc, char** argv) {
         }
         if (wopt.compress && (svg || wopt.format != vac::Format::Binary))
             return usage("--compress applies to the binary encoding");
+        if (wopt.lossy && (svg || wopt.format != vac::Format::Vec)) return usage("--lossy applies to the .vec encoding");
         return convert(inputs[0], out, wopt, svg, force, check);
     }
     if (inputs.empty()) return usage("no input file");
@@ -121,6 +128,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(dir, ec);
     if (wopt.compress && (svg || wopt.format != vac::Format::Binary))
         return usage("--compress applies to the binary encoding");
+    if (wopt.lossy && (svg || wopt.format != vac::Format::Vec)) return usage("--lossy applies to the .vec encoding");
     const char* ext = svg ? ".svg" : wopt.format == vac::Format::Binary ? ".vacb" : wopt.format == vac::Format::Vec ? ".vec" : ".vac";
     int status = 0;
     for (const std::string& in : inputs) {
@@ -163,12 +171,14 @@ int convert(const std::string& in, const std::string& out, const vac::WriteOptio
         }
         return 0;
     }
-    vac::WriteResult w = vac::writeDocumentFile(r.document, out, wopt);
+    std::vector<std::string> lost;
+    vac::WriteResult w = vac::writeDocumentFile(r.document, out, wopt, &lost);
     if (!w.ok()) {
         // Each problem with its code, cell and value (spec 7.11); '%s' is untouched.
         std::fprintf(stderr, "vac-convert: cannot write '%s':\n%s\n", out.c_str(), w.message().c_str());
         return 2;
     }
+    for (const std::string& l : lost) std::fprintf(stderr, "vac-convert: warning: lost in .vec: %s\n", l.c_str());
     return 0;
 }
 
