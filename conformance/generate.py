@@ -564,9 +564,6 @@ NO_FILE = {
                       'tests/eval_test.cpp runs the check alone',
     'FACE_CYCLE_UNDEFINED': 'evaluated geometry (6.10): the static and per-time rules of 11.6 catch every cause '
                             'first (FACE_TIME_MISMATCH, CYCLE_ORBIT); tests/eval_test.cpp runs the check alone',
-    'BAD_STRING': 'well-formed XML (7.1) cannot carry such a string: a character reference to a character XML '
-                  'forbids is XML_SYNTAX (invalid/XML_SYNTAX/control-character.vac); the binary reader reports it, '
-                  'tests/binary_test.cpp',
     'UNWRITABLE_VALUE': 'a writer code (7.11), not a reader one; tests/extreme_values_test.cpp',
     'UNWRITABLE_DEPTH_ORDER': 'a writer code (7.11); tests/extreme_values_test.cpp',
     'UNWRITABLE_CELL': 'a writer code (7.11); tests/extreme_values_test.cpp',
@@ -683,12 +680,14 @@ def _bytes_invalid():
         ('NOT_VAC', 'root-not-utf8.vac', HEADER.encode() + b'<r\xffoot/>\n', [], [], ['7.1.1', '9.6'],
          'a root element whose name is not UTF-8'),
         ('TRUNCATED', 'signature-3-bytes.vacb', b'\x89VA', [], [], ['7.1.1', '10.1.1'], 'a binary file cut inside its signature'),
-        ('BAD_VALUE', 'id-not-utf8.vac', vac(b'    <key-vertex id="1\xff\xfe" time="0" position="0 0"/>'), [], [],
-         ['7.7', '9.6'], 'an id holding bytes that are not UTF-8 (quoted in the message and path)'),
-        ('BAD_VALUE', 'number-not-utf8.vac', vac(b'    <key-vertex id="1" time="0\xc3" position="0 0"/>'), [], [1],
-         ['7.6', '9.6'], 'a number followed by a cut UTF-8 sequence'),
-        ('UNKNOWN_ELEMENT', 'name-not-utf8.vac', vac(b'    <key-vertex id="1" time="0" position="0 0"/>\n    <z\xed\xa0\x80/>'),
-         ['BAD_STRING'], [], ['7.4', '9.6'], 'an unknown element whose name is a surrogate (not UTF-8)'),
+        # Bytes that are not UTF-8 make the XML not well-formed (7.1): XML_SYNTAX, whose message
+        # quotes them as report text (9.6).
+        ('XML_SYNTAX', 'id-not-utf8.vac', vac(b'    <key-vertex id="1\xff\xfe" time="0" position="0 0"/>'), [], [],
+         ['7.1', '9.6'], 'an id holding bytes that are not UTF-8 (quoted in the message)'),
+        ('XML_SYNTAX', 'number-not-utf8.vac', vac(b'    <key-vertex id="1" time="0\xc3" position="0 0"/>'), [], [],
+         ['7.1', '9.6'], 'a number followed by a cut UTF-8 sequence'),
+        ('XML_SYNTAX', 'name-not-utf8.vac', vac(b'    <key-vertex id="1" time="0" position="0 0"/>\n    <z\xed\xa0\x80/>'),
+         [], [], ['7.1', '9.6'], 'an element name that encodes a surrogate (not UTF-8)'),
         ('BAD_STRING', 'layer-name-not-utf8.vacb', vacb(pb_len(4, pb_len(1, b'n\xc0\xaf'))), [], [], ['10.5.2', '9.6'],
          'a binary layer name that is an overlong form (not UTF-8)'),
     ]

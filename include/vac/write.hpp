@@ -10,6 +10,7 @@
 
 #include "vac/diagnostics.hpp"
 
+VAC_API_BEGIN
 namespace vac {
 
 enum class WriteStatus : std::uint8_t {
@@ -43,3 +44,4 @@ struct [[nodiscard]] WriteResult {
 inline constexpr std::size_t kWriteDiagnosticsMax = 100;
 
 }  // namespace vac
+VAC_API_END

@@ -75,10 +75,14 @@ std::string hexCode(std::uint32_t c) {
     return "U+" + s;
 }
 
-std::string hexByte(uchar b) {
+// Input bytes as reports quote bytes that are not UTF-8 (spec 9.6): \xNN each.
+std::string hexBytes(const uchar* p, int n) {
     static const char digits[] = "0123456789ABCDEF";
-    return std::string("0x") + digits[b >> 4] + digits[b & 0xF];
+    std::string s;
+    for (int i = 0; i < n; ++i) s += std::string("\\x") + digits[p[i] >> 4] + digits[p[i] & 0xF];
+    return s;
 }
+std::string hexByte(uchar b) { return hexBytes(&b, 1); }
 
 // A name for messages: at most about 40 bytes of it, cut between characters (names are
 // checked UTF-8 before they are quoted, so the message stays UTF-8).
@@ -170,9 +174,9 @@ private:
                 return fail(p, "malformed UTF-8: the sequence starting with " + hexByte(c) + " is cut short");
             cp = (cp << 6) | (p[i] & 0x3F);
         }
-        if (cp < min) return fail(p, "malformed UTF-8: overlong encoding of " + hexCode(cp));
-        if (cp >= 0xD800 && cp <= 0xDFFF) return fail(p, "malformed UTF-8: encodes the surrogate " + hexCode(cp));
-        if (cp > 0x10FFFF) return fail(p, "malformed UTF-8: encodes " + hexCode(cp) + ", beyond U+10FFFF");
+        if (cp < min) return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " is an overlong encoding of " + hexCode(cp));
+        if (cp >= 0xD800 && cp <= 0xDFFF) return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " encodes the surrogate " + hexCode(cp));
+        if (cp > 0x10FFFF) return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " encodes " + hexCode(cp) + ", beyond U+10FFFF");
         return true;
     }
 
