@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.20)
 project(vac VERSION 0.1.0 DESCRIPTION "Vector Animation Complex file format SDK" LANGUAGES C CXX)
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Benchmarks (Google Benchmark): each bench/<name>_bench.cpp is one program, listed below.
 # Built with -DVAC_BUILD_BENCH=ON; never run by CI as a timed test. See bench/README.md.
 find_package(benchmark REQUIRED)

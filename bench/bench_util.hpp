@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared by the benchmarks: generated corpora (cached on disk), the reference limits measured
 // on the same bytes (bare memory read, bare pugixml parse, parse + std::from_chars of every
 // number, a bare std::to_chars writer of the same numbers), heap measurement, and a reporter

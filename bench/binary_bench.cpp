@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The binary encoding against the XML encoding (spec 10), on a large synthetic document of
 // VPaint-like animated strokes (short decimals: x, y with 3 decimals, widths with 2), with a
 // bare pugixml parse and a bare Protobuf parse of the same content as the reference limits.

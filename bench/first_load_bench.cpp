@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // First loads: each measurement is one fresh process (fresh memory: every page it touches is
 // faulted in for the first time), with default malloc (4 KiB pages) and with
 // GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (transparent huge pages), alternating. Each child

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Slice cost per alive cell, and how it grows with the length of an animation when the number
 // of cells alive at once stays the same (spec/evaluation.md 6.18).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Validation throughput on a large generated layer (issue 3: target 5 M cells/s). The
 // document is built in memory, so only vac::validate() is timed. Each unit is a square
 // moving over one time step: 8 key vertices, 8 key open edges, 2 key faces, 4 inbetween

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // XML read, write and validation over vac-gen documents of 1 MB to 200 MB, each next to
 // its limit measured the same way on the same bytes, in one process (warm: storage is reused
 // from one iteration to the next; every stage runs once untimed first, so that a one-iteration

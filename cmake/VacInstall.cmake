@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Install rules and the exported package. Each library is one component with its own
 # export set, so that a third-party project can
 #   find_package(vac REQUIRED)                  # every component, and vac::vac (everything)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Warnings for our own targets (third-party headers are included as system headers).
 function(vac_set_warnings target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Writes the generated part of the conformance suite: the larger valid files, one minimal
 invalid file per code, and manifest.json. Run from anywhere; paths are relative to this file.
 The hand-written valid files (key-cells.vac, inbetween-cells.vac) are listed, not written.

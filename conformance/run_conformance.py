@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Runs the VAC conformance suite (conformance/manifest.json) against a validator.
 
     python3 conformance/run_conformance.py [options] -- COMMAND [ARGS...]

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Runs the round trips of the VAC conformance suite (manifest.json, "roundtrip") against a
 converter.
 

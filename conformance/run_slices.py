@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Runs the golden slices of the VAC conformance suite (conformance/slices/manifest.json)
 against a slicer.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz targets (fuzz/README.md). Each fuzz/fuzz_<name>.cpp defines LLVMFuzzerTestOneInput and
 # is linked either with clang's libFuzzer (VAC_FUZZ_LIBFUZZER=ON) or, with any compiler, with
 # replay_main.cpp, which runs the seed corpus and fuzz/regressions/<name>/ once as a CTest test.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Builds the seed corpora of every fuzz target into a directory (default build-fuzz/corpus):
 # each .vac of conformance/ and each .vec of conformance/vpaint and of the team's shared VPaint
 # files ($VAC_SHARED_DIR/data/vpaint, by default ../shared beside the checkout),

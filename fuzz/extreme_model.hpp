@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Documents built through the public API (vac::LayerBuilder) with extreme numbers: NaN,
 // infinities, the largest and smallest doubles, subnormals, -0, huge and tiny time spans.
 // Every cell type is present, in a topology that is valid when the numbers are ordinary, so

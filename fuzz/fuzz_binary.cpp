@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the binary reader (container and payload), then the whole pipeline.
 #include <string_view>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: documents built through the public API from the input bytes, with extreme
 // numbers (fuzz/extreme_model.hpp). Every writer refuses with a code or is read back equal
 // bit for bit; every slice holds only finite numbers; valid documents slice completely.

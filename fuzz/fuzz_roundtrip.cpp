@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target, differential: any input that reads without errors (whatever its encoding,
 // detected from content) must write in every encoding, read back and compare equal;
 // XML -> binary -> XML must give the same bytes.

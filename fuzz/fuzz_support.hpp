@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What every fuzz target shares: the options it reads with, the checks it runs on a document
 // that was read, and the way it reports a broken invariant (abort, so that libFuzzer keeps the
 // input). See fuzz/README.md.

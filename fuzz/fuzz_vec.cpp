@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the VPaint .vec importer, the pipeline on what it imports, and the exporter
 // (strict and lossy) on the result, whose output must import again.
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the XML reader, then the whole pipeline (validator, slices, writers, re-reads).
 #include <vector>
 

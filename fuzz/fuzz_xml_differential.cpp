@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Fuzz target: the XML reader's parse stage against libxml2 (xml_differential.hpp). Any
 // disagreement on well-formed-or-not, on an element or on an attribute value aborts.
 #include <string>

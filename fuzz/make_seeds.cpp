@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Builds the seed corpora of the fuzz targets from conformance files: every .vac and .vec
 // found under the directories given is read, and each document that reads is written in
 // every encoding this build has, into <out>/<target>/. Used by build_corpus.sh and by the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A main() for the fuzz targets when libFuzzer is not used (any compiler): runs every file
 // given, and every regular file under every directory given, once through
 // LLVMFuzzerTestOneInput, in sorted order. A broken invariant aborts, which fails the test.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Short bounded libFuzzer run of every fuzz target (scripts/test.sh calls it with 60 s):
 # a clang build in build-fuzz (libFuzzer + ASan + UBSan), then each target on its seeds and
 # regression files for SECONDS. Fails on any crash, leak, timeout, out-of-memory or

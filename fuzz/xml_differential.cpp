@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libvac's parse stage (xml::parseWellFormed, the one vac::readXml runs) against libxml2.
 #include "xml_differential.hpp"
 

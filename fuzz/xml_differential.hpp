@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The differential check of the XML reader's parse stage (spec 7.1) against libxml2, an
 // independent XML 1.0 processor: for one input, both must agree on well-formed or not, and
 // for a well-formed input on the elements and on the value of every attribute (after XML's

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Installs the Debian 12 packages libvac needs to build and test (only those missing).
 set -euo pipefail
 packages=(

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Formats the C++ sources with .clang-format (clang-format 14, as on Debian 12).
 #   scripts/format.sh           rewrite every file that is not formatted
 #   scripts/format.sh --check   change nothing; list the files that are not formatted and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The main job: install dependencies, build (release), validate a shipped example.
 set -euo pipefail
 cd "$(dirname "$0")/.."

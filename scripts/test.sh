@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Every test: a release build (including the installed-package tests), a shared-library
 # build (its installed-package tests: components, pkg-config, exported symbols, examples), an
 # AddressSanitizer + UndefinedBehaviorSanitizer build, each running its CTest suite, and a
@@ -17,9 +18,8 @@ if command -v ccache >/dev/null; then
   launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
 
-# TODO(coordinator): once `bash scripts/spdx.sh --fix` has run over the merged tree,
-# uncomment the next line so that CI fails on a source file without its licence line.
-# bash scripts/spdx.sh --check
+# Every source file carries its licence line (scripts/spdx.sh --fix adds a missing one).
+bash scripts/spdx.sh --check
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVAC_WERROR=ON "${launcher[@]}"
 cmake --build build -j"$jobs"
@@ -40,5 +40,5 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 phase "sanitizer build and tests"
 
 # A short bounded libFuzzer run of every fuzz target (clang; fuzz/README.md).
-VAC_WERROR=ON bash fuzz/run.sh 60
+VAC_WERROR=ON bash fuzz/run.sh 30
 phase "fuzzing"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "vac/diagnostics.hpp"
 
 #include <algorithm>

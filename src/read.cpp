@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared reader support: line index, source map, reading a file into memory.
 #include "vac/read.hpp"
 

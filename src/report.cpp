@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "vac/report.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Equality of the model's value types: bitwise for doubles (spec 2.3).
 #include <cstring>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "vac/version.hpp"
 
 namespace vac {

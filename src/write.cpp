@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // WriteResult (vac/write.hpp) and the checks every writer runs before writing (spec 7.11).
 #include <cmath>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The installed package as a third party sees it (consumers, pkg-config, exported symbols,
 # examples). A shared build has only these: the unit tests reach internals it does not export.
 include(${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)

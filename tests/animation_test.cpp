@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The animation builder (include/vac/animation.hpp, spec/authoring.md chapter 13).
 #include <gtest/gtest.h>
 

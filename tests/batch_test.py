@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Batch runs: the shards of a frame range (vac-slice --frames --shard I/N --block K) give
 exactly the files of the unsharded run; vac-validate --jobs N --format jsonl gives one JSON
 report per line, in the order of the files, equal to the sequential report; vac-convert -d

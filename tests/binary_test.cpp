@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The binary encoding (spec 10): lossless and deterministic round trips, the container's
 // checks, the payload's checks, and every invalid conformance file.
 #if VAC_HAVE_BINARY

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """Every report is valid UTF-8 and every JSON report is JSON that matches its schema, whatever
 the input (spec 9.4, 9.6, 6.12.1).
 

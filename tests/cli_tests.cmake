@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # CLI tests: each checks an exit status and, where it matters, the output.
 set(CONF ${PROJECT_SOURCE_DIR}/conformance)
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The conformance suite (conformance/manifest.json) run on our vac-validate at every level,
 # golden reports included: the runner is the one third parties use. Then the runner's own
 # tests, the slice and round-trip runners, and the code catalogue's agreement.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The conformance suite covers the catalogue: every code has an invalid file or a documented
 // "noFile" reason (conformance/manifest.json), and every file reports exactly the codes and
 // blamed cells the manifest's SHOULD level expects, read with the limits the entry declares

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The evaluator (spec/evaluation.md 6.2-6.11) and the evaluated-geometry checks (6.14).
 #include <gtest/gtest.h>
 

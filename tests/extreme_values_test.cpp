@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Spec 7.11 and 6.12 over documents with extreme numbers, built through the public API: every
 // writer refuses (with a code) or is read back bit for bit; every slice holds only finite
 // numbers; the slice of a valid document is complete. A fixed seed, many documents

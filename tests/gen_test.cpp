@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The generator (include/vac/gen.hpp, tools/vac-gen): every generated document validates
 // with zero errors and zero warnings, for several seeds, sizes and both presets; the same
 // options give the same bytes; the events and local keyframes asked for are there.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Each public header compiles on its own (self-contained, no hidden include order).
 file(GLOB VAC_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/vac/*.hpp)
 set(_sources)

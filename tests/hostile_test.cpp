@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Hostile inputs (spec 8.3): generated files built to exhaust memory or time are rejected
 // with their LIMIT_* code, or read, validated and evaluated, within the stated bounds: peak
 // memory at most kMemoryMultiple times the input size plus a constant, and time linear in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // spec/invariants.md (chapter 11) and include/vac/codes.def list exactly the same codes, with
 // the same default severities and clauses.
 #include <map>

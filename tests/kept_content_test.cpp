@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Kept content (spec 7.4, 10.4.4, 12.1): everything a 1.0 reader keeps comes back from
 // XML -> XML and from XML -> binary -> XML, each kind of content on its own element.
 #include <gtest/gtest.h>

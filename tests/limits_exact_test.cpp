@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every limit of chapter 8 fails at exactly limit + 1, wherever it is reached, in both
 // encodings: one table, each row a document with `n` counted things, read with the limit at
 // n (no LIMIT_* code) and at n - 1 (the row's code, fatal, status LimitExceeded).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Every resource limit has its own fatal code (spec 8, spec/invariants.md 11.8). The default
 // limits are too large for conformance files except LIMIT_DEPTH and LIMIT_LAYERS; these tests
 // lower each limit instead.

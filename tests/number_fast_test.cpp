@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The fast paths of src/util/number.cpp give what the general code gives: the scanner the
 // same double, bit for bit, as std::from_chars (spec 7.6: the nearest double); the formatter
 // the same characters as std::to_chars (shortest round trip, spec 7.10).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Queries on a layer (query.hpp) and the builder (builder.hpp).
 #include <algorithm>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Drawables at a time (include/vac/render.hpp, spec/evaluation.md 6.19).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Every report is UTF-8 and every JSON report and JSON slice matches its schema, whatever the
 # input (spec 9.4, 9.6, 6.12.1): tests/check_reports.py.
 find_package(Python3 COMPONENTS Interpreter)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What reports say (spec 9): the verdict counts the reader's errors (9.5.1), one location
 // path syntax for readers and validator (9.2.1), report text always UTF-8 (9.6), and input
 // that is not a .vac at all gets NOT_VAC (7.1.1).

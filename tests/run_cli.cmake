@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Runs CMD (a ;-list), checks its exit status against EXPECT_EXIT and its output against MATCH.
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
 set(all "${out}${err}")

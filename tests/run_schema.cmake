@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 file(GLOB files ${DIR}/*.vac)
 list(LENGTH files n)
 if(n EQUAL 0)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Every valid conformance file, and our canonical rewrite of it, passes xmllint against the
 # schema (spec/vac.xsd).
 find_program(XMLLINT xmllint)

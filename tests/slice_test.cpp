@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The time slice (spec/evaluation.md 6.12, 6.13, 6.16): the slice of every valid
 // conformance file validates at many times, keeps ids, and matches the golden slices.
 #include <gtest/gtest.h>

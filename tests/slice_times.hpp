@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The times at which the tests slice a document (spec/evaluation.md 6.16): every key time,
 // just before and just after it (1/64 away, exact in binary), and the middle of every gap
 // between consecutive key times.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG pictures as key drawings (include/vac/svg_import.hpp, spec/authoring.md 13.5), files
 // written the way Inkscape writes them, and SVG out of the renderer read back in.
 #include <gtest/gtest.h>

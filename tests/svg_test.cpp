@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG of slices (spec/evaluation.md 6.15) and vac-slice on every valid conformance file;
 // the SVG files must render in a real renderer (rsvg-convert) without errors.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Animated-cycle rules (spec/invariants.md 11.6): static node rules, and the per-time rules
 // checked exactly at every time where the structure can change.
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Static geometry rules (spec/invariants.md 11.7) and the codes only reachable from code:
 // EMPTY_CURVE, BAD_DEPTH_ORDER, IO_ERROR; the shared VPaint files validate with no error.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers for the validator rule tests: a document from cell elements, and the codes found.
 #pragma once
 

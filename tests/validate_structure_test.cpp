@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The validator's structural rules (spec 3.2, 3.8, 3.10) and its framework: locations,
 // grouping, overrides and limits on the number of issues.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Time rules (spec/invariants.md 11.5): key edges at their vertices' time, key-face cycles at
 // the face's time, t1 < t2 everywhere, the before/after times of inbetween faces.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Topology rules (spec/invariants.md 11.4): paths, cycles, animated vertices, the four end
 // equations of open inbetween edges; cascade suppression and grouping.
 #include <gtest/gtest.h>

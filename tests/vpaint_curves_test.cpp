@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Curves through VPaint and back (appendix A.3.4): an oracle of VPaint's load-time rule
 // (written here from the format notes, independently of the exporter) applied to what the
 // exporter writes. A written curve must be a fixed point of it, and a file VPaint loads and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The .vec exporter (spec/interop-vpaint.md, A.3): the torus round trip, what strict and
 // lossy export do with content .vec cannot hold, and a large generated file.
 #include <chrono>

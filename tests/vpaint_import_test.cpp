@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The .vec importer (spec/interop-vpaint.md, A.2): both shared torus files, the conformance
 // files of conformance/vpaint, VPaint's value syntaxes, and a large generated file.
 #include <algorithm>

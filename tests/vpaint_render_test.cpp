@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Issue 7, "Done when": the imported torus, sliced and drawn by our SVG renderer, against
 // VPaint's own renders (shared/data/vpaint/renders). rsvg-convert rasterises our SVG at the
 // canvas size; both images are composited on white and compared pixel by pixel: a pixel

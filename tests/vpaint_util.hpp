@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Helpers shared by the VPaint interoperability tests (appendix A).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // libvac's XML parse stage agrees with libxml2 (an independent XML 1.0 processor) on
 // well-formed-or-not and on every element and attribute value, over every XML file of the
 // project and the hand-written corpus fuzz/regressions/xml_differential/ (spec 7.1). The fuzz

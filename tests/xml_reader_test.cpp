@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The XML reader: values, syntaxes, and exact diagnostic positions (spec 7).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The writer is canonical and lossless (spec 7.10): for every valid file, read -> write ->
 // read gives an identical document, and writing again gives identical bytes.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The XML reader is an XML 1.0 processor (spec 7.1): every document of the hand-written
 // corpus fuzz/regressions/xml_differential/ is read as its name says (nwf-*: XML_SYNTAX,
 // wf-*: read, refused-*: XML_DTD or XML_ENCODING), with line, column and byte offset; and the

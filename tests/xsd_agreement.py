@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """spec/vac.xsd and the XML reader accept the same lexical forms (spec 7.3, 7.6-7.8): every
 conformance XML file is valid against the schema (xmllint --schema) exactly when the reader
 reports no grammar-level code for it. Files the reader refuses before the grammar (not

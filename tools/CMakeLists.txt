@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Each tool is one command-line program, a thin main over the library (tools/NAME.cpp).
 # tools/view/ holds what the HTML player, the HTML report and the animated SVG share.
 find_package(Threads REQUIRED)

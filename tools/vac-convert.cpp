@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // vac-convert IN OUT: reads any encoding (detected from the content) and writes the output
 // encoding chosen by --to or by OUT's extension. Writes atomically; refuses to write a
 // document with errors unless --force. `-d DIR IN...` converts many files into a folder;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // vac-gen: writes a synthetic, valid animation of any size (include/vac/gen.hpp), the same
 // bytes for the same options. Used by the tests and the benchmarks.
 #include <cstdio>

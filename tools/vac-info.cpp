@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // vac-info FILE...: what a file holds — encoding, version, layers, cells per type, samples,
 // animated-cycle nodes, key times — without validating it (use vac-validate for that).
 #include <cstdio>

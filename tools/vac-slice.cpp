@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // vac-slice FILE --time T [-o OUT]: the time slice of a VAC (spec/evaluation.md 6.12) as
 // .vac (XML, or binary for .vacb), SVG, JSON samples or canonical text (.txt); --frames
 // writes one file per frame, --contact-sheet several frames side by side in one SVG.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // vac-svg FILE.svg... -o OUT: static SVG pictures as the key drawings of an animation
 // (spec/authoring.md 13.5): one file per key time, element ids as identities, built by the
 // animation builder (13.3). Exit 0 ok, 1 the drawings cannot be built into a valid VAC (or a

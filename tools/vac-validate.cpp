@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // vac-validate FILE...: reads each file (any encoding), checks every invariant, prints the
 // issues (text, JSON, one JSON line per file, or an HTML page with pictures). Exit 0 when
 // every file is valid, 1 when any has an error, 2 when a file cannot be read or the

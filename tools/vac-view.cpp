@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // vac-view FILE -o OUT.html: a self-contained HTML page that plays the animation with its
 // playback settings (page format: spec/viewing.md B.2). Exit 0 written, 1 some cell could
 // not be drawn (invalid input; the page is written anyway), 2 unreadable input or bad usage.

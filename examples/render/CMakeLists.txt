@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Two small programs on the drawables and the animation builder: a consumer project of its
 # own (configure it against an installed libvac: cmake -S examples/render -B build-examples).
 cmake_minimum_required(VERSION 3.20)

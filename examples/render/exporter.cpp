@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An exporter: a keyframed drawing as a drawing tool holds it (strokes and filled regions with
 // identities at key times) written as a .vac file. A ball with a hole moves right; the hole
 // appears at the second key; a stroke under it appears at the second key and disappears at

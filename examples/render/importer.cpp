@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An importer: what a player or a host application draws for every frame of a .vac file.
 // Each drawable is handed to draw calls of the host's renderer (here: printed).
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Building a VAC from keyframed drawings, the way drawing and animation tools hold them
 // (spec/authoring.md, chapter 13): key drawings at key times, each a set of strokes and filled
 // regions with a stable identity across keys. The builder makes the key cells of every key

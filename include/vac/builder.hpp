@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Building a document in code, without writing XML: what a third-party exporter uses.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Diagnostics: every problem found while reading or validating, with a stable code, a
 // severity, where it is in the source and which cells and time it concerns (spec 9).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The document model: a Document holds layers; each Layer is one VAC with its own id space
 // and owns its cells in typed arrays (spec/vac-format.md, chapters 2 and 3).
 //

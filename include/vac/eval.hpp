@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Evaluation of a VAC at a time t (spec/evaluation.md, chapter 6): positions of vertices,
 // sampled curves of edges and closed curves of faces, following the paper's Section 5.
 //

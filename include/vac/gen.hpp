@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Synthetic animations of any size, for tests and benchmarks (vac-gen). A generated
 // document is valid (zero validator errors) and depends only on its options: the same
 // options and seed give the same document, bit for bit, on every platform (the generator

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One entry point for every encoding: the format is detected from the content, never from
 // the file name (spec 7.1, 10.1). Writing is atomic: a failure never leaves a partial file.
 #pragma once

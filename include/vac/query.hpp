@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Queries a tool needs on a layer: cell by id, time span, boundary, star, cells at time t.
 #pragma once
 

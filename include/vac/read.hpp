@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What every reader (XML, binary, VPaint .vec) shares: options, resource limits, the
 // source map that ties cells back to where they were written, and the result type.
 #pragma once

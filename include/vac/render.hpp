@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a renderer draws at a time t: the visible cells of a document, in depth order, as plain
 // drawables (spec/evaluation.md 6.19, informative). A stroke is its centre line with widths and
 // the variable-width outline polygon of 6.15 (bisector joins, round caps); a face is its rings

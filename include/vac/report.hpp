@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reports of vac-validate: one text line per diagnostic, statistics, and the JSON report
 // whose schema is spec/report.schema.json (spec 9.4).
 #pragma once

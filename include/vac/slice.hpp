@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The time slice of a VAC (spec/evaluation.md 6.12): at time t, the key cells with time t
 // plus the slice of every inbetween cell alive at t, as key cells at t, in the same depth
 // order. A slice cell keeps the id of the cell it comes from, so ids stay unique and map

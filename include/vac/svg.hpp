@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG rendering of a slice (spec/evaluation.md 6.15, informative): key edges as filled
 // variable-width outlines (round caps on open edges), key faces filled with their winding
 // rule, cells in depth order, layers bottom to top, the canvas as the viewBox.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Reading a static SVG picture as one key drawing (vac/animation.hpp) for the animation
 // builder (spec/authoring.md 13.5, informative). Several SVG files of one animation, each a
 // key drawing at its own time, with element ids as identities, build an animation:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Plain value types of the VAC data model (spec/vac-format.md, chapter 3).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The validator: checks a document against every invariant of the catalogue (spec 9,
 // spec/invariants.md) and reports into a Diagnostics sink.
 #pragma once

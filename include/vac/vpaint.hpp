@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Interoperability with VPaint (spec/interop-vpaint.md, appendix A): import of .vec files of
 // format 1.0 (written by VPaint 1.5), 1.6 and 1.7, and export to .vec 1.6 (1.7 when the
 // document needs it). One .vec frame is one .vac time unit.

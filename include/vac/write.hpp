@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What every writer returns (spec 7.11): a writer either writes bytes that its own reader
 // reads back as an equal document, or writes nothing and says why, with stable codes
 // (UNWRITABLE_VALUE, UNWRITABLE_DEPTH_ORDER, UNWRITABLE_CELL, UNSUPPORTED_FORMAT, IO_ERROR)

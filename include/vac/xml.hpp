@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The XML encoding of .vac (spec/vac-format.md, chapter 7).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Key drawings to a VAC (spec/authoring.md 13.3): key cells per drawing, then per pair of
 // consecutive keys the inbetween cells of every continuation, appearance and disappearance.
 #include "vac/animation.hpp"

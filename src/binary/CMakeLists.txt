@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # vac::binary: the binary encoding (spec 10). The Protobuf code is generated from
 # spec/vac.proto into the build tree at build time (never committed).
 set(VAC_PROTO ${PROJECT_SOURCE_DIR}/spec/vac.proto)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // readBinary / writeBinary: the container checks of spec 10.2 and 10.3 in the order a
 // reader must apply them, then the payload (spec 10.4, 10.5).
 #include "vac/binary.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "binary/check.hpp"
 
 #include "binary/wire.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The first pass of the reader over a payload (spec 10.4.5, 10.5.2): is it well-formed
 // Protobuf for vac.proto, and do its layer and cell counts stay within the limits? Also
 // records where each layer and cell starts (the source map). The decoder runs only on a

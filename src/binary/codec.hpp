@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Between the model and the generated Protobuf messages (spec 10.4, 10.5).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "binary/container.hpp"
 
 #include <climits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The container around the payload (spec 10.2, 10.3): fixed 40-byte little-endian header,
 // CRC-32 of the stored bytes, optional zlib.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "binary/crc.hpp"
 
 #include <zlib.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // CRC-32 of ISO 3309 / ITU-T V.42 (spec 10.2.4), as zlib's crc32() computes it. The reader
 // checks it over the whole stored payload before anything else, so it is on the read path:
 // on x86-64 with PCLMULQDQ the bulk is folded 64 bytes at a time with carry-less

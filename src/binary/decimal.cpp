@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "binary/decimal.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Decimal coding of doubles (spec 10.4.1, 10.4.2): a double that is exactly n / 10^k, with
 // |n| < 2^53 and k <= 22, is stored as integers; everything else as raw IEEE-754 bits.
 // Both operands of n / 10^k are then exact doubles, and IEEE division is correctly rounded,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Wire bytes -> model in one pass over views of the payload (view.hpp), with the checks of
 // spec 10.5. The same problems get the same
 // codes as in the XML reader (BAD_ID, NON_FINITE_NUMBER, COLOR_OUT_OF_RANGE, BAD_STRING,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "binary/deltas.hpp"
 
 namespace vac::binary {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The hot loop of the reader: delta-coded zigzag varints of a decimal sequence (spec 10.4.2),
 // taken from the layer's curve_deltas, into every `stride`-th double of the model's samples.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Model -> Protobuf message (spec 10.4). Every field of the model is written, whatever the
 // cell's kind, so that the binary encoding holds every document the model can hold; fields
 // equal to the model's default are omitted (proto3), which makes the output canonical.

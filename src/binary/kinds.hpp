@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The binary encoding's side of vac/cells.def: for each storage kind, the Layer field that
 // holds its cells (spec/vac.proto) and the name of its message.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One walk per message: each known field of the expected wire type is taken, everything
 // else is unknown (spec 10.6.1), in wire order.
 #include "binary/view.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Views of the payload's messages straight on the wire bytes (spec 10.4): what the direct
 // decoder (decode.cpp) reads instead of generated Protobuf messages. A view is filled by one
 // walk over a message's fields and allocates nothing: sub-messages and packed arrays stay

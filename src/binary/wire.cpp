@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "binary/wire.hpp"
 
 namespace vac::binary::wire {

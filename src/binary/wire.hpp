@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A walk over the Protobuf wire format of a payload (spec 10.4), independent of the
 // generated code: it finds where each layer and cell starts (for the source map), and
 // narrows down where a payload that fails to parse is malformed (spec 10.5.4).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Per animated cycle data the evaluator builds once (spec/evaluation.md 6.10, 6.18): labels
 // sorted for lookup, every node's cell and time span, and the before/after chains from the
 // starting node n0, which 6.10.1 walks; when a chain is monotone in time the walk becomes a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Cycles of faces at time t: key cycles (6.3) and animated cycles walked with the
 // time-resolved next function (6.10). Every walk is bounded by the node count.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The distance of two points, as std::hypot gives it (junction gaps 6.10.4, tolerances 11.7).
 // Two zero differences, the usual case at the junctions of a valid VAC, give the +0 that
 // hypot returns for them, without the library call (the costliest step of these checks).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The per-layer evaluator: cached spans, tangents and the interval index (spec 6.5, 6.12),
 // vertex trajectories (6.6, 6.7) and edge curves (6.8, 6.9).
 #include <algorithm>

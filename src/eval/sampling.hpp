@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Arclength parameterisation of concatenated polylines and uniform sampling of paths and
 // cycles (spec/evaluation.md 6.2-6.4). Private to the evaluator.
 #pragma once

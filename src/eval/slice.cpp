@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The time slice (spec 6.12): key cells at t, and inbetween cells alive at t turned into
 // key cells at t that keep their ids.
 #include "vac/slice.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Canonical text and JSON forms of a slice (spec 6.16) and the tolerant comparison of two
 // canonical texts.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG of key cells (spec 6.15): the drawables of render.hpp written as SVG elements.
 #include "vac/svg.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Animated faces: every key time keys the face's boundaries (an outer boundary, and a hole
 // for the Hole event) as key closed edges, or as key vertices while a boundary is a point;
 // consecutive keys of a boundary are joined by an inbetween closed edge (or, point to point,

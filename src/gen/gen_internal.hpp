@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Internals of the generator (include/vac/gen.hpp): the PRNG, shapes, and the two kinds of
 // units (strokes, faces) that generate.cpp places in time.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The generator's driver: hands out events to units, places units in time (the presets),
 // and builds one layer of faces (at the back) and strokes (in front).
 #include <algorithm>

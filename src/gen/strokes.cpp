@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Animated strokes: a chain of m key open edges (m = 0 is a lone key vertex) at each full
 // key time, joined to the next full key by inbetween vertices and inbetween open edges.
 // Key times between two full keys key only some of the chain's vertices (local keyframes),

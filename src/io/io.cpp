@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "vac/io.hpp"
 
 #include <cerrno>

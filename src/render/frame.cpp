@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Drawables at a time (spec/evaluation.md 6.19): the slice at t (6.12), then each of its key
 // edges and faces as a drawable, in the slice's depth order.
 #include <algorithm>

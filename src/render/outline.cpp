@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Strokes are filled outlines: every sample is offset by half its width along the normal of
 // the bisector of its two segments, as VPaint draws them (spec 6.15).
 #include "render/outline.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The variable-width outline of a stroke (spec/evaluation.md 6.15): the one geometry both the
 // drawables and the SVG renderer use.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Path data (SVG 1.1 8.3, SVG 2 9.3), transforms (SVG 1.1 7.6) and flattening of Bézier
 // curves and elliptical arcs (SVG 1.1 F.6) within a distance tolerance.
 #include "svgin/geometry.hpp"

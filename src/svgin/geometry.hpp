@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG geometry for the SVG reader: affine transforms, path data, flattening (spec 13.5).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A static SVG picture as one key drawing (spec/authoring.md 13.5): the tree is walked in
 // document order with the inherited style and the current transform; each drawn element gives
 // its fill region (when filled) and then its strokes, as SVG paints them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Colours (CSS Color 3 syntax and names), paints and lengths as SVG presentation attributes
 // and `style` declarations write them.
 #include "svgin/style.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // SVG paint, colours and lengths for the SVG reader (spec 13.5).
 #pragma once
 

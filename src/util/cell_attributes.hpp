@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The XML attributes of each cell type as bit sets, built from vac/cells.def: which a type
 // allows, which it requires (spec 7.5), and the names of the bits. Shared by the XML reader
 // and the binary decoder (a kept attribute must not reuse a name its element defines).

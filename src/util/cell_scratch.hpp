@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One cell of each type: what a reader fills from an element's attributes, in any order,
 // before the element's type decides which one becomes a cell of the document.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Locale-independent number scanning and formatting shared by every text reader and writer
 // (spec 7.6). Never use strtod/atof/pugixml as_double: they depend on the locale.
 #pragma once

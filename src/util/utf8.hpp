@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Text of reports: every diagnostic message and path is valid UTF-8 whatever the input
 // held (spec 9.6).
 #pragma once

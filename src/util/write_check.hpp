@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The checks a writer runs before it writes a byte (spec 7.11): what the encoding cannot hold
 // so that its reader reads back an equal document. One pass over the document; every
 // problem is recorded in the WriteResult with the layer, the cell and the value.

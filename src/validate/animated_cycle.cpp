@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Inbetween faces and their animated cycles (spec 3.8, 4.2; spec/invariants.md 11.5).
 //
 // Static rules first (links not null, orientations, temporal links that alternate key and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Topology and time of every cell except inbetween faces (spec 3.1, 3.5-3.7, 4.1, 4.2):
 // key edges at their vertices' time, key-face cycles at the face's time, paths and cycles
 // chained, animated vertices chained and joining the path ends, t1 < t2.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Rules shared by every cell that holds a path or a cycle (spec 3.5, 3.6): chaining, the
 // three kinds of cycle, and membership of a cell in a chain (temporal boundaries, 3.8).
 #pragma once

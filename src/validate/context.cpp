@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "validate/context.hpp"
 
 #include "util/number.hpp"

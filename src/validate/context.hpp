@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shared state of one validation pass over one layer: id resolution, reporting with source
 // locations, and cascade suppression (a cell already blamed for a broken reference is not
 // blamed again by later checks that depend on it).

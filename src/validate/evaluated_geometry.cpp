@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Geometric invariants that need evaluation (spec/evaluation.md 6.14): an inbetween edge's
 // interpolated geometry meets its boundary, and the cycles of an inbetween face close, at
 // every key time of the boundary and at sampled times between them. Each cell gets one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Static geometry (spec 5.1-5.3, 3.6): every curve has samples with non-negative widths,
 // open key edges start and end on their vertices and closed key edges end where they start
 // (within the tolerance of spec 5.3), and every cycle's starting point s0 is in [0, 1).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Structural rules (spec 3.2, 3.8, 3.10): depth order, unique ids, references that resolve
 // to a cell of an allowed type, animated-cycle node labels, finite numbers and valid strings
 // (the last two matter for documents built in code; the readers reject them at the source).

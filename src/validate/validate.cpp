@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The validator's driver: document-level checks, then each rule family per layer.
 #include <cmath>
 

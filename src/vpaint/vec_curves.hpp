@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Curves that VPaint keeps as they are written (appendix A.3.4): VPaint cleans and subdivides
 // every curve when it loads a file; the exporter writes curves that are fixed points of that.
 #pragma once

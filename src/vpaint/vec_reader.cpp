@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The .vec importer (appendix A.2). pugixml parses in place; one walk over the DOM converts
 // every attribute with VPaint's own value syntaxes (vec_syntax.hpp) and our locale-free
 // number parsing; a second pass per layer does what VPaint does once all ids are known

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "vpaint/vec_syntax.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The value syntaxes of VPaint's .vec attributes (appendix A.2.3): VPaint's tolerant list
 // tokenisers (commas and any whitespace separate curve samples, cycle and path tokens),
 // its integer and colour parsing, and its single-space pairs. Every parser takes one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The .vec exporter (appendix A.3), following the writer checklist of VPaint's format:
 // version 1.6 (1.7 when the document needs what only 1.7 reads), playback, canvas, one
 // <layer> with <background> and <objects> per layer, cells in depth order, integer frames,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Checks on a pugixml DOM that pugixml itself does not make, shared by the .vac XML reader
 // and the VPaint .vec importer (both parse with pugixml).
 #pragma once

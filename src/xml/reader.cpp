@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The XML reader (spec 7): pugixml parses in place; we walk the DOM once, converting every
 // attribute with our own locale-independent parsers and reporting each problem with its
 // line:column. Nothing here throws for bad input.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Parsers for the compact attribute syntaxes of the XML encoding (spec 7.7, 7.8): numbers,
 // ids, colours, curves, paths, cycles, animated vertices and animated cycles. Each parser
 // takes the whole attribute value; on failure it says what is wrong and where (byte offset

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // One pass over the bytes of a .vac XML document checking the productions and
 // well-formedness constraints of XML 1.0 (Fifth Edition) that apply to a document without a
 // document type declaration (spec 7.1). The pass is iterative (no recursion on nesting) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The well-formedness check of the XML reader (spec 7.1). pugixml leaves many of XML 1.0's
 // rules unchecked for speed, so the reader first runs this one linear pass over the input
 // bytes: it accepts exactly the documents that XML 1.0 (Fifth Edition) calls well-formed and

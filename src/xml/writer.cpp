@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The canonical XML writer (spec 7.10): fixed element and attribute order, defaults
 // omitted, shortest round-trip numbers, one element per line.
 #include "util/number.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """A small Chrome DevTools Protocol client over --remote-debugging-pipe (standard library
 only), and a PNG decoder, for the browser tests of the player, the HTML report and the
 animated SVG."""

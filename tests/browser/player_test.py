@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Browser test of vac-view, the HTML report of vac-validate and the animated SVG of
 vac-convert, in headless Chromium with the network off:
   - no console errors or exceptions on any page;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "view/animated_svg.hpp"
 
 #include <cmath>

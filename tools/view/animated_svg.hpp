@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // An SVG that plays without script: every distinct shape once in <defs>, one group per frame
 // shown in turn by SMIL <animate> of `display` (discrete), with the playback's fps and mode.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "view/movie.hpp"
 
 #include <algorithm>

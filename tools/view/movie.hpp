@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The frames of an animation as shared shapes (for vac-view, the HTML report and the
 // animated SVG): the drawables of render.hpp at a list of times, with coordinates rounded
 // to a fixed-point grid, each distinct drawable stored once and every frame a list of

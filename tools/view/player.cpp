@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "view/player.hpp"
 
 #include <cmath>

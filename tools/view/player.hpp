@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The self-contained HTML player of vac-view (page format: spec/viewing.md B.2).
 #pragma once
 

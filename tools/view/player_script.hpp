@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Style, markup and script of the vac-view page. The script reads the data block
 // (spec/viewing.md B.2), decodes shapes and frames once and draws a frame as SVG elements
 // with the attributes renderSvg() writes, so a frame looks like `vac-slice` SVG.

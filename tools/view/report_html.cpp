@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "view/report_html.hpp"
 
 #include <algorithm>

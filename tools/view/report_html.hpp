@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The HTML validation report of vac-validate --format html: every issue of every file, and
 // for each issue with a cell and a time a picture of the slice at that time with the blamed
 // cell in red and the related cells in blue, linked to a player page opened at that time.
