@@ -60,7 +60,8 @@ configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/vers
 # vac_util: internal code that several libraries use (cmake/VacTargets.cmake says how).
 vac_add_library(util INTERNAL
   src/util/number.cpp
-  src/util/utf8.cpp)
+  src/util/utf8.cpp
+  src/util/write_check.cpp)
 
 # vac::core: the model, queries, validator and evaluator. No third-party dependency.
 vac_add_library(core

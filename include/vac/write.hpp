@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vac/diagnostics.hpp"
@@ -43,6 +44,22 @@ struct [[nodiscard]] WriteResult {
 
 /// Diagnostics a WriteResult keeps; further problems are only counted.
 inline constexpr std::size_t kWriteDiagnosticsMax = 100;
+
+// Inline: the internal write checks, linked into each library, call it.
+inline void WriteResult::fail(Code code, std::string message, int layer, std::vector<Id> cells, WriteStatus s) {
+    if (status == WriteStatus::Ok) status = s;
+    if (diagnostics.size() >= kWriteDiagnosticsMax) {
+        ++dropped;
+        return;
+    }
+    Diagnostic d;
+    d.code = code;
+    d.severity = Severity::Fatal;
+    d.message = std::move(message);
+    d.layer = layer;
+    d.cells = std::move(cells);
+    diagnostics.push_back(std::move(d));
+}
 
 }  // namespace vac
 VAC_API_END

@@ -1,0 +1,253 @@
+// SPDX-License-Identifier: MIT
+// The checks every writer runs before writing (spec 7.11). Internal code of several libraries
+// (the XML, binary and slice writers), so it lives in vac_util: a shared build hides it.
+#include <cmath>
+
+#include "util/number.hpp"
+#include "util/write_check.hpp"
+#include "vac/query.hpp"
+
+namespace vac {
+
+namespace detail {
+
+std::string writeSubject(const Layer& layer, int layerIndex, CellRef cell) {
+    return "layer " + std::to_string(layerIndex) + " " + cellTypeName(layer.typeOf(cell)) + " " +
+           std::to_string(layer.idOf(cell));
+}
+
+namespace {
+
+std::string shown(double v) {
+    std::string s;
+    appendNumber(s, v);  // nan, inf, -inf
+    return s;
+}
+
+// One pass over one layer's or the document's values; `where` prefixes every message.
+class Checker {
+public:
+    Checker(const WriteRules& rules, WriteResult& out) : rules_(rules), out_(out) {}
+
+    void document(const Document& doc) {
+        layer_ = -1;
+        cell_.clear();
+        where_ = "document";
+        if (!rules_.documentValues) {
+            for (std::size_t i = 0; i < doc.layers.size(); ++i) layer(doc.layers[i], static_cast<int>(i));
+            return;
+        }
+        for (const MetaEntry& m : doc.meta) {
+            str(m.key, "meta key");
+            str(m.value, "meta value");
+        }
+        if (doc.playback) {
+            where_ = "playback";
+            num(doc.playback->start, "start");
+            num(doc.playback->end, "end");
+            num(doc.playback->fps, "fps");
+            range(doc.playback->fps, doc.playback->fps > 0, "fps");
+            extras(doc.playback->extras);
+        }
+        if (doc.canvas) {
+            where_ = "canvas";
+            num(doc.canvas->x, "x");
+            num(doc.canvas->y, "y");
+            num(doc.canvas->width, "width");
+            num(doc.canvas->height, "height");
+            range(doc.canvas->width, doc.canvas->width >= 0, "width");
+            range(doc.canvas->height, doc.canvas->height >= 0, "height");
+            extras(doc.canvas->extras);
+        }
+        where_ = "document";
+        extras(doc.extras);
+        for (std::size_t i = 0; i < doc.layers.size(); ++i) layer(doc.layers[i], static_cast<int>(i));
+    }
+
+private:
+    const WriteRules& rules_;
+    WriteResult& out_;
+    int layer_ = -1;
+    std::vector<Id> cell_;
+    std::string where_;
+
+    void fail(Code code, const std::string& what) { out_.fail(code, where_ + ": " + what, layer_, cell_); }
+    void num(double v, const char* what) {
+        if (!std::isfinite(v)) fail(Code::UnwritableValue, std::string(what) + " is " + shown(v) + ", not a finite number");
+    }
+    void vec(Vec2 v, const char* what) {
+        if (!std::isfinite(v.x) || !std::isfinite(v.y))
+            fail(Code::UnwritableValue, std::string(what) + " is (" + shown(v.x) + ", " + shown(v.y) +
+                                            "), not finite numbers");
+    }
+    void color(const Color& c) {
+        auto text = [&] { return "color rgba(" + shown(c.r) + "," + shown(c.g) + "," + shown(c.b) + "," + shown(c.a) + ")"; };
+        if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a))
+            fail(Code::UnwritableValue, text() + " holds a number that is not finite");
+        else if (rules_.readerRanges && !(c.r >= 0 && c.r <= 255 && c.g >= 0 && c.g <= 255 && c.b >= 0 && c.b <= 255 &&
+                                          c.a >= 0 && c.a <= 1))
+            fail(Code::UnwritableValue, text() + " is outside r, g, b in [0, 255] and a in [0, 1] (3.9)");
+    }
+    void range(double v, bool ok, const char* what) {
+        if (std::isfinite(v) && rules_.readerRanges && !ok)
+            fail(Code::UnwritableValue, std::string(what) + " " + shown(v) + " is outside its range");
+    }
+    void id(Id v, const char* what) {
+        if (v > kMaxId)
+            fail(Code::UnwritableValue, std::string(what) + " " + std::to_string(v) + " is larger than 2147483647");
+    }
+    void label(NodeLabel v, const char* what, bool nullable) {
+        if (v > kMaxId && !(nullable && v == kNullLabel))
+            fail(Code::UnwritableValue, std::string(what) + " " + std::to_string(v) + " is larger than 2147483647");
+    }
+    void str(const std::string& s, const char* what) {
+        if (rules_.strings && !isValidXmlString(s.data(), s.size()))
+            fail(Code::UnwritableValue, std::string(what) + " is not UTF-8 that XML can carry");
+    }
+    void extras(const Extras& e) {
+        for (const ExtraAttribute& a : e.attributes) {
+            str(a.name, "a kept attribute's name");
+            str(a.value, "a kept attribute's value");
+        }
+        for (const std::string& x : e.elements) str(x, "a kept element");
+    }
+    void halfedges(const std::vector<Halfedge>& hs, Id vertex) {
+        if (hs.empty()) id(vertex, "vertex");
+        for (const Halfedge& h : hs) id(h.edge, "halfedge edge");
+    }
+    void cycle(const Cycle& c) {
+        halfedges(c.halfedges, c.vertex);
+        if (!c.isVertex()) num(c.s0, "s0");
+    }
+    void curve(const std::vector<Sample>& c) {
+        for (std::size_t k = 0; k < c.size(); ++k)
+            if (!std::isfinite(c[k].x) || !std::isfinite(c[k].y) || !std::isfinite(c[k].width)) {
+                fail(Code::UnwritableValue, "curve sample " + std::to_string(k) + " is (" + shown(c[k].x) + ", " +
+                                                shown(c[k].y) + ", " + shown(c[k].width) + "), not finite numbers");
+                return;  // one report per curve
+            }
+    }
+
+    void layer(const Layer& l, int index) {
+        layer_ = index;
+        cell_.clear();
+        where_ = "layer " + std::to_string(index);
+        str(l.name, "name");
+        if (l.background && rules_.documentValues) {
+            const Background& b = *l.background;
+            color(b.color);
+            str(b.image, "background image");
+            vec(b.position, "background position");
+            vec(b.size, "background size");
+            num(b.opacity, "background opacity");
+            range(b.opacity, b.opacity >= 0 && b.opacity <= 1, "background opacity");
+            extras(b.extras);
+        }
+        if (rules_.documentValues) extras(l.extras);
+        order(l);
+        for (std::uint32_t i = 0; i < l.keyVertices.size(); ++i) {
+            const KeyVertex& c = l.keyVertices[i];
+            enter(l, CellRef{CellKind::KeyVertex, i});
+            num(c.time, "time");
+            vec(c.position, "position");
+            color(c.color);
+            extras(c.extras);
+        }
+        for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
+            const KeyEdge& c = l.keyEdges[i];
+            enter(l, CellRef{CellKind::KeyEdge, i});
+            num(c.time, "time");
+            if (!c.closed) {
+                id(c.start, "start");
+                id(c.end, "end");
+            }
+            curve(c.curve);
+            color(c.color);
+            extras(c.extras);
+        }
+        for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
+            const KeyFace& c = l.keyFaces[i];
+            enter(l, CellRef{CellKind::KeyFace, i});
+            num(c.time, "time");
+            for (const Cycle& cy : c.cycles) cycle(cy);
+            color(c.color);
+            extras(c.extras);
+        }
+        for (std::uint32_t i = 0; i < l.inbetweenVertices.size(); ++i) {
+            const InbetweenVertex& c = l.inbetweenVertices[i];
+            enter(l, CellRef{CellKind::InbetweenVertex, i});
+            id(c.before, "before");
+            id(c.after, "after");
+            color(c.color);
+            extras(c.extras);
+        }
+        for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
+            const InbetweenEdge& c = l.inbetweenEdges[i];
+            enter(l, CellRef{CellKind::InbetweenEdge, i});
+            if (c.closed) {
+                cycle(c.beforeCycle);
+                cycle(c.afterCycle);
+            } else {
+                halfedges(c.beforePath.halfedges, c.beforePath.vertex);
+                halfedges(c.afterPath.halfedges, c.afterPath.vertex);
+                for (Id v : c.start.vertices) id(v, "start vertex");
+                for (Id v : c.end.vertices) id(v, "end vertex");
+            }
+            color(c.color);
+            extras(c.extras);
+        }
+        for (std::uint32_t i = 0; i < l.inbetweenFaces.size(); ++i) {
+            const InbetweenFace& c = l.inbetweenFaces[i];
+            enter(l, CellRef{CellKind::InbetweenFace, i});
+            for (Id f : c.beforeFaces) id(f, "before face");
+            for (Id f : c.afterFaces) id(f, "after face");
+            for (const AnimatedCycle& ac : c.cycles)
+                for (const AnimatedCycleNode& n : ac.nodes) {
+                    label(n.label, "node label", false);
+                    id(n.cell, "node cell");
+                    label(n.previous, "node previous link", true);
+                    label(n.next, "node next link", true);
+                    label(n.before, "node before link", true);
+                    label(n.after, "node after link", true);
+                }
+            color(c.color);
+            extras(c.extras);
+        }
+    }
+
+    void enter(const Layer& l, CellRef r) {
+        cell_.assign(1, l.idOf(r));
+        where_ = writeSubject(l, layer_, r);
+        id(l.idOf(r), "id");
+        if (rules_.keyCellsOnly && !isKey(r.kind))
+            fail(Code::UnwritableCell, "a slice format holds key cells only");
+    }
+
+    static std::size_t cells(const Layer& l) {
+        return l.keyVertices.size() + l.keyEdges.size() + l.keyFaces.size() + l.inbetweenVertices.size() +
+               l.inbetweenEdges.size() + l.inbetweenFaces.size();
+    }
+    void order(const Layer& l) {
+        if (!rules_.orderIsPermutation) return;  // the binary payload holds any order (10.4.3)
+        for (std::size_t k = 0; k < l.order.size(); ++k)
+            if (!l.contains(l.order[k])) {
+                fail(Code::UnwritableDepthOrder, "depth-order entry " + std::to_string(k) + " names no cell");
+                return;
+            }
+        if (depthOrderProblem(l) != DepthOrderProblem::None)
+            fail(Code::UnwritableDepthOrder, "the depth order does not list every cell exactly once (" +
+                                                 std::to_string(l.order.size()) + " entries for " +
+                                                 std::to_string(cells(l)) + " cells)");
+    }
+};
+
+}  // namespace
+
+bool checkWritable(const Document& doc, const WriteRules& rules, WriteResult& out) {
+    Checker(rules, out).document(doc);
+    return out.ok();
+}
+
+}  // namespace detail
+
+}  // namespace vac
