@@ -36,16 +36,14 @@ struct ByteClasses {
     constexpr ByteClasses() {
         for (int b = 0x20; b < 0x80; ++b) c[b] = kAttrPlain | kTextPlain;
         for (int b : {'\t', '\n', '\r'}) c[b] = kAttrPlain | kTextPlain | kSpace;
-        c[' '] |= kSpace;
+        c[0x20] |= kSpace;  // ' '
         for (int b : {'"', '\'', '<', '&'}) c[b] &= ~kAttrPlain;
         for (int b : {'<', '&', ']'}) c[b] &= ~kTextPlain;
         for (int b = 'A'; b <= 'Z'; ++b) c[b] |= kNameStart | kName;
         for (int b = 'a'; b <= 'z'; ++b) c[b] |= kNameStart | kName;
-        c['_'] |= kNameStart | kName;
-        c[':'] |= kNameStart | kName;
+        for (int b : {'_', ':'}) c[b] |= kNameStart | kName;
         for (int b = '0'; b <= '9'; ++b) c[b] |= kName;
-        c['-'] |= kName;
-        c['.'] |= kName;
+        for (int b : {'-', '.'}) c[b] |= kName;
     }
 };
 constexpr ByteClasses kClass;
