@@ -29,12 +29,14 @@ while read -r t; do
   dict=fuzz/vac.dict
   [ "$t" = vec ] && dict=fuzz/vec.dict
   mkdir -p "$corpus/$t" "build-fuzz/artifacts/$t"
+  regressions=()
+  [ -d fuzz/regressions/"$t" ] && regressions=(fuzz/regressions/"$t")
   log="build-fuzz/ci-$t.log"
   echo "fuzz: $t for ${seconds}s"
   # A fixed seed makes a CI run repeatable on the same machine (fuzz/README.md).
   if build-fuzz/fuzz/fuzz_"$t" -seed=1 -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
        -max_len=32768 -dict="$dict" -print_final_stats=1 \
-       -artifact_prefix="build-fuzz/artifacts/$t/" "$corpus/$t" fuzz/regressions/"$t" >"$log" 2>&1; then
+       -artifact_prefix="build-fuzz/artifacts/$t/" "$corpus/$t" "${regressions[@]}" >"$log" 2>&1; then
     grep -E "^stat::(number_of_executed_units|peak_rss_mb)|^#[0-9]+.*DONE" "$log" | sed "s/^/  $t: /" || true
   else
     echo "fuzz: $t FAILED (log $log):"

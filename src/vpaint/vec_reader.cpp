@@ -5,6 +5,7 @@
 // (warping open-edge curves onto their vertices, resolving the orientation of
 // animated-cycle nodes). Both the 1.0 syntax and the 1.6/1.7 syntax are read in any file;
 // the one the declared version's VPaint would not read is reported as VEC_FRAGILE_SYNTAX.
+#include <cstdlib>
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -179,7 +180,30 @@ private:
         // The name too: pugixml takes any bytes in a name, and no other encoding can carry them.
         std::string_view name(a.name());
         if (name.size() > opt_.limits.maxStringBytes || !detail::isValidXmlString(name.data(), name.size())) return;
+        if (!asciiXmlName(name)) return;  // a name XML 1.0 may refuse (7.1) is not kept
         extras.attributes.push_back({a.name(), std::string(v)});
+    }
+    // An XML name of ASCII characters only: pugixml takes names that XML 1.0 refuses (7.1),
+    // and a kept name must read back.
+    static bool asciiXmlName(std::string_view n) {
+        auto start = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':'; };
+        if (n.empty() || !start(n[0])) return false;
+        for (char c : n)
+            if (!start(c) && !(c >= '0' && c <= '9') && c != '-' && c != '.') return false;
+        return true;
+    }
+    // pugixml writes a control character of the input (which XML 1.0 does not allow, 7.1) as
+    // a character reference: such a kept element could not be read back, so it is not kept.
+    static bool onlyXmlCharRefs(const std::string& t) {
+        for (std::size_t i = t.find("&#"); i != std::string::npos; i = t.find("&#", i + 2)) {
+            std::size_t j = i + 2;
+            bool hex = j < t.size() && t[j] == 'x';
+            unsigned long v = std::strtoul(t.c_str() + j + (hex ? 1 : 0), nullptr, hex ? 16 : 10);
+            bool ok = v == 0x9 || v == 0xA || v == 0xD || (v >= 0x20 && v <= 0xD7FF) ||
+                      (v >= 0xE000 && v <= 0xFFFD) || (v >= 0x10000 && v <= 0x10FFFF);
+            if (!ok) return false;
+        }
+        return true;
     }
     void unknownElement(pugi::xml_node c, Extras& extras, const std::vector<Id>& cells = {}) {
         std::string saved = path_;
@@ -195,7 +219,7 @@ private:
                 report(Code::LimitString, "kept element is longer than the limit of " +
                                               std::to_string(opt_.limits.maxStringBytes) + " bytes",
                        atNode(c), cells);
-            else if (detail::isValidXmlString(text.data(), text.size()))
+            else if (detail::isValidXmlString(text.data(), text.size()) && onlyXmlCharRefs(text))
                 extras.elements.push_back(std::move(text));
         }
         path_ = saved;
