@@ -192,6 +192,13 @@ private:
             if (!start(c) && !(c >= '0' && c <= '9') && c != '-' && c != '.') return false;
         return true;
     }
+    // Names inside a kept element are not checked against XML 1.0 here (pugixml takes any
+    // bytes in them), so only a kept element of ASCII text is kept.
+    static bool asciiOnly(const std::string& t) {
+        for (unsigned char c : t)
+            if (c >= 0x80) return false;
+        return true;
+    }
     // pugixml writes a control character of the input (which XML 1.0 does not allow, 7.1) as
     // a character reference: such a kept element could not be read back, so it is not kept.
     static bool onlyXmlCharRefs(const std::string& t) {
@@ -219,7 +226,8 @@ private:
                 report(Code::LimitString, "kept element is longer than the limit of " +
                                               std::to_string(opt_.limits.maxStringBytes) + " bytes",
                        atNode(c), cells);
-            else if (detail::isValidXmlString(text.data(), text.size()) && onlyXmlCharRefs(text))
+            else if (detail::isValidXmlString(text.data(), text.size()) && onlyXmlCharRefs(text) &&
+                     asciiOnly(text))
                 extras.elements.push_back(std::move(text));
         }
         path_ = saved;
