@@ -31,7 +31,13 @@ std::string qualifiedName(const xmlChar* name, xmlNsPtr ns) {
 // Namespace declarations are attributes to pugixml (and to the reader, which keeps them) but
 // not to libxml2: those libxml2 accepted are compared with its namespace definitions.
 bool isNamespaceDeclaration(const char* name) {
-    return std::strcmp(name, "xmlns") == 0 || std::strncmp(name, "xmlns:", 6) == 0;
+    if (std::strcmp(name, "xmlns") == 0) return true;
+    if (std::strncmp(name, "xmlns:", 6) != 0) return false;
+    // libxml2 takes xmlns:P as a declaration only when P is an NCName: an ordinary attribute
+    // otherwise (xmlns:, xmlns:4x, xmlns:a:b).
+    unsigned char c = static_cast<unsigned char>(name[6]);
+    bool start = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c >= 0x80;
+    return start && std::strchr(name + 6, ':') == nullptr;
 }
 
 std::string compareElement(pugi::xml_node p, xmlNodePtr x) {
