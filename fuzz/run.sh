@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# Short bounded libFuzzer run of every fuzz target (scripts/test.sh calls it with 60 s):
-# a clang build in build-fuzz (libFuzzer + ASan + UBSan), then each target on its seeds and
-# regression files for SECONDS. Fails on any crash, leak, timeout, out-of-memory or
-# sanitizer report; the input that did it is left in build-fuzz/artifacts/<target>/.
+# Short bounded libFuzzer run of every fuzz target (scripts/test.sh calls it): a clang build in
+# build-fuzz (libFuzzer + ASan + UBSan), then each target on its seeds and regression files for
+# a fixed number of executions with a fixed seed, so that a run is the same sequence of inputs on
+# every machine and a pass here is a pass in CI; SECONDS only caps a slow machine. Fails on any
+# crash, leak, timeout, out-of-memory or sanitizer report; the input that did it is left in
+# build-fuzz/artifacts/<target>/.
 #   fuzz/run.sh [SECONDS] [REGULAR_BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,6 +25,17 @@ bash fuzz/build_corpus.sh "$corpus" "$regular"
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Executions per target: about 20-30 s each on a calm 2-core machine.
+runs_of() {
+  case "$1" in
+    binary) echo 400000 ;;
+    roundtrip) echo 60000 ;;
+    xml_differential) echo 300000 ;;
+    xml) echo 20000 ;;
+    extreme) echo 12000 ;;
+    *) echo 9000 ;;
+  esac
+}
 failed=()
 while read -r t; do
   [ -n "$t" ] || continue
@@ -32,9 +45,9 @@ while read -r t; do
   regressions=()
   [ -d fuzz/regressions/"$t" ] && regressions=(fuzz/regressions/"$t")
   log="build-fuzz/ci-$t.log"
-  echo "fuzz: $t for ${seconds}s"
-  # A fixed seed makes a CI run repeatable on the same machine (fuzz/README.md).
-  if build-fuzz/fuzz/fuzz_"$t" -seed=1 -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+  runs="$(runs_of "$t")"
+  echo "fuzz: $t, $runs runs (at most ${seconds}s)"
+  if build-fuzz/fuzz/fuzz_"$t" -seed=1 -runs="$runs" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
        -max_len=32768 -dict="$dict" -print_final_stats=1 \
        -artifact_prefix="build-fuzz/artifacts/$t/" "$corpus/$t" "${regressions[@]}" >"$log" 2>&1; then
     grep -E "^stat::(number_of_executed_units|peak_rss_mb)|^#[0-9]+.*DONE" "$log" | sed "s/^/  $t: /" || true

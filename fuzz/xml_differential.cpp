@@ -40,6 +40,16 @@ bool isNamespaceDeclaration(const char* name) {
     return start && std::strchr(name + 6, ':') == nullptr;
 }
 
+// Without entity substitution libxml2 stores an ampersand of a namespace declaration's value
+// (from &amp; or &#38;) as the five characters "&#38;" in the namespace URI, while ordinary
+// attribute values come back decoded. No other '&' can be in that string, so the decoding is exact.
+std::string namespaceValue(const char* href) {
+    std::string v = href;
+    for (std::size_t at = v.find("&#38;"); at != std::string::npos; at = v.find("&#38;", at + 1))
+        v.replace(at, 5, "&");
+    return v;
+}
+
 std::string compareElement(pugi::xml_node p, xmlNodePtr x) {
     std::string name = qualifiedName(x->name, x->ns);
     if (name != p.name()) return "element <" + std::string(p.name()) + "> is <" + name + "> to libxml2";
@@ -52,8 +62,9 @@ std::string compareElement(pugi::xml_node p, xmlNodePtr x) {
         const char* prefix = a.name()[5] ? a.name() + 6 : nullptr;
         for (xmlNsPtr ns = x->nsDef; ns; ns = ns->next)
             if ((!prefix && !ns->prefix) || (prefix && ns->prefix && std::strcmp(prefix, str(ns->prefix)) == 0)) {
-                if (std::strcmp(a.value(), str(ns->href)) != 0)
-                    return "on <" + name + ">, " + a.name() + "=\"" + a.value() + "\" is \"" + str(ns->href) +
+                std::string href = namespaceValue(str(ns->href));
+                if (href != a.value())
+                    return "on <" + name + ">, " + a.name() + "=\"" + a.value() + "\" is \"" + href +
                            "\" to libxml2";
                 break;
             }

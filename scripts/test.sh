@@ -40,5 +40,5 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 phase "sanitizer build and tests"
 
 # A short bounded libFuzzer run of every fuzz target (clang; fuzz/README.md).
-VAC_WERROR=ON bash fuzz/run.sh 30
+VAC_WERROR=ON bash fuzz/run.sh 60
 phase "fuzzing"
