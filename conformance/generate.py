@@ -533,6 +533,19 @@ INVALID_MORE = [
     # rules (here COLOR_OUT_OF_RANGE) are not applied to it.
     ('NON_FINITE_NUMBER', 'precedence-colour', wrap(['<key-vertex id="1" time="0" position="0 0" color="rgba(1e999,0,0,1)"/>']),
      [], [1], ['7.6', '9.7']),
+    # 11.6.4 stage 4: two orbits (each node its own next) of a closed edge and a vertex: the
+    # orbit rule is reported, not the kind of cycle that it also is not.
+    ('CYCLE_ORBIT', 'precedence-orbit-before-kind', wrap(moving_disc(
+        [KV(30, 0), KV(31, 10), '<inbetween-vertex id="32" before="30" after="31"/>'],
+        '[1:(6+,1,1,_,_) 2:(32,2,2,_,_)]')), [], [20], ['11.6.4', '9.7']),
+    # 11.6.4 stage 4: one orbit 1 -> 2 -> 1 whose previous_t of node 1 is itself, of a mixed kind.
+    ('PREVIOUS_NOT_INVERSE', 'precedence-inverse-before-kind', wrap(moving_disc(
+        [KV(30, 0), KV(31, 10), '<inbetween-vertex id="32" before="30" after="31"/>'],
+        '[1:(6+,1,2,_,_) 2:(32,1,1,_,_)]')), [], [20], ['11.6.4', '9.7']),
+    # 11.6.4 stage 1: every node's link errors are reported (an edge node without orientation, a
+    # null next), and the two orbits of stage 4 are not.
+    ('NULL_SPATIAL_LINK', 'precedence-links-all-reported', wrap(moving_disc([], '[1:(6,1,1,_,_) 2:(6+,2,_,_,_)]')),
+     ['NODE_ORIENTATION'], [20], ['11.6.4', '9.7']),
 ]
 
 # Files that reach a limit of chapter 8 at a small limit the manifest declares (entry
