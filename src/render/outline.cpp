@@ -26,7 +26,11 @@ void distinct(const std::vector<Sample>& c, std::vector<Sample>& d) {
 // squares would overflow or underflow.
 Vec2 unit(double x, double y) {
     double q = x * x + y * y;
-    double l = q > 1e-290 && q < 1e290 ? std::sqrt(q) : std::hypot(x, y);
+    if (q > 1e-290 && q < 1e290) {
+        double r = 1 / std::sqrt(q);  // one division for both coordinates
+        return Vec2{x * r, y * r};
+    }
+    double l = std::hypot(x, y);
     return l > 0 ? Vec2{x / l, y / l} : Vec2{0, 0};
 }
 
