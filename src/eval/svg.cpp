@@ -3,7 +3,6 @@
 #include "vac/svg.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -24,20 +23,7 @@ public:
             ++nonFinite_;
             v = 0.0;
         }
-        char buf[64];
-        auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals_);
-        if (r.ec != std::errc()) {
-            detail::appendNumber(out_, v);
-            return;
-        }
-        char* e = r.ptr;
-        if (std::find(buf, e, '.') != e) {
-            while (e > buf && e[-1] == '0') --e;
-            if (e > buf && e[-1] == '.') --e;
-        }
-        std::string_view s(buf, static_cast<std::size_t>(e - buf));
-        if (s == "-0") s = "0";
-        out_.append(s);
+        if (!detail::appendFixed(out_, v, decimals_)) detail::appendNumber(out_, v);
     }
     void pt(double x, double y) {
         num(x);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "util/number.hpp"
 
+#include <algorithm>
 #include <cfloat>
 #include <charconv>
 #include <cmath>
@@ -149,6 +150,21 @@ void appendNumber(std::string& out, double value) {
     }
     auto r = std::to_chars(buf, buf + sizeof buf, value);
     out.append(buf, static_cast<std::size_t>(r.ptr - buf));
+}
+
+bool appendFixed(std::string& out, double value, int decimals) {
+    if (!std::isfinite(value)) return false;
+    char buf[64];
+    auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, std::clamp(decimals, 0, 12));
+    if (r.ec != std::errc()) return false;
+    char* e = r.ptr;
+    if (std::find(buf, e, '.') != e) {
+        while (e[-1] == '0') --e;
+        if (e[-1] == '.') --e;
+    }
+    std::string_view s(buf, static_cast<std::size_t>(e - buf));
+    out.append(s == "-0" ? std::string_view("0") : s);
+    return true;
 }
 
 void appendUnsigned(std::string& out, std::uint64_t value) {

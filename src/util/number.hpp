@@ -23,6 +23,10 @@ bool scanUnsigned(const char*& p, const char* end, std::uint64_t maxValue, std::
 /// Shortest representation that reads back bit for bit (std::to_chars).
 void appendNumber(std::string& out, double value);
 void appendUnsigned(std::string& out, std::uint64_t value);
+/// `value` rounded to `decimals` (0..12) places, trailing zeros and a bare point dropped, "-0"
+/// as "0" (the compact numbers of SVG and the player). False, writing nothing, when the value
+/// is not finite or too long for fixed notation; the caller chooses what to write instead.
+bool appendFixed(std::string& out, double value, int decimals);
 
 inline bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 inline void skipSpace(const char*& p, const char* end) {

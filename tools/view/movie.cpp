@@ -2,10 +2,11 @@
 #include "view/movie.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
+
+#include "util/number.hpp"
 
 namespace vacview {
 
@@ -176,21 +177,7 @@ std::string rgb(const vac::Color& c) {
 double alpha(const vac::Color& c) { return std::isfinite(c.a) ? std::clamp(c.a, 0.0, 1.0) : 1.0; }
 
 void appendNum(std::string& s, double v, int decimals) {
-    if (!std::isfinite(v)) v = 0.0;
-    char buf[64];
-    auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-    if (r.ec != std::errc()) {
-        s += "0";
-        return;
-    }
-    char* e = r.ptr;
-    if (std::find(buf, e, '.') != e) {
-        while (e > buf && e[-1] == '0') --e;
-        if (e > buf && e[-1] == '.') --e;
-    }
-    std::string_view v2(buf, static_cast<std::size_t>(e - buf));
-    if (v2 == "-0") v2 = "0";
-    s.append(v2);
+    if (!vac::detail::appendFixed(s, std::isfinite(v) ? v : 0.0, decimals)) s += "0";
 }
 
 std::string escape(const std::string& in) {
