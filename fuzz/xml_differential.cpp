@@ -33,11 +33,11 @@ std::string qualifiedName(const xmlChar* name, xmlNsPtr ns) {
 bool isNamespaceDeclaration(const char* name) {
     if (std::strcmp(name, "xmlns") == 0) return true;
     if (std::strncmp(name, "xmlns:", 6) != 0) return false;
-    // libxml2 takes xmlns:P as a declaration only when P is an NCName: an ordinary attribute
-    // otherwise (xmlns:, xmlns:4x, xmlns:a:b).
+    // libxml2 takes xmlns:P as a declaration of the prefix P (all of it: xmlns:a:b declares
+    // "a:b") when P starts as an NCName does, and as an ordinary attribute otherwise
+    // (xmlns:, xmlns:4x).
     unsigned char c = static_cast<unsigned char>(name[6]);
-    bool start = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c >= 0x80;
-    return start && std::strchr(name + 6, ':') == nullptr;
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c >= 0x80;
 }
 
 // Without entity substitution libxml2 stores an ampersand of a namespace declaration's value
@@ -121,6 +121,20 @@ std::string compareTrees(const pugi::xml_document& dom, xmlDocPtr doc) {
 
 void silent(void*, const char*, ...) {}
 
+// No network, no DTD loading or attribute defaults, no entity substitution, no size limits:
+// the verdict is XML 1.0 well-formedness alone.
+constexpr int kLibxml2Options = XML_PARSE_NONET | XML_PARSE_HUGE | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
+
+bool libxml2WellFormed(const char* data, std::size_t size) {
+    xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
+    if (!ctxt) return false;
+    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, size ? data : "", static_cast<int>(size), nullptr, nullptr, kLibxml2Options);
+    bool wellFormed = doc && ctxt->wellFormed;
+    if (doc) xmlFreeDoc(doc);
+    xmlFreeParserCtxt(ctxt);
+    return wellFormed;
+}
+
 // Deviations of libxml2 2.9 from XML 1.0 found so far, told apart here so that the comparison
 // stays exact everywhere else. It accepts version="1." in the XML declaration, which
 // VersionNum ('1.' [0-9]+) does not.
@@ -130,6 +144,19 @@ bool libxml2AcceptsVersionOneDot(const char* data, std::size_t size, const xml::
     char q = v[-1];
     return (q == '"' || q == '\'') && v[0] == '1' && v[1] == '.' && v[2] == q &&
            std::string_view(data, err.offset).find("<?xml") != std::string_view::npos;
+}
+
+// Its namespace layer refuses, as a fatal error, a name with a second colon that is not
+// followed by a name start character (<a p:q:4="1"/>: "Specification mandates value for
+// attribute"), although XML 1.0 makes ':' a name character like any other. Such a refusal is
+// told apart by parsing the input again with every ':' replaced by '_', which changes no XML
+// 1.0 verdict (both are name start characters and plain characters elsewhere) but keeps the
+// namespace layer out.
+bool libxml2RefusesOnlyForColons(const char* data, std::size_t size) {
+    if (!std::memchr(data, ':', size)) return false;
+    std::string copy(data, size);
+    std::replace(copy.begin(), copy.end(), ':', '_');
+    return libxml2WellFormed(copy.data(), copy.size());
 }
 
 // And it takes a NUL byte after the root element for the end of the document, ignoring what
@@ -162,10 +189,7 @@ XmlComparison compareWithLibxml2(const char* data, std::size_t size) {
         c.detail = "libxml2 has no memory";
         return c;
     }
-    // No network, no DTD loading or attribute defaults, no entity substitution, no size limits:
-    // the verdict is XML 1.0 well-formedness alone.
-    const int options = XML_PARSE_NONET | XML_PARSE_HUGE | XML_PARSE_NOERROR | XML_PARSE_NOWARNING;
-    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, size ? data : "", static_cast<int>(size), nullptr, nullptr, options);
+    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, size ? data : "", static_cast<int>(size), nullptr, nullptr, kLibxml2Options);
     const xmlError* e = xmlCtxtGetLastError(ctxt);
     std::string theirs = e && e->message ? e->message : "";
     while (!theirs.empty() && theirs.back() == '\n') theirs.pop_back();
@@ -182,6 +206,9 @@ XmlComparison compareWithLibxml2(const char* data, std::size_t size) {
     } else if (!ours && theirsWellFormed && endsAtNul(data, size)) {
         c.verdict = XmlVerdict::BothNotWellFormed;
         c.detail = "libvac: " + err.message + "; libxml2 ends the document at a NUL byte after the root (a known deviation)";
+    } else if (ours && !theirsWellFormed && libxml2RefusesOnlyForColons(data, size)) {
+        c.verdict = XmlVerdict::BothWellFormed;
+        c.detail = "libxml2: " + theirs + "; well-formed to it with ':' as '_' (a known deviation of its namespace layer)";
     } else if (ours != theirsWellFormed) {
         c.verdict = XmlVerdict::Disagree;
         c.detail = ours ? "libvac reads it, libxml2 says: " + theirs
