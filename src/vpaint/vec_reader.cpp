@@ -50,6 +50,47 @@ VecCell vecCellOf(const char* name) {
 }
 CellKind kindOf(VecCell c) { return kCellKinds[static_cast<int>(c)]; }
 
+// What a cell element is once its attributes say whether an edge is closed: the attributes
+// it may have and needs depend on it.
+enum class Shape : std::uint8_t {
+    Vertex, OpenEdge, ClosedEdge, Face, InbetweenVertex, InbetweenOpenEdge, InbetweenClosedEdge, InbetweenFace
+};
+constexpr unsigned shapeBit(Shape s) { return 1u << static_cast<unsigned>(s); }
+constexpr unsigned kEdgeShapes = shapeBit(Shape::OpenEdge) | shapeBit(Shape::ClosedEdge);
+constexpr unsigned kKeyShapes = shapeBit(Shape::Vertex) | kEdgeShapes | shapeBit(Shape::Face);
+constexpr unsigned kAllShapes = 0xFF;
+
+Cycle toCycle(vec::KeyList&& k) {
+    Cycle c;
+    c.halfedges = std::move(k.halfedges);
+    c.vertex = k.vertexId;
+    return c;
+}
+
+// One cell element being read: what its attributes fill besides the cell itself.
+struct CellRead {
+    CellRead(pugi::xml_node element, Layer& l, Shape s) : n(element), layer(l), shape(s) {}
+    pugi::xml_node n;
+    Layer& layer;
+    Shape shape;
+    Id id = 0;
+    std::vector<Id> cells;  // the cell's id for diagnostics
+    double time = 0.0;
+    Color color;
+    Extras extras;
+    std::uint64_t curveOffset = 0;
+};
+
+class Reader;
+// One attribute of the cell table (Reader::kCellAttributes).
+struct CellAttribute {
+    const char* name;
+    unsigned shapes;  // the shapes on which it means something
+    void (Reader::*read)(CellRead&, pugi::xml_attribute);
+    unsigned required;  // the shapes that need it
+    const char* why;    // why they need it
+};
+
 // An animated-cycle node whose orientation depends on the kind of its cell, known only once
 // the whole layer is read.
 struct PendingNode {
@@ -65,6 +106,10 @@ public:
         : base_(base), size_(size), opt_(options), diags_(diags), res_(result), info_(info) {}
 
     void run(pugi::xml_document& dom);
+
+    // The attributes of cell elements, and the one of `name` for `shape` (or the table's size).
+    static const CellAttribute kCellAttributes[];
+    static std::size_t findCellAttribute(const char* name, Shape shape);
 
 private:
     const char* base_;
@@ -82,6 +127,8 @@ private:
     std::vector<std::uint64_t> edgeCurveOffsets_;  // per key edge of the current layer
     std::set<std::string> offDialectSeen_;
     std::optional<LayerBuilder> builder_;  // of the layer being read
+    // Reused: readCell resets only the cell it reads.
+    detail::CellScratch scratch_;
 
     // --- locations and reports -----------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -249,13 +296,36 @@ private:
 
     // --- elements --------------------------------------------------------------------------
     void readRoot(pugi::xml_node root);
+    bool readVersion(pugi::xml_node root);
     void readPlayback(pugi::xml_node n);
     void readCanvas(pugi::xml_node n);
     void nonNegative(pugi::xml_node n, pugi::xml_attribute a, double w, double h);
     void readLayer(pugi::xml_node n);
+    void readLayerAttributes(pugi::xml_node n, Layer& layer);
+    void clearCells(Layer& layer);
     void readBackground(pugi::xml_node n, Layer& layer);
     void readObjects(pugi::xml_node n, Layer& layer, bool& started);
     void readCell(pugi::xml_node n, Layer& layer, VecCell type);
+    void readCellId(CellRead& c);
+    void addCell(CellRead& c, CellKind kind);
+    void idValue(CellRead& c, pugi::xml_attribute a, Id& out);
+    bool keyList(CellRead& c, pugi::xml_attribute a, vec::KeyList& out);
+    // One per entry of kCellAttributes.
+    void cellIgnore(CellRead& c, pugi::xml_attribute a);
+    void cellColor(CellRead& c, pugi::xml_attribute a);
+    void cellStyle(CellRead& c, pugi::xml_attribute a);
+    void cellFrame(CellRead& c, pugi::xml_attribute a);
+    void cellPosition(CellRead& c, pugi::xml_attribute a);
+    void cellCurve(CellRead& c, pugi::xml_attribute a);
+    void cellEdgeVertex(CellRead& c, pugi::xml_attribute a);
+    void cellFaceCycles(CellRead& c, pugi::xml_attribute a);
+    void cellInbetweenVertex(CellRead& c, pugi::xml_attribute a);
+    void cellInbetweenCycle(CellRead& c, pugi::xml_attribute a);
+    void cellCycleOffset(CellRead& c, pugi::xml_attribute a);
+    void cellInbetweenPath(CellRead& c, pugi::xml_attribute a);
+    void cellAnimatedVertex(CellRead& c, pugi::xml_attribute a);
+    void cellFaceList(CellRead& c, pugi::xml_attribute a);
+    void cellAnimatedCycles(CellRead& c, pugi::xml_attribute a);
     bool readColor(pugi::xml_node n, pugi::xml_attribute a, Color& out, const std::vector<Id>& cells);
     void readStyle(pugi::xml_node n, pugi::xml_attribute a, Color& out, const char* key, bool& found,
                    const std::vector<Id>& cells);
@@ -281,10 +351,9 @@ void Reader::run(pugi::xml_document& dom) {
     readRoot(root);
 }
 
-void Reader::readRoot(pugi::xml_node root) {
-    Document& doc = res_.document;
-    doc.versionMajor = 1;  // the .vac version of the result
-    doc.versionMinor = 0;
+// The version of the root element: which syntax the file is read with (A.2.1). False when
+// the file is refused.
+bool Reader::readVersion(pugi::xml_node root) {
     pugi::xml_attribute version = root.attribute("version");
     // VPaint splits the version at '.' or ' ' and reads the first two integers; anything
     // unreadable is 0.0, which it opens with its current parser.
@@ -307,7 +376,7 @@ void Reader::readRoot(pugi::xml_node root) {
                ".vec format " + info_.version + " is not supported: this importer reads 1.0 to 1.7 (VPaint refuses it too)",
                atAttr(root, version));
         res_.status = ReadStatus::UnsupportedVersion;
-        return;
+        return false;
     }
     if (known && info_.major == 1 && info_.minor == 0) {
         v10_ = true;
@@ -328,6 +397,14 @@ void Reader::readRoot(pugi::xml_node root) {
            "VPaint .vec file, format " + (version ? info_.version : std::string("(none)")) + ", read with the " +
                (v10_ ? "1.0" : "1.6/1.7") + " syntax",
            atNode(root));
+    return true;
+}
+
+void Reader::readRoot(pugi::xml_node root) {
+    Document& doc = res_.document;
+    doc.versionMajor = 1;  // the .vac version of the result
+    doc.versionMinor = 0;
+    if (!readVersion(root)) return;
     for (pugi::xml_attribute a : root.attributes())
         if (!eq(a.name(), "version")) unknownAttribute(root, a, doc.extras);
 
@@ -459,23 +536,21 @@ void Reader::readCanvas(pugi::xml_node n) {
     res_.document.canvas = std::move(c);
 }
 
-void Reader::readLayer(pugi::xml_node n) {
-    Document& doc = res_.document;
-    ++info_.layers;
-    if (doc.layers.size() >= opt_.limits.maxLayers) {
-        report(Code::LimitLayers, "the document has more layers than the limit of " +
-                                      std::to_string(opt_.limits.maxLayers),
-               atNode(n));
-        return;
-    }
-    layer_ = static_cast<int>(doc.layers.size());
-    doc.layers.emplace_back();
-    res_.sourceMap.layers.emplace_back();
-    res_.sourceMap.layers.back().offset = nodeOffset(n);
-    Layer& layer = doc.layers.back();
-    builder_.emplace(layer);
+// VPaint clears the layer's cells when it meets another <objects>; what the layer itself
+// holds stays.
+void Reader::clearCells(Layer& layer) {
+    Layer fresh;
+    fresh.name = std::move(layer.name);
+    fresh.visible = layer.visible;
+    fresh.background = std::move(layer.background);
+    fresh.extras = std::move(layer.extras);
+    layer = std::move(fresh);
+    for (auto& v : res_.sourceMap.layers.back().cells) v.clear();
     pending_.clear();
     edgeCurveOffsets_.clear();
+}
+
+void Reader::readLayerAttributes(pugi::xml_node n, Layer& layer) {
     for (pugi::xml_attribute a : n.attributes()) {
         const char* name = a.name();
         if (eq(name, "name")) {
@@ -508,6 +583,26 @@ void Reader::readLayer(pugi::xml_node n) {
             unknownAttribute(n, a, layer.extras);
         }
     }
+}
+
+void Reader::readLayer(pugi::xml_node n) {
+    Document& doc = res_.document;
+    ++info_.layers;
+    if (doc.layers.size() >= opt_.limits.maxLayers) {
+        report(Code::LimitLayers, "the document has more layers than the limit of " +
+                                      std::to_string(opt_.limits.maxLayers),
+               atNode(n));
+        return;
+    }
+    layer_ = static_cast<int>(doc.layers.size());
+    doc.layers.emplace_back();
+    res_.sourceMap.layers.emplace_back();
+    res_.sourceMap.layers.back().offset = nodeOffset(n);
+    Layer& layer = doc.layers.back();
+    builder_.emplace(layer);
+    pending_.clear();
+    edgeCurveOffsets_.clear();
+    readLayerAttributes(n, layer);
     bool started = false;   // cells were read (an <objects> or 1.0 direct children)
     bool objects = false;
     forChildren(n, [&](pugi::xml_node c) {
@@ -530,15 +625,7 @@ void Reader::readLayer(pugi::xml_node n) {
             if (objects || started) {
                 report(Code::VecRepeatedElement, "a layer's cells are given again: VPaint clears the layer, so only these are kept",
                        atNode(c));
-                Layer fresh;
-                fresh.name = std::move(layer.name);
-                fresh.visible = layer.visible;
-                fresh.background = std::move(layer.background);
-                fresh.extras = std::move(layer.extras);
-                layer = std::move(fresh);
-                for (auto& v : res_.sourceMap.layers.back().cells) v.clear();
-                pending_.clear();
-                edgeCurveOffsets_.clear();
+                clearCells(layer);
             }
             objects = true;
             readObjects(c, layer, started);
@@ -674,319 +761,323 @@ void Reader::readStyle(pugi::xml_node n, pugi::xml_attribute a, Color& out, cons
     }
 }
 
-void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
-    const Limits& lim = opt_.limits;
-    if (layer.order.size() >= lim.maxCells) {
-        report(Code::LimitCells, "the layer has more cells than the limit of " + std::to_string(lim.maxCells), atNode(n));
-        return;
+// --- cells ------------------------------------------------------------------------------
+
+const char* const kCrashes = "VPaint crashes without it";
+
+// Where each attribute of a cell element means something, how it is read, and where VPaint
+// needs it. Attributes are looked up in table order; an attribute no entry of the cell's
+// shape names is unknown (A.2.6). Missing required attributes are reported in table order.
+const CellAttribute Reader::kCellAttributes[] = {
+    {"id", kAllShapes, &Reader::cellIgnore, 0, nullptr},  // read first, by readCellId
+    {"color", kAllShapes, &Reader::cellColor, 0, nullptr},
+    {"style", kAllShapes, &Reader::cellStyle, 0, nullptr},
+    {"frame", kKeyShapes, &Reader::cellFrame, 0, nullptr},
+    {"position", shapeBit(Shape::Vertex), &Reader::cellPosition, shapeBit(Shape::Vertex), kCrashes},
+    {"curve", kEdgeShapes, &Reader::cellCurve, kEdgeShapes, kCrashes},
+    {"startvertex", shapeBit(Shape::OpenEdge), &Reader::cellEdgeVertex, 0, nullptr},
+    {"endvertex", shapeBit(Shape::OpenEdge), &Reader::cellEdgeVertex, shapeBit(Shape::OpenEdge),
+     "an edge with a start vertex needs one"},
+    {"cycles", shapeBit(Shape::Face), &Reader::cellFaceCycles, 0, nullptr},
+    {"beforevertex", shapeBit(Shape::InbetweenVertex), &Reader::cellInbetweenVertex,
+     shapeBit(Shape::InbetweenVertex), kCrashes},
+    {"aftervertex", shapeBit(Shape::InbetweenVertex), &Reader::cellInbetweenVertex,
+     shapeBit(Shape::InbetweenVertex), kCrashes},
+    {"beforecycle", shapeBit(Shape::InbetweenClosedEdge), &Reader::cellInbetweenCycle, 0, nullptr},
+    {"aftercycle", shapeBit(Shape::InbetweenClosedEdge), &Reader::cellInbetweenCycle,
+     shapeBit(Shape::InbetweenClosedEdge), kCrashes},
+    {"cycleoffset", shapeBit(Shape::InbetweenClosedEdge), &Reader::cellCycleOffset, 0, nullptr},
+    {"beforepath", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellInbetweenPath,
+     shapeBit(Shape::InbetweenOpenEdge), kCrashes},
+    {"afterpath", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellInbetweenPath,
+     shapeBit(Shape::InbetweenOpenEdge), kCrashes},
+    {"startanimatedvertex", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellAnimatedVertex,
+     shapeBit(Shape::InbetweenOpenEdge), "without it VPaint takes the edge as closed"},
+    {"endanimatedvertex", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellAnimatedVertex,
+     shapeBit(Shape::InbetweenOpenEdge), kCrashes},
+    {"beforefaces", shapeBit(Shape::InbetweenFace), &Reader::cellFaceList, 0, nullptr},
+    {"afterfaces", shapeBit(Shape::InbetweenFace), &Reader::cellFaceList, 0, nullptr},
+    {"cycles", shapeBit(Shape::InbetweenFace), &Reader::cellAnimatedCycles, 0, nullptr},
+};
+constexpr std::size_t kCellAttributeCount = sizeof(Reader::kCellAttributes) / sizeof(Reader::kCellAttributes[0]);
+static_assert(kCellAttributeCount <= 32, "readCell's `seen` has one bit per entry");
+
+// The entry of `name` for `shape`, or kCellAttributeCount.
+std::size_t Reader::findCellAttribute(const char* name, Shape shape) {
+    for (std::size_t i = 0; i < kCellAttributeCount; ++i) {
+        const CellAttribute& e = kCellAttributes[i];
+        if ((e.shapes & shapeBit(shape)) && name[0] == e.name[0] && eq(name, e.name)) return i;
     }
-    std::vector<Id> cells;
-    Id cellId = 0;
-    path_ += std::string("/") + n.name();
-    pugi::xml_attribute idAttr = n.attribute("id");
-    if (idAttr) {
+    return kCellAttributeCount;
+}
+
+// Why an attribute is unknown on this shape, when the element name alone does not say it.
+const char* unknownWhy(Shape shape, const char* name) {
+    switch (shape) {
+        case Shape::InbetweenClosedEdge: return "for a closed inbetween edge (it has 'beforecycle')";
+        case Shape::InbetweenOpenEdge: return "for an open inbetween edge (it has no 'beforecycle')";
+        case Shape::ClosedEdge: return eq(name, "endvertex") ? "for a closed edge (it has no 'startvertex')" : nullptr;
+        default: return nullptr;
+    }
+}
+
+Shape shapeOf(pugi::xml_node n, VecCell type) {
+    switch (type) {
+        case VecCell::Vertex: return Shape::Vertex;
+        case VecCell::Edge: return n.attribute("startvertex") ? Shape::OpenEdge : Shape::ClosedEdge;
+        case VecCell::Face: return Shape::Face;
+        case VecCell::InbetweenVertex: return Shape::InbetweenVertex;
+        case VecCell::InbetweenEdge:
+            return n.attribute("beforecycle") ? Shape::InbetweenClosedEdge : Shape::InbetweenOpenEdge;
+        default: return Shape::InbetweenFace;
+    }
+}
+
+// An id attribute: VPaint skips white space around the number.
+bool parseIdAttribute(std::string_view v, const char* what, Id& out, Issues& is) {
+    std::size_t b = 0;
+    while (b < v.size() && vec::isWhite(v[b])) ++b;
+    std::string_view t = v.substr(b);
+    while (!t.empty() && vec::isWhite(t.back())) t.remove_suffix(1);
+    return vec::parseIdToken(vec::Token{t, b}, what, out, is);
+}
+
+void Reader::idValue(CellRead& c, pugi::xml_attribute a, Id& out) {
+    Issues is;
+    parseIdAttribute(sv(a), "value", out, is);
+    issues(c.n, a, is, c.cells);
+}
+
+bool Reader::keyList(CellRead& c, pugi::xml_attribute a, vec::KeyList& out) {
+    Issues is;
+    vec::parseKeyList(sv(a), opt_.limits, out, is);
+    return issues(c.n, a, is, c.cells);
+}
+
+void Reader::cellIgnore(CellRead&, pugi::xml_attribute) {}
+
+void Reader::cellColor(CellRead& c, pugi::xml_attribute a) {
+    if (v10_) offDialect(c.n, a, "'color'", c.cells);
+    readColor(c.n, a, c.color, c.cells);
+}
+
+void Reader::cellStyle(CellRead& c, pugi::xml_attribute a) {
+    if (!v10_) offDialect(c.n, a, "'style'", c.cells);
+    bool found = false;  // a missing colour is opaque black, VPaint's default
+    readStyle(c.n, a, c.color, "color", found, c.cells);
+}
+
+void Reader::cellFrame(CellRead& c, pugi::xml_attribute a) {
+    std::int64_t f = 0;
+    Issues is;
+    vec::parseIntValue(sv(a), "value", f, is);
+    issues(c.n, a, is, c.cells);
+    c.time = static_cast<double>(f);
+}
+
+void Reader::cellPosition(CellRead& c, pugi::xml_attribute a) {
+    std::string_view v = sv(a);
+    Issues is;
+    // 1.0 writes "x,y", 1.6 "x y"; both are read, the other one is fragile.
+    bool comma = v.find(',') != std::string_view::npos;
+    vec::parsePair(v, comma ? ',' : ' ', false, "value", scratch_.get<KeyVertex>().position, is);
+    if (comma != v10_) offDialect(c.n, a, comma ? "a comma in 'position'" : "a space in 'position'", c.cells);
+    issues(c.n, a, is, c.cells);
+}
+
+void Reader::cellCurve(CellRead& c, pugi::xml_attribute a) {
+    KeyEdge& ke = scratch_.get<KeyEdge>();
+    c.curveOffset = attrOffset(c.n, a);
+    Issues is;
+    double ds = 5.0;
+    vec::parseCurve(sv(a), v10_, opt_.limits, ke.curve, ds, is);
+    if (!is.failed && !ke.curve.empty() && !sameBits(ds, 5.0))
+        is.add(Code::VecSamplingStep, 0, "the sampling step is not 5; VPaint resamples with 5 anyway (the step is not kept)");
+    issues(c.n, a, is, c.cells);
+}
+
+void Reader::cellEdgeVertex(CellRead& c, pugi::xml_attribute a) {
+    KeyEdge& ke = scratch_.get<KeyEdge>();
+    idValue(c, a, a.name()[0] == 's' ? ke.start : ke.end);
+}
+
+void Reader::cellFaceCycles(CellRead& c, pugi::xml_attribute a) {
+    KeyFace& kf = scratch_.get<KeyFace>();
+    const Limits& lim = opt_.limits;
+    std::string_view v = sv(a);
+    Issues is;
+    std::vector<vec::Block> blocks;
+    if (vec::findBlocks(v, lim, blocks, is)) {
+        kf.cycles.reserve(blocks.size());
+        for (const vec::Block& b : blocks) {
+            vec::KeyList k;
+            Issues one;
+            if (vec::parseKeyListBody(v.substr(b.begin, b.size), b.begin, lim, k, one))
+                kf.cycles.push_back(toCycle(std::move(k)));
+            for (vec::Issue& i : one.list) is.list.push_back(std::move(i));
+            if (one.failed && !one.list.empty() && one.list.back().code == Code::LimitCycleLength) break;
+        }
+    }
+    issues(c.n, a, is, c.cells);
+}
+
+void Reader::cellInbetweenVertex(CellRead& c, pugi::xml_attribute a) {
+    InbetweenVertex& iv = scratch_.get<InbetweenVertex>();
+    idValue(c, a, a.name()[0] == 'b' ? iv.before : iv.after);
+}
+
+void Reader::cellInbetweenCycle(CellRead& c, pugi::xml_attribute a) {
+    InbetweenEdge& ie = scratch_.get<InbetweenEdge>();
+    Cycle& target = a.name()[0] == 'b' ? ie.beforeCycle : ie.afterCycle;
+    vec::KeyList k;
+    if (keyList(c, a, k)) {
+        double s0 = target.s0;
+        target = toCycle(std::move(k));
+        target.s0 = s0;
+    }
+}
+
+void Reader::cellCycleOffset(CellRead& c, pugi::xml_attribute a) {
+    Issues is;
+    double s0 = 0.0;
+    if (vec::parseRealValue(sv(a), "value", s0, is) && !(s0 >= 0.0 && s0 <= 1.0)) {
+        is.add(Code::BadValue, 0, "the cycle offset is outside [0, 1]; clamped");
+        s0 = s0 < 0.0 ? 0.0 : 1.0;
+    }
+    issues(c.n, a, is, c.cells);
+    // VPaint's offset 1 starts the cycle where 0 does: .vac keeps s0 in [0, 1).
+    scratch_.get<InbetweenEdge>().afterCycle.s0 = s0 >= 1.0 ? 0.0 : s0;
+}
+
+void Reader::cellInbetweenPath(CellRead& c, pugi::xml_attribute a) {
+    InbetweenEdge& ie = scratch_.get<InbetweenEdge>();
+    vec::KeyList k;
+    if (keyList(c, a, k)) {
+        Path& p = a.name()[0] == 'b' ? ie.beforePath : ie.afterPath;
+        p.halfedges = std::move(k.halfedges);
+        p.vertex = k.vertexId;
+    }
+}
+
+void Reader::cellAnimatedVertex(CellRead& c, pugi::xml_attribute a) {
+    InbetweenEdge& ie = scratch_.get<InbetweenEdge>();
+    Issues is;
+    vec::parseAnimatedVertex(sv(a), opt_.limits, a.name()[0] == 's' ? ie.start : ie.end, is);
+    issues(c.n, a, is, c.cells);
+}
+
+void Reader::cellFaceList(CellRead& c, pugi::xml_attribute a) {
+    InbetweenFace& iff = scratch_.get<InbetweenFace>();
+    Issues is;
+    vec::parseIdList(sv(a), opt_.limits, a.name()[0] == 'b' ? iff.beforeFaces : iff.afterFaces, is);
+    issues(c.n, a, is, c.cells);
+}
+
+void Reader::cellAnimatedCycles(CellRead& c, pugi::xml_attribute a) {
+    InbetweenFace& iff = scratch_.get<InbetweenFace>();
+    const Limits& lim = opt_.limits;
+    std::string_view v = sv(a);
+    Issues is;
+    std::vector<vec::Block> blocks;
+    if (vec::findBlocks(v, lim, blocks, is)) {
+        iff.cycles.reserve(blocks.size());
+        for (const vec::Block& b : blocks) {
+            std::vector<vec::RawNode> raw;
+            Issues one;
+            bool ok = vec::parseAnimatedCycleBody(v.substr(b.begin, b.size), b.begin, lim, raw, one);
+            for (vec::Issue& i : one.list) is.list.push_back(std::move(i));
+            if (!ok) continue;
+            if (raw.empty()) {
+                is.add(Code::VecEmptyAnimatedCycle, b.begin > 0 ? b.begin - 1 : 0,
+                       "an animated cycle \"[]\" has no node: VPaint 1.7 draws nothing for it, 1.6 crashes; dropped");
+                continue;
+            }
+            AnimatedCycle ac;
+            ac.nodes.reserve(raw.size());
+            auto faceIndex = static_cast<std::uint32_t>(c.layer.inbetweenFaces.size());
+            auto cycleIndex = static_cast<std::uint32_t>(iff.cycles.size());
+            for (const vec::RawNode& r : raw) {
+                pending_.push_back(PendingNode{faceIndex, cycleIndex, static_cast<std::uint32_t>(ac.nodes.size()),
+                                               r.hasSign, attrOffset(c.n, a, r.offset)});
+                ac.nodes.push_back(r.node);
+            }
+            iff.cycles.push_back(std::move(ac));
+        }
+    }
+    issues(c.n, a, is, c.cells);
+}
+
+// The id first, so that every later diagnostic names the cell (in its path too).
+void Reader::readCellId(CellRead& c) {
+    pugi::xml_attribute idAttr = c.n.attribute("id");
+    if (!idAttr) {
+        missing(c.n, "id", c.cells, "VPaint uses id 0");
+    } else {
         path_ += "[@id=";
         detail::appendPathText(path_, idAttr.value());
         path_ += "]";
         Issues is;
-        std::size_t base = 0;
-        std::string_view v = sv(idAttr);
-        while (base < v.size() && vec::isWhite(v[base])) ++base;
-        std::string_view t = v.substr(base);
-        while (!t.empty() && vec::isWhite(t.back())) t.remove_suffix(1);
-        if (vec::parseIdToken(vec::Token{t, base}, "id", cellId, is)) cells.push_back(cellId);
-        issues(n, idAttr, is, cells);
-    } else {
-        missing(n, "id", cells, "VPaint uses id 0");
+        if (parseIdAttribute(sv(idAttr), "id", c.id, is)) c.cells.push_back(c.id);
+        issues(c.n, idAttr, is, c.cells);
     }
-    if (cells.empty()) cells.push_back(cellId);
+    if (c.cells.empty()) c.cells.push_back(c.id);
+}
 
-    const bool keyCell = type == VecCell::Vertex || type == VecCell::Edge || type == VecCell::Face;
-    const bool closedEdge = type == VecCell::Edge && !n.attribute("startvertex");
-    const bool closedInbetween = type == VecCell::InbetweenEdge && n.attribute("beforecycle");
-    double time = 0.0;
-    Color color;
-    Extras extras;
-    detail::CellScratch scratch;
-    KeyVertex& kv = scratch.get<KeyVertex>();
-    KeyEdge& ke = scratch.get<KeyEdge>();
-    KeyFace& kf = scratch.get<KeyFace>();
-    InbetweenVertex& iv = scratch.get<InbetweenVertex>();
-    InbetweenEdge& ie = scratch.get<InbetweenEdge>();
-    InbetweenFace& iff = scratch.get<InbetweenFace>();
-    ke.closed = closedEdge;
-    ie.closed = closedInbetween;
-    bool havePosition = false, haveCurve = false, haveStart = false, haveEnd = false, haveBefore = false,
-         haveAfter = false, haveStartAv = false, haveEndAv = false, colorSeen = false;
-    std::uint64_t curveOffset = nodeOffset(n);
+void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
+    if (layer.order.size() >= opt_.limits.maxCells) {
+        report(Code::LimitCells, "the layer has more cells than the limit of " + std::to_string(opt_.limits.maxCells),
+               atNode(n));
+        return;
+    }
+    path_ += std::string("/") + n.name();
+    CellRead c{n, layer, shapeOf(n, type)};
+    c.curveOffset = nodeOffset(n);
+    readCellId(c);
+    const CellKind kind = kindOf(type);
+    // The cell read starts from its defaults (the others are not used).
+    scratch_.visit(kind, [](auto& cell) { cell = std::decay_t<decltype(cell)>{}; });
+    scratch_.get<KeyEdge>().closed = c.shape == Shape::ClosedEdge;
+    scratch_.get<InbetweenEdge>().closed = c.shape == Shape::InbetweenClosedEdge;
 
-    auto idAttrValue = [&](pugi::xml_attribute a, Id& out) {
-        Issues is;
-        std::string_view v = sv(a);
-        std::size_t b = 0;
-        while (b < v.size() && vec::isWhite(v[b])) ++b;
-        std::string_view t = v.substr(b);
-        while (!t.empty() && vec::isWhite(t.back())) t.remove_suffix(1);
-        vec::parseIdToken(vec::Token{t, b}, "value", out, is);
-        issues(n, a, is, cells);
-    };
-    auto keyList = [&](pugi::xml_attribute a, vec::KeyList& out) {
-        Issues is;
-        vec::parseKeyList(sv(a), lim, out, is);
-        return issues(n, a, is, cells);
-    };
-    auto toCycle = [](vec::KeyList&& k) {
-        Cycle c;
-        c.halfedges = std::move(k.halfedges);
-        c.vertex = k.vertexId;
-        return c;
-    };
-    auto toPath = [](vec::KeyList&& k) {
-        Path p;
-        p.halfedges = std::move(k.halfedges);
-        p.vertex = k.vertexId;
-        return p;
-    };
-
+    std::uint32_t seen = 0;
     for (pugi::xml_attribute a : n.attributes()) {
         if (stopped_) return;
-        const char* name = a.name();
-        std::string_view v = sv(a);
-        if (eq(name, "id")) continue;
-        if (eq(name, "color")) {
-            if (v10_) offDialect(n, a, "'color'", cells);
-            colorSeen = true;
-            readColor(n, a, color, cells);
+        std::size_t i = findCellAttribute(a.name(), c.shape);
+        if (i == kCellAttributeCount) {
+            unknownAttribute(n, a, c.extras, c.cells, unknownWhy(c.shape, a.name()));
             continue;
         }
-        if (eq(name, "style")) {
-            if (!v10_) offDialect(n, a, "'style'", cells);
-            bool found = false;
-            readStyle(n, a, color, "color", found, cells);
-            colorSeen |= found;
-            continue;
-        }
-        if (keyCell && eq(name, "frame")) {
-            std::int64_t f = 0;
-            Issues is;
-            vec::parseIntValue(v, "value", f, is);
-            issues(n, a, is, cells);
-            time = static_cast<double>(f);
-            continue;
-        }
-        bool used = true;
-        switch (type) {
-            case VecCell::Vertex:
-                if (eq(name, "position")) {
-                    havePosition = true;
-                    Issues is;
-                    // 1.0 writes "x,y", 1.6 "x y"; both are read, the other one is fragile.
-                    bool comma = v.find(',') != std::string_view::npos;
-                    vec::parsePair(v, comma ? ',' : ' ', false, "value", kv.position, is);
-                    if (comma != v10_) offDialect(n, a, comma ? "a comma in 'position'" : "a space in 'position'", cells);
-                    issues(n, a, is, cells);
-                } else {
-                    used = false;
-                }
-                break;
-            case VecCell::Edge:
-                if (eq(name, "curve")) {
-                    haveCurve = true;
-                    curveOffset = attrOffset(n, a);
-                    Issues is;
-                    double ds = 5.0;
-                    vec::parseCurve(v, v10_, lim, ke.curve, ds, is);
-                    if (!is.failed && !ke.curve.empty() && !sameBits(ds, 5.0))
-                        is.add(Code::VecSamplingStep, 0,
-                               "the sampling step is not 5; VPaint resamples with 5 anyway (the step is not kept)");
-                    issues(n, a, is, cells);
-                } else if (!closedEdge && eq(name, "startvertex")) {
-                    haveStart = true;
-                    idAttrValue(a, ke.start);
-                } else if (!closedEdge && eq(name, "endvertex")) {
-                    haveEnd = true;
-                    idAttrValue(a, ke.end);
-                } else {
-                    used = false;
-                }
-                break;
-            case VecCell::Face:
-                if (eq(name, "cycles")) {
-                    Issues is;
-                    std::vector<vec::Block> blocks;
-                    if (vec::findBlocks(v, lim, blocks, is)) {
-                        kf.cycles.reserve(blocks.size());
-                        for (const vec::Block& b : blocks) {
-                            vec::KeyList k;
-                            Issues one;
-                            if (vec::parseKeyListBody(v.substr(b.begin, b.size), b.begin, lim, k, one))
-                                kf.cycles.push_back(toCycle(std::move(k)));
-                            for (vec::Issue& i : one.list) is.list.push_back(std::move(i));
-                            if (one.failed && !one.list.empty() && one.list.back().code == Code::LimitCycleLength) break;
-                        }
-                    }
-                    issues(n, a, is, cells);
-                } else {
-                    used = false;
-                }
-                break;
-            case VecCell::InbetweenVertex:
-                if (eq(name, "beforevertex")) {
-                    haveBefore = true;
-                    idAttrValue(a, iv.before);
-                } else if (eq(name, "aftervertex")) {
-                    haveAfter = true;
-                    idAttrValue(a, iv.after);
-                } else {
-                    used = false;
-                }
-                break;
-            case VecCell::InbetweenEdge:
-                if (closedInbetween && (eq(name, "beforecycle") || eq(name, "aftercycle"))) {
-                    vec::KeyList k;
-                    bool before = name[0] == 'b';
-                    (before ? haveBefore : haveAfter) = true;
-                    if (keyList(a, k)) {
-                        double s0 = (before ? ie.beforeCycle : ie.afterCycle).s0;
-                        (before ? ie.beforeCycle : ie.afterCycle) = toCycle(std::move(k));
-                        (before ? ie.beforeCycle : ie.afterCycle).s0 = s0;
-                    }
-                } else if (closedInbetween && eq(name, "cycleoffset")) {
-                    Issues is;
-                    double s0 = 0.0;
-                    if (vec::parseRealValue(v, "value", s0, is) && !(s0 >= 0.0 && s0 <= 1.0)) {
-                        is.add(Code::BadValue, 0, "the cycle offset is outside [0, 1]; clamped");
-                        s0 = s0 < 0.0 ? 0.0 : 1.0;
-                    }
-                    issues(n, a, is, cells);
-                    // VPaint's offset 1 starts the cycle where 0 does: .vac keeps s0 in [0, 1).
-                    ie.afterCycle.s0 = s0 >= 1.0 ? 0.0 : s0;
-                } else if (!closedInbetween && (eq(name, "beforepath") || eq(name, "afterpath"))) {
-                    vec::KeyList k;
-                    bool before = name[0] == 'b';
-                    (before ? haveBefore : haveAfter) = true;
-                    if (keyList(a, k)) (before ? ie.beforePath : ie.afterPath) = toPath(std::move(k));
-                } else if (!closedInbetween && (eq(name, "startanimatedvertex") || eq(name, "endanimatedvertex"))) {
-                    bool start = name[0] == 's';
-                    (start ? haveStartAv : haveEndAv) = true;
-                    Issues is;
-                    vec::parseAnimatedVertex(v, lim, start ? ie.start : ie.end, is);
-                    issues(n, a, is, cells);
-                } else {
-                    used = false;
-                }
-                break;
-            case VecCell::InbetweenFace:
-                if (eq(name, "beforefaces") || eq(name, "afterfaces")) {
-                    Issues is;
-                    std::vector<Id>& list = name[0] == 'b' ? iff.beforeFaces : iff.afterFaces;
-                    vec::parseIdList(v, lim, list, is);
-                    issues(n, a, is, cells);
-                } else if (eq(name, "cycles")) {
-                    Issues is;
-                    std::vector<vec::Block> blocks;
-                    if (vec::findBlocks(v, lim, blocks, is)) {
-                        iff.cycles.reserve(blocks.size());
-                        for (const vec::Block& b : blocks) {
-                            std::vector<vec::RawNode> raw;
-                            Issues one;
-                            bool ok = vec::parseAnimatedCycleBody(v.substr(b.begin, b.size), b.begin, lim, raw, one);
-                            for (vec::Issue& i : one.list) is.list.push_back(std::move(i));
-                            if (!ok) continue;
-                            if (raw.empty()) {
-                                is.add(Code::VecEmptyAnimatedCycle, b.begin > 0 ? b.begin - 1 : 0,
-                                       "an animated cycle \"[]\" has no node: VPaint 1.7 draws nothing for it, 1.6 "
-                                       "crashes; dropped");
-                                continue;
-                            }
-                            AnimatedCycle ac;
-                            ac.nodes.reserve(raw.size());
-                            auto faceIndex = static_cast<std::uint32_t>(layer.inbetweenFaces.size());
-                            auto cycleIndex = static_cast<std::uint32_t>(iff.cycles.size());
-                            for (const vec::RawNode& r : raw) {
-                                pending_.push_back(PendingNode{faceIndex, cycleIndex,
-                                                               static_cast<std::uint32_t>(ac.nodes.size()), r.hasSign,
-                                                               attrOffset(n, a, r.offset)});
-                                ac.nodes.push_back(r.node);
-                            }
-                            iff.cycles.push_back(std::move(ac));
-                        }
-                    }
-                    issues(n, a, is, cells);
-                } else {
-                    used = false;
-                }
-                break;
-            case VecCell::None: break;
-        }
-        if (!used) {
-            const char* why = nullptr;
-            if (type == VecCell::InbetweenEdge)
-                why = closedInbetween ? "for a closed inbetween edge (it has 'beforecycle')"
-                                      : "for an open inbetween edge (it has no 'beforecycle')";
-            if (type == VecCell::Edge && closedEdge && eq(name, "endvertex"))
-                why = "for a closed edge (it has no 'startvertex')";
-            unknownAttribute(n, a, extras, cells, why);
-        }
+        seen |= 1u << i;
+        (this->*kCellAttributes[i].read)(c, a);
     }
     if (stopped_) return;
-    (void)colorSeen;  // a missing colour is opaque black, VPaint's default
-
     // Required attributes: VPaint crashes (or misreads the cell) without them.
-    switch (type) {
-        case VecCell::Vertex:
-            if (!havePosition) missing(n, "position", cells, "VPaint crashes without it");
-            break;
-        case VecCell::Edge:
-            if (!haveCurve) missing(n, "curve", cells, "VPaint crashes without it");
-            if (haveStart && !haveEnd) missing(n, "endvertex", cells, "an edge with a start vertex needs one");
-            break;
-        case VecCell::InbetweenVertex:
-            if (!haveBefore) missing(n, "beforevertex", cells, "VPaint crashes without it");
-            if (!haveAfter) missing(n, "aftervertex", cells, "VPaint crashes without it");
-            break;
-        case VecCell::InbetweenEdge:
-            if (closedInbetween) {
-                if (!haveAfter) missing(n, "aftercycle", cells, "VPaint crashes without it");
-            } else {
-                if (!haveBefore) missing(n, "beforepath", cells, "VPaint crashes without it");
-                if (!haveAfter) missing(n, "afterpath", cells, "VPaint crashes without it");
-                if (!haveStartAv) missing(n, "startanimatedvertex", cells, "without it VPaint takes the edge as closed");
-                if (!haveEndAv) missing(n, "endanimatedvertex", cells, "VPaint crashes without it");
-            }
-            break;
-        case VecCell::InbetweenFace:
-            if (!v10_ && minor_ < 7 && (iff.beforeFaces.empty() || iff.afterFaces.empty()))
-                report(Code::VecVersionLimit,
-                       "an empty 'beforefaces' or 'afterfaces': VPaint 1.6 reads it as a reference to id 0 (1.7 as "
-                       "empty, as imported here)",
-                       atNode(n), cells);
-            break;
-        default: break;
+    for (std::size_t i = 0; i < kCellAttributeCount; ++i) {
+        const CellAttribute& e = kCellAttributes[i];
+        if ((e.required & shapeBit(c.shape)) && !(seen & (1u << i))) missing(n, e.name, c.cells, e.why);
     }
-    forChildren(n, [&](pugi::xml_node c) { unknownElement(c, extras, cells); });
+    const InbetweenFace& iff = scratch_.get<InbetweenFace>();
+    if (c.shape == Shape::InbetweenFace && !v10_ && minor_ < 7 && (iff.beforeFaces.empty() || iff.afterFaces.empty()))
+        report(Code::VecVersionLimit,
+               "an empty 'beforefaces' or 'afterfaces': VPaint 1.6 reads it as a reference to id 0 (1.7 as empty, as "
+               "imported here)",
+               atNode(n), c.cells);
+    forChildren(n, [&](pugi::xml_node k) { unknownElement(k, c.extras, c.cells); });
+    addCell(c, kind);
+}
 
-    // The builder appends in depth order; the source map gets the element's offset.
-    auto push = [&](auto&& cell) {
-        cell.id = cellId;
-        cell.color = color;
-        cell.extras = std::move(extras);
+// The builder appends in depth order; the source map gets the element's offset.
+void Reader::addCell(CellRead& c, CellKind kind) {
+    if (kind == CellKind::KeyEdge) edgeCurveOffsets_.push_back(c.curveOffset);
+    scratch_.visit(kind, [&](auto& cell) {
+        using C = std::decay_t<decltype(cell)>;
+        if constexpr (isKey(CellTraits<C>::kind)) cell.time = c.time;
+        cell.id = c.id;
+        cell.color = c.color;
+        cell.extras = std::move(c.extras);
         CellRef r = builder_->add(std::move(cell));
-        res_.sourceMap.layers.back().cells[r.kind].push_back(nodeOffset(n));
-    };
-    switch (type) {
-        case VecCell::Vertex: kv.time = time; push(std::move(kv)); break;
-        case VecCell::Edge:
-            ke.time = time;
-            edgeCurveOffsets_.push_back(curveOffset);
-            push(std::move(ke));
-            break;
-        case VecCell::Face: kf.time = time; push(std::move(kf)); break;
-        case VecCell::InbetweenVertex: push(std::move(iv)); break;
-        case VecCell::InbetweenEdge: push(std::move(ie)); break;
-        case VecCell::InbetweenFace: push(std::move(iff)); break;
-        case VecCell::None: break;
-    }
+        res_.sourceMap.layers.back().cells[r.kind].push_back(nodeOffset(c.n));
+    });
 }
 
 // What VPaint does once every cell of the layer exists (its second loading pass).

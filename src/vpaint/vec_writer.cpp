@@ -237,6 +237,11 @@ private:
     void canvas();
     void layer(const Layer& l);
     void cell(const Layer& l, const IdIndex& index, CellRef r);
+    template <class C, class Body>
+    void element(const char* name, const C& c, Body&& body);
+    void winding(WindingRule w, Id id);
+    void quotedList(const char* name, const std::vector<Id>& ids, bool brackets);
+    void inbetweenEdge(const InbetweenEdge& c);
     void curve(const KeyEdge& e, const Layer& l, const IdIndex& index);
     void animatedCycles(const InbetweenFace& f, const IdIndex& index);
     std::string chooseVersion();
@@ -510,123 +515,116 @@ void Writer::animatedCycles(const InbetweenFace& f, const IdIndex& index) {
     out_ += '"';
 }
 
+// The start tag and id of a cell element, `body` (its own attributes), then the colour, kept
+// content and the end of the element: the same frame for every cell type.
+template <class C, class Body>
+void Writer::element(const char* name, const C& c, Body&& body) {
+    open(3, name);
+    attrId(3, "id", c.id);
+    body();
+    color(3, "color", c.color, c.id, true);
+    extrasAttributes(3, c.extras, c.id, true);
+    close(3, name, c.extras);
+}
+
+void Writer::winding(WindingRule w, Id id) {
+    if (w != WindingRule::EvenOdd)
+        lost_.add("winding rules other than even-odd (VPaint fills with even-odd)", true, layer_, id);
+}
+
+void Writer::quotedList(const char* name, const std::vector<Id>& ids, bool brackets) {
+    attrStart(3, name);
+    idList(ids, brackets);
+    out_ += '"';
+}
+
+void Writer::inbetweenEdge(const InbetweenEdge& c) {
+    if (c.closed) {
+        if (c.beforeCycle.s0 != 0.0)
+            lost_.add("starting points of before cycles of inbetween edges (.vec stores only the after cycle's)",
+                      true, layer_, c.id);
+        attrStart(3, "beforecycle");
+        cycle(c.beforeCycle);
+        out_ += '"';
+        attrStart(3, "aftercycle");
+        cycle(c.afterCycle);
+        out_ += '"';
+        if (c.afterCycle.s0 != 0.0) attrNumber(3, "cycleoffset", c.afterCycle.s0);
+        return;
+    }
+    attrStart(3, "beforepath");
+    path(c.beforePath);
+    out_ += '"';
+    attrStart(3, "afterpath");
+    path(c.afterPath);
+    out_ += '"';
+    quotedList("startanimatedvertex", c.start.vertices, true);
+    quotedList("endanimatedvertex", c.end.vertices, true);
+}
+
 void Writer::cell(const Layer& l, const IdIndex& index, CellRef r) {
-    auto winding = [&](WindingRule w, Id id) {
-        if (w != WindingRule::EvenOdd)
-            lost_.add("winding rules other than even-odd (VPaint fills with even-odd)", true, layer_, id);
-    };
-    auto faceCycleStart = [&](const std::vector<Cycle>& cs, Id id) {
-        for (const Cycle& c : cs)
-            if (c.s0 != 0.0) notes_.add("starting points of key-face cycles (dropped: they do not change the fill)", false, layer_, id);
-    };
     where_ = "layer " + std::to_string(layer_) + ", cell " + std::to_string(l.idOf(r));
     if (l.idOf(r) >= 16384)
         notes_.add("ids of 16384 or more (VPaint loads them, but its mouse picking confuses them)", false, layer_, l.idOf(r));
     switch (r.kind) {
         case CellKind::KeyVertex: {
             const KeyVertex& c = l.keyVertices[r.index];
-            open(3, "vertex");
-            attrId(3, "id", c.id);
-            frame(3, c.time, c.id);
-            attrPair(3, "position", c.position.x, c.position.y);
-            color(3, "color", c.color, c.id, true);
-            extrasAttributes(3, c.extras, c.id, true);
-            close(3, "vertex", c.extras);
+            element("vertex", c, [&] {
+                frame(3, c.time, c.id);
+                attrPair(3, "position", c.position.x, c.position.y);
+            });
             return;
         }
         case CellKind::KeyEdge: {
             const KeyEdge& c = l.keyEdges[r.index];
-            open(3, "edge");
-            attrId(3, "id", c.id);
-            frame(3, c.time, c.id);
-            if (!c.closed) {
-                attrId(3, "startvertex", c.start);
-                attrId(3, "endvertex", c.end);
-            }
-            curve(c, l, index);
-            color(3, "color", c.color, c.id, true);
-            extrasAttributes(3, c.extras, c.id, true);
-            close(3, "edge", c.extras);
+            element("edge", c, [&] {
+                frame(3, c.time, c.id);
+                if (!c.closed) {
+                    attrId(3, "startvertex", c.start);
+                    attrId(3, "endvertex", c.end);
+                }
+                curve(c, l, index);
+            });
             return;
         }
         case CellKind::KeyFace: {
             const KeyFace& c = l.keyFaces[r.index];
             winding(c.winding, c.id);
-            faceCycleStart(c.cycles, c.id);
-            open(3, "face");
-            attrId(3, "id", c.id);
-            frame(3, c.time, c.id);
-            attrStart(3, "cycles");
-            for (std::size_t i = 0; i < c.cycles.size(); ++i) {
-                if (i) out_ += ' ';
-                cycle(c.cycles[i]);
-            }
-            out_ += '"';
-            color(3, "color", c.color, c.id, true);
-            extrasAttributes(3, c.extras, c.id, true);
-            close(3, "face", c.extras);
+            for (const Cycle& cy : c.cycles)
+                if (cy.s0 != 0.0)
+                    notes_.add("starting points of key-face cycles (dropped: they do not change the fill)", false, layer_, c.id);
+            element("face", c, [&] {
+                frame(3, c.time, c.id);
+                attrStart(3, "cycles");
+                for (std::size_t i = 0; i < c.cycles.size(); ++i) {
+                    if (i) out_ += ' ';
+                    cycle(c.cycles[i]);
+                }
+                out_ += '"';
+            });
             return;
         }
         case CellKind::InbetweenVertex: {
             const InbetweenVertex& c = l.inbetweenVertices[r.index];
-            open(3, "inbetweenvertex");
-            attrId(3, "id", c.id);
-            attrId(3, "beforevertex", c.before);
-            attrId(3, "aftervertex", c.after);
-            color(3, "color", c.color, c.id, true);
-            extrasAttributes(3, c.extras, c.id, true);
-            close(3, "inbetweenvertex", c.extras);
+            element("inbetweenvertex", c, [&] {
+                attrId(3, "beforevertex", c.before);
+                attrId(3, "aftervertex", c.after);
+            });
             return;
         }
         case CellKind::InbetweenEdge: {
             const InbetweenEdge& c = l.inbetweenEdges[r.index];
-            open(3, "inbetweenedge");
-            attrId(3, "id", c.id);
-            if (c.closed) {
-                if (c.beforeCycle.s0 != 0.0)
-                    lost_.add("starting points of before cycles of inbetween edges (.vec stores only the after cycle's)",
-                              true, layer_, c.id);
-                attrStart(3, "beforecycle");
-                cycle(c.beforeCycle);
-                out_ += '"';
-                attrStart(3, "aftercycle");
-                cycle(c.afterCycle);
-                out_ += '"';
-                if (c.afterCycle.s0 != 0.0) attrNumber(3, "cycleoffset", c.afterCycle.s0);
-            } else {
-                attrStart(3, "beforepath");
-                path(c.beforePath);
-                out_ += '"';
-                attrStart(3, "afterpath");
-                path(c.afterPath);
-                out_ += '"';
-                attrStart(3, "startanimatedvertex");
-                idList(c.start.vertices, true);
-                out_ += '"';
-                attrStart(3, "endanimatedvertex");
-                idList(c.end.vertices, true);
-                out_ += '"';
-            }
-            color(3, "color", c.color, c.id, true);
-            extrasAttributes(3, c.extras, c.id, true);
-            close(3, "inbetweenedge", c.extras);
+            element("inbetweenedge", c, [&] { inbetweenEdge(c); });
             return;
         }
         case CellKind::InbetweenFace: {
             const InbetweenFace& c = l.inbetweenFaces[r.index];
             winding(c.winding, c.id);
-            open(3, "inbetweenface");
-            attrId(3, "id", c.id);
-            animatedCycles(c, index);
-            attrStart(3, "beforefaces");
-            idList(c.beforeFaces, false);
-            out_ += '"';
-            attrStart(3, "afterfaces");
-            idList(c.afterFaces, false);
-            out_ += '"';
-            color(3, "color", c.color, c.id, true);
-            extrasAttributes(3, c.extras, c.id, true);
-            close(3, "inbetweenface", c.extras);
+            element("inbetweenface", c, [&] {
+                animatedCycles(c, index);
+                quotedList("beforefaces", c.beforeFaces, false);
+                quotedList("afterfaces", c.afterFaces, false);
+            });
             return;
         }
     }
