@@ -61,7 +61,8 @@ configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/vers
 vac_add_library(util INTERNAL
   src/util/number.cpp
   src/util/utf8.cpp
-  src/util/write_check.cpp)
+  src/util/write_check.cpp
+  src/util/xml_wellformed.cpp)
 
 # vac::core: the model, queries, validator and evaluator. No third-party dependency.
 vac_add_library(core
@@ -101,7 +102,6 @@ set(VAC_LIBRARIES vac_core)
 vac_add_library(xml
   src/xml/reader.cpp
   src/xml/syntax.cpp
-  src/xml/wellformed.cpp
   src/xml/writer.cpp)
 target_link_libraries(vac_xml PUBLIC vac_core PRIVATE vac_util pugixml::pugixml)
 list(APPEND VAC_LIBRARIES vac_xml)

@@ -86,7 +86,7 @@ if(LibXml2_FOUND)
   vac_add_fuzzer(xml_differential)
   target_sources(fuzz_xml_differential PRIVATE xml_differential.cpp)
   target_include_directories(fuzz_xml_differential PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(fuzz_xml_differential PRIVATE vac_xml LibXml2::LibXml2 pugixml::pugixml)
+  target_link_libraries(fuzz_xml_differential PRIVATE vac_xml vac_util LibXml2::LibXml2 pugixml::pugixml)
 endif()
 
 # The list of targets this build has, for scripts/fuzz.sh.

@@ -12,7 +12,7 @@
 #include <libxml/tree.h>
 #include <pugixml.hpp>
 
-#include "xml/wellformed.hpp"
+#include "xml/dom_checks.hpp"
 
 namespace vac::fuzz {
 

@@ -43,6 +43,7 @@ set(VAC_TEST_SOURCES
   xml_reader_test.cpp
   xml_roundtrip_test.cpp
   xml_wellformed_test.cpp
+  vpaint_wellformed_test.cpp
   test_util.cpp)
 add_executable(vac_tests ${VAC_TEST_SOURCES})
 list(TRANSFORM VAC_TEST_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
@@ -69,7 +70,7 @@ find_package(LibXml2 QUIET)
 if(LibXml2_FOUND)
   target_sources(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/xml_differential.cpp)
   target_include_directories(vac_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
-  target_link_libraries(vac_tests PRIVATE vac_xml LibXml2::LibXml2 pugixml::pugixml)
+  target_link_libraries(vac_tests PRIVATE vac_xml vac_util LibXml2::LibXml2 pugixml::pugixml)
   target_compile_definitions(vac_tests PRIVATE VAC_HAVE_LIBXML2=1)
 endif()
 gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -222,42 +222,16 @@ private:
                    (keep ? " (kept)" : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)" : " (dropped)"),
                atAttr(n, a), cells);
         if (!keep) return;
+        // Names and values are XML 1.0 (the input passed 7.1), so they read back as they are.
         std::string_view v = sv(a);
-        if (v.size() > opt_.limits.maxStringBytes || !detail::isValidXmlString(v.data(), v.size())) return;
-        // The name too: pugixml takes any bytes in a name, and no other encoding can carry them.
         std::string_view name(a.name());
-        if (name.size() > opt_.limits.maxStringBytes || !detail::isValidXmlString(name.data(), name.size())) return;
-        if (!asciiXmlName(name)) return;  // a name XML 1.0 may refuse (7.1) is not kept
-        extras.attributes.push_back({a.name(), std::string(v)});
-    }
-    // An XML name of ASCII characters only: pugixml takes names that XML 1.0 refuses (7.1),
-    // and a kept name must read back.
-    static bool asciiXmlName(std::string_view n) {
-        auto start = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':'; };
-        if (n.empty() || !start(n[0])) return false;
-        for (char c : n)
-            if (!start(c) && !(c >= '0' && c <= '9') && c != '-' && c != '.') return false;
-        return true;
-    }
-    // Names inside a kept element are not checked against XML 1.0 here (pugixml takes any
-    // bytes in them), so only a kept element of ASCII text is kept.
-    static bool asciiOnly(const std::string& t) {
-        for (unsigned char c : t)
-            if (c >= 0x80) return false;
-        return true;
-    }
-    // pugixml writes a control character of the input (which XML 1.0 does not allow, 7.1) as
-    // a character reference: such a kept element could not be read back, so it is not kept.
-    static bool onlyXmlCharRefs(const std::string& t) {
-        for (std::size_t i = t.find("&#"); i != std::string::npos; i = t.find("&#", i + 2)) {
-            std::size_t j = i + 2;
-            bool hex = j < t.size() && t[j] == 'x';
-            unsigned long v = std::strtoul(t.c_str() + j + (hex ? 1 : 0), nullptr, hex ? 16 : 10);
-            bool ok = v == 0x9 || v == 0xA || v == 0xD || (v >= 0x20 && v <= 0xD7FF) ||
-                      (v >= 0xE000 && v <= 0xFFFD) || (v >= 0x10000 && v <= 0x10FFFF);
-            if (!ok) return false;
+        if (v.size() > opt_.limits.maxStringBytes || name.size() > opt_.limits.maxStringBytes) {
+            report(Code::LimitString, std::string("kept attribute '") + a.name() + "' is longer than the limit of " +
+                                          std::to_string(opt_.limits.maxStringBytes) + " bytes",
+                   atAttr(n, a), cells);
+            return;
         }
-        return true;
+        extras.attributes.push_back({std::string(name), std::string(v)});
     }
     void unknownElement(pugi::xml_node c, Extras& extras, const std::vector<Id>& cells = {}) {
         std::string saved = path_;
@@ -273,8 +247,7 @@ private:
                 report(Code::LimitString, "kept element is longer than the limit of " +
                                               std::to_string(opt_.limits.maxStringBytes) + " bytes",
                        atNode(c), cells);
-            else if (detail::isValidXmlString(text.data(), text.size()) && onlyXmlCharRefs(text) &&
-                     asciiOnly(text))
+            else
                 extras.elements.push_back(std::move(text));
         }
         path_ = saved;
@@ -1192,26 +1165,20 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
         return result;
     }
     result.sourceMap.lines = LineIndex(buffer, size);
-    auto fail = [&](std::uint64_t offset, std::string msg) {
-        diags.report(Code::XmlSyntax, std::move(msg), result.sourceMap.locateOffset(offset));
+    auto fail = [&](Code code, std::uint64_t offset, std::string msg) {
+        diags.report(code, std::move(msg), result.sourceMap.locateOffset(offset));
         result.status = ReadStatus::SyntaxError;
         return std::move(result);
     };
-    if (size == 0) return fail(0, "the input is empty");
-    if (const void* nul = std::memchr(buffer, '\0', size))
-        return fail(static_cast<std::uint64_t>(static_cast<const char*>(nul) - buffer),
-                    "the input holds a NUL byte: it is not an XML .vec file");
+    if (size == 0) return fail(Code::XmlSyntax, 0, "the input is empty");
+    // The same XML 1.0 pass as the .vac reader (7.1): nothing is read with a meaning XML
+    // does not give it, and what is kept reads back.
+    xml::WellFormedError wf;
     pugi::xml_document dom;
-    pugi::xml_parse_result pr = dom.load_buffer_inplace(buffer, size, pugi::parse_default, pugi::encoding_utf8);
-    if (!pr)
-        return fail(static_cast<std::uint64_t>(pr.offset),
-                    std::string("not well-formed XML: ") + pr.description() +
-                        " (VPaint would silently keep what comes before this point)");
-    const char* repeated = nullptr;
-    if (pugi::xml_node n = xml::repeatedAttribute(dom.first_child(), repeated)) {
-        std::ptrdiff_t o = n.offset_debug();
-        return fail(o > 0 ? static_cast<std::uint64_t>(o - 1) : 0,
-                    std::string("not well-formed XML: attribute '") + repeated + "' appears twice on <" + n.name() + ">");
+    if (!xml::parseWellFormed(buffer, size, dom, wf, xml::kVecNames)) {
+        std::string msg = xml::wellFormedMessage(wf, result.sourceMap.lines);
+        if (wf.code == Code::XmlSyntax) msg += " (VPaint would silently keep what comes before this point)";
+        return fail(wf.code, wf.offset, std::move(msg));
     }
     Reader reader(buffer, size, options, diags, result, info);
     reader.run(dom);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Checks on a pugixml DOM that pugixml itself does not make, shared by the .vac XML reader
-// and the VPaint .vec importer (both parse with pugixml).
+// What the .vac XML reader and the VPaint .vec importer share around pugixml: the parse
+// behind the 7.1 pass, and checks on the DOM that pugixml itself does not make.
 #pragma once
 
 #include <algorithm>
@@ -12,50 +12,36 @@
 
 #include <pugixml.hpp>
 
+#include "util/xml_wellformed.hpp"
+#include "vac/read.hpp"
+
 namespace vac::xml {
 
-// pugixml does not check the XML rule that an element's attribute names are unique; a
-// repeated one would be kept twice and written twice (not well-formed). Returns the first
-// element that repeats one, in document order (iterative: nesting is checked later).
-// This pass sees every attribute of the document, so the usual case (a handful of names with
-// different first letters) costs no string comparison: pairs are compared only when their
-// first letters agree, and elements with many attributes are sorted instead.
-inline const char* repeatedName(pugi::xml_node n, std::vector<const char*>& names) {
-    names.clear();
-    for (pugi::xml_attribute a : n.attributes()) names.push_back(a.name());
-    if (names.size() <= 16) {
-        for (std::size_t i = 1; i < names.size(); ++i)
-            for (std::size_t j = 0; j < i; ++j)
-                if (names[i][0] == names[j][0] && std::strcmp(names[i], names[j]) == 0) return names[i];
-        return nullptr;
-    }
-    std::sort(names.begin(), names.end(), [](const char* x, const char* y) { return std::strcmp(x, y) < 0; });
-    for (std::size_t i = 1; i < names.size(); ++i)
-        if (std::strcmp(names[i - 1], names[i]) == 0) return names[i];
-    return nullptr;
+// The readers' parse: checkWellFormed, then pugixml in place with the options that give XML's
+// attribute-value normalisation, line-end handling and references (so every attribute value
+// in `dom` is the one XML defines). False with the problem when the input is not read.
+inline bool parseWellFormed(char* buffer, std::size_t size, pugi::xml_document& dom, WellFormedError& err,
+                            const WellFormedNames& names = kVacNames) {
+    if (!checkWellFormed(buffer, size, err, names)) return false;
+    pugi::xml_parse_result pr = dom.load_buffer_inplace(buffer, size, pugi::parse_default, pugi::encoding_utf8);
+    if (pr) return true;
+    // Not expected after the check; kept so that a disagreement can never be read as a document.
+    err.code = Code::XmlSyntax;
+    err.offset = pr.offset > 0 ? static_cast<std::size_t>(pr.offset) : 0;
+    err.message = std::string("not well-formed XML: ") + pr.description();
+    return false;
 }
 
-// From `start` on in document order (its following siblings too), or only within `start`'s
-// subtree when `subtreeOnly`. `opaque` (optional): elements of this name have their own
-// attributes checked but not their children (a reader that checks those as it reads them).
-inline pugi::xml_node repeatedAttribute(pugi::xml_node start, const char*& name, const char* opaque = nullptr,
-                                        bool subtreeOnly = false) {
-    std::vector<const char*> names;
-    for (pugi::xml_node n = start; n;) {
-        if (n.type() == pugi::node_element && n.first_attribute() && n.first_attribute().next_attribute())
-            if (const char* r = repeatedName(n, names)) {
-                name = r;
-                return n;
-            }
-        if (n.first_child() && !(opaque && n.type() == pugi::node_element && std::strcmp(n.name(), opaque) == 0)) {
-            n = n.first_child();
-            continue;
-        }
-        while (n && n != start && !n.next_sibling()) n = n.parent();
-        if (!n || (subtreeOnly && n == start)) break;
-        n = n.next_sibling();
+// The message of a refused document, with the start of the element still open when the
+// input ends too early (7.1).
+inline std::string wellFormedMessage(const WellFormedError& err, const LineIndex& lines) {
+    std::string msg = err.message;
+    if (err.openOffset != SIZE_MAX) {
+        std::uint32_t line = 0, column = 0;
+        lines.locate(err.openOffset, line, column);
+        msg += " (opened at line " + std::to_string(line) + ", column " + std::to_string(column) + ")";
     }
-    return {};
+    return msg;
 }
 
 // The first element below `root` nested deeper than `limit`, counting `root` at `depth`;

@@ -16,7 +16,7 @@
 #include "vac/xml.hpp"
 #include "xml/dom_checks.hpp"
 #include "xml/syntax.hpp"
-#include "xml/wellformed.hpp"
+#include "xml/dom_checks.hpp"
 
 namespace vac {
 
@@ -794,13 +794,8 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     // well-formed (spec 7.1), so that nothing is read with another meaning.
     xml::WellFormedError wf;
     pugi::xml_document dom;
-    if (!xml::parseWellFormed(buffer, size, dom, wf)) {
-        if (wf.openOffset != SIZE_MAX) {
-            Location open = result.sourceMap.locateOffset(wf.openOffset);
-            wf.message += " (opened at line " + std::to_string(open.line) + ", column " + std::to_string(open.column) + ")";
-        }
-        return fail(wf.code, ReadStatus::SyntaxError, wf.offset, std::move(wf.message));
-    }
+    if (!xml::parseWellFormed(buffer, size, dom, wf))
+        return fail(wf.code, ReadStatus::SyntaxError, wf.offset, xml::wellFormedMessage(wf, result.sourceMap.lines));
 
     Reader reader(buffer, size, options, diags, result);
     reader.run(dom);

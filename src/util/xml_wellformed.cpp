@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-// One pass over the bytes of a .vac XML document checking the productions and
-// well-formedness constraints of XML 1.0 (Fifth Edition) that apply to a document without a
-// document type declaration (spec 7.1). The pass is iterative (no recursion on nesting) and
+// One pass over the bytes of an XML document (.vac, or .vec for the importer) checking the
+// productions and well-formedness constraints of XML 1.0 (Fifth Edition) that apply to a
+// document without a document type declaration (spec 7.1). The pass is iterative (no recursion on nesting) and
 // linear: each byte is looked at a bounded number of times, attribute names of one element
 // are compared pairwise only while they are few and sorted otherwise.
-#include "xml/wellformed.hpp"
+#include "util/xml_wellformed.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -94,8 +94,8 @@ std::string quoted(const uchar* p, std::size_t n) {
 
 class Scanner {
 public:
-    Scanner(const char* data, std::size_t size, WellFormedError& err)
-        : b_(reinterpret_cast<const uchar*>(data)), p_(b_), e_(b_ + size), err_(err) {}
+    Scanner(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names)
+        : b_(reinterpret_cast<const uchar*>(data)), p_(b_), e_(b_ + size), err_(err), names_(names) {}
 
     bool document();
 
@@ -110,6 +110,7 @@ private:
     const uchar* p_;
     const uchar* e_;
     WellFormedError& err_;
+    const WellFormedNames& names_;
     std::vector<Open> open_;
     struct Attribute {
         const uchar* name;
@@ -119,6 +120,9 @@ private:
     std::vector<Attribute> attrs_;  // of the start tag being read
 
     std::size_t off(const uchar* p) const { return static_cast<std::size_t>(p - b_); }
+    std::string mustBeUtf8() const {
+        return std::string("a ") + names_.kind + " XML file must be UTF-8 (" + names_.clause + ")";
+    }
     bool fail(const uchar* at, std::string msg, Code code = Code::XmlSyntax) {
         err_.code = code;
         err_.offset = off(at);
@@ -268,8 +272,8 @@ bool Scanner::reference() {
     ++p_;
     if (n == "lt" || n == "gt" || n == "amp" || n == "apos" || n == "quot") return true;
     return fail(amp, "undeclared entity '&" + quoted(start, n.size()) +
-                         ";': a .vac document has no document type declaration, so only &lt; &gt; &amp; "
-                         "&apos; &quot; and character references exist");
+                         ";': a " + names_.kind + " document has no document type declaration, so only &lt; &gt; "
+                         "&amp; &apos; &quot; and character references exist");
 }
 
 bool Scanner::attributeValue() {
@@ -532,8 +536,7 @@ bool Scanner::xmlDeclaration() {
             for (char& ch : lower)
                 if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
             if (lower != "utf-8")
-                return fail(vs, "the document declares the encoding '" + std::string(enc) +
-                                    "': a .vac XML file must be UTF-8 (spec 7.1)",
+                return fail(vs, "the document declares the encoding '" + std::string(enc) + "': " + mustBeUtf8(),
                             Code::XmlEncoding);
         } else if (!standalone && word("standalone")) {
             standalone = true;
@@ -566,8 +569,8 @@ bool Scanner::misc(bool beforeRoot) {
                 }
                 if (c < 0) return ended("a comment");
                 if (beforeRoot && match("<!DOCTYPE") != 0)
-                    return fail(p_, "a document type declaration (<!DOCTYPE): .vac documents have none; "
-                                    "entity declarations are not read (spec 7.1)",
+                    return fail(p_, std::string("a document type declaration (<!DOCTYPE): ") + names_.kind +
+                                        " documents have none; entity declarations are not read (" + names_.clause + ")",
                                 Code::XmlDtd);
                 return fail(p_, beforeRoot ? "'<!' before the root element begins no comment"
                                            : "'<!' after the root element begins no comment");
@@ -650,8 +653,7 @@ bool Scanner::document() {
     else if (starts({0xFF, 0xFE}) || starts({0x3C, 0x00, 0x3F})) other = "UTF-16 (little-endian)";
     else if (starts({0x4C, 0x6F, 0xA7, 0x94})) other = "EBCDIC";
     if (other)
-        return fail(b_, std::string("the input is ") + other + ": a .vac XML file must be UTF-8 (spec 7.1)",
-                    Code::XmlEncoding);
+        return fail(b_, std::string("the input is ") + other + ": " + mustBeUtf8(), Code::XmlEncoding);
     if (starts({0xEF, 0xBB, 0xBF})) p_ += 3;
     if (match("<?xml") > 0 && e_ - p_ > 5 && ((kClass.c[p_[5]] & kSpace) || p_[5] == '?'))
         if (!xmlDeclaration()) return false;
@@ -663,20 +665,9 @@ bool Scanner::document() {
 
 }  // namespace
 
-bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err) {
+bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names) {
     err = WellFormedError{};
-    return Scanner(data, size, err).document();
-}
-
-bool parseWellFormed(char* buffer, std::size_t size, pugi::xml_document& dom, WellFormedError& err) {
-    if (!checkWellFormed(buffer, size, err)) return false;
-    pugi::xml_parse_result pr = dom.load_buffer_inplace(buffer, size, pugi::parse_default, pugi::encoding_utf8);
-    if (pr) return true;
-    // Not expected after the check; kept so that a disagreement can never be read as a document.
-    err.code = Code::XmlSyntax;
-    err.offset = pr.offset > 0 ? static_cast<std::size_t>(pr.offset) : 0;
-    err.message = std::string("not well-formed XML: ") + pr.description();
-    return false;
+    return Scanner(data, size, err, names).document();
 }
 
 }  // namespace vac::xml

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// The well-formedness check of the XML readers (spec 7.1; the .vec importer too, A.2.1).
+// pugixml leaves many of XML 1.0's rules unchecked for speed, so a reader first runs this one
+// linear pass over the input bytes: it accepts exactly the documents that XML 1.0 (Fifth
+// Edition) calls well-formed and that 7.1 allows (UTF-8, no document type declaration), and
+// pugixml then parses only those (xml/dom_checks.hpp: parseWellFormed).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "vac/diagnostics.hpp"
+
+namespace vac::xml {
+
+struct WellFormedError {
+    Code code = Code::XmlSyntax;  ///< XML_SYNTAX, XML_DTD or XML_ENCODING
+    std::size_t offset = 0;       ///< byte offset of the first byte that breaks a rule
+    std::string message;
+    /// For input that ends too early: where the innermost element still open starts (its
+    /// '<'), or SIZE_MAX when none is open.
+    std::size_t openOffset = SIZE_MAX;
+};
+
+// How messages name the document being read: the file kind and the clause that refuses
+// document type declarations and other encodings.
+struct WellFormedNames {
+    const char* kind = ".vac";
+    const char* clause = "spec 7.1";
+};
+inline constexpr WellFormedNames kVacNames{".vac", "spec 7.1"};
+inline constexpr WellFormedNames kVecNames{".vec", "spec A.2.1"};
+
+// True when bytes [data, data + size) are a well-formed XML 1.0 document under 7.1; otherwise
+// false with the first problem found, in document order.
+bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err,
+                     const WellFormedNames& names = kVacNames);
+
+}  // namespace vac::xml
