@@ -12,6 +12,9 @@
 //   pugixml_parse   pugixml load_buffer_inplace with the reader's flags (bare parse)
 //   parse_convert   the same parse plus std::from_chars of every number (the reference reader)
 //   xml_read        vac::readXml into the document model (the input copied in, untimed)
+//   vec_read        vac::readVec of the same document written as VPaint .vec (lossy export,
+//                   curves as they are), compared with xml_read in MB/s; also both readers on
+//                   VPaint's own torus (VAC_SHARED_DIR/data/vpaint/1.6/torus.vec) when present
 //   to_chars_write  the same numbers formatted with std::to_chars (the reference writer)
 //   xml_write       vac::writeXml into a reused string
 //   validate        vac::validate (all rules, geometry on)
@@ -25,6 +28,7 @@
 #include "bench_util.hpp"
 #include "validate/context.hpp"
 #include "vac/validate.hpp"
+#include "vac/vpaint.hpp"
 
 using namespace vacbench;
 
@@ -116,6 +120,77 @@ void xmlRead(benchmark::State& state, CorpusSpec spec) {
     state.counters["sourcemap_bytes"] = static_cast<double>(heapMap);
 }
 
+// Times `read` of `bytes` (copied in untimed; the result freed untimed), as xmlRead does.
+template <class Read>
+void timeRead(benchmark::State& state, const std::string& bytes, std::uint64_t cells, Read&& read) {
+    {  // warm-up
+        vac::Diagnostics diags;
+        vac::ReadResult r = read(std::vector<char>(bytes.begin(), bytes.end()), diags);
+    }
+    for (auto _ : state) {
+        state.PauseTiming();
+        std::vector<char> buf(bytes.begin(), bytes.end());
+        vac::Diagnostics diags;
+        state.ResumeTiming();
+        vac::ReadResult r = read(std::move(buf), diags);
+        state.PauseTiming();
+        if (!r.ok() || r.document.cellCount() != cells) state.SkipWithError("read failed");
+        { vac::ReadResult gone = std::move(r); }
+        state.ResumeTiming();
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes.size()));
+    state.counters["bytes"] = static_cast<double>(bytes.size());
+    state.counters["cells"] = static_cast<double>(cells);
+}
+
+vac::ReadResult readVecBytes(std::vector<char>&& b, vac::Diagnostics& d) {
+    return vac::readVec(std::move(b), vac::ReadOptions{}, d);
+}
+vac::ReadResult readXmlBytes(std::vector<char>&& b, vac::Diagnostics& d) {
+    return vac::readXml(std::move(b), vac::ReadOptions{}, d);
+}
+
+// The corpus document as .vec: what VPaint can hold of it (lossy), curves as they are, so
+// that both readers read the same cells.
+const std::string& vecBytes(const Corpus& c) {
+    static std::map<std::string, std::string> cache;
+    std::string& v = cache[c.spec.name()];
+    if (v.empty()) {
+        vac::VecWriteOptions o;
+        o.lossy = true;
+        o.densify = false;
+        vac::VecWriteReport report;
+        if (!vac::writeVec(c.doc, o, v, report)) std::fprintf(stderr, "writeVec: %s\n", report.error.c_str());
+    }
+    return v;
+}
+
+void vecRead(benchmark::State& state, CorpusSpec spec) {
+    const Corpus& c = corpus(spec);
+    timeRead(state, vecBytes(c), c.cells, readVecBytes);
+}
+
+// VPaint's own file, read as .vec and (converted once, untimed) as .vac XML.
+struct Torus {
+    std::string vec, xml;
+    std::uint64_t cells = 0;
+};
+const Torus& torus() {
+    static Torus t = [] {
+        Torus r;
+        r.vec = readFile(std::string(VAC_SHARED_DIR) + "/data/vpaint/1.6/torus.vec");
+        if (r.vec.empty()) return r;
+        vac::Diagnostics d;
+        vac::ReadResult doc = vac::readVec(std::vector<char>(r.vec.begin(), r.vec.end()), vac::ReadOptions{}, d);
+        r.cells = doc.document.cellCount();
+        r.xml = vac::writeXml(doc.document);
+        return r;
+    }();
+    return t;
+}
+void torusVecRead(benchmark::State& state) { timeRead(state, torus().vec, torus().cells, readVecBytes); }
+void torusXmlRead(benchmark::State& state) { timeRead(state, torus().xml, torus().cells, readXmlBytes); }
+
 void toCharsWrite(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     std::vector<char> buf;
@@ -196,7 +271,8 @@ struct Stage {
 };
 const Stage kStages[] = {
     {"mem_read", memRead},           {"pugixml_parse", pugixmlParse}, {"parse_convert", parseConvert},
-    {"xml_read", xmlRead},           {"to_chars_write", toCharsWrite}, {"xml_write", xmlWrite},
+    {"xml_read", xmlRead},           {"vec_read", vecRead},           {"to_chars_write", toCharsWrite},
+    {"xml_write", xmlWrite},
     {"validate", validateDoc},       {"validate_rules", validateRules}, {"validate_cold", validateCold},
 };
 
@@ -247,6 +323,20 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
                         "memory", spec.name().c_str(), doc / r->cells, doc / r->bytes, map / r->cells, map / r->bytes);
         }
     }
+    std::printf("\n== .vec import against the XML reader on the same animation (MB/s of each file) ==\n");
+    std::printf("%-15s %-12s %9s %10s %9s  %-16s %7s\n", "stage", "corpus", "MB/s", "Mcells/s", "ns/cell", "limit",
+                "ratio");
+    auto vecRow = [&](const std::string& vecName, const std::string& xmlName, const std::string& label) {
+        auto v = s.find(vecName), x = s.find(xmlName);
+        if (v == s.end() || x == s.end() || v->second.seconds.empty() || x->second.seconds.empty()) return;
+        double tv = median(v->second.seconds), tx = median(x->second.seconds);
+        double mbs = v->second.bytes / tv / 1e6, xmbs = x->second.bytes / tx / 1e6;
+        std::printf("%-15s %-12s %9.1f %10.2f %9.1f  %-16s %7.2f\n", "vec_read", label.c_str(), mbs,
+                    v->second.cells / tv / 1e6, tv / v->second.cells * 1e9, "xml_read MB/s", mbs / xmbs);
+    };
+    vecRow("vec_read/vpaint/torus", "xml_read/vpaint/torus", "vpaint/torus");
+    for (const CorpusSpec& spec : specs) vecRow("vec_read/" + spec.name(), "xml_read/" + spec.name(), spec.name());
+
     std::printf("\n== Scaling: ns per cell over the huge sizes (max/min; flat = within noise, ~1.2) ==\n");
     for (const char* st : {"xml_read", "validate", "validate_rules", "validate_cold", "xml_write", "parse_convert"}) {
         auto it = perCell.find(st);
@@ -257,7 +347,7 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
         std::printf("   max/min %.2f\n", *hi / *lo);
     }
     std::printf("\nTargets: xml_read ratio >= 0.70, xml_write ratio >= 0.70, validate >= 5 Mcells/s (ratio >= 1),\n"
-                "document <= 3 bytes per XML byte.\n");
+                "document <= 3 bytes per XML byte, vec_read >= 0.70 of xml_read in MB/s.\n");
 }
 
 }  // namespace
@@ -271,6 +361,12 @@ int main(int argc, char** argv) {
             b->Unit(benchmark::kMillisecond);
             if (std::getenv("VAC_BENCH_REAL_TIME")) b->UseRealTime();
             if (spec.mb >= 50) b->Iterations(spec.mb >= 150 ? 1 : 2);
+        }
+    if (!torus().vec.empty())
+        for (auto [name, fn] : {std::pair{"xml_read/vpaint/torus", torusXmlRead}, {"vec_read/vpaint/torus", torusVecRead}}) {
+            auto* b = benchmark::RegisterBenchmark(name, fn);
+            b->Unit(benchmark::kMillisecond);
+            if (std::getenv("VAC_BENCH_REAL_TIME")) b->UseRealTime();
         }
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

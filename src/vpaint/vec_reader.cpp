@@ -32,7 +32,12 @@ using vec::Issues;
 
 constexpr std::uint32_t kNewestMinor = 7;  // .vec 1.7 is the newest format we know
 
-bool eq(const char* a, const char* b) { return std::strcmp(a, b) == 0; }
+// a == b (inline: element and attribute names are short, and compared per cell).
+bool eq(const char* a, const char* b) {
+    for (; *a == *b; ++a, ++b)
+        if (!*a) return true;
+    return false;
+}
 
 std::string_view sv(pugi::xml_attribute a) { return std::string_view(a.value(), std::strlen(a.value())); }
 
@@ -45,7 +50,7 @@ VecCell vecCellOf(const char* name) {
 #include "vac/cells.def"
     };
     for (int i = 0; i < 6; ++i)
-        if (eq(name, names[i])) return static_cast<VecCell>(i);
+        if (name[0] == names[i][0] && eq(name, names[i])) return static_cast<VecCell>(i);
     return VecCell::None;
 }
 CellKind kindOf(VecCell c) { return kCellKinds[static_cast<int>(c)]; }
@@ -69,12 +74,15 @@ Cycle toCycle(vec::KeyList&& k) {
 
 // One cell element being read: what its attributes fill besides the cell itself.
 struct CellRead {
-    CellRead(pugi::xml_node element, Layer& l, Shape s) : n(element), layer(l), shape(s) {}
+    CellRead(pugi::xml_node element, Layer& l, Shape s, std::vector<Id>& ids)
+        : n(element), layer(l), shape(s), cells(ids) {
+        cells.clear();
+    }
     pugi::xml_node n;
     Layer& layer;
     Shape shape;
     Id id = 0;
-    std::vector<Id> cells;  // the cell's id for diagnostics
+    std::vector<Id>& cells;  // the cell's id for diagnostics (the reader's, reused)
     double time = 0.0;
     Color color;
     Extras extras;
@@ -129,6 +137,7 @@ private:
     std::optional<LayerBuilder> builder_;  // of the layer being read
     // Reused: readCell resets only the cell it reads.
     detail::CellScratch scratch_;
+    std::vector<Id> cellIds_;
 
     // --- locations and reports -----------------------------------------------------------
     std::uint64_t nodeOffset(pugi::xml_node n) const {
@@ -580,7 +589,7 @@ void Reader::readLayer(pugi::xml_node n) {
     bool objects = false;
     forChildren(n, [&](pugi::xml_node c) {
         const char* name = c.name();
-        std::string saved = path_;
+        std::size_t saved = path_.size();  // each branch appends its step
         VecCell type = vecCellOf(name);
         if (type != VecCell::None) {
             if (!v10_ && !objects) offDialect(c, pugi::xml_attribute(), "cells directly in <layer> (not in <objects>)");
@@ -588,7 +597,7 @@ void Reader::readLayer(pugi::xml_node n) {
                 path_ += std::string("/") + name;
                 report(Code::ElementOrder, std::string("<") + name + "> beside <objects> is out of place; read anyway",
                        atNode(c));
-                path_ = saved;
+                path_.resize(saved);
             }
             started = true;
             readCell(c, layer, type);
@@ -611,7 +620,7 @@ void Reader::readLayer(pugi::xml_node n) {
         } else {
             unknownElement(c, layer.extras);
         }
-        path_ = saved;
+        path_.resize(saved);
     });
     if (!stopped_) finishLayer(layer);
     layer_ = -1;
@@ -643,9 +652,9 @@ void Reader::readObjects(pugi::xml_node n, Layer& layer, bool& started) {
             return;
         }
         started = true;
-        std::string saved = path_;
+        std::size_t saved = path_.size();  // readCell appends the cell's step
         readCell(c, layer, type);
-        path_ = saved;
+        path_.resize(saved);
     });
 }
 
@@ -982,7 +991,8 @@ void Reader::cellAnimatedCycles(CellRead& c, pugi::xml_attribute a) {
 
 // The id first, so that every later diagnostic names the cell (in its path too).
 void Reader::readCellId(CellRead& c) {
-    pugi::xml_attribute idAttr = c.n.attribute("id");
+    pugi::xml_attribute idAttr = c.n.first_attribute();  // where VPaint writes it
+    if (!idAttr || !eq(idAttr.name(), "id")) idAttr = c.n.attribute("id");
     if (!idAttr) {
         missing(c.n, "id", c.cells, "VPaint uses id 0");
     } else {
@@ -1003,7 +1013,7 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
         return;
     }
     path_ += std::string("/") + n.name();
-    CellRead c{n, layer, shapeOf(n, type)};
+    CellRead c{n, layer, shapeOf(n, type), cellIds_};
     c.curveOffset = nodeOffset(n);
     readCellId(c);
     const CellKind kind = kindOf(type);

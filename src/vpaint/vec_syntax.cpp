@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "vpaint/vec_syntax.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "util/number.hpp"
@@ -51,11 +52,20 @@ IntStatus parseInt(std::string_view t, std::int64_t& v) {
 }
 
 RealStatus parseReal(std::string_view t, double& v) {
-    // Qt also accepts a leading '+', a missing integer part (".5") and a missing fraction
-    // ("5."): rewrite those into our grammar in a small buffer.
-    std::string buf;
     std::size_t i = 0;
     if (i < t.size() && t[i] == '+') ++i;
+    {  // Numbers in our grammar (all that VPaint writes) need no rewriting.
+        const char* p = t.data() + i;
+        const char* end = t.data() + t.size();
+        double x;
+        if (p != end && detail::scanNumber(p, end, x) == detail::NumberStatus::Ok && p == end) {
+            v = x;
+            return RealStatus::Ok;
+        }
+    }
+    // Qt also accepts a missing integer part (".5") and a missing fraction ("5."): rewrite
+    // those into our grammar in a small buffer.
+    std::string buf;
     bool rewrite = false;
     for (std::size_t k = i; k < t.size(); ++k)
         if (t[k] == '.' && (k == i || (k > i && t[k - 1] == '-') || k + 1 == t.size() || !isDigit(t[k + 1])))
@@ -130,13 +140,17 @@ bool parseRealValue(std::string_view s, const char* what, double& v, Issues& is)
 
 bool parsePair(std::string_view s, char vpaintSeparator, bool integers, const char* what, Vec2& out,
                Issues& is) {
-    std::vector<Token> toks;
+    Token toks[2];
+    std::size_t count = 0;
     char sep = 0;
     bool fragile = false;
-    forEachToken(s, 0, [](char c) { return isWhite(c) || c == ','; }, [&](const Token& t) { toks.push_back(t); });
-    if (toks.size() != 2)
+    forEachToken(s, 0, [](char c) { return isWhite(c) || c == ','; }, [&](const Token& t) {
+        if (count < 2) toks[count] = t;
+        ++count;
+    });
+    if (count != 2)
         return is.fail(Code::BadValue, 0,
-                       std::string(what) + " must be two numbers, found " + std::to_string(toks.size()) + " items");
+                       std::string(what) + " must be two numbers, found " + std::to_string(count) + " items");
     // What VPaint reads: exactly "a<sep>b".
     std::size_t gap = toks[1].offset - (toks[0].offset + toks[0].text.size());
     if (gap == 1) sep = s[toks[0].offset + toks[0].text.size()];
@@ -173,30 +187,38 @@ bool parsePair(std::string_view s, char vpaintSeparator, bool integers, const ch
 }
 
 bool parseColor(std::string_view s, Color& out, Issues& is) {
-    // VPaint removes all whitespace, then expects "rgba(" ... ")".
+    // VPaint removes all whitespace, then expects "rgba(" ... ")". Most values have none: they
+    // are read in place.
     std::string c;
-    std::vector<std::size_t> at;  // offset in s of each kept character
-    for (std::size_t i = 0; i < s.size(); ++i)
-        if (!isWhite(s[i])) {
-            c += s[i];
-            at.push_back(i);
-        }
-    if (c.size() < 6 || c.compare(0, 5, "rgba(") != 0 || c.back() != ')')
+    std::vector<std::size_t> at;  // offset in s of each kept character (when some are removed)
+    std::string_view kept = s;
+    bool white = false;
+    for (char ch : s) white |= isWhite(ch);
+    if (white) {
+        for (std::size_t i = 0; i < s.size(); ++i)
+            if (!isWhite(s[i])) {
+                c += s[i];
+                at.push_back(i);
+            }
+        kept = c;
+    }
+    if (kept.size() < 6 || kept.compare(0, 5, "rgba(") != 0 || kept.back() != ')')
         return is.fail(Code::BadValue, 0,
                        "colour " + quoted(s) + " is not rgba(r,g,b,a), the only form VPaint reads");
-    std::string_view body(c.data() + 5, c.size() - 6);
-    std::vector<Token> parts;
-    std::size_t start = 0;
+    std::string_view body(kept.data() + 5, kept.size() - 6);
+    Token parts[4];
+    std::size_t count = 0, start = 0;
     for (std::size_t i = 0; i <= body.size(); ++i)
         if (i == body.size() || body[i] == ',') {
-            parts.push_back(Token{body.substr(start, i - start), start + 5});
+            if (count < 4) parts[count] = Token{body.substr(start, i - start), start + 5};
+            ++count;
             start = i + 1;
         }
-    if (parts.size() != 4)
+    if (count != 4)
         return is.fail(Code::BadValue, 0, "colour " + quoted(s) + " must have 4 components");
     double ch[4];
     for (int k = 0; k < 4; ++k) {
-        std::size_t off = parts[k].offset < at.size() ? at[parts[k].offset] : 0;
+        std::size_t off = !white ? parts[k].offset : parts[k].offset < at.size() ? at[parts[k].offset] : 0;
         if (k < 3) {
             std::int64_t x = 0;
             switch (parseInt(parts[k].text, x)) {
@@ -236,6 +258,41 @@ bool parseColor(std::string_view s, Color& out, Issues& is) {
     return !is.failed;
 }
 
+namespace {
+
+// The numbers of a curve in the common case: every token a number of our grammar, whole
+// samples, within the limit. False as soon as anything else is met; parseCurve then reads
+// the list token by token, which reports the problem.
+bool readPlainCurve(std::string_view data, const Limits& limits, std::vector<Sample>& out, double& ds) {
+    const char* p = data.data();
+    const char* end = p + data.size();
+    // VPaint writes "x,y,w" samples: two commas each, so the count sizes the array once.
+    auto commas = static_cast<std::uint64_t>(std::count(p, end, ','));
+    out.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(commas / 2, limits.maxSamplesPerCurve)));
+    double v[3];
+    int k = -1;  // the next number: -1 is ds, then x, y, width
+    for (;;) {
+        while (p < end && isListSep(*p)) ++p;
+        if (p == end) break;
+        double x;
+        if (detail::scanNumber(p, end, x) != detail::NumberStatus::Ok || (p < end && !isListSep(*p))) return false;
+        if (k < 0) {
+            ds = x;
+            k = 0;
+            continue;
+        }
+        v[k++] = x;
+        if (k == 3) {
+            if (out.size() >= limits.maxSamplesPerCurve) return false;
+            out.push_back(Sample{v[0], v[1], v[2]});
+            k = 0;
+        }
+    }
+    return k <= 0;
+}
+
+}  // namespace
+
 bool parseCurve(std::string_view s, bool format10, const Limits& limits, std::vector<Sample>& out,
                 double& ds, Issues& is) {
     out.clear();
@@ -263,6 +320,9 @@ bool parseCurve(std::string_view s, bool format10, const Limits& limits, std::ve
         return is.fail(Code::BadValue, base,
                        "curve type " + quoted(t.substr(0, paren)) + " is not xywdense, the only one VPaint reads");
     }
+    if (readPlainCurve(data, limits, out, ds)) return true;
+    out.clear();
+    ds = 5.0;
     // Count first, so that the limit is checked before anything is allocated.
     std::uint64_t count = 0;
     forEachToken(data, dataBase, isListSep, [&](const Token&) { ++count; });
