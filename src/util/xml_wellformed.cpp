@@ -196,8 +196,23 @@ private:
         return true;
     }
 
-    // A Name at p_; `what` names it in messages.
+    // A Name at p_; `what` names it in messages. Inline for the ASCII names of nearly every
+    // document; anything else is read by nameSlow.
     bool name(const char* what) {
+        if (p_ < e_ && (kClass.c[*p_] & kNameStart)) {
+            const uchar* q = p_ + 1;
+            while (q < e_ && (kClass.c[*q] & kName)) ++q;
+            if (q == e_ || *q < 0x80) {
+                p_ = q;
+                return true;
+            }
+        }
+        return nameSlow(what);
+    }
+#if defined(__GNUC__)
+    __attribute__((noinline))
+#endif
+    bool nameSlow(const char* what) {
         if (p_ == e_) return ended(what);
         std::uint32_t cp;
         int len;
@@ -317,6 +332,17 @@ bool Scanner::attributeValue() {
 // Unique Att Spec: no name twice in one start tag.
 bool Scanner::uniqueAttributes() {
     if (attrs_.size() < 2) return true;
+    // Equal names have equal signatures (length, first and last byte): when no two
+    // signatures of this tag meet in a 64-bit set, no name repeats, and none is compared.
+    std::uint64_t seen = 0;
+    bool meet = false;
+    for (const Attribute& a : attrs_) {
+        unsigned h = (static_cast<unsigned>(a.len) * 7u + a.name[0] * 3u + a.name[a.len - 1]) & 63u;
+        std::uint64_t bit = std::uint64_t(1) << h;
+        meet |= (seen & bit) != 0;
+        seen |= bit;
+    }
+    if (!meet) return true;
     if (attrs_.size() <= 16) {
         for (std::size_t i = 1; i < attrs_.size(); ++i)
             for (std::size_t j = 0; j < i; ++j)
@@ -369,11 +395,11 @@ bool Scanner::startTag() {
         if (!name("an attribute name")) return false;
         std::size_t an = off(p_) - off(a);
         attrs_.push_back({a, an});
-        skipSpace();
+        if (p_ < e_ && *p_ != '=') skipSpace();  // name="value" has none
         if (p_ == e_) return endedInTag();
         if (*p_ != '=') return fail(p_, "attribute '" + quoted(a, an) + "' must be followed by '='");
         ++p_;
-        skipSpace();
+        if (p_ < e_ && *p_ != '"' && *p_ != '\'') skipSpace();
         if (p_ == e_) return endedInTag();
         if (*p_ != '"' && *p_ != '\'')
             return fail(p_, "the value of attribute '" + quoted(a, an) + "' must be quoted");
