@@ -150,7 +150,7 @@ TEST(ValidateAnimatedCycle, TopologyAndEvaluationAgreeOnTheFuzzedTorus) {
     // (7, 14)) whose next is a key vertex at t=14. 11.6.2 reports it; the 6.14 walk, run
     // alone, rejects the same cycle (FACE_CYCLE_UNDEFINED), so the two tiers agree.
     Diagnostics d;
-    ReadResult r = readDocumentFile(test::sourcePath("fuzz/regressions/vec/face-orbit-open-between-key-times.vec"),
+    ReadResult r = readDocumentFile(test::sourcePath("fuzz/regressions/vec/face-orbit-open-between-key-times-wellformed.vec"),
                                     ReadOptions{}, d);
     ASSERT_TRUE(r.ok()) << test::dump(d);
     validate(r.document, ValidateOptions{}, d, &r.sourceMap);

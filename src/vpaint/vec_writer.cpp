@@ -240,6 +240,8 @@ private:
     template <class C, class Body>
     void element(const char* name, const C& c, Body&& body);
     void winding(WindingRule w, Id id);
+    template <class Value>
+    void cellAttr(const char* name, Value&& value);
     void quotedList(const char* name, const std::vector<Id>& ids, bool brackets);
     void inbetweenEdge(const InbetweenEdge& c);
     void curve(const KeyEdge& e, const Layer& l, const IdIndex& index);
@@ -532,10 +534,16 @@ void Writer::winding(WindingRule w, Id id) {
         lost_.add("winding rules other than even-odd (VPaint fills with even-odd)", true, layer_, id);
 }
 
-void Writer::quotedList(const char* name, const std::vector<Id>& ids, bool brackets) {
+// An attribute of a cell whose value `value` writes.
+template <class Value>
+void Writer::cellAttr(const char* name, Value&& value) {
     attrStart(3, name);
-    idList(ids, brackets);
+    value();
     out_ += '"';
+}
+
+void Writer::quotedList(const char* name, const std::vector<Id>& ids, bool brackets) {
+    cellAttr(name, [&] { idList(ids, brackets); });
 }
 
 void Writer::inbetweenEdge(const InbetweenEdge& c) {
@@ -543,21 +551,13 @@ void Writer::inbetweenEdge(const InbetweenEdge& c) {
         if (c.beforeCycle.s0 != 0.0)
             lost_.add("starting points of before cycles of inbetween edges (.vec stores only the after cycle's)",
                       true, layer_, c.id);
-        attrStart(3, "beforecycle");
-        cycle(c.beforeCycle);
-        out_ += '"';
-        attrStart(3, "aftercycle");
-        cycle(c.afterCycle);
-        out_ += '"';
+        cellAttr("beforecycle", [&] { cycle(c.beforeCycle); });
+        cellAttr("aftercycle", [&] { cycle(c.afterCycle); });
         if (c.afterCycle.s0 != 0.0) attrNumber(3, "cycleoffset", c.afterCycle.s0);
         return;
     }
-    attrStart(3, "beforepath");
-    path(c.beforePath);
-    out_ += '"';
-    attrStart(3, "afterpath");
-    path(c.afterPath);
-    out_ += '"';
+    cellAttr("beforepath", [&] { path(c.beforePath); });
+    cellAttr("afterpath", [&] { path(c.afterPath); });
     quotedList("startanimatedvertex", c.start.vertices, true);
     quotedList("endanimatedvertex", c.end.vertices, true);
 }
@@ -595,12 +595,12 @@ void Writer::cell(const Layer& l, const IdIndex& index, CellRef r) {
                     notes_.add("starting points of key-face cycles (dropped: they do not change the fill)", false, layer_, c.id);
             element("face", c, [&] {
                 frame(3, c.time, c.id);
-                attrStart(3, "cycles");
-                for (std::size_t i = 0; i < c.cycles.size(); ++i) {
-                    if (i) out_ += ' ';
-                    cycle(c.cycles[i]);
-                }
-                out_ += '"';
+                cellAttr("cycles", [&] {
+                    for (std::size_t i = 0; i < c.cycles.size(); ++i) {
+                        if (i) out_ += ' ';
+                        cycle(c.cycles[i]);
+                    }
+                });
             });
             return;
         }
