@@ -3,7 +3,7 @@
 # Built with -DVAC_BUILD_BENCH=ON; never run by CI as a timed test. See bench/README.md.
 find_package(benchmark REQUIRED)
 find_package(pugixml REQUIRED)  # the bare-parse reference limits
-set(VAC_BENCHMARKS binary_bench first_load_bench slice_bench validate_bench xml_bench)
+set(VAC_BENCHMARKS binary_bench first_load_bench slice_bench time_range_bench validate_bench xml_bench)
 set(_listed)
 foreach(name IN LISTS VAC_BENCHMARKS)
   add_executable(${name} ${name}.cpp)
@@ -17,5 +17,7 @@ vac_check_listed("bench/*_bench.cpp" ${_listed})
 # binary_bench also times a bare Protobuf parse and a bare pugixml parse as reference limits.
 if(TARGET binary_bench AND TARGET vac_binary)
   target_link_libraries(binary_bench PRIVATE protobuf::libprotobuf pugixml::pugixml ZLIB::ZLIB)
-  target_include_directories(binary_bench PRIVATE ${VAC_BINARY_PROTO_DIR})
+  target_include_directories(binary_bench PRIVATE ${VAC_BINARY_PROTO_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  # The write through libprotobuf messages (the tests' oracle) as the reference writer.
+  target_sources(binary_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/binary_oracle.cpp)
 endif()

@@ -20,6 +20,7 @@
 #include <pugixml.hpp>
 #include <zlib.h>
 
+#include "binary_oracle.hpp"
 #include "vac.pb.h"
 #include "vac/binary.hpp"
 #include "vac/builder.hpp"
@@ -190,6 +191,26 @@ void BM_BinaryWrite(benchmark::State& state) { writeBinaryBench(state, false, -1
 void BM_BinaryWriteZlib1(benchmark::State& state) { writeBinaryBench(state, true, 1); }
 void BM_BinaryWriteZlib6(benchmark::State& state) { writeBinaryBench(state, true, 6); }
 
+// The writer as it was before the direct encoder: the document as a libprotobuf message tree
+// (the tests' oracle), serialised, with the container's CRC-32 and header.
+void BM_WriteViaMessages(benchmark::State& state) {
+    std::size_t n = 0;
+    for (auto _ : state) {
+        google::protobuf::Arena arena;
+        auto* m = google::protobuf::Arena::CreateMessage<pb::Document>(&arena);
+        std::string error;
+        if (!binary::toMessage(gData->doc, *m, error)) state.SkipWithError("toMessage failed");
+        const std::size_t size = m->ByteSizeLong();
+        std::string out(kBinaryHeaderSize + size, '\0');
+        m->SerializeWithCachedSizesToArray(reinterpret_cast<std::uint8_t*>(&out[kBinaryHeaderSize]));
+        uLong c = crc32(0, reinterpret_cast<const Bytef*>(out.data() + kBinaryHeaderSize), static_cast<uInt>(size));
+        benchmark::DoNotOptimize(c);
+        n = out.size();
+        benchmark::DoNotOptimize(out.data());
+    }
+    rates(state, n);
+}
+
 // Reference limits: what the parsers themselves cost on the same content.
 void BM_BarePugixmlParse(benchmark::State& state) {
     const bool pause = gData->xml.size() > (1u << 20);  // as in readEncoded
@@ -217,6 +238,20 @@ void BM_BareProtobufParse(benchmark::State& state) {
         benchmark::DoNotOptimize(m);
     }
     rates(state, gData->binary.size());
+}
+
+// What deflate itself costs: a bare compress2 of the payload at level 1 (the writer's default).
+void BM_Compress2(benchmark::State& state) {
+    std::string z(compressBound(static_cast<uLong>(gData->payload.size())), '\0');
+    uLongf n = 0;
+    for (auto _ : state) {
+        n = static_cast<uLongf>(z.size());
+        if (compress2(reinterpret_cast<Bytef*>(&z[0]), &n, reinterpret_cast<const Bytef*>(gData->payload.data()),
+                      static_cast<uLong>(gData->payload.size()), 1) != Z_OK)
+            state.SkipWithError("compress2 failed");
+        benchmark::DoNotOptimize(z.data());
+    }
+    rates(state, static_cast<std::size_t>(n));
 }
 
 void BM_Crc32(benchmark::State& state) {
@@ -270,8 +305,10 @@ int main(int argc, char** argv) {
                     benchmark::RegisterBenchmark("binary/write", BM_BinaryWrite),
                     benchmark::RegisterBenchmark("binary/write_zlib1", BM_BinaryWriteZlib1),
                     benchmark::RegisterBenchmark("binary/write_zlib6", BM_BinaryWriteZlib6),
+                    benchmark::RegisterBenchmark("ref/write_via_messages", BM_WriteViaMessages),
                     benchmark::RegisterBenchmark("ref/pugixml_parse", BM_BarePugixmlParse),
                     benchmark::RegisterBenchmark("ref/protobuf_parse", BM_BareProtobufParse),
+                    benchmark::RegisterBenchmark("ref/compress2_level1", BM_Compress2),
                     benchmark::RegisterBenchmark("ref/crc32", BM_Crc32)})
         b->Unit(benchmark::kMillisecond);
     benchmark::RunSpecifiedBenchmarks();

@@ -665,6 +665,30 @@ def samples_beyond_limit_vacb():
     payload = varint(4 << 3 | 2) + varint(len(layer)) + layer  # Document.layers
     return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
                                                  len(payload), len(payload)) + payload
+def time_index_vacb(lie=None):
+    """Two key vertices (ids 1 and 2, at times 0 and 5) in two chunks with a time index
+    (spec 10.9): `lie` names the entry field to falsify (None: an honest index)."""
+    import struct
+    kv1 = pb_len(4, varint(1 << 3) + varint(1))                            # Layer.key_vertices { id 1 }
+    kv2 = pb_len(4, varint(1 << 3) + varint(2) + varint(2 << 3) + varint(320))  # { id 2, time_dec 5 }
+    layer = kv1 + kv2 + pb_len(10, b'\x00\x00')                            # order: both key vertices
+    head = pb_len(4, layer)                                                 # Document.layers
+    at = len(head) - len(layer)                                             # where the layer's content starts
+
+    def chunk(offset, length, start, end, lo, hi):
+        return pb_len(1, varint(1 << 3 | 0) + varint(0) + varint(2 << 3) + varint(offset) + varint(3 << 3) +
+                      varint(length) + varint(4 << 3 | 1) + struct.pack('<d', start) + varint(5 << 3 | 1) +
+                      struct.pack('<d', end) + pb_len(6, b'\x01\x00\x00\x00\x00\x00') + varint(7 << 3) +
+                      varint(lo) + varint(8 << 3) + varint(hi))
+    second = (at + len(kv1), len(kv2), 5.0, 5.0, 2, 2)
+    if lie == 'beyond':
+        second = (at + len(kv1) + 1000, len(kv2), 5.0, 5.0, 2, 2)
+    elif lie == 'span':
+        second = (at + len(kv1), len(kv2), 0.0, 0.0, 2, 2)
+    index = chunk(at, len(kv1), 0.0, 0.0, 1, 1) + chunk(*second)
+    return vacb(head + pb_len(5, index))
+
+
 # Files that are bytes rather than text (code, name, bytes, also, cells, clauses, what): input
 # that is not a .vac at all (7.1.1), and bytes that are not UTF-8 where reports quote the input
 # (9.6: the report must still be UTF-8 and JSON).
@@ -691,6 +715,10 @@ def _bytes_invalid():
          [], [], ['7.1', '9.6'], 'an element name that encodes a surrogate (not UTF-8)'),
         ('BAD_STRING', 'layer-name-not-utf8.vacb', vacb(pb_len(4, pb_len(1, b'n\xc0\xaf'))), [], [], ['10.5.2', '9.6'],
          'a binary layer name that is an overlong form (not UTF-8)'),
+        ('INDEX_RANGE', 'entry-beyond-layer.vacb', time_index_vacb('beyond'), [], [], ['10.9.3', '10.9.6'],
+         'a time-index entry whose bytes lie past the end of its layer (the document still reads)'),
+        ('INDEX_SPAN', 'span-misses-key-time.vacb', time_index_vacb('span'), [], [], ['10.9.4', '10.9.6'],
+         'a time-index entry spanning [0, 0] for a chunk whose key vertex is at time 5'),
     ]
 
 

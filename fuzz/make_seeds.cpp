@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "vac/binary.hpp"
 #include "vac/io.hpp"
 #include "vac/xml.hpp"
 
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     fs::path out(argv[1]);
-    const char* targets[] = {"xml", "binary", "roundtrip", "vec", "xml_differential", "extreme"};
+    const char* targets[] = {"xml", "binary", "roundtrip", "vec", "xml_differential", "extreme", "time_index"};
     for (const char* t : targets) fs::create_directories(out / t);
     std::vector<fs::path> inputs;
     for (int i = 2; i < argc; ++i) {
@@ -125,6 +126,15 @@ int main(int argc, char** argv) {
                                       {vac::Format::Binary, false, "binary", ".vacb"},
                                       {vac::Format::Binary, true, "binary", ".z.vacb"},
                                       {vac::Format::Vec, false, "vec", ".export.vec"}};
+#if VAC_FUZZ_HAVE_BINARY
+        {  // the time index (spec 10.9), in small chunks so that a seed has several
+            vac::BinaryWriteOptions bo;
+            bo.timeIndex = true;
+            bo.indexChunkCells = 4;
+            std::string encoded;
+            if (vac::writeBinary(r.document, bo, encoded).ok()) written += save(out / "time_index" / (stem + ".ix.vacb"), encoded);
+        }
+#endif
         for (const Encoding& e : encodings) {
             vac::WriteOptions wo;
             wo.format = e.format;

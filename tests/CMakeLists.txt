@@ -13,6 +13,7 @@ include(GoogleTest)
 # All unit tests in one executable (every tests/*_test.cpp must be listed here).
 set(VAC_TEST_SOURCES
   animation_test.cpp
+  binary_index_test.cpp
   binary_test.cpp
   conformance_coverage_test.cpp
   eval_test.cpp
@@ -83,6 +84,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/reports.cmake)
 
 # The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code.
 if(TARGET vac_binary)
+  target_sources(vac_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/binary_oracle.cpp)
   target_link_libraries(vac_tests PRIVATE protobuf::libprotobuf)
   target_include_directories(vac_tests PRIVATE ${VAC_BINARY_PROTO_DIR})
   target_compile_definitions(vac_tests PRIVATE VAC_HAVE_BINARY=1)

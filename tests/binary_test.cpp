@@ -11,11 +11,15 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <google/protobuf/util/message_differencer.h>
+
 #include "binary/crc.hpp"
+#include "binary_oracle.hpp"
 #include "test_util.hpp"
 #include "vac.pb.h"
 #include "vac/binary.hpp"
 #include "vac/builder.hpp"
+#include "vac/gen.hpp"
 #include "vac/io.hpp"
 #include "vac/xml.hpp"
 
@@ -235,6 +239,69 @@ TEST(BinaryRoundTrip, OutputIsCanonicalProtobuf) {
     pb::Document m;
     ASSERT_TRUE(m.ParseFromString(payloadOf(bytes)));
     EXPECT_EQ(m.SerializeAsString(), payloadOf(bytes));
+}
+
+// The direct encoder against libprotobuf (spec 10.5.6): the same model as a message tree
+// (binary_oracle.cpp) serialises to exactly our bytes, and libprotobuf's parse of our bytes
+// is that message.
+static void expectSameAsLibprotobuf(const Document& doc, const std::string& name) {
+    pb::Document reference;
+    std::string error;
+    ASSERT_TRUE(binary::toMessage(doc, reference, error)) << name << ": " << error;
+    const std::string ours = payloadOf(encode(doc));
+    EXPECT_EQ(reference.SerializeAsString(), ours) << name;
+    pb::Document parsed;
+    ASSERT_TRUE(parsed.ParseFromString(ours)) << name;
+    EXPECT_TRUE(google::protobuf::util::MessageDifferencer::Equals(parsed, reference)) << name;
+}
+
+TEST(BinaryDirectEncoder, EqualsLibprotobufOnEveryValidFile) {
+    auto files = test::filesIn("conformance/valid", ".vac");
+    ASSERT_FALSE(files.empty());
+    for (const std::string& f : files) {
+        auto p = test::parseXml(test::readText(f));
+        ASSERT_TRUE(p.result.ok()) << f;
+        expectSameAsLibprotobuf(p.result.document, f);
+    }
+}
+
+TEST(BinaryDirectEncoder, EqualsLibprotobufOnGeneratedAndEdgeDocuments) {
+    for (std::uint64_t seed : {1u, 2u, 3u}) {
+        GenOptions o;
+        o.seed = seed;
+        o.strokes = 40;
+        o.samples = 200;  // long curves: messages and lengths of several bytes
+        expectSameAsLibprotobuf(generateDocument(o), "generated " + std::to_string(seed));
+    }
+    // Oneof members at 0 next to non-zero defaults, raw values, a raw opacity (field 16,
+    // after the extras), curves raw and decimal, explicit depth indices, empty strings.
+    Document doc;
+    doc.meta.push_back({"", "v"});
+    doc.playback = Playback{0, -0.0, 0.5, PlayMode::Loop, true, {}};
+    doc.canvas = Canvas{1.0 / 3, 0, 1e300, 2, {}};
+    doc.layers.emplace_back();
+    Layer& l = doc.layers[0];
+    Background bg;
+    bg.opacity = 1.0 / 3;
+    bg.size = {0, 720.5};
+    bg.extras.elements.push_back("");
+    bg.extras.attributes.push_back({"", ""});
+    l.background = bg;
+    LayerBuilder b(l);
+    Id v = b.keyVertex(1.0 / 7, {-0.0, 3});
+    Id w = b.keyVertex(0, {1e-300, 0});
+    std::vector<Sample> curve;
+    for (int i = 0; i < 300; ++i) curve.push_back({i * 0.125, i % 7 == 0 ? 1.0 / 3 : i * 0.5, 2});
+    Id e = b.keyOpenEdge(0, v, w, curve, Color{1.0 / 3, 0, 0, 1});
+    b.keyFace(0, {halfedgeCycle({forward(e), backward(e)}, 1.0 / 9)}, Color{}, WindingRule::Positive);
+    std::swap(l.order[0], l.order[2]);
+    expectSameAsLibprotobuf(doc, "edge values");
+    doc.layers.emplace_back();
+    doc.layers[1].name = "second";
+    expectSameAsLibprotobuf(doc, "two layers");
+    l.background->opacity = 0;  // opacity_dec 0: written, its default is 1
+    l.background->size = {1280, 0};
+    expectSameAsLibprotobuf(doc, "zero oneof members");
 }
 
 TEST(BinaryRoundTrip, ThroughTheIoEntryPoint) {

@@ -92,6 +92,14 @@ if(TARGET vac_binary)
     COMMAND $<TARGET_FILE:vac-validate> ${CONF}/invalid/BAD_STRING/layer-name-not-utf8.vacb)
   vac_cli_test(binary_compress_needs_binary EXIT 2 MATCH "--compress applies to the binary encoding"
     COMMAND $<TARGET_FILE:vac-convert> --compress zlib ${SRC} ${BIN}/never.vac)
+  # The time index (spec 10.9): written on request, read by every reader as the same document.
+  vac_cli_test(binary_convert_time_index EXIT 0 COMMAND $<TARGET_FILE:vac-convert> --time-index ${SRC} ${BIN}/indexed.vacb)
+  set_tests_properties(cli.binary_convert_time_index PROPERTIES FIXTURES_SETUP cli_binary_indexed)
+  vac_cli_test(binary_validate_time_index EXIT 0 MATCH "indexed.vacb: valid"
+    COMMAND $<TARGET_FILE:vac-validate> ${BIN}/indexed.vacb)
+  set_tests_properties(cli.binary_validate_time_index PROPERTIES FIXTURES_REQUIRED cli_binary_indexed)
+  vac_cli_test(binary_time_index_not_compressed EXIT 2 MATCH "--time-index applies to the uncompressed binary"
+    COMMAND $<TARGET_FILE:vac-convert> --time-index --compress zlib ${SRC} ${BIN}/never.vacb)
 endif()
 
 # VPaint .vec import and export (issue 7, spec/interop-vpaint.md).

@@ -35,6 +35,8 @@ const char* kUsage =
     "  -d, --output-dir DIR convert every IN into DIR\n"
     "  --compress zlib      compress the binary payload\n"
     "  --level N            zlib level 0-9\n"
+    "  --time-index         binary only: write a time index, so that one frame or a time range\n"
+    "                       reads without the rest (spec 10.9; not with --compress)\n"
     "  --lossy              .vec only: approximate or drop what .vec cannot hold (key times\n"
     "                       off whole frames, winding rules, meta entries, curve samples\n"
     "                       VPaint would thin, ...) instead of refusing; each loss is\n"
@@ -97,6 +99,8 @@ int main(int argc, char** argv) {
             long n = std::strtol(argv[i], &end, 10);
             if (!*argv[i] || *end || n < 0 || n > 9) return usage("--level must be 0-9");
             wopt.level = static_cast<int>(n);
+        } else if (a == "--time-index") {
+            wopt.timeIndex = true;
         } else if (a == "--lossy") {
             wopt.lossy = true;
         } else if (a == "--force") {
@@ -122,6 +126,8 @@ int main(int argc, char** argv) {
         if (wopt.compress && (svg || wopt.format != vac::Format::Binary))
             return usage("--compress applies to the binary encoding");
         if (wopt.lossy && (svg || wopt.format != vac::Format::Vec)) return usage("--lossy applies to the .vec encoding");
+        if (wopt.timeIndex && (svg || wopt.format != vac::Format::Binary || wopt.compress))
+            return usage("--time-index applies to the uncompressed binary encoding");
         return convert(inputs[0], out, wopt, svg, force, check);
     }
     if (inputs.empty()) return usage("no input file");
@@ -130,6 +136,8 @@ int main(int argc, char** argv) {
     if (wopt.compress && (svg || wopt.format != vac::Format::Binary))
         return usage("--compress applies to the binary encoding");
     if (wopt.lossy && (svg || wopt.format != vac::Format::Vec)) return usage("--lossy applies to the .vec encoding");
+    if (wopt.timeIndex && (svg || wopt.format != vac::Format::Binary || wopt.compress))
+        return usage("--time-index applies to the uncompressed binary encoding");
     const char* ext = svg ? ".svg" : wopt.format == vac::Format::Binary ? ".vacb" : wopt.format == vac::Format::Vec ? ".vec" : ".vac";
     int status = 0;
     for (const std::string& in : inputs) {

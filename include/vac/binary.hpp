@@ -19,6 +19,11 @@ inline constexpr std::size_t kBinaryHeaderSize = 40;
 struct BinaryWriteOptions {
     bool compress = false;  ///< zlib-compress the payload (spec 10.3)
     int level = -1;         ///< zlib level 0-9; -1 = the default (spec 10.3.2: level 1)
+    /// Write a time index (spec 10.9) so that BinaryRangeReader (vac/binary_index.hpp) can
+    /// decode one frame or a time range alone. Uncompressed files only: with `compress` the
+    /// write is refused (UNSUPPORTED_FORMAT).
+    bool timeIndex = false;
+    std::size_t indexChunkCells = 4096;  ///< about this many cells a chunk (spec 10.9.9)
 };
 
 /// Reads a binary container. Never throws for bad input: every container or payload problem

@@ -36,6 +36,8 @@ struct WriteOptions {
     /// .vec only (VecWriteOptions::lossy): approximate or drop what .vec cannot hold instead
     /// of refusing, and list each loss in `lost`. The .vac encodings never lose anything.
     bool lossy = false;
+    /// Binary only, uncompressed: write a time index (BinaryWriteOptions::timeIndex).
+    bool timeIndex = false;
 };
 
 /// Encodes a document into `out` (replacing its content) in options.format. Refuses, writing

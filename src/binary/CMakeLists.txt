@@ -21,6 +21,8 @@ vac_add_library(binary
   decode.cpp
   deltas.cpp
   encode.cpp
+  range_reader.cpp
+  time_index.cpp
   view.cpp
   wire.cpp)
 target_sources(vac_binary PRIVATE ${VAC_PROTO_SOURCES})

@@ -3,6 +3,7 @@
 // reader must apply them, then the payload (spec 10.4, 10.5).
 #include "vac/binary.hpp"
 
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <cstring>
@@ -15,7 +16,9 @@
 #include "binary/codec.hpp"
 #include "binary/container.hpp"
 #include "binary/crc.hpp"
+#include "binary/time_index.hpp"
 #include "binary/wire.hpp"
+#include "vac.pb.h"
 #include "util/write_check.hpp"
 #include "vac/version.hpp"
 
@@ -95,19 +98,41 @@ void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnost
     diags.report(Code::BadPayload, path.empty() ? message : path + ": " + message, loc);
 }
 
+// A full reader does not need the time index, but checks it (spec 10.9.6) so that a lying
+// index does not go unnoticed: the entries as a range reader does on opening, then against
+// every cell.
+void checkIndexOnFullRead(std::string_view payload, const Document& doc, Diagnostics& diags) {
+    std::vector<LayerExtent> layers;
+    std::string_view index;
+    if (!topLevel(payload, layers, index) || !index.data()) return;
+    const std::vector<IndexEntry> entries = parseIndex(index);
+    std::size_t bad = 0;
+    std::string why;
+    Code code = Code::IndexRange;
+    if (checkEntries(payload, layers, entries, bad, why)) {
+        for (bad = 0; bad < entries.size(); ++bad)
+            if (!checkChunk(payload.substr(entries[bad].offset, entries[bad].length), entries[bad], code, why)) break;
+        if (bad == entries.size()) {
+            code = Code::IndexSpan;
+            if (checkSpans(doc, entries, bad, why)) return;
+        }
+    } else {
+        why = "the entry " + why;
+    }
+    Location loc;
+    loc.offset = kHeaderSize + static_cast<std::uint64_t>(index.data() - payload.data());
+    loc.path = "/time_index/chunks[" + std::to_string(bad) + "]";
+    diags.report(code, loc.path + ": " + why, loc);
+}
+
 }  // namespace
 
-ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagnostics& diags) {
-    ReadResult r;
-    r.sourceMap.binary = true;
-    const Limits& lim = options.limits;
-    auto fail = [&](Code code, ReadStatus status, std::uint64_t offset, std::string msg, std::string path = {}) {
+ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, bool checkCrc, Diagnostics& diags, Header& h) {
+    auto fail = [&](Code code, ReadStatus status, std::uint64_t offset, std::string msg) {
         Location loc;
         loc.offset = offset;
-        loc.path = std::move(path);
         diags.report(code, std::move(msg), loc);
-        r.status = status;
-        return std::move(r);
+        return status;
     };
     const std::size_t size = bytes.size();
     const char* b = bytes.data();
@@ -132,9 +157,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
         return fail(Code::Truncated, ReadStatus::SyntaxError, size,
                     "the input ends after " + std::to_string(size) + " bytes, inside the " +
                         std::to_string(kHeaderSize) + "-byte header");
-    const Header h = decodeHeader(b);
-    r.document.versionMajor = h.versionMajor;
-    r.document.versionMinor = h.versionMinor;
+    h = decodeHeader(b);
     const std::string version = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor);
     if (h.versionMajor != VAC_FORMAT_VERSION_MAJOR)
         return fail(Code::UnsupportedVersion, ReadStatus::UnsupportedVersion, kOffVersionMajor,
@@ -173,7 +196,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
                     "the payload has " + std::to_string(h.payloadLength) +
                         " bytes; one Protobuf message cannot exceed 2147483647");
     const std::string_view stored(b + kHeaderSize, static_cast<std::size_t>(h.storedLength));
-    const std::uint32_t crc = crc32Of(stored);
+    const std::uint32_t crc = checkCrc ? crc32Of(stored) : h.crc;
     if (crc != h.crc) {
         char msg[128];
         std::snprintf(msg, sizeof msg, "the CRC-32 of the stored payload is %08x, the header says %08x",
@@ -194,6 +217,32 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
                                                   std::to_string(VAC_FORMAT_VERSION_MINOR) +
                                                   "): fields this reader does not know are ignored", loc);
     }
+
+    return ReadStatus::Ok;
+}
+
+ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagnostics& diags) {
+    ReadResult r;
+    r.sourceMap.binary = true;
+    const Limits& lim = options.limits;
+    auto fail = [&](Code code, ReadStatus status, std::uint64_t offset, std::string msg, std::string path = {}) {
+        Location loc;
+        loc.offset = offset;
+        loc.path = std::move(path);
+        diags.report(code, std::move(msg), loc);
+        r.status = status;
+        return std::move(r);
+    };
+    Header h;
+    r.status = checkContainer(bytes, lim, true, diags, h);
+    if (bytes.size() >= kHeaderSize && std::memcmp(bytes.data(), kMagic, sizeof kMagic) == 0) {
+        r.document.versionMajor = h.versionMajor;
+        r.document.versionMinor = h.versionMinor;
+    }
+    if (r.status != ReadStatus::Ok) return r;
+    const bool newerMinor = h.versionMinor > VAC_FORMAT_VERSION_MINOR;
+    const bool zlib = h.compression == static_cast<std::uint32_t>(Compression::Zlib);
+    const std::string_view stored(bytes.data() + kHeaderSize, static_cast<std::size_t>(h.storedLength));
 
     // 10.3: inflate into exactly the declared length, never more.
     std::unique_ptr<char[]> inflated;
@@ -220,6 +269,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
         DecodeContext ctx{options, diags, r, newerMinor, kHeaderSize, &scan.layers};
         wellFormed = decodePayload(payload, ctx);
     }
+    if (wellFormed && !zlib) checkIndexOnFullRead(payload, r.document, diags);
     if (!wellFormed) {
         const auto major = r.document.versionMajor, minor = r.document.versionMinor;
         r.document = Document();
@@ -241,10 +291,10 @@ bool encodeBinary(const Document& doc, const BinaryWriteOptions& options, std::s
         error = "the format version does not fit the binary header (16 bits each)";
         return false;
     }
-    google::protobuf::Arena arena(arenaOptions());
-    pb::Document* msg = google::protobuf::Arena::CreateMessage<pb::Document>(&arena);
-    if (!toMessage(doc, *msg, error)) return false;
-    const std::size_t size = msg->ByteSizeLong();
+    out.assign(kHeaderSize, '\0');
+    if (!encodePayload(doc, options.timeIndex ? std::max<std::size_t>(options.indexChunkCells, 1) : 0, out, error))
+        return false;
+    const std::size_t size = out.size() - kHeaderSize;
     if (size > static_cast<std::size_t>(INT_MAX)) {
         error = "the document needs " + std::to_string(size) + " bytes of payload; one Protobuf message cannot exceed 2147483647";
         return false;
@@ -254,17 +304,13 @@ bool encodeBinary(const Document& doc, const BinaryWriteOptions& options, std::s
     h.versionMinor = static_cast<std::uint16_t>(doc.versionMinor);
     h.payloadLength = size;
     if (!options.compress) {
-        out.resize(kHeaderSize + size);
-        msg->SerializeWithCachedSizesToArray(reinterpret_cast<std::uint8_t*>(&out[kHeaderSize]));
         h.storedLength = size;
         h.crc = crc32Of(std::string_view(out).substr(kHeaderSize));
         encodeHeader(h, &out[0]);
         return true;
     }
-    std::unique_ptr<char[]> payload(new char[size + 1]);
-    msg->SerializeWithCachedSizesToArray(reinterpret_cast<std::uint8_t*>(payload.get()));
     std::string compressed;
-    if (!deflateBytes(std::string_view(payload.get(), size), level, compressed, error)) return false;
+    if (!deflateBytes(std::string_view(out).substr(kHeaderSize), level, compressed, error)) return false;
     h.compression = static_cast<std::uint32_t>(Compression::Zlib);
     h.storedLength = compressed.size();
     h.crc = crc32Of(compressed);
@@ -283,6 +329,12 @@ WriteResult writeBinary(const Document& doc, const BinaryWriteOptions& options, 
     if (level > 9) {
         result.fail(Code::UnsupportedFormat, "the zlib level must be 0-9, not " + std::to_string(options.level), -1, {},
                     WriteStatus::Unsupported);
+        return result;
+    }
+    if (options.timeIndex && options.compress) {
+        result.fail(Code::UnsupportedFormat,
+                    "a time index is for uncompressed files only (spec 10.9.1): drop the compression or the index", -1,
+                    {}, WriteStatus::Unsupported);
         return result;
     }
     detail::WriteRules rules;

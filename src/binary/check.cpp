@@ -12,14 +12,16 @@ using Byte = unsigned char;
 // The messages of vac.proto whose length-delimited fields need a look inside.
 enum class M { Opaque, PackedVarint, PackedFixed64, Document, Meta, Playback, Canvas, Layer, Background,
                KeyVertex, KeyEdge, KeyFace, InbetweenVertex, InbetweenEdge, InbetweenFace, Numbers, Path, Cycle,
-               AnimatedCycle, Extras, Attribute };
+               AnimatedCycle, Extras, Attribute, TimeIndex, TimeChunk };
 
 // What the length-delimited field `f` of message `m` holds (spec/vac.proto).
 M inside(M m, std::uint64_t f) {
     switch (m) {
         case M::Document:
             return f == 1 ? M::Meta : f == 2 ? M::Playback : f == 3 ? M::Canvas : f == 4 ? M::Layer
-                 : f == 15 ? M::Extras : M::Opaque;
+                 : f == 5 ? M::TimeIndex : f == 15 ? M::Extras : M::Opaque;
+        case M::TimeIndex: return f == 1 ? M::TimeChunk : M::Opaque;
+        case M::TimeChunk: return f == 6 ? M::PackedVarint : M::Opaque;
         case M::Playback:
         case M::Canvas: return f == 15 ? M::Extras : M::Opaque;
         case M::Layer:

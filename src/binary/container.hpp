@@ -7,6 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "vac/read.hpp"
+
 namespace vac::binary {
 
 inline constexpr char kMagic[8] = {'\x89', 'V', 'A', 'C', '\r', '\n', '\x1a', '\n'};
@@ -38,6 +40,11 @@ inline constexpr std::size_t kOffPayloadLength = 32;
 Header decodeHeader(const char* bytes);
 void encodeHeader(const Header& h, char* out);
 
+
+/// The container checks of spec 10.2.6 in their order (steps 1-12; step 10, the CRC-32, only
+/// when `checkCrc`): Ok with `h` decoded, else the status of the first failure, reported into
+/// `diags` (binary.cpp).
+ReadStatus checkContainer(std::string_view bytes, const Limits& limits, bool checkCrc, Diagnostics& diags, Header& h);
 
 /// zlib-compresses `in` into `out` (level 0-9). False with a message on failure.
 bool deflateBytes(std::string_view in, int level, std::string& out, std::string& error);

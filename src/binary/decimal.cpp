@@ -24,9 +24,11 @@ bool sameBits(double a, double b) {
 
 bool exactAt(double v, unsigned k, std::int64_t& n) {
     double scaled = v * kPow10[k];
-    // NaN fails both comparisons; the bound keeps llround defined and n below 2^53.
+    // NaN fails both comparisons; the bound keeps the conversion defined and n below 2^53.
     if (!(std::fabs(scaled) < 9007199254740992.0)) return false;
-    n = std::llround(scaled);
+    // The nearest integer, ties away from zero. (Adding one half can round up a value just
+    // below a half-integer; such a value is never exact at k, whichever n is tried.)
+    n = static_cast<std::int64_t>(scaled < 0 ? scaled - 0.5 : scaled + 0.5);
     if (n > kMaxMantissa || n < -kMaxMantissa) return false;
     return sameBits(decodeDecimal(n, k), v);
 }
@@ -56,14 +58,7 @@ namespace {
 std::uint64_t zigzag(std::int64_t v) {
     return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
 }
-std::size_t codeSize(std::uint64_t z) {
-    std::size_t n = 1;
-    while (z >= 128) {
-        z >>= 7;
-        ++n;
-    }
-    return n;
-}
+std::size_t codeSize(std::uint64_t z) { return static_cast<std::size_t>(64 - __builtin_clzll(z | 1) + 6) / 7; }
 std::size_t varintSize(std::int64_t v) { return codeSize(zigzag(v)); }
 
 }  // namespace
@@ -72,6 +67,16 @@ std::size_t zerosLeftOut(std::size_t zeros) {
     std::size_t field = 2;  // about what the `kept` field costs: its tag and varint
     for (std::uint64_t v = zeros; v >= 0x80; v >>= 7) ++field;
     return zeros > field ? zeros : 0;
+}
+
+void keepZerosBack(std::size_t n, std::size_t zeros[3]) {
+    std::size_t present = 3 * n - zeros[0] - zeros[1] - zeros[2];
+    const std::size_t need = (n + kCountRatio - 1) / kCountRatio - 1;
+    for (int j = 0; j < 3 && present < need; ++j) {
+        const std::size_t back = std::min(zeros[j], need - present);
+        zeros[j] -= back;
+        present += back;
+    }
 }
 
 namespace {
@@ -87,7 +92,7 @@ std::size_t zerosFieldBytes(std::size_t leftOut) {
     return leftOut == 0 ? 0 : 2 + (leftOut >= 0x80) + (leftOut >= 0x4000) + (leftOut >= 0x200000);
 }
 
-const std::int64_t kPow10Int[kMaxScale + 1] = {1,
+constexpr std::int64_t kPow10Int[kMaxScale + 1] = {1,
                                                10,
                                                100,
                                                1000,
@@ -105,6 +110,15 @@ const std::int64_t kPow10Int[kMaxScale + 1] = {1,
                                                1000000000000000,
                                                10000000000000000,
                                                0, 0, 0, 0, 0, 0};  // beyond 2^53: never a factor
+
+// The largest |n| that times 10^j stays within the mantissa bound (0 where 10^j is no factor).
+struct MaxScaled {
+    std::int64_t v[kMaxScale + 1] = {};
+    constexpr MaxScaled() {
+        for (unsigned j = 0; j <= kMaxScale; ++j) v[j] = kPow10Int[j] ? kMaxMantissa / kPow10Int[j] : 0;
+    }
+};
+constexpr MaxScaled kMaxScaled;
 
 }  // namespace
 
@@ -130,9 +144,11 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
         // Neighbours mostly have the same number of decimals: from the previous value's
         // scale down while exact (exact at k - 1 implies exact at k), else up from 0.
         unsigned k = guess;
-        std::int64_t n = 0;
         if (exactAt(v, k, ownN[i])) {
-            while (k > 0 && exactAt(v, k - 1, n)) ownN[i] = n, --k;
+            // Exact at k - 1 exactly when n is a multiple of 10: n / 10^k and (n / 10) /
+            // 10^(k-1) are the same quotient of exact operands, and exact at k - 1 with m
+            // means exact at k with 10 m, the one nearest n.
+            while (k > 0 && ownN[i] % 10 == 0) ownN[i] /= 10, --k;
         } else {
             k = 0;
             while (k <= kMaxScale && !exactAt(v, k, ownN[i])) ++k;
@@ -158,7 +174,8 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
             const unsigned ki = static_cast<unsigned>(ownK[i]);
             if (ki <= k) {
                 const std::int64_t f = kPow10Int[k - ki];
-                fits = ownN[i] == 0 || (f != 0 && ownN[i] <= kMaxMantissa / f && ownN[i] >= -kMaxMantissa / f);
+                const std::int64_t bound = kMaxScaled.v[k - ki];
+                fits = ownN[i] == 0 || (f != 0 && ownN[i] <= bound && ownN[i] >= -bound);
                 ns[i] = fits ? ownN[i] * f : 0;
                 continue;
             }

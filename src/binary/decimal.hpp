@@ -41,6 +41,11 @@ inline constexpr unsigned kMaxOrder = 2;
 /// shorter than the `zeros` field it costs, else none.
 std::size_t zerosLeftOut(std::size_t zeros);
 
+/// Of the trailing zeros each of a curve's three sequences (x, y, width) would leave out,
+/// keeps some back where needed so that samples <= 4 (present + 1) (spec 10.4.2): from x
+/// first, then y, then width.
+void keepZerosBack(std::size_t samples, std::size_t zeros[3]);
+
 /// The decimal coding of one sequence (spec 10.4.2), as libvac's writer chooses it.
 struct SequenceCode {
     unsigned scale = 0;

@@ -1,202 +1,205 @@
 // SPDX-License-Identifier: MIT
-// Model -> Protobuf message (spec 10.4). Every field of the model is written, whatever the
+// Model -> payload (spec 10.4), written straight to wire bytes in the canonical order of
+// spec 10.5.6: no message tree is built. Every field of the model is written, whatever the
 // cell's kind, so that the binary encoding holds every document the model can hold; fields
-// equal to the model's default are omitted (proto3), which makes the output canonical.
-#include "binary/codec.hpp"
+// equal to the model's default are omitted (proto3).
+#include <algorithm>
+#include <cstring>
 
+#include "binary/codec.hpp"
 #include "binary/decimal.hpp"
+#include "binary/encoder.hpp"
+#include "binary/time_index.hpp"
 
 namespace vac::binary {
 
 namespace {
 
-// A double scalar: omitted when it is the default (bit for bit), else decimal or raw.
-template <class Dec, class Raw>
-void scalar(double v, double def, Dec&& dec, Raw&& raw) {
+using wire::kFixed64;
+using wire::kLen;
+using wire::kVarint;
+
+// A double of a oneof `dec`/`raw` pair: omitted when it is the default (bit for bit), else
+// the decimal code or the raw bits. A oneof member is written even when it is 0.
+void scalar(Encoder& e, std::uint32_t dec, std::uint32_t raw, double v, double def) {
     if (sameBits(v, def)) return;
     std::uint64_t code = 0;
     if (encodeScalar(v, code))
-        dec(code);
+        e.varintAlways(dec, code);
     else
-        raw(v);
+        e.doubleField(raw, v);
 }
-#define VAC_PUT(msg, field, value, def)                                       \
-    scalar((value), (def), [&](std::uint64_t code_) { (msg).set_##field##_dec(code_); }, \
-           [&](double raw_) { (msg).set_##field##_raw(raw_); })
 
-template <class M>
-void putColor(M& m, const Color& c, const Color& def) {
+// A colour: four decimal codes (packed `dec`) or, when one channel has none, four doubles.
+void color(Encoder& e, std::uint32_t dec, std::uint32_t raw, const Color& c, const Color& def) {
     if (c == def) return;
     const double v[4] = {c.r, c.g, c.b, c.a};
     std::uint64_t codes[4];
-    bool decimal = true;
-    for (int i = 0; i < 4 && decimal; ++i) decimal = encodeScalar(v[i], codes[i]);
-    for (int i = 0; i < 4; ++i) {
-        if (decimal)
-            m.add_color(codes[i]);
-        else
-            m.add_color_raw(v[i]);
-    }
-}
-
-template <class M>
-void putExtras(M& m, const Extras& e) {
-    if (e.empty()) return;
-    pb::Extras* out = m.mutable_extras();
-    for (const ExtraAttribute& a : e.attributes) {
-        pb::Attribute* x = out->add_attributes();
-        x->set_name(a.name);
-        x->set_value(a.value);
-    }
-    for (const std::string& s : e.elements) out->add_elements(s);
-}
-
-// A curve (spec 10.4.2): `samples`, and per coordinate (member `m` of every sample) a
-// Numbers whose decimal deltas go to the layer's `curve_deltas`, in the order the key edges
-// and their sequences are written.
-struct CurveWriter {
-    google::protobuf::RepeatedField<std::int64_t>* layerDeltas = nullptr;
-    SequenceCode code[3];
-    bool decimal[3] = {};
-    std::vector<std::int64_t> scratch;
-
-    void put(pb::KeyEdge& m, const std::vector<Sample>& curve) {
-        if (curve.empty()) return;
-        const std::size_t n = curve.size(), stride = sizeof(Sample) / sizeof(double);
-        m.set_samples(n);
-        std::size_t present = 0, zeros[3] = {0, 0, 0};
-        for (int j = 0; j < 3; ++j) {
-            decimal[j] = encodeSequence(&curve[0].x + j, n, stride, code[j], scratch);
-            zeros[j] = decimal[j] ? code[j].zeros : 0;
-            present += n - zeros[j];
+    for (int i = 0; i < 4; ++i)
+        if (!encodeScalar(v[i], codes[i])) {
+            e.packedDoubles(raw, v, 4, 1);
+            return;
         }
-        // samples <= 4 (present + 1) (spec 10.4.2): when leaving every zero out breaks it,
-        // zeros are kept back, from x first, then y, then width.
-        const std::size_t need = (n + kCountRatio - 1) / kCountRatio - 1;
-        for (int j = 0; j < 3 && present < need; ++j) {
-            const std::size_t back = std::min(zeros[j], need - present);
-            zeros[j] -= back;
-            present += back;
-        }
-        pb::Numbers* (pb::KeyEdge::*out[3])() = {&pb::KeyEdge::mutable_curve_x, &pb::KeyEdge::mutable_curve_y,
-                                                &pb::KeyEdge::mutable_curve_width};
-        for (int j = 0; j < 3; ++j) {
-            const SequenceCode& c = code[j];
-            const std::size_t left = zeros[j];
-            // An absent Numbers is scale 0, order 0, nothing left out: the message is omitted.
-            if (decimal[j] && !c.scale && !c.order && !left && c.exceptionIndex.empty()) {
-                layerDeltas->Add(c.deltas.begin(), c.deltas.end());
-                continue;
-            }
-            pb::Numbers& o = *(m.*out[j])();
-            if (!decimal[j]) {
-                auto* raw = o.mutable_raw();
-                raw->Resize(static_cast<int>(n), 0.0);
-                double* r = raw->mutable_data();
-                for (std::size_t i = 0; i < n; ++i) r[i] = (&curve[0].x)[j + i * stride];
-                continue;
-            }
-            o.set_scale(c.scale);
-            o.set_order(c.order);
-            if (left) o.set_kept(n - left);
-            layerDeltas->Add(c.deltas.begin(), c.deltas.end() - static_cast<std::ptrdiff_t>(left));
-            o.mutable_exception_index()->Add(c.exceptionIndex.begin(), c.exceptionIndex.end());
-            o.mutable_exception_value()->Add(c.exceptionValue.begin(), c.exceptionValue.end());
-        }
+    e.packedVarints(dec, codes, codes + 4, [](std::uint64_t x) { return x; });
+}
+
+void extras(Encoder& e, const Extras& x) {
+    if (x.empty()) return;
+    const std::size_t m = e.begin(15);
+    for (const ExtraAttribute& a : x.attributes) {
+        const std::size_t am = e.begin(1);
+        e.bytesField(1, a.name);
+        e.bytesField(2, a.value);
+        e.end(am);
     }
-};
-
-template <class R>
-void putHalfedges(R* out, const std::vector<Halfedge>& hs) {
-    out->Reserve(static_cast<int>(hs.size()));
-    for (const Halfedge& h : hs) out->Add((static_cast<std::uint64_t>(h.edge) << 1) | (h.forward ? 0u : 1u));
+    for (const std::string& s : x.elements) e.bytesElement(2, s);
+    e.end(m);
 }
 
-void putPath(pb::Path& out, const Path& p) {
-    putHalfedges(out.mutable_halfedges(), p.halfedges);
-    out.set_vertex(p.vertex);
+std::uint64_t halfedgeCode(const Halfedge& h) {
+    return (static_cast<std::uint64_t>(h.edge) << 1) | (h.forward ? 0u : 1u);
 }
 
-void putCycle(pb::Cycle& out, const Cycle& c) {
-    putHalfedges(out.mutable_halfedges(), c.halfedges);
-    out.set_vertex(c.vertex);
-    VAC_PUT(out, s0, c.s0, 0.0);
+void path(Encoder& e, std::uint32_t field, const Path& p) {
+    const std::size_t m = e.begin(field);
+    e.packedVarints(1, p.halfedges.begin(), p.halfedges.end(), halfedgeCode);
+    e.varintField(2, p.vertex);
+    e.end(m);
 }
 
-template <class R>
-void putIds(R* out, const std::vector<Id>& ids) {
-    out->Add(ids.begin(), ids.end());
+void cycle(Encoder& e, std::uint32_t field, const Cycle& c) {
+    const std::size_t m = e.begin(field);
+    e.packedVarints(1, c.halfedges.begin(), c.halfedges.end(), halfedgeCode);
+    e.varintField(2, c.vertex);
+    scalar(e, 3, 4, c.s0, 0.0);
+    e.end(m);
 }
+
+std::uint64_t same(std::uint64_t v) { return v; }
 
 const Color kBlack;
 
-bool putCells(pb::Layer& out, const Layer& l, std::string& error) {
+// A curve (spec 10.4.2): per coordinate a Numbers whose decimal deltas go to the layer's
+// `curve_deltas` (`deltas`), in the order the key edges and their sequences are written.
+class CurveWriter {
+public:
+    explicit CurveWriter(Encoder& deltas) : deltas_(deltas) {}
+
+    // Fields 7, 8, 9 (curve_x, curve_y, curve_width) of a KeyEdge; `samples` is the caller's.
+    void put(Encoder& e, const std::vector<Sample>& curve) {
+        const std::size_t n = curve.size(), stride = sizeof(Sample) / sizeof(double);
+        std::size_t zeros[3] = {0, 0, 0};
+        for (int j = 0; j < 3; ++j) {
+            decimal_[j] = encodeSequence(&curve[0].x + j, n, stride, code_[j], scratch_);
+            zeros[j] = decimal_[j] ? code_[j].zeros : 0;
+        }
+        keepZerosBack(n, zeros);
+        for (int j = 0; j < 3; ++j) {
+            const SequenceCode& c = code_[j];
+            const std::uint32_t field = 7 + static_cast<std::uint32_t>(j);
+            if (!decimal_[j]) {
+                const std::size_t m = e.begin(field);
+                e.packedDoubles(3, &curve[0].x + j, n, stride);
+                e.end(m);
+                continue;
+            }
+            const std::size_t left = zeros[j];
+            const auto last = c.deltas.end() - static_cast<std::ptrdiff_t>(left);
+            deltas_.rawVarints(c.deltas.begin(), last, zigzag);
+            // An absent Numbers is scale 0, order 0, nothing left out: the message is omitted.
+            if (!c.scale && !c.order && !left && c.exceptionIndex.empty()) continue;
+            const std::size_t m = e.begin(field);
+            e.varintField(1, c.scale);
+            e.varintField(4, c.order);
+            if (left) e.varintField(6, n - left);
+            e.packedVarints(7, c.exceptionIndex.begin(), c.exceptionIndex.end(), same);
+            e.packedVarints(8, c.exceptionValue.begin(), c.exceptionValue.end(), same);
+            e.end(m);
+        }
+    }
+
+private:
+    static std::uint64_t zigzag(std::int64_t v) {
+        return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+    }
+    Encoder& deltas_;
+    SequenceCode code_[3];
+    bool decimal_[3] = {};
+    std::vector<std::int64_t> scratch_;
+};
+
+// The cells [from[k], to[k]) of each kind slot k, in the Layer's field order (spec 10.4).
+struct CellWriter {
+    Encoder& e;
     CurveWriter curves;
-    curves.layerDeltas = out.mutable_curve_deltas();
-    auto* kvs = out.mutable_key_vertices();
-    kvs->Reserve(static_cast<int>(l.keyVertices.size()));
-    for (const KeyVertex& c : l.keyVertices) {
-        pb::KeyVertex& m = *kvs->Add();
-        m.set_id(c.id);
-        VAC_PUT(m, time, c.time, 0.0);
-        VAC_PUT(m, x, c.position.x, 0.0);
-        VAC_PUT(m, y, c.position.y, 0.0);
-        putColor(m, c.color, kBlack);
-        putExtras(m, c.extras);
+    std::vector<std::uint64_t> nodes;
+    std::string& error;
+
+    void keyVertex(const KeyVertex& c) {
+        const std::size_t m = e.begin(4);
+        e.varintField(1, c.id);
+        scalar(e, 2, 3, c.time, 0.0);
+        scalar(e, 4, 5, c.position.x, 0.0);
+        scalar(e, 6, 7, c.position.y, 0.0);
+        color(e, 8, 9, c.color, kBlack);
+        extras(e, c.extras);
+        e.end(m);
     }
-    auto* kes = out.mutable_key_edges();
-    kes->Reserve(static_cast<int>(l.keyEdges.size()));
-    for (const KeyEdge& c : l.keyEdges) {
-        pb::KeyEdge& m = *kes->Add();
-        m.set_id(c.id);
-        VAC_PUT(m, time, c.time, 0.0);
-        m.set_closed(c.closed);
-        m.set_start(c.start);
-        m.set_end(c.end);
-        curves.put(m, c.curve);
-        putColor(m, c.color, kBlack);
-        putExtras(m, c.extras);
+    void keyEdge(const KeyEdge& c) {
+        const std::size_t m = e.begin(5);
+        e.varintField(1, c.id);
+        scalar(e, 2, 3, c.time, 0.0);
+        e.varintField(4, c.closed);
+        e.varintField(5, c.start);
+        e.varintField(6, c.end);
+        if (!c.curve.empty()) curves.put(e, c.curve);
+        color(e, 10, 11, c.color, kBlack);
+        e.varintField(12, c.curve.size());
+        extras(e, c.extras);
+        e.end(m);
     }
-    for (const KeyFace& c : l.keyFaces) {
-        pb::KeyFace& m = *out.add_key_faces();
-        m.set_id(c.id);
-        VAC_PUT(m, time, c.time, 0.0);
-        for (const Cycle& cy : c.cycles) putCycle(*m.add_cycles(), cy);
-        m.set_winding(static_cast<pb::Winding>(c.winding));
-        putColor(m, c.color, kBlack);
-        putExtras(m, c.extras);
+    void keyFace(const KeyFace& c) {
+        const std::size_t m = e.begin(6);
+        e.varintField(1, c.id);
+        scalar(e, 2, 3, c.time, 0.0);
+        for (const Cycle& cy : c.cycles) cycle(e, 4, cy);
+        e.enumField(5, static_cast<int>(c.winding));
+        color(e, 6, 7, c.color, kBlack);
+        extras(e, c.extras);
+        e.end(m);
     }
-    for (const InbetweenVertex& c : l.inbetweenVertices) {
-        pb::InbetweenVertex& m = *out.add_inbetween_vertices();
-        m.set_id(c.id);
-        m.set_before(c.before);
-        m.set_after(c.after);
-        putColor(m, c.color, kBlack);
-        putExtras(m, c.extras);
+    void inbetweenVertex(const InbetweenVertex& c) {
+        const std::size_t m = e.begin(7);
+        e.varintField(1, c.id);
+        e.varintField(2, c.before);
+        e.varintField(3, c.after);
+        color(e, 4, 5, c.color, kBlack);
+        extras(e, c.extras);
+        e.end(m);
     }
-    for (const InbetweenEdge& c : l.inbetweenEdges) {
-        pb::InbetweenEdge& m = *out.add_inbetween_edges();
-        m.set_id(c.id);
-        m.set_closed(c.closed);
+    void inbetweenEdge(const InbetweenEdge& c) {
         const Path none;
         const Cycle noCycle;
-        if (!(c.beforePath == none)) putPath(*m.mutable_before_path(), c.beforePath);
-        if (!(c.afterPath == none)) putPath(*m.mutable_after_path(), c.afterPath);
-        putIds(m.mutable_start(), c.start.vertices);
-        putIds(m.mutable_end(), c.end.vertices);
-        if (!(c.beforeCycle == noCycle)) putCycle(*m.mutable_before_cycle(), c.beforeCycle);
-        if (!(c.afterCycle == noCycle)) putCycle(*m.mutable_after_cycle(), c.afterCycle);
-        putColor(m, c.color, kBlack);
-        putExtras(m, c.extras);
+        const std::size_t m = e.begin(8);
+        e.varintField(1, c.id);
+        e.varintField(2, c.closed);
+        if (!(c.beforePath == none)) path(e, 3, c.beforePath);
+        if (!(c.afterPath == none)) path(e, 4, c.afterPath);
+        e.packedVarints(5, c.start.vertices.begin(), c.start.vertices.end(), same);
+        e.packedVarints(6, c.end.vertices.begin(), c.end.vertices.end(), same);
+        if (!(c.beforeCycle == noCycle)) cycle(e, 7, c.beforeCycle);
+        if (!(c.afterCycle == noCycle)) cycle(e, 8, c.afterCycle);
+        color(e, 9, 10, c.color, kBlack);
+        extras(e, c.extras);
+        e.end(m);
     }
-    for (const InbetweenFace& c : l.inbetweenFaces) {
-        pb::InbetweenFace& m = *out.add_inbetween_faces();
-        m.set_id(c.id);
-        putIds(m.mutable_before_faces(), c.beforeFaces);
-        putIds(m.mutable_after_faces(), c.afterFaces);
+    bool inbetweenFace(const InbetweenFace& c) {
+        const std::size_t m = e.begin(9);
+        e.varintField(1, c.id);
+        e.packedVarints(2, c.beforeFaces.begin(), c.beforeFaces.end(), same);
+        e.packedVarints(3, c.afterFaces.begin(), c.afterFaces.end(), same);
         for (const AnimatedCycle& ac : c.cycles) {
-            auto* nodes = m.add_cycles()->mutable_nodes();
-            nodes->Reserve(static_cast<int>(6 * ac.nodes.size()));
+            nodes.clear();
             std::uint32_t previous = ~std::uint32_t{0};  // so that the first gap is the label
             for (const AnimatedCycleNode& n : ac.nodes) {
                 if (static_cast<unsigned>(n.orientation) > 2) {
@@ -210,92 +213,178 @@ bool putCells(pb::Layer& out, const Layer& l, std::string& error) {
                 previous = n.label;
                 const std::uint64_t v[6] = {std::uint64_t{gap} * 3 + static_cast<std::uint64_t>(n.orientation),
                                             n.cell, n.previous + 1u, n.next + 1u, n.before + 1u, n.after + 1u};
-                nodes->Add(v, v + 6);
+                nodes.insert(nodes.end(), v, v + 6);
             }
+            const std::size_t cm = e.begin(4);
+            e.packedVarints(2, nodes.begin(), nodes.end(), same);
+            e.end(cm);
         }
-        m.set_winding(static_cast<pb::Winding>(c.winding));
-        putColor(m, c.color, kBlack);
-        putExtras(m, c.extras);
+        e.enumField(5, static_cast<int>(c.winding));
+        color(e, 6, 7, c.color, kBlack);
+        extras(e, c.extras);
+        e.end(m);
+        return true;
     }
-    return true;
-}
 
-bool putOrder(pb::Layer& out, const Layer& l, std::string& error) {
+    bool cells(const Layer& l, const CellRange& r) {
+        for (std::size_t i = r.from[0]; i < r.to[0]; ++i) keyVertex(l.keyVertices[i]);
+        for (std::size_t i = r.from[1]; i < r.to[1]; ++i) keyEdge(l.keyEdges[i]);
+        for (std::size_t i = r.from[2]; i < r.to[2]; ++i) keyFace(l.keyFaces[i]);
+        for (std::size_t i = r.from[3]; i < r.to[3]; ++i) inbetweenVertex(l.inbetweenVertices[i]);
+        for (std::size_t i = r.from[4]; i < r.to[4]; ++i) inbetweenEdge(l.inbetweenEdges[i]);
+        for (std::size_t i = r.from[5]; i < r.to[5]; ++i)
+            if (!inbetweenFace(l.inbetweenFaces[i])) return false;
+        return true;
+    }
+};
+
+bool order(Encoder& e, const Layer& l, std::string& error) {
     std::uint32_t next[7] = {0, 0, 0, 0, 0, 0, 0};
     bool implicit = true;
-    auto* kinds = out.mutable_order();
-    kinds->Reserve(static_cast<int>(l.order.size()));
     for (CellRef r : l.order) {
-        unsigned k = static_cast<unsigned>(r.kind);
+        const unsigned k = static_cast<unsigned>(r.kind);
         if (k > 6 || k == 3) {
             error = "the depth order holds a cell kind (" + std::to_string(k) + ") the format does not define";
             return false;
         }
-        kinds->AddAlreadyReserved(static_cast<int>(k));
         implicit = implicit && r.index == next[k];
         ++next[k];
     }
-    if (!implicit) {
-        auto* idx = out.mutable_order_index();
-        idx->Reserve(static_cast<int>(l.order.size()));
-        for (CellRef r : l.order) idx->AddAlreadyReserved(r.index);
-    }
+    e.packedVarints(10, l.order.begin(), l.order.end(), [](CellRef r) { return static_cast<std::uint64_t>(r.kind); });
+    if (!implicit) e.packedVarints(11, l.order.begin(), l.order.end(), [](CellRef r) { return std::uint64_t{r.index}; });
     return true;
 }
 
-void putBackground(pb::Background& m, const Background& b) {
+void background(Encoder& e, const Background& b) {
     const Background def;
-    putColor(m, b.color, def.color);
-    m.set_image(b.image);
-    VAC_PUT(m, position_x, b.position.x, def.position.x);
-    VAC_PUT(m, position_y, b.position.y, def.position.y);
-    m.set_fixed_size(!b.cover);
-    VAC_PUT(m, width, b.size.x, def.size.x);
-    VAC_PUT(m, height, b.size.y, def.size.y);
-    m.set_repeat(static_cast<pb::Repeat>(b.repeat));
-    VAC_PUT(m, opacity, b.opacity, def.opacity);
-    m.set_no_hold(!b.hold);
-    putExtras(m, b.extras);
+    const std::size_t m = e.begin(3);
+    color(e, 1, 2, b.color, def.color);
+    e.bytesField(3, b.image);
+    scalar(e, 4, 5, b.position.x, def.position.x);
+    scalar(e, 6, 7, b.position.y, def.position.y);
+    e.varintField(8, !b.cover);
+    scalar(e, 9, 10, b.size.x, def.size.x);
+    scalar(e, 11, 12, b.size.y, def.size.y);
+    e.enumField(13, static_cast<int>(b.repeat));
+    // opacity_dec is field 14 and opacity_raw field 16, after extras (15): field order.
+    std::uint64_t code = 0;
+    const bool opacityDecimal = !sameBits(b.opacity, def.opacity) && encodeScalar(b.opacity, code);
+    if (opacityDecimal) e.varintAlways(14, code);
+    extras(e, b.extras);
+    if (!sameBits(b.opacity, def.opacity) && !opacityDecimal) e.doubleField(16, b.opacity);
+    e.varintField(17, !b.hold);
+    e.end(m);
 }
 
 }  // namespace
 
-bool toMessage(const Document& doc, pb::Document& out, std::string& error) {
-    for (const MetaEntry& e : doc.meta) {
-        pb::MetaEntry* m = out.add_meta();
-        m->set_key(e.key);
-        m->set_value(e.value);
+bool encodeLayer(Encoder& e, const Layer& l, const std::vector<CellRange>* chunks, std::vector<EncodedChunk>* placed,
+                 std::string& error) {
+    std::string deltaBytes;
+    Encoder deltas(deltaBytes, 0);
+    CellWriter w{e, CurveWriter(deltas), {}, error};
+    const std::size_t m = e.begin(4);
+    e.bytesField(1, l.name);
+    e.varintField(2, !l.visible);
+    if (l.background) background(e, *l.background);
+    if (!chunks) {
+        CellRange all;
+        all.to[0] = l.keyVertices.size();
+        all.to[1] = l.keyEdges.size();
+        all.to[2] = l.keyFaces.size();
+        all.to[3] = l.inbetweenVertices.size();
+        all.to[4] = l.inbetweenEdges.size();
+        all.to[5] = l.inbetweenFaces.size();
+        if (!w.cells(l, all) || !order(e, l, error)) return false;
+        e.lengthField(12, deltas.view());
+    } else {
+        // Chunks (spec 10.9): each one the cells of its ranges, then their curve deltas.
+        for (const CellRange& r : *chunks) {
+            EncodedChunk c;
+            c.begin = e.size();
+            if (!w.cells(l, r)) return false;
+            e.lengthField(12, deltas.view());
+            deltas.clear();
+            c.end = e.size();
+            placed->push_back(c);
+        }
+        if (!order(e, l, error)) return false;
+    }
+    extras(e, l.extras);
+    const std::size_t before = e.size();
+    e.end(m);
+    if (placed)  // a long length moved the layer's bytes up
+        for (EncodedChunk& c : *placed) c.begin += e.size() - before, c.end += e.size() - before;
+    return true;
+}
+
+void encodeDocumentHead(Encoder& e, const Document& doc) {
+    for (const MetaEntry& x : doc.meta) {
+        const std::size_t m = e.begin(1);
+        e.bytesField(1, x.key);
+        e.bytesField(2, x.value);
+        e.end(m);
     }
     if (doc.playback) {
         const Playback& p = *doc.playback;
         const Playback def;
-        pb::Playback& m = *out.mutable_playback();
-        VAC_PUT(m, start, p.start, def.start);
-        VAC_PUT(m, end, p.end, def.end);
-        VAC_PUT(m, fps, p.fps, def.fps);
-        m.set_mode(static_cast<pb::PlayMode>(p.mode));
-        m.set_subframes(p.subframes);
-        putExtras(m, p.extras);
+        const std::size_t m = e.begin(2);
+        scalar(e, 1, 2, p.start, def.start);
+        scalar(e, 3, 4, p.end, def.end);
+        scalar(e, 5, 6, p.fps, def.fps);
+        e.enumField(7, static_cast<int>(p.mode));
+        e.varintField(8, p.subframes);
+        extras(e, p.extras);
+        e.end(m);
     }
     if (doc.canvas) {
         const Canvas& c = *doc.canvas;
-        pb::Canvas& m = *out.mutable_canvas();
-        VAC_PUT(m, x, c.x, 0.0);
-        VAC_PUT(m, y, c.y, 0.0);
-        VAC_PUT(m, width, c.width, 0.0);
-        VAC_PUT(m, height, c.height, 0.0);
-        putExtras(m, c.extras);
+        const std::size_t m = e.begin(3);
+        scalar(e, 1, 2, c.x, 0.0);
+        scalar(e, 3, 4, c.y, 0.0);
+        scalar(e, 5, 6, c.width, 0.0);
+        scalar(e, 7, 8, c.height, 0.0);
+        extras(e, c.extras);
+        e.end(m);
     }
-    out.mutable_layers()->Reserve(static_cast<int>(doc.layers.size()));
+}
+
+void encodeDocumentTail(Encoder& e, const Document& doc) { extras(e, doc.extras); }
+
+bool encodePayload(const Document& doc, std::size_t indexChunkCells, std::string& out, std::string& error) {
+    const std::size_t base = out.size();
+    // Room for a typical payload up front (a few bytes a sample, some more a cell): growing
+    // copies what is written so far.
+    std::size_t estimate = 4096;
     for (const Layer& l : doc.layers) {
-        pb::Layer& m = *out.add_layers();
-        m.set_name(l.name);
-        m.set_hidden(!l.visible);
-        if (l.background) putBackground(*m.mutable_background(), *l.background);
-        if (!putCells(m, l, error) || !putOrder(m, l, error)) return false;
-        putExtras(m, l.extras);
+        estimate += 24 * l.cellCount();
+        for (const KeyEdge& c : l.keyEdges) estimate += 4 * c.curve.size();
     }
-    putExtras(out, doc.extras);
+    out.resize(base + estimate);
+    Encoder e(out, base);
+    encodeDocumentHead(e, doc);
+    std::vector<IndexEntry> index;
+    for (std::size_t li = 0; li < doc.layers.size(); ++li) {
+        const Layer& l = doc.layers[li];
+        if (!indexChunkCells) {
+            if (!encodeLayer(e, l, nullptr, nullptr, error)) return false;
+            continue;
+        }
+        std::vector<CellRange> ranges;
+        std::vector<IndexEntry> entries;
+        std::vector<EncodedChunk> placed;
+        planChunks(l, indexChunkCells, ranges, entries);
+        if (!encodeLayer(e, l, &ranges, &placed, error)) return false;
+        for (std::size_t j = 0; j < entries.size(); ++j) {
+            entries[j].layer = li;
+            entries[j].offset = placed[j].begin - base;
+            entries[j].length = placed[j].end - placed[j].begin;
+            index.push_back(entries[j]);
+        }
+    }
+    encodeIndex(e, index);  // field 5: after the layers, before the extras
+    encodeDocumentTail(e, doc);
+    e.finish();
     return true;
 }
 

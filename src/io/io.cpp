@@ -172,7 +172,13 @@ WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std
     switch (options.format) {
         case Format::Xml: return writeXml(doc, out);
 #if VAC_HAVE_VAC_BINARY
-        case Format::Binary: return writeBinary(doc, BinaryWriteOptions{options.compress, options.level}, out);
+        case Format::Binary: {
+            BinaryWriteOptions b;
+            b.compress = options.compress;
+            b.level = options.level;
+            b.timeIndex = options.timeIndex;
+            return writeBinary(doc, b, out);
+        }
 #endif
 #if VAC_HAVE_VAC_VPAINT
         case Format::Vec: {

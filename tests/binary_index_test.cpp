@@ -1,0 +1,266 @@
+// SPDX-License-Identifier: MIT
+// The time index and the range reader (spec 10.9): slices of a range equal slices of the
+// whole, files without an index still read, and every kind of lying index is caught
+// (INDEX_RANGE, INDEX_SPAN) before it could give a wrong slice.
+#if VAC_HAVE_BINARY
+#include <cmath>
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "binary/container.hpp"
+#include "binary/crc.hpp"
+#include "binary/time_index.hpp"
+#include "test_util.hpp"
+#include "vac/binary.hpp"
+#include "vac/binary_index.hpp"
+#include "vac/gen.hpp"
+#include "vac/io.hpp"
+#include "vac/query.hpp"
+
+using namespace vac;
+
+namespace {
+
+Document longDocument() {
+    GenOptions o;
+    o.strokes = 120;
+    o.faces = 12;
+    o.keys = 3;
+    o.samples = 12;
+    o.events = 8;
+    o.preset = GenPreset::Long;
+    return generateDocument(o);
+}
+
+std::string indexed(const Document& doc, std::size_t chunkCells = 48) {
+    BinaryWriteOptions o;
+    o.timeIndex = true;
+    o.indexChunkCells = chunkCells;
+    std::string out;
+    WriteResult w = writeBinary(doc, o, out);
+    EXPECT_TRUE(w.ok()) << w.message();
+    return out;
+}
+
+std::string sliceTextAt(const Document& doc, double t) { return sliceText(slice(doc, t).document, t); }
+
+// The file with its index entries changed by `edit` (header lengths and CRC-32 fixed up).
+std::string withEntries(const std::string& file, const std::function<void(std::vector<binary::IndexEntry>&)>& edit) {
+    std::string_view payload(file.data() + kBinaryHeaderSize, file.size() - kBinaryHeaderSize);
+    std::vector<binary::LayerExtent> layers;
+    std::string_view index;
+    EXPECT_TRUE(binary::topLevel(payload, layers, index));
+    EXPECT_NE(index.data(), nullptr);
+    std::vector<binary::IndexEntry> entries = binary::parseIndex(index);
+    edit(entries);
+    const std::size_t begin = static_cast<std::size_t>(index.data() - payload.data()) - 1 - binary::varintBytes(index.size());
+    const std::size_t end = static_cast<std::size_t>(index.data() - payload.data()) + index.size();
+    std::string coded;
+    binary::Encoder e(coded, 0);
+    binary::encodeIndex(e, entries);
+    e.finish();
+    std::string p = std::string(payload.substr(0, begin)) + coded + std::string(payload.substr(end));
+    binary::Header h = binary::decodeHeader(file.data());
+    h.storedLength = h.payloadLength = p.size();
+    h.crc = binary::crc32Of(p);
+    std::string out(kBinaryHeaderSize, '\0');
+    binary::encodeHeader(h, &out[0]);
+    return out + p;
+}
+
+std::vector<double> times(const Document& doc) {
+    std::vector<double> ts;
+    for (double t : keyTimes(doc.layers[0])) {
+        ts.push_back(t);
+        ts.push_back(t + 0.5);
+    }
+    return ts;
+}
+
+}  // namespace
+
+TEST(BinaryTimeIndex, FullReadGivesTheSameDocument) {
+    const Document doc = longDocument();
+    const std::string bytes = indexed(doc);
+    Diagnostics d;
+    ReadResult r = readBinary(bytes, ReadOptions{}, d);
+    ASSERT_TRUE(r.ok()) << test::dump(d);
+    EXPECT_FALSE(d.hasErrors()) << test::dump(d);
+    EXPECT_FALSE(d.has(Code::UnknownField));
+    EXPECT_TRUE(r.document == doc);
+}
+
+TEST(BinaryTimeIndex, SlicesOfARangeAreSlicesOfTheWhole) {
+    const Document doc = longDocument();
+    const std::string bytes = indexed(doc, 16);
+    Diagnostics d;
+    auto reader = BinaryRangeReader::fromBytes(bytes, ReadOptions{}, d);
+    ASSERT_TRUE(reader) << test::dump(d);
+    ASSERT_TRUE(reader->indexed());
+    ASSERT_GT(reader->chunks().size(), 10u);
+    EXPECT_TRUE(reader->checkIndex(d)) << test::dump(d);
+    double decoded = 0;  // the fraction of the cells each slice decoded, summed
+    for (double t : times(doc)) {
+        SliceResult s;
+        Diagnostics sd;
+        ASSERT_TRUE(reader->sliceAt(t, s, sd)) << t << "\n" << test::dump(sd);
+        EXPECT_EQ(sliceText(s.document, t), sliceTextAt(doc, t)) << "t = " << t;
+        EXPECT_EQ(s.skipped.size(), slice(doc, t).skipped.size()) << t;
+        ReadResult part = reader->readRange(t, t, sd);
+        ASSERT_TRUE(part.ok());
+        decoded += static_cast<double>(part.document.cellCount()) / static_cast<double>(doc.cellCount());
+        Frame f, whole = frameAt(doc, t);
+        ASSERT_TRUE(reader->frameAt(t, f, sd));
+        EXPECT_EQ(f.drawables.size(), whole.drawables.size()) << t;
+    }
+    // 120 strokes in chunks of 16 cells: a slice decodes well under the whole.
+    EXPECT_LT(decoded / static_cast<double>(times(doc).size()), 0.6) << "a slice should decode a part of a long animation";
+}
+
+TEST(BinaryTimeIndex, RangesValidateAndReadWithFileOffsets) {
+    const Document doc = longDocument();
+    const std::string bytes = indexed(doc);
+    Diagnostics d;
+    auto reader = BinaryRangeReader::fromBytes(bytes, ReadOptions{}, d);
+    ASSERT_TRUE(reader);
+    const std::vector<double> keys = keyTimes(doc.layers[0]);
+    const double mid = keys[keys.size() / 2];
+    Diagnostics vd;
+    ValidateSummary v = reader->validateRange(mid - 1, mid + 1, ValidateOptions{}, vd);
+    EXPECT_TRUE(v.valid()) << test::dump(vd);
+    ReadResult r = reader->readRange(mid - 1, mid + 1, vd);
+    ASSERT_TRUE(r.ok());
+    for (const auto& lm : r.sourceMap.layers)
+        for (CellKind k : kCellKinds)
+            for (std::uint64_t at : lm.cells[k]) EXPECT_LT(at, bytes.size());
+}
+
+TEST(BinaryTimeIndex, FilesWithoutAnIndexStillRead) {
+    const Document doc = longDocument();
+    for (bool compress : {false, true}) {
+        std::string bytes;
+        ASSERT_TRUE(writeBinary(doc, BinaryWriteOptions{compress, -1}, bytes).ok());
+        Diagnostics d;
+        auto reader = BinaryRangeReader::fromBytes(bytes, ReadOptions{}, d);
+        ASSERT_TRUE(reader) << test::dump(d);
+        EXPECT_FALSE(reader->indexed());
+        const double t = keyTimes(doc.layers[0])[1];
+        SliceResult s;
+        ASSERT_TRUE(reader->sliceAt(t, s, d));
+        EXPECT_EQ(sliceText(s.document, t), sliceTextAt(doc, t));
+    }
+}
+
+TEST(BinaryTimeIndex, CompressionAndAnIndexAreRefusedTogether) {
+    BinaryWriteOptions o;
+    o.timeIndex = true;
+    o.compress = true;
+    std::string out;
+    WriteResult w = writeBinary(longDocument(), o, out);
+    EXPECT_FALSE(w.ok());
+    EXPECT_TRUE(out.empty());
+}
+
+TEST(BinaryTimeIndex, LyingRangesAreCaughtOnOpening) {
+    const std::string bytes = indexed(longDocument());
+    const std::vector<std::pair<std::string, std::function<void(std::vector<binary::IndexEntry>&)>>> lies = {
+        {"beyond the payload", [](auto& e) { e.back().offset += 1u << 30; }},
+        {"overlapping", [](auto& e) { e[3].offset -= 1, e[3].length += 1; }},
+        {"a gap", [](auto& e) { e[3].length -= 1; }},
+        {"no such layer", [](auto& e) { e[2].layer = 7; }},
+        {"an entry left out", [](auto& e) { e.erase(e.begin() + 4); }},
+        {"the last entry left out", [](auto& e) { e.pop_back(); }},
+        {"an empty span", [](auto& e) { std::swap(e[1].start, e[1].end), e[1].end -= 1; }},
+        {"a span that is not finite", [](auto& e) { e[1].end = INFINITY; }},
+        {"five counts", [](auto& e) { e[1].cellCounts = 5; }},
+    };
+    for (const auto& [name, edit] : lies) {
+        const std::string lying = withEntries(bytes, edit);
+        Diagnostics d;
+        EXPECT_FALSE(BinaryRangeReader::fromBytes(lying, ReadOptions{}, d)) << name;
+        EXPECT_TRUE(d.has(Code::IndexRange)) << name << "\n" << test::dump(d);
+        // The full reader reads the document and reports the lie.
+        Diagnostics full;
+        ReadResult r = readBinary(lying, ReadOptions{}, full);
+        EXPECT_TRUE(r.ok()) << name;
+        EXPECT_TRUE(full.has(Code::IndexRange)) << name;
+    }
+}
+
+TEST(BinaryTimeIndex, LyingChunksNeverGiveASlice) {
+    const Document doc = longDocument();
+    const std::string bytes = indexed(doc);
+    Diagnostics d0;
+    auto honest = BinaryRangeReader::fromBytes(bytes, ReadOptions{}, d0);
+    ASSERT_TRUE(honest);
+    const std::size_t j = honest->chunks().size() / 2;
+    const double elsewhere = honest->chunks().back().end + 100;  // a time no cell is near
+    const std::vector<std::pair<std::string, std::function<void(std::vector<binary::IndexEntry>&)>>> lies = {
+        {"counts", [&](auto& e) { e[j].cells[0] += 1, e[j + 1].cells[0] -= 1; }},
+        {"ids", [&](auto& e) { e[j].maxId = e[j].minId; e[j].start = e[j].end = elsewhere; }},
+        {"a span its key cells are not in", [&](auto& e) { e[j].start = e[j].end = elsewhere; }},
+        {"bytes that are not whole fields", [&](auto& e) { e[j].length -= 1, e[j + 1].offset -= 1, e[j + 1].length += 1; }},
+    };
+    for (const auto& [name, edit] : lies) {
+        const std::string lying = withEntries(bytes, edit);
+        Diagnostics d;
+        auto reader = BinaryRangeReader::fromBytes(lying, ReadOptions{}, d);
+        ASSERT_TRUE(reader) << name << "\n" << test::dump(d);
+        const double t = name == "counts" || name == "bytes that are not whole fields" ? honest->chunks()[j].start : elsewhere;
+        SliceResult s;
+        EXPECT_FALSE(reader->sliceAt(t, s, d)) << name;
+        EXPECT_TRUE(d.has(Code::IndexSpan) || d.has(Code::IndexRange)) << name << "\n" << test::dump(d);
+        Diagnostics c;
+        EXPECT_FALSE(reader->checkIndex(c)) << name;
+    }
+    // A span too narrow for a chunk a slice does not decode: only the whole check sees it.
+    const std::string narrow = withEntries(bytes, [&](auto& e) { e[j].end = e[j].start; });
+    Diagnostics d;
+    auto reader = BinaryRangeReader::fromBytes(narrow, ReadOptions{}, d);
+    ASSERT_TRUE(reader);
+    EXPECT_FALSE(reader->checkIndex(d));
+    EXPECT_TRUE(d.has(Code::IndexSpan)) << test::dump(d);
+}
+
+TEST(BinaryTimeIndex, OpeningReadsNoCell) {
+    // Garbage where every cell is: opening still succeeds (it looks at the index only) and
+    // a slice that needs a damaged chunk fails rather than guessing.
+    const Document doc = longDocument();
+    std::string bytes = indexed(doc);
+    Diagnostics d;
+    auto reader = BinaryRangeReader::fromBytes(bytes, ReadOptions{}, d);
+    ASSERT_TRUE(reader);
+    const TimeChunkInfo c = reader->chunks()[reader->chunks().size() / 2];
+    std::string damaged = bytes;
+    for (std::uint64_t i = 2; i + 2 < c.length; ++i) damaged[c.offset + i] = '\xff';
+    Diagnostics dd;
+    auto r2 = BinaryRangeReader::fromBytes(damaged, ReadOptions{}, dd);
+    ASSERT_TRUE(r2) << test::dump(dd);
+    SliceResult s;
+    EXPECT_FALSE(r2->sliceAt((c.start + c.end) / 2, s, dd));
+    EXPECT_TRUE(dd.hasErrors());
+}
+
+TEST(BinaryTimeIndex, OpensMappedFiles) {
+    const Document doc = longDocument();
+    const std::string path = std::string(VAC_BINARY_DIR) + "/binary_index_test.vacb";
+    {
+        std::string bytes = indexed(doc);
+        std::FILE* f = std::fopen(path.c_str(), "wb");
+        ASSERT_TRUE(f);
+        std::fwrite(bytes.data(), 1, bytes.size(), f);
+        std::fclose(f);
+    }
+    Diagnostics d;
+    auto reader = BinaryRangeReader::open(path, ReadOptions{}, d);
+    ASSERT_TRUE(reader) << test::dump(d);
+    const double t = keyTimes(doc.layers[0])[2] + 0.25;
+    SliceResult s;
+    ASSERT_TRUE(reader->sliceAt(t, s, d));
+    EXPECT_EQ(sliceText(s.document, t), sliceTextAt(doc, t));
+    Diagnostics missing;
+    EXPECT_FALSE(BinaryRangeReader::open(path + ".none", ReadOptions{}, missing));
+    EXPECT_TRUE(missing.has(Code::IoError));
+}
+#endif  // VAC_HAVE_BINARY
