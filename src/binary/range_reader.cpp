@@ -50,22 +50,50 @@ void split(std::string_view payload, std::uint64_t b, std::uint64_t e, LayerPart
                  });
 }
 
-// The values of a repeated varint field given as pieces (packed or not, spec 10.4.5 rule 3).
-template <class F>
-void eachValue(std::string_view payload, const std::vector<Piece>& pieces, F&& f) {
-    for (const Piece& p : pieces) {
-        const auto* q = reinterpret_cast<const Byte*>(payload.data()) + p.begin;
-        const auto* end = reinterpret_cast<const Byte*>(payload.data()) + p.end;
-        std::uint64_t tag = 0, v = 0, n = 0;
-        wire::varint(q, end, tag);
-        if ((tag & 7) == wire::kVarint) {
-            if (wire::varint(q, end, v)) f(v);
-            continue;
+// The values of a repeated varint field given as pieces, one at a time, and how many there are.
+class ValueCursor {
+public:
+    ValueCursor(std::string_view payload, const std::vector<Piece>& pieces) : payload_(payload), pieces_(pieces) {}
+    bool next(std::uint64_t& v) {
+        for (;;) {
+            if (p_ < e_) {
+                if (wire::varint(p_, e_, v)) return true;
+                p_ = e_;
+            }
+            if (piece_ >= pieces_.size()) return false;
+            open(pieces_[piece_++]);
+            if (single_) {
+                single_ = false;
+                if (wire::varint(p_, e_, v)) {
+                    p_ = e_;
+                    return true;
+                }
+            }
         }
-        if ((tag & 7) != wire::kLen || !wire::varint(q, end, n)) continue;
-        while (q < end && wire::varint(q, end, v)) f(v);
     }
-}
+    std::size_t count() const {
+        std::size_t n = 0;
+        ValueCursor c(payload_, pieces_);
+        for (std::uint64_t v = 0; c.next(v);) ++n;
+        return n;
+    }
+
+private:
+    void open(const Piece& p) {
+        p_ = reinterpret_cast<const Byte*>(payload_.data()) + p.begin;
+        e_ = reinterpret_cast<const Byte*>(payload_.data()) + p.end;
+        std::uint64_t tag = 0, n = 0;
+        wire::varint(p_, e_, tag);
+        single_ = (tag & 7) == wire::kVarint;
+        if (!single_ && ((tag & 7) != wire::kLen || !wire::varint(p_, e_, n))) p_ = e_;
+    }
+    std::string_view payload_;
+    const std::vector<Piece>& pieces_;
+    std::size_t piece_ = 0;
+    const Byte* p_ = nullptr;
+    const Byte* e_ = nullptr;
+    bool single_ = false;
+};
 
 void appendVarint(std::string& s, std::uint64_t v) {
     char buf[10];
@@ -256,24 +284,32 @@ ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, Di
                 sub[k] += x.cells[k];
             }
         }
-        // The depth order restricted to the selected cells, in the same relative order.
-        std::vector<std::uint64_t> kinds, indices;
-        eachValue(payload, parts.kinds, [&](std::uint64_t v) { kinds.push_back(v); });
-        eachValue(payload, parts.indices, [&](std::uint64_t v) { indices.push_back(v); });
-        const bool explicitIndex = !parts.indices.empty() && indices.size() == kinds.size();
+        // The depth order restricted to the selected cells, in the same relative order: the
+        // order's varints are streamed (a frame of a long animation keeps few of them).
+        ValueCursor kinds(payload, parts.kinds), indices(payload, parts.indices);
+        const bool explicitIndex = !parts.indices.empty() && indices.count() == kinds.count();
         std::uint64_t next[7] = {0, 0, 0, 0, 0, 0, 0};
+        std::size_t at[6] = {0, 0, 0, 0, 0, 0};  // per kind, the run the last index fell in
         std::vector<std::uint64_t> keptKinds, keptIndices;
-        for (std::size_t p = 0; p < kinds.size(); ++p) {
-            const std::uint64_t kind = kinds[p] & 0xFFFFFFFFu;
+        for (std::uint64_t kind = 0; kinds.next(kind);) {
+            std::uint64_t idx = 0;
+            if (explicitIndex) indices.next(idx);
+            kind &= 0xFFFFFFFFu;
             if (kind > 6 || kind == 3) continue;
-            const std::uint64_t idx = explicitIndex ? indices[p] : next[kind]++;
-            const auto& rk = runs[static_cast<std::size_t>(kindSlot(static_cast<CellKind>(kind)))];
-            auto it = std::upper_bound(rk.begin(), rk.end(), idx, [](std::uint64_t v, const Run& run) { return v < run.global; });
-            if (it == rk.begin()) continue;
-            --it;
-            if (idx - it->global >= it->count) continue;
+            if (!explicitIndex) idx = next[kind]++;
+            const int k = kindSlot(static_cast<CellKind>(kind));
+            const auto& rk = runs[static_cast<std::size_t>(k)];
+            std::size_t& run = at[k];
+            if (run < rk.size() && idx >= rk[run].global) {  // mostly in order: move forward
+                while (run + 1 < rk.size() && rk[run + 1].global <= idx) ++run;
+            } else {
+                auto it = std::upper_bound(rk.begin(), rk.end(), idx, [](std::uint64_t v, const Run& x) { return v < x.global; });
+                if (it == rk.begin()) continue;
+                run = static_cast<std::size_t>(it - rk.begin()) - 1;
+            }
+            if (run >= rk.size() || idx < rk[run].global || idx - rk[run].global >= rk[run].count) continue;
             keptKinds.push_back(kind);
-            keptIndices.push_back(it->sub + (idx - it->global));
+            keptIndices.push_back(rk[run].sub + (idx - rk[run].global));
         }
         const std::size_t orderAt = body.size();
         Encoder e(body, body.size());
