@@ -82,6 +82,7 @@ vac_add_library(core
   src/validate/geometry.cpp
   src/validate/structure.cpp
   src/validate/validate.cpp
+  src/validate/workers.cpp
   src/eval/cycles.cpp
   src/eval/evaluator.cpp
   src/eval/sampling.cpp

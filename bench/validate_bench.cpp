@@ -1,12 +1,27 @@
 // SPDX-License-Identifier: MIT
-// Validation throughput on a large generated layer (issue 3: target 5 M cells/s). The
-// document is built in memory, so only vac::validate() is timed. Each unit is a square
-// moving over one time step: 8 key vertices, 8 key open edges, 2 key faces, 4 inbetween
-// vertices, 4 inbetween open edges and an inbetween face whose animated cycle has 8 nodes.
+// Validation throughput (target 5 M cells/s), serial and on every core.
+//
+// - BM_Validate*: a large layer built in memory, one thread. Each unit is a square moving
+//   over one time step: 8 key vertices, 8 key open edges, 2 key faces, 4 inbetween vertices,
+//   4 inbetween open edges and an inbetween face whose animated cycle has 8 nodes.
+// - validate_threads_N/CORPUS: vac::validate with N threads on the corpora of bench/README.md
+//   (VAC_BENCH_SIZES, VAC_BENCH_LONG; default huge 50 and 200 MB), in wall time, N = 1 and the
+//   number of cores (VAC_BENCH_THREADS="1,2" chooses). The summary gives each N against N = 1
+//   from the same run (target on 2 cores: at least 1.7x).
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include <benchmark/benchmark.h>
 
+#include "bench_util.hpp"
 #include "vac/builder.hpp"
 #include "vac/validate.hpp"
+#include "vac/xml.hpp"
 
 namespace {
 
@@ -53,6 +68,7 @@ void run(benchmark::State& state, bool geometry) {
     vac::Document doc = squares(static_cast<int>(state.range(0)));
     vac::ValidateOptions options;
     options.geometry = geometry;
+    options.threads = 1;  // CPU time of this thread: the serial figures
     std::size_t cells = doc.cellCount();
     for (auto _ : state) {
         vac::Diagnostics d;
@@ -70,6 +86,120 @@ void BM_ValidateNoGeometry(benchmark::State& state) { run(state, false); }
 BENCHMARK(BM_Validate)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ValidateNoGeometry)->Arg(1000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
+// The corpora, read once and kept.
+const vac::Document& corpusDocument(const vacbench::CorpusSpec& spec) {
+    static std::map<std::string, std::unique_ptr<vac::Document>> cache;
+    auto& slot = cache[spec.name()];
+    if (!slot) {
+        vac::Diagnostics d;
+        slot = std::make_unique<vac::Document>(vac::readXmlFile(vacbench::corpusPath(spec), vac::ReadOptions{}, d).document);
+    }
+    return *slot;
+}
+
+void validateCorpus(benchmark::State& state, vacbench::CorpusSpec spec, unsigned threads) {
+    const vac::Document& doc = corpusDocument(spec);
+    vac::ValidateOptions options;
+    options.threads = threads;
+    auto run = [&] {
+        vac::Diagnostics d;
+        return vac::validate(doc, options, d).errors;
+    };
+    std::uint64_t errors = run();  // warm-up
+    for (auto _ : state) errors = run();
+    if (errors) state.SkipWithError("the corpus has validation errors");
+    state.counters["cells"] = static_cast<double>(doc.cellCount());
+}
+
+std::vector<unsigned> threadCounts() {
+    unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+    std::string s = std::getenv("VAC_BENCH_THREADS") ? std::getenv("VAC_BENCH_THREADS") : "1," + std::to_string(cores);
+    std::vector<unsigned> out;
+    for (std::size_t i = 0; i < s.size();) {
+        std::size_t j = s.find(',', i);
+        if (j == std::string::npos) j = s.size();
+        if (j > i) out.push_back(static_cast<unsigned>(std::strtoul(s.substr(i, j - i).c_str(), nullptr, 10)));
+        i = j + 1;
+    }
+    return out;
+}
+
+// Wall time per iteration, one entry per repetition, by benchmark name.
+class WallReporter : public benchmark::ConsoleReporter {
+public:
+    void ReportRuns(const std::vector<Run>& runs) override {
+        for (const Run& r : runs) {
+            if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
+            Entry& e = entries[r.run_name.function_name];
+            e.seconds.push_back(r.real_accumulated_time / static_cast<double>(r.iterations));
+            if (r.counters.count("cells")) e.cells = r.counters.at("cells").value;
+        }
+        ConsoleReporter::ReportRuns(runs);
+    }
+    struct Entry {
+        std::vector<double> seconds;
+        double cells = 0;
+    };
+    std::map<std::string, Entry> entries;
+};
+
+// The 1, 5 and 15 minute load averages (Linux), "?" elsewhere.
+std::string loadAverage() {
+    double a[3];
+    std::FILE* f = std::fopen("/proc/loadavg", "r");
+    bool ok = f && std::fscanf(f, "%lf %lf %lf", &a[0], &a[1], &a[2]) == 3;
+    if (f) std::fclose(f);
+    if (!ok) return "?";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f", a[0], a[1], a[2]);
+    return buf;
+}
+
+void printSummary(const WallReporter& rep, const std::vector<vacbench::CorpusSpec>& specs,
+                  const std::vector<unsigned>& counts, const std::string& loadBefore) {
+    std::printf("\n== validate: medians of wall time; load average before %s, after %s; %u cores ==\n",
+                loadBefore.c_str(), loadAverage().c_str(), std::thread::hardware_concurrency());
+    std::printf("%-14s %10s %8s %10s %10s %9s\n", "corpus", "cells", "threads", "ms", "Mcells/s", "speedup");
+    for (const vacbench::CorpusSpec& spec : specs) {
+        double serial = 0;
+        for (unsigned n : counts) {
+            auto it = rep.entries.find("validate_threads_" + std::to_string(n) + "/" + spec.name());
+            if (it == rep.entries.end() || it->second.seconds.empty()) continue;
+            double t = vacbench::median(it->second.seconds);
+            if (n == 1) serial = t;
+            std::printf("%-14s %10.0f %8u %10.1f %10.2f", spec.name().c_str(), it->second.cells, n, t * 1e3,
+                        it->second.cells / t / 1e6);
+            if (serial > 0) std::printf(" %8.2fx", serial / t);
+            std::printf("\n");
+        }
+    }
+    std::printf("Targets: >= 5 Mcells/s; on 2 cores >= 1.7x the serial run at 50 and 200 MB.\n");
+}
+
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+    std::vector<vacbench::CorpusSpec> specs;
+    if (!std::getenv("VAC_BENCH_SIZES") && !std::getenv("VAC_BENCH_LONG"))
+        specs = {{vac::GenPreset::Huge, 50}, {vac::GenPreset::Huge, 200}};
+    else
+        specs = vacbench::corpusSpecs();
+    std::vector<unsigned> counts = threadCounts();
+    for (const vacbench::CorpusSpec& spec : specs) {
+        vacbench::corpusPath(spec);  // generate before timing anything
+        for (unsigned n : counts) {
+            std::string name = "validate_threads_" + std::to_string(n) + "/" + spec.name();
+            benchmark::RegisterBenchmark(name.c_str(), validateCorpus, spec, n)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime()
+                ->Iterations(spec.mb >= 150 ? 2 : 4);
+        }
+    }
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    std::string loadBefore = loadAverage();
+    WallReporter reporter;
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    printSummary(reporter, specs, counts, loadBefore);
+    benchmark::Shutdown();
+}

@@ -138,11 +138,19 @@ void xmlWrite(benchmark::State& state, CorpusSpec spec) {
     setCounters(state, c, static_cast<double>(c.bytes.size()));
 }
 
+// One thread: these stages are timed in CPU time, compared with the earlier serial figures
+// (validate_bench compares the serial and parallel validator in wall time).
+vac::ValidateOptions serialOptions() {
+    vac::ValidateOptions o;
+    o.threads = 1;
+    return o;
+}
+
 void validateDoc(benchmark::State& state, CorpusSpec spec) {
     const Corpus& c = corpus(spec);
     auto run = [&] {
         vac::Diagnostics diags;
-        return vac::validate(c.doc, vac::ValidateOptions{}, diags).errors;
+        return vac::validate(c.doc, serialOptions(), diags).errors;
     };
     std::uint64_t errors = run();  // warm-up
     for (auto _ : state) errors = run();
@@ -162,7 +170,7 @@ void validateCold(benchmark::State& state, CorpusSpec spec) {
         for (std::size_t i = 0; i < junk.size(); i += 8) sum += junk[i]++;
         state.ResumeTiming();
         vac::Diagnostics diags;
-        errors = vac::validate(c.doc, vac::ValidateOptions{}, diags).errors;
+        errors = vac::validate(c.doc, serialOptions(), diags).errors;
     }
     benchmark::DoNotOptimize(sum);
     if (errors) state.SkipWithError("the corpus has validation errors");

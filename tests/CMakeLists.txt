@@ -32,6 +32,7 @@ set(VAC_TEST_SOURCES
   svg_test.cpp
   validate_animated_cycle_test.cpp
   validate_geometry_test.cpp
+  validate_parallel_test.cpp
   validate_structure_test.cpp
   validate_time_test.cpp
   validate_topology_test.cpp

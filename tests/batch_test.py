@@ -77,6 +77,13 @@ def main():
     text1 = run(tool("vac-validate"), *files).stdout
     text3 = run(tool("vac-validate"), "--jobs", "3", *files).stdout
     check(text1 == text3 and text1, "the text report does not depend on --jobs")
+    # Threads per file (spec 9.8): the same report on one thread and on several, also with
+    # --jobs, and with the limit on the number of issues.
+    for args in (["--format", "json"], ["--max-issues", "2"]):
+        one_thread = run(tool("vac-validate"), "--threads", "1", *args, *files).stdout
+        for extra in (["--threads", "4"], ["--threads", "3", "--jobs", "2"], ["--threads", "0"]):
+            got = run(tool("vac-validate"), *extra, *args, *files).stdout
+            check(got == one_thread and one_thread, "%s %s: the report of --threads 1" % (" ".join(extra), " ".join(args)))
 
     # vac-convert many files into a folder.
     valid = sorted(glob.glob(os.path.join(a.conformance, "valid", "*.vac")))[:5]

@@ -122,6 +122,8 @@ vac_cli_test(validate_html_needs_output EXIT 2 MATCH "--format html needs -o"
   COMMAND $<TARGET_FILE:vac-validate> --format html ${CONF}/valid/key-cells.vac)
 vac_cli_test(validate_bad_jobs EXIT 2 MATCH "--jobs needs an integer"
   COMMAND $<TARGET_FILE:vac-validate> --jobs 0 ${CONF}/valid/key-cells.vac)
+vac_cli_test(validate_bad_threads EXIT 2 MATCH "--threads needs an integer"
+  COMMAND $<TARGET_FILE:vac-validate> --threads -1 ${CONF}/valid/key-cells.vac)
 vac_cli_test(slice_bad_shard EXIT 2 MATCH "--shard needs I/N"
   COMMAND $<TARGET_FILE:vac-slice> ${CONF}/valid/key-cells.vac --frames 0:3 --shard 2/2 -o f_%d.svg)
 vac_cli_test(convert_animated_svg EXIT 0 MATCH ""

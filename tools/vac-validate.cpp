@@ -36,6 +36,9 @@ const char* kUsage =
     "                       time, linked to a player page OUT-N.html written beside it)\n"
     "  -o, --output OUT     write the report to OUT (required for html)\n"
     "  --jobs N             check N files at once (default 1)\n"
+    "  --threads N          threads checking each file (default: one per core for large\n"
+    "                       files when --jobs is 1, else 1; 0 = one per core); the report\n"
+    "                       is the same whatever N\n"
     "  --max-issues N       keep at most N distinct issues per file (default 100; 0 = all)\n"
     "  --ignore CODE[,..]   do not report these codes\n"
     "  --error CODE[,..]    report these codes as errors\n"
@@ -142,6 +145,7 @@ int main(int argc, char** argv) {
     bool quiet = false;
     std::string format = "text", output;
     unsigned jobs = 1;
+    bool threadsGiven = false;
     std::vector<std::string> files;
     for (int i = 1; i < argc; ++i) {
         std::string a = argv[i];
@@ -178,6 +182,13 @@ int main(int argc, char** argv) {
             long n = v ? std::strtol(v, &end, 10) : 0;
             if (!v || !*v || *end || n < 1 || n > 1024) return usage("--jobs needs an integer in 1..1024");
             jobs = static_cast<unsigned>(n);
+        } else if (a == "--threads") {
+            const char* v = next("threads");
+            char* end = nullptr;
+            long n = v ? std::strtol(v, &end, 10) : -1;
+            if (!v || !*v || *end || n < 0 || n > 1024) return usage("--threads needs an integer in 0..1024");
+            vopt.threads = static_cast<unsigned>(n);
+            threadsGiven = true;
         } else if (a == "--max-issues") {
             const char* v = next("max-issues");
             char* end = nullptr;
@@ -226,7 +237,9 @@ int main(int argc, char** argv) {
     if (format == "html" && output.empty()) return usage("--format html needs -o OUT.html");
     const bool json = format == "json", jsonl = format == "jsonl", html = format == "html";
 
-    // Files are checked in parallel; reports are printed in the order of the files.
+    // Files are checked in parallel; reports are printed in the order of the files. Several
+    // files at once already keep the cores busy, so each is then checked by one thread.
+    if (!threadsGiven && jobs > 1) vopt.threads = 1;
     std::vector<vac::Diagnostics> diags(files.size(), vac::Diagnostics(dopt));
     std::vector<vac::ReadResult> results(files.size());
     std::vector<vac::Format> formats(files.size(), vac::Format::Unknown);

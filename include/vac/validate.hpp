@@ -22,6 +22,12 @@ struct ValidateOptions {
     /// that only need the combinatorial invariants can turn it off. Needs `geometry`.
     bool evaluated = true;
     double tolerance = 1e-3;
+    /// Threads that check the document, the calling thread included. 1: the calling thread
+    /// alone. N > 1: N threads for every layer. 0 (the default): one per core
+    /// (std::thread::hardware_concurrency()) for the layers large enough to gain from it,
+    /// the calling thread alone for the others. The report does not depend on it: the same
+    /// diagnostics in the same order, byte for byte, whatever the number (spec 9.8).
+    unsigned threads = 0;
 };
 
 /// The verdict on a document (spec 9.5.1). The counts are those of the whole sink after
@@ -41,7 +47,8 @@ struct ValidateSummary {
 /// not report them a second time; without one (a document built in memory) it checks them.
 /// Pass the sink the reader reported into: the summary covers all of it (a sink that also
 /// holds other documents' issues gives their verdict too). Thread-safety: concurrent calls
-/// need distinct sinks; `doc` is only read.
+/// need distinct sinks; `doc` is only read. The threads of `options.threads` are started
+/// and joined within the call; the sink is written only from the calling thread.
 ValidateSummary validate(const Document& doc, const ValidateOptions& options, Diagnostics& diags,
                          const SourceMap* sourceMap = nullptr);
 

@@ -37,7 +37,8 @@ struct NodeInfo {
 
 enum class Prep { Ok, Reported, Cascade };
 
-// Scratch space reused by every animated cycle of a layer (no allocation per cycle once warm).
+// Scratch space reused by every animated cycle of a range of faces (no allocation per cycle
+// once warm).
 struct CycleWork {
     std::vector<NodeInfo> nodes;
     std::vector<std::uint32_t> dense;  // label -> index + 1
@@ -507,10 +508,13 @@ void FaceChecker::run() {
 
 }  // namespace
 
+// A face reads the broken flags of key faces and of its nodes' cells, and marks only itself.
 void checkAnimatedCycles(LayerContext& ctx) {
-    CycleWork work;
-    for (std::uint32_t i = 0; i < ctx.layer.inbetweenFaces.size(); ++i)
-        FaceChecker(ctx, work, CellRef{CellKind::InbetweenFace, i}).run();
+    runRules(ctx, {{ctx.layer.inbetweenFaces.size(), [](LayerContext& range, std::uint32_t begin, std::uint32_t end) {
+                        CycleWork work;
+                        for (std::uint32_t i = begin; i < end; ++i)
+                            FaceChecker(range, work, CellRef{CellKind::InbetweenFace, i}).run();
+                    }}});
 }
 
 }  // namespace vac::detail

@@ -13,9 +13,9 @@ namespace vac::detail {
 
 namespace {
 
-void keyEdges(LayerContext& ctx) {
+void keyEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     const Layer& l = ctx.layer;
-    for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::KeyEdge, i};
         const KeyEdge& e = l.keyEdges[i];
         if (e.closed || ctx.broken(c)) continue;
@@ -37,9 +37,9 @@ void keyEdges(LayerContext& ctx) {
     }
 }
 
-void keyFaces(LayerContext& ctx) {
+void keyFaces(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     const Layer& l = ctx.layer;
-    for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::KeyFace, i};
         const KeyFace& f = l.keyFaces[i];
         if (ctx.broken(c)) continue;
@@ -58,9 +58,9 @@ void keyFaces(LayerContext& ctx) {
     }
 }
 
-void inbetweenVertices(LayerContext& ctx) {
+void inbetweenVertices(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     const Layer& l = ctx.layer;
-    for (std::uint32_t i = 0; i < l.inbetweenVertices.size(); ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::InbetweenVertex, i};
         const InbetweenVertex& v = l.inbetweenVertices[i];
         if (ctx.broken(c)) continue;
@@ -169,9 +169,9 @@ void closedInbetweenEdge(LayerContext& ctx, CellRef c, const InbetweenEdge& e) {
     ctx.markBroken(c);
 }
 
-void inbetweenEdges(LayerContext& ctx) {
+void inbetweenEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     const Layer& l = ctx.layer;
-    for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::InbetweenEdge, i};
         if (ctx.broken(c)) continue;
         const InbetweenEdge& e = l.inbetweenEdges[i];
@@ -184,11 +184,14 @@ void inbetweenEdges(LayerContext& ctx) {
 
 }  // namespace
 
+// Each step reads the broken flags of the cells the steps before it checked: key edges read
+// key vertices (structure), key faces key edges, inbetween vertices key vertices, inbetween
+// edges all three.
 void checkCells(LayerContext& ctx) {
-    keyEdges(ctx);
-    keyFaces(ctx);
-    inbetweenVertices(ctx);
-    inbetweenEdges(ctx);
+    const Layer& l = ctx.layer;
+    runRules(ctx, {{l.keyEdges.size(), keyEdges}});
+    runRules(ctx, {{l.keyFaces.size(), keyFaces}, {l.inbetweenVertices.size(), inbetweenVertices}});
+    runRules(ctx, {{l.inbetweenEdges.size(), inbetweenEdges}});
 }
 
 }  // namespace vac::detail

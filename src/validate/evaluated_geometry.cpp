@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <optional>
 
 #include "eval/cycle_index.hpp"
@@ -226,7 +227,7 @@ void nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f, std::vector<d
         }
 }
 
-// Storage reused by every face of a layer: its cycles prepared once for all its checkpoints.
+// Storage reused by every face of a range: its cycles prepared once for all its checkpoints.
 struct FaceScratch {
     std::vector<detail::CycleIndex> cycles;
     FaceCycle cycle;
@@ -289,40 +290,60 @@ void checkEvaluationRange(LayerContext& ctx, const Evaluator& ev, CellRef r) {
 
 }  // namespace
 
-void checkEvaluatedGeometry(LayerContext& ctx) {
+std::unique_ptr<Evaluator> evaluatedTierEvaluator(const LayerContext& ctx) {
     if (!ctx.options.geometry || !ctx.options.evaluated ||
         (ctx.layer.inbetweenVertices.empty() && ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty()))
-        return;
+        return nullptr;
     EvalOptions options;
     options.timeIndex = false;  // one pass over the cells: no query by time
     options.cellCache = false;  // each cell is asked about once; faces prepare their cycles
-    // The curves' magnitudes, when checkStructure has read them, are not read again.
-    Evaluator ev(ctx.layer, ctx.index, options, &ctx.keyEdgeMagnitude);
+    // The curves' magnitudes, read with the layer's state, are not read again.
+    return std::make_unique<Evaluator>(ctx.layer, ctx.index, options, &ctx.keyEdgeMagnitude);
+}
+
+void checkEvaluatedGeometry(LayerContext& ctx, const Evaluator* evaluator) {
+    std::unique_ptr<Evaluator> own;
+    if (!evaluator) {
+        own = evaluatedTierEvaluator(ctx);
+        evaluator = own.get();
+    }
+    if (!evaluator) return;
+    const Evaluator& ev = *evaluator;
     // Every edge of the layer is proven finite at once when the layer's largest magnitudes
     // are small enough (Evaluator::layerEdgeBound() bounds every edgeBound()).
     const bool allProven = ev.layerEdgeBound() < kSafeMagnitude;
     // The range rule first, so that its cells are broken before any cell built on them is
-    // checked. layerEdgeBound() bounds every vertexBound() and edgeBound(): below the limit
-    // it proves the whole layer at once.
+    // checked: the inbetween vertices, then the inbetween edges, which read the vertices'
+    // flags (each step marks only the cells it checks). layerEdgeBound() bounds every
+    // vertexBound() and edgeBound(): below the limit it proves the whole layer at once.
     if (!(ev.layerEdgeBound() < kEvaluationLimit)) {
-        for (std::uint32_t i = 0; i < ctx.layer.inbetweenVertices.size(); ++i)
-            checkEvaluationRange(ctx, ev, CellRef{CellKind::InbetweenVertex, i});
-        for (std::uint32_t i = 0; i < ctx.layer.inbetweenEdges.size(); ++i)
-            checkEvaluationRange(ctx, ev, CellRef{CellKind::InbetweenEdge, i});
+        auto range = [&ev](CellKind kind) {
+            return [&ev, kind](LayerContext& c, std::uint32_t begin, std::uint32_t end) {
+                for (std::uint32_t i = begin; i < end; ++i) checkEvaluationRange(c, ev, CellRef{kind, i});
+            };
+        };
+        runRules(ctx, {{ctx.layer.inbetweenVertices.size(), range(CellKind::InbetweenVertex)}});
+        runRules(ctx, {{ctx.layer.inbetweenEdges.size(), range(CellKind::InbetweenEdge)}});
     }
-    FaceScratch scratch;
-    for (CellRef r : ctx.layer.order) {
-        if (!ctx.layer.contains(r)) continue;
-        // An edge the topological rules accepted has chained animated vertices that start and
-        // end at its paths' vertices (3.1, 11.4): its jumps and its deviations at t1 and t2 are
-        // distances from a key vertex to itself. Proven finite, nothing is left to see. Such
-        // an edge's references resolve and its times increase, so its edgeBound() exists and
-        // is at most layerEdgeBound(); a broken edge is skipped by brokenAround() either way.
-        if (r.kind == CellKind::InbetweenEdge && ctx.topologyChecked && (allProven || ev.provenFinite(r))) continue;
-        if (brokenAround(ctx, r)) continue;
-        if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(ctx, ev, r);
-        else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(ctx, ev, r, scratch);
-    }
+    // The deviations, in depth order; they mark nothing.
+    const bool topologyChecked = ctx.topologyChecked;
+    auto deviations = [&ev, allProven, topologyChecked](LayerContext& c, std::uint32_t begin, std::uint32_t end) {
+        FaceScratch scratch;
+        for (std::uint32_t k = begin; k < end; ++k) {
+            CellRef r = c.layer.order[k];
+            if (!c.layer.contains(r)) continue;
+            // An edge the topological rules accepted has chained animated vertices that start and
+            // end at its paths' vertices (3.1, 11.4): its jumps and its deviations at t1 and t2 are
+            // distances from a key vertex to itself. Proven finite, nothing is left to see. Such
+            // an edge's references resolve and its times increase, so its edgeBound() exists and
+            // is at most layerEdgeBound(); a broken edge is skipped by brokenAround() either way.
+            if (r.kind == CellKind::InbetweenEdge && topologyChecked && (allProven || ev.provenFinite(r))) continue;
+            if (brokenAround(c, r)) continue;
+            if (r.kind == CellKind::InbetweenEdge) checkInbetweenEdge(c, ev, r);
+            else if (r.kind == CellKind::InbetweenFace) checkInbetweenFace(c, ev, r, scratch);
+        }
+    };
+    runRules(ctx, {{ctx.layer.order.size(), deviations}});
 }
 
 }  // namespace vac::detail

@@ -28,12 +28,10 @@ void startingPoint(LayerContext& ctx, CellRef c, const Cycle& cy, const What& wh
     ctx.report(Code::StartOutOfRange, c, what() + " has starting point s0 = " + num(cy.s0) + ", not in [0, 1)");
 }
 
-}  // namespace
-
-void checkGeometry(LayerContext& ctx) {
+void keyEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     const Layer& l = ctx.layer;
     const double tol = ctx.options.tolerance;
-    for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::KeyEdge, i};
         const KeyEdge& e = l.keyEdges[i];
         if (ctx.broken(c)) continue;  // non-finite samples, unresolved vertices, read errors
@@ -41,7 +39,7 @@ void checkGeometry(LayerContext& ctx) {
             ctx.report(Code::EmptyCurve, c, "the curve has no sample");
             continue;
         }
-        std::size_t negative = i < ctx.negativeWidths.size() ? ctx.negativeWidths[i] : countNegativeWidths(e.curve);
+        std::size_t negative = ctx.negativeWidths[i];
         if (negative)
             ctx.report(Code::NegativeWidth, c,
                        std::to_string(negative) + " of " + std::to_string(e.curve.size()) +
@@ -70,17 +68,32 @@ void checkGeometry(LayerContext& ctx) {
                        {vid}, e.time);
         }
     }
-    for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
-        const KeyFace& f = l.keyFaces[i];
+}
+
+void keyFaces(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const KeyFace& f = ctx.layer.keyFaces[i];
         for (std::size_t k = 0; k < f.cycles.size(); ++k)
             startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k], [k] { return "cycle " + std::to_string(k); });
     }
-    for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
-        const InbetweenEdge& e = l.inbetweenEdges[i];
+}
+
+void inbetweenEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const InbetweenEdge& e = ctx.layer.inbetweenEdges[i];
         if (!e.closed) continue;
         startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle, [] { return std::string("the before cycle"); });
         startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle, [] { return std::string("the after cycle"); });
     }
+}
+
+}  // namespace
+
+// Nothing here marks a cell broken.
+void checkGeometry(LayerContext& ctx, const std::function<void()>& alongside) {
+    const Layer& l = ctx.layer;
+    runRules(ctx, {{l.keyEdges.size(), keyEdges}, {l.keyFaces.size(), keyFaces}, {l.inbetweenEdges.size(), inbetweenEdges}},
+             alongside);
 }
 
 }  // namespace vac::detail

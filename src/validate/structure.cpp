@@ -7,7 +7,6 @@
 
 #include "util/number.hpp"
 #include "validate/context.hpp"
-#include "vac/eval.hpp"
 
 namespace vac::detail {
 
@@ -95,7 +94,7 @@ void nodeLabels(LayerContext& ctx, CellRef c, const AnimatedCycle& cycle, std::s
 
 bool depthOrder(LayerContext& ctx) {
     const Layer& l = ctx.layer;
-    switch (depthOrderProblem(l)) {
+    switch (ctx.depthOrder) {
         case DepthOrderProblem::None: return true;
         case DepthOrderProblem::BadOrRepeatedHandle:
             ctx.reportLayer(Code::BadDepthOrder, "the depth order names a cell twice or a cell that does not exist");
@@ -109,41 +108,28 @@ bool depthOrder(LayerContext& ctx) {
     return false;
 }
 
-}  // namespace
-
-void checkStructure(LayerContext& ctx) {
-    const Layer& l = ctx.layer;
-    for (const auto& [id, ref] : ctx.index.duplicates()) {
-        auto first = ctx.index.find(id);
-        ctx.report(Code::DuplicateId, ref,
-                   "id " + std::to_string(id) + " is already used by " + ctx.describe(*first),
-                   {});
-        ctx.markBroken(ref);
-    }
-    if (!goodString(l.name)) ctx.reportLayer(Code::BadString, "the layer name is not valid UTF-8 XML text");
-
-    for (std::uint32_t i = 0; i < l.keyVertices.size(); ++i) {
+void keyVertices(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::KeyVertex, i};
-        const KeyVertex& v = l.keyVertices[i];
+        const KeyVertex& v = ctx.layer.keyVertices[i];
         finite(ctx, c, v.time, "time");
         finite(ctx, c, v.position.x, "position x");
         finite(ctx, c, v.position.y, "position y");
         colorRange(ctx, c, v.color);
         extrasStrings(ctx, c, v.extras);
     }
-    ctx.keyEdgeMagnitude.assign(l.keyEdges.size(), 0.0);
-    ctx.negativeWidths.assign(l.keyEdges.size(), 0);
-    for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
+}
+
+void keyEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::KeyEdge, i};
-        const KeyEdge& e = l.keyEdges[i];
+        const KeyEdge& e = ctx.layer.keyEdges[i];
         finite(ctx, c, e.time, "time");
         if (!e.closed) {
             ctx.resolve(c, e.start, kVertex, "start");
             ctx.resolve(c, e.end, kVertex, "end");
         }
         // +inf exactly when a number of the curve is not finite.
-        ctx.keyEdgeMagnitude[i] = curveMagnitude(e.curve);
-        ctx.negativeWidths[i] = countNegativeWidths(e.curve);
         if (ctx.keyEdgeMagnitude[i] == INFINITY) {
             ctx.report(Code::NonFiniteNumber, c, "the curve holds a number that is not finite");
             ctx.markBroken(c);
@@ -151,9 +137,12 @@ void checkStructure(LayerContext& ctx) {
         colorRange(ctx, c, e.color);
         extrasStrings(ctx, c, e.extras);
     }
-    for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
+}
+
+void keyFaces(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::KeyFace, i};
-        const KeyFace& f = l.keyFaces[i];
+        const KeyFace& f = ctx.layer.keyFaces[i];
         finite(ctx, c, f.time, "time");
         for (const Cycle& cy : f.cycles) {
             chainRefs(ctx, c, cy.halfedges, cy.vertex, "a cycle");
@@ -162,17 +151,23 @@ void checkStructure(LayerContext& ctx) {
         colorRange(ctx, c, f.color);
         extrasStrings(ctx, c, f.extras);
     }
-    for (std::uint32_t i = 0; i < l.inbetweenVertices.size(); ++i) {
+}
+
+void inbetweenVertices(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::InbetweenVertex, i};
-        const InbetweenVertex& v = l.inbetweenVertices[i];
+        const InbetweenVertex& v = ctx.layer.inbetweenVertices[i];
         ctx.resolve(c, v.before, kVertex, "before");
         ctx.resolve(c, v.after, kVertex, "after");
         colorRange(ctx, c, v.color);
         extrasStrings(ctx, c, v.extras);
     }
-    for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
+}
+
+void inbetweenEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::InbetweenEdge, i};
-        const InbetweenEdge& e = l.inbetweenEdges[i];
+        const InbetweenEdge& e = ctx.layer.inbetweenEdges[i];
         if (e.closed) {
             chainRefs(ctx, c, e.beforeCycle.halfedges, e.beforeCycle.vertex, "before");
             chainRefs(ctx, c, e.afterCycle.halfedges, e.afterCycle.vertex, "after");
@@ -187,16 +182,40 @@ void checkStructure(LayerContext& ctx) {
         colorRange(ctx, c, e.color);
         extrasStrings(ctx, c, e.extras);
     }
+}
+
+void inbetweenFaces(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     LabelScratch labels;
-    for (std::uint32_t i = 0; i < l.inbetweenFaces.size(); ++i) {
+    for (std::uint32_t i = begin; i < end; ++i) {
         CellRef c{CellKind::InbetweenFace, i};
-        const InbetweenFace& f = l.inbetweenFaces[i];
+        const InbetweenFace& f = ctx.layer.inbetweenFaces[i];
         for (Id b : f.beforeFaces) ctx.resolve(c, b, kFace, "before");
         for (Id a : f.afterFaces) ctx.resolve(c, a, kFace, "after");
         for (std::size_t k = 0; k < f.cycles.size(); ++k) nodeLabels(ctx, c, f.cycles[k], k, labels);
         colorRange(ctx, c, f.color);
         extrasStrings(ctx, c, f.extras);
     }
+}
+
+}  // namespace
+
+void checkStructure(LayerContext& ctx) {
+    const Layer& l = ctx.layer;
+    for (const auto& [id, ref] : ctx.index.duplicates()) {
+        auto first = ctx.index.find(id);
+        ctx.report(Code::DuplicateId, ref,
+                   "id " + std::to_string(id) + " is already used by " + ctx.describe(*first),
+                   {});
+        ctx.markBroken(ref);
+    }
+    if (!goodString(l.name)) ctx.reportLayer(Code::BadString, "the layer name is not valid UTF-8 XML text");
+    // Each cell's checks read only the id index and write only that cell's flags and data.
+    runRules(ctx, {{l.keyVertices.size(), keyVertices},
+                   {l.keyEdges.size(), keyEdges},
+                   {l.keyFaces.size(), keyFaces},
+                   {l.inbetweenVertices.size(), inbetweenVertices},
+                   {l.inbetweenEdges.size(), inbetweenEdges},
+                   {l.inbetweenFaces.size(), inbetweenFaces}});
 }
 
 // Runs before the per-layer families: a layer whose depth order is broken cannot be checked.

@@ -1,9 +1,15 @@
 // SPDX-License-Identifier: MIT
-// The validator's driver: document-level checks, then each rule family per layer.
+// The validator's driver: document-level checks, then each rule family per layer, on the
+// threads ValidateOptions::threads asks for.
 #include <cmath>
+#include <memory>
+#include <optional>
+#include <thread>
 
 #include "util/number.hpp"
+#include "vac/eval.hpp"
 #include "validate/context.hpp"
+#include "validate/workers.hpp"
 
 namespace vac {
 
@@ -36,21 +42,42 @@ void documentChecks(const Document& doc, Diagnostics& diags) {
             diags.report(Code::BadString, "meta entry '" + m.key + "' is not valid UTF-8 XML text");
 }
 
+// With the automatic thread count, layers smaller than this are checked in the calling
+// thread: below it, waking the threads for each step costs about as much as they save.
+constexpr std::size_t kAutomaticMinCells = 16384;
+
+unsigned threadCount(const ValidateOptions& options) {
+    if (options.threads != 0) return options.threads;
+    unsigned cores = std::thread::hardware_concurrency();
+    return cores ? cores : 1;
+}
+
 }  // namespace
 
 ValidateSummary validate(const Document& doc, const ValidateOptions& options, Diagnostics& diags,
                          const SourceMap* sourceMap) {
     std::uint64_t errors0 = diags.count(Severity::Error) + diags.count(Severity::Fatal);
     if (!sourceMap) documentChecks(doc, diags);  // else the reader did, with locations
+    const unsigned threads = threadCount(options);
+    std::optional<detail::Workers> workers;  // started for the first layer that uses them
     for (std::size_t i = 0; i < doc.layers.size(); ++i) {
-        detail::LayerContext ctx(doc, static_cast<int>(i), options, diags, sourceMap);
+        detail::Workers* w = nullptr;
+        if (threads > 1 && (options.threads != 0 || doc.layers[i].cellCount() >= kAutomaticMinCells)) {
+            if (!workers) workers.emplace(threads);
+            w = &*workers;
+        }
+        detail::LayerContext ctx(doc, static_cast<int>(i), options, diags, sourceMap, w);
         if (!detail::checkDepthOrder(ctx)) continue;
         detail::checkStructure(ctx);
         detail::checkCells(ctx);
         detail::checkAnimatedCycles(ctx);
         ctx.topologyChecked = true;
-        if (options.geometry) detail::checkGeometry(ctx);
-        detail::checkEvaluatedGeometry(ctx);
+        if (!options.geometry) continue;
+        // The evaluated tier's evaluator is built on one thread while the others check the
+        // static geometry.
+        std::unique_ptr<Evaluator> evaluator;
+        detail::checkGeometry(ctx, [&] { evaluator = detail::evaluatedTierEvaluator(ctx); });
+        if (evaluator) detail::checkEvaluatedGeometry(ctx, evaluator.get());
     }
     ValidateSummary s;
     s.errors = diags.count(Severity::Error) + diags.count(Severity::Fatal);
