@@ -205,6 +205,11 @@ TEST(ValidateParallel, LargeGeneratedDocuments) {
                   l.inbetweenVertices[rng() % l.inbetweenVertices.size()].after);
     }
     expectSameOnEveryThreadCount(doc, Diagnostics(), nullptr, "broken huge");
+    // A small limit: the first issues of the serial order are kept, the others counted.
+    DiagnosticsOptions five;
+    five.maxIssues = 5;
+    std::string limited = expectSameOnEveryThreadCount(doc, Diagnostics(five), nullptr, "broken huge, 5 issues");
+    EXPECT_NE(limited.find("\"truncated\": true"), std::string::npos) << limited.substr(0, 2000);
 }
 
 // Documents built in code get the document-level checks too (no source map).

@@ -2,6 +2,7 @@
 #include "validate/context.hpp"
 
 #include <algorithm>
+#include <mutex>
 
 #include "util/number.hpp"
 #include "vac/eval.hpp"
@@ -73,33 +74,12 @@ LayerContext::LayerContext(const Document& d, int li, const ValidateOptions& o, 
     : own_(std::make_unique<LayerState>(d, li, o, sink, m, workers)), state_(*own_), doc(d), layerIndex(li),
       layer(state_.layer), options(o), map(m), index(state_.index), topologyChecked(state_.topologyChecked),
       depthOrder(state_.depthOrder), keyEdgeMagnitude(state_.keyEdgeMagnitude), negativeWidths(state_.negativeWidths),
-      sink_(&sink) {}
+      out_(sink) {}
 
-LayerContext::LayerContext(LayerContext& parent, std::vector<Diagnostic>& buffer)
+LayerContext::LayerContext(LayerContext& parent, Diagnostics& buffer)
     : state_(parent.state_), doc(parent.doc), layerIndex(parent.layerIndex), layer(parent.layer),
       options(parent.options), map(parent.map), index(parent.index), topologyChecked(parent.topologyChecked),
-      depthOrder(parent.depthOrder), keyEdgeMagnitude(parent.keyEdgeMagnitude), negativeWidths(parent.negativeWidths), buffer_(&buffer) {}
-
-void LayerContext::emit(Diagnostic d) {
-    if (buffer_) buffer_->push_back(std::move(d));
-    else sink_->add(std::move(d));
-}
-
-namespace {
-// A diagnostic as Diagnostics::report() makes it, so that buffered and direct reports agree.
-Diagnostic make(Code code, std::string message, Location loc, int layer, std::vector<Id> cells = {},
-                       std::optional<double> time = std::nullopt) {
-    Diagnostic d;
-    d.code = code;
-    d.severity = codeInfo(code).severity;
-    d.message = std::move(message);
-    d.location = std::move(loc);
-    d.layer = layer;
-    d.cells = std::move(cells);
-    d.time = time;
-    return d;
-}
-}  // namespace
+      depthOrder(parent.depthOrder), keyEdgeMagnitude(parent.keyEdgeMagnitude), negativeWidths(parent.negativeWidths), out_(buffer) {}
 
 void LayerContext::report(Code code, CellRef cell, std::string message, std::vector<Id> related,
                           std::optional<double> time) {
@@ -110,7 +90,7 @@ void LayerContext::report(Code code, CellRef cell, std::string message, std::vec
     Location loc = map ? map->locate(layerIndex, cell) : Location{};
     loc.path = "/vac/layer[" + std::to_string(layerIndex) + "]/" + cellTypeName(layer.typeOf(cell)) +
                "[@id=" + std::to_string(layer.idOf(cell)) + "]";
-    emit(make(code, describe(cell) + ": " + message, std::move(loc), layerIndex, std::move(cells), time));
+    out_.report(code, describe(cell) + ": " + message, std::move(loc), layerIndex, std::move(cells), time);
 }
 
 void LayerContext::reportLayer(Code code, std::string message) {
@@ -118,7 +98,7 @@ void LayerContext::reportLayer(Code code, std::string message) {
     if (map && static_cast<std::size_t>(layerIndex) < map->layers.size())
         loc = map->locateOffset(map->layers[static_cast<std::size_t>(layerIndex)].offset);
     loc.path = "/vac/layer[" + std::to_string(layerIndex) + "]";
-    emit(make(code, "layer " + std::to_string(layerIndex) + ": " + message, std::move(loc), layerIndex));
+    out_.report(code, "layer " + std::to_string(layerIndex) + ": " + message, std::move(loc), layerIndex);
 }
 
 std::optional<CellRef> LayerContext::resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
@@ -171,14 +151,27 @@ void runRules(LayerContext& ctx, std::initializer_list<RangeRule> rules, const s
             ranges.push_back({&r.check, static_cast<std::uint32_t>(r.cells * k / n),
                               static_cast<std::uint32_t>(r.cells * (k + 1) / n)});
     }
-    std::vector<std::vector<Diagnostic>> buffers(ranges.size());
+    // Ranges finish in any order; the one that completes the prefix of finished ranges adds
+    // their buffers to the sink, so that at most the buffers of unfinished ranges (and of the
+    // ranges after them) wait.
+    std::vector<Diagnostics> buffers(ranges.size());
+    std::vector<std::uint8_t> finished(ranges.size(), 0);
+    std::size_t added = 0;  // buffers already added to the sink
+    std::mutex addMutex;    // guards finished, added and the sink
     workers->run(ranges.size(), [&](std::size_t k) {
-        if (!ranges[k].check) return alongside();
-        LayerContext range(ctx, buffers[k]);
-        (*ranges[k].check)(range, ranges[k].begin, ranges[k].end);
+        if (ranges[k].check) {
+            LayerContext range(ctx, buffers[k]);
+            (*ranges[k].check)(range, ranges[k].begin, ranges[k].end);
+        } else {
+            alongside();
+        }
+        std::lock_guard<std::mutex> lock(addMutex);
+        finished[k] = 1;
+        for (; added < ranges.size() && finished[added]; ++added) {
+            for (const Diagnostic& d : buffers[added].items()) ctx.out().add(d);
+            buffers[added] = Diagnostics();
+        }
     });
-    for (std::vector<Diagnostic>& b : buffers)
-        for (Diagnostic& d : b) ctx.emit(std::move(d));
 }
 
 }  // namespace vac::detail

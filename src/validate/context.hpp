@@ -58,8 +58,8 @@ struct LayerContext {
     /// `workers` (null: the calling thread alone).
     LayerContext(const Document& d, int layerIndex, const ValidateOptions& o, Diagnostics& sink,
                  const SourceMap* m, Workers* workers = nullptr);
-    /// A context over `parent`'s layer whose reports go to `buffer`, in the order made.
-    LayerContext(LayerContext& parent, std::vector<Diagnostic>& buffer);
+    /// A context over `parent`'s layer that reports into `buffer` (a range's, see runRules()).
+    LayerContext(LayerContext& parent, Diagnostics& buffer);
     LayerContext(const LayerContext&) = delete;
     LayerContext& operator=(const LayerContext&) = delete;
 
@@ -97,8 +97,8 @@ public:
                 std::optional<double> time = std::nullopt);
     /// Reports an issue about the layer as a whole.
     void reportLayer(Code code, std::string message);
-    /// Hands a diagnostic made elsewhere (a range's buffer) to where this context reports.
-    void emit(Diagnostic d);
+    /// Where this context reports: the sink, or a range's buffer.
+    Diagnostics& out() const { return out_; }
 
     /// Resolves a reference made by `from`. Reports UNRESOLVED_REFERENCE or WRONG_CELL_TYPE
     /// (and marks `from` broken) when it fails. `what` names the attribute, e.g. "start".
@@ -129,8 +129,7 @@ public:
 private:
     std::optional<CellRef> resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
                                        const char* what);
-    Diagnostics* sink_ = nullptr;                // the layer's context: the sink
-    std::vector<Diagnostic>* buffer_ = nullptr;  // a range's context: its buffer
+    Diagnostics& out_;
 };
 
 /// Checks the cells [begin, end) of one rule (one cell kind, in array order).
@@ -143,11 +142,13 @@ struct RangeRule {
 /// Runs each rule over all its cells, the rules in the order given, reporting through `ctx`
 /// exactly as if each check ran once over [0, cells) in that order. Without workers that is
 /// what happens. With workers the cells are cut into ranges checked on any thread, each
-/// into a buffer of its own, and the buffers are handed to `ctx` in range order afterwards:
-/// same diagnostics, same order, so folding and the limit on the number of issues apply
-/// as in a serial run. The rules given to one call must therefore not depend on each other
-/// within it: the check of a cell may mark only that cell broken, and may read the broken
-/// flags only of cells that no rule of the same call checks.
+/// into a buffer of its own (a Diagnostics without options: it folds repeats, keeps every
+/// issue), and each buffer is added to `ctx`'s sink, then freed, as soon as every range
+/// before it has been: the sink sees every issue's first occurrence in the serial order and
+/// the same counts, so folding and the limit on the number of issues give the serial result.
+/// The rules given to one call must therefore not depend on each other within it: the
+/// check of a cell may mark only that cell broken, and may read the broken flags only of
+/// cells that no rule of the same call checks.
 /// `alongside`, when given, runs on one of the threads meanwhile (first, so that it overlaps
 /// the ranges): work that reports nothing and touches no flag, such as building a structure
 /// that a later call reads.
