@@ -39,24 +39,26 @@ struct CorpusSpec {
     std::string name() const { return std::string(vac::genPresetName(preset)) + "/" + std::to_string(mb) + "MB"; }
 };
 
+/// The comma-separated numbers of environment variable `env`, or of `def` when it is unset.
+inline std::vector<unsigned> envList(const char* env, const std::string& def) {
+    std::vector<unsigned> v;
+    std::string s = std::getenv(env) ? std::getenv(env) : def;
+    for (std::size_t i = 0; i < s.size();) {
+        std::size_t j = s.find(',', i);
+        if (j == std::string::npos) j = s.size();
+        if (j > i) v.push_back(static_cast<unsigned>(std::strtoul(s.substr(i, j - i).c_str(), nullptr, 10)));
+        i = j + 1;
+    }
+    return v;
+}
+
 /// The sizes to run: VAC_BENCH_SIZES="1,8,50,200" (huge preset) plus VAC_BENCH_LONG="50"
 /// (long preset); these are the defaults.
 inline std::vector<CorpusSpec> corpusSpecs() {
-    auto list = [](const char* env, const char* def) {
-        std::vector<unsigned> v;
-        std::string s = std::getenv(env) ? std::getenv(env) : def;
-        for (std::size_t i = 0; i < s.size();) {
-            std::size_t j = s.find(',', i);
-            if (j == std::string::npos) j = s.size();
-            if (j > i) v.push_back(static_cast<unsigned>(std::strtoul(s.substr(i, j - i).c_str(), nullptr, 10)));
-            i = j + 1;
-        }
-        return v;
-    };
     std::vector<CorpusSpec> out;
-    for (unsigned mb : list("VAC_BENCH_SIZES", "1,8,50,200"))
+    for (unsigned mb : envList("VAC_BENCH_SIZES", "1,8,50,200"))
         if (mb) out.push_back({vac::GenPreset::Huge, mb});
-    for (unsigned mb : list("VAC_BENCH_LONG", "50"))
+    for (unsigned mb : envList("VAC_BENCH_LONG", "50"))
         if (mb) out.push_back({vac::GenPreset::Long, mb});
     return out;
 }

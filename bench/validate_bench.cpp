@@ -8,6 +8,7 @@
 //   (VAC_BENCH_SIZES, VAC_BENCH_LONG; default huge 50 and 200 MB), in wall time, N = 1 and the
 //   number of cores (VAC_BENCH_THREADS="1,2" chooses). The summary gives each N against N = 1
 //   from the same run (target on 2 cores: at least 1.7x).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -113,15 +114,7 @@ void validateCorpus(benchmark::State& state, vacbench::CorpusSpec spec, unsigned
 
 std::vector<unsigned> threadCounts() {
     unsigned cores = std::max(1u, std::thread::hardware_concurrency());
-    std::string s = std::getenv("VAC_BENCH_THREADS") ? std::getenv("VAC_BENCH_THREADS") : "1," + std::to_string(cores);
-    std::vector<unsigned> out;
-    for (std::size_t i = 0; i < s.size();) {
-        std::size_t j = s.find(',', i);
-        if (j == std::string::npos) j = s.size();
-        if (j > i) out.push_back(static_cast<unsigned>(std::strtoul(s.substr(i, j - i).c_str(), nullptr, 10)));
-        i = j + 1;
-    }
-    return out;
+    return vacbench::envList("VAC_BENCH_THREADS", "1," + std::to_string(cores));
 }
 
 // Wall time per iteration, one entry per repetition, by benchmark name.
@@ -159,17 +152,20 @@ void printSummary(const WallReporter& rep, const std::vector<vacbench::CorpusSpe
                   const std::vector<unsigned>& counts, const std::string& loadBefore) {
     std::printf("\n== validate: medians of wall time; load average before %s, after %s; %u cores ==\n",
                 loadBefore.c_str(), loadAverage().c_str(), std::thread::hardware_concurrency());
-    std::printf("%-14s %10s %8s %10s %10s %9s\n", "corpus", "cells", "threads", "ms", "Mcells/s", "speedup");
+    // The fastest repetition too: on a shared machine it is the one least disturbed.
+    std::printf("%-14s %10s %8s %10s %10s %9s %10s %9s\n", "corpus", "cells", "threads", "median ms", "Mcells/s",
+                "speedup", "best ms", "speedup");
     for (const vacbench::CorpusSpec& spec : specs) {
-        double serial = 0;
+        double serial = 0, serialBest = 0;
         for (unsigned n : counts) {
             auto it = rep.entries.find("validate_threads_" + std::to_string(n) + "/" + spec.name());
             if (it == rep.entries.end() || it->second.seconds.empty()) continue;
             double t = vacbench::median(it->second.seconds);
-            if (n == 1) serial = t;
+            double best = *std::min_element(it->second.seconds.begin(), it->second.seconds.end());
+            if (n == 1) serial = t, serialBest = best;
             std::printf("%-14s %10.0f %8u %10.1f %10.2f", spec.name().c_str(), it->second.cells, n, t * 1e3,
                         it->second.cells / t / 1e6);
-            if (serial > 0) std::printf(" %8.2fx", serial / t);
+            if (serial > 0) std::printf(" %8.2fx %10.1f %8.2fx", serial / t, best * 1e3, serialBest / best);
             std::printf("\n");
         }
     }
