@@ -205,13 +205,16 @@ inline double median(std::vector<double> v) {
 
 class CollectingReporter : public benchmark::ConsoleReporter {
 public:
+    // CPU time by default: on a shared machine the wall clock also counts the time other
+    // processes hold the CPU (page faults are CPU time of this process). Wall time with
+    // VAC_BENCH_REAL_TIME, or for stages on several threads (CPU time adds them up).
+    explicit CollectingReporter(bool realTime = std::getenv("VAC_BENCH_REAL_TIME") != nullptr) : realTime_(realTime) {}
+
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& r : runs) {
             if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
             Sample& s = samples_[r.run_name.function_name];
-            // CPU time by default: on a shared machine the wall clock also counts the time
-            // other processes hold the CPU (page faults are CPU time of this process).
-            double t = std::getenv("VAC_BENCH_REAL_TIME") ? r.real_accumulated_time : r.cpu_accumulated_time;
+            double t = realTime_ ? r.real_accumulated_time : r.cpu_accumulated_time;
             s.seconds.push_back(t / static_cast<double>(r.iterations));
             for (const auto& [k, c] : r.counters) {
                 if (k == "bytes") s.bytes = c.value;
@@ -224,6 +227,7 @@ public:
     const std::map<std::string, Sample>& samples() const { return samples_; }
 
 private:
+    bool realTime_;
     std::map<std::string, Sample> samples_;
 };
 

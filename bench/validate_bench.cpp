@@ -117,25 +117,6 @@ std::vector<unsigned> threadCounts() {
     return vacbench::envList("VAC_BENCH_THREADS", "1," + std::to_string(cores));
 }
 
-// Wall time per iteration, one entry per repetition, by benchmark name.
-class WallReporter : public benchmark::ConsoleReporter {
-public:
-    void ReportRuns(const std::vector<Run>& runs) override {
-        for (const Run& r : runs) {
-            if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
-            Entry& e = entries[r.run_name.function_name];
-            e.seconds.push_back(r.real_accumulated_time / static_cast<double>(r.iterations));
-            if (r.counters.count("cells")) e.cells = r.counters.at("cells").value;
-        }
-        ConsoleReporter::ReportRuns(runs);
-    }
-    struct Entry {
-        std::vector<double> seconds;
-        double cells = 0;
-    };
-    std::map<std::string, Entry> entries;
-};
-
 // The 1, 5 and 15 minute load averages (Linux), "?" elsewhere.
 std::string loadAverage() {
     double a[3];
@@ -148,7 +129,7 @@ std::string loadAverage() {
     return buf;
 }
 
-void printSummary(const WallReporter& rep, const std::vector<vacbench::CorpusSpec>& specs,
+void printSummary(const vacbench::CollectingReporter& rep, const std::vector<vacbench::CorpusSpec>& specs,
                   const std::vector<unsigned>& counts, const std::string& loadBefore) {
     std::printf("\n== validate: medians of wall time; load average before %s, after %s; %u cores ==\n",
                 loadBefore.c_str(), loadAverage().c_str(), std::thread::hardware_concurrency());
@@ -158,8 +139,8 @@ void printSummary(const WallReporter& rep, const std::vector<vacbench::CorpusSpe
     for (const vacbench::CorpusSpec& spec : specs) {
         double serial = 0, serialBest = 0;
         for (unsigned n : counts) {
-            auto it = rep.entries.find("validate_threads_" + std::to_string(n) + "/" + spec.name());
-            if (it == rep.entries.end() || it->second.seconds.empty()) continue;
+            auto it = rep.samples().find("validate_threads_" + std::to_string(n) + "/" + spec.name());
+            if (it == rep.samples().end() || it->second.seconds.empty()) continue;
             double t = vacbench::median(it->second.seconds);
             double best = *std::min_element(it->second.seconds.begin(), it->second.seconds.end());
             if (n == 1) serial = t, serialBest = best;
@@ -194,7 +175,7 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     std::string loadBefore = loadAverage();
-    WallReporter reporter;
+    vacbench::CollectingReporter reporter(true);  // wall time
     benchmark::RunSpecifiedBenchmarks(&reporter);
     printSummary(reporter, specs, counts, loadBefore);
     benchmark::Shutdown();
