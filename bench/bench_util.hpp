@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -38,24 +39,26 @@ struct CorpusSpec {
     std::string name() const { return std::string(vac::genPresetName(preset)) + "/" + std::to_string(mb) + "MB"; }
 };
 
+/// The comma-separated numbers of environment variable `env`, or of `def` when it is unset.
+inline std::vector<unsigned> envList(const char* env, const std::string& def) {
+    std::vector<unsigned> v;
+    std::string s = std::getenv(env) ? std::getenv(env) : def;
+    for (std::size_t i = 0; i < s.size();) {
+        std::size_t j = s.find(',', i);
+        if (j == std::string::npos) j = s.size();
+        if (j > i) v.push_back(static_cast<unsigned>(std::strtoul(s.substr(i, j - i).c_str(), nullptr, 10)));
+        i = j + 1;
+    }
+    return v;
+}
+
 /// The sizes to run: VAC_BENCH_SIZES="1,8,50,200" (huge preset) plus VAC_BENCH_LONG="50"
 /// (long preset); these are the defaults.
 inline std::vector<CorpusSpec> corpusSpecs() {
-    auto list = [](const char* env, const char* def) {
-        std::vector<unsigned> v;
-        std::string s = std::getenv(env) ? std::getenv(env) : def;
-        for (std::size_t i = 0; i < s.size();) {
-            std::size_t j = s.find(',', i);
-            if (j == std::string::npos) j = s.size();
-            if (j > i) v.push_back(static_cast<unsigned>(std::strtoul(s.substr(i, j - i).c_str(), nullptr, 10)));
-            i = j + 1;
-        }
-        return v;
-    };
     std::vector<CorpusSpec> out;
-    for (unsigned mb : list("VAC_BENCH_SIZES", "1,8,50,200"))
+    for (unsigned mb : envList("VAC_BENCH_SIZES", "1,8,50,200"))
         if (mb) out.push_back({vac::GenPreset::Huge, mb});
-    for (unsigned mb : list("VAC_BENCH_LONG", "50"))
+    for (unsigned mb : envList("VAC_BENCH_LONG", "50"))
         if (mb) out.push_back({vac::GenPreset::Long, mb});
     return out;
 }
@@ -202,13 +205,16 @@ inline double median(std::vector<double> v) {
 
 class CollectingReporter : public benchmark::ConsoleReporter {
 public:
+    // CPU time by default: on a shared machine the wall clock also counts the time other
+    // processes hold the CPU (page faults are CPU time of this process). Wall time with
+    // VAC_BENCH_REAL_TIME, or for stages on several threads (CPU time adds them up).
+    explicit CollectingReporter(bool realTime = std::getenv("VAC_BENCH_REAL_TIME") != nullptr) : realTime_(realTime) {}
+
     void ReportRuns(const std::vector<Run>& runs) override {
         for (const Run& r : runs) {
             if (r.run_type != Run::RT_Iteration || r.error_occurred || r.iterations == 0) continue;
             Sample& s = samples_[r.run_name.function_name];
-            // CPU time by default: on a shared machine the wall clock also counts the time
-            // other processes hold the CPU (page faults are CPU time of this process).
-            double t = std::getenv("VAC_BENCH_REAL_TIME") ? r.real_accumulated_time : r.cpu_accumulated_time;
+            double t = realTime_ ? r.real_accumulated_time : r.cpu_accumulated_time;
             s.seconds.push_back(t / static_cast<double>(r.iterations));
             for (const auto& [k, c] : r.counters) {
                 if (k == "bytes") s.bytes = c.value;
@@ -221,6 +227,7 @@ public:
     const std::map<std::string, Sample>& samples() const { return samples_; }
 
 private:
+    bool realTime_;
     std::map<std::string, Sample> samples_;
 };
 
