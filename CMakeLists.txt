@@ -20,6 +20,7 @@ option(VAC_BUILD_TESTS "Build the tests" ${VAC_TOP_LEVEL})
 option(VAC_BUILD_BINARY "Build the binary encoding (needs Protobuf and zlib)" ON)
 option(VAC_BUILD_FUZZERS "Build the fuzz targets (libFuzzer with clang, replay main otherwise)" ${_vac_in_tree})
 option(VAC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
+option(VAC_BUILD_PYTHON "Build the Python package vac (needs pybind11 and the Python headers)" OFF)
 option(VAC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 set(VAC_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
   "The team's shared material (VPaint files and renders); the tests that need it skip without it")
@@ -170,6 +171,14 @@ endif()
 
 if(VAC_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(VAC_BUILD_PYTHON)
+  if(VAC_SANITIZE)
+    message(FATAL_ERROR "VAC_BUILD_PYTHON: a sanitized extension needs a sanitized interpreter; "
+      "build the Python package without VAC_SANITIZE")
+  endif()
+  add_subdirectory(python)
 endif()
 
 if(VAC_INSTALL)
