@@ -3,7 +3,7 @@
 # Built with -DVAC_BUILD_BENCH=ON; never run by CI as a timed test. See bench/README.md.
 find_package(benchmark REQUIRED)
 find_package(pugixml REQUIRED)  # the bare-parse reference limits
-set(VAC_BENCHMARKS binary_bench first_load_bench slice_bench validate_bench xml_bench)
+set(VAC_BENCHMARKS binary_bench first_load_bench read_bench slice_bench validate_bench xml_bench)
 set(_listed)
 foreach(name IN LISTS VAC_BENCHMARKS)
   add_executable(${name} ${name}.cpp)

@@ -11,6 +11,8 @@ packages=(
   clang-format clang-tidy
   libxml2-dev
   python3-jsonschema
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+  python3-setuptools python3-wheel python3-pip python3-venv
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -21,7 +21,10 @@ fi
 # Every source file carries its licence line (scripts/spdx.sh --fix adds a missing one).
 bash scripts/spdx.sh --check
 
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVAC_WERROR=ON "${launcher[@]}"
+# The release build also builds the Python package (python/) for Debian's python3, which
+# deps.sh gives pybind11, NumPy and pytest; CTest runs its pytest suite (python.pytest).
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVAC_WERROR=ON -DVAC_BUILD_PYTHON=ON \
+  -DPython3_EXECUTABLE=/usr/bin/python3 "${launcher[@]}"
 cmake --build build -j"$jobs"
 (cd build && ctest -j"$jobs" --output-on-failure --timeout 900)
 phase "release build and tests"
