@@ -16,5 +16,5 @@ def test_readme_example_runs(conformance, tmp_path, monkeypatch, capsys):
     scope = {}
     exec(compile(block, "README.md", "exec"), scope)
     assert scope["report"].valid and len(scope["frame"]) > 0
-    assert (tmp_path / "t12.svg").read_text().startswith("<")
+    assert (tmp_path / "t5.svg").read_text().startswith("<")
     assert (tmp_path / "anim.vacb").exists() and scope["anim"].document.cell_count > 0
