@@ -18,6 +18,7 @@ import vac
 
 
 def python_read(path, repeat):
+    """CPU seconds of each of `repeat` reads (each with the destruction of its document)."""
     times = []
     for _ in range(repeat):
         start = time.process_time()
@@ -30,7 +31,7 @@ def python_read(path, repeat):
 def cpp_read(binary, mb, repeat):
     env = dict(os.environ, VAC_BENCH_SIZES=str(mb), VAC_BENCH_LONG="0")
     out = subprocess.run([binary, "--benchmark_format=json", f"--benchmark_repetitions={repeat}",
-                          "--benchmark_report_aggregates_only=false", "--benchmark_min_time=0.01"],
+                          "--benchmark_report_aggregates_only=false", "--benchmark_min_time=1"],
                          check=True, capture_output=True, text=True, env=env).stdout
     runs = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
     return [b["cpu_time"] / 1000.0 for b in runs]  # ms -> s
@@ -50,12 +51,14 @@ def main(argv):
     for _ in range(o.rounds):
         py += python_read(o.file, o.repeat)
         cpp += cpp_read(o.cpp, o.mb, o.repeat)
-    mp, mc = statistics.median(py), statistics.median(cpp)
     size = os.path.getsize(o.file) / 1e6
     print(f"{o.file}: {size:.1f} MB")
-    print(f"python vac.read        median {mp * 1000:8.1f} ms  (runs: {', '.join(f'{t * 1000:.0f}' for t in py)})")
-    print(f"C++ readDocumentFile   median {mc * 1000:8.1f} ms  (runs: {', '.join(f'{t * 1000:.0f}' for t in cpp)})")
-    print(f"ratio python / C++     {mp / mc:.3f}")
+    for name, runs in (("python vac.read", py), ("C++ readDocumentFile", cpp)):
+        print(f"{name:22} min {min(runs) * 1000:7.1f} ms  median {statistics.median(runs) * 1000:7.1f} ms"
+              f"  (runs: {', '.join(f'{t * 1000:.0f}' for t in runs)})")
+    # On a shared machine the least disturbed run (min) compares best; the median is given too.
+    print(f"ratio python / C++     min {min(py) / min(cpp):.3f}  median "
+          f"{statistics.median(py) / statistics.median(cpp):.3f}")
     return 0
 
 

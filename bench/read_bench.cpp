@@ -3,6 +3,9 @@
 // vac.read() on the same files (the Python binding's overhead).
 #include <benchmark/benchmark.h>
 
+#include <cstring>
+#include <filesystem>
+
 #include "bench_util.hpp"
 
 namespace {
