@@ -16,6 +16,11 @@ pybind11_add_module(vac_python MODULE NO_EXTRAS
   src/state.cpp
   src/values.cpp)
 target_link_libraries(vac_python PRIVATE vac_io)
+# The module exports only its init function: libvac's symbols stay inside it (no interposition,
+# no clash with another libvac loaded in the same process).
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  target_link_options(vac_python PRIVATE -Wl,--exclude-libs,ALL)
+endif()
 vac_set_warnings(vac_python)
 set(_vac_pkg ${CMAKE_CURRENT_BINARY_DIR}/vac)
 set_target_properties(vac_python PROPERTIES OUTPUT_NAME _vac LIBRARY_OUTPUT_DIRECTORY ${_vac_pkg})

@@ -90,6 +90,14 @@ const vac::Evaluator& evaluatorOf(const CellHandle& h) {
     return h.state->evaluator().layer(h.layer);
 }
 
+// Runs f(evaluator of the cell's layer) without the GIL, under the document's shared lock.
+template <class F>
+auto evaluate(const CellHandle& h, F&& f) {
+    LayerHandle{h.state, h.layer}.get();
+    ReadAccess ra(*h.state);
+    return f(evaluatorOf(h));
+}
+
 std::optional<double> keyTimeOf(const vac::Layer& l, vac::CellRef ref) {
     return vac::visit(l, ref, [](const auto& c) -> std::optional<double> {
         using C = std::decay_t<decltype(c)>;
@@ -355,9 +363,7 @@ void bindDocument(py::module_& m) {
         .def_property_readonly("after", [](const InbetweenVertexCell& h) { return h.get<vac::InbetweenVertex>().after; })
         .def("position_at", [](const InbetweenVertexCell& h, double t) -> py::object {
             h.get<vac::InbetweenVertex>();
-            ReadAccess ra(*h.state);
-            auto p = evaluatorOf(h).vertexPosition(h.ref, t);
-            py::gil_scoped_acquire gil;
+            auto p = evaluate(h, [&](const vac::Evaluator& ev) { return ev.vertexPosition(h.ref, t); });
             if (!p) return py::none();
             return py::make_tuple(p->x, p->y);
         }, py::arg("t"), "Position at t (clamped to its span), or None when it cannot be evaluated.");
@@ -382,14 +388,8 @@ void bindDocument(py::module_& m) {
 
     // Geometry at t of any edge or face (key cells give their own).
     auto curveAt = [](const CellHandle& h, double t) -> py::object {
-        LayerHandle{h.state, h.layer}.get();
         std::vector<vac::Sample> out;
-        bool ok;
-        {
-            ReadAccess ra(*h.state);
-            ok = evaluatorOf(h).edgeCurve(h.ref, t, out);
-        }
-        if (!ok) return py::none();
+        if (!evaluate(h, [&](const vac::Evaluator& ev) { return ev.edgeCurve(h.ref, t, out); })) return py::none();
         return ownedSamples(std::move(out));
     };
     const char* curveDoc = "The sampled curve at t (spec 6.8, 6.9) as an (N, 3) array it owns, or None when the "
@@ -397,14 +397,8 @@ void bindDocument(py::module_& m) {
     py::reinterpret_borrow<py::class_<KeyEdgeCell, CellHandle>>(m.attr("KeyEdge")).def("curve_at", curveAt, py::arg("t"), curveDoc);
     py::reinterpret_borrow<py::class_<InbetweenEdgeCell, CellHandle>>(m.attr("InbetweenEdge")).def("curve_at", curveAt, py::arg("t"), curveDoc);
     auto cyclesAt = [](const CellHandle& h, double t) -> py::object {
-        LayerHandle{h.state, h.layer}.get();
         std::vector<vac::FaceCycle> out;
-        bool ok;
-        {
-            ReadAccess ra(*h.state);
-            ok = evaluatorOf(h).faceCycles(h.ref, t, out);
-        }
-        if (!ok) return py::none();
+        if (!evaluate(h, [&](const vac::Evaluator& ev) { return ev.faceCycles(h.ref, t, out); })) return py::none();
         py::list rings;
         for (vac::FaceCycle& c : out) rings.append(ownedPoints(std::move(c.points)));
         return std::move(rings);

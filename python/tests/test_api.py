@@ -329,3 +329,32 @@ def test_stubs_list_every_public_name():
         missing = {m for m in public - members if m not in ("name", "value") or not hasattr(obj, "__members__")}
         assert not missing, f"{name}: not in the stubs: {sorted(missing)}"
         assert not members - set(dir(obj)) - {"__init__"}, f"{name}: stubbed but absent: {sorted(members - set(dir(obj)))}"
+
+
+def test_the_gil_is_released(tools, tmp_path):
+    """While one thread reads, validates, slices and writes, another runs Python code."""
+    import subprocess
+    import time
+    path = tmp_path / "big.vacb"
+    subprocess.run([os.path.join(tools, "vac-gen"), "--strokes", "400", "--samples", "64", "-o", str(path)],
+                   check=True)
+    doc = vac.read(path)
+    calls = {"read": lambda: vac.read(path), "validate": lambda: vac.validate(doc),
+             "slice": lambda: doc.slice(1.5), "write": lambda: vac.write(doc, tmp_path / "out.vac")}
+    for name, call in calls.items():
+        spans, ticks, done = [], [], threading.Event()
+
+        def work():
+            for _ in range(3):
+                start = time.perf_counter()
+                call()
+                spans.append((start, time.perf_counter()))
+            done.set()
+
+        t = threading.Thread(target=work)
+        t.start()
+        while not done.is_set():
+            ticks.append(time.perf_counter())
+        t.join()
+        inside = [x for x in ticks for a, b in spans if a < x < b]
+        assert inside, f"{name}: no Python code ran during the call ({spans})"
