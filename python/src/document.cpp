@@ -185,7 +185,7 @@ void bindDocument(py::module_& m) {
             return LayerHandle{s, s->doc.layers.size() - 1};
         }, py::arg("name") = "", py::arg("visible") = true, "Appends an empty layer on top and returns it.")
         .def("__eq__", [](const DocState& a, const DocState& b) { return a.doc == b.doc; },
-             "Identical content, every number bit for bit (spec 2.3).")
+             py::is_operator(), "Identical content, every number bit for bit (spec 2.3).")
         .def("__repr__", [](const DocState& s) {
             std::string f = s.format == vac::Format::Unknown ? "" : std::string(" ") + vac::formatName(s.format);
             return "<vac.Document" + f + " " + std::to_string(s.doc.layers.size()) + " layers, " +
@@ -263,7 +263,7 @@ void bindDocument(py::module_& m) {
             if (!vac::moveAbove(h.get(), id, below)) throw py::key_error("no such cells");
         }, py::arg("id"), py::arg("below"), "Draws the cell just in front of `below`.")
         .def_property_readonly("extras", [](const LayerHandle& h) { return extrasDict(h.get().extras); })
-        .def("__eq__", [](const LayerHandle& a, const LayerHandle& b) { return a.get() == b.get(); })
+        .def("__eq__", [](const LayerHandle& a, const LayerHandle& b) { return a.get() == b.get(); }, py::is_operator())
         .def("__repr__", [](const LayerHandle& h) {
             const vac::Layer& l = h.get();
             return "<vac.Layer " + std::to_string(h.index) + " '" + l.name + "' " + std::to_string(l.cellCount()) +
@@ -322,7 +322,7 @@ void bindDocument(py::module_& m) {
         }, "The cells whose boundary holds this cell.")
         .def("__eq__", [](const CellHandle& a, const CellHandle& b) {
             return a.state == b.state && a.layer == b.layer && a.ref == b.ref;
-        })
+        }, py::is_operator())
         .def("__hash__", [](const CellHandle& h) {
             return py::hash(py::make_tuple(reinterpret_cast<std::uintptr_t>(h.state.get()), h.layer,
                                            static_cast<int>(h.ref.kind), h.ref.index));

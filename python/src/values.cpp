@@ -83,7 +83,7 @@ void bindValues(py::module_& m) {
         .def_readwrite("b", &vac::Color::b)
         .def_readwrite("a", &vac::Color::a)
         .def("__iter__", [](const vac::Color& c) { return py::iter(py::make_tuple(c.r, c.g, c.b, c.a)); })
-        .def("__eq__", [](const vac::Color& a, const vac::Color& b) { return a == b; })
+        .def("__eq__", [](const vac::Color& a, const vac::Color& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::Color& c) {
             return "Color(" + num(c.r) + ", " + num(c.g) + ", " + num(c.b) + ", " + num(c.a) + ")";
         });
@@ -94,7 +94,7 @@ void bindValues(py::module_& m) {
              py::arg("forward") = true)
         .def_readwrite("edge", &vac::Halfedge::edge, "id of the key edge")
         .def_readwrite("forward", &vac::Halfedge::forward)
-        .def("__eq__", [](const vac::Halfedge& a, const vac::Halfedge& b) { return a == b; })
+        .def("__eq__", [](const vac::Halfedge& a, const vac::Halfedge& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::Halfedge& h) {
             return "Halfedge(" + std::to_string(h.edge) + (h.forward ? ")" : ", forward=False)");
         });
@@ -107,7 +107,7 @@ void bindValues(py::module_& m) {
         .def_readwrite("halfedges", &vac::Path::halfedges)
         .def_readwrite("vertex", &vac::Path::vertex, "the key vertex when there are no halfedges")
         .def_property_readonly("is_vertex", &vac::Path::isVertex)
-        .def("__eq__", [](const vac::Path& a, const vac::Path& b) { return a == b; })
+        .def("__eq__", [](const vac::Path& a, const vac::Path& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::Path& p) {
             return p.isVertex() ? "Path(vertex=" + std::to_string(p.vertex) + ")"
                                 : "Path(" + halfedgesRepr(p.halfedges) + ")";
@@ -124,7 +124,7 @@ void bindValues(py::module_& m) {
         .def_readwrite("vertex", &vac::Cycle::vertex, "the Steiner vertex when there are no halfedges")
         .def_readwrite("s0", &vac::Cycle::s0)
         .def_property_readonly("is_vertex", &vac::Cycle::isVertex)
-        .def("__eq__", [](const vac::Cycle& a, const vac::Cycle& b) { return a == b; })
+        .def("__eq__", [](const vac::Cycle& a, const vac::Cycle& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::Cycle& c) {
             if (c.isVertex()) return "Cycle(vertex=" + std::to_string(c.vertex) + ")";
             return "Cycle(" + halfedgesRepr(c.halfedges) + (c.s0 != 0 ? ", s0=" + num(c.s0) : "") + ")";
@@ -152,7 +152,7 @@ void bindValues(py::module_& m) {
                       [](vac::AnimatedCycleNode& n, py::object o) { n.before = toLabel(o); })
         .def_property("after", [](const vac::AnimatedCycleNode& n) { return label(n.after); },
                       [](vac::AnimatedCycleNode& n, py::object o) { n.after = toLabel(o); })
-        .def("__eq__", [](const vac::AnimatedCycleNode& a, const vac::AnimatedCycleNode& b) { return a == b; })
+        .def("__eq__", [](const vac::AnimatedCycleNode& a, const vac::AnimatedCycleNode& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::AnimatedCycleNode& n) {
             return "AnimatedCycleNode(label=" + std::to_string(n.label) + ", cell=" + std::to_string(n.cell) + ")";
         });
@@ -162,7 +162,7 @@ void bindValues(py::module_& m) {
              py::arg("nodes") = std::vector<vac::AnimatedCycleNode>{})
         .def_readwrite("nodes", &vac::AnimatedCycle::nodes)
         .def("__len__", [](const vac::AnimatedCycle& c) { return c.nodes.size(); })
-        .def("__eq__", [](const vac::AnimatedCycle& a, const vac::AnimatedCycle& b) { return a == b; })
+        .def("__eq__", [](const vac::AnimatedCycle& a, const vac::AnimatedCycle& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::AnimatedCycle& c) {
             return "<AnimatedCycle of " + std::to_string(c.nodes.size()) + " nodes>";
         });
@@ -180,7 +180,7 @@ void bindValues(py::module_& m) {
         .def_readwrite("fps", &vac::Playback::fps)
         .def_readwrite("mode", &vac::Playback::mode)
         .def_readwrite("subframes", &vac::Playback::subframes)
-        .def("__eq__", [](const vac::Playback& a, const vac::Playback& b) { return a == b; })
+        .def("__eq__", [](const vac::Playback& a, const vac::Playback& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::Playback& p) {
             return "Playback(start=" + num(p.start) + ", end=" + num(p.end) + ", fps=" + num(p.fps) + ")";
         });
@@ -196,7 +196,7 @@ void bindValues(py::module_& m) {
         .def_readwrite("y", &vac::Canvas::y)
         .def_readwrite("width", &vac::Canvas::width)
         .def_readwrite("height", &vac::Canvas::height)
-        .def("__eq__", [](const vac::Canvas& a, const vac::Canvas& b) { return a == b; })
+        .def("__eq__", [](const vac::Canvas& a, const vac::Canvas& b) { return a == b; }, py::is_operator())
         .def("__repr__", [](const vac::Canvas& c) {
             return "Canvas(x=" + num(c.x) + ", y=" + num(c.y) + ", width=" + num(c.width) + ", height=" +
                    num(c.height) + ")";

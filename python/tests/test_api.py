@@ -358,3 +358,10 @@ def test_the_gil_is_released(tools, tmp_path):
         t.join()
         inside = [x for x in ticks for a, b in spans if a < x < b]
         assert inside, f"{name}: no Python code ran during the call ({spans})"
+
+
+def test_equality_with_other_types_is_false():
+    doc = vac.read(conf("valid/key-cells.vac"))
+    for value in (doc, doc.layers[0], doc.layers[0].cells[0], vac.Color(1, 2, 3), vac.Halfedge(1), vac.Cycle()):
+        assert value != 5 and not (value == "x")
+    assert vac.Color(1, 2, 3) == vac.Color(1, 2, 3, 1.0) and vac.Cycle(vertex=2) != vac.Cycle(vertex=3)
