@@ -91,9 +91,9 @@ inline std::string corpusPath(const CorpusSpec& spec) {
     o.preset = spec.preset;
     o = vac::scaleGenOptions(o, std::uint64_t(spec.mb) * 1000000u,
                              [](const vac::Document& d) { return std::uint64_t(vac::writeXml(d).size()); });
-    std::string xml = vac::writeXml(vac::generateDocument(o));
-    std::string error;
-    if (!vac::writeFileAtomic(path, xml, error)) std::fprintf(stderr, "cannot write %s: %s\n", path.c_str(), error.c_str());
+    std::string xml = vac::writeXml(vac::generateDocument(o).document);
+    if (vac::WriteResult w = vac::writeFileAtomic(path, xml); !w)
+        std::fprintf(stderr, "cannot write %s: %s\n", path.c_str(), w.message().c_str());
     return path;
 }
 

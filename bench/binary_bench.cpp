@@ -57,7 +57,7 @@ Document makeDocument(int strokes) {
     doc.playback = Playback{0, 48, 24, PlayMode::Loop, false, {}};
     doc.canvas = Canvas{0, 0, 1920, 1080, {}};
     doc.layers.emplace_back();
-    LayerBuilder b(doc.layers[0]);
+    LayerBuilder b(doc, 0);
     for (int i = 0; i < strokes; ++i) {
         double t = static_cast<double>(i % 48);
         int n = 20 + static_cast<int>(std::exponential_distribution<double>(1.0 / 18.0)(rng));
@@ -87,9 +87,9 @@ struct Data {
 Data* gData = nullptr;
 
 std::string encodeBinary(const Document& doc, bool compress, int level) {
-    std::string out, error;
-    if (!writeBinary(doc, BinaryWriteOptions{compress, level}, out, error)) {
-        std::fprintf(stderr, "writeBinary: %s\n", error.c_str());
+    std::string out;
+    if (WriteResult w = writeBinary(doc, WriteOptions{Format::Binary, compress, level}, out); !w) {
+        std::fprintf(stderr, "writeBinary: %s\n", w.message().c_str());
         std::exit(1);
     }
     return out;

@@ -91,7 +91,7 @@ void BM_Slice(benchmark::State& state) {
         double t = static_cast<double>((k++ * 7919) % static_cast<std::size_t>(keys - 1)) + 0.37;
         SliceResult s = ev.slice(t);
         alive = s.document.layers[0].order.size();
-        if (!s.complete() || alive != 5 * kTracks) {
+        if (!s.ok() || alive != 5 * kTracks) {
             state.SkipWithError("the generated animation does not slice as designed");
             break;
         }
@@ -154,7 +154,7 @@ Document playbackDocument() {
     o.strokes = 50;
     o.faces = 12;
     o.events = 12;
-    return generateDocument(o);
+    return generateDocument(o).document;
 }
 
 void BM_Playback43Slices(benchmark::State& state) {

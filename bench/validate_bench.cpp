@@ -14,7 +14,7 @@ vac::Document squares(int units) {
     using namespace vac;
     Document doc;
     doc.layers.emplace_back();
-    LayerBuilder b(doc.layers[0]);
+    LayerBuilder b(doc, 0);
     for (int u = 0; u < units; ++u) {
         double x = (u % 1000) * 20.0, y = (u / 1000) * 20.0;
         Id v[2][4], e[2][4], f[2];

@@ -23,7 +23,7 @@ vac::Document buildAnimation() {
     doc.playback->end = 1.0;
     doc.layers.emplace_back();
     doc.layers[0].name = "stroke";
-    vac::LayerBuilder b(doc.layers[0]);
+    vac::LayerBuilder b(doc, 0);
     const vac::Color red{220, 30, 30, 1};
 
     const vac::Id point = b.keyVertex(0.0, {0, 0});
@@ -40,9 +40,8 @@ vac::Document buildAnimation() {
 bool writeAndReadBack(const vac::Document& doc, const std::string& path, vac::Format format) {
     vac::WriteOptions options;
     options.format = format;
-    std::string error;
-    if (!vac::writeDocumentFile(doc, path, options, error)) {
-        std::fprintf(stderr, "%s: not written: %s\n", path.c_str(), error.c_str());
+    if (vac::WriteResult w = vac::writeDocumentFile(doc, path, options); !w) {
+        std::fprintf(stderr, "%s: not written: %s\n", path.c_str(), w.message().c_str());
         return false;
     }
     vac::Diagnostics diags;

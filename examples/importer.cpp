@@ -98,11 +98,11 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    const vac::SliceResult s = vac::sliceDocument(doc, t);
+    const vac::SliceResult s = vac::slice(doc, t);
     std::printf("at t=%g:\n", t);
     for (std::size_t i = 0; i < s.document.layers.size(); ++i) {
         std::printf("  layer %zu draws %zu cells\n", i, s.document.layers[i].cellCount());
         printDrawing(s.document.layers[i]);
     }
-    return s.complete() ? 0 : 1;
+    return s.ok() ? 0 : 1;
 }

@@ -168,7 +168,7 @@ inline std::string checkExtremeModel(const ExtremeModel& m) {
         if (!(back.document == doc)) return "XML read-back differs from the model";
     }
     for (bool compress : {false, true}) {
-        BinaryWriteOptions bo;
+        WriteOptions bo;
         bo.compress = compress;
         std::string bin;
         WriteResult wb = writeBinary(doc, bo, bin);
@@ -194,7 +194,7 @@ inline std::string checkExtremeModel(const ExtremeModel& m) {
     for (double t : times) {
         if (!std::isfinite(t)) continue;
         SliceResult s = de.slice(t);
-        if (valid && !s.complete())
+        if (valid && !s.ok())
             return "the slice of a valid document left out cell " + std::to_string(s.skipped.front().cell) + " (" +
                    evalErrorName(s.skipped.front().error) + ")";
         // Slices hold only finite key cells: every slice format takes them.

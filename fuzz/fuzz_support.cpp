@@ -79,12 +79,12 @@ void checkXmlRoundTrip(const Document& doc, bool clean, std::string* xmlOut) {
 #if VAC_FUZZ_BINARY
 void checkBinaryRoundTrip(const Document& doc, bool clean, const std::string* xml) {
     for (bool compress : {false, true}) {
-        BinaryWriteOptions wo;
+        WriteOptions wo;
         wo.compress = compress;
-        std::string bin, error;
-        bool wrote = writeBinary(doc, wo, bin, error);
+        std::string bin;
+        WriteResult wrote = writeBinary(doc, wo, bin);
         if (!wrote) {
-            check(!clean, ("writeBinary refused a clean document: " + error).c_str());
+            check(!clean, ("writeBinary refused a clean document: " + wrote.message()).c_str());
             continue;
         }
         Diagnostics d = quietDiagnostics();
@@ -157,7 +157,7 @@ void checkSlices(const Document& doc, bool valid) {
         WriteResult wt = sliceText(s.document, t, text);
         check(wt.ok(), ("the slice holds what its text cannot: " + wt.message()).c_str());
         if (!strict) continue;
-        if (!s.complete()) {
+        if (!s.ok()) {
             const SliceSkip& k = s.skipped.front();
             fail("slice of a valid document left out cell " + std::to_string(k.cell) + " (" +
                  evalErrorName(k.error) + ") at t=" + std::to_string(t));

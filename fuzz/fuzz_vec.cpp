@@ -17,12 +17,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::checkDocument(r, clean);
     if (!clean) return 0;
     for (bool lossy : {false, true}) {
-        VecWriteOptions wo;
+        WriteOptions wo;
         wo.lossy = lossy;
         std::string out;
         VecWriteReport report;
-        if (!writeVec(r.document, wo, out, report)) {
-            fuzz::check(!lossy, ("lossy writeVec refused a clean document: " + report.error).c_str());
+        if (WriteResult w = writeVec(r.document, wo, out, &report); !w) {
+            fuzz::check(!lossy, ("lossy writeVec refused a clean document: " + w.message()).c_str());
             continue;
         }
         Diagnostics d2;

@@ -129,8 +129,8 @@ int main(int argc, char** argv) {
             vac::WriteOptions wo;
             wo.format = e.format;
             wo.compress = e.compress;
-            std::string encoded, error;
-            if (!vac::encodeDocument(r.document, wo, encoded, error)) continue;
+            std::string encoded;
+            if (!vac::encodeDocument(r.document, wo, encoded)) continue;
             written += save(out / e.target / (stem + e.suffix), encoded);
             if (e.format != vac::Format::Binary) written += save(out / "xml_differential" / (stem + e.suffix), encoded);
             if (e.format == vac::Format::Binary) written += save(out / "roundtrip" / (stem + e.suffix), encoded);

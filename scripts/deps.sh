@@ -11,6 +11,7 @@ packages=(
   clang-format clang-tidy
   libxml2-dev
   python3-jsonschema
+  doxygen
 )
 missing=()
 for p in "${packages[@]}"; do

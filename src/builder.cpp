@@ -5,9 +5,21 @@
 
 namespace vac {
 
-LayerBuilder::LayerBuilder(Layer& layer) : layer_(layer) {
-    for (CellRef r : layer.order) next_ = std::max<Id>(next_, layer.idOf(r) + 1);
+namespace {
+
+Id firstFreeId(const Layer& layer) {
+    Id next = 0;
+    for (CellRef r : layer.order)
+        if (layer.contains(r)) next = std::max<Id>(next, layer.idOf(r) + 1);
+    return next;
 }
+
+}  // namespace
+
+LayerBuilder::LayerBuilder(Document& doc, std::size_t layer)
+    : doc_(&doc), index_(layer), next_(firstFreeId(doc.layers[layer])) {}
+
+LayerBuilder::LayerBuilder(Layer& layer) : layer_(&layer), next_(firstFreeId(layer)) {}
 
 Id LayerBuilder::take(Id used) {
     if (used >= next_) next_ = used + 1;
@@ -24,27 +36,33 @@ static CellRef append(Layer& layer, std::vector<T>& cells, CellKind kind, T&& ce
 
 CellRef LayerBuilder::add(KeyVertex c) {
     take(c.id);
-    return append(layer_, layer_.keyVertices, CellKind::KeyVertex, std::move(c));
+    Layer& l = layer();
+    return append(l, l.keyVertices, CellKind::KeyVertex, std::move(c));
 }
 CellRef LayerBuilder::add(KeyEdge c) {
     take(c.id);
-    return append(layer_, layer_.keyEdges, CellKind::KeyEdge, std::move(c));
+    Layer& l = layer();
+    return append(l, l.keyEdges, CellKind::KeyEdge, std::move(c));
 }
 CellRef LayerBuilder::add(KeyFace c) {
     take(c.id);
-    return append(layer_, layer_.keyFaces, CellKind::KeyFace, std::move(c));
+    Layer& l = layer();
+    return append(l, l.keyFaces, CellKind::KeyFace, std::move(c));
 }
 CellRef LayerBuilder::add(InbetweenVertex c) {
     take(c.id);
-    return append(layer_, layer_.inbetweenVertices, CellKind::InbetweenVertex, std::move(c));
+    Layer& l = layer();
+    return append(l, l.inbetweenVertices, CellKind::InbetweenVertex, std::move(c));
 }
 CellRef LayerBuilder::add(InbetweenEdge c) {
     take(c.id);
-    return append(layer_, layer_.inbetweenEdges, CellKind::InbetweenEdge, std::move(c));
+    Layer& l = layer();
+    return append(l, l.inbetweenEdges, CellKind::InbetweenEdge, std::move(c));
 }
 CellRef LayerBuilder::add(InbetweenFace c) {
     take(c.id);
-    return append(layer_, layer_.inbetweenFaces, CellKind::InbetweenFace, std::move(c));
+    Layer& l = layer();
+    return append(l, l.inbetweenFaces, CellKind::InbetweenFace, std::move(c));
 }
 
 Id LayerBuilder::keyVertex(double time, Vec2 position, Color color) {

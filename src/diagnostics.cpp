@@ -38,7 +38,7 @@ std::string groupKey(const Diagnostic& d) {
 
 }  // namespace
 
-const char* severityName(Severity s) {
+const char* severityName(Severity s) noexcept {
     switch (s) {
         case Severity::Fatal: return "fatal";
         case Severity::Error: return "error";
@@ -48,13 +48,14 @@ const char* severityName(Severity s) {
     return "?";
 }
 
-std::optional<Severity> parseSeverity(std::string_view name) {
+std::optional<Severity> parseSeverity(std::string_view name) noexcept {
     for (Severity s : {Severity::Fatal, Severity::Error, Severity::Warning, Severity::Info})
         if (name == severityName(s)) return s;
     return std::nullopt;
 }
 
 const CodeInfo& codeInfo(Code code) { return table()[static_cast<std::size_t>(code)]; }
+const char* codeName(Code code) { return codeInfo(code).name; }
 const std::vector<CodeInfo>& allCodes() { return table(); }
 
 std::optional<Code> findCode(std::string_view name) {

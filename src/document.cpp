@@ -3,7 +3,7 @@
 
 namespace vac {
 
-const char* cellTypeName(CellType type) {
+const char* cellTypeName(CellType type) noexcept {
     switch (type) {
 #define VAC_CELL_TYPE(Type, Kind, closed, xmlName) \
     case CellType::Type: return xmlName;

@@ -48,7 +48,7 @@ Location SourceMap::locate(int layer, CellRef ref) const {
     return locateOffset(v[ref.index]);
 }
 
-const char* readStatusName(ReadStatus s) {
+const char* readStatusName(ReadStatus s) noexcept {
     switch (s) {
         case ReadStatus::Ok: return "ok";
         case ReadStatus::IoError: return "io-error";
@@ -115,11 +115,6 @@ ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64
     out.resize(used);
     std::fclose(f);
     return status;
-}
-
-bool readFileBytes(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
-                   Diagnostics& diags) {
-    return readFile(path, out, maxBytes, diags) == ReadStatus::Ok;
 }
 
 }  // namespace vac

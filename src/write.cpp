@@ -4,7 +4,17 @@
 
 namespace vac {
 
-const char* writeStatusName(WriteStatus s) {
+const char* formatName(Format f) noexcept {
+    switch (f) {
+        case Format::Xml: return "xml";
+        case Format::Binary: return "binary";
+        case Format::Vec: return "vec";
+        case Format::Unknown: break;
+    }
+    return "unknown";
+}
+
+const char* writeStatusName(WriteStatus s) noexcept {
     switch (s) {
         case WriteStatus::Ok: return "ok";
         case WriteStatus::Unwritable: return "unwritable";
@@ -14,7 +24,7 @@ const char* writeStatusName(WriteStatus s) {
     return "unknown";
 }
 
-bool WriteResult::has(Code code) const {
+bool WriteResult::has(Code code) const noexcept {
     for (const Diagnostic& d : diagnostics)
         if (d.code == code) return true;
     return false;

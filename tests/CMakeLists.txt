@@ -14,6 +14,7 @@ include(GoogleTest)
 set(VAC_TEST_SOURCES
   animation_test.cpp
   binary_test.cpp
+  builder_test.cpp
   conformance_coverage_test.cpp
   eval_test.cpp
   extreme_values_test.cpp
@@ -80,6 +81,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/conformance.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/schema.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/headers.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/reports.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/compile_fail.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/docs.cmake)
 
 # The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code.
 if(TARGET vac_binary)

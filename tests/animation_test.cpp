@@ -113,7 +113,7 @@ TEST(Animation, EventsAppearDisappearHoleSplitMerge) {
     Document doc;
     doc.layers.push_back(r.layer);
     DocumentEvaluator ev(doc);
-    for (double t = 0; t <= 18; t += 0.5) EXPECT_TRUE(ev.slice(t).complete()) << t;
+    for (double t = 0; t <= 18; t += 0.5) EXPECT_TRUE(ev.slice(t).ok()) << t;
     // The hole grows from a point: at t = 0.5 the face has two cycles, one of them tiny.
     SliceResult s = ev.slice(0.5);
     bool found = false;
@@ -307,7 +307,7 @@ TEST(Animation, RandomKeyframedDrawingsBuildValidVacsWhoseKeySlicesAreTheDrawing
         DocumentEvaluator ev(doc);
         for (std::size_t k = 0; k < keys.size(); ++k) {
             SliceResult s = ev.slice(keys[k].time);
-            ASSERT_TRUE(s.complete());
+            ASSERT_TRUE(s.ok());
             const Layer& l = s.document.layers[0];
             IdIndex index(l);
             EXPECT_EQ(l.keyEdges.size(), keys[k].strokes.size()) << "seed " << seed << " key " << k;
@@ -338,7 +338,7 @@ TEST(Animation, RandomKeyframedDrawingsBuildValidVacsWhoseKeySlicesAreTheDrawing
                     if (c.kind != CellKind::KeyVertex) got.push_back(l.idOf(c));
                 EXPECT_EQ(got, want) << "seed " << seed << " key " << k;
             }
-            if (k + 1 < keys.size()) EXPECT_TRUE(ev.slice((keys[k].time + keys[k + 1].time) / 2).complete());
+            if (k + 1 < keys.size()) EXPECT_TRUE(ev.slice((keys[k].time + keys[k + 1].time) / 2).ok());
         }
     }
     EXPECT_EQ(cases, 300u);

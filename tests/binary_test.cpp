@@ -25,7 +25,7 @@ namespace {
 
 std::string encode(const Document& doc, bool compress = false, int level = -1) {
     std::string out, error;
-    EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{compress, level}, out, error)) << error;
+    EXPECT_TRUE(writeBinary(doc, WriteOptions{Format::Binary, compress, level}, out).ok());
     return out;
 }
 
@@ -241,7 +241,7 @@ TEST(BinaryRoundTrip, ThroughTheIoEntryPoint) {
     Document doc = sampleDocument();
     for (bool compress : {false, true}) {
         std::string bytes, error;
-        ASSERT_TRUE(encodeDocument(doc, WriteOptions{Format::Binary, compress, 1}, bytes, error)) << error;
+        ASSERT_TRUE(encodeDocument(doc, WriteOptions{Format::Binary, compress, 1}, bytes).ok());
         Diagnostics d;
         Format f = Format::Unknown;
         ReadResult r = readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d, &f);
@@ -261,7 +261,7 @@ TEST(BinaryRoundTrip, ZlibLevelsAllReadBack) {
         EXPECT_TRUE(r.result.document == doc) << level;
     }
     std::string out, error;
-    EXPECT_FALSE(writeBinary(doc, BinaryWriteOptions{true, 10}, out, error));
+    EXPECT_FALSE(writeBinary(doc, WriteOptions{Format::Binary, true, 10}, out).ok());
 }
 
 // --- container (spec 10.2, 10.3) ----------------------------------------------------------

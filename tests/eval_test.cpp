@@ -10,7 +10,7 @@
 #include "validate/context.hpp"
 #include "vac/builder.hpp"
 #include "vac/gen.hpp"
-#include "vac/eval.hpp"
+#include "eval/engine.hpp"
 #include "vac/validate.hpp"
 
 namespace vac {
@@ -34,7 +34,7 @@ TEST(Eval, TwoKeysMoveLinearly) {
     Id a = b.keyVertex(0, {0, 0});
     Id c = b.keyVertex(10, {100, 50});
     Id v = b.inbetweenVertex(a, c);
-    Evaluator ev(l);
+    EvalEngine ev(l);
     EXPECT_DOUBLE_EQ(ev.tangent(refOf(l, a)).x, 10.0);
     EXPECT_DOUBLE_EQ(ev.tangent(refOf(l, c)).y, 5.0);
     for (double t : {0.0, 1.0, 2.5, 7.0, 10.0}) {
@@ -54,7 +54,7 @@ TEST(Eval, TangentIsTheMeanSlopeAndHermiteInterpolates) {
     Id k2 = b.keyVertex(20, {100, 100});
     Id v1 = b.inbetweenVertex(k0, k1);
     b.inbetweenVertex(k1, k2);
-    Evaluator ev(l);
+    EvalEngine ev(l);
     Vec2 q = ev.tangent(refOf(l, k1));
     EXPECT_DOUBLE_EQ(q.x, 5.0);  // (10 + 0) / 2
     EXPECT_DOUBLE_EQ(q.y, 5.0);  // (0 + 10) / 2
@@ -76,7 +76,7 @@ TEST(Eval, OpenInbetweenEdgeSamplingAndWarp) {
     Id e1 = b.keyOpenEdge(10, a1, b1, line({0, 100}, {300, 100}, 3, 6));
     Id va = b.inbetweenVertex(a0, a1), vb = b.inbetweenVertex(b0, b1);
     Id e = b.inbetweenOpenEdge(halfedgePath({forward(e0)}), halfedgePath({forward(e1)}), {{va}}, {{vb}});
-    Evaluator ev(l);
+    EvalEngine ev(l);
     CellRef r = refOf(l, e);
     EXPECT_EQ(ev.sampleCount(r), 152u);  // floor(300 / 2) + 2
     std::vector<Sample> c;
@@ -103,7 +103,7 @@ TEST(Eval, ClosedInbetweenEdgeStartsAtS0AndShrinksToAPoint) {
     Id c0 = b.keyClosedEdge(0, square);
     Id p = b.keyVertex(10, {50, 50});
     Id ce = b.inbetweenClosedEdge(halfedgeCycle({forward(c0)}, 0.25), steinerCycle(p));
-    Evaluator ev(l);
+    EvalEngine ev(l);
     std::vector<Sample> c;
     ASSERT_TRUE(ev.edgeCurve(refOf(l, ce), 0, c));
     EXPECT_EQ(c.size(), 202u);  // floor(400 / 2) + 2
@@ -127,10 +127,10 @@ TEST(Eval, IntervalIndexAgreesWithAFullScan) {
         Id a = keys[rng() % keys.size()], c = keys[rng() % keys.size()];
         b.inbetweenVertex(a, c);  // some have t1 >= t2: never alive
     }
-    Evaluator ev(l);
-    EvalOptions noIndex;
+    EvalEngine ev(l);
+    EngineOptions noIndex;
     noIndex.timeIndex = false;  // cellsAt() scans instead
-    Evaluator scan(l, noIndex);
+    EvalEngine scan(l, noIndex);
     IdIndex index(l);
     for (double t = -1; t <= 61; t += 0.25) {
         auto fast = ev.cellsAt(t);
@@ -151,7 +151,7 @@ TEST(Eval, MalformedAnimatedCyclesTerminate) {
     Id k0 = b.keyClosedEdge(0, sq), k1 = b.keyClosedEdge(10, sq);
     Id ice = b.inbetweenClosedEdge(halfedgeCycle({forward(k0)}), halfedgeCycle({forward(k1)}));
     Id k2 = b.keyClosedEdge(20, sq);
-    Evaluator ev(l);
+    EvalEngine ev(l);
     FaceCycle out;
     EvalError err = EvalError::None;
     // next never comes back to node 1.
@@ -291,14 +291,14 @@ TEST(Eval, CurveMagnitudeIsTheLargestAbsoluteValue) {
 // every curve, layerEdgeBound() at least every edgeBound(), and provenFinite() the same answer
 // with and without the layer-wide proof.
 void expectFastPathsAgree(const Layer& l, const std::string& what) {
-    Evaluator ev(l);
+    EvalEngine ev(l);
     IdIndex index(l);
-    EvalOptions lazyOptions;
+    EngineOptions lazyOptions;
     lazyOptions.timeIndex = false;
     lazyOptions.cellCache = false;
     std::vector<double> magnitudes;
     for (const KeyEdge& e : l.keyEdges) magnitudes.push_back(curveMagnitude(e.curve));
-    Evaluator lazy(l, index, lazyOptions), given(l, index, lazyOptions, &magnitudes);
+    EvalEngine lazy(l, index, lazyOptions), given(l, index, lazyOptions, &magnitudes);
     EXPECT_EQ(ev.layerEdgeBound(), lazy.layerEdgeBound()) << what;
     EXPECT_EQ(ev.layerEdgeBound(), given.layerEdgeBound()) << what;
     detail::CycleIndex prepared;
@@ -393,14 +393,14 @@ TEST(EvaluatedGeometry, FastPathsAgreeWithFullEvaluation) {
         o.strokes = 24;
         o.faces = 12;
         o.seed = 7;
-        Document doc = generateDocument(o);
+        Document doc = generateDocument(o).document;
         expectFastPathsAgree(doc.layers[0], "generated");
         // One far key vertex defeats the layer-wide proof (layerEdgeBound() >= 10^150): every
         // edge is then proven on its own, with the same validation result.
         Diagnostics before(DiagnosticsOptions{});
         std::uint64_t errors = validate(doc, ValidateOptions{}, before).errors;
         LayerBuilder(doc.layers[0]).keyVertex(0, {1e200, 0});
-        EXPECT_GE(Evaluator(doc.layers[0]).layerEdgeBound(), kSafeMagnitude);
+        EXPECT_GE(EvalEngine(doc.layers[0]).layerEdgeBound(), kSafeMagnitude);
         expectFastPathsAgree(doc.layers[0], "generated, far vertex");
         Diagnostics after(DiagnosticsOptions{});
         EXPECT_EQ(validate(doc, ValidateOptions{}, after).errors, errors) << test::dump(after);
@@ -444,6 +444,39 @@ TEST(EvaluatedGeometry, OverflowingInterpolationIsReported) {
     validate(doc, noEval, quiet);
     EXPECT_FALSE(test::hasCode(quiet, Code::InbetweenBoundaryDeviation)) << test::dump(quiet);
     EXPECT_FALSE(test::hasCode(quiet, Code::EvaluationOverflow)) << test::dump(quiet);
+}
+
+// The public Evaluator: statuses instead of booleans, checked handles, one closed-curve
+// convention for edge curves and face cycles.
+TEST(PublicEvaluator, StatusesHandlesAndClosedCurves) {
+    Layer l;
+    LayerBuilder b(l);
+    Id ce = b.keyClosedEdge(0, {{0, 0, 1}, {10, 0, 1}, {10, 10, 1}, {0, 0, 1}});
+    Id f = b.keyFace(0, {halfedgeCycle({forward(ce)})});
+    Id v = b.keyVertex(0, {3, 4});
+    Evaluator ev(l);
+    std::vector<Sample> curve;
+    ASSERT_TRUE(ev.edgeCurve(refOf(l, ce), 0, curve).ok());
+    ASSERT_GE(curve.size(), 2u);
+    EXPECT_EQ(curve.front(), curve.back());
+    std::vector<FaceCycle> cycles;
+    ASSERT_TRUE(ev.faceCycles(refOf(l, f), 0, cycles));
+    ASSERT_EQ(cycles.size(), 1u);
+    ASSERT_GE(cycles[0].points.size(), 2u);
+    EXPECT_EQ(cycles[0].points.front(), cycles[0].points.back());
+    Vec2 p;
+    ASSERT_TRUE(ev.vertexPosition(refOf(l, v), 0, p).ok());
+    EXPECT_EQ(p, (Vec2{3, 4}));
+    // A handle that names no cell is an error, never a crash.
+    const CellRef nowhere{CellKind::InbetweenEdge, 7};
+    EXPECT_EQ(ev.edgeCurve(nowhere, 0, curve).error, EvalError::BadReference);
+    EXPECT_EQ(ev.vertexPosition(nowhere, 0, p).error, EvalError::BadReference);
+    EXPECT_FALSE(ev.timeSpan(nowhere));
+    EXPECT_FALSE(ev.existsAt(nowhere, 0));
+    EXPECT_FALSE(ev.timeSpan(CellRef{static_cast<CellKind>(3), 0}));
+    EXPECT_TRUE(ev.existsAt(refOf(l, v), 0));
+    EXPECT_FALSE(ev.existsAt(refOf(l, v), 1));
+    EXPECT_STREQ(evalErrorName(EvalError::NotAlive), "not-alive");
 }
 
 }  // namespace

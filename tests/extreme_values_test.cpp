@@ -39,9 +39,9 @@ TEST(ExtremeValues, OverflowingInbetweenVertexIsInvalidAndLeftOutOfTheSlice) {
     EXPECT_TRUE(d.has(Code::EvaluationOverflow));
     // The evaluation itself gives NaN (what the slice held before 6.14.1 and the check of 6.12).
     Evaluator ev(doc.layers[0]);
-    auto p = ev.vertexPosition(CellRef{CellKind::InbetweenVertex, 0}, 0.5);
-    ASSERT_TRUE(p.has_value());
-    EXPECT_FALSE(std::isfinite(p->x));
+    Vec2 p;
+    EXPECT_EQ(ev.vertexPosition(CellRef{CellKind::InbetweenVertex, 0}, 0.5, p).error, EvalError::NonFinite);
+    EXPECT_FALSE(std::isfinite(p.x));
     SliceResult s = slice(doc, 0.5);
     ASSERT_EQ(s.skipped.size(), 1u);
     EXPECT_EQ(s.skipped[0].cell, iv);
@@ -60,7 +60,7 @@ TEST(ExtremeValues, LargeButBoundedInbetweenVertexIsValid) {
     b.inbetweenVertex(a, c);
     Diagnostics d;
     EXPECT_TRUE(validate(doc, ValidateOptions{}, d).valid());
-    EXPECT_TRUE(slice(doc, 0.5).complete());
+    EXPECT_TRUE(slice(doc, 0.5).ok());
 }
 
 TEST(ExtremeValues, WritersNameTheCellAndTheValue) {
@@ -82,7 +82,7 @@ TEST(ExtremeValues, WritersNameTheCellAndTheValue) {
         EXPECT_NE(w.message().find("nan"), std::string::npos) << w.message();
     }
     std::string bin;
-    WriteResult wb = writeBinary(doc, BinaryWriteOptions{}, bin);
+    WriteResult wb = writeBinary(doc, WriteOptions{}, bin);
     EXPECT_TRUE(wb.has(Code::UnwritableValue));
     EXPECT_TRUE(bin.empty());
 }
@@ -99,13 +99,13 @@ TEST(ExtremeValues, DepthOrderNamingNoCellIsRefusedWhereCellsAreListed) {
     EXPECT_TRUE(writeXml(doc, out).has(Code::UnwritableDepthOrder));
     EXPECT_TRUE(sliceText(doc, 0, out).has(Code::UnwritableDepthOrder));
     EXPECT_TRUE(sliceJson(doc, 0, out).has(Code::UnwritableDepthOrder));
-    ASSERT_TRUE(writeBinary(doc, BinaryWriteOptions{}, bin).ok());
+    ASSERT_TRUE(writeBinary(doc, WriteOptions{}, bin).ok());
     Diagnostics d;
     EXPECT_TRUE(readBinary(bin, ReadOptions{}, d).document == doc);
     // A repeated entry, the same.
     doc.layers[0].order.back() = doc.layers[0].order.front();
     EXPECT_TRUE(writeXml(doc, out).has(Code::UnwritableDepthOrder));
-    EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{}, bin).ok());
+    EXPECT_TRUE(writeBinary(doc, WriteOptions{}, bin).ok());
 }
 
 TEST(ExtremeValues, SliceFormatsRefuseInbetweenCells) {

@@ -220,7 +220,10 @@ struct Generated {
 Generated generate(const GenOptions& o) {
     Generated g;
     EXPECT_EQ(checkGenOptions(o), "");
-    g.doc = generateDocument(o, &g.stats);
+    GenResult r = generateDocument(o);
+    EXPECT_TRUE(r.ok()) << r.error;
+    g.doc = std::move(r.document);
+    g.stats = r.stats;
     g.xml = writeXml(g.doc);
     return g;
 }
@@ -363,7 +366,7 @@ TEST(Gen, ScalesToATargetSize) {
     GenOptions o;
     auto xmlSize = [](const Document& d) { return static_cast<std::uint64_t>(writeXml(d).size()); };
     GenOptions s = scaleGenOptions(o, 3000000, xmlSize);
-    std::uint64_t size = writeXml(generateDocument(s)).size();
+    std::uint64_t size = writeXml(generateDocument(s).document).size();
     EXPECT_GT(size, 2700000u);
     EXPECT_LT(size, 3300000u);
     EXPECT_NEAR(static_cast<double>(s.faces) / s.strokes, 16.0 / 64.0, 0.01);
@@ -383,10 +386,16 @@ TEST(Gen, RejectsUnusableOptions) {
     o.events = o.strokes + o.faces + 1;
     EXPECT_NE(checkGenOptions(o), "");
     EXPECT_EQ(checkGenOptions(GenOptions{}), "");
-    GenPreset p;
-    EXPECT_TRUE(parseGenPreset("huge", p));
-    EXPECT_EQ(p, GenPreset::Huge);
-    EXPECT_FALSE(parseGenPreset("wide", p));
+    EXPECT_EQ(parseGenPreset("huge"), GenPreset::Huge);
+    EXPECT_EQ(parseGenPreset(genPresetName(GenPreset::Long)), GenPreset::Long);
+    EXPECT_FALSE(parseGenPreset("wide"));
+    // Options checkGenOptions() refuses give no document and the same message.
+    GenOptions bad;
+    bad.samples = 1;
+    GenResult refused = generateDocument(bad);
+    EXPECT_FALSE(refused.ok());
+    EXPECT_EQ(refused.error, checkGenOptions(bad));
+    EXPECT_TRUE(refused.document.layers.empty());
 }
 
 TEST(Gen, ToolWritesTheSameValidFileTwice) {

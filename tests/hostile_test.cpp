@@ -135,7 +135,7 @@ Outcome readHostile(const std::string& text, const ReadOptions& opt, bool evalua
         validate(o.result.document, ValidateOptions{}, o.diags, &o.result.sourceMap);
 #ifdef VAC_HOSTILE_SLICE
         if (evaluate) {
-            SliceResult s = sliceDocument(o.result.document, 0.5);
+            SliceResult s = slice(o.result.document, 0.5);
             (void)s;
         }
 #else
@@ -342,8 +342,8 @@ TEST(Hostile, ZlibBomb) {
     wo.format = Format::Binary;
     wo.compress = true;
     wo.level = 9;
-    std::string bytes, error;
-    if (!encodeDocument(d, wo, bytes, error)) GTEST_SKIP() << "no binary encoding in this build: " << error;
+    std::string bytes;
+    if (WriteResult w = encodeDocument(d, wo, bytes); !w) GTEST_SKIP() << "no binary encoding in this build: " << w.message();
     d = Document();
     ASSERT_LT(bytes.size(), 1u << 20) << "the payload should compress well";
     for (int which = 0; which < 2; ++which) {
@@ -406,10 +406,10 @@ std::string lengthDelimited(int field, const std::string& body) {
 }
 
 bool binaryBuilt() {
-    std::string bytes, error;
+    std::string bytes;
     WriteOptions wo;
     wo.format = Format::Binary;
-    return encodeDocument(Document(), wo, bytes, error);
+    return encodeDocument(Document(), wo, bytes).ok();
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST(KeptContent, XmlToBinaryToXmlKeepsEveryKind) {
     const std::string xml = writeXml(p.result.document);
     for (bool compress : {false, true}) {
         std::string bin, error;
-        ASSERT_TRUE(writeBinary(p.result.document, BinaryWriteOptions{compress, -1}, bin, error)) << error;
+        ASSERT_TRUE(writeBinary(p.result.document, WriteOptions{Format::Binary, compress, -1}, bin).ok());
         Diagnostics d;
         ReadResult r = readBinary(bin, ReadOptions{}, d);
         ASSERT_TRUE(r.ok()) << test::dump(d);

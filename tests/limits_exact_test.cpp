@@ -173,7 +173,7 @@ TEST(LimitsExact, EachLimitFailsAtExactlyLimitPlusOne) {
         Document doc = row.make(n);
         for (bool binary : {false, true}) {
             std::string bytes;
-            ASSERT_TRUE(binary ? writeBinary(doc, BinaryWriteOptions{}, bytes).ok() : writeXml(doc, bytes).ok()) << row.what;
+            ASSERT_TRUE(binary ? writeBinary(doc, WriteOptions{}, bytes).ok() : writeXml(doc, bytes).ok()) << row.what;
             SCOPED_TRACE(std::string(row.what) + (binary ? " (binary)" : " (XML)"));
             Diagnostics atLimit;
             ReadResult r = readWith(bytes, binary, row, n, atLimit);
@@ -202,14 +202,14 @@ TEST(LimitsExact, BytesAndCompressionRatio) {
         EXPECT_EQ(d.has(Code::LimitBytes), limit < xml.size()) << limit;
         EXPECT_EQ(r.status == ReadStatus::LimitExceeded, limit < xml.size());
     }
-    BinaryWriteOptions z;
+    WriteOptions z;
     z.compress = true;
     std::string bin;
     ASSERT_TRUE(writeBinary(doc, z, bin).ok());
     Diagnostics probe;
     ASSERT_TRUE(readBinary(bin, ReadOptions{}, probe).ok());
     std::string plain;
-    ASSERT_TRUE(writeBinary(doc, BinaryWriteOptions{}, plain).ok());
+    ASSERT_TRUE(writeBinary(doc, WriteOptions{}, plain).ok());
     const std::uint64_t payload = plain.size() - kBinaryHeaderSize, stored = bin.size() - kBinaryHeaderSize;
     ASSERT_GT(payload, 2 * stored);
     // The smallest ratio limit that holds: ceil(payload / stored).

@@ -71,7 +71,7 @@ TEST(Render, OpenStrokeOutlineHasBisectorJoinsAndRoundCaps) {
 TEST(Render, ClosedStrokeHasTwoRingsAndFacesKeepHolesAndWinding) {
     Document doc = load(test::sourcePath("conformance/valid/event-hole-appear.vac"));
     Frame f = frameAt(doc, 10);
-    ASSERT_TRUE(f.complete());
+    ASSERT_TRUE(f.ok());
     std::size_t faces = 0, strokes = 0;
     for (const Drawable& d : f.drawables) {
         if (d.kind == DrawableKind::Face) {
@@ -99,8 +99,8 @@ TEST(Render, InbetweenCellsAreDrawnWithTheirSourceTypeInDepthOrder) {
     FrameBuilder frames(doc);
     Frame f;
     frames.frameAt(5, f);
-    ASSERT_TRUE(f.complete());
-    SliceResult s = sliceDocument(doc, 5);
+    ASSERT_TRUE(f.ok());
+    SliceResult s = slice(doc, 5);
     std::vector<Id> sliceIds;
     for (CellRef r : s.document.layers[0].order)
         if (r.kind != CellKind::KeyVertex) sliceIds.push_back(s.document.layers[0].idOf(r));
@@ -164,7 +164,7 @@ TEST(Render, CellsThatCannotBeEvaluatedAreReportedNotDrawn) {
     Id k0 = b.keyVertex(0, {0, 0}), k1 = b.keyVertex(2, {0, 0});
     b.inbetweenOpenEdge(vertexPath(k0), vertexPath(k1), {{1234}}, {{1234}});
     Frame f = frameAt(doc, 1);
-    EXPECT_FALSE(f.complete());
+    EXPECT_FALSE(f.ok());
     EXPECT_TRUE(f.drawables.empty());
 }
 

@@ -120,7 +120,7 @@ TEST(LocationPath, EveryConformanceDiagnosticFollowsTheSyntax) {
 #if VAC_HAVE_BINARY
         if (!r.ok() || bytes.find("<vac") == std::string::npos) continue;
         std::string bin, error;
-        ASSERT_TRUE(writeBinary(r.document, BinaryWriteOptions{}, bin, error)) << error;
+        ASSERT_TRUE(writeBinary(r.document, WriteOptions{}, bin).ok());
         Diagnostics db;
         ReadResult rb = readBinary(bin, ReadOptions{}, db);
         if (rb.ok()) validate(rb.document, ValidateOptions{}, db, &rb.sourceMap);
@@ -189,7 +189,7 @@ TEST(FormatDetection, InputThatIsNotAVacIsNotVac) {
     // XML that breaks off, or has no element, is the XML reader's to explain.
     for (const std::string& xml : {kHeader, kHeader + "<vac version=\"1.0\"><layer>"}) {
         Diagnostics d;
-        readAny(xml, d);
+        EXPECT_FALSE(readAny(xml, d).ok());
         EXPECT_FALSE(d.has(Code::NotVac)) << xml << test::dump(d);
         EXPECT_TRUE(d.hasFatal());
     }

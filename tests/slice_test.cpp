@@ -47,7 +47,7 @@ void expectWellFormedSlice(const Document& src, const SliceResult& s, double t, 
         for (std::size_t k = 0; k < l.order.size(); ++k) {
             CellRef src = s.sources[li][k];
             EXPECT_EQ(l.idOf(l.order[k]), from.idOf(src)) << what;
-            EXPECT_TRUE(ev.aliveAt(src, t)) << what;
+            EXPECT_TRUE(ev.existsAt(src, t)) << what;
             auto depth = std::find(from.order.begin(), from.order.end(), src) - from.order.begin();
             if (k > 0) EXPECT_GT(static_cast<std::uint32_t>(depth), lastDepth) << what;
             lastDepth = static_cast<std::uint32_t>(depth);
@@ -66,7 +66,7 @@ TEST(Slice, EveryValidFileSlicesToAValidVacAtManyTimes) {
         for (double t : test::manyTimes(doc, 32)) {
             SliceResult s = ev.slice(t);
             std::string what = stem(f) + " at t=" + std::to_string(t);
-            EXPECT_TRUE(s.complete()) << what << ": " << (s.skipped.empty() ? "" : evalErrorName(s.skipped[0].error));
+            EXPECT_TRUE(s.ok()) << what << ": " << (s.skipped.empty() ? "" : evalErrorName(s.skipped[0].error));
             expectWellFormedSlice(doc, s, t, what);
             Diagnostics d(DiagnosticsOptions{});
             ValidateSummary v = validate(s.document, ValidateOptions{}, d);
@@ -86,14 +86,15 @@ TEST(Slice, GeneratedAnimationsSliceToValidVacs) {
         o.events = 12;
         o.keys = 4;
         o.preset = preset;
-        GenStats stats;
-        Document doc = generateDocument(o, &stats);
+        GenResult gen = generateDocument(o);
+        const GenStats& stats = gen.stats;
+        const Document& doc = gen.document;
         EXPECT_EQ(stats.placedEvents(), 12u);
         DocumentEvaluator ev(doc);
         for (double t : test::manyTimes(doc, 40)) {
             SliceResult s = ev.slice(t);
             std::string what = std::string(genPresetName(preset)) + " at t=" + std::to_string(t);
-            EXPECT_TRUE(s.complete()) << what;
+            EXPECT_TRUE(s.ok()) << what;
             expectWellFormedSlice(doc, s, t, what);
             Diagnostics d(DiagnosticsOptions{});
             EXPECT_EQ(validate(s.document, ValidateOptions{}, d).errors, 0u) << what << "\n" << test::dump(d);
@@ -103,9 +104,9 @@ TEST(Slice, GeneratedAnimationsSliceToValidVacs) {
 
 TEST(Slice, RoundTripsThroughXml) {
     Document doc = loadValid("eval-face-morph.vac");
-    SliceResult s = sliceDocument(doc, 3.5);
+    SliceResult s = slice(doc, 3.5);
     std::string bytes, error;
-    ASSERT_TRUE(encodeDocument(s.document, WriteOptions{}, bytes, error)) << error;
+    ASSERT_TRUE(encodeDocument(s.document, WriteOptions{}, bytes).ok());
     Diagnostics d(DiagnosticsOptions{});
     ReadResult back = readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d);
     ASSERT_TRUE(back.ok());
@@ -197,7 +198,7 @@ TEST(Slice, TorusFramesValidateAndTheHoleChangesKind) {
     for (int f = 0; f <= 47; ++f) {
         for (double t : {static_cast<double>(f), f + 0.5}) {
             SliceResult s = ev.slice(t);
-            EXPECT_TRUE(s.complete()) << t;
+            EXPECT_TRUE(s.ok()) << t;
             Diagnostics d(DiagnosticsOptions{});
             EXPECT_EQ(validate(s.document, ValidateOptions{}, d).errors, 0u) << t << "\n" << test::dump(d);
         }

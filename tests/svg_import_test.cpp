@@ -316,7 +316,7 @@ TEST(SvgImport, SvgOutOfTheRendererReadsBackAsTheSameDrawing) {
         ASSERT_TRUE(rr.ok());
         for (double t : {0.0, 3.5, 10.0, 27.5}) {
             SliceResult sr = slice(rr.document, t);
-            ASSERT_TRUE(sr.complete());
+            ASSERT_TRUE(sr.ok());
             const Document& s = sr.document;
             SvgOptions so;
             so.background = false;

@@ -97,9 +97,9 @@ double round6(double v) {
 
 // The key-edge curves of the .vec the exporter wrote, as our reader reads them back.
 std::vector<KeyEdge> written(const Document& doc, std::string& vec, VecWriteReport& rep, bool lossy = true) {
-    VecWriteOptions o;
+    WriteOptions o;
     o.lossy = lossy;
-    EXPECT_TRUE(writeVec(doc, o, vec, rep)) << rep.error;
+    EXPECT_TRUE(writeVec(doc, o, vec, &rep).ok());
     Diagnostics d;
     ReadResult r = readVec(std::vector<char>(vec.begin(), vec.end()), ReadOptions{}, d);
     EXPECT_TRUE(r.ok()) << test::dump(d);
@@ -155,7 +155,9 @@ Document denseCurves() {
 TEST(VpaintCurves, WrittenCurvesAreFixedPointsOfVpaintsLoad) {
     Document d = denseCurves();
     std::string out, error;
-    EXPECT_FALSE(writeVec(d, out, error));
+    WriteResult refusal = writeVec(d, WriteOptions{}, out);
+    EXPECT_FALSE(refusal.ok());
+    error = refusal.message();
     EXPECT_NE(error.find("closer than 2.5"), std::string::npos) << error;
     std::string vec;
     VecWriteReport rep;
@@ -179,7 +181,7 @@ TEST(VpaintCurves, GeneratedAnimationsSurviveVpaint) {
     g.strokes = 24;
     g.faces = 6;
     g.samples = 64;
-    Document d = generateDocument(g);
+    Document d = generateDocument(g).document;
     std::string vec;
     VecWriteReport rep;
     expectFixedPoints(written(d, vec, rep), "generated");
@@ -211,14 +213,16 @@ TEST(VpaintCurves, MetaIsRefusedOrReported) {
     d.layers.emplace_back();
     LayerBuilder(d.layers[0]).keyVertex(0, {0, 0});
     std::string out, error;
-    EXPECT_FALSE(writeVec(d, out, error));
+    WriteResult refusal = writeVec(d, WriteOptions{}, out);
+    EXPECT_FALSE(refusal.ok());
+    error = refusal.message();
     EXPECT_NE(error.find("meta"), std::string::npos) << error;
     std::string bytes;
-    EXPECT_FALSE(encodeDocument(d, WriteOptions{Format::Vec}, bytes, error));
+    EXPECT_FALSE(encodeDocument(d, WriteOptions{Format::Vec}, bytes).ok());
     WriteOptions lossy{Format::Vec};
     lossy.lossy = true;
     std::vector<std::string> lost;
-    ASSERT_TRUE(encodeDocument(d, lossy, bytes, error, &lost)) << error;
+    ASSERT_TRUE(encodeDocument(d, lossy, bytes, &lost).ok());
     ASSERT_EQ(lost.size(), 1u);
     EXPECT_NE(lost[0].find("meta"), std::string::npos);
 }
@@ -231,13 +235,15 @@ TEST(VpaintCurves, NonFiniteNumbersAreAnErrorThatSaysWhere) {
     Id e = b.keyOpenEdge(0, v, v, {{0, 0, 1}, {NAN, 1, 1}, {0, 0, 1}});
     const std::string where = "not finite (layer 0, cell " + std::to_string(e) + ")";
     for (bool lossy : {false, true}) {
-        VecWriteOptions o;
+        WriteOptions o;
         o.lossy = lossy;
         std::string out;
         VecWriteReport rep;
-        EXPECT_FALSE(writeVec(d, o, out, rep));
+        WriteResult w = writeVec(d, o, out, &rep);
+        EXPECT_FALSE(w.ok());
+        EXPECT_TRUE(w.has(Code::UnwritableValue));
         EXPECT_TRUE(out.empty());
-        EXPECT_NE(rep.error.find(where), std::string::npos) << rep.error;
+        EXPECT_NE(w.message().find(where), std::string::npos) << w.message();
     }
 }
 

@@ -118,7 +118,7 @@ std::string bigVec(const Document& torus, int copies) {
     for (int k = 0; k < copies; ++k) appendShifted(big.layers[0], torus.layers[0], static_cast<Id>(100 * k));
     std::string out;
     VecWriteReport rep;
-    EXPECT_TRUE(writeVec(big, VecWriteOptions{}, out, rep)) << rep.error;
+    EXPECT_TRUE(writeVec(big, WriteOptions{}, out, &rep).ok());
     return out;
 }
 
@@ -147,7 +147,7 @@ TEST(VpaintExport, TorusRoundTrip) {
 
     std::string vec1;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(viaXml.result.document, VecWriteOptions{}, vec1, rep)) << rep.error;
+    ASSERT_TRUE(writeVec(viaXml.result.document, WriteOptions{}, vec1, &rep).ok());
     EXPECT_EQ(rep.version, "1.6");
     EXPECT_TRUE(rep.lost.empty()) << rep.lost.front();
     Diagnostics d;
@@ -158,7 +158,7 @@ TEST(VpaintExport, TorusRoundTrip) {
     EXPECT_EQ(writeXml(b), xml1);
     std::string vec2;
     std::string error;
-    ASSERT_TRUE(writeVec(b, vec2, error)) << error;
+    ASSERT_TRUE(writeVec(b, WriteOptions{}, vec2).ok());
     EXPECT_EQ(vec2, vec1);
 }
 
@@ -168,7 +168,7 @@ TEST(VpaintExport, TorusCurvesNotDensified) {
     Document a = importTorus();
     std::string out;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(a, VecWriteOptions{}, out, rep));
+    ASSERT_TRUE(writeVec(a, WriteOptions{}, out, &rep).ok());
     EXPECT_FALSE(contains(rep.notes, "extra samples"));
     EXPECT_NE(out.find("xywdense(5 374.316,155.509,3 "), std::string::npos);
 }
@@ -187,16 +187,18 @@ TEST(VpaintExport, StrictRefusesWhatVecCannotSay) {
     Cycle before{{{c0, true}}, 0, 0.5};
     b.inbetweenClosedEdge(before, Cycle{{{c1, true}}, 0, 0.0});
     std::string out, error;
-    EXPECT_FALSE(writeVec(d, out, error));
+    WriteResult refusal = writeVec(d, WriteOptions{}, out);
+    EXPECT_FALSE(refusal.ok());
+    error = refusal.message();
     EXPECT_NE(error.find("whole frames"), std::string::npos) << error;
     EXPECT_NE(error.find("winding"), std::string::npos) << error;
     EXPECT_NE(error.find("before cycles"), std::string::npos) << error;
     EXPECT_TRUE(out.empty());
 
-    VecWriteOptions lossy;
+    WriteOptions lossy;
     lossy.lossy = true;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(d, lossy, out, rep)) << rep.error;
+    ASSERT_TRUE(writeVec(d, lossy, out, &rep).ok());
     EXPECT_TRUE(contains(rep.lost, "whole frames"));
     EXPECT_TRUE(contains(rep.lost, "winding"));
     EXPECT_TRUE(contains(rep.lost, "before cycles"));
@@ -213,12 +215,13 @@ TEST(VpaintExport, NonFiniteIsAnErrorEvenWhenLossy) {
     d.layers.emplace_back();
     LayerBuilder b(d.layers[0]);
     b.keyVertex(0, {std::nan(""), 0});
-    VecWriteOptions lossy;
+    WriteOptions lossy;
     lossy.lossy = true;
     std::string out;
     VecWriteReport rep;
-    EXPECT_FALSE(writeVec(d, lossy, out, rep));
-    EXPECT_NE(rep.error.find("not finite"), std::string::npos);
+    WriteResult w = writeVec(d, lossy, out, &rep);
+    EXPECT_FALSE(w.ok());
+    EXPECT_NE(w.message().find("not finite"), std::string::npos);
 }
 
 TEST(VpaintExport, SeveralLayersWrite17) {
@@ -226,7 +229,7 @@ TEST(VpaintExport, SeveralLayersWrite17) {
     ASSERT_TRUE(p.result.ok());
     std::string out;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(p.result.document, VecWriteOptions{}, out, rep)) << rep.error;
+    ASSERT_TRUE(writeVec(p.result.document, WriteOptions{}, out, &rep).ok());
     EXPECT_EQ(rep.version, "1.7");
     EXPECT_TRUE(contains(rep.notes, "2 layers"));
     Diagnostics d;
@@ -244,7 +247,7 @@ TEST(VpaintExport, DensifiesLongSegments) {
     ASSERT_TRUE(p.result.ok());
     std::string out;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(p.result.document, VecWriteOptions{}, out, rep)) << rep.error;
+    ASSERT_TRUE(writeVec(p.result.document, WriteOptions{}, out, &rep).ok());
     EXPECT_TRUE(contains(rep.notes, "extra samples"));
     Diagnostics d;
     Document back = reimport(out, d);
@@ -259,9 +262,9 @@ TEST(VpaintExport, DensifiesLongSegments) {
     EXPECT_NE(out.find("cycleoffset=\"0.25\""), std::string::npos);
     EXPECT_EQ(back.layers[0].inbetweenEdges[1].afterCycle.s0, 0.25);
     // Without densify, the samples are written as they are.
-    VecWriteOptions raw;
+    WriteOptions raw;
     raw.densify = false;
-    ASSERT_TRUE(writeVec(p.result.document, raw, out, rep));
+    ASSERT_TRUE(writeVec(p.result.document, raw, out, &rep).ok());
     Diagnostics d2;
     Document same = reimport(out, d2);
     EXPECT_TRUE(same.layers[0].keyEdges[0].curve == p.result.document.layers[0].keyEdges[0].curve);
@@ -271,12 +274,14 @@ TEST(VpaintExport, KeyCellsConformanceFileNeedsLossy) {
     test::Parsed p = test::parseXml(test::readText(test::sourcePath("conformance/valid/key-cells.vac")));
     ASSERT_TRUE(p.result.ok());
     std::string out, error;
-    EXPECT_FALSE(writeVec(p.result.document, out, error));
+    WriteResult refusal = writeVec(p.result.document, WriteOptions{}, out);
+    EXPECT_FALSE(refusal.ok());
+    error = refusal.message();
     EXPECT_NE(error.find("winding"), std::string::npos);
-    VecWriteOptions lossy;
+    WriteOptions lossy;
     lossy.lossy = true;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(p.result.document, lossy, out, rep));
+    ASSERT_TRUE(writeVec(p.result.document, lossy, out, &rep).ok());
     EXPECT_TRUE(contains(rep.lost, "meta"));
     Diagnostics d;
     Document back = reimport(out, d);
@@ -294,18 +299,19 @@ TEST(VpaintExport, ExtrasTravelUnlessTheirNameIsTaken) {
     Document doc = p.result.document;
     std::string out;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(doc, VecWriteOptions{}, out, rep));
+    ASSERT_TRUE(writeVec(doc, WriteOptions{}, out, &rep).ok());
     Diagnostics d;
     Document back = reimport(out, d);
     EXPECT_TRUE(back.layers[0].keyVertices[0].extras == doc.layers[0].keyVertices[0].extras);
 
     doc.layers[0].keyVertices[0].extras.attributes.push_back({"position", "9 9"});
     // Strict export refuses to drop it (A.3.2); the lossy one drops it and says so.
-    EXPECT_FALSE(writeVec(doc, VecWriteOptions{}, out, rep));
-    EXPECT_NE(rep.error.find("kept attributes"), std::string::npos) << rep.error;
-    VecWriteOptions lossy;
+    WriteResult w = writeVec(doc, WriteOptions{}, out, &rep);
+    EXPECT_FALSE(w.ok());
+    EXPECT_NE(w.message().find("kept attributes"), std::string::npos) << w.message();
+    WriteOptions lossy;
     lossy.lossy = true;
-    ASSERT_TRUE(writeVec(doc, lossy, out, rep));
+    ASSERT_TRUE(writeVec(doc, lossy, out, &rep).ok());
     EXPECT_TRUE(contains(rep.lost, "kept attributes"));
     Diagnostics d2;
     Document again = reimport(out, d2);
@@ -318,7 +324,7 @@ TEST(VpaintExport, ThroughTheIoEntryPoint) {
     WriteOptions w;
     w.format = Format::Vec;
     std::string out, error;
-    ASSERT_TRUE(encodeDocument(a, w, out, error)) << error;
+    ASSERT_TRUE(encodeDocument(a, w, out).ok());
     EXPECT_EQ(detectFormat(out.data(), out.size()), Format::Vec);
     Diagnostics d;
     Format f = Format::Unknown;
@@ -361,7 +367,7 @@ TEST(VpaintExport, HugeSegmentsAreNotDensifiedWithoutBound) {
     b.keyOpenEdge(0, v1, v2, {{0, 0, 1}, {1e12, 0, 1}});
     std::string out;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(d, VecWriteOptions{}, out, rep)) << rep.error;
+    ASSERT_TRUE(writeVec(d, WriteOptions{}, out, &rep).ok());
     EXPECT_TRUE(contains(rep.notes, "too long"));
     EXPECT_LT(out.size(), 4000u);
 }
@@ -379,7 +385,7 @@ TEST(VpaintExport, DensifyingHasOneBudgetPerDocument) {
     }
     std::string out;
     VecWriteReport rep;
-    ASSERT_TRUE(writeVec(d, VecWriteOptions{}, out, rep)) << rep.error;
+    ASSERT_TRUE(writeVec(d, WriteOptions{}, out, &rep).ok());
     EXPECT_TRUE(contains(rep.notes, "extra samples"));
     EXPECT_TRUE(contains(rep.notes, "too long"));
     Diagnostics diags;

@@ -524,7 +524,7 @@ TEST(VpaintImport, TorusWithRenumberedAndReorderedNodes) {
             std::rotate(c.nodes.begin(), c.nodes.begin() + static_cast<long>(c.nodes.size() / 2), c.nodes.end());
         }
     std::string vec, error;
-    ASSERT_TRUE(writeVec(doc, vec, error)) << error;
+    ASSERT_TRUE(writeVec(doc, WriteOptions{}, vec).ok());
     test::VecParsed q = test::importVecText(vec);
     ASSERT_TRUE(q.result.ok());
     validate(q.result.document, ValidateOptions{}, q.diags, &q.result.sourceMap);

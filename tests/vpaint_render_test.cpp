@@ -91,7 +91,7 @@ TEST(VpaintRender, EveryFrameSlicesAndValidates) {
     std::vector<SliceResult> slices;
     for (int f = 0; f <= 47; ++f) {
         SliceResult s = ev.slice(f);
-        EXPECT_TRUE(s.complete()) << "frame " << f;
+        EXPECT_TRUE(s.ok()) << "frame " << f;
         Diagnostics d;
         validate(s.document, ValidateOptions{}, d);
         EXPECT_FALSE(d.hasErrors()) << "frame " << f << "\n" << test::dump(d);
@@ -120,7 +120,7 @@ TEST(VpaintRender, TorusAgainstVPaintRenders) {
     std::string dir = outDir();
     for (const Frame& f : frames) {
         SliceResult s = ev.slice(f.t);
-        ASSERT_TRUE(s.complete()) << f.name;
+        ASSERT_TRUE(s.ok()) << f.name;
         std::string svg = dir + "/" + f.name + ".svg", png = dir + "/" + f.name + ".png";
         writeText(svg, renderSvg(s.document));
         std::string out;

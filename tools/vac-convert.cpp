@@ -165,9 +165,8 @@ int convert(const std::string& in, const std::string& out, const vac::WriteOptio
         const vac::Document& doc = r.document;
         std::string bytes = vacview::animatedSvg(doc, vacview::buildMovie(doc, vacview::playbackTimes(doc, 1)),
                                                  vacview::playbackFps(doc), vacview::playbackMode(doc));
-        std::string error;
-        if (!vac::writeFileAtomic(out, bytes, error)) {
-            std::fprintf(stderr, "vac-convert: %s\n", error.c_str());
+        if (vac::WriteResult w = vac::writeFileAtomic(out, bytes); !w) {
+            std::fprintf(stderr, "vac-convert: %s\n", w.message().c_str());
             return 2;
         }
         return 0;

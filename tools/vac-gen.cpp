@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <optional>
 
 #include "vac/gen.hpp"
 #include "vac/io.hpp"
@@ -96,7 +97,9 @@ int main(int argc, char** argv) {
             opt.seed = n;
             ++i;
         } else if (a == "--preset") {
-            if (!value || !vac::parseGenPreset(value, opt.preset)) return usage("--preset must be long or huge");
+            std::optional<vac::GenPreset> preset = value ? vac::parseGenPreset(value) : std::nullopt;
+            if (!preset) return usage("--preset must be long or huge");
+            opt.preset = *preset;
             ++i;
         } else if (a == "--target-mb") {
             if (!parseCount(value, 100000, n) || n == 0) return usage("--target-mb needs a size in MB (1-100000)");
@@ -125,18 +128,16 @@ int main(int argc, char** argv) {
         opt = vac::scaleGenOptions(opt, static_cast<std::uint64_t>(targetMb * 1e6),
                                    [](const vac::Document& d) { return static_cast<std::uint64_t>(vac::writeXml(d).size()); });
     }
-    std::string problem = vac::checkGenOptions(opt);
-    if (!problem.empty()) return usage(problem);
-
-    vac::GenStats stats;
-    vac::Document doc = vac::generateDocument(opt, &stats);
-    std::string error;
+    vac::GenResult gen = vac::generateDocument(opt);
+    if (!gen) return usage(gen.error);
+    const vac::Document& doc = gen.document;
+    const vac::GenStats& stats = gen.stats;
     if (out == "-") {
         if (wopt.format != vac::Format::Xml) return usage("standard output takes XML only");
         std::string text = vac::writeXml(doc);
         if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) return 2;
-    } else if (!vac::writeDocumentFile(doc, out, wopt, error)) {
-        std::fprintf(stderr, "vac-gen: %s\n", error.c_str());
+    } else if (vac::WriteResult w = vac::writeDocumentFile(doc, out, wopt); !w) {
+        std::fprintf(stderr, "vac-gen: %s\n", w.message().c_str());
         return 2;
     }
     if (printStats) {

@@ -125,7 +125,7 @@ bool validPattern(const std::string& pattern) {
 void reportSkipped(const vac::SliceResult& r, double t) {
     for (const vac::SliceSkip& s : r.skipped)
         std::fprintf(stderr, "vac-slice: t=%g: layer %d cell %u left out: %s\n", t, s.layer, s.cell,
-                     vac::evalErrorName(s.error));
+                     vac::evalErrorMessage(s.error));
 }
 
 }  // namespace
@@ -203,8 +203,7 @@ int main(int argc, char** argv) {
     }
     int status = 0;
     if (check) {
-        vac::validate(r.document, vac::ValidateOptions{}, diags, &r.sourceMap);
-        if (diags.hasErrors()) {
+        if (!vac::validate(r.document, vac::ValidateOptions{}, diags, &r.sourceMap).valid()) {
             for (const vac::Diagnostic& d : diags.items())
                 if (d.severity == vac::Severity::Error)
                     std::fprintf(stderr, "%s: %s\n", file.c_str(), d.message.c_str());
@@ -230,14 +229,14 @@ int main(int argc, char** argv) {
         for (double t : times) {
             slices.push_back(ev.slice(t));
             reportSkipped(slices.back(), t);
-            if (!slices.back().complete()) status = 1;
+            if (!slices.back().ok()) status = 1;
         }
         for (std::size_t k = 0; k < times.size(); ++k) cf.push_back(vac::ContactFrame{&slices[k].document, times[k]});
-        std::string bytes, error;
+        std::string bytes;
         vac::WriteResult w = vac::renderContactSheet(cf, columns, vac::SvgOptions{}, bytes);
         if (!w.ok()) return refused(out, w);
-        if (!vac::writeFileAtomic(out, bytes, error)) {
-            std::fprintf(stderr, "vac-slice: %s\n", error.c_str());
+        if (w = vac::writeFileAtomic(out, bytes); !w) {
+            std::fprintf(stderr, "vac-slice: %s\n", w.message().c_str());
             return 2;
         }
         return status;
@@ -249,15 +248,15 @@ int main(int argc, char** argv) {
         double t = times[k];
         vac::SliceResult s = ev.slice(t);
         reportSkipped(s, t);
-        if (!s.complete()) status = 1;
-        std::string bytes, error;
+        if (!s.ok()) status = 1;
+        std::string bytes;
         std::string target = frames.empty() ? out : frameName(out, wholeTimes ? std::lround(t) : static_cast<long>(k));
         vac::WriteResult w = encode(s, t, target.empty() ? std::string(".vac") : target, bytes);
         if (!w.ok()) return refused(target, w);
         if (target.empty()) {
             std::fwrite(bytes.data(), 1, bytes.size(), stdout);
-        } else if (!vac::writeFileAtomic(target, bytes, error)) {
-            std::fprintf(stderr, "vac-slice: %s\n", error.c_str());
+        } else if (w = vac::writeFileAtomic(target, bytes); !w) {
+            std::fprintf(stderr, "vac-slice: %s\n", w.message().c_str());
             return 2;
         }
     }

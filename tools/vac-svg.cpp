@@ -132,9 +132,9 @@ int main(int argc, char** argv) {
     doc.layers.push_back(std::move(a.layer));
     vac::WriteOptions wo;
     wo.format = out.size() > 5 && out.compare(out.size() - 5, 5, ".vacb") == 0 ? vac::Format::Binary : vac::Format::Xml;
-    std::string bytes, error;
-    if (!vac::encodeDocument(doc, wo, bytes, error) || !vac::writeFileAtomic(out, bytes, error)) {
-        std::fprintf(stderr, "vac-svg: %s\n", error.c_str());
+    vac::WriteResult w = vac::writeDocumentFile(doc, out, wo);
+    if (!w) {
+        std::fprintf(stderr, "vac-svg: %s\n", w.message().c_str());
         return 2;
     }
     return strict && warnings > 0 ? 1 : 0;

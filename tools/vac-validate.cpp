@@ -107,7 +107,6 @@ bool writeHtml(const std::string& output, const std::vector<std::string>& files,
                            ? output.substr(0, output.size() - 5) : output;
     std::string base = stem.substr(stem.find_last_of("/\\") + 1);
     std::vector<vacview::ReportFile> rf(files.size());
-    std::string error;
     for (std::size_t i = 0; i < files.size(); ++i) {
         rf[i].file = files[i];
         rf[i].format = vac::formatName(formats[i]);
@@ -119,14 +118,14 @@ bool writeHtml(const std::string& output, const std::vector<std::string>& files,
         po.title = files[i];
         const vac::Document& doc = results[i].document;
         std::string page = vacview::playerHtml(doc, vacview::buildMovie(doc, vacview::playbackTimes(doc, 1)), po);
-        if (!vac::writeFileAtomic(stem + name, page, error)) {
-            std::fprintf(stderr, "vac-validate: %s\n", error.c_str());
+        if (vac::WriteResult w = vac::writeFileAtomic(stem + name, page); !w) {
+            std::fprintf(stderr, "vac-validate: %s\n", w.message().c_str());
             return false;
         }
         rf[i].player = base + name;
     }
-    if (!vac::writeFileAtomic(output, vacview::reportHtml(rf), error)) {
-        std::fprintf(stderr, "vac-validate: %s\n", error.c_str());
+    if (vac::WriteResult w = vac::writeFileAtomic(output, vacview::reportHtml(rf)); !w) {
+        std::fprintf(stderr, "vac-validate: %s\n", w.message().c_str());
         return false;
     }
     return true;

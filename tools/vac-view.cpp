@@ -97,9 +97,8 @@ int main(int argc, char** argv) {
                                                  std::pow(10.0, precision));
     vacview::PageStats st;
     std::string page = vacview::playerHtml(r.document, movie, po, &st);
-    std::string error;
-    if (!vac::writeFileAtomic(out, page, error)) {
-        std::fprintf(stderr, "vac-view: %s\n", error.c_str());
+    if (vac::WriteResult w = vac::writeFileAtomic(out, page); !w) {
+        std::fprintf(stderr, "vac-view: %s\n", w.message().c_str());
         return 2;
     }
     if (stats) {

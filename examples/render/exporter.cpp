@@ -51,9 +51,8 @@ int main(int argc, char** argv) {
     doc.playback = vac::Playback{0, 24, 24, vac::PlayMode::Normal, false, {}};
     doc.canvas = vac::Canvas{0, 0, 400, 200, {}};
     doc.layers.push_back(std::move(a.layer));
-    std::string bytes, error;
-    if (!vac::encodeDocument(doc, vac::WriteOptions{}, bytes, error) || !vac::writeFileAtomic(argv[1], bytes, error)) {
-        std::fprintf(stderr, "vac-keyframes: %s\n", error.c_str());
+    if (vac::WriteResult w = vac::writeDocumentFile(doc, argv[1], vac::WriteOptions{}); !w) {
+        std::fprintf(stderr, "vac-keyframes: %s\n", w.message().c_str());
         return 2;
     }
     return 0;

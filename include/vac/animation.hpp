@@ -40,7 +40,7 @@ struct KeyStroke {
     /// closed one (whose last point may repeat the first; it is added when it does not).
     /// Coordinates finite, widths finite and >= 0 (full stroke width).
     std::vector<Sample> points;
-    bool closed = false;
+    bool closed = false;  ///< a closed stroke (a loop)
     Color color;  ///< r, g, b in [0, 255], a in [0, 1]
     /// The strokes of the previous key drawing this stroke continues (13.3). Empty: the
     /// stroke of the same id there, if any. Several ids: they merge into this stroke; one id
@@ -54,8 +54,8 @@ struct KeyRegion {
     std::string id;  ///< as KeyStroke::id
     /// Ids of closed strokes of the same drawing, each at most once, at least one.
     std::vector<std::string> boundary;
-    Color color;
-    WindingRule winding = WindingRule::EvenOdd;
+    Color color;  ///< fill colour
+    WindingRule winding = WindingRule::EvenOdd;  ///< winding rule of its boundary
     /// The regions of the previous key drawing this region continues (13.3), as
     /// KeyStroke::from: empty means the region of the same id there, if any.
     std::vector<std::string> from;
@@ -64,8 +64,8 @@ struct KeyRegion {
 /// Everything drawn at one key time.
 struct KeyDrawing {
     double time = 0.0;  ///< finite; key drawings are given in strictly increasing time
-    std::vector<KeyStroke> strokes;
-    std::vector<KeyRegion> regions;
+    std::vector<KeyStroke> strokes;  ///< its strokes
+    std::vector<KeyRegion> regions;  ///< its filled regions
     /// Depth order of the drawing, back to front: every stroke and region id exactly once.
     /// Empty: the regions (in their order) behind the strokes (in theirs).
     std::vector<std::string> order;
@@ -76,21 +76,25 @@ struct AnimationError {
     std::size_t key = 0;  ///< index of the key drawing
     double time = 0.0;    ///< its time
     std::string id;       ///< the stroke or region (empty: the drawing itself)
-    std::string message;
+    std::string message;  ///< what is wrong
 };
 
+/// How buildAnimation() works.
 struct AnimationOptions {
     /// Run vac::validate() on the result and report any error it finds as an AnimationError
     /// (the result then has no cells). Only turn off when the input is known to be right.
     bool validate = true;
 };
 
-struct AnimationResult {
+/// The result of buildAnimation(): ok(), or one AnimationError per problem (its diagnostics).
+/// A plain value.
+struct [[nodiscard]] AnimationResult {
     Layer layer;  ///< the VAC; no cells when errors is not empty
-    std::vector<AnimationError> errors;
+    std::vector<AnimationError> errors;  ///< one per problem; empty when ok()
     /// keyCells[k][id]: the key edge or key face that item `id` of key drawing k became.
     std::vector<std::unordered_map<std::string, Id>> keyCells;
-    bool ok() const { return errors.empty(); }
+    bool ok() const noexcept { return errors.empty(); }  ///< No error.
+    explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 
 /// Builds one layer from key drawings (13.3). Zero drawings give an empty layer.
@@ -104,14 +108,14 @@ std::string formatAnimationErrors(const std::vector<AnimationError>& errors);
 /// Moves a cell in the depth order of its layer (3.10) to the front (drawn last), to the back,
 /// or just in front of another cell. False (and no change) when an id is not in the layer.
 /// O(number of cells).
-bool moveToFront(Layer& layer, Id cell);
-bool moveToBack(Layer& layer, Id cell);
-bool moveAbove(Layer& layer, Id cell, Id below);
+[[nodiscard]] bool moveToFront(Layer& layer, Id cell);
+[[nodiscard]] bool moveToBack(Layer& layer, Id cell);
+[[nodiscard]] bool moveAbove(Layer& layer, Id cell, Id below);
 
 /// A cell of an animated-cycle node: an edge with its orientation, or a vertex (None).
 struct CycleCell {
-    Id cell = 0;
-    Orientation orientation = Orientation::None;
+    Id cell = 0;  ///< the vertex or edge
+    Orientation orientation = Orientation::None;  ///< edges: Forward or Backward; vertices: None
 };
 
 /// An animated cycle that is a single node at every time (3.8): `cells` in time order,

@@ -1,18 +1,26 @@
 // SPDX-License-Identifier: MIT
 // Evaluation of a VAC at a time t (spec/evaluation.md, chapter 6): positions of vertices,
-// sampled curves of edges and closed curves of faces, following the paper's Section 5.
+// sampled curves of edges and closed curves of faces, following the paper's Section 5: what
+// renderers and importers need.
 //
 // An Evaluator is built once per layer (O(n log n)): it caches the id index, the time span of
 // every cell, the tangent of every key vertex (6.5) and an interval index of time spans, so a
 // query at one time costs in proportion to the cells alive at that time, not to the layer.
-// It keeps a reference to the layer: the layer must outlive it and must not change.
+//
+// Lifetime: an Evaluator keeps a reference to its layer, which must outlive it and must not
+// change while it exists; it cannot be built from a temporary layer (that constructor is
+// deleted). Thread-safety: every query is const and keeps no state between calls, so any
+// number of threads may query one Evaluator at once; building and destroying it is not
+// thread-safe with respect to queries on it.
+//
+// Errors: queries never throw for bad input (they may throw std::bad_alloc). A query on a
+// cell that cannot be evaluated (invalid input only: a valid VAC always evaluates) returns an
+// EvalStatus that says why.
 #pragma once
 
-#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "vac/document.hpp"
@@ -21,39 +29,29 @@
 VAC_API_BEGIN
 namespace vac {
 
-class Evaluator;
-namespace detail {
-struct CycleIndex;  // per animated cycle: label index, resolved nodes, temporal chains
-struct FixedEnds;   // the ends of an edge that do not depend on t
-void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex& out);
-}
-
 /// The sampling rule of 6.4. The defaults are normative: changing them gives results that
-/// differ from the golden slices.
+/// differ from the golden slices. A plain value.
 struct EvalOptions {
     double ds = 2.0;                 ///< target distance between samples (scene units)
     std::size_t maxSamples = 65536;  ///< cap on the samples of one interpolated curve
-    /// Build the interval index and the key-time list. Without them (a one-pass user such as
-    /// the validator) cellsAt() scans every cell and keyTimes() is empty.
-    bool timeIndex = true;
-    /// Cache every cell's time span, every edge's edgeBound() and every animated cycle's
-    /// index at construction. Without (a one-pass user such as the validator, which asks about
-    /// each cell once and prepares the cycles it walks, prepareCycle()) they are computed when
-    /// asked, with the same results; with timeIndex also false only the tangents (6.5) and
-    /// layerEdgeBound() are built.
-    bool cellCache = true;
 };
 
 /// Kind of the closed curve an animated or key cycle yields at one time (6.10).
 enum class CycleKind : std::uint8_t { Steiner, Simple, NonSimple };
 
 /// One cycle of a face at time t: the cells it runs through (the slice's cycle) and its
-/// closed polyline (each junction point once; the polygon closes implicitly).
+/// closed polyline.
+///
+/// The closed-curve convention of the Evaluator, for edge curves and face cycles alike: a
+/// closed curve ends where it starts, its last point a copy of its first (as key closed edges
+/// store their curves, spec 3.3), so drawing it as an open polyline draws the whole loop.
+/// A Steiner cycle has one point (its vertex). (The drawables of render.hpp are fill-ready
+/// polygons and close implicitly instead; they say so.)
 struct FaceCycle {
-    CycleKind kind = CycleKind::NonSimple;
+    CycleKind kind = CycleKind::NonSimple;  ///< what kind of closed curve
     std::vector<Halfedge> halfedges;  ///< edges alive at t (ids of the source cells)
     Id vertex = 0;                    ///< Steiner cycles: the vertex alive at t
-    std::vector<Vec2> points;
+    std::vector<Vec2> points;  ///< the closed polyline (see the convention above)
     /// Largest distance between consecutive pieces at their junctions, and between a vertex
     /// node and the edge ends beside it: 0 for a curve that closes (6.10.4). For animated
     /// cycles only junctions that touch an inbetween edge count (key edges meeting at a key
@@ -61,21 +59,8 @@ struct FaceCycle {
     double maxGap = 0.0;
 };
 
-/// Magnitudes below this keep every operation of 6.4-6.10 finite (squares of coordinate
-/// differences included), so a curve whose edgeBound() is below it needs no sampling to be
-/// known finite.
-inline constexpr double kSafeMagnitude = 1e150;
-
-/// 2^1000: an inbetween vertex or edge whose evaluation bound (vertexBound(), edgeBound()) is
-/// not below it is invalid (EVALUATION_OVERFLOW, spec 6.14.1); below it, every number its
-/// evaluation computes is finite.
-inline constexpr double kEvaluationLimit = 0x1p1000;
-
-/// The largest |x|, |y| and width of a curve's samples, +inf when one is not finite (0 for
-/// none): a key edge's edgeBound().
-double curveMagnitude(const std::vector<Sample>& curve);
-
-/// Why an evaluation failed (invalid input only: a valid VAC always evaluates).
+/// Why an evaluation failed (invalid input only: a valid VAC always evaluates). Only the
+/// names are stable; the numeric values may change between minor versions.
 enum class EvalError : std::uint8_t {
     None,
     NotAlive,          ///< the cell does not exist at t
@@ -86,144 +71,64 @@ enum class EvalError : std::uint8_t {
     EmptyCycle,        ///< an animated cycle without nodes, or a cycle with nothing alive
     NonFinite,         ///< the result holds a number that is not finite (6.14.1: invalid input)
 };
-const char* evalErrorName(EvalError e);
+/// "none", "not-alive", "bad-reference", "bad-time", "no-node-at-time", "open-orbit",
+/// "empty-cycle" or "non-finite".
+const char* evalErrorName(EvalError e) noexcept;
+/// What went wrong, as a phrase for messages ("none" for None).
+const char* evalErrorMessage(EvalError e) noexcept;
 
-/// The animated vertex (or key vertex) alive at t and its position.
-struct VertexAt {
-    Id cell = 0;
-    Vec2 position;
+/// The result of an evaluation query: ok(), or the EvalError that says why not (the
+/// evaluation's diagnostic). On NonFinite the output holds the non-finite result; on any other
+/// error it is unspecified. A plain value.
+struct [[nodiscard]] EvalStatus {
+    EvalError error = EvalError::None;  ///< None when ok()
+    bool ok() const noexcept { return error == EvalError::None; }  ///< No error.
+    explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 
+/// Evaluates one layer at any time (see the top of this header for lifetime and threads).
 class Evaluator {
 public:
+    /// Builds the caches of `layer`. Never fails: an invalid layer gives failing queries.
     explicit Evaluator(const Layer& layer, EvalOptions options = {});
-    /// The same with an id index of the layer that the caller already has and, optionally,
-    /// curveMagnitude() of every key edge in array order (both must outlive the evaluator;
-    /// magnitudes of another size are ignored). What is given is not computed again.
-    Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options = {},
-              const std::vector<double>* keyEdgeMagnitudes = nullptr);
+    /// Deleted: the evaluator would outlive the temporary layer it refers to.
+    explicit Evaluator(const Layer&& layer, EvalOptions options = {}) = delete;
     ~Evaluator();
     Evaluator(const Evaluator&) = delete;
     Evaluator& operator=(const Evaluator&) = delete;
 
-    const Layer& layer() const { return layer_; }
-    const IdIndex& index() const { return index_; }
-    const EvalOptions& options() const { return options_; }
+    const Layer& layer() const noexcept;  ///< The layer evaluated.
+    const EvalOptions& options() const noexcept;  ///< The options given at construction.
 
-    /// Time span (spec 4.2): a key cell's time, an inbetween cell's cached span; empty when a
-    /// reference it needs does not resolve.
-    std::optional<TimeSpan> span(CellRef ref) const;
-    bool aliveAt(CellRef ref, double t) const;
+    /// Time span (spec 4.2): a key cell's time, an inbetween cell's (before, after) times;
+    /// empty when a reference it needs does not resolve or the handle names no cell. The same
+    /// as vac::timeSpan() (query.hpp), cached.
+    std::optional<TimeSpan> timeSpan(CellRef ref) const;
+    /// Does the cell exist at t (spec 4.1)? The same as vac::existsAt(), cached.
+    bool existsAt(CellRef ref, double t) const;
     /// Cells alive at t, in depth order: O(log n + k log k) for k cells alive.
     std::vector<CellRef> cellsAt(double t) const;
     /// Distinct times of the key cells, sorted.
-    const std::vector<double>& keyTimes() const { return keyTimes_; }
-
-    /// Tangent q(v) of a key vertex (6.5): mean slope to the key vertices joined to it by
-    /// an inbetween vertex; zero when there are none.
-    Vec2 tangent(CellRef keyVertex) const;
+    const std::vector<double>& keyTimes() const noexcept;
 
     /// Position of a key vertex (any t) or an inbetween vertex (t clamped to its span).
-    std::optional<Vec2> vertexPosition(CellRef vertex, double t, EvalError* error = nullptr) const;
-    /// The inbetween vertex of an animated vertex alive at t, or the key vertex between two
-    /// of them when t is its time; t outside the span clamps to the first or last key vertex.
-    std::optional<VertexAt> animatedVertexAt(const AnimatedVertex& av, double t,
-                                             EvalError* error = nullptr) const;
+    EvalStatus vertexPosition(CellRef vertex, double t, Vec2& out) const;
+    /// Sampled curve of an edge at t (6.8, 6.9), replacing `out`: a key edge's own curve; an
+    /// inbetween edge's interpolated curve (t is clamped to its closed span [t1, t2]). A closed
+    /// edge's curve repeats its first sample at the end (see FaceCycle for the conventions).
+    EvalStatus edgeCurve(CellRef edge, double t, std::vector<Sample>& out) const;
+    /// The cycles of a face at t (6.10, 6.11), replacing `out`: a key face's cycles, or the
+    /// closed curves of an inbetween face's animated cycles at t (t must be inside its open
+    /// span, else NotAlive).
+    /// Each cycle's points follow the closed-curve convention (FaceCycle).
+    EvalStatus faceCycles(CellRef face, double t, std::vector<FaceCycle>& out) const;
 
-    /// Sampled curve of an edge at t (6.8, 6.9): a key edge's own curve; an inbetween edge's
-    /// interpolated curve (t is clamped to its closed span [t1, t2], which the validator uses
-    /// to compare with the boundary). Closed curves repeat their first sample at the end.
-    bool edgeCurve(CellRef edge, double t, std::vector<Sample>& out, EvalError* error = nullptr) const;
-
-    /// The cycles of a face at t (6.10, 6.11): a key face's cycles, or the closed curves of
-    /// an inbetween face's animated cycles at t (t must be inside its open span).
-    bool faceCycles(CellRef face, double t, std::vector<FaceCycle>& out, EvalError* error = nullptr) const;
-    /// One animated cycle at t.
-    bool animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out,
-                         EvalError* error = nullptr) const;
-    /// The same walk without geometry: kind, halfedges and Steiner vertex only (what the
-    /// slice needs), no points and no gaps.
-    bool animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out,
-                            EvalError* error = nullptr) const;
-    /// One key cycle (6.3): its polyline, with the gaps between its halfedges.
-    bool keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error = nullptr) const;
-
-    /// A bound on |x|, |y| and width of every sample of edgeCurve(edge, t) at every t of the
-    /// edge's closed span, found without sampling: a key edge's largest sample magnitude; for
-    /// an inbetween edge, one derived from its sides and animated vertices. +inf when an input
-    /// is not finite; nullopt when the edge is not proven evaluable at every t (unresolved or
-    /// mistyped references, bad times): then only evaluating tells.
-    std::optional<double> edgeBound(CellRef edge) const;
-    /// A bound on |x| and |y| of vertexPosition(vertex, t) at every t (spec 6.14.1): a key
-    /// vertex's largest coordinate; |p1| + |p2| + |dt m1| + |dt m2| for an inbetween vertex.
-    /// +inf when an input (or the tangent, 6.5) is not finite; nullopt when the vertex cannot
-    /// be evaluated (unresolved references, bad times).
-    std::optional<double> vertexBound(CellRef vertex) const;
-    /// At least edgeBound(e) for every edge e, key or inbetween, and vertexBound(v) for every
-    /// vertex v, for which it is not empty,
-    /// from the layer's largest magnitudes (positions, samples, tangents, inbetween-vertex
-    /// durations) without resolving any edge; +inf when one of them is not finite.
-    double layerEdgeBound() const { return layerEdgeBound_; }
-    /// edgeBound(edge) exists and is below kSafeMagnitude: the curve is evaluable and finite
-    /// at every t of its span. Without resolving curves when layerEdgeBound() is below it.
-    bool provenFinite(CellRef edge) const;
-
-    /// What a validator needs from an animated cycle at t (6.14): kind, halfedges and maxGap
-    /// exactly as animatedCycleAt, but `points` holds only each piece's first point, except
-    /// for pieces that edgeBound() cannot prove finite, which are sampled in full.
-    bool animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
-                                EvalError* error = nullptr) const;
-    /// Indexes an animated cycle once for walks at many times (labels, node cells and spans,
-    /// which edge nodes edgeBound() proves finite); `out` is reused storage.
-    void prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& out) const;
-    /// animatedCycleJunctions() with a cycle prepared by prepareCycle(): the same result.
-    bool animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
-                                FaceCycle& out, EvalError* error = nullptr) const;
-
-    /// Number of samples N an inbetween edge gets (6.4), or 0 when it cannot be evaluated.
-    std::size_t sampleCount(CellRef inbetweenEdge) const;
+    /// Opaque: libvac's own engine behind this evaluator (its definition is not installed).
+    struct Impl;
+    const Impl& impl() const noexcept { return *impl_; }  ///< libvac's own use; opaque to programs.
 
 private:
-    struct Interval {
-        double first, last;
-        std::uint32_t pos;  // depth position
-    };
-    const Layer& layer_;
-    EvalOptions options_;
-    IdIndex ownIndex_;       // empty when the caller's index is borrowed
-    const IdIndex& index_;
-    PerKind<std::vector<std::optional<TimeSpan>>> spans_;
-    std::vector<Vec2> tangents_;
-    std::vector<double> keyEdgeMagnitude_;  // curveMagnitude() of each key edge (cached)
-    const std::vector<double>* keyMagnitudes_ = nullptr;  // keyEdgeMagnitude_, the caller's, or none
-    std::vector<std::optional<double>> inbetweenEdgeBound_;  // edgeBound() of each inbetween edge
-    double layerEdgeBound_ = INFINITY;
-    double keyMagnitude(std::uint32_t keyEdge) const;  // cached or computed
-    std::optional<double> computeEdgeBound(const InbetweenEdge& e, bool curves = true) const;
-    void build();
-    std::vector<double> keyTimes_;
-    std::vector<std::pair<double, std::uint32_t>> keyIndex_;  // (time, depth), sorted
-    std::vector<Interval> intervals_;                         // sorted by first
-    std::vector<double> maxLast_;                             // implicit tree augmentation
-    std::vector<CellRef> byDepth_;
-
-    // Animated cycles of the layer, indexed once so that one evaluation costs in proportion
-    // to the nodes alive at t (plus a binary search), not to the cycle's whole history.
-    std::vector<std::unique_ptr<detail::CycleIndex>> cycleIndex_;
-    std::unordered_map<const AnimatedCycle*, std::size_t> cycleSlot_;
-    enum class Walk : std::uint8_t { Cells, Junctions, Full };
-    bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
-                           Walk mode) const;
-    bool walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
-                     EvalError* error, Walk mode) const;
-    bool exactEnds(CellRef edge, double t, Vec2& first, Vec2& last) const;
-    bool fixedEnds(CellRef edge, detail::FixedEnds& out) const;
-    std::optional<double> animatedVertexBound(const AnimatedVertex& av) const;
-    bool closedStart(const Cycle& side, Sample& out, double& time) const;
-    void buildIntervalTree(std::size_t lo, std::size_t hi);
-    void stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const;
-    friend struct EvalAccess;
-    friend void detail::buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, detail::CycleIndex& out);
+    std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace vac

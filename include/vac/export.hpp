@@ -16,3 +16,9 @@
 #define VAC_API_END
 #define VAC_API
 #endif
+
+/// Marks a declaration that is to go (spec 12.5): it keeps working for the rest of the major
+/// version; the message names its replacement. Define VAC_NO_DEPRECATED to hide such
+/// declarations (`#ifndef VAC_NO_DEPRECATED` around them) and check a program is ready for
+/// the next major version.
+#define VAC_DEPRECATED(message) [[deprecated(message)]]

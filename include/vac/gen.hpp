@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -30,45 +31,59 @@ enum class GenPreset : std::uint8_t {
     Long,  ///< a long animation: units start one after the other, few cells alive at once
     Huge,  ///< one huge frame: every unit lives over the same key times
 };
-const char* genPresetName(GenPreset preset);
-bool parseGenPreset(std::string_view name, GenPreset& out);
+/// "long" or "huge".
+const char* genPresetName(GenPreset preset) noexcept;
+/// The preset named `name` (genPresetName()), or nothing.
+std::optional<GenPreset> parseGenPreset(std::string_view name) noexcept;
 
 /// Topological events, in the order they are handed out to units.
 enum class GenEvent : std::uint8_t { Grow, Split, Merge, Cut, Hole, Shrink };
 inline constexpr int kGenEventKinds = 6;
-const char* genEventName(GenEvent event);
+/// "grow", "split", "merge", "cut", "hole" or "shrink".
+const char* genEventName(GenEvent event) noexcept;
 
+/// What to generate (bounded by GenBounds; checkGenOptions() says what is wrong).
 struct GenOptions {
     std::uint32_t strokes = 64;  ///< animated strokes (a split or merge pair counts two)
     std::uint32_t keys = 4;      ///< key times per stroke and face (1 = a still image)
     std::uint32_t samples = 16;  ///< samples per key curve (at least 2)
     std::uint32_t faces = 16;    ///< animated filled faces
     std::uint32_t events = 12;   ///< topological events, spread over strokes and faces
-    std::uint64_t seed = 1;
-    GenPreset preset = GenPreset::Long;
+    std::uint64_t seed = 1;  ///< seed of the generator's own PRNG
+    GenPreset preset = GenPreset::Long;  ///< how units are placed in time
 };
 
 /// Upper bounds of the options, so that a typo cannot ask for terabytes.
 struct GenBounds {
     static constexpr std::uint32_t maxUnits = 20000000;  ///< strokes, faces
-    static constexpr std::uint32_t maxKeys = 100000;
-    static constexpr std::uint32_t maxSamples = 100000;
+    static constexpr std::uint32_t maxKeys = 100000;  ///< key times
+    static constexpr std::uint32_t maxSamples = 100000;  ///< samples per curve
 };
 
 /// What was generated: events actually placed (events that do not fit, e.g. with one key
 /// time or too few strokes, are dropped) and cell counts.
 struct GenStats {
-    std::uint32_t events[kGenEventKinds] = {};
+    std::uint32_t events[kGenEventKinds] = {};  ///< events placed, indexed by GenEvent
     std::uint64_t localKeys = 0;  ///< key times keying only part of a stroke or face
-    std::uint64_t cells = 0;
-    std::uint32_t placedEvents() const;
+    std::uint64_t cells = 0;  ///< cells of the document
+    std::uint32_t placedEvents() const noexcept;  ///< Sum of `events`.
 };
 
 /// Empty string when the options are usable, else why not.
 std::string checkGenOptions(const GenOptions& options);
 
-/// Builds the document (one layer). Options must pass checkGenOptions().
-Document generateDocument(const GenOptions& options, GenStats* stats = nullptr);
+/// A generated document, or why none was (options checkGenOptions() refuses). A plain value.
+struct [[nodiscard]] GenResult {
+    Document document;  ///< one layer; empty when !ok()
+    GenStats stats;  ///< what was generated
+    std::string error;  ///< checkGenOptions()'s message; empty when ok()
+    bool ok() const noexcept { return error.empty(); }  ///< No error.
+    explicit operator bool() const noexcept { return ok(); }  ///< ok()
+};
+
+/// Builds the document (one layer), or refuses options checkGenOptions() refuses.
+/// Thread-safe: it shares no state.
+GenResult generateDocument(const GenOptions& options);
 
 /// Options with strokes and faces scaled (in proportion) so that `measure` of the generated
 /// document is about targetBytes; `measure` is typically the size of an encoding.

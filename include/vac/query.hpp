@@ -16,7 +16,7 @@ namespace vac {
 class IdIndex {
 public:
     IdIndex() = default;
-    explicit IdIndex(const Layer& layer);
+    explicit IdIndex(const Layer& layer);  ///< Indexes every cell of the layer (O(n)).
     /// The cell with this id, if any (the first one when the id is duplicated). Inline: it is
     /// the validator's and evaluator's innermost operation.
     std::optional<CellRef> find(Id id) const {
@@ -42,8 +42,8 @@ private:
 
 /// Closed time interval [first, last]; key cells have first == last.
 struct TimeSpan {
-    double first = 0.0;
-    double last = 0.0;
+    double first = 0.0;  ///< start
+    double last = 0.0;  ///< end
 };
 
 /// Time of a key cell, or the (before, after) times of an inbetween cell derived from its
@@ -61,8 +61,8 @@ std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef 
 /// Inverse of boundary(): for every cell, the cells whose boundary contains it.
 class StarIndex {
 public:
-    StarIndex(const Layer& layer, const IdIndex& index);
-    const std::vector<CellRef>& star(CellRef ref) const;
+    StarIndex(const Layer& layer, const IdIndex& index);  ///< Indexes the star of every cell (O(n)); keeps no reference to its arguments.
+    const std::vector<CellRef>& star(CellRef ref) const;  ///< The cells whose boundary contains `ref` (empty for a handle that names no cell).
 
 private:
     PerKind<std::vector<std::vector<CellRef>>> star_;

@@ -35,6 +35,7 @@
 VAC_API_BEGIN
 namespace vac {
 
+/// How drawables are made.
 struct RenderOptions {
     /// Target distance between the samples of interpolated curves (6.4). The default is
     /// the normative one; a larger step draws faster and coarser.
@@ -50,8 +51,8 @@ struct RenderOptions {
 
 /// A disc (a round cap, or a stroke of one sample).
 struct Disc {
-    Vec2 centre;
-    double radius = 0.0;
+    Vec2 centre;  ///< centre
+    double radius = 0.0;  ///< radius (half the width)
 };
 
 /// A stroke: an edge at t drawn as a filled variable-width outline (6.15).
@@ -59,7 +60,7 @@ struct StrokeShape {
     /// Centre line: the edge's samples at t (x, y, full width). A closed edge repeats its
     /// first sample at the end.
     std::vector<Sample> centreLine;
-    bool closed = false;
+    bool closed = false;  ///< a closed edge
     /// The outline, to be filled with the nonzero rule: one ring for an open edge (left side
     /// forward, then the right side back, with the caps when capSegments > 0), two rings for
     /// a closed edge (left forward, right backward). Every ring closes implicitly (its last
@@ -77,14 +78,14 @@ struct FaceShape {
     /// degenerate cycles enclose nothing and are left out); rings close implicitly.
     std::vector<std::vector<Vec2>> rings;
     /// The winding rule applied to all rings together (5.4).
-    WindingRule winding = WindingRule::EvenOdd;
+    WindingRule winding = WindingRule::EvenOdd;  ///< winding rule (spec 3.8)
 };
 
 enum class DrawableKind : std::uint8_t { Stroke, Face };
 
 /// One visible cell at t. Vertices are not drawn and have no drawable.
 struct Drawable {
-    DrawableKind kind = DrawableKind::Stroke;
+    DrawableKind kind = DrawableKind::Stroke;  ///< stroke or face
     int layer = 0;           ///< index in Document::layers
     Id cell = 0;             ///< id of the source cell
     CellType type = CellType::KeyOpenEdge;  ///< type of the source cell (key or inbetween)
@@ -93,13 +94,16 @@ struct Drawable {
     FaceShape face;          ///< kind == Face
 };
 
-/// Everything drawn at one time: drawables back to front, layers bottom to top.
-struct Frame {
-    double time = 0.0;
-    std::vector<Drawable> drawables;
+/// Everything drawn at one time: drawables back to front, layers bottom to top. ok() when
+/// nothing was left out (a member of the result family: `skipped` is its diagnostics). A
+/// plain value.
+struct [[nodiscard]] Frame {
+    double time = 0.0;  ///< the time drawn
+    std::vector<Drawable> drawables;  ///< back to front
     /// Cells that could not be evaluated (invalid input only), as the slice reports them.
     std::vector<SliceSkip> skipped;
-    bool complete() const { return skipped.empty(); }
+    bool ok() const noexcept { return skipped.empty(); }  ///< Nothing was left out.
+    explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 
 /// The drawables of every key edge and key face of a layer, whatever their times, in depth
@@ -112,18 +116,20 @@ void appendKeyCellDrawables(const Layer& layer, int layerIndex, const RenderOpti
 /// Evaluators of a document built once, for frames at many times.
 class FrameBuilder {
 public:
-    explicit FrameBuilder(const Document& doc, RenderOptions options = {});
+    explicit FrameBuilder(const Document& doc, RenderOptions options = {});  ///< Builds the evaluators of `doc` once.
+    /// Deleted: the builder would outlive the temporary document it refers to.
+    explicit FrameBuilder(const Document&& doc, RenderOptions options = {}) = delete;
     ~FrameBuilder();
     FrameBuilder(const FrameBuilder&) = delete;
     FrameBuilder& operator=(const FrameBuilder&) = delete;
 
-    const Document& document() const;
-    const RenderOptions& options() const { return options_; }
+    const Document& document() const noexcept;  ///< The document drawn.
+    const RenderOptions& options() const noexcept { return options_; }  ///< The options given at construction.
 
     /// The drawables at t; `out` is overwritten, and the storage of its drawables reused (a
     /// player that keeps one Frame allocates little after the first frames).
     void frameAt(double t, Frame& out) const;
-    Frame frameAt(double t) const;
+    Frame frameAt(double t) const;  ///< The drawables at t, in a new Frame.
     /// The same for one layer only (index in Document::layers; out of range: an empty frame).
     void layerFrameAt(std::size_t layer, double t, Frame& out) const;
 

@@ -13,6 +13,7 @@
 VAC_API_BEGIN
 namespace vac {
 
+/// How the SVG is written.
 struct SvgOptions {
     bool background = true;  ///< draw layer background colours
     int decimals = 3;        ///< digits after the point in coordinates
@@ -27,8 +28,8 @@ std::string renderSvg(const Document& slice, const SvgOptions& options = {});
 
 /// One frame of a contact sheet.
 struct ContactFrame {
-    const Document* slice = nullptr;
-    double time = 0.0;
+    const Document* slice = nullptr;  ///< the slice drawn (must outlive the call)
+    double time = 0.0;  ///< its label
 };
 
 /// Several slices side by side in one SVG, in rows of `columns`, each labelled with its time

@@ -43,6 +43,7 @@
 VAC_API_BEGIN
 namespace vac {
 
+/// How SVG is read.
 struct SvgImportOptions {
     /// Largest distance between a flattened curve or arc and the true one, in the drawing's
     /// final coordinates (the root viewBox's units). At least 1e-6.
@@ -52,20 +53,24 @@ struct SvgImportOptions {
     std::size_t maxPoints = 10000000;
 };
 
+/// Something of the SVG that the drawing does not hold.
 struct SvgWarning {
     std::size_t line = 0;  ///< 1-based line of the element (0: the document)
     std::string element;   ///< element name, e.g. "text"
     std::string id;        ///< its id, when it has one
-    std::string message;
+    std::string message;  ///< what was not read, and why
 };
 
-struct SvgImport {
+/// The result of an SVG import: ok(), or `error`; `warnings` are its other diagnostics. A
+/// plain value.
+struct [[nodiscard]] SvgImport {
     KeyDrawing drawing;  ///< time 0; set the time before building an animation
     /// The root's viewBox (or its width and height), when given: the animation's canvas.
     std::optional<Canvas> canvas;
-    std::vector<SvgWarning> warnings;
+    std::vector<SvgWarning> warnings;  ///< what VAC cannot hold, one per element and reason
     std::string error;  ///< empty when the SVG was read
-    bool ok() const { return error.empty(); }
+    bool ok() const noexcept { return error.empty(); }  ///< No error.
+    explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 
 /// Reads SVG text.

@@ -20,24 +20,28 @@ inline constexpr Id kMaxId = 2147483647u;
 using NodeLabel = std::uint32_t;
 inline constexpr NodeLabel kNullLabel = 0xFFFFFFFFu;
 
+/// A point or vector in scene coordinates.
 struct Vec2 {
-    double x = 0.0;
-    double y = 0.0;
+    double x = 0.0;  ///< x, scene units (y down)
+    double y = 0.0;  ///< y, scene units (y down)
 };
 
 /// One sample of a sampled curve: centre-line position and full stroke width.
 struct Sample {
-    double x = 0.0;
-    double y = 0.0;
-    double width = 0.0;
+    double x = 0.0;  ///< x of the centre line
+    double y = 0.0;  ///< y of the centre line
+    double width = 0.0;  ///< full stroke width (>= 0)
 };
 
-/// Colour: r, g, b in [0, 255], a in [0, 1] (spec 3.9). Default: opaque black.
+/// Colour (spec 3.9): sRGB channels r, g, b in [0, 255] (not [0, 1]), not premultiplied by the
+/// alpha a in [0, 1] (0 transparent, 1 opaque). Channels are doubles and may hold fractions.
+/// Default: opaque black. Every cell has one: the stroke colour of vertices and edges, the
+/// fill colour of faces (Layer::colorOf()).
 struct Color {
-    double r = 0.0;
-    double g = 0.0;
-    double b = 0.0;
-    double a = 1.0;
+    double r = 0.0;  ///< red, 0-255
+    double g = 0.0;  ///< green, 0-255
+    double b = 0.0;  ///< blue, 0-255
+    double a = 1.0;  ///< alpha, 0-1
 };
 
 /// Winding rule of a face (spec 3.8).
@@ -45,31 +49,31 @@ enum class WindingRule : std::uint8_t { EvenOdd, NonZero, Positive, Negative };
 
 /// A key edge traversed in one direction: forward = from start vertex to end vertex.
 struct Halfedge {
-    Id edge = 0;
-    bool forward = true;
+    Id edge = 0;  ///< id of a key edge
+    bool forward = true;  ///< traversed from start to end vertex
 };
 
 /// A path (spec 3.5): a single key vertex when `halfedges` is empty, otherwise a chain of
 /// open halfedges.
 struct Path {
-    std::vector<Halfedge> halfedges;
+    std::vector<Halfedge> halfedges;  ///< the chain; empty for a single vertex
     Id vertex = 0;  ///< only meaningful when halfedges is empty
-    bool isVertex() const { return halfedges.empty(); }
+    bool isVertex() const { return halfedges.empty(); }  ///< a path of one vertex
 };
 
 /// A cycle (spec 3.6): a Steiner vertex when `halfedges` is empty; otherwise either one
 /// closed halfedge repeated N times or a circular chain of open halfedges. `s0` is the
 /// starting point, a fraction of the cycle's arclength in [0, 1).
 struct Cycle {
-    std::vector<Halfedge> halfedges;
+    std::vector<Halfedge> halfedges;  ///< the halfedges; empty for a Steiner vertex
     Id vertex = 0;  ///< only meaningful when halfedges is empty
-    double s0 = 0.0;
-    bool isVertex() const { return halfedges.empty(); }
+    double s0 = 0.0;  ///< starting point, fraction of the arclength in [0, 1)
+    bool isVertex() const { return halfedges.empty(); }  ///< a Steiner cycle
 };
 
 /// An animated vertex (spec 3.7): inbetween vertex ids in chronological order.
 struct AnimatedVertex {
-    std::vector<Id> vertices;
+    std::vector<Id> vertices;  ///< inbetween vertex ids, earliest first
 };
 
 /// Orientation of an animated-cycle node. Edge nodes must be Forward or Backward; vertex
@@ -78,29 +82,30 @@ enum class Orientation : std::uint8_t { None, Forward, Backward };
 
 /// One node of an animated cycle. Links are labels of nodes of the same cycle.
 struct AnimatedCycleNode {
-    NodeLabel label = 0;
-    Id cell = 0;
-    Orientation orientation = Orientation::None;
-    NodeLabel previous = kNullLabel;
-    NodeLabel next = kNullLabel;
+    NodeLabel label = 0;  ///< label, unique within the cycle
+    Id cell = 0;  ///< the inbetween or key vertex or edge
+    Orientation orientation = Orientation::None;  ///< edge nodes: direction; vertex nodes: None
+    NodeLabel previous = kNullLabel;  ///< previous node in space
+    NodeLabel next = kNullLabel;  ///< next node in space
     NodeLabel before = kNullLabel;  ///< kNullLabel = none
     NodeLabel after = kNullLabel;   ///< kNullLabel = none
 };
 
 /// An animated cycle (spec 3.8). The first node is the starting node n0.
 struct AnimatedCycle {
-    std::vector<AnimatedCycleNode> nodes;
+    std::vector<AnimatedCycleNode> nodes;  ///< the nodes; the first is n0
 };
 
 /// Content the reader did not know, kept so that a round trip loses nothing (spec 7.4).
 struct ExtraAttribute {
-    std::string name;
-    std::string value;
+    std::string name;  ///< qualified name as written
+    std::string value;  ///< value as written (unescaped)
 };
+/// Everything kept for one element: its unknown attributes and child elements.
 struct Extras {
-    std::vector<ExtraAttribute> attributes;
+    std::vector<ExtraAttribute> attributes;  ///< unknown attributes, in document order
     std::vector<std::string> elements;  ///< each one complete XML element, verbatim
-    bool empty() const { return attributes.empty() && elements.empty(); }
+    bool empty() const { return attributes.empty() && elements.empty(); }  ///< nothing kept
 };
 
 bool operator==(const Vec2& a, const Vec2& b);

@@ -10,6 +10,7 @@
 VAC_API_BEGIN
 namespace vac {
 
+/// What the validator checks.
 struct ValidateOptions {
     /// Check the geometric invariants (ends of open key edges on their vertices, closed
     /// curves closed, ...). Two points agree when their distance is at most
@@ -21,10 +22,12 @@ struct ValidateOptions {
     /// (figures in bench/README.md): tools
     /// that only need the combinatorial invariants can turn it off. Needs `geometry`.
     bool evaluated = true;
-    double tolerance = 1e-3;
+    double tolerance = 1e-3;  ///< relative distance under which two points agree
 };
 
-/// The verdict on a document (spec 9.5.1). The counts are those of the whole sink after
+/// The verdict on a document (spec 9.5.1). validate() cannot fail: what it finds is in the sink
+/// it reports into, and the summary only counts it, so it may be ignored (it is not
+/// [[nodiscard]], unlike the results of the calls that can fail). The counts are those of the whole sink after
 /// validation: what the reader reported into it before (a malformed value read as its
 /// default, a cell dropped because its id was unreadable, ...) counts as much as what the
 /// validator found, so a document whose reading produced an error is never `valid()`.
@@ -32,7 +35,7 @@ struct ValidateSummary {
     std::uint64_t errors = 0;        ///< Fatal and Error occurrences in the sink
     std::uint64_t warnings = 0;      ///< Warning occurrences in the sink
     std::uint64_t readerErrors = 0;  ///< of `errors`, those already in the sink before the call
-    bool valid() const { return errors == 0; }
+    bool valid() const noexcept { return errors == 0; }  ///< No Fatal or Error in the sink.
 };
 
 /// Checks `doc`; `sourceMap` (may be null) gives diagnostics their line:column. A source map

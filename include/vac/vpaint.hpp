@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "vac/read.hpp"
+#include "vac/write.hpp"
 
 VAC_API_BEGIN
 namespace vac {
@@ -17,9 +18,9 @@ namespace vac {
 struct VecFileInfo {
     std::string version;       ///< the `version` attribute as written ("" when absent)
     std::uint32_t major = 0;   ///< version read from it (0.0 when absent or unreadable)
-    std::uint32_t minor = 0;
+    std::uint32_t minor = 0;  ///< minor version read
     bool format10 = false;     ///< read with the 1.0 syntax (VPaint 1.5 files)
-    std::uint32_t layers = 0;  ///< <layer> elements in the file
+    std::uint32_t layers = 0;  ///< `<layer>` elements in the file
 };
 
 /// Imports a VPaint .vec file (appendix A.2). Never throws for bad input: XML errors are a
@@ -32,36 +33,22 @@ ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagno
 ReadResult readVecFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
                        VecFileInfo* info = nullptr);
 
-struct VecWriteOptions {
-    /// false: content .vec cannot hold as it is (non-integer key times, winding rules other
-    /// than even-odd, a starting point on a before cycle, meta entries, non-integer colour
-    /// channels, curves VPaint would thin on load, ...) is an error and nothing is written.
-    /// true: it is approximated or dropped, and each loss is listed in the report's `lost`.
-    bool lossy = false;
-    /// Write every curve so that VPaint's load-time resampling keeps it as written (appendix
-    /// A.3.4): segments longer than VPaint's sampling step (5) are split into equal pieces on
-    /// their straight line (lossless, noted), and samples VPaint would drop (closer than 2.5
-    /// to the previous one) are left out (a loss, listed with the largest displacement).
-    /// Curves VPaint itself wrote are left unchanged. false: curves are written as they are.
-    bool densify = true;
-};
 
 /// What the exporter did (appendix A.3).
 struct VecWriteReport {
     std::string version;                ///< "1.6" or "1.7"
     std::vector<std::string> lost;      ///< content that was dropped or approximated
     std::vector<std::string> notes;     ///< lossless changes and things VPaint will do on load
-    std::string error;                  ///< why nothing was written (when writeVec returns false)
 };
 
-/// Exports to .vec. Returns false (and nothing useful in `out`; `report.error` says why) when
-/// options.lossy is false and anything would be lost or approximated, or when the document
-/// holds a number that is not finite (in either mode; the error names where). Never writes
-/// a file the .vec reader rejects. Thread-safe for distinct outputs; `doc` is only read.
-bool writeVec(const Document& doc, const VecWriteOptions& options, std::string& out, VecWriteReport& report);
-/// Strict export (options.lossy = false) with the default options: writes only what .vec holds
-/// without loss; `error` says why not.
-bool writeVec(const Document& doc, std::string& out, std::string& error);
+/// Exports to .vec (options.lossy and options.densify; the other fields are ignored). Refuses
+/// (UNWRITABLE_VALUE; `out` empty) when options.lossy is false and anything would be lost or
+/// approximated (the message lists each loss), or when the document holds a number that is
+/// not finite (in either mode; the message names where). Never writes a file the .vec reader
+/// rejects. `report` (may be null) receives the version, losses and notes. Thread-safe for
+/// distinct outputs; `doc` is only read.
+WriteResult writeVec(const Document& doc, const WriteOptions& options, std::string& out,
+                     VecWriteReport* report = nullptr);
 
 }  // namespace vac
 VAC_API_END

@@ -235,7 +235,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
 namespace {
 
 // The container around a checked document; `error` says why when the encoder itself fails.
-bool encodeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out, std::string& error) {
+bool encodeBinary(const Document& doc, const WriteOptions& options, std::string& out, std::string& error) {
     const int level = options.level < 0 ? kDefaultLevel : options.level;  // 0-9: writeBinary checked it
     if (doc.versionMajor > 0xFFFF || doc.versionMinor > 0xFFFF) {
         error = "the format version does not fit the binary header (16 bits each)";
@@ -276,7 +276,7 @@ bool encodeBinary(const Document& doc, const BinaryWriteOptions& options, std::s
 
 }  // namespace
 
-WriteResult writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out) {
+WriteResult writeBinary(const Document& doc, const WriteOptions& options, std::string& out) {
     WriteResult result;
     out.clear();
     int level = options.level < 0 ? kDefaultLevel : options.level;
@@ -294,12 +294,6 @@ WriteResult writeBinary(const Document& doc, const BinaryWriteOptions& options, 
         result.fail(Code::UnwritableValue, error);
     }
     return result;
-}
-
-bool writeBinary(const Document& doc, const BinaryWriteOptions& options, std::string& out, std::string& error) {
-    WriteResult r = writeBinary(doc, options, out);
-    if (!r.ok()) error = r.message();
-    return r.ok();
 }
 
 }  // namespace vac

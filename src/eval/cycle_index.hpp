@@ -9,11 +9,11 @@
 #include <utility>
 #include <vector>
 
-#include "vac/eval.hpp"
+#include "eval/engine.hpp"
 
 namespace vac::detail {
 
-/// What Evaluator::exactEnds() reads of a key edge (its curve's ends) or a closed inbetween
+/// What EvalEngine::exactEnds() reads of a key edge (its curve's ends) or a closed inbetween
 /// edge (each side's sample 0 and time; the ends blend them at t, 6.9).
 struct FixedEnds {
     bool closed = false;
@@ -28,7 +28,7 @@ struct NodeView {
     TimeSpan span;
     bool ok = false;
     bool isVertex = false;
-    bool proven = false;  // an edge that Evaluator::provenFinite() accepts
+    bool proven = false;  // an edge that EvalEngine::provenFinite() accepts
     bool fixed = false;   // a proven edge whose ends are `ends` (not an open inbetween edge)
     FixedEnds ends;
 };
@@ -45,6 +45,6 @@ struct CycleIndex {
 };
 
 /// Reuses `out`'s storage.
-void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex& out);
+void buildCycleIndex(const EvalEngine& ev, const AnimatedCycle& cycle, CycleIndex& out);
 
 }  // namespace vac::detail

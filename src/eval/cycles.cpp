@@ -7,7 +7,7 @@
 
 #include "eval/cycle_index.hpp"
 #include "eval/distance.hpp"
-#include "vac/eval.hpp"
+#include "eval/engine.hpp"
 
 namespace vac {
 
@@ -47,7 +47,7 @@ double closingGap(const std::vector<std::pair<Vec2, Vec2>>& ends) {
 
 }  // namespace
 
-bool Evaluator::keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error) const {
+bool EvalEngine::keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error) const {
     out = FaceCycle{};
     if (cycle.isVertex()) {
         auto r = index_.find(cycle.vertex);
@@ -85,7 +85,7 @@ long CycleIndex::find(NodeLabel l) const {
     return static_cast<long>(it->second);
 }
 
-void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex& out) {
+void buildCycleIndex(const EvalEngine& ev, const AnimatedCycle& cycle, CycleIndex& out) {
     const auto& nodes = cycle.nodes;
     out.labels.clear();
     out.labels.reserve(nodes.size());
@@ -137,29 +137,29 @@ void buildCycleIndex(const Evaluator& ev, const AnimatedCycle& cycle, CycleIndex
 
 }  // namespace detail
 
-bool Evaluator::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
+bool EvalEngine::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
     return walkAnimatedCycle(cycle, t, out, error, Walk::Full);
 }
 
-bool Evaluator::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
+bool EvalEngine::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
     return walkAnimatedCycle(cycle, t, out, error, Walk::Cells);
 }
 
-bool Evaluator::animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
+bool EvalEngine::animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
                                        EvalError* error) const {
     return walkAnimatedCycle(cycle, t, out, error, Walk::Junctions);
 }
 
-void Evaluator::prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& out) const {
+void EvalEngine::prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& out) const {
     detail::buildCycleIndex(*this, cycle, out);
 }
 
-bool Evaluator::animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
+bool EvalEngine::animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
                                        FaceCycle& out, EvalError* error) const {
     return walkIndexed(cycle, prepared, t, out, error, Walk::Junctions);
 }
 
-bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
+bool EvalEngine::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
                                   Walk mode) const {
     auto it = cycleSlot_.find(&cycle);
     if (it != cycleSlot_.end()) return walkIndexed(cycle, *cycleIndex_[it->second], t, out, error, mode);
@@ -168,7 +168,7 @@ bool Evaluator::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycl
     return walkIndexed(cycle, ci, t, out, error, mode);
 }
 
-bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
+bool EvalEngine::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
                             EvalError* error, Walk mode) const {
     const bool geometry = mode != Walk::Cells;
     out.kind = CycleKind::NonSimple;  // as FaceCycle{}, keeping the storage
@@ -304,7 +304,7 @@ bool Evaluator::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex
     return true;
 }
 
-bool Evaluator::faceCycles(CellRef face, double t, std::vector<FaceCycle>& out, EvalError* error) const {
+bool EvalEngine::faceCycles(CellRef face, double t, std::vector<FaceCycle>& out, EvalError* error) const {
     out.clear();
     if (face.kind == CellKind::KeyFace && face.index < layer_.keyFaces.size()) {
         for (const Cycle& c : layer_.keyFaces[face.index].cycles) {

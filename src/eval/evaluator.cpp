@@ -7,11 +7,25 @@
 
 #include "eval/cycle_index.hpp"
 #include "eval/sampling.hpp"
-#include "vac/eval.hpp"
+#include "eval/engine.hpp"
 
 namespace vac {
 
-const char* evalErrorName(EvalError e) {
+const char* evalErrorName(EvalError e) noexcept {
+    switch (e) {
+        case EvalError::None: return "none";
+        case EvalError::NotAlive: return "not-alive";
+        case EvalError::BadReference: return "bad-reference";
+        case EvalError::BadTime: return "bad-time";
+        case EvalError::NoNodeAtTime: return "no-node-at-time";
+        case EvalError::OpenOrbit: return "open-orbit";
+        case EvalError::EmptyCycle: return "empty-cycle";
+        case EvalError::NonFinite: return "non-finite";
+    }
+    return "unknown";
+}
+
+const char* evalErrorMessage(EvalError e) noexcept {
     switch (e) {
         case EvalError::None: return "none";
         case EvalError::NotAlive: return "the cell does not exist at this time";
@@ -60,12 +74,12 @@ double magnitude(const std::vector<Sample>& c) {
 
 }  // namespace
 
-Evaluator::Evaluator(const Layer& layer, EvalOptions options)
+EvalEngine::EvalEngine(const Layer& layer, EngineOptions options)
     : layer_(layer), options_(options), ownIndex_(layer), index_(ownIndex_) {
     build();
 }
 
-Evaluator::Evaluator(const Layer& layer, const IdIndex& index, EvalOptions options,
+EvalEngine::EvalEngine(const Layer& layer, const IdIndex& index, EngineOptions options,
                      const std::vector<double>* keyEdgeMagnitudes)
     : layer_(layer), options_(options), index_(index) {
     if (keyEdgeMagnitudes && keyEdgeMagnitudes->size() == layer.keyEdges.size()) keyMagnitudes_ = keyEdgeMagnitudes;
@@ -74,7 +88,7 @@ Evaluator::Evaluator(const Layer& layer, const IdIndex& index, EvalOptions optio
 
 double curveMagnitude(const std::vector<Sample>& curve) { return magnitude(curve); }
 
-void Evaluator::build() {
+void EvalEngine::build() {
     const Layer& layer = layer_;
     const bool cache = options_.cellCache || options_.timeIndex;  // the interval index reads spans
     // Spans of inbetween cells (a key cell's is its time, read when asked), each computed in
@@ -185,11 +199,11 @@ void Evaluator::build() {
     keyTimes_ = vac::keyTimes(layer);
 }
 
-Evaluator::~Evaluator() = default;
+EvalEngine::~EvalEngine() = default;
 
 // Implicit balanced tree over the intervals sorted by start: the node of [lo, hi) is its
 // middle element and stores the largest end in [lo, hi).
-void Evaluator::buildIntervalTree(std::size_t lo, std::size_t hi) {
+void EvalEngine::buildIntervalTree(std::size_t lo, std::size_t hi) {
     if (lo >= hi) return;
     std::size_t mid = lo + (hi - lo) / 2;
     buildIntervalTree(lo, mid);
@@ -200,7 +214,7 @@ void Evaluator::buildIntervalTree(std::size_t lo, std::size_t hi) {
     maxLast_[mid] = m;
 }
 
-void Evaluator::stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const {
+void EvalEngine::stab(std::size_t lo, std::size_t hi, double t, std::vector<std::uint32_t>& out) const {
     while (lo < hi) {
         std::size_t mid = lo + (hi - lo) / 2;
         if (!(maxLast_[mid] > t)) return;  // everything here ends at or before t
@@ -212,7 +226,7 @@ void Evaluator::stab(std::size_t lo, std::size_t hi, double t, std::vector<std::
     }
 }
 
-std::optional<TimeSpan> Evaluator::span(CellRef ref) const {
+std::optional<TimeSpan> EvalEngine::span(CellRef ref) const {
     if (isKey(ref.kind)) {
         if (!layer_.contains(ref)) return std::nullopt;
         double t = ref.kind == CellKind::KeyVertex ? layer_.keyVertices[ref.index].time
@@ -226,14 +240,14 @@ std::optional<TimeSpan> Evaluator::span(CellRef ref) const {
     return timeSpan(layer_, index_, ref);  // no cache: the same computation, when asked
 }
 
-bool Evaluator::aliveAt(CellRef ref, double t) const {
+bool EvalEngine::aliveAt(CellRef ref, double t) const {
     auto s = span(ref);
     if (!s) return false;
     if (isKey(ref.kind)) return t == s->first;
     return s->first < t && t < s->last;
 }
 
-std::vector<CellRef> Evaluator::cellsAt(double t) const {
+std::vector<CellRef> EvalEngine::cellsAt(double t) const {
     std::vector<CellRef> out;
     if (!std::isfinite(t)) return out;
     std::vector<std::uint32_t> pos;
@@ -257,12 +271,12 @@ std::vector<CellRef> Evaluator::cellsAt(double t) const {
     return out;
 }
 
-Vec2 Evaluator::tangent(CellRef keyVertex) const {
+Vec2 EvalEngine::tangent(CellRef keyVertex) const {
     if (keyVertex.kind != CellKind::KeyVertex || keyVertex.index >= tangents_.size()) return Vec2{};
     return tangents_[keyVertex.index];
 }
 
-std::optional<Vec2> Evaluator::vertexPosition(CellRef v, double t, EvalError* error) const {
+std::optional<Vec2> EvalEngine::vertexPosition(CellRef v, double t, EvalError* error) const {
     if (v.kind == CellKind::KeyVertex) {
         if (v.index >= layer_.keyVertices.size()) return fail(error, EvalError::BadReference), std::nullopt;
         return layer_.keyVertices[v.index].position;
@@ -295,7 +309,7 @@ std::optional<Vec2> Evaluator::vertexPosition(CellRef v, double t, EvalError* er
                 h00 * ka.position.y + h10 * dt * m1.y + h01 * kb.position.y + h11 * dt * m2.y};
 }
 
-std::optional<VertexAt> Evaluator::animatedVertexAt(const AnimatedVertex& av, double t, EvalError* error) const {
+std::optional<VertexAt> EvalEngine::animatedVertexAt(const AnimatedVertex& av, double t, EvalError* error) const {
     if (av.vertices.empty()) {
         fail(error, EvalError::BadReference);
         return std::nullopt;
@@ -377,7 +391,7 @@ void sampleSide(const Resolved& r, bool closed, double s0, std::size_t n, std::v
 
 struct EvalAccess {
     // Both sides of an inbetween edge, resolved, and its sample count.
-    static bool sides(const Evaluator& ev, const InbetweenEdge& e, Resolved& b, Resolved& a,
+    static bool sides(const EvalEngine& ev, const InbetweenEdge& e, Resolved& b, Resolved& a,
                       std::size_t& n, EvalError* error) {
         const Layer& l = ev.layer_;
         bool ok = e.closed ? resolveChain(l, ev.index_, e.beforeCycle.halfedges, e.beforeCycle.vertex, b) &&
@@ -420,7 +434,7 @@ bool sideBound(const Layer& layer, const IdIndex& index, const KeyMagnitude& key
 // Proven evaluable at every t of its span when its references resolve, it has a span and
 // increasing times. The cubic Hermite basis functions are bounded by 1 in absolute value on
 // [0, 1], so |p(t)| <= |p1| + |p2| + |dt m1| + |dt m2|.
-std::optional<double> Evaluator::vertexBound(CellRef ref) const {
+std::optional<double> EvalEngine::vertexBound(CellRef ref) const {
     if (ref.kind == CellKind::KeyVertex && ref.index < layer_.keyVertices.size())
         return magnitude(layer_.keyVertices[ref.index].position);
     if (ref.kind != CellKind::InbetweenVertex || ref.index >= layer_.inbetweenVertices.size() || !span(ref))
@@ -439,7 +453,7 @@ std::optional<double> Evaluator::vertexBound(CellRef ref) const {
 
 // Proven evaluable at every t exactly when animatedVertexAt cannot fail: every inbetween
 // vertex is (vertexBound).
-std::optional<double> Evaluator::animatedVertexBound(const AnimatedVertex& av) const {
+std::optional<double> EvalEngine::animatedVertexBound(const AnimatedVertex& av) const {
     if (av.vertices.empty()) return std::nullopt;
     double bound = 0.0;
     for (Id id : av.vertices) {
@@ -454,14 +468,14 @@ std::optional<double> Evaluator::animatedVertexBound(const AnimatedVertex& av) c
 
 // Blends are convex (|S_i| <= S for sides of magnitude S) and the warp moves a sample by at
 // most |Ps - S_0| + |Pe - S_(N-1)| <= 2 (V + S) for vertices of magnitude V: 3 S + 2 V.
-std::optional<double> Evaluator::edgeBound(CellRef ref) const {
+std::optional<double> EvalEngine::edgeBound(CellRef ref) const {
     if (ref.kind == CellKind::KeyEdge && ref.index < layer_.keyEdges.size()) return keyMagnitude(ref.index);
     if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return std::nullopt;
     if (options_.cellCache) return inbetweenEdgeBound_[ref.index];
     return computeEdgeBound(layer_.inbetweenEdges[ref.index]);
 }
 
-bool Evaluator::provenFinite(CellRef ref) const {
+bool EvalEngine::provenFinite(CellRef ref) const {
     if (layerEdgeBound_ < kSafeMagnitude) {
         // Every existing edgeBound() is below it: only whether it exists is left, which does
         // not depend on the curves' magnitudes (they are not scanned).
@@ -474,11 +488,11 @@ bool Evaluator::provenFinite(CellRef ref) const {
     return bound && *bound < kSafeMagnitude;
 }
 
-double Evaluator::keyMagnitude(std::uint32_t i) const {
+double EvalEngine::keyMagnitude(std::uint32_t i) const {
     return keyMagnitudes_ ? (*keyMagnitudes_)[i] : magnitude(layer_.keyEdges[i].curve);
 }
 
-std::optional<double> Evaluator::computeEdgeBound(const InbetweenEdge& e, bool curves) const {
+std::optional<double> EvalEngine::computeEdgeBound(const InbetweenEdge& e, bool curves) const {
     double sb = 0.0, sa = 0.0, tb = 0.0, ta = 0.0;
     auto km = [this, curves](std::uint32_t i) { return curves ? keyMagnitude(i) : 0.0; };
     bool ok = e.closed ? sideBound(layer_, index_, km, e.beforeCycle.halfedges, e.beforeCycle.vertex, sb, tb) &&
@@ -497,7 +511,7 @@ std::optional<double> Evaluator::computeEdgeBound(const InbetweenEdge& e, bool c
 // below kSafeMagnitude (the caller checks it); false means "sample it". Bit-identical to the
 // full evaluation: open inbetween edges end exactly at their animated vertices (6.8.3), a
 // closed one starts and ends at its blended sample 0 (6.9).
-bool Evaluator::exactEnds(CellRef ref, double t, Vec2& first, Vec2& last) const {
+bool EvalEngine::exactEnds(CellRef ref, double t, Vec2& first, Vec2& last) const {
     if (ref.kind == CellKind::InbetweenEdge && !layer_.inbetweenEdges[ref.index].closed) {
         const InbetweenEdge& e = layer_.inbetweenEdges[ref.index];
         auto vs = animatedVertexAt(e.start, t), ve = animatedVertexAt(e.end, t);
@@ -512,7 +526,7 @@ bool Evaluator::exactEnds(CellRef ref, double t, Vec2& first, Vec2& last) const 
 
 // What exactEnds() reads of a key edge or a closed inbetween edge: nothing depends on t but
 // the blend of the two sample 0s.
-bool Evaluator::fixedEnds(CellRef ref, detail::FixedEnds& out) const {
+bool EvalEngine::fixedEnds(CellRef ref, detail::FixedEnds& out) const {
     if (ref.kind == CellKind::KeyEdge) {
         const auto& c = layer_.keyEdges[ref.index].curve;
         if (c.empty()) return false;
@@ -549,7 +563,7 @@ bool endsAt(const FixedEnds& f, double t, Vec2& first, Vec2& last) {
 
 // Sample 0 of one side of a closed inbetween edge (6.3, 6.9) and the side's time. At a whole
 // s0 it is the chain's first point, found without building the chain.
-bool Evaluator::closedStart(const Cycle& side, Sample& out, double& time) const {
+bool EvalEngine::closedStart(const Cycle& side, Sample& out, double& time) const {
     double s0 = std::isfinite(side.s0) ? side.s0 : 0.0;
     if (side.isVertex() || s0 != std::floor(s0)) {
         Resolved r;
@@ -572,7 +586,7 @@ bool Evaluator::closedStart(const Cycle& side, Sample& out, double& time) const 
     return true;
 }
 
-std::size_t Evaluator::sampleCount(CellRef ref) const {
+std::size_t EvalEngine::sampleCount(CellRef ref) const {
     if (ref.kind != CellKind::InbetweenEdge || ref.index >= layer_.inbetweenEdges.size()) return 0;
     Resolved b, a;
     std::size_t n = 0;
@@ -580,7 +594,7 @@ std::size_t Evaluator::sampleCount(CellRef ref) const {
     return n;
 }
 
-bool Evaluator::edgeCurve(CellRef ref, double t, std::vector<Sample>& out, EvalError* error) const {
+bool EvalEngine::edgeCurve(CellRef ref, double t, std::vector<Sample>& out, EvalError* error) const {
     out.clear();
     if (ref.kind == CellKind::KeyEdge && ref.index < layer_.keyEdges.size()) {
         out = layer_.keyEdges[ref.index].curve;
@@ -626,6 +640,70 @@ bool Evaluator::edgeCurve(CellRef ref, double t, std::vector<Sample>& out, EvalE
     out.back().x = ve->position.x;
     out.back().y = ve->position.y;
     return true;
+}
+
+// --- vac::Evaluator: the public face of the engine -------------------------------------------
+
+namespace {
+
+EvalStatus statusOf(bool ok, EvalError e) {
+    // An engine query that fails always says why; the fallback keeps a failure a failure.
+    if (ok) return EvalStatus{};
+    return EvalStatus{e == EvalError::None ? EvalError::BadReference : e};
+}
+
+// The public queries promise finite results (6.14.1: anything else is invalid input).
+bool finite(Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finite(const std::vector<Sample>& c) { return magnitude(c) < INFINITY; }
+bool finite(const std::vector<FaceCycle>& cycles) {
+    for (const FaceCycle& c : cycles)
+        for (Vec2 p : c.points)
+            if (!finite(p)) return false;
+    return true;
+}
+EvalStatus checked(EvalStatus s, bool isFinite) {
+    return s.ok() && !isFinite ? EvalStatus{EvalError::NonFinite} : s;
+}
+
+}  // namespace
+
+Evaluator::Evaluator(const Layer& layer, EvalOptions options) : impl_(std::make_unique<Impl>(layer, options)) {}
+Evaluator::~Evaluator() = default;
+
+const Layer& Evaluator::layer() const noexcept { return impl_->engine.layer(); }
+const EvalOptions& Evaluator::options() const noexcept { return impl_->engine.options(); }
+std::optional<TimeSpan> Evaluator::timeSpan(CellRef ref) const {
+    if (!impl_->engine.layer().contains(ref)) return std::nullopt;
+    return impl_->engine.span(ref);
+}
+bool Evaluator::existsAt(CellRef ref, double t) const {
+    return impl_->engine.layer().contains(ref) && impl_->engine.aliveAt(ref, t);
+}
+std::vector<CellRef> Evaluator::cellsAt(double t) const { return impl_->engine.cellsAt(t); }
+const std::vector<double>& Evaluator::keyTimes() const noexcept { return impl_->engine.keyTimes(); }
+
+EvalStatus Evaluator::vertexPosition(CellRef vertex, double t, Vec2& out) const {
+    EvalError e = EvalError::None;
+    std::optional<Vec2> p = impl_->engine.vertexPosition(vertex, t, &e);
+    if (p) out = *p;
+    return checked(statusOf(p.has_value(), e), !p || finite(*p));
+}
+
+EvalStatus Evaluator::edgeCurve(CellRef edge, double t, std::vector<Sample>& out) const {
+    EvalError e = EvalError::None;
+    bool ok = impl_->engine.edgeCurve(edge, t, out, &e);
+    return checked(statusOf(ok, e), !ok || finite(out));
+}
+
+EvalStatus Evaluator::faceCycles(CellRef face, double t, std::vector<FaceCycle>& out) const {
+    EvalError e = EvalError::None;
+    bool ok = impl_->engine.faceCycles(face, t, out, &e);
+    // The engine's polygons close implicitly (6.10.3); the public convention repeats the
+    // first point, as closed edge curves do.
+    if (ok)
+        for (FaceCycle& c : out)
+            if (c.kind != CycleKind::Steiner && !c.points.empty()) c.points.push_back(c.points.front());
+    return checked(statusOf(ok, e), !ok || finite(out));
 }
 
 }  // namespace vac

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <optional>
 
+#include "eval/engine.hpp"
+
 namespace vac {
 
 namespace {
@@ -36,10 +38,8 @@ bool finiteCell(const KeyFace& f) {
     return finite(f.color);
 }
 
-}  // namespace
-
-Layer sliceLayer(const Evaluator& ev, double t, std::vector<SliceSkip>& skipped, std::vector<CellRef>* sources,
-                 int layerIndex) {
+Layer sliceWith(const EvalEngine& ev, double t, std::vector<SliceSkip>& skipped, std::vector<CellRef>* sources,
+                int layerIndex) {
     const Layer& src = ev.layer();
     Layer out;
     out.name = src.name;
@@ -183,6 +183,13 @@ Layer sliceLayer(const Evaluator& ev, double t, std::vector<SliceSkip>& skipped,
     return out;
 }
 
+}  // namespace
+
+Layer sliceLayer(const Evaluator& ev, double t, std::vector<SliceSkip>& skipped, std::vector<CellRef>* sources,
+                 int layerIndex) {
+    return sliceWith(ev.impl().engine, t, skipped, sources, layerIndex);
+}
+
 DocumentEvaluator::DocumentEvaluator(const Document& doc, EvalOptions options) : doc_(doc) {
     layers_.reserve(doc.layers.size());
     for (const Layer& l : doc.layers) layers_.push_back(std::make_unique<Evaluator>(l, options));
@@ -202,10 +209,8 @@ SliceResult DocumentEvaluator::slice(double t) const {
     return r;
 }
 
-SliceResult sliceDocument(const Document& doc, double t, EvalOptions options) {
+SliceResult slice(const Document& doc, double t, EvalOptions options) {
     return DocumentEvaluator(doc, options).slice(t);
 }
-
-SliceResult slice(const Document& doc, double t) { return sliceDocument(doc, t); }
 
 }  // namespace vac

@@ -3,6 +3,7 @@
 // and builds one layer of faces (at the back) and strokes (in front).
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "gen/gen_internal.hpp"
 
@@ -74,16 +75,15 @@ std::string describe(const GenOptions& o) {
 
 }  // namespace
 
-const char* genPresetName(GenPreset preset) { return preset == GenPreset::Huge ? "huge" : "long"; }
+const char* genPresetName(GenPreset preset) noexcept { return preset == GenPreset::Huge ? "huge" : "long"; }
 
-bool parseGenPreset(std::string_view name, GenPreset& out) {
-    if (name == "long") out = GenPreset::Long;
-    else if (name == "huge") out = GenPreset::Huge;
-    else return false;
-    return true;
+std::optional<GenPreset> parseGenPreset(std::string_view name) noexcept {
+    if (name == "long") return GenPreset::Long;
+    if (name == "huge") return GenPreset::Huge;
+    return std::nullopt;
 }
 
-const char* genEventName(GenEvent event) {
+const char* genEventName(GenEvent event) noexcept {
     switch (event) {
         case GenEvent::Grow: return "grow";
         case GenEvent::Split: return "split";
@@ -95,7 +95,7 @@ const char* genEventName(GenEvent event) {
     return "?";
 }
 
-std::uint32_t GenStats::placedEvents() const {
+std::uint32_t GenStats::placedEvents() const noexcept {
     std::uint32_t n = 0;
     for (std::uint32_t e : events) n += e;
     return n;
@@ -112,15 +112,18 @@ std::string checkGenOptions(const GenOptions& o) {
     return {};
 }
 
-Document generateDocument(const GenOptions& o, GenStats* statsOut) {
-    GenStats stats;
-    Document doc;
+GenResult generateDocument(const GenOptions& o) {
+    GenResult result;
+    result.error = checkGenOptions(o);
+    if (!result.error.empty()) return result;
+    GenStats& stats = result.stats;
+    Document& doc = result.document;
     doc.meta.push_back({"generator", describe(o)});
     doc.canvas = Canvas{0.0, 0.0, gen::kCanvasWidth, gen::kCanvasHeight, {}};
     doc.layers.emplace_back();
     Layer& layer = doc.layers.back();
     layer.name = "generated";
-    LayerBuilder builder(layer);
+    LayerBuilder builder(doc, 0);
     EventPlan events = planEvents(o, stats);
     double end = 0.0;
     auto run = [&](std::uint64_t salt, std::uint64_t index, std::uint64_t count, int event, bool face) {
@@ -141,8 +144,7 @@ Document generateDocument(const GenOptions& o, GenStats* statsOut) {
     }
     doc.playback = Playback{0.0, end, 24.0, PlayMode::Normal, false, {}};
     stats.cells = doc.cellCount();
-    if (statsOut) *statsOut = stats;
-    return doc;
+    return result;
 }
 
 GenOptions scaleGenOptions(const GenOptions& base, std::uint64_t targetBytes,
@@ -161,7 +163,9 @@ GenOptions scaleGenOptions(const GenOptions& base, std::uint64_t targetBytes,
     probe.faces = scaled(base.faces, probeScale);
     probe.events = std::min(scaled(base.events, probeScale), probe.strokes + probe.faces);
     if (probe.strokes + probe.faces == 0) probe.strokes = base.strokes ? 1 : 0, probe.faces = base.faces ? 1 : 0;
-    const std::uint64_t probeBytes = measure(generateDocument(probe));
+    GenResult probed = generateDocument(probe);
+    if (!probed.ok()) return base;
+    const std::uint64_t probeBytes = measure(probed.document);
     if (probeBytes == 0) return base;
     const double f = static_cast<double>(targetBytes) / static_cast<double>(probeBytes);
     GenOptions out = probe;

@@ -19,15 +19,6 @@
 
 namespace vac {
 
-const char* formatName(Format f) {
-    switch (f) {
-        case Format::Xml: return "xml";
-        case Format::Binary: return "binary";
-        case Format::Vec: return "vec";
-        case Format::Unknown: break;
-    }
-    return "unknown";
-}
 
 namespace {
 
@@ -172,19 +163,13 @@ WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std
     switch (options.format) {
         case Format::Xml: return writeXml(doc, out);
 #if VAC_HAVE_VAC_BINARY
-        case Format::Binary: return writeBinary(doc, BinaryWriteOptions{options.compress, options.level}, out);
+        case Format::Binary: return writeBinary(doc, options, out);
 #endif
 #if VAC_HAVE_VAC_VPAINT
         case Format::Vec: {
-            VecWriteOptions vo;
-            vo.lossy = options.lossy;
             VecWriteReport report;
-            if (!writeVec(doc, vo, out, report)) {
-                out.clear();
-                r.fail(Code::UnwritableValue, report.error);
-            } else if (lost) {
-                *lost = std::move(report.lost);
-            }
+            r = writeVec(doc, options, out, &report);
+            if (r.ok() && lost) *lost = std::move(report.lost);
             return r;
         }
 #endif
@@ -196,14 +181,9 @@ WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std
     return r;
 }
 
-bool encodeDocument(const Document& doc, const WriteOptions& options, std::string& out, std::string& error,
-                    std::vector<std::string>* lost) {
-    WriteResult r = encodeDocument(doc, options, out, lost);
-    if (!r.ok()) error = r.message();
-    return r.ok();
-}
+namespace {
 
-bool writeFileAtomic(const std::string& path, const std::string& bytes, std::string& error) {
+bool writeAtomic(const std::string& path, const std::string& bytes, std::string& error) {
     std::string tmp = path + ".tmp-XXXXXX";
     std::vector<char> name(tmp.begin(), tmp.end());
     name.push_back('\0');
@@ -248,19 +228,21 @@ bool writeFileAtomic(const std::string& path, const std::string& bytes, std::str
     return ok;
 }
 
-WriteResult writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
-                              std::vector<std::string>* lost) {
-    std::string bytes, error;
-    WriteResult r = encodeDocument(doc, options, bytes, lost);
-    if (r.ok() && !writeFileAtomic(path, bytes, error)) r.fail(Code::IoError, error, -1, {}, WriteStatus::IoError);
+}  // namespace
+
+WriteResult writeFileAtomic(const std::string& path, const std::string& bytes) {
+    WriteResult r;
+    std::string error;
+    if (!writeAtomic(path, bytes, error)) r.fail(Code::IoError, std::move(error), -1, {}, WriteStatus::IoError);
     return r;
 }
 
-bool writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
-                       std::string& error, std::vector<std::string>* lost) {
-    WriteResult r = writeDocumentFile(doc, path, options, lost);
-    if (!r.ok()) error = r.message();
-    return r.ok();
+WriteResult writeDocumentFile(const Document& doc, const std::string& path, const WriteOptions& options,
+                              std::vector<std::string>* lost) {
+    std::string bytes;
+    WriteResult r = encodeDocument(doc, options, bytes, lost);
+    if (r.ok()) r = writeFileAtomic(path, bytes);
+    return r;
 }
 
 }  // namespace vac

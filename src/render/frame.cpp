@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "eval/engine.hpp"
 #include "render/outline.hpp"
 #include "vac/query.hpp"
 #include "vac/render.hpp"
@@ -29,12 +30,12 @@ void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions&
           std::size_t& used) {
     // Only key cycles are asked for: neither the time index nor the caches are needed, nor
     // the edges' magnitudes (+inf is a true upper bound and spares scanning every sample).
-    EvalOptions eo = evalOptions(options);
+    EngineOptions eo = evalOptions(options);
     eo.timeIndex = false;
     eo.cellCache = false;
     IdIndex index(layer);
     const std::vector<double> unbounded(layer.keyEdges.size(), INFINITY);
-    Evaluator ev(layer, index, eo, &unbounded);
+    EvalEngine ev(layer, index, eo, &unbounded);
     FaceCycle c;
     const render::CapArc cap(options.capSegments);
     std::vector<std::pair<std::size_t, std::uint32_t>> moves;  // (drawable, key edge): after the faces
@@ -84,7 +85,7 @@ FrameBuilder::FrameBuilder(const Document& doc, RenderOptions options)
 
 FrameBuilder::~FrameBuilder() = default;
 
-const Document& FrameBuilder::document() const { return evaluator_.document(); }
+const Document& FrameBuilder::document() const noexcept { return evaluator_.document(); }
 
 void FrameBuilder::appendLayer(std::size_t i, double t, Frame& out, std::size_t& used) const {
     const Evaluator& ev = evaluator_.layer(i);

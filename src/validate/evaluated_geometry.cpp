@@ -11,7 +11,7 @@
 #include "eval/cycle_index.hpp"
 #include "eval/distance.hpp"
 #include "validate/context.hpp"
-#include "vac/eval.hpp"
+#include "eval/engine.hpp"
 
 namespace vac::detail {
 
@@ -161,7 +161,7 @@ void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bo
 }
 
 // Every checkpoint sampled: for edges whose finiteness cannot be proven (or evaluation fails).
-void sampleInbetweenEdge(const LayerContext& ctx, const Evaluator& ev, CellRef r, TimeSpan span,
+void sampleInbetweenEdge(const LayerContext& ctx, const EvalEngine& ev, CellRef r, TimeSpan span,
                          const std::vector<double>& keys, Worst& w) {
     const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
     std::vector<Sample> curve;
@@ -187,7 +187,7 @@ void sampleInbetweenEdge(const LayerContext& ctx, const Evaluator& ev, CellRef r
     }
 }
 
-void checkInbetweenEdge(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+void checkInbetweenEdge(LayerContext& ctx, const EvalEngine& ev, CellRef r) {
     const InbetweenEdge& e = ctx.layer.inbetweenEdges[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;  // the time checks report it
@@ -233,7 +233,7 @@ struct FaceScratch {
     std::vector<double> keys, times;
 };
 
-void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceScratch& scratch) {
+void checkInbetweenFace(LayerContext& ctx, const EvalEngine& ev, CellRef r, FaceScratch& scratch) {
     const InbetweenFace& f = ctx.layer.inbetweenFaces[r.index];
     auto span = ev.span(r);
     if (!span || !(span->first < span->last)) return;
@@ -253,7 +253,7 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceS
                 // Unresolved cells and bad times are the reference and time checks' to report.
                 if (err == EvalError::BadReference || err == EvalError::BadTime) return;
                 ctx.report(Code::FaceCycleUndefined, r,
-                           "animated cycle " + std::to_string(k) + " at t=" + number(t) + ": " + evalErrorName(err),
+                           "animated cycle " + std::to_string(k) + " at t=" + number(t) + ": " + evalErrorMessage(err),
                            {}, t);
                 return;
             }
@@ -277,7 +277,7 @@ void checkInbetweenFace(LayerContext& ctx, const Evaluator& ev, CellRef r, FaceS
 // overflow). It is reported instead of the deviation rules, and marked broken so that the
 // cells built on it (edges through its animated vertices, faces through its nodes) are not
 // evaluated in turn. Below the limit every number of 6.6-6.10 is finite.
-void checkEvaluationRange(LayerContext& ctx, const Evaluator& ev, CellRef r) {
+void checkEvaluationRange(LayerContext& ctx, const EvalEngine& ev, CellRef r) {
     if (brokenAround(ctx, r)) return;
     std::optional<double> bound = r.kind == CellKind::InbetweenVertex ? ev.vertexBound(r) : ev.edgeBound(r);
     if (!bound || *bound < kEvaluationLimit) return;  // unevaluable: the reference and time rules say why
@@ -293,13 +293,13 @@ void checkEvaluatedGeometry(LayerContext& ctx) {
     if (!ctx.options.geometry || !ctx.options.evaluated ||
         (ctx.layer.inbetweenVertices.empty() && ctx.layer.inbetweenEdges.empty() && ctx.layer.inbetweenFaces.empty()))
         return;
-    EvalOptions options;
+    EngineOptions options;
     options.timeIndex = false;  // one pass over the cells: no query by time
     options.cellCache = false;  // each cell is asked about once; faces prepare their cycles
     // The curves' magnitudes, when checkStructure has read them, are not read again.
-    Evaluator ev(ctx.layer, ctx.index, options, &ctx.keyEdgeMagnitude);
+    EvalEngine ev(ctx.layer, ctx.index, options, &ctx.keyEdgeMagnitude);
     // Every edge of the layer is proven finite at once when the layer's largest magnitudes
-    // are small enough (Evaluator::layerEdgeBound() bounds every edgeBound()).
+    // are small enough (EvalEngine::layerEdgeBound() bounds every edgeBound()).
     const bool allProven = ev.layerEdgeBound() < kSafeMagnitude;
     // The range rule first, so that its cells are broken before any cell built on them is
     // checked. layerEdgeBound() bounds every vertexBound() and edgeBound(): below the limit

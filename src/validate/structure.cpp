@@ -7,7 +7,7 @@
 
 #include "util/number.hpp"
 #include "validate/context.hpp"
-#include "vac/eval.hpp"
+#include "eval/engine.hpp"
 
 namespace vac::detail {
 

@@ -66,13 +66,15 @@ private:
 
 class Writer {
 public:
-    Writer(const Document& doc, const VecWriteOptions& opt, std::string& out, VecWriteReport& rep)
+    Writer(const Document& doc, const WriteOptions& opt, std::string& out, VecWriteReport& rep)
         : doc_(doc), opt_(opt), out_(out), rep_(rep) {}
     bool run();
+    const std::string& error() const { return error_; }  // why run() wrote nothing
 
 private:
     const Document& doc_;
-    const VecWriteOptions& opt_;
+    const WriteOptions& opt_;
+    std::string error_;
     // Samples densifying may still add to this document (appendix A.3.4), so that an export
     // stays linear in the size of its input.
     double densifyBudget_ = 0.0;
@@ -295,14 +297,14 @@ bool Writer::run() {
         rep_.lost.push_back("thinned curves moved by at most " + m + " units");
     }
     if (nonFinite_) {
-        rep_.error = "the document holds numbers that are not finite (" + nonFiniteWhere_ +
+        error_ = "the document holds numbers that are not finite (" + nonFiniteWhere_ +
                      "); .vec cannot hold them";
     } else if ((!blocking.empty() || !rep_.lost.empty()) && !opt_.lossy) {
         // Strict: nothing is lost or approximated without the caller asking (A.3.2).
-        rep_.error = "the document cannot be written as .vec without losing or changing content:";
-        for (const std::string& b : blocking) rep_.error += "\n  " + b;
-        for (const std::string& b : rep_.lost) rep_.error += "\n  " + b;
-        rep_.error += "\n(export with lossy = true, vac-convert --lossy, to approximate and list the losses)";
+        error_ = "the document cannot be written as .vec without losing or changing content:";
+        for (const std::string& b : blocking) error_ += "\n  " + b;
+        for (const std::string& b : rep_.lost) error_ += "\n  " + b;
+        error_ += "\n(export with lossy = true, vac-convert --lossy, to approximate and list the losses)";
         rep_.lost.clear();
     } else {
         for (std::string& b : blocking) rep_.lost.push_back(std::move(b));
@@ -634,15 +636,12 @@ void Writer::cell(const Layer& l, const IdIndex& index, CellRef r) {
 
 }  // namespace
 
-bool writeVec(const Document& doc, const VecWriteOptions& options, std::string& out, VecWriteReport& report) {
-    return Writer(doc, options, out, report).run();
-}
-
-bool writeVec(const Document& doc, std::string& out, std::string& error) {
-    VecWriteReport report;
-    bool ok = writeVec(doc, VecWriteOptions{}, out, report);
-    if (!ok) error = report.error;
-    return ok;
+WriteResult writeVec(const Document& doc, const WriteOptions& options, std::string& out, VecWriteReport* report) {
+    VecWriteReport own;
+    Writer w(doc, options, out, report ? *report : own);
+    WriteResult r;
+    if (!w.run()) r.fail(Code::UnwritableValue, w.error());
+    return r;
 }
 
 }  // namespace vac

@@ -204,6 +204,21 @@ elseif(STEP STREQUAL "examples")
     message(FATAL_ERROR "batch_validator: the broken file is not reported as such:\n${json}")
   endif()
 
+elseif(STEP STREQUAL "headers")
+  # Every installed header compiles alone with only the install tree on the include path:
+  # no public header names a type or includes a header that is not installed.
+  file(GLOB headers ${PREFIX}/include/vac/*.hpp)
+  list(LENGTH headers n)
+  if(n LESS 10)
+    message(FATAL_ERROR "only ${n} headers installed in ${PREFIX}/include/vac")
+  endif()
+  foreach(h IN LISTS headers)
+    get_filename_component(name ${h} NAME)
+    file(WRITE ${WORK_DIR}/header_alone.cpp "#include <vac/${name}>\nint main() { return 0; }\n")
+    run(header_${name} ${CXX} -std=c++17 -fsyntax-only -Wall -Wextra -Werror -I${PREFIX}/include
+        ${WORK_DIR}/header_alone.cpp)
+  endforeach()
+
 else()
   message(FATAL_ERROR "unknown STEP '${STEP}'")
 endif()

@@ -62,7 +62,7 @@ std::string picture(const vac::Document& doc, const vac::Diagnostic& d) {
             appendShapeSvg(marked, dr, extra);
         }
     // Vertices have no drawable: a ring at their position in the slice.
-    vac::SliceResult sl = vac::sliceDocument(doc, *d.time);
+    vac::SliceResult sl = vac::slice(doc, *d.time);
     for (std::size_t li = 0; li < sl.document.layers.size(); ++li)
         for (const vac::KeyVertex& v : sl.document.layers[li].keyVertices) {
             int r = role(v.id, static_cast<int>(li));

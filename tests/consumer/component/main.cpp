@@ -22,7 +22,7 @@
 int main() {
     vac::Document doc;
     doc.layers.emplace_back();
-    vac::LayerBuilder b(doc.layers[0]);
+    vac::LayerBuilder b(doc, 0);
     vac::Id a = b.keyVertex(0, {0, 0});
     vac::Id c = b.keyVertex(0, {10, 5});
     b.keyOpenEdge(0, a, c, {{0, 0, 1}, {10, 5, 1}});
@@ -39,13 +39,13 @@ int main() {
     back = vac::readXml(vac::writeXml(doc), {}, readDiags);
 #elif VAC_CONSUMER_BINARY
     const char* name = "binary";
-    std::string bytes, error;
-    if (!vac::writeBinary(doc, {}, bytes, error)) return 1;
+    std::string bytes;
+    if (!vac::writeBinary(doc, {}, bytes)) return 1;
     back = vac::readBinary(bytes, {}, readDiags);
 #elif VAC_CONSUMER_VPAINT
     const char* name = "vpaint";
-    std::string bytes, error;
-    if (!vac::writeVec(doc, bytes, error)) return 1;
+    std::string bytes;
+    if (!vac::writeVec(doc, {}, bytes)) return 1;
     back = vac::readVec(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
 #elif VAC_CONSUMER_SVGIN
     // An SVG picture becomes a key drawing, and the animation builder makes a VAC of it.
@@ -59,10 +59,10 @@ int main() {
     doc = back.document;
 #elif VAC_CONSUMER_IO
     const char* name = "io";
-    std::string bytes, error;
+    std::string bytes;
     vac::WriteOptions options;
     options.format = vac::Format::Binary;
-    if (!vac::encodeDocument(doc, options, bytes, error)) return 1;
+    if (!vac::encodeDocument(doc, options, bytes)) return 1;
     back = vac::readDocument(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
 #endif
     if (!back.ok() || readDiags.hasErrors() || back.document.cellCount() != doc.cellCount() ||

@@ -1,0 +1,23 @@
+# SPDX-License-Identifier: MIT
+# One compile-failure check (compile_fail.cmake): MODE=rvalue must fail with a deleted
+# function, MODE=lvalue must compile.
+set(args -std=c++17 -fsyntax-only -DVAC_CASE=${CASE})
+foreach(dir IN LISTS INCLUDES)
+  list(APPEND args -I${dir})
+endforeach()
+if(MODE STREQUAL "rvalue")
+  list(APPEND args -DVAC_CASE_RVALUE)
+endif()
+execute_process(COMMAND ${COMPILER} ${args} ${SOURCE} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(MODE STREQUAL "rvalue")
+  if(rc EQUAL 0)
+    message(FATAL_ERROR "case ${CASE} compiled on a temporary: its constructor is not deleted")
+  endif()
+  if(NOT err MATCHES "deleted")
+    message(FATAL_ERROR "case ${CASE} failed to compile for another reason than a deleted constructor:\n${err}")
+  endif()
+else()
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "case ${CASE} does not compile on an lvalue:\n${err}")
+  endif()
+endif()
