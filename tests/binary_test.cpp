@@ -562,7 +562,7 @@ TEST(BinaryConformance, EveryInvalidFileGivesItsCodeAndExitStatus) {
         std::string bytes = test::readText(file);
         ASSERT_FALSE(bytes.empty()) << file;
         Diagnostics d;
-        readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d);
+        static_cast<void>(readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d));  // its diagnostics
         EXPECT_EQ(test::codeNames(d).empty() ? "" : test::codeNames(d).front(), code) << file << "\n" << test::dump(d);
         std::string out;
         EXPECT_EQ(test::run(test::tool("vac-validate") + " '" + file + "'", &out), exitStatus) << file << "\n" << out;

@@ -218,21 +218,21 @@ TEST(LimitsExact, BytesAndCompressionRatio) {
         ReadOptions o;
         o.limits.maxCompressionRatio = limit;
         Diagnostics d;
-        readBinary(bin, o, d);
+        static_cast<void>(readBinary(bin, o, d));  // its diagnostics
         EXPECT_EQ(d.has(Code::LimitDecompressed), limit < ratio) << limit << " " << test::dump(d);
     }
     for (std::uint64_t limit : {payload, payload - 1}) {
         ReadOptions o;
         o.limits.maxBytes = limit;
         Diagnostics d;
-        readBinary(bin, o, d);
+        static_cast<void>(readBinary(bin, o, d));
         EXPECT_EQ(d.has(Code::LimitDecompressed) || d.has(Code::LimitBytes), limit < payload) << limit << " " << test::dump(d);
     }
     for (std::uint64_t limit : {std::uint64_t{plain.size()}, std::uint64_t{plain.size() - 1}}) {
         ReadOptions o;
         o.limits.maxBytes = limit;
         Diagnostics d;
-        readBinary(plain, o, d);
+        static_cast<void>(readBinary(plain, o, d));
         EXPECT_EQ(d.has(Code::LimitBytes), limit < plain.size()) << limit << " " << test::dump(d);
     }
 }

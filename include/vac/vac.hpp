@@ -8,6 +8,10 @@
 //   (evaluation), SliceResult and Frame (what slicing and rendering left out), GenResult,
 //   SvgImport, AnimationResult; validate() returns a ValidateSummary. No public function throws
 //   for bad input; functions marked noexcept never throw; the others may throw std::bad_alloc.
+// - Out of memory: a failed allocation throws std::bad_alloc out of the call (it is not yet
+//   turned into an error result). Everything libvac allocates is owned by standard containers,
+//   so nothing leaks, and the objects the call was writing to are left valid (destructible and
+//   assignable) but with unspecified content.
 // - Objects that refer to other objects (Evaluator, DocumentEvaluator, FrameBuilder,
 //   LayerBuilder) cannot be built from temporaries; what they refer to must outlive them.
 // - Thread-safety: plain values may be used from several threads when each has its own
