@@ -104,7 +104,7 @@ bool prepare(const std::string& xml, const std::string& plain, const std::string
         if (keys.size() < 2) _exit(1);
         const double at = (keys[keys.size() / 2] + keys[keys.size() / 2 + 1]) / 2;
         std::string out, error;
-        vac::BinaryWriteOptions o;
+        vac::WriteOptions o;
         if (!std::filesystem::exists(plain) &&
             (!vac::writeBinary(r.document, o, out).ok() || !vac::writeFileAtomic(plain, out, error)))
             _exit(1);

@@ -156,11 +156,11 @@ const std::string& vecBytes(const Corpus& c) {
     static std::map<std::string, std::string> cache;
     std::string& v = cache[c.spec.name()];
     if (v.empty()) {
-        vac::VecWriteOptions o;
+        vac::WriteOptions o;
         o.lossy = true;
         o.densify = false;
-        vac::VecWriteReport report;
-        if (!vac::writeVec(c.doc, o, v, report)) std::fprintf(stderr, "writeVec: %s\n", report.error.c_str());
+        vac::WriteResult w = vac::writeVec(c.doc, o, v);
+        if (!w.ok()) std::fprintf(stderr, "writeVec: %s\n", w.message().c_str());
     }
     return v;
 }

@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
                                       {vac::Format::Vec, false, "vec", ".export.vec"}};
 #if VAC_FUZZ_HAVE_BINARY
         {  // the time index (spec 10.9), in small chunks so that a seed has several
-            vac::BinaryWriteOptions bo;
+            vac::WriteOptions bo;
             bo.timeIndex = true;
             bo.indexChunkCells = 4;
             std::string encoded;
@@ -139,8 +139,8 @@ int main(int argc, char** argv) {
             vac::WriteOptions wo;
             wo.format = e.format;
             wo.compress = e.compress;
-            std::string encoded, error;
-            if (!vac::encodeDocument(r.document, wo, encoded, error)) continue;
+            std::string encoded;
+            if (!vac::encodeDocument(r.document, wo, encoded)) continue;
             written += save(out / e.target / (stem + e.suffix), encoded);
             if (e.format != vac::Format::Binary) written += save(out / "xml_differential" / (stem + e.suffix), encoded);
             if (e.format == vac::Format::Binary) written += save(out / "roundtrip" / (stem + e.suffix), encoded);

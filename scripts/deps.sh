@@ -13,6 +13,7 @@ packages=(
   python3-jsonschema
   python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
   python3-setuptools python3-wheel python3-pip python3-venv
+  doxygen
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -30,11 +30,11 @@ Document longDocument() {
     o.samples = 12;
     o.events = 8;
     o.preset = GenPreset::Long;
-    return generateDocument(o);
+    return generateDocument(o).document;
 }
 
 std::string indexed(const Document& doc, std::size_t chunkCells = 48) {
-    BinaryWriteOptions o;
+    WriteOptions o;
     o.timeIndex = true;
     o.indexChunkCells = chunkCells;
     std::string out;
@@ -140,7 +140,9 @@ TEST(BinaryTimeIndex, FilesWithoutAnIndexStillRead) {
     const Document doc = longDocument();
     for (bool compress : {false, true}) {
         std::string bytes;
-        ASSERT_TRUE(writeBinary(doc, BinaryWriteOptions{compress, -1}, bytes).ok());
+        WriteOptions o;
+        o.compress = compress;
+        ASSERT_TRUE(writeBinary(doc, o, bytes).ok());
         Diagnostics d;
         auto reader = BinaryRangeReader::fromBytes(bytes, ReadOptions{}, d);
         ASSERT_TRUE(reader) << test::dump(d);
@@ -153,7 +155,7 @@ TEST(BinaryTimeIndex, FilesWithoutAnIndexStillRead) {
 }
 
 TEST(BinaryTimeIndex, CompressionAndAnIndexAreRefusedTogether) {
-    BinaryWriteOptions o;
+    WriteOptions o;
     o.timeIndex = true;
     o.compress = true;
     std::string out;

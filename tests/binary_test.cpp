@@ -29,7 +29,7 @@ namespace {
 
 std::string encode(const Document& doc, bool compress = false, int level = -1) {
     std::string out, error;
-    EXPECT_TRUE(writeBinary(doc, BinaryWriteOptions{compress, level}, out, error)) << error;
+    EXPECT_TRUE(writeBinary(doc, WriteOptions{Format::Binary, compress, level}, out).ok());
     return out;
 }
 
@@ -271,7 +271,7 @@ TEST(BinaryDirectEncoder, EqualsLibprotobufOnGeneratedAndEdgeDocuments) {
         o.seed = seed;
         o.strokes = 40;
         o.samples = 200;  // long curves: messages and lengths of several bytes
-        expectSameAsLibprotobuf(generateDocument(o), "generated " + std::to_string(seed));
+        expectSameAsLibprotobuf(generateDocument(o).document, "generated " + std::to_string(seed));
     }
     // Oneof members at 0 next to non-zero defaults, raw values, a raw opacity (field 16,
     // after the extras), curves raw and decimal, explicit depth indices, empty strings.
@@ -308,7 +308,7 @@ TEST(BinaryRoundTrip, ThroughTheIoEntryPoint) {
     Document doc = sampleDocument();
     for (bool compress : {false, true}) {
         std::string bytes, error;
-        ASSERT_TRUE(encodeDocument(doc, WriteOptions{Format::Binary, compress, 1}, bytes, error)) << error;
+        ASSERT_TRUE(encodeDocument(doc, WriteOptions{Format::Binary, compress, 1}, bytes).ok());
         Diagnostics d;
         Format f = Format::Unknown;
         ReadResult r = readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d, &f);
@@ -328,7 +328,7 @@ TEST(BinaryRoundTrip, ZlibLevelsAllReadBack) {
         EXPECT_TRUE(r.result.document == doc) << level;
     }
     std::string out, error;
-    EXPECT_FALSE(writeBinary(doc, BinaryWriteOptions{true, 10}, out, error));
+    EXPECT_FALSE(writeBinary(doc, WriteOptions{Format::Binary, true, 10}, out).ok());
 }
 
 // --- container (spec 10.2, 10.3) ----------------------------------------------------------
@@ -629,7 +629,7 @@ TEST(BinaryConformance, EveryInvalidFileGivesItsCodeAndExitStatus) {
         std::string bytes = test::readText(file);
         ASSERT_FALSE(bytes.empty()) << file;
         Diagnostics d;
-        readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d);
+        static_cast<void>(readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d));  // its diagnostics
         EXPECT_EQ(test::codeNames(d).empty() ? "" : test::codeNames(d).front(), code) << file << "\n" << test::dump(d);
         std::string out;
         EXPECT_EQ(test::run(test::tool("vac-validate") + " '" + file + "'", &out), exitStatus) << file << "\n" << out;

@@ -173,7 +173,7 @@ TEST(LimitsExact, EachLimitFailsAtExactlyLimitPlusOne) {
         Document doc = row.make(n);
         for (bool binary : {false, true}) {
             std::string bytes;
-            ASSERT_TRUE(binary ? writeBinary(doc, BinaryWriteOptions{}, bytes).ok() : writeXml(doc, bytes).ok()) << row.what;
+            ASSERT_TRUE(binary ? writeBinary(doc, WriteOptions{}, bytes).ok() : writeXml(doc, bytes).ok()) << row.what;
             SCOPED_TRACE(std::string(row.what) + (binary ? " (binary)" : " (XML)"));
             Diagnostics atLimit;
             ReadResult r = readWith(bytes, binary, row, n, atLimit);
@@ -202,14 +202,14 @@ TEST(LimitsExact, BytesAndCompressionRatio) {
         EXPECT_EQ(d.has(Code::LimitBytes), limit < xml.size()) << limit;
         EXPECT_EQ(r.status == ReadStatus::LimitExceeded, limit < xml.size());
     }
-    BinaryWriteOptions z;
+    WriteOptions z;
     z.compress = true;
     std::string bin;
     ASSERT_TRUE(writeBinary(doc, z, bin).ok());
     Diagnostics probe;
     ASSERT_TRUE(readBinary(bin, ReadOptions{}, probe).ok());
     std::string plain;
-    ASSERT_TRUE(writeBinary(doc, BinaryWriteOptions{}, plain).ok());
+    ASSERT_TRUE(writeBinary(doc, WriteOptions{}, plain).ok());
     const std::uint64_t payload = plain.size() - kBinaryHeaderSize, stored = bin.size() - kBinaryHeaderSize;
     ASSERT_GT(payload, 2 * stored);
     // The smallest ratio limit that holds: ceil(payload / stored).
@@ -218,21 +218,21 @@ TEST(LimitsExact, BytesAndCompressionRatio) {
         ReadOptions o;
         o.limits.maxCompressionRatio = limit;
         Diagnostics d;
-        readBinary(bin, o, d);
+        static_cast<void>(readBinary(bin, o, d));  // its diagnostics
         EXPECT_EQ(d.has(Code::LimitDecompressed), limit < ratio) << limit << " " << test::dump(d);
     }
     for (std::uint64_t limit : {payload, payload - 1}) {
         ReadOptions o;
         o.limits.maxBytes = limit;
         Diagnostics d;
-        readBinary(bin, o, d);
+        static_cast<void>(readBinary(bin, o, d));
         EXPECT_EQ(d.has(Code::LimitDecompressed) || d.has(Code::LimitBytes), limit < payload) << limit << " " << test::dump(d);
     }
     for (std::uint64_t limit : {std::uint64_t{plain.size()}, std::uint64_t{plain.size() - 1}}) {
         ReadOptions o;
         o.limits.maxBytes = limit;
         Diagnostics d;
-        readBinary(plain, o, d);
+        static_cast<void>(readBinary(plain, o, d));
         EXPECT_EQ(d.has(Code::LimitBytes), limit < plain.size()) << limit << " " << test::dump(d);
     }
 }

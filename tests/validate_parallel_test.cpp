@@ -77,7 +77,7 @@ Document broken(GenPreset preset, std::uint64_t seed, int changes) {
     o.keys = 4;
     o.events = 12;
     o.seed = seed;
-    Document doc = generateDocument(o);
+    Document doc = generateDocument(o).document;
     Layer& l = doc.layers[0];
     std::mt19937_64 rng(seed);
     auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
@@ -191,7 +191,7 @@ TEST(ValidateParallel, LargeGeneratedDocuments) {
     o.preset = GenPreset::Huge;
     o.strokes = 1200;
     o.faces = 400;
-    Document doc = generateDocument(o);
+    Document doc = generateDocument(o).document;
     ASSERT_GT(doc.layers[0].cellCount(), 20000u);
     std::string serial = expectSameOnEveryThreadCount(doc, Diagnostics(), nullptr, "valid huge");
     EXPECT_NE(serial.find("\"issues\": []"), std::string::npos) << serial.substr(0, 2000);

@@ -68,7 +68,8 @@ TEST(VpaintWellFormed, NonAsciiKeptContentIsKeptAndRoundTrips) {
     // .vec -> .vec -> read: the same extras.
     std::string vec;
     VecWriteReport report;
-    ASSERT_TRUE(writeVec(p.result.document, VecWriteOptions{}, vec, report)) << report.error;
+    WriteResult w = writeVec(p.result.document, WriteOptions{}, vec, &report);
+    ASSERT_TRUE(w.ok()) << w.message();
     test::VecParsed again = test::importVecText(vec);
     ASSERT_TRUE(again.result.ok()) << test::dump(again.diags);
     EXPECT_EQ(vertexExtras(again.result).attributes, x.attributes);

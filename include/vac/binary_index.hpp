@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Time-range access to binary .vac files (spec/binary.md 10.9): one frame, or the cells of a
 // time range, of a long animation without decoding the rest. Files written with
-// BinaryWriteOptions::timeIndex carry the index this needs; other files still read, whole.
+// WriteOptions::timeIndex carry the index this needs; other files still read, whole.
 #pragma once
 
 #include <cstdint>

@@ -304,13 +304,13 @@ void bindDocument(py::module_& m) {
                                "'elements': [xml]}.")
         .def_property_readonly("time_span", [](const CellHandle& h) -> py::object {
             LayerHandle{h.state, h.layer}.get();
-            auto span = evaluatorOf(h).span(h.ref);
+            auto span = evaluatorOf(h).timeSpan(h.ref);
             if (!span) return py::none();
             return py::make_tuple(span->first, span->last);
         }, "(first, last) times (spec 4.2), or None when a reference does not resolve.")
         .def("alive_at", [](const CellHandle& h, double t) {
             LayerHandle{h.state, h.layer}.get();
-            return evaluatorOf(h).aliveAt(h.ref, t);
+            return evaluatorOf(h).existsAt(h.ref, t);
         }, py::arg("t"), "Whether the cell exists at t (spec 4.1).")
         .def_property_readonly("boundary", [](const CellHandle& h) {
             const vac::Layer& l = LayerHandle{h.state, h.layer}.get();
@@ -363,9 +363,9 @@ void bindDocument(py::module_& m) {
         .def_property_readonly("after", [](const InbetweenVertexCell& h) { return h.get<vac::InbetweenVertex>().after; })
         .def("position_at", [](const InbetweenVertexCell& h, double t) -> py::object {
             h.get<vac::InbetweenVertex>();
-            auto p = evaluate(h, [&](const vac::Evaluator& ev) { return ev.vertexPosition(h.ref, t); });
-            if (!p) return py::none();
-            return py::make_tuple(p->x, p->y);
+            vac::Vec2 p;
+            if (!evaluate(h, [&](const vac::Evaluator& ev) { return ev.vertexPosition(h.ref, t, p); })) return py::none();
+            return py::make_tuple(p.x, p.y);
         }, py::arg("t"), "Position at t (clamped to its span), or None when it cannot be evaluated.");
 
     py::class_<InbetweenEdgeCell, CellHandle>(m, "InbetweenEdge",
@@ -403,8 +403,8 @@ void bindDocument(py::module_& m) {
         for (vac::FaceCycle& c : out) rings.append(ownedPoints(std::move(c.points)));
         return std::move(rings);
     };
-    const char* cyclesDoc = "The closed polylines of the face at t (spec 6.10) as (N, 2) arrays, or None when it "
-                            "cannot be evaluated.";
+    const char* cyclesDoc = "The closed polylines of the face at t (spec 6.10) as (N, 2) arrays whose last point "
+                            "repeats the first (as a closed edge's curve does), or None when it cannot be evaluated.";
     py::reinterpret_borrow<py::class_<KeyFaceCell, CellHandle>>(m.attr("KeyFace")).def("cycles_at", cyclesAt, py::arg("t"), cyclesDoc);
     py::reinterpret_borrow<py::class_<InbetweenFaceCell, CellHandle>>(m.attr("InbetweenFace")).def("cycles_at", cyclesAt, py::arg("t"), cyclesDoc);
 }

@@ -131,7 +131,7 @@ void bindEval(py::module_& m) {
                                       "layers bottom to top (a sequence of Drawable).")
         .def_property_readonly("time", [](const FrameHolder& f) { return f.frame.time; })
         .def_property_readonly("skipped", [](const FrameHolder& f) { return f.frame.skipped; })
-        .def_property_readonly("complete", [](const FrameHolder& f) { return f.frame.complete(); })
+        .def_property_readonly("complete", [](const FrameHolder& f) { return f.frame.ok(); })
         .def("__len__", [](const FrameHolder& f) { return f.frame.drawables.size(); })
         .def("__getitem__", [](const FramePtr& f, py::ssize_t i) {
             py::ssize_t n = static_cast<py::ssize_t>(f->frame.drawables.size());

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <mutex>
 
+#include "eval/engine.hpp"
 #include "util/number.hpp"
 #include "vac/eval.hpp"
 #include "validate/workers.hpp"

@@ -14,7 +14,7 @@
 #include "vac/validate.hpp"
 
 namespace vac {
-class Evaluator;
+class EvalEngine;
 }
 
 namespace vac::detail {
@@ -173,8 +173,8 @@ void checkAnimatedCycles(LayerContext& ctx);  // inbetween faces, per-time orbit
 void checkGeometry(LayerContext& ctx, const std::function<void()>& alongside = {});
 // Evaluation-based geometry (spec 6.14), with the evaluator evaluatedTierEvaluator() built
 // (null: builds it).
-void checkEvaluatedGeometry(LayerContext& ctx, const Evaluator* evaluator = nullptr);
+void checkEvaluatedGeometry(LayerContext& ctx, const EvalEngine* evaluator = nullptr);
 // The evaluator of the evaluated tier on this layer; null when the tier has nothing to check.
-std::unique_ptr<Evaluator> evaluatedTierEvaluator(const LayerContext& ctx);
+std::unique_ptr<EvalEngine> evaluatedTierEvaluator(const LayerContext& ctx);
 
 }  // namespace vac::detail

@@ -6,6 +6,7 @@
 #include <optional>
 #include <thread>
 
+#include "eval/engine.hpp"
 #include "util/number.hpp"
 #include "vac/eval.hpp"
 #include "validate/context.hpp"
@@ -75,7 +76,7 @@ ValidateSummary validate(const Document& doc, const ValidateOptions& options, Di
         if (!options.geometry) continue;
         // The evaluated tier's evaluator is built on one thread while the others check the
         // static geometry.
-        std::unique_ptr<Evaluator> evaluator;
+        std::unique_ptr<EvalEngine> evaluator;
         detail::checkGeometry(ctx, [&] { evaluator = detail::evaluatedTierEvaluator(ctx); });
         if (evaluator) detail::checkEvaluatedGeometry(ctx, evaluator.get());
     }
