@@ -1031,7 +1031,8 @@ void Reader::readCell(pugi::xml_node n, Layer& layer, VecCell type) {
             continue;
         }
         seen |= 1u << i;
-        (this->*kCellAttributes[i].read)(c, a);
+        auto read = kCellAttributes[i].read;
+        (this->*read)(c, a);
     }
     if (stopped_) return;
     // Required attributes: VPaint crashes (or misreads the cell) without them.
