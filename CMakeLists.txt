@@ -60,6 +60,7 @@ configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/vers
 
 # vac_util: internal code that several libraries use (cmake/VacTargets.cmake says how).
 vac_add_library(util INTERNAL
+  src/util/kept_content.cpp
   src/util/mapped_file.cpp
   src/util/number.cpp
   src/util/utf8.cpp

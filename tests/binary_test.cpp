@@ -284,8 +284,9 @@ TEST(BinaryDirectEncoder, EqualsLibprotobufOnGeneratedAndEdgeDocuments) {
     Background bg;
     bg.opacity = 1.0 / 3;
     bg.size = {0, 720.5};
-    bg.extras.elements.push_back("");
-    bg.extras.attributes.push_back({"", ""});
+    // Kept content must be writable XML (spec 7.11): an empty value, the smallest element.
+    bg.extras.elements.push_back("<x:e/>");
+    bg.extras.attributes.push_back({"x:a", ""});
     l.background = bg;
     LayerBuilder b(l);
     Id v = b.keyVertex(1.0 / 7, {-0.0, 3});

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "test_util.hpp"
+#include "vac/builder.hpp"
 #include "vac/io.hpp"
 #include "vac/xml.hpp"
 #if VAC_HAVE_BINARY
@@ -76,3 +77,58 @@ TEST(KeptContent, XmlToBinaryToXmlKeepsEveryKind) {
     }
 }
 #endif
+
+// Spec 7.11: kept content the XML writer could not write so that a reader reads it back equal
+// is refused by every writer (before this, a name with a space or a cut element was written,
+// and the XML reader then refused the file).
+TEST(KeptContent, WritersRefuseKeptContentXmlCannotCarry) {
+    struct Case {
+        const char* what;
+        ExtraAttribute attribute;
+        std::string element;
+    };
+    const Case cases[] = {
+        {"name with a space", {"x:a b", "1"}, ""},
+        {"name starting with a digit", {"4x", "1"}, ""},
+        {"name starting with a combining mark", {"\xcc\x80x", "1"}, ""},
+        {"empty name", {"", "1"}, ""},
+        {"a known attribute of the cell", {"position", "1 1"}, ""},
+        {"an element cut short", {"x:a", "1"}, "<x:e>"},
+        {"an undeclared entity", {"x:a", "1"}, "<x:e>&nbsp;</x:e>"},
+        {"two elements", {"x:a", "1"}, "<x:e/><x:f/>"},
+        {"a comment after the element", {"x:a", "1"}, "<x:e/><!-- c -->"},
+        {"text, not an element", {"x:a", "1"}, "plain"},
+    };
+    for (const Case& c : cases) {
+        Document doc;
+        doc.layers.emplace_back();
+        LayerBuilder b(doc, 0);
+        b.keyVertex(0, {0, 0});
+        Extras& x = doc.layers[0].keyVertices[0].extras;
+        x.attributes.push_back(c.attribute);
+        if (!c.element.empty()) x.elements.push_back(c.element);
+        for (Format f : {Format::Xml, Format::Binary}) {
+            std::string out;
+            WriteOptions o;
+            o.format = f;
+            WriteResult w = encodeDocument(doc, o, out);
+            if (f == Format::Binary && w.status == WriteStatus::Unsupported) continue;
+            EXPECT_FALSE(w.ok()) << c.what << " written as " << formatName(f);
+            EXPECT_TRUE(out.empty()) << c.what;
+            EXPECT_TRUE(w.has(Code::UnwritableValue)) << c.what << ": " << w.message();
+        }
+    }
+    // A valid name and element next to each other: written and read back equal.
+    Document doc;
+    doc.layers.emplace_back();
+    LayerBuilder b(doc, 0);
+    b.keyVertex(0, {0, 0});
+    Extras& x = doc.layers[0].keyVertices[0].extras;
+    x.attributes.push_back({"x:\xc3\xa9t\xc3\xa9", "1"});
+    x.elements.push_back("<x:e a=\"1\">t&amp;<x:f/></x:e>");
+    std::string xml;
+    ASSERT_TRUE(encodeDocument(doc, WriteOptions{}, xml).ok());
+    test::Parsed p = test::parseXml(xml);
+    ASSERT_TRUE(p.result.ok()) << test::dump(p.diags);
+    EXPECT_EQ(p.result.document.layers[0].keyVertices[0].extras.elements, x.elements);
+}

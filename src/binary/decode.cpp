@@ -17,6 +17,7 @@
 #include "binary/deltas.hpp"
 #include "binary/view.hpp"
 #include "util/cell_attributes.hpp"
+#include "util/kept_content.hpp"
 #include "util/number.hpp"
 
 namespace vac::binary {
@@ -25,38 +26,7 @@ namespace {
 
 namespace v = view;
 
-bool inList(const char* list, std::string_view name) {
-    const char* p = list;
-    while (*p) {
-        const char* e = p;
-        while (*e && *e != ' ') ++e;
-        if (std::string_view(p, static_cast<std::size_t>(e - p)) == name) return true;
-        p = *e ? e + 1 : e;
-    }
-    return false;
-}
-
-// The attribute names the XML writer emits for an element: a kept attribute must not use
-// one. Outside cells a space-separated list; for a cell, its type's attributes.
-struct KnownNames {
-    const char* list = "";
-    bool cell = false;
-    CellType type = CellType::KeyVertex;
-    KnownNames(const char* l) : list(l) {}
-    KnownNames(CellType t) : cell(true), type(t) {}
-    bool has(std::string_view name) const {
-        return cell ? (detail::attributeBit(name) & detail::specOf(type).allowed) != 0 : inList(list, name);
-    }
-};
-
-bool isNameStart(unsigned char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':' || c >= 0x80; }
-bool isNameChar(unsigned char c) { return isNameStart(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
-bool isXmlName(std::string_view s) {
-    if (s.empty() || !isNameStart(static_cast<unsigned char>(s[0]))) return false;
-    for (char c : s)
-        if (!isNameChar(static_cast<unsigned char>(c))) return false;
-    return true;
-}
+using detail::KnownNames;
 
 // A field path below the current cell or message, concatenated only when reported.
 struct Field {
@@ -478,10 +448,9 @@ private:
             unknownFields(a.unknown, field.c_str());
             ExtraAttribute x;
             if (!string(a.name, x.name, field + ".name") || !string(a.value, x.value, field + ".value")) return;
-            bool clash = knownNames.has(x.name);
-            for (const ExtraAttribute& o : out.attributes) clash = clash || o.name == x.name;
-            if (!isXmlName(x.name) || clash) {
-                report(Code::BadField, field, "kept attribute '" + x.name + "' is not an XML name or repeats an attribute of its element");
+            std::string why = detail::keptAttributeProblem(x.name, knownNames, out.attributes, out.attributes.size());
+            if (!why.empty()) {
+                report(Code::BadField, field, "kept attribute '" + x.name + "' " + why);
                 return;
             }
             if (x.name.find(':') == std::string::npos || c_.newerMinor || !keep)
@@ -502,6 +471,11 @@ private:
         });
     }
     bool element(const std::string& text, std::string& name, const Field& field, std::uint32_t elementDepth) {
+        std::string why = detail::keptElementProblem(text);
+        if (!why.empty()) {
+            report(Code::BadField, field, "a kept element " + why);
+            return false;
+        }
         pugi::xml_document d;
         unsigned flags = pugi::parse_default | pugi::parse_fragment | pugi::parse_comments | pugi::parse_pi |
                          pugi::parse_declaration | pugi::parse_doctype | pugi::parse_ws_pcdata;
@@ -618,7 +592,7 @@ void Decoder::read() {
         }
         p.mode = enumValue(m.mode, 3, PlayMode::Normal, "mode");
         p.subframes = m.subframes;
-        extras(m.extras, p.extras, "start end fps mode subframes", 3);
+        extras(m.extras, p.extras, detail::kPlaybackAttributes, 3);
         doc.playback = std::move(p);
     }
     if (in.canvas.present() && !stopped_) {
@@ -637,7 +611,7 @@ void Decoder::read() {
             if (h >= 0.0) cv.height = h;
             else report(Code::BadValue, "height", "height must not be negative");
         }
-        extras(m.extras, cv.extras, "x y width height", 3);
+        extras(m.extras, cv.extras, detail::kCanvasAttributes, 3);
         doc.canvas = std::move(cv);
     }
     owner_ = "";
@@ -655,7 +629,7 @@ void Decoder::read() {
         owner_ = "";
     });
     if (stopped_) return;
-    extras(in.extras, doc.extras, "version", 2);
+    extras(in.extras, doc.extras, detail::kDocumentAttributes, 2);
 }
 
 void Decoder::layer(const v::Layer& in, Layer& out) {
@@ -679,7 +653,7 @@ void Decoder::layer(const v::Layer& in, Layer& out) {
     if (deltas_.left)
         report(Code::BadField, "curve_deltas", std::to_string(deltas_.left) + " deltas are left over after the key edges' curves");
     order(in, out);
-    extras(in.extras, out.extras, "name visible", 3);
+    extras(in.extras, out.extras, detail::kLayerAttributes, 3);
 }
 
 void Decoder::background(const v::Msg& bytes, Background& b) {
@@ -699,7 +673,7 @@ void Decoder::background(const v::Msg& bytes, Background& b) {
         else report(Code::BadValue, "opacity", "opacity must be in [0, 1]");
     }
     b.hold = !m.noHold;
-    extras(m.extras, b.extras, "color image position size repeat opacity hold", 4);
+    extras(m.extras, b.extras, detail::kBackgroundAttributes, 4);
 }
 
 void Decoder::cells(const v::Layer&, Layer& out) {

@@ -3,7 +3,9 @@
 // (the XML, binary and slice writers), so it lives in vac_util: a shared build hides it.
 #include <cmath>
 
+#include "util/kept_content.hpp"
 #include "util/number.hpp"
+#include "util/utf8.hpp"
 #include "util/write_check.hpp"
 #include "vac/query.hpp"
 
@@ -47,7 +49,7 @@ public:
             num(doc.playback->end, "end");
             num(doc.playback->fps, "fps");
             range(doc.playback->fps, doc.playback->fps > 0, "fps");
-            extras(doc.playback->extras);
+            extras(doc.playback->extras, kPlaybackAttributes);
         }
         if (doc.canvas) {
             where_ = "canvas";
@@ -57,10 +59,10 @@ public:
             num(doc.canvas->height, "height");
             range(doc.canvas->width, doc.canvas->width >= 0, "width");
             range(doc.canvas->height, doc.canvas->height >= 0, "height");
-            extras(doc.canvas->extras);
+            extras(doc.canvas->extras, kCanvasAttributes);
         }
         where_ = "document";
-        extras(doc.extras);
+        extras(doc.extras, kDocumentAttributes);
         for (std::size_t i = 0; i < doc.layers.size(); ++i) layer(doc.layers[i], static_cast<int>(i));
     }
 
@@ -70,6 +72,7 @@ private:
     int layer_ = -1;
     std::vector<Id> cell_;
     std::string where_;
+    CellType type_ = CellType::KeyVertex;  // of the cell entered last
 
     void fail(Code code, const std::string& what) { out_.fail(code, where_ + ": " + what, layer_, cell_); }
     void num(double v, const char* what) {
@@ -104,13 +107,21 @@ private:
         if (rules_.strings && !isValidXmlString(s.data(), s.size()))
             fail(Code::UnwritableValue, std::string(what) + " is not UTF-8 that XML can carry");
     }
-    void extras(const Extras& e) {
-        for (const ExtraAttribute& a : e.attributes) {
+    void extras(const Extras& e, const KnownNames& known) {
+        for (std::size_t k = 0; k < e.attributes.size(); ++k) {
+            const ExtraAttribute& a = e.attributes[k];
             str(a.name, "a kept attribute's name");
             str(a.value, "a kept attribute's value");
+            std::string why = keptAttributeProblem(a.name, known, e.attributes, k);
+            if (!why.empty()) fail(Code::UnwritableValue, "kept attribute '" + reportText(a.name) + "' " + why);
         }
-        for (const std::string& x : e.elements) str(x, "a kept element");
+        for (const std::string& x : e.elements) {
+            str(x, "a kept element");
+            std::string why = keptElementProblem(x);
+            if (!why.empty()) fail(Code::UnwritableValue, "a kept element " + why);
+        }
     }
+    void extras(const Extras& e) { extras(e, KnownNames(type_)); }
     void halfedges(const std::vector<Halfedge>& hs, Id vertex) {
         if (hs.empty()) id(vertex, "vertex");
         for (const Halfedge& h : hs) id(h.edge, "halfedge edge");
@@ -141,9 +152,9 @@ private:
             vec(b.size, "background size");
             num(b.opacity, "background opacity");
             range(b.opacity, b.opacity >= 0 && b.opacity <= 1, "background opacity");
-            extras(b.extras);
+            extras(b.extras, kBackgroundAttributes);
         }
-        if (rules_.documentValues) extras(l.extras);
+        if (rules_.documentValues) extras(l.extras, kLayerAttributes);
         order(l);
         for (std::uint32_t i = 0; i < l.keyVertices.size(); ++i) {
             const KeyVertex& c = l.keyVertices[i];
@@ -217,6 +228,7 @@ private:
 
     void enter(const Layer& l, CellRef r) {
         cell_.assign(1, l.idOf(r));
+        type_ = l.typeOf(r);
         where_ = writeSubject(l, layer_, r);
         id(l.idOf(r), "id");
         if (rules_.keyCellsOnly && !isKey(r.kind))

@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include "util/utf8.hpp"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -98,6 +100,7 @@ public:
         : b_(reinterpret_cast<const uchar*>(data)), p_(b_), e_(b_ + size), err_(err), names_(names) {}
 
     bool document();
+    bool element();
 
 private:
     struct Open {
@@ -689,7 +692,36 @@ bool Scanner::document() {
     return misc(false);
 }
 
+// Exactly one element, as a kept element is written inside its parent: no declaration, byte-
+// order mark, comment or whitespace around it.
+bool Scanner::element() {
+    if (p_ == e_ || *p_ != '<' || e_ - p_ < 2 || p_[1] == '?' || p_[1] == '!')
+        return fail(p_, "a kept element must begin with the '<' of its start tag");
+    if (!content()) return false;
+    if (p_ != e_) return fail(p_, "a kept element must end with its end tag");
+    return true;
+}
+
 }  // namespace
+
+bool isXmlName(std::string_view s) {
+    const auto* p = reinterpret_cast<const uchar*>(s.data());
+    const uchar* e = p + s.size();
+    for (bool first = true; p < e; first = false) {
+        std::size_t n = detail::utf8SequenceLength(p, e);
+        if (n == 0) return false;
+        std::uint32_t c = n == 1 ? p[0] : p[0] & (0x7Fu >> n);
+        for (std::size_t i = 1; i < n; ++i) c = (c << 6) | (p[i] & 0x3Fu);
+        if (!(first ? isNameStartChar(c) : isNameChar(c))) return false;
+        p += n;
+    }
+    return !s.empty();
+}
+
+bool checkWellFormedElement(const char* data, std::size_t size, WellFormedError& err) {
+    err = WellFormedError{};
+    return Scanner(data, size, err, kVacNames).element();
+}
 
 bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names) {
     err = WellFormedError{};

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "vac/diagnostics.hpp"
 
@@ -36,5 +37,13 @@ inline constexpr WellFormedNames kVecNames{".vec", "spec A.2.1"};
 // false with the first problem found, in document order.
 bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err,
                      const WellFormedNames& names = kVacNames);
+
+// True when s is an XML 1.0 Name (Fifth Edition: NameStartChar NameChar*, valid UTF-8): what
+// a kept attribute's name must be for the XML writer to write it.
+bool isXmlName(std::string_view s);
+
+// True when [data, data + size) is exactly one well-formed XML 1.0 element, nothing before or
+// after it: what a kept element must be (spec 7.9) for the XML writer to write it verbatim.
+bool checkWellFormedElement(const char* data, std::size_t size, WellFormedError& err);
 
 }  // namespace vac::xml
