@@ -297,11 +297,11 @@ TEST(BinaryDirectEncoder, EqualsLibprotobufOnGeneratedAndEdgeDocuments) {
     b.keyFace(0, {halfedgeCycle({forward(e), backward(e)}, 1.0 / 9)}, Color{}, WindingRule::Positive);
     std::swap(l.order[0], l.order[2]);
     expectSameAsLibprotobuf(doc, "edge values");
-    doc.layers.emplace_back();
+    doc.layers.emplace_back();  // l no longer refers to the first layer
     doc.layers[1].name = "second";
     expectSameAsLibprotobuf(doc, "two layers");
-    l.background->opacity = 0;  // opacity_dec 0: written, its default is 1
-    l.background->size = {1280, 0};
+    doc.layers[0].background->opacity = 0;  // opacity_dec 0: written, its default is 1
+    doc.layers[0].background->size = {1280, 0};
     expectSameAsLibprotobuf(doc, "zero oneof members");
 }
 

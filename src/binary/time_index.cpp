@@ -385,8 +385,10 @@ bool checkSpans(const Document& doc, const std::vector<IndexEntry>& entries, std
                               std::to_string(x.maxId) + "]";
                         return false;
                     }
+                    // Spans are only known when every cell's could be computed (needSpans).
+                    if (!known || flat.base[k] + c >= need.size()) continue;
                     const TimeSpan& s = need[flat.base[k] + c];
-                    if (known && (s.first < x.start || s.last > x.end)) {
+                    if (s.first < x.start || s.last > x.end) {
                         why = std::string(kCellField.slots[k]) + "[" + std::to_string(c) + "] (id " + std::to_string(id) +
                               ") is needed in [" + std::to_string(s.first) + ", " + std::to_string(s.last) +
                               "], which the entry's span [" + std::to_string(x.start) + ", " + std::to_string(x.end) +
