@@ -103,14 +103,14 @@ bool prepare(const std::string& xml, const std::string& plain, const std::string
         std::vector<double> keys = vac::keyTimes(r.document.layers[0]);
         if (keys.size() < 2) _exit(1);
         const double at = (keys[keys.size() / 2] + keys[keys.size() / 2 + 1]) / 2;
-        std::string out, error;
+        std::string out;
         vac::WriteOptions o;
         if (!std::filesystem::exists(plain) &&
-            (!vac::writeBinary(r.document, o, out).ok() || !vac::writeFileAtomic(plain, out, error)))
+            (!vac::writeBinary(r.document, o, out).ok() || !vac::writeFileAtomic(plain, out).ok()))
             _exit(1);
         o.timeIndex = true;
         if (!std::filesystem::exists(indexed) &&
-            (!vac::writeBinary(r.document, o, out).ok() || !vac::writeFileAtomic(indexed, out, error)))
+            (!vac::writeBinary(r.document, o, out).ok() || !vac::writeFileAtomic(indexed, out).ok()))
             _exit(1);
         auto reader = vac::BinaryRangeReader::open(indexed, vac::ReadOptions{}, d);
         vac::SliceResult part;
