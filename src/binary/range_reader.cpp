@@ -147,28 +147,6 @@ void referencedIds(const Layer& l, CellRef r, F&& f) {
     }
 }
 
-std::size_t kindCount(const Layer& l, int k) {
-    switch (k) {
-        case 0: return l.keyVertices.size();
-        case 1: return l.keyEdges.size();
-        case 2: return l.keyFaces.size();
-        case 3: return l.inbetweenVertices.size();
-        case 4: return l.inbetweenEdges.size();
-        default: return l.inbetweenFaces.size();
-    }
-}
-
-Id idAt(const Layer& l, int k, std::size_t i) {
-    switch (k) {
-        case 0: return l.keyVertices[i].id;
-        case 1: return l.keyEdges[i].id;
-        case 2: return l.keyFaces[i].id;
-        case 3: return l.inbetweenVertices[i].id;
-        case 4: return l.inbetweenEdges[i].id;
-        default: return l.inbetweenFaces[i].id;
-    }
-}
-
 }  // namespace
 
 struct BinaryRangeReader::Impl {
@@ -364,7 +342,7 @@ ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, Di
         for (int k = 0; k < 6; ++k) {
             std::uint64_t n = 0;
             for (std::size_t i : layers[li].entries) n += selected[i] ? entries[i].cells[k] : 0;
-            whole = whole && n == kindCount(l, k);
+            whole = whole && n == l.count(kCellKinds[k]);
         }
         if (!whole) continue;
         const bool spans = ownSpans(l, own, bounds);
@@ -378,7 +356,7 @@ ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, Di
                 for (std::uint64_t j = 0; j < x.cells[k]; ++j, ++at[k], ++flat) {
                     entryOf.push_back(i);
                     const std::size_t c = at[k];
-                    const Id id = idAt(l, k, c);
+                    const Id id = l.idOf(CellRef{kCellKinds[k], static_cast<std::uint32_t>(c)});
                     const std::string where = "/time_index/chunks[" + std::to_string(i) + "]";
                     if (id < x.minId || id > x.maxId)
                         return failed(Code::IndexSpan, kHeaderSize + x.offset, where,

@@ -28,12 +28,10 @@ struct Flat {
     std::size_t base[6] = {}, count[6] = {};
     std::size_t size = 0;
     explicit Flat(const Layer& l) {
-        const std::size_t n[6] = {l.keyVertices.size(),       l.keyEdges.size(),       l.keyFaces.size(),
-                                  l.inbetweenVertices.size(), l.inbetweenEdges.size(), l.inbetweenFaces.size()};
         for (int k = 0; k < 6; ++k) {
             base[k] = size;
-            count[k] = n[k];
-            size += n[k];
+            count[k] = l.count(kCellKinds[k]);
+            size += count[k];
         }
     }
     std::size_t of(CellRef r) const { return base[kindSlot(r.kind)] + r.index; }
@@ -83,20 +81,9 @@ bool needSpans(const Layer& l, std::vector<TimeSpan>& need) {
 
 namespace {
 
-template <class C>
-Id idOf(const std::vector<C>& v, std::size_t i) {
-    return v[i].id;
-}
-
+// The id of cell i of kind slot k (kCellKinds order).
 Id cellId(const Layer& l, int k, std::size_t i) {
-    switch (k) {
-        case 0: return idOf(l.keyVertices, i);
-        case 1: return idOf(l.keyEdges, i);
-        case 2: return idOf(l.keyFaces, i);
-        case 3: return idOf(l.inbetweenVertices, i);
-        case 4: return idOf(l.inbetweenEdges, i);
-        default: return idOf(l.inbetweenFaces, i);
-    }
+    return l.idOf(CellRef{kCellKinds[k], static_cast<std::uint32_t>(i)});
 }
 
 }  // namespace
