@@ -3,7 +3,6 @@
 #include "xml_differential.hpp"
 
 #include <algorithm>
-#include <cstdint>
 #include <cstring>
 #include <string_view>
 #include <utility>
@@ -13,6 +12,8 @@
 #include <libxml/tree.h>
 #include <pugixml.hpp>
 
+#include "util/utf8.hpp"
+#include "util/xml_wellformed.hpp"
 #include "xml/dom_checks.hpp"
 
 namespace vac::fuzz {
@@ -29,18 +30,12 @@ std::string qualifiedName(const xmlChar* name, xmlNsPtr ns) {
     return n;
 }
 
-// XML 1.0 (5th edition) NameStartChar without ':', the first character of an NCName, for the
-// UTF-8 character at p (the input is valid UTF-8 once both parsers read it).
-bool startsNCName(const unsigned char* p) {
-    std::uint32_t c = p[0];
-    if (c < 0x80) return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
-    int n = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : 1;
-    c &= 0x3F >> n;
-    for (int i = 1; i <= n; ++i) c = (c << 6) | (p[i] & 0x3F);
-    return (c >= 0xC0 && c <= 0xD6) || (c >= 0xD8 && c <= 0xF6) || (c >= 0xF8 && c <= 0x2FF) ||
-           (c >= 0x370 && c <= 0x37D) || (c >= 0x37F && c <= 0x1FFF) || (c >= 0x200C && c <= 0x200D) ||
-           (c >= 0x2070 && c <= 0x218F) || (c >= 0x2C00 && c <= 0x2FEF) || (c >= 0x3001 && c <= 0xD7FF) ||
-           (c >= 0xF900 && c <= 0xFDCF) || (c >= 0xFDF0 && c <= 0xFFFD) || (c >= 0x10000 && c <= 0xEFFFF);
+// XML 1.0 NameStartChar other than ':' (the first character of an NCName), for the UTF-8
+// character at p of a NUL-terminated name.
+bool startsNCName(const char* p) {
+    const auto* u = reinterpret_cast<const unsigned char*>(p);
+    std::size_t n = detail::utf8SequenceLength(u, u + std::strlen(p));
+    return n > 0 && *p != ':' && xml::isXmlName(std::string_view(p, n));
 }
 
 // Namespace declarations are attributes to pugixml (and to the reader, which keeps them) but
@@ -51,7 +46,7 @@ bool isNamespaceDeclaration(const char* name) {
     // libxml2 takes xmlns:P as a declaration of the prefix P (all of it: xmlns:a:b declares
     // "a:b") when P starts as an NCName does, and as an ordinary attribute otherwise
     // (xmlns:, xmlns:4x, or xmlns: followed by the combining U+0300).
-    return startsNCName(reinterpret_cast<const unsigned char*>(name + 6));
+    return startsNCName(name + 6);
 }
 
 // Without entity substitution libxml2 stores an ampersand of a namespace declaration's value
