@@ -511,9 +511,11 @@ INVALID_MORE = [
      ['7.1']),
     ('XML_SYNTAX', 'misplaced-declaration', HEADER + HEADER + '<vac version="1.0"/>\n', [], [], ['7.1']),
     # Lexical forms the schema (spec/vac.xsd) and the reader must both refuse: the version,
-    # booleans and keywords are exact (no surrounding whitespace), each version part <= 1000000.
+    # booleans and keywords are exact (no surrounding whitespace), each version part <= 65535 (the
+    # binary header's 16 bits).
     ('BAD_VERSION', 'padded', HEADER + '<vac version=" 1.0"/>\n', [], [], ['7.3']),
-    ('BAD_VERSION', 'minor-beyond-range', HEADER + '<vac version="1.1000001"/>\n', [], [], ['7.3']),
+    ('BAD_VERSION', 'minor-beyond-range', HEADER + '<vac version="1.65536"/>\n', [], [], ['7.3']),
+    ('NEWER_MINOR_VERSION', 'largest-minor', HEADER + '<vac version="01.065535"/>\n', [], [], ['7.3']),
     ('BAD_VALUE', 'padded-keyword', wrap([KV(1), '<key-face id="2" time="0" cycles="[1]" winding=" evenodd"/>']), [],
      [2], ['7.7']),
     ('BAD_VALUE', 'padded-boolean', HEADER + '<vac version="1.0">\n  <layer visible="true "/>\n</vac>\n', [], [],

@@ -87,6 +87,35 @@ TEST(ExtremeValues, WritersNameTheCellAndTheValue) {
     EXPECT_TRUE(bin.empty());
 }
 
+// Spec 7.3: each version part is 0..kMaxVersionPart in every encoding, so a document whose
+// version the binary header cannot hold is refused by both writers, and the largest one is
+// written by both and read back.
+TEST(ExtremeValues, VersionPartsBeyondTheBinaryHeaderAreRefusedByEveryWriter) {
+    Document doc;
+    doc.versionMinor = kMaxVersionPart + 1;
+    std::string xml, bin;
+    WriteResult wx = writeXml(doc, xml);
+    WriteResult wb = writeBinary(doc, WriteOptions{}, bin);
+    EXPECT_TRUE(wx.has(Code::UnwritableValue));
+    EXPECT_TRUE(wb.has(Code::UnwritableValue));
+    EXPECT_NE(wx.message().find("1.65536"), std::string::npos) << wx.message();
+    EXPECT_TRUE(xml.empty());
+    EXPECT_TRUE(bin.empty());
+
+    doc.versionMinor = kMaxVersionPart;
+    ASSERT_TRUE(writeXml(doc, xml).ok());
+    ASSERT_TRUE(writeBinary(doc, WriteOptions{}, bin).ok());
+    Diagnostics dx, db;
+    ReadResult rx = readXml(xml, ReadOptions{}, dx);
+    ReadResult rb = readBinary(bin, ReadOptions{}, db);
+    ASSERT_TRUE(rx.ok());
+    ASSERT_TRUE(rb.ok());
+    EXPECT_EQ(rx.document.versionMinor, kMaxVersionPart);
+    EXPECT_EQ(rb.document.versionMinor, kMaxVersionPart);
+    EXPECT_TRUE(dx.has(Code::NewerMinorVersion));
+    EXPECT_TRUE(db.has(Code::NewerMinorVersion));
+}
+
 // XML and the slice formats list cells in depth order; the binary payload holds any order, as
 // its reader does (10.4.3), and is read back equal.
 TEST(ExtremeValues, DepthOrderNamingNoCellIsRefusedWhereCellsAreListed) {

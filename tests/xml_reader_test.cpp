@@ -156,6 +156,12 @@ TEST(XmlReader, VersionHandling) {
     EXPECT_TRUE(test::hasCode(none.diags, Code::BadVersion));
     auto garbage = parseXml("<vac version=\"one\"/>");
     EXPECT_TRUE(test::hasCode(garbage.diags, Code::BadVersion));
+    // 7.3: each part is 0..65535, leading zeros allowed.
+    auto largest = parseXml("<vac version=\"0001.65535\"/>");
+    ASSERT_TRUE(largest.result.ok());
+    EXPECT_EQ(largest.result.document.versionMinor, 65535u);
+    EXPECT_TRUE(test::hasCode(parseXml("<vac version=\"1.65536\"/>").diags, Code::BadVersion));
+    EXPECT_TRUE(test::hasCode(parseXml("<vac version=\"65536.0\"/>").diags, Code::BadVersion));
 }
 
 TEST(XmlReader, RejectsWrongRootEmptyAndBinaryInput) {

@@ -56,10 +56,10 @@ def check(data):
                 issues.append(issue('NOT_VAC', 'the root element is <%s>, not <vac>' % name, line, col))
                 raise StopIteration
             m = re.fullmatch(r'(\d+)\.(\d+)', attrs.get('version', ''))
-            if not m or int(m.group(1)) > 1000000 or int(m.group(2)) > 1000000:  # 7.3: each part 0..1000000
+            if not m or int(m.group(1)) > 65535 or int(m.group(2)) > 65535:  # 7.3: each part 0..65535
                 issues.append(issue('BAD_VERSION', 'version is not MAJOR.MINOR', line, col))
                 raise StopIteration
-            if m.group(1) != '1':
+            if int(m.group(1)) != 1:
                 issues.append(issue('UNSUPPORTED_VERSION', 'major version %s' % m.group(1), line, col))
                 raise StopIteration
             if int(m.group(2)) > 0:

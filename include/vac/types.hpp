@@ -16,6 +16,10 @@ namespace vac {
 using Id = std::uint32_t;
 inline constexpr Id kMaxId = 2147483647u;
 
+/// The largest part of a format version MAJOR.MINOR (spec 7.3): the binary header holds each
+/// part in 16 bits, so every encoding reads and writes 0..kMaxVersionPart.
+inline constexpr std::uint32_t kMaxVersionPart = 65535u;
+
 /// Label of a node inside one animated cycle; kNullLabel encodes "_" (no node).
 using NodeLabel = std::uint32_t;
 inline constexpr NodeLabel kNullLabel = 0xFFFFFFFFu;

@@ -287,10 +287,6 @@ namespace {
 // The container around a checked document; `error` says why when the encoder itself fails.
 bool encodeBinary(const Document& doc, const WriteOptions& options, std::string& out, std::string& error) {
     const int level = options.level < 0 ? kDefaultLevel : options.level;  // 0-9: writeBinary checked it
-    if (doc.versionMajor > 0xFFFF || doc.versionMinor > 0xFFFF) {
-        error = "the format version does not fit the binary header (16 bits each)";
-        return false;
-    }
     out.assign(kHeaderSize, '\0');
     if (!encodePayload(doc, options.timeIndex ? std::max<std::size_t>(options.indexChunkCells, 1) : 0, out, error))
         return false;

@@ -39,6 +39,10 @@ public:
             for (std::size_t i = 0; i < doc.layers.size(); ++i) layer(doc.layers[i], static_cast<int>(i));
             return;
         }
+        if (doc.versionMajor > kMaxVersionPart || doc.versionMinor > kMaxVersionPart)
+            fail(Code::UnwritableValue, "the format version " + std::to_string(doc.versionMajor) + "." +
+                                            std::to_string(doc.versionMinor) + " has a part beyond " +
+                                            std::to_string(kMaxVersionPart) + " (7.3)");
         for (const MetaEntry& m : doc.meta) {
             str(m.key, "meta key");
             str(m.value, "meta value");

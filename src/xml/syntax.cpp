@@ -254,10 +254,10 @@ bool parseVersion(std::string_view s, std::uint32_t& major, std::uint32_t& minor
     const char* p = s.data();
     const char* end = p + s.size();
     std::uint64_t a = 0, b = 0;
-    if (!detail::scanUnsigned(p, end, 1000000, a)) return false;
+    if (!detail::scanUnsigned(p, end, kMaxVersionPart, a)) return false;
     if (p >= end || *p != '.') return false;
     ++p;
-    if (!detail::scanUnsigned(p, end, 1000000, b)) return false;
+    if (!detail::scanUnsigned(p, end, kMaxVersionPart, b)) return false;
     if (p != end) return false;
     major = static_cast<std::uint32_t>(a);
     minor = static_cast<std::uint32_t>(b);
