@@ -331,33 +331,63 @@ def test_stubs_list_every_public_name():
         assert not members - set(dir(obj)) - {"__init__"}, f"{name}: stubbed but absent: {sorted(members - set(dir(obj)))}"
 
 
-def test_the_gil_is_released(tools, tmp_path):
-    """While one thread reads, validates, slices and writes, another runs Python code."""
-    import subprocess
+def ran_during(call, rounds=20):
+    """Whether another thread ran Python code while `call` was still running, in one of up
+    to `rounds` calls. The main thread reads the clock in a loop; a reading later than the
+    call's start by less than 0.9 of its shortest run time falls inside the call, which is
+    possible only if the call released the GIL (a thread holding the GIL in C++ is never
+    interrupted, and the others run only once it returns)."""
+    import bisect
+    import sys
     import time
-    path = tmp_path / "big.vacb"
-    subprocess.run([os.path.join(tools, "vac-gen"), "--strokes", "400", "--samples", "64", "-o", str(path)],
-                   check=True)
-    doc = vac.read(path)
-    calls = {"read": lambda: vac.read(path), "validate": lambda: vac.validate(doc),
-             "slice": lambda: doc.slice(1.5), "write": lambda: vac.write(doc, tmp_path / "out.vac")}
-    for name, call in calls.items():
-        spans, ticks, done = [], [], threading.Event()
+    durations = []
+    for _ in range(3):
+        start = time.perf_counter()
+        call()
+        durations.append(time.perf_counter() - start)
+    window = 0.9 * min(durations)
+    ticks, found, done = [], [], threading.Event()
 
-        def work():
-            for _ in range(3):
-                start = time.perf_counter()
-                call()
-                spans.append((start, time.perf_counter()))
-            done.set()
+    def work():
+        for _ in range(rounds):
+            start = time.perf_counter()
+            call()
+            i = bisect.bisect_right(ticks, start)  # the GIL is held: ticks does not change
+            if i < len(ticks) and ticks[i] < start + window:
+                found.append(ticks[i] - start)
+                break
+        done.set()
 
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(0.1)  # fewer forced switches in the worker's own Python code
+    try:
         t = threading.Thread(target=work)
         t.start()
         while not done.is_set():
             ticks.append(time.perf_counter())
         t.join()
-        inside = [x for x in ticks for a, b in spans if a < x < b]
-        assert inside, f"{name}: no Python code ran during the call ({spans})"
+    finally:
+        sys.setswitchinterval(interval)
+    return bool(found)
+
+
+def test_the_gil_is_released(tools, tmp_path):
+    """While one thread reads, validates, slices and writes, another runs Python code."""
+    import subprocess
+    path = tmp_path / "big.vacb"
+    # Every stroke alive at once, so that each call takes milliseconds, not microseconds.
+    subprocess.run([os.path.join(tools, "vac-gen"), "--preset", "huge", "--strokes", "4000", "--samples", "64",
+                    "-o", str(path)], check=True)
+    doc = vac.read(path)
+    calls = {"read": lambda: vac.read(path), "validate": lambda: vac.validate(doc),
+             "slice": lambda: doc.slice(1.5), "write": lambda: vac.write(doc, tmp_path / "out.vac")}
+    for name, call in calls.items():
+        assert ran_during(call), f"{name}: no Python code ran during the call"
+
+
+def test_the_gil_check_fails_on_a_call_that_holds_it():
+    """The check of the test above is not always true: sum() over a range holds the GIL."""
+    assert not ran_during(lambda: sum(range(2_000_000)), rounds=3)
 
 
 def test_equality_with_other_types_is_false():
