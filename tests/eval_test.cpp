@@ -153,22 +153,23 @@ TEST(Eval, MalformedAnimatedCyclesTerminate) {
     Id k2 = b.keyClosedEdge(20, sq);
     EvalEngine ev(l);
     FaceCycle out;
+    detail::WalkScratch walk;
     EvalError err = EvalError::None;
     // next never comes back to node 1.
     AnimatedCycle open{{{1, ice, Orientation::Forward, 2, 2, kNullLabel, kNullLabel},
                         {2, ice, Orientation::Forward, 2, 2, kNullLabel, kNullLabel}}};
-    EXPECT_FALSE(ev.animatedCycleAt(open, 5, out, &err));
+    EXPECT_FALSE(ev.animatedCycleAt(open, 5, out, walk, &err));
     EXPECT_EQ(err, EvalError::OpenOrbit);
     // before/after links that ping-pong without reaching t.
     AnimatedCycle pingPong{{{1, k2, Orientation::Forward, 1, 1, 2, 2},
                             {2, k2, Orientation::Forward, 2, 2, 1, 1}}};
-    EXPECT_FALSE(ev.animatedCycleAt(pingPong, 5, out, &err));
+    EXPECT_FALSE(ev.animatedCycleAt(pingPong, 5, out, walk, &err));
     EXPECT_EQ(err, EvalError::NoNodeAtTime);
     AnimatedCycle empty;
-    EXPECT_FALSE(ev.animatedCycleAt(empty, 5, out, &err));
+    EXPECT_FALSE(ev.animatedCycleAt(empty, 5, out, walk, &err));
     EXPECT_EQ(err, EvalError::EmptyCycle);
     AnimatedCycle fine{{{1, ice, Orientation::Backward, 1, 1, kNullLabel, kNullLabel}}};
-    ASSERT_TRUE(ev.animatedCycleAt(fine, 5, out, &err));
+    ASSERT_TRUE(ev.animatedCycleAt(fine, 5, out, walk, &err));
     EXPECT_EQ(out.kind, CycleKind::Simple);
     EXPECT_EQ(out.maxGap, 0.0);
     EXPECT_FALSE(out.halfedges[0].forward);
@@ -312,11 +313,13 @@ void expectFastPathsAgree(const Layer& l, const std::string& what) {
         for (double f : {0.1337, 0.5, 0.9})
             times.push_back(ev.keyTimes()[k] + f * (ev.keyTimes()[k + 1] - ev.keyTimes()[k]));
     FaceCycle full, fast;
+    detail::WalkScratch walk;
     for (const InbetweenFace& f : l.inbetweenFaces)
         for (const AnimatedCycle& c : f.cycles)
             for (double t : times) {
                 EvalError e1 = EvalError::None, e2 = EvalError::None;
-                bool ok1 = ev.animatedCycleAt(c, t, full, &e1), ok2 = ev.animatedCycleJunctions(c, t, fast, &e2);
+                bool ok1 = ev.animatedCycleAt(c, t, full, walk, &e1);
+                bool ok2 = ev.animatedCycleJunctions(c, t, fast, walk, &e2);
                 ASSERT_EQ(ok1, ok2) << what << " face " << f.id << " t=" << t;
                 EXPECT_EQ(e1, e2) << what << " face " << f.id << " t=" << t;
                 if (!ok1) continue;
@@ -331,8 +334,8 @@ void expectFastPathsAgree(const Layer& l, const std::string& what) {
             lazy.prepareCycle(c, prepared);
             for (double t : times) {
                 EvalError e1 = EvalError::None, e2 = EvalError::None;
-                bool ok1 = ev.animatedCycleAt(c, t, full, &e1);
-                bool ok2 = lazy.animatedCycleJunctions(c, prepared, t, fast, &e2);
+                bool ok1 = ev.animatedCycleAt(c, t, full, walk, &e1);
+                bool ok2 = lazy.animatedCycleJunctions(c, prepared, t, fast, walk, &e2);
                 ASSERT_EQ(ok1, ok2) << what << " face " << f.id << " t=" << t << " (prepared)";
                 EXPECT_EQ(e1, e2) << what << " face " << f.id << " t=" << t << " (prepared)";
                 if (!ok1) continue;

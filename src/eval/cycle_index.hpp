@@ -44,6 +44,18 @@ struct CycleIndex {
     long find(NodeLabel l) const;
 };
 
+/// The storage an animated-cycle walk works in. Its owner (the slice of one time, the
+/// validator's worker for a range of faces, one faceCycles() call) passes it to every walk
+/// it makes, so that walks at many times allocate nothing once warm and the memory goes with
+/// the owner; the engine itself keeps none, so one engine serves several threads at once.
+struct WalkScratch {
+    std::vector<long> orbit;
+    std::vector<std::pair<Vec2, Vec2>> ends;             // per piece
+    std::vector<bool> inbetween;                          // per piece
+    std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
+    std::vector<Sample> curve;
+};
+
 /// Reuses `out`'s storage.
 void buildCycleIndex(const EvalEngine& ev, const AnimatedCycle& cycle, CycleIndex& out);
 

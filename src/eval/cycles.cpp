@@ -29,50 +29,48 @@ void appendPiece(const std::vector<Sample>& c, bool forward, std::vector<Vec2>& 
     for (std::size_t k = 0; k + 1 < n; ++k) pts.push_back(pos(forward ? c[k] : c[n - 1 - k]));
 }
 
-struct WalkScratch {
-    std::vector<long> orbit;
-    std::vector<std::pair<Vec2, Vec2>> ends;             // per piece
-    std::vector<bool> inbetween;                          // per piece
-    std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
-    std::vector<Sample> curve;
-};
-
-// The junction gaps of a closed sequence of pieces: end of i to start of i + 1.
-double closingGap(const std::vector<std::pair<Vec2, Vec2>>& ends) {
-    double g = 0.0;
-    for (std::size_t i = 0; i < ends.size(); ++i)
-        g = std::max(g, distance(ends[i].second, ends[(i + 1) % ends.size()].first));
-    return g;
-}
-
 }  // namespace
 
-bool EvalEngine::keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error) const {
-    out = FaceCycle{};
+bool keyCycleOf(const Layer& layer, const IdIndex& index, const Cycle& cycle, FaceCycle& out, EvalError* error) {
+    out.kind = CycleKind::NonSimple;  // as FaceCycle{}, keeping the storage
+    out.halfedges.clear();
+    out.vertex = 0;
+    out.points.clear();
+    out.maxGap = 0.0;
     if (cycle.isVertex()) {
-        auto r = index_.find(cycle.vertex);
+        auto r = index.find(cycle.vertex);
         if (!r || r->kind != CellKind::KeyVertex) return fail(error, EvalError::BadReference);
         out.kind = CycleKind::Steiner;
         out.vertex = cycle.vertex;
-        out.points.push_back(layer_.keyVertices[r->index].position);
+        out.points.push_back(layer.keyVertices[r->index].position);
         return true;
     }
-    std::vector<std::pair<Vec2, Vec2>> ends;
+    // The gaps at the junctions, end of piece i to start of piece i + 1, the last piece to
+    // the first included; pieces without samples have no ends.
+    bool anyPiece = false;
+    Vec2 firstStart, previousEnd;
     bool allClosed = true;
     for (const Halfedge& h : cycle.halfedges) {
-        auto r = index_.find(h.edge);
+        auto r = index.find(h.edge);
         if (!r || r->kind != CellKind::KeyEdge) return fail(error, EvalError::BadReference);
-        const KeyEdge& e = layer_.keyEdges[r->index];
+        const KeyEdge& e = layer.keyEdges[r->index];
         allClosed = allClosed && e.closed;
         out.halfedges.push_back(h);
         if (e.curve.empty()) continue;
         Vec2 a, b;
         appendPiece(e.curve, h.forward, out.points, a, b);
-        ends.emplace_back(a, b);
+        if (anyPiece) out.maxGap = std::max(out.maxGap, distance(previousEnd, a));
+        else firstStart = a;
+        anyPiece = true;
+        previousEnd = b;
     }
+    if (anyPiece) out.maxGap = std::max(out.maxGap, distance(previousEnd, firstStart));
     out.kind = allClosed ? CycleKind::Simple : CycleKind::NonSimple;
-    out.maxGap = closingGap(ends);
     return true;
+}
+
+bool EvalEngine::keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error) const {
+    return keyCycleOf(layer_, index_, cycle, out, error);
 }
 
 namespace detail {
@@ -137,17 +135,19 @@ void buildCycleIndex(const EvalEngine& ev, const AnimatedCycle& cycle, CycleInde
 
 }  // namespace detail
 
-bool EvalEngine::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
-    return walkAnimatedCycle(cycle, t, out, error, Walk::Full);
+bool EvalEngine::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
+                                 EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, scratch, error, Walk::Full);
 }
 
-bool EvalEngine::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error) const {
-    return walkAnimatedCycle(cycle, t, out, error, Walk::Cells);
+bool EvalEngine::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out,
+                                    detail::WalkScratch& scratch, EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, scratch, error, Walk::Cells);
 }
 
 bool EvalEngine::animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
-                                       EvalError* error) const {
-    return walkAnimatedCycle(cycle, t, out, error, Walk::Junctions);
+                                       detail::WalkScratch& scratch, EvalError* error) const {
+    return walkAnimatedCycle(cycle, t, out, scratch, error, Walk::Junctions);
 }
 
 void EvalEngine::prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& out) const {
@@ -155,121 +155,172 @@ void EvalEngine::prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& ou
 }
 
 bool EvalEngine::animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
-                                       FaceCycle& out, EvalError* error) const {
-    return walkIndexed(cycle, prepared, t, out, error, Walk::Junctions);
+                                       FaceCycle& out, detail::WalkScratch& scratch, EvalError* error) const {
+    return walkIndexed(cycle, prepared, t, out, scratch, error, Walk::Junctions);
 }
 
-bool EvalEngine::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
-                                  Walk mode) const {
+bool EvalEngine::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
+                                  EvalError* error, Walk mode) const {
     auto it = cycleSlot_.find(&cycle);
-    if (it != cycleSlot_.end()) return walkIndexed(cycle, *cycleIndex_[it->second], t, out, error, mode);
+    if (it != cycleSlot_.end()) return walkIndexed(cycle, *cycleIndex_[it->second], t, out, scratch, error, mode);
     detail::CycleIndex ci;
     detail::buildCycleIndex(*this, cycle, ci);
-    return walkIndexed(cycle, ci, t, out, error, mode);
+    return walkIndexed(cycle, ci, t, out, scratch, error, mode);
 }
 
-bool EvalEngine::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
-                            EvalError* error, Walk mode) const {
-    const bool geometry = mode != Walk::Cells;
-    out.kind = CycleKind::NonSimple;  // as FaceCycle{}, keeping the storage
-    out.halfedges.clear();
-    out.vertex = 0;
-    out.points.clear();
-    out.maxGap = 0.0;
-    // Scratch space reused by every walk of the thread (no allocation per walk once warm).
-    static thread_local WalkScratch scratch;
-    auto& orbit = scratch.orbit;
-    auto& ends = scratch.ends;
-    auto& inbetween = scratch.inbetween;
-    auto& vertexAt = scratch.vertexAt;
-    auto& curve = scratch.curve;
-    orbit.clear();
-    ends.clear();
-    inbetween.clear();
-    vertexAt.clear();
-    const auto& nodes = cycle.nodes;
-    if (nodes.empty()) return fail(error, EvalError::EmptyCycle);
-    if (!ci.resolved) return fail(error, EvalError::BadReference);
-    const auto& view = ci.view;
-    auto find = [&](NodeLabel l) { return ci.find(l); };
-    auto alive = [&](long i) {
-        if (i < 0) return false;
-        const TimeSpan& s = view[i].span;
-        return isKey(view[i].cell.kind) ? t == s.first : s.first < t && t < s.last;
-    };
-    auto afterT = [&](long i) {
-        const TimeSpan& s = view[i].span;
-        return isKey(view[i].cell.kind) ? s.first > t : s.first >= t;
-    };
-    const long limit = static_cast<long>(nodes.size());
+namespace {
 
-    // 6.10.1: the node alive at t, walking before/after from the starting node; along a
-    // monotone chain the first node that is not on the far side of t is the walk's answer.
-    long n = 0;
-    if (!alive(0)) {
-        bool back = afterT(0);
-        const auto& chainNodes = back ? ci.beforeChain : ci.afterChain;
-        if (back ? ci.beforeMonotone : ci.afterMonotone) {
-            auto at = std::partition_point(chainNodes.begin(), chainNodes.end(), [&](std::uint32_t i) {
-                return back ? afterT(i) : !afterT(i) && !alive(i);
-            });
-            if (at == chainNodes.end() || !alive(*at)) return fail(error, EvalError::NoNodeAtTime);
-            n = *at;
-        } else {
-            for (long steps = 0;; ++steps) {
-                if (steps > limit || n < 0) return fail(error, EvalError::NoNodeAtTime);
-                if (alive(n)) break;
-                n = find(afterT(n) ? nodes[n].before : nodes[n].after);
-            }
-        }
+// The node tests of 6.10 at one time t over an indexed cycle: alive at t, or on the far
+// side of t (the walk to the node alive at t goes back in time from it).
+struct NodesAt {
+    const detail::CycleIndex& ci;
+    double t;
+    bool alive(long i) const {
+        if (i < 0) return false;
+        const TimeSpan& s = ci.view[i].span;
+        return isKey(ci.view[i].cell.kind) ? t == s.first : s.first < t && t < s.last;
     }
-    // 6.10.2: next_t(n) = next(n), then after links until alive.
+    bool afterT(long i) const {
+        const TimeSpan& s = ci.view[i].span;
+        return isKey(ci.view[i].cell.kind) ? s.first > t : s.first >= t;
+    }
+};
+
+// 6.10.1: the node alive at t, walking before/after from the starting node; along a monotone
+// chain the first node that is not on the far side of t is the walk's answer. -1 for none.
+long startNode(const AnimatedCycle& cycle, const NodesAt& at) {
+    const auto& nodes = cycle.nodes;
+    const detail::CycleIndex& ci = at.ci;
+    const long limit = static_cast<long>(nodes.size());
+    long n = 0;
+    if (at.alive(0)) return n;
+    bool back = at.afterT(0);
+    const auto& chainNodes = back ? ci.beforeChain : ci.afterChain;
+    if (back ? ci.beforeMonotone : ci.afterMonotone) {
+        auto it = std::partition_point(chainNodes.begin(), chainNodes.end(), [&](std::uint32_t i) {
+            return back ? at.afterT(i) : !at.afterT(i) && !at.alive(i);
+        });
+        if (it == chainNodes.end() || !at.alive(*it)) return -1;
+        return *it;
+    }
+    for (long steps = 0;; ++steps) {
+        if (steps > limit || n < 0) return -1;
+        if (at.alive(n)) return n;
+        n = ci.find(at.afterT(n) ? nodes[n].before : nodes[n].after);
+    }
+}
+
+// 6.10.2: the orbit of n under next_t (next, then after links until alive). False when it
+// does not return to n within the node count.
+bool orbitFrom(const AnimatedCycle& cycle, const NodesAt& at, long n, std::vector<long>& orbit) {
+    const auto& nodes = cycle.nodes;
+    const long limit = static_cast<long>(nodes.size());
     auto nextAt = [&](long i) -> long {
-        long m = find(nodes[i].next);
-        for (long steps = 0; m >= 0 && !alive(m); ++steps) {
+        long m = at.ci.find(nodes[i].next);
+        for (long steps = 0; m >= 0 && !at.alive(m); ++steps) {
             if (steps > limit) return -1;
-            m = find(nodes[m].after);
+            m = at.ci.find(nodes[m].after);
         }
         return m;
     };
     orbit.push_back(n);
     for (long m = nextAt(n); m != n; m = nextAt(m)) {
-        if (m < 0 || static_cast<long>(orbit.size()) > limit) return fail(error, EvalError::OpenOrbit);
+        if (m < 0 || static_cast<long>(orbit.size()) > limit) return false;
         orbit.push_back(m);
     }
-    bool allVertices = std::all_of(orbit.begin(), orbit.end(), [&](long i) { return view[i].isVertex; });
-    if (allVertices) {
-        // A Steiner cycle: one vertex (several vertex nodes in a ring are reported as gaps).
-        out.kind = CycleKind::Steiner;
-        out.vertex = layer_.idOf(view[orbit.front()].cell);
-        if (!geometry) return true;
-        auto p = vertexPosition(view[orbit.front()].cell, t, error);
-        if (!p) return false;
-        out.points.push_back(*p);
-        for (long i : orbit) {
-            auto q = vertexPosition(view[i].cell, t, error);
-            if (!q) return false;
-            out.maxGap = std::max(out.maxGap, distance(*p, *q));
-        }
-        return true;
+    return true;
+}
+
+// Gaps at junctions that touch an inbetween edge (6.10.4); where key edges meet, a gap is a
+// key edge's end off its vertex, which the key-cell geometry checks report.
+double junctionGaps(const detail::WalkScratch& w) {
+    double gap = 0.0;
+    const auto& ends = w.ends;
+    const auto& inbetween = w.inbetween;
+    std::size_t m = ends.size();
+    for (std::size_t k = 0; k < m; ++k) {
+        std::size_t next = (k + 1) % m;
+        if (inbetween[k] || inbetween[next]) gap = std::max(gap, distance(ends[k].second, ends[next].first));
     }
+    for (const auto& [k, p] : w.vertexAt) {
+        if (m == 0) break;
+        std::size_t before = (k + m - 1) % m, after = k % m;
+        if (inbetween[before]) gap = std::max(gap, distance(p, ends[before].second));
+        if (inbetween[after]) gap = std::max(gap, distance(p, ends[after].first));
+    }
+    return gap;
+}
+
+}  // namespace
+
+bool EvalEngine::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
+                            detail::WalkScratch& scratch, EvalError* error, Walk mode) const {
+    out.kind = CycleKind::NonSimple;  // as FaceCycle{}, keeping the storage
+    out.halfedges.clear();
+    out.vertex = 0;
+    out.points.clear();
+    out.maxGap = 0.0;
+    scratch.orbit.clear();
+    scratch.ends.clear();
+    scratch.inbetween.clear();
+    scratch.vertexAt.clear();
+    if (cycle.nodes.empty()) return fail(error, EvalError::EmptyCycle);
+    if (!ci.resolved) return fail(error, EvalError::BadReference);
+    const NodesAt at{ci, t};
+    long n = startNode(cycle, at);
+    if (n < 0) return fail(error, EvalError::NoNodeAtTime);
+    if (!orbitFrom(cycle, at, n, scratch.orbit)) return fail(error, EvalError::OpenOrbit);
+    auto& orbit = scratch.orbit;
+    const auto& view = ci.view;
+    if (std::all_of(orbit.begin(), orbit.end(), [&](long i) { return view[i].isVertex; }))
+        return steinerAt(ci, t, orbit, out, error, mode != Walk::Cells);
     // Start at an edge node (6.10.3) so the polyline begins at a junction.
     auto firstEdge = std::find_if(orbit.begin(), orbit.end(), [&](long i) { return !view[i].isVertex; });
     std::rotate(orbit.begin(), firstEdge, orbit.end());
-    bool allClosed = true;
+    if (!piecesAt(cycle, ci, t, out, scratch, error, mode)) return false;
+    out.maxGap = junctionGaps(scratch);
+    return true;
+}
+
+// A Steiner cycle: one vertex (several vertex nodes in a ring are reported as gaps).
+bool EvalEngine::steinerAt(const detail::CycleIndex& ci, double t, const std::vector<long>& orbit, FaceCycle& out,
+                           EvalError* error, bool geometry) const {
+    const auto& view = ci.view;
+    out.kind = CycleKind::Steiner;
+    out.vertex = layer_.idOf(view[orbit.front()].cell);
+    if (!geometry) return true;
+    auto p = vertexPosition(view[orbit.front()].cell, t, error);
+    if (!p) return false;
+    out.points.push_back(*p);
     for (long i : orbit) {
+        auto q = vertexPosition(view[i].cell, t, error);
+        if (!q) return false;
+        out.maxGap = std::max(out.maxGap, distance(*p, *q));
+    }
+    return true;
+}
+
+// The halfedges of the orbit (from an edge node) and, with geometry, their points and the
+// ends of every piece and vertex for junctionGaps(). The junction walk takes only a piece's
+// first point where its ends are known exactly without sampling it.
+bool EvalEngine::piecesAt(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
+                          detail::WalkScratch& scratch, EvalError* error, Walk mode) const {
+    const bool geometry = mode != Walk::Cells;
+    const auto& view = ci.view;
+    bool allClosed = true;
+    for (long i : scratch.orbit) {
         if (view[i].isVertex && !geometry) continue;
         if (view[i].isVertex) {
             auto p = vertexPosition(view[i].cell, t, error);
             if (!p) return false;
-            vertexAt.emplace_back(ends.size(), *p);
+            scratch.vertexAt.emplace_back(scratch.ends.size(), *p);
             continue;
         }
         CellRef c = view[i].cell;
         bool closed = c.kind == CellKind::KeyEdge ? layer_.keyEdges[c.index].closed
                                                   : layer_.inbetweenEdges[c.index].closed;
         allClosed = allClosed && closed;
-        bool forward = nodes[i].orientation != Orientation::Backward;
+        bool forward = cycle.nodes[i].orientation != Orientation::Backward;
         out.halfedges.push_back(Halfedge{layer_.idOf(c), forward});
         if (!geometry) continue;
         Vec2 a, b;
@@ -279,28 +330,14 @@ bool EvalEngine::walkIndexed(const AnimatedCycle& cycle, const detail::CycleInde
             if (!forward) std::swap(a, b);
             out.points.push_back(a);
         } else {
-            if (!edgeCurve(c, t, curve, error)) return false;
-            if (curve.empty()) continue;
-            appendPiece(curve, forward, out.points, a, b);
+            if (!edgeCurve(c, t, scratch.curve, error)) return false;
+            if (scratch.curve.empty()) continue;
+            appendPiece(scratch.curve, forward, out.points, a, b);
         }
-        ends.emplace_back(a, b);
-        inbetween.push_back(c.kind == CellKind::InbetweenEdge);
+        scratch.ends.emplace_back(a, b);
+        scratch.inbetween.push_back(c.kind == CellKind::InbetweenEdge);
     }
     out.kind = allClosed ? CycleKind::Simple : CycleKind::NonSimple;
-    // Gaps at junctions that touch an inbetween edge (6.10.4); where key edges meet, a gap is
-    // a key edge's end off its vertex, which the key-cell geometry checks report.
-    std::size_t m = ends.size();
-    for (std::size_t k = 0; k < m; ++k) {
-        std::size_t next = (k + 1) % m;
-        if (inbetween[k] || inbetween[next])
-            out.maxGap = std::max(out.maxGap, distance(ends[k].second, ends[next].first));
-    }
-    for (const auto& [k, p] : vertexAt) {
-        if (m == 0) break;
-        std::size_t before = (k + m - 1) % m, after = k % m;
-        if (inbetween[before]) out.maxGap = std::max(out.maxGap, distance(p, ends[before].second));
-        if (inbetween[after]) out.maxGap = std::max(out.maxGap, distance(p, ends[after].first));
-    }
     return true;
 }
 
@@ -316,9 +353,10 @@ bool EvalEngine::faceCycles(CellRef face, double t, std::vector<FaceCycle>& out,
     if (face.kind != CellKind::InbetweenFace || face.index >= layer_.inbetweenFaces.size())
         return fail(error, EvalError::BadReference);
     if (!aliveAt(face, t)) return fail(error, EvalError::NotAlive);
+    detail::WalkScratch scratch;  // one call walks all the face's cycles
     for (const AnimatedCycle& c : layer_.inbetweenFaces[face.index].cycles) {
         out.emplace_back();
-        if (!animatedCycleAt(c, t, out.back(), error)) return false;
+        if (!animatedCycleAt(c, t, out.back(), scratch, error)) return false;
     }
     return true;
 }

@@ -21,6 +21,7 @@ class EvalEngine;
 namespace detail {
 struct CycleIndex;  // per animated cycle: label index, resolved nodes, temporal chains
 struct FixedEnds;   // the ends of an edge that do not depend on t
+struct WalkScratch;  // the storage of animated-cycle walks, owned by the caller
 void buildCycleIndex(const EvalEngine& ev, const AnimatedCycle& cycle, CycleIndex& out);
 }
 
@@ -52,6 +53,11 @@ inline constexpr double kEvaluationLimit = 0x1p1000;
 /// The largest |x|, |y| and width of a curve's samples, +inf when one is not finite (0 for
 /// none): a key edge's edgeBound().
 double curveMagnitude(const std::vector<Sample>& curve);
+
+/// EvalEngine::keyCycle() without an engine, for the key cycles of a layer that is evaluated
+/// at no other time (a slice): the polyline of a key cycle (6.3), reusing out's storage.
+bool keyCycleOf(const Layer& layer, const IdIndex& index, const Cycle& cycle, FaceCycle& out,
+                EvalError* error = nullptr);
 
 /// The animated vertex (or key vertex) alive at t and its position.
 struct VertexAt {
@@ -106,12 +112,13 @@ public:
     /// The cycles of a face at t (6.10, 6.11): a key face's cycles, or the closed curves of
     /// an inbetween face's animated cycles at t (t must be inside its open span).
     bool faceCycles(CellRef face, double t, std::vector<FaceCycle>& out, EvalError* error = nullptr) const;
-    /// One animated cycle at t.
-    bool animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out,
+    /// One animated cycle at t. The walk works in `scratch` (cycle_index.hpp), which the
+    /// caller owns and may reuse for any number of walks, one at a time.
+    bool animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
                          EvalError* error = nullptr) const;
     /// The same walk without geometry: kind, halfedges and Steiner vertex only (what the
     /// slice needs), no points and no gaps.
-    bool animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out,
+    bool animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
                             EvalError* error = nullptr) const;
     /// One key cycle (6.3): its polyline, with the gaps between its halfedges.
     bool keyCycle(const Cycle& cycle, FaceCycle& out, EvalError* error = nullptr) const;
@@ -139,14 +146,14 @@ public:
     /// What a validator needs from an animated cycle at t (6.14): kind, halfedges and maxGap
     /// exactly as animatedCycleAt, but `points` holds only each piece's first point, except
     /// for pieces that edgeBound() cannot prove finite, which are sampled in full.
-    bool animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
+    bool animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
                                 EvalError* error = nullptr) const;
     /// Indexes an animated cycle once for walks at many times (labels, node cells and spans,
     /// which edge nodes edgeBound() proves finite); `out` is reused storage.
     void prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& out) const;
     /// animatedCycleJunctions() with a cycle prepared by prepareCycle(): the same result.
     bool animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
-                                FaceCycle& out, EvalError* error = nullptr) const;
+                                FaceCycle& out, detail::WalkScratch& scratch, EvalError* error = nullptr) const;
 
     /// Number of samples N an inbetween edge gets (6.4), or 0 when it cannot be evaluated.
     std::size_t sampleCount(CellRef inbetweenEdge) const;
@@ -169,6 +176,12 @@ private:
     double keyMagnitude(std::uint32_t keyEdge) const;  // cached or computed
     std::optional<double> computeEdgeBound(const InbetweenEdge& e, bool curves = true) const;
     void build();
+    void setSpan(CellKind kind, std::uint32_t index);
+    void collectDepthOrder();
+    double buildTangents();
+    double boundOfLayer(double dtMax);
+    void indexAnimatedCycles();
+    void buildTimeIndex();
     std::vector<double> keyTimes_;
     std::vector<std::pair<double, std::uint32_t>> keyIndex_;  // (time, depth), sorted
     std::vector<Interval> intervals_;                         // sorted by first
@@ -180,10 +193,14 @@ private:
     std::vector<std::unique_ptr<detail::CycleIndex>> cycleIndex_;
     std::unordered_map<const AnimatedCycle*, std::size_t> cycleSlot_;
     enum class Walk : std::uint8_t { Cells, Junctions, Full };
-    bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, EvalError* error,
-                           Walk mode) const;
+    bool walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
+                           EvalError* error, Walk mode) const;
     bool walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
-                     EvalError* error, Walk mode) const;
+                     detail::WalkScratch& scratch, EvalError* error, Walk mode) const;
+    bool steinerAt(const detail::CycleIndex& ci, double t, const std::vector<long>& orbit, FaceCycle& out,
+                   EvalError* error, bool geometry) const;
+    bool piecesAt(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
+                  detail::WalkScratch& scratch, EvalError* error, Walk mode) const;
     bool exactEnds(CellRef edge, double t, Vec2& first, Vec2& last) const;
     bool fixedEnds(CellRef edge, detail::FixedEnds& out) const;
     std::optional<double> animatedVertexBound(const AnimatedVertex& av) const;

@@ -88,30 +88,49 @@ EvalEngine::EvalEngine(const Layer& layer, const IdIndex& index, EngineOptions o
 
 double curveMagnitude(const std::vector<Sample>& curve) { return magnitude(curve); }
 
+// Every per-layer structure in as few passes over the cells as possible: each pass also
+// fills the spans of the cells it reads, while they are in cache.
 void EvalEngine::build() {
-    const Layer& layer = layer_;
-    const bool cache = options_.cellCache || options_.timeIndex;  // the interval index reads spans
-    // Spans of inbetween cells (a key cell's is its time, read when asked), each computed in
-    // the same pass as the other per-cell data, while the cells it reads are in cache.
-    if (cache)
+    // The interval index reads the spans, so they are cached for it too.
+    if (options_.cellCache || options_.timeIndex)
         for (CellKind k : {CellKind::InbetweenVertex, CellKind::InbetweenEdge, CellKind::InbetweenFace})
-            spans_[k].resize(layer.count(k));
-    auto setSpan = [&](CellKind k, std::uint32_t i) {
-        if (cache) spans_[k][i] = timeSpan(layer, index_, CellRef{k, i});
-    };
+            spans_[k].resize(layer_.count(k));
+    if (options_.timeIndex) collectDepthOrder();
+    const double dtMax = buildTangents();
+    layerEdgeBound_ = boundOfLayer(dtMax);
+    if (options_.cellCache) inbetweenEdgeBound_.reserve(layer_.inbetweenEdges.size());
+    for (std::uint32_t i = 0; i < layer_.inbetweenEdges.size(); ++i) {
+        setSpan(CellKind::InbetweenEdge, i);
+        if (options_.cellCache) inbetweenEdgeBound_.push_back(computeEdgeBound(layer_.inbetweenEdges[i]));
+    }
+    for (std::uint32_t i = 0; i < layer_.inbetweenFaces.size(); ++i) setSpan(CellKind::InbetweenFace, i);
+    if (options_.cellCache) indexAnimatedCycles();
+    if (options_.timeIndex) buildTimeIndex();
+}
+
+// A no-op when spans are not cached (span() then computes them when asked).
+void EvalEngine::setSpan(CellKind k, std::uint32_t i) {
+    if (i < spans_[k].size()) spans_[k][i] = timeSpan(layer_, index_, CellRef{k, i});
+}
+
+// Only cellsAt() needs the depth order; a cell listed twice keeps its first place.
+void EvalEngine::collectDepthOrder() {
     PerKind<std::vector<std::uint8_t>> seen;
-    for (CellKind k : kCellKinds) seen[k].assign(options_.timeIndex ? layer.count(k) : 0, 0);
-    byDepth_.reserve(options_.timeIndex ? layer.order.size() : 0);
-    for (CellRef r : layer.order) {
-        if (!options_.timeIndex) break;  // only cellsAt() needs the depth order
-        if (!layer.contains(r)) continue;
+    for (CellKind k : kCellKinds) seen[k].assign(layer_.count(k), 0);
+    byDepth_.reserve(layer_.order.size());
+    for (CellRef r : layer_.order) {
+        if (!layer_.contains(r)) continue;
         auto& d = seen[r.kind][r.index];
-        if (d) continue;  // listed twice: keep the first place
+        if (d) continue;
         d = 1;
         byDepth_.push_back(r);
     }
-    // Tangents (6.5): every inbetween vertex adds its slope to both of its key vertices.
-    // dtMax: the longest inbetween vertex, for layerEdgeBound().
+}
+
+// Tangents (6.5): every inbetween vertex adds its slope to both of its key vertices, which
+// take the mean. Returns the longest inbetween vertex's duration, for layerEdgeBound().
+double EvalEngine::buildTangents() {
+    const Layer& layer = layer_;
     tangents_.assign(layer.keyVertices.size(), Vec2{});
     std::vector<std::uint32_t> count(layer.keyVertices.size(), 0);
     double dtMax = 0.0;
@@ -133,12 +152,20 @@ void EvalEngine::build() {
             ++count[k];
         }
     }
-    double tangentMax = 0.0, positionMax = 0.0, keyEdgeMax = 0.0;
-    for (std::size_t k = 0; k < tangents_.size(); ++k) {
+    for (std::size_t k = 0; k < tangents_.size(); ++k)
         if (count[k] > 1) {
             tangents_[k].x /= count[k];
             tangents_[k].y /= count[k];
         }
+    return dtMax;
+}
+
+// layerEdgeBound(), from the tangents and the largest positions and key-edge samples (the
+// key edges' magnitudes are cached on the way, unless the caller gave them).
+double EvalEngine::boundOfLayer(double dtMax) {
+    const Layer& layer = layer_;
+    double tangentMax = 0.0, positionMax = 0.0, keyEdgeMax = 0.0;
+    for (std::size_t k = 0; k < tangents_.size(); ++k) {
         tangentMax = std::max(tangentMax, magnitude(tangents_[k]));
         positionMax = std::max(positionMax, magnitude(layer.keyVertices[k].position));
     }
@@ -159,27 +186,22 @@ void EvalEngine::build() {
     double sides = std::max(positionMax, keyEdgeMax);
     double motion = magnitude(Vec2{dtMax * tangentMax, 0.0});
     double vertices = positionMax + positionMax + motion + motion;
-    layerEdgeBound_ = std::max(sides, 3.0 * sides + 2.0 * vertices);
-    if (std::isnan(layerEdgeBound_)) layerEdgeBound_ = INFINITY;
-    if (options_.cellCache) {
-        inbetweenEdgeBound_.reserve(layer.inbetweenEdges.size());
-        for (std::uint32_t i = 0; i < layer.inbetweenEdges.size(); ++i) {
-            setSpan(CellKind::InbetweenEdge, i);
-            inbetweenEdgeBound_.push_back(computeEdgeBound(layer.inbetweenEdges[i]));
+    double bound = std::max(sides, 3.0 * sides + 2.0 * vertices);
+    return std::isnan(bound) ? INFINITY : bound;
+}
+
+void EvalEngine::indexAnimatedCycles() {
+    for (const InbetweenFace& f : layer_.inbetweenFaces)
+        for (const AnimatedCycle& c : f.cycles) {
+            cycleSlot_.emplace(&c, cycleIndex_.size());
+            cycleIndex_.push_back(std::make_unique<detail::CycleIndex>());
+            detail::buildCycleIndex(*this, c, *cycleIndex_.back());
         }
-    } else {
-        for (std::uint32_t i = 0; i < layer.inbetweenEdges.size(); ++i) setSpan(CellKind::InbetweenEdge, i);
-    }
-    for (std::uint32_t i = 0; i < layer.inbetweenFaces.size(); ++i) setSpan(CellKind::InbetweenFace, i);
-    if (options_.cellCache)
-        for (const InbetweenFace& f : layer.inbetweenFaces)
-            for (const AnimatedCycle& c : f.cycles) {
-                cycleSlot_.emplace(&c, cycleIndex_.size());
-                cycleIndex_.push_back(std::make_unique<detail::CycleIndex>());
-                detail::buildCycleIndex(*this, c, *cycleIndex_.back());
-            }
-    if (!options_.timeIndex) return;
-    // Interval index.
+}
+
+// The key cells sorted by time and the inbetween cells' open spans in an interval tree, both
+// naming cells by their depth position so that cellsAt() returns them in depth order.
+void EvalEngine::buildTimeIndex() {
     for (std::uint32_t pos = 0; pos < byDepth_.size(); ++pos) {
         CellRef r = byDepth_[pos];
         auto s = span(r);
@@ -196,7 +218,7 @@ void EvalEngine::build() {
     });
     maxLast_.assign(intervals_.size(), 0.0);
     buildIntervalTree(0, intervals_.size());
-    keyTimes_ = vac::keyTimes(layer);
+    keyTimes_ = vac::keyTimes(layer_);
 }
 
 EvalEngine::~EvalEngine() = default;

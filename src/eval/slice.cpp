@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "eval/cycle_index.hpp"
 #include "eval/engine.hpp"
 
 namespace vac {
@@ -38,128 +39,161 @@ bool finiteCell(const KeyFace& f) {
     return finite(f.color);
 }
 
-Layer sliceWith(const EvalEngine& ev, double t, std::vector<SliceSkip>& skipped, std::vector<CellRef>* sources,
-                int layerIndex) {
-    const Layer& src = ev.layer();
-    Layer out;
-    out.name = src.name;
-    out.visible = src.visible;
-    out.background = src.background;
-    out.extras = src.extras;
-    std::vector<CellRef> alive = ev.cellsAt(t);
-    std::vector<Piece> pieces(alive.size());
-    auto skip = [&](CellRef r, EvalError e) { skipped.push_back(SliceSkip{layerIndex, src.idOf(r), e}); };
-    // Vertices and edges first, so faces can check that their cycles' cells made it.
-    std::vector<std::pair<Id, std::size_t>> madeIds;
-    for (std::size_t k = 0; k < alive.size(); ++k) {
-        CellRef r = alive[k];
-        Piece& p = pieces[k];
-        p.source = r;
-        EvalError err = EvalError::None;
-        switch (r.kind) {
-            case CellKind::KeyVertex:
-                p.kind = CellKind::KeyVertex;
-                p.vertex = src.keyVertices[r.index];
-                p.ok = true;
-                break;
-            case CellKind::KeyEdge:
-                p.kind = CellKind::KeyEdge;
-                p.edge = src.keyEdges[r.index];
-                p.ok = true;
-                break;
-            case CellKind::InbetweenVertex: {
-                const InbetweenVertex& iv = src.inbetweenVertices[r.index];
-                auto pos = ev.vertexPosition(r, t, &err);
-                if (!pos) break;
-                p.kind = CellKind::KeyVertex;
-                p.vertex = KeyVertex{iv.id, t, *pos, iv.color, {}};
-                p.ok = true;
-                break;
-            }
-            case CellKind::InbetweenEdge: {
-                const InbetweenEdge& e = src.inbetweenEdges[r.index];
-                p.kind = CellKind::KeyEdge;
-                p.edge = KeyEdge{};
-                p.edge.id = e.id;
-                p.edge.time = t;
-                p.edge.closed = e.closed;
-                p.edge.color = e.color;
-                if (!ev.edgeCurve(r, t, p.edge.curve, &err)) break;
-                if (!e.closed) {
-                    auto s = ev.animatedVertexAt(e.start, t, &err);
-                    auto f = ev.animatedVertexAt(e.end, t, &err);
-                    if (!s || !f) break;
-                    p.edge.start = s->cell;
-                    p.edge.end = f->cell;
-                }
-                p.ok = true;
-                break;
-            }
-            case CellKind::KeyFace:
-            case CellKind::InbetweenFace: p.kind = CellKind::KeyFace; continue;  // second pass
-        }
-        if (p.ok && !(p.kind == CellKind::KeyVertex ? finiteCell(p.vertex) : finiteCell(p.edge))) {
-            p.ok = false;
-            err = EvalError::NonFinite;
-        }
-        if (p.ok) madeIds.emplace_back(src.idOf(r), k);
-        else skip(r, err);
+// One layer's slice at t, in steps: every alive vertex and edge as a key cell at t, then the
+// open edges whose end vertices did not make it dropped, then the faces (which check that
+// their cycles' cells made it), then the cells that made it appended in depth order.
+class Slicer {
+public:
+    Slicer(const EvalEngine& ev, double t, std::vector<SliceSkip>& skipped, int layerIndex)
+        : ev_(ev), src_(ev.layer()), t_(t), skipped_(skipped), layerIndex_(layerIndex) {}
+
+    Layer run(std::vector<CellRef>* sources) {
+        const std::vector<CellRef> alive = ev_.cellsAt(t_);
+        pieces_.resize(alive.size());
+        for (std::size_t k = 0; k < alive.size(); ++k) vertexOrEdge(k, alive[k]);
+        std::sort(madeIds_.begin(), madeIds_.end());
+        dropDanglingEdges();
+        for (Piece& p : pieces_)
+            if (p.kind == CellKind::KeyFace) face(p);
+        return assemble(sources);
     }
-    std::sort(madeIds.begin(), madeIds.end());
-    auto madeKind = [&](Id id, CellKind kind) {
-        auto it = std::lower_bound(madeIds.begin(), madeIds.end(), std::make_pair(id, std::size_t{0}));
-        return it != madeIds.end() && it->first == id && pieces[it->second].kind == kind;
-    };
-    // Open edges end on vertices of the slice (an unevaluable vertex drops its edges).
-    for (std::size_t k = 0; k < alive.size(); ++k) {
-        Piece& p = pieces[k];
+
+private:
+    const EvalEngine& ev_;
+    const Layer& src_;
+    const double t_;
+    std::vector<SliceSkip>& skipped_;
+    const int layerIndex_;
+    std::vector<Piece> pieces_;                        // one per alive cell, in depth order
+    std::vector<std::pair<Id, std::size_t>> madeIds_;  // vertices and edges made (id, piece)
+    std::vector<FaceCycle> cycles_;
+    detail::WalkScratch walk_;
+
+    void skip(CellRef r, EvalError e) { skipped_.push_back(SliceSkip{layerIndex_, src_.idOf(r), e}); }
+    bool made(Id id, CellKind kind) const {
+        auto it = std::lower_bound(madeIds_.begin(), madeIds_.end(), std::make_pair(id, std::size_t{0}));
+        return it != madeIds_.end() && it->first == id && pieces_[it->second].kind == kind;
+    }
+    void vertexOrEdge(std::size_t k, CellRef r);
+    void dropDanglingEdges();
+    void face(Piece& p);
+    Layer assemble(std::vector<CellRef>* sources) const;
+};
+
+// Faces are only marked here (second pass): they need the vertices and edges made first.
+void Slicer::vertexOrEdge(std::size_t k, CellRef r) {
+    Piece& p = pieces_[k];
+    p.source = r;
+    EvalError err = EvalError::None;
+    switch (r.kind) {
+        case CellKind::KeyVertex:
+            p.kind = CellKind::KeyVertex;
+            p.vertex = src_.keyVertices[r.index];
+            p.ok = true;
+            break;
+        case CellKind::KeyEdge:
+            p.kind = CellKind::KeyEdge;
+            p.edge = src_.keyEdges[r.index];
+            p.ok = true;
+            break;
+        case CellKind::InbetweenVertex: {
+            const InbetweenVertex& iv = src_.inbetweenVertices[r.index];
+            auto pos = ev_.vertexPosition(r, t_, &err);
+            if (!pos) break;
+            p.kind = CellKind::KeyVertex;
+            p.vertex = KeyVertex{iv.id, t_, *pos, iv.color, {}};
+            p.ok = true;
+            break;
+        }
+        case CellKind::InbetweenEdge: {
+            const InbetweenEdge& e = src_.inbetweenEdges[r.index];
+            p.kind = CellKind::KeyEdge;
+            p.edge = KeyEdge{};
+            p.edge.id = e.id;
+            p.edge.time = t_;
+            p.edge.closed = e.closed;
+            p.edge.color = e.color;
+            if (!ev_.edgeCurve(r, t_, p.edge.curve, &err)) break;
+            if (!e.closed) {
+                auto s = ev_.animatedVertexAt(e.start, t_, &err);
+                auto f = ev_.animatedVertexAt(e.end, t_, &err);
+                if (!s || !f) break;
+                p.edge.start = s->cell;
+                p.edge.end = f->cell;
+            }
+            p.ok = true;
+            break;
+        }
+        case CellKind::KeyFace:
+        case CellKind::InbetweenFace: p.kind = CellKind::KeyFace; return;
+    }
+    if (p.ok && !(p.kind == CellKind::KeyVertex ? finiteCell(p.vertex) : finiteCell(p.edge))) {
+        p.ok = false;
+        err = EvalError::NonFinite;
+    }
+    if (p.ok) madeIds_.emplace_back(src_.idOf(r), k);
+    else skip(r, err);
+}
+
+// Open edges end on vertices of the slice (an unevaluable vertex drops its edges).
+void Slicer::dropDanglingEdges() {
+    for (Piece& p : pieces_) {
         if (!p.ok || p.kind != CellKind::KeyEdge || p.edge.closed) continue;
-        if (!madeKind(p.edge.start, CellKind::KeyVertex) || !madeKind(p.edge.end, CellKind::KeyVertex)) {
+        if (!made(p.edge.start, CellKind::KeyVertex) || !made(p.edge.end, CellKind::KeyVertex)) {
             p.ok = false;
             skip(p.source, EvalError::BadReference);
         }
     }
-    std::vector<FaceCycle> cycles;
-    for (std::size_t k = 0; k < alive.size(); ++k) {
-        Piece& p = pieces[k];
-        if (p.kind != CellKind::KeyFace) continue;
-        CellRef r = p.source;
-        EvalError err = EvalError::None;
-        if (r.kind == CellKind::KeyFace) {
-            p.face = src.keyFaces[r.index];
-        } else {
-            const InbetweenFace& f = src.inbetweenFaces[r.index];
-            cycles.assign(f.cycles.size(), FaceCycle{});
-            bool ok = true;
-            for (std::size_t c = 0; c < f.cycles.size() && ok; ++c) ok = ev.animatedCycleCells(f.cycles[c], t, cycles[c], &err);
-            if (!ok) {
-                skip(r, err);
-                continue;
-            }
-            p.face = KeyFace{f.id, t, {}, f.winding, f.color, {}};
-            for (const FaceCycle& c : cycles) {
-                Cycle cy;
-                if (c.kind == CycleKind::Steiner) cy.vertex = c.vertex;
-                else cy.halfedges = c.halfedges;
-                p.face.cycles.push_back(std::move(cy));
-            }
-        }
+}
+
+// A key face is copied; an inbetween face becomes a key face at t whose cycles are its
+// animated cycles' cells at t (6.11).
+void Slicer::face(Piece& p) {
+    CellRef r = p.source;
+    EvalError err = EvalError::None;
+    if (r.kind == CellKind::KeyFace) {
+        p.face = src_.keyFaces[r.index];
+    } else {
+        const InbetweenFace& f = src_.inbetweenFaces[r.index];
+        cycles_.assign(f.cycles.size(), FaceCycle{});
         bool ok = true;
-        for (const Cycle& c : p.face.cycles) {
-            if (c.isVertex()) ok = ok && madeKind(c.vertex, CellKind::KeyVertex);
-            for (const Halfedge& h : c.halfedges) ok = ok && madeKind(h.edge, CellKind::KeyEdge);
-        }
+        for (std::size_t c = 0; c < f.cycles.size() && ok; ++c)
+            ok = ev_.animatedCycleCells(f.cycles[c], t_, cycles_[c], walk_, &err);
         if (!ok) {
-            skip(r, EvalError::BadReference);
-            continue;
+            skip(r, err);
+            return;
         }
-        if (!finiteCell(p.face)) {
-            skip(r, EvalError::NonFinite);
-            continue;
+        p.face = KeyFace{f.id, t_, {}, f.winding, f.color, {}};
+        for (const FaceCycle& c : cycles_) {
+            Cycle cy;
+            if (c.kind == CycleKind::Steiner) cy.vertex = c.vertex;
+            else cy.halfedges = c.halfedges;
+            p.face.cycles.push_back(std::move(cy));
         }
-        p.ok = true;
     }
-    for (const Piece& p : pieces) {
+    bool ok = true;
+    for (const Cycle& c : p.face.cycles) {
+        if (c.isVertex()) ok = ok && made(c.vertex, CellKind::KeyVertex);
+        for (const Halfedge& h : c.halfedges) ok = ok && made(h.edge, CellKind::KeyEdge);
+    }
+    if (!ok) {
+        skip(r, EvalError::BadReference);
+        return;
+    }
+    if (!finiteCell(p.face)) {
+        skip(r, EvalError::NonFinite);
+        return;
+    }
+    p.ok = true;
+}
+
+Layer Slicer::assemble(std::vector<CellRef>* sources) const {
+    Layer out;
+    out.name = src_.name;
+    out.visible = src_.visible;
+    out.background = src_.background;
+    out.extras = src_.extras;
+    for (const Piece& p : pieces_) {
         if (!p.ok) continue;
         CellRef ref;
         ref.kind = p.kind;
@@ -187,7 +221,7 @@ Layer sliceWith(const EvalEngine& ev, double t, std::vector<SliceSkip>& skipped,
 
 Layer sliceLayer(const Evaluator& ev, double t, std::vector<SliceSkip>& skipped, std::vector<CellRef>* sources,
                  int layerIndex) {
-    return sliceWith(ev.impl().engine, t, skipped, sources, layerIndex);
+    return Slicer(ev.impl().engine, t, skipped, layerIndex).run(sources);
 }
 
 DocumentEvaluator::DocumentEvaluator(const Document& doc, EvalOptions options) : doc_(doc) {

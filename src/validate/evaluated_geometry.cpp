@@ -230,6 +230,7 @@ void nodeKeyTimes(const LayerContext& ctx, const InbetweenFace& f, std::vector<d
 // Storage reused by every face of a range: its cycles prepared once for all its checkpoints.
 struct FaceScratch {
     std::vector<detail::CycleIndex> cycles;
+    detail::WalkScratch walk;
     FaceCycle cycle;
     std::vector<double> keys, times;
 };
@@ -250,7 +251,7 @@ void checkInbetweenFace(LayerContext& ctx, const EvalEngine& ev, CellRef r, Face
     for (double t : scratch.times) {
         for (std::size_t k = 0; k < f.cycles.size(); ++k) {
             EvalError err = EvalError::None;
-            if (!ev.animatedCycleJunctions(f.cycles[k], scratch.cycles[k], t, c, &err)) {
+            if (!ev.animatedCycleJunctions(f.cycles[k], scratch.cycles[k], t, c, scratch.walk, &err)) {
                 // Unresolved cells and bad times are the reference and time checks' to report.
                 if (err == EvalError::BadReference || err == EvalError::BadTime) return;
                 ctx.report(Code::FaceCycleUndefined, r,
