@@ -83,12 +83,19 @@ private:
     double tb_ = 0.0, ta_ = 0.0;  // the face's life (tb_, ta_)
 
     Prep prepare(std::size_t k, bool reportErrors);
+    void indexLabels();
+    bool resolveNodes();
+    bool nodeLinks(std::int32_t node, bool reportErrors);
     std::pair<double, double> cycleSpan() const;
     bool faceTimes();
     bool nodeRules();
     bool boundaryContains(const NodeInfo& inbetween, bool beforeSide, Id cell) const;
     bool perTime();
     bool checkAt(double t);
+    bool linksAt(double t);
+    bool oneOrbit(double t);
+    bool kindAt(double t, std::size_t& closed, std::size_t& vertices);
+    bool continuousAt(double t);
     bool walk(std::int32_t from, bool forward, double t, std::int32_t& out) const;
     Id vertexAt(const NodeInfo& edge, bool atEnd, double t) const;
 };
@@ -96,12 +103,22 @@ private:
 Prep FaceChecker::prepare(std::size_t k, bool reportErrors) {
     cycle_ = &f().cycles[k];
     cycleIndex_ = k;
-    const auto& src = cycle_->nodes;
-    std::size_t n = src.size();
-    if (n == 0) {
+    if (cycle_->nodes.empty()) {
         if (reportErrors) report(Code::EmptyAnimatedCycle, "the animated cycle has no node");
         return Prep::Reported;
     }
+    indexLabels();
+    if (!resolveNodes()) return Prep::Cascade;
+    bool ok = true;
+    for (std::size_t i = 0; i < w_.nodes.size(); ++i)
+        ok = nodeLinks(static_cast<std::int32_t>(i), reportErrors) && ok;  // every node reported
+    return ok ? Prep::Ok : Prep::Reported;
+}
+
+// Labels are usually small and dense (1..n): a direct table then, a sorted list otherwise.
+void FaceChecker::indexLabels() {
+    const auto& src = cycle_->nodes;
+    const std::size_t n = src.size();
     NodeLabel maxLabel = 0;
     for (const auto& x : src) maxLabel = std::max(maxLabel, x.label);
     w_.useDense = maxLabel < 4 * n + 64;
@@ -113,16 +130,22 @@ Prep FaceChecker::prepare(std::size_t k, bool reportErrors) {
         for (std::uint32_t i = 0; i < n; ++i) w_.sorted.emplace_back(src[i].label, i);
         std::sort(w_.sorted.begin(), w_.sorted.end());
     }
-    w_.nodes.resize(n);
+}
+
+// Each node's cell, kind, time span and links as node indexes. False when a node's cell does
+// not resolve or is broken: the reference rules report it, and this face is not checked.
+bool FaceChecker::resolveNodes() {
+    const auto& src = cycle_->nodes;
+    w_.nodes.resize(src.size());
     const Layer& l = ctx_.layer;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < src.size(); ++i) {
         const AnimatedCycleNode& s = src[i];
         NodeInfo& d = w_.nodes[i];
         auto r = ctx_.lookup(s.cell, {CellKind::KeyVertex, CellKind::KeyEdge, CellKind::InbetweenVertex,
                                       CellKind::InbetweenEdge});
-        if (!r || ctx_.broken(*r)) return Prep::Cascade;
+        if (!r || ctx_.broken(*r)) return false;
         auto span = timeSpan(l, ctx_.index, *r);
-        if (!span) return Prep::Cascade;
+        if (!span) return false;
         d.ref = *r;
         d.cell = s.cell;
         d.first = span->first;
@@ -142,50 +165,53 @@ Prep FaceChecker::prepare(std::size_t k, bool reportErrors) {
         d.before = w_.find(s.before);
         d.after = w_.find(s.after);
     }
+    return true;
+}
+
+// The rules of one node that need no time: spatial links not null, an orientation exactly on
+// edge nodes, and (AC5, AC6) temporal links that join a key node and an inbetween node that
+// meet in time. Every broken rule is reported (with reportErrors), not only the first.
+bool FaceChecker::nodeLinks(std::int32_t i, bool reportErrors) {
+    const AnimatedCycleNode& s = cycle_->nodes[static_cast<std::size_t>(i)];
+    const NodeInfo& d = w_.nodes[static_cast<std::size_t>(i)];
     bool ok = true;
-    for (std::size_t i = 0; i < n; ++i) {
-        const AnimatedCycleNode& s = src[i];
-        const NodeInfo& d = w_.nodes[i];
-        auto ii = static_cast<std::int32_t>(i);
-        if (d.previous == kNone || d.next == kNone) {
-            if (reportErrors)
-                report(Code::NullSpatialLink,
-                       "node " + label(ii) + " has a null " + (d.next == kNone ? "next" : "previous") + " link", {d.cell});
-            ok = false;
-        }
-        bool vertex = isVertex(d.kind);
-        if (vertex != (s.orientation == Orientation::None)) {
-            if (reportErrors)
-                report(Code::NodeOrientation,
-                       "node " + label(ii) + (vertex ? " is a vertex node but has an orientation"
-                                                     : " is an edge node but has no orientation (+ or -)"),
-                       {d.cell});
-            ok = false;
-        }
-        // AC5, AC6: a temporal link joins a key node and an inbetween node that meet in time.
-        for (bool beforeSide : {true, false}) {
-            std::int32_t m = beforeSide ? d.before : d.after;
-            if (m == kNone) continue;
-            const NodeInfo& o = w_.nodes[static_cast<std::size_t>(m)];
-            bool good;
-            if (isKeyNode(d.kind))
-                good = !isKeyNode(o.kind) && (beforeSide ? o.last == d.first : o.first == d.first);
-            else
-                good = isKeyNode(o.kind) && (beforeSide ? o.first == d.first : o.first == d.last);
-            if (good) continue;
-            if (reportErrors)
-                report(Code::BadTemporalLink,
-                       "node " + label(ii) + " (cell " + std::to_string(d.cell) + ", time " + num(d.first) +
-                           (isKeyNode(d.kind) ? "" : " to " + num(d.last)) + ") has " + (beforeSide ? "before" : "after") +
-                           " = node " + label(m) + " (cell " + std::to_string(o.cell) + ", time " + num(o.first) +
-                           (isKeyNode(o.kind) ? "" : " to " + num(o.last)) +
-                           "); a temporal link must join a key node and an inbetween node that " +
-                           (beforeSide ? "ends" : "starts") + " at the key node's time",
-                       {d.cell, o.cell});
-            ok = false;
-        }
+    if (d.previous == kNone || d.next == kNone) {
+        if (reportErrors)
+            report(Code::NullSpatialLink,
+                   "node " + label(i) + " has a null " + (d.next == kNone ? "next" : "previous") + " link", {d.cell});
+        ok = false;
     }
-    return ok ? Prep::Ok : Prep::Reported;
+    bool vertex = isVertex(d.kind);
+    if (vertex != (s.orientation == Orientation::None)) {
+        if (reportErrors)
+            report(Code::NodeOrientation,
+                   "node " + label(i) + (vertex ? " is a vertex node but has an orientation"
+                                                : " is an edge node but has no orientation (+ or -)"),
+                   {d.cell});
+        ok = false;
+    }
+    for (bool beforeSide : {true, false}) {
+        std::int32_t m = beforeSide ? d.before : d.after;
+        if (m == kNone) continue;
+        const NodeInfo& o = w_.nodes[static_cast<std::size_t>(m)];
+        bool good;
+        if (isKeyNode(d.kind))
+            good = !isKeyNode(o.kind) && (beforeSide ? o.last == d.first : o.first == d.first);
+        else
+            good = isKeyNode(o.kind) && (beforeSide ? o.first == d.first : o.first == d.last);
+        if (good) continue;
+        if (reportErrors)
+            report(Code::BadTemporalLink,
+                   "node " + label(i) + " (cell " + std::to_string(d.cell) + ", time " + num(d.first) +
+                       (isKeyNode(d.kind) ? "" : " to " + num(d.last)) + ") has " + (beforeSide ? "before" : "after") +
+                       " = node " + label(m) + " (cell " + std::to_string(o.cell) + ", time " + num(o.first) +
+                       (isKeyNode(o.kind) ? "" : " to " + num(o.last)) +
+                       "); a temporal link must join a key node and an inbetween node that " +
+                       (beforeSide ? "ends" : "starts") + " at the key node's time",
+                   {d.cell, o.cell});
+        ok = false;
+    }
+    return ok;
 }
 
 // The cycle's before and after times: where the before (after) chain from n0 ends. The walks
@@ -361,7 +387,19 @@ Id FaceChecker::vertexAt(const NodeInfo& n, bool atEnd, double t) const {
     return 0;
 }
 
+// The per-time rules at t, in order; the first that fails is reported and ends the check
+// (the later rules read what the earlier ones established).
 bool FaceChecker::checkAt(double t) {
+    if (!linksAt(t) || !oneOrbit(t)) return false;
+    std::size_t closed = 0, vertices = 0;
+    if (!kindAt(t, closed, vertices)) return false;
+    if (closed != 0 || vertices == w_.alive.size()) return true;  // no open edge: nothing to join
+    return continuousAt(t);
+}
+
+// The nodes that exist at t, and next_t and previous_t of each (following after and before
+// links from next and previous until a node that exists).
+bool FaceChecker::linksAt(double t) {
     const auto n = static_cast<std::int32_t>(w_.nodes.size());
     w_.alive.clear();
     for (std::int32_t i = 0; i < n; ++i)
@@ -386,9 +424,14 @@ bool FaceChecker::checkAt(double t) {
             return false;
         }
     }
-    // Exactly one orbit: from one existing node, next_t returns to it after visiting each once.
-    w_.stamp.resize(static_cast<std::size_t>(n));
-    if (++w_.epoch == 0) {
+    return true;
+}
+
+// Exactly one orbit: from one existing node, next_t returns to it after visiting each once;
+// and previous_t is its inverse.
+bool FaceChecker::oneOrbit(double t) {
+    w_.stamp.resize(w_.nodes.size());
+    if (++w_.epoch == 0) {  // the stamps wrapped: start them again
         std::fill(w_.stamp.begin(), w_.stamp.end(), 0);
         w_.epoch = 1;
     }
@@ -416,14 +459,17 @@ bool FaceChecker::checkAt(double t) {
                {w_.nodes[static_cast<std::size_t>(nx)].cell}, t);
         return false;
     }
-    // AC18: the kind of the cycle at t.
-    std::size_t closed = 0, vertices = 0;
+    return true;
+}
+
+// AC18: the kind of the cycle at t; counts the closed-edge and vertex nodes that exist.
+bool FaceChecker::kindAt(double t, std::size_t& closed, std::size_t& vertices) {
     for (std::int32_t i : w_.alive) {
         NodeKind k = w_.nodes[static_cast<std::size_t>(i)].kind;
         closed += isClosed(k);
         vertices += isVertex(k);
     }
-    const NodeInfo& s = w_.nodes[static_cast<std::size_t>(start)];
+    const NodeInfo& s = w_.nodes[static_cast<std::size_t>(w_.alive.front())];
     bool kindOk;
     if (w_.alive.size() == 1 && vertices == 1) {
         kindOk = true;  // Steiner vertex
@@ -441,16 +487,17 @@ bool FaceChecker::checkAt(double t) {
     } else {
         kindOk = false;
     }
-    if (!kindOk) {
-        report(Code::BadCycleKind,
-               "at time " + num(t) + ", the " + std::to_string(w_.alive.size()) +
-                   " existing nodes are neither one Steiner vertex, nor one closed halfedge repeated, nor alternating "
-                   "vertex and open-edge nodes",
-               {s.cell}, t);
-        return false;
-    }
-    if (closed != 0 || vertices == w_.alive.size()) return true;
-    // AC19: each edge node starts at the vertex node before it and ends at the one after it.
+    if (kindOk) return true;
+    report(Code::BadCycleKind,
+           "at time " + num(t) + ", the " + std::to_string(w_.alive.size()) +
+               " existing nodes are neither one Steiner vertex, nor one closed halfedge repeated, nor alternating "
+               "vertex and open-edge nodes",
+           {s.cell}, t);
+    return false;
+}
+
+// AC19: each edge node starts at the vertex node before it and ends at the one after it.
+bool FaceChecker::continuousAt(double t) {
     for (std::int32_t i : w_.alive) {
         const NodeInfo& e = w_.nodes[static_cast<std::size_t>(i)];
         if (isVertex(e.kind)) continue;
