@@ -86,47 +86,60 @@ struct BoundaryKey {
 
 Cycle keyCycle(const BoundaryKey& k) { return k.loop ? halfedgeCycle({forward(k.cell)}) : steinerCycle(k.cell); }
 
-}  // namespace
+/// What the steps of addFace() share: the face's boundaries (outer, and the hole of the Hole
+/// event) and which of them is a closed edge (a loop) or a point at each key.
+struct FacePlan {
+    const UnitPlan& unit;
+    std::size_t keys = 0;        ///< key times of the unit
+    std::size_t boundaries = 1;  ///< 2 with a hole
+    bool hole = false, shrink = false;
+    std::size_t holeFrom = 1, holeTo = 1;  ///< the hole is a closed edge at keys [holeFrom, holeTo)
 
-void addFace(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint32_t samples, GenStats& stats) {
-    const std::size_t n = plan.times.size();
-    const FaceShape shape = randomFaceShape(rng, samples);
-    const Color fill = randomColor(rng, 60.0, true);
-    const bool hole = plan.hasEvent && plan.event == GenEvent::Hole;
-    const bool shrink = plan.hasEvent && plan.event == GenEvent::Shrink;
-    const std::size_t boundaries = hole ? 2 : 1;
-    const std::size_t holeFrom = n / 2 > 0 ? n / 2 : 1;
-    const std::size_t holeTo = n >= 4 ? n - 1 : n;  // from here on the hole is a point again
-    const double t0 = plan.times.front();
-
-    auto isLoop = [&](std::size_t b, std::size_t k) {
-        if (b == 0) return !(shrink && k + 1 == n);
+    explicit FacePlan(const UnitPlan& p) : unit(p), keys(p.times.size()) {
+        hole = p.hasEvent && p.event == GenEvent::Hole;
+        shrink = p.hasEvent && p.event == GenEvent::Shrink;
+        boundaries = hole ? 2 : 1;
+        holeFrom = keys / 2 > 0 ? keys / 2 : 1;
+        holeTo = keys >= 4 ? keys - 1 : keys;  // from here on the hole is a point again
+    }
+    bool isLoop(std::size_t b, std::size_t k) const {
+        if (b == 0) return !(shrink && k + 1 == keys);
         return k >= holeFrom && k < holeTo;
-    };
+    }
+};
 
-    std::vector<bool> full = chooseFullKeys(rng, n, std::vector<bool>(n, false));
-    std::vector<std::vector<BoundaryKey>> keyed(boundaries);
-    for (std::size_t k = 0; k < n; ++k) {
-        unsigned mask = (1u << boundaries) - 1u;
+/// Per boundary, its key cells in time order. A full key keys every boundary; a local
+/// keyframe only some of them (the random draws come in the same order as the cells).
+std::vector<std::vector<BoundaryKey>> keyBoundaries(LayerBuilder& builder, Rng& rng, const FacePlan& fp,
+                                                    const FaceShape& shape, const std::vector<bool>& full,
+                                                    GenStats& stats) {
+    const double t0 = fp.unit.times.front();
+    std::vector<std::vector<BoundaryKey>> keyed(fp.boundaries);
+    for (std::size_t k = 0; k < fp.keys; ++k) {
+        unsigned mask = (1u << fp.boundaries) - 1u;
         if (!full[k]) {
             mask = 1u + rng.below(mask);  // a local keyframe keys some of the boundaries
-            if (hole && k == holeFrom) mask |= 2u;  // so that the hole does become a closed edge
+            if (fp.hole && k == fp.holeFrom) mask |= 2u;  // so that the hole does become a closed edge
             ++stats.localKeys;
         }
-        double t = plan.times[k], tau = t - t0;
-        for (std::size_t b = 0; b < boundaries; ++b) {
+        double t = fp.unit.times[k], tau = t - t0;
+        for (std::size_t b = 0; b < fp.boundaries; ++b) {
             if (!(mask & (1u << b))) continue;
-            BoundaryKey bk{k, 0, isLoop(b, k)};
+            BoundaryKey bk{k, 0, fp.isLoop(b, k)};
             if (bk.loop) bk.cell = builder.keyClosedEdge(t, shape.ring(tau, b == 1));
             else bk.cell = builder.keyVertex(t, b == 1 ? shape.holeAt(tau) : shape.centreAt(tau));
             keyed[b].push_back(bk);
         }
     }
+    return keyed;
+}
 
-    // Inbetween cells between consecutive keys of each boundary: inbetweens[b][i] joins
-    // keyed[b][i] and keyed[b][i + 1].
-    std::vector<std::vector<Id>> inbetweens(boundaries);
-    for (std::size_t b = 0; b < boundaries; ++b) {
+/// Inbetween cells between consecutive keys of each boundary: result[b][i] joins keyed[b][i]
+/// and keyed[b][i + 1] (an inbetween vertex from point to point, else a closed edge).
+std::vector<std::vector<Id>> joinBoundaryKeys(LayerBuilder& builder, Rng& rng,
+                                              const std::vector<std::vector<BoundaryKey>>& keyed) {
+    std::vector<std::vector<Id>> inbetweens(keyed.size());
+    for (std::size_t b = 0; b < keyed.size(); ++b) {
         for (std::size_t i = 0; i + 1 < keyed[b].size(); ++i) {
             const BoundaryKey& x = keyed[b][i];
             const BoundaryKey& y = keyed[b][i + 1];
@@ -139,44 +152,63 @@ void addFace(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint32_
             inbetweens[b].push_back(builder.inbetweenClosedEdge(keyCycle(x), std::move(after)));
         }
     }
+    return inbetweens;
+}
+
+/// The animated cycle of one boundary between its entries ia and ib (two full keys): its
+/// inbetween cells and the key cells of the local keyframes between them, chained in time.
+AnimatedCycle boundaryCycle(const std::vector<BoundaryKey>& keyed, const std::vector<Id>& inbetweens, std::size_t ia,
+                            std::size_t ib) {
+    AnimatedCycle cycle;
+    std::vector<AnimatedCycleNode>& nodes = cycle.nodes;
+    auto add = [&](Id cell, bool edge) {
+        AnimatedCycleNode node;
+        node.label = static_cast<NodeLabel>(nodes.size() + 1);
+        node.cell = cell;
+        node.orientation = edge ? Orientation::Forward : Orientation::None;
+        node.previous = node.next = node.label;
+        if (!nodes.empty()) {
+            node.before = nodes.back().label;
+            nodes.back().after = node.label;
+        }
+        nodes.push_back(node);
+    };
+    for (std::size_t i = ia; i < ib; ++i) {
+        if (i > ia) add(keyed[i].cell, keyed[i].loop);
+        add(inbetweens[i], keyed[i].loop || keyed[i + 1].loop);
+    }
+    return cycle;
+}
+
+}  // namespace
+
+void addFace(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint32_t samples, GenStats& stats) {
+    const FacePlan fp(plan);
+    const FaceShape shape = randomFaceShape(rng, samples);
+    const Color fill = randomColor(rng, 60.0, true);
+    std::vector<bool> full = chooseFullKeys(rng, fp.keys, std::vector<bool>(fp.keys, false));
+    const auto keyed = keyBoundaries(builder, rng, fp, shape, full, stats);
+    const auto inbetweens = joinBoundaryKeys(builder, rng, keyed);
 
     // Key faces at full keys; index of each boundary's entry at each full key.
-    std::vector<Id> keyFaces(n, kNoId);
-    std::vector<std::vector<std::size_t>> entryAt(boundaries, std::vector<std::size_t>(n, 0));
-    for (std::size_t b = 0; b < boundaries; ++b)
+    std::vector<Id> keyFaces(fp.keys, kNoId);
+    std::vector<std::vector<std::size_t>> entryAt(fp.boundaries, std::vector<std::size_t>(fp.keys, 0));
+    for (std::size_t b = 0; b < fp.boundaries; ++b)
         for (std::size_t i = 0; i < keyed[b].size(); ++i) entryAt[b][keyed[b][i].key] = i;
-    for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t k = 0; k < fp.keys; ++k) {
         if (!full[k]) continue;
         std::vector<Cycle> cycles;
-        for (std::size_t b = 0; b < boundaries; ++b) cycles.push_back(keyCycle(keyed[b][entryAt[b][k]]));
+        for (std::size_t b = 0; b < fp.boundaries; ++b) cycles.push_back(keyCycle(keyed[b][entryAt[b][k]]));
         keyFaces[k] = builder.keyFace(plan.times[k], std::move(cycles), fill);
     }
 
     // Inbetween faces between consecutive full keys.
     std::size_t fa = 0;
-    for (std::size_t fb = 1; fb < n; ++fb) {
+    for (std::size_t fb = 1; fb < fp.keys; ++fb) {
         if (!full[fb]) continue;
-        std::vector<AnimatedCycle> cycles(boundaries);
-        for (std::size_t b = 0; b < boundaries; ++b) {
-            std::size_t ia = entryAt[b][fa], ib = entryAt[b][fb];
-            std::vector<AnimatedCycleNode>& nodes = cycles[b].nodes;
-            auto add = [&](Id cell, bool edge) {
-                AnimatedCycleNode node;
-                node.label = static_cast<NodeLabel>(nodes.size() + 1);
-                node.cell = cell;
-                node.orientation = edge ? Orientation::Forward : Orientation::None;
-                node.previous = node.next = node.label;
-                if (!nodes.empty()) {
-                    node.before = nodes.back().label;
-                    nodes.back().after = node.label;
-                }
-                nodes.push_back(node);
-            };
-            for (std::size_t i = ia; i < ib; ++i) {
-                if (i > ia) add(keyed[b][i].cell, keyed[b][i].loop);
-                add(inbetweens[b][i], keyed[b][i].loop || keyed[b][i + 1].loop);
-            }
-        }
+        std::vector<AnimatedCycle> cycles;
+        for (std::size_t b = 0; b < fp.boundaries; ++b)
+            cycles.push_back(boundaryCycle(keyed[b], inbetweens[b], entryAt[b][fa], entryAt[b][fb]));
         builder.inbetweenFace({keyFaces[fa]}, {keyFaces[fb]}, std::move(cycles), fill);
         fa = fb;
     }
