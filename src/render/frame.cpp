@@ -23,19 +23,27 @@ EvalOptions evalOptions(const RenderOptions& o) {
 
 namespace {
 
+// The rings of a key face, written into `rings`' storage (reused from one frame to the next):
+// each cycle's polyline (6.3), Steiner cycles and cycles of fewer than three points left out,
+// and cycles that do not resolve.
+void faceRings(const Layer& layer, const IdIndex& index, const KeyFace& f, FaceCycle& c,
+               std::vector<std::vector<Vec2>>& rings) {
+    std::size_t n = 0;
+    for (const Cycle& cy : f.cycles) {
+        if (!keyCycleOf(layer, index, cy, c) || c.points.size() < 3) continue;
+        if (n == rings.size()) rings.emplace_back();
+        rings[n++].assign(c.points.begin(), c.points.end());
+    }
+    rings.resize(n);
+}
+
 // Fills out[used...] with the drawables of a layer's key cells, reusing the storage of
 // drawables left from an earlier frame. With `owned`, the layer is a temporary whose curves
 // are moved into the drawables instead of copied.
 void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions& options, std::vector<Drawable>& out,
           std::size_t& used) {
-    // Only key cycles are asked for: neither the time index nor the caches are needed, nor
-    // the edges' magnitudes (+inf is a true upper bound and spares scanning every sample).
-    EngineOptions eo = evalOptions(options);
-    eo.timeIndex = false;
-    eo.cellCache = false;
-    IdIndex index(layer);
-    const std::vector<double> unbounded(layer.keyEdges.size(), INFINITY);
-    EvalEngine ev(layer, index, eo, &unbounded);
+    // Only key cycles are asked for, of this layer only: an id index, no evaluator.
+    const IdIndex index = layer.keyFaces.empty() ? IdIndex() : IdIndex(layer);
     FaceCycle c;
     const render::CapArc cap(options.capSegments);
     std::vector<std::pair<std::size_t, std::uint32_t>> moves;  // (drawable, key edge): after the faces
@@ -62,9 +70,7 @@ void fill(const Layer& layer, Layer* owned, int layerIndex, const RenderOptions&
             d.color = f.color;
             d.stroke = StrokeShape{};
             d.face.winding = f.winding;
-            d.face.rings.clear();
-            for (const Cycle& cy : f.cycles)
-                if (ev.keyCycle(cy, c) && c.points.size() >= 3) d.face.rings.push_back(std::move(c.points));
+            faceRings(layer, index, f, c, d.face.rings);
         }
     }
     for (const auto& m : moves) out[m.first].stroke.centreLine = std::move(owned->keyEdges[m.second].curve);
