@@ -370,9 +370,22 @@ TEST(Animation, DepthPlacementAndCycleHelpersForLayerBuilderUsers) {
     EXPECT_EQ(l.idOf(l.order.back()), e0);
     ASSERT_TRUE(moveAbove(l, f1, face));
     EXPECT_EQ(l.idOf(l.order[1]), f1);
+    const std::vector<CellRef> order = l.order;
+    EditResult missing = moveAbove(l, 9998, 9999);
+    ASSERT_FALSE(missing.ok());
+    ASSERT_EQ(missing.diagnostics.size(), 2u);
+    EXPECT_EQ(missing.diagnostics[0].code, Code::UnresolvedReference);
+    EXPECT_EQ(missing.diagnostics[0].cells, std::vector<Id>{9998});
+    EXPECT_EQ(missing.diagnostics[1].cells, std::vector<Id>{9999});
+    EXPECT_NE(missing.message().find("UNRESOLVED_REFERENCE: no cell with id 9999"), std::string::npos)
+        << missing.message();
     EXPECT_FALSE(moveAbove(l, f1, 9999));
-    EXPECT_FALSE(moveToFront(l, 9999));
-    EXPECT_EQ(l.order.size(), 6u);
+    EditResult front = moveToFront(l, 9999);
+    EXPECT_FALSE(front.ok());
+    EXPECT_FALSE(moveToBack(l, 9999));
+    EXPECT_EQ(l.order, order) << "a failed move changed the depth order";
+    EXPECT_TRUE(moveAbove(l, f1, f1).ok()) << "a cell above itself stays where it is";
+    EXPECT_EQ(l.order, order);
     EXPECT_EQ(errorCount(l), 0u);
 
     // ringCycle: a slit-free square between two keys whose sides are inbetween open edges.

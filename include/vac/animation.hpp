@@ -26,6 +26,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "vac/diagnostics.hpp"
 #include "vac/document.hpp"
 
 VAC_API_BEGIN
@@ -105,12 +106,23 @@ std::string formatAnimationErrors(const std::vector<AnimationError>& errors);
 
 // --- For LayerBuilder users --------------------------------------------------------------
 
+/// The result of an edit of a layer: ok(), or one Error diagnostic per id that names no cell
+/// of the layer (code UNRESOLVED_REFERENCE, `cells` = {that id}, `layer` unset), and then the
+/// layer is unchanged. A plain value.
+struct [[nodiscard]] EditResult {
+    std::vector<Diagnostic> diagnostics;  ///< one per id that names no cell; empty when ok()
+    bool ok() const noexcept { return diagnostics.empty(); }  ///< The edit was made.
+    explicit operator bool() const noexcept { return ok(); }  ///< ok()
+    /// One line per diagnostic, "CODE: message" ("" when ok).
+    std::string message() const;
+};
+
 /// Moves a cell in the depth order of its layer (3.10) to the front (drawn last), to the back,
-/// or just in front of another cell. False (and no change) when an id is not in the layer.
-/// O(number of cells).
-[[nodiscard]] bool moveToFront(Layer& layer, Id cell);
-[[nodiscard]] bool moveToBack(Layer& layer, Id cell);
-[[nodiscard]] bool moveAbove(Layer& layer, Id cell, Id below);
+/// or just in front of `below`. Fails (EditResult, the layer unchanged) when an id names no
+/// cell of the layer. O(number of cells). Thread-safety: the layer is used by one thread.
+EditResult moveToFront(Layer& layer, Id cell);
+EditResult moveToBack(Layer& layer, Id cell);  ///< Moves `cell` to the back (drawn first); see moveToFront().
+EditResult moveAbove(Layer& layer, Id cell, Id below);  ///< Moves `cell` just in front of `below`; see moveToFront().
 
 /// A cell of an animated-cycle node: an edge with its orientation, or a vertex (None).
 struct CycleCell {

@@ -59,6 +59,11 @@ py::object cellById(const LayerHandle& h, vac::Id id) {
     return wrapCell(h.state, h.index, *ref);
 }
 
+// A depth-order edit that names no cell is a KeyError with the library's message.
+void checkEdit(const vac::EditResult& r) {
+    if (!r.ok()) throw py::key_error(r.message());
+}
+
 py::list cellObjects(const CellHandle& h, const std::vector<vac::CellRef>& refs) {
     py::list out;
     for (vac::CellRef r : refs) out.append(wrapCell(h.state, h.layer, r));
@@ -250,17 +255,17 @@ void bindDocument(py::module_& m) {
         .def("move_to_front", [](const LayerHandle& h, vac::Id id) {
             h.get();
             MutationLock lk(*h.state);
-            if (!vac::moveToFront(h.get(), id)) throw py::key_error("no cell with id " + std::to_string(id));
+            checkEdit(vac::moveToFront(h.get(), id));
         }, py::arg("id"), "Draws the cell last (spec 3.10).")
         .def("move_to_back", [](const LayerHandle& h, vac::Id id) {
             h.get();
             MutationLock lk(*h.state);
-            if (!vac::moveToBack(h.get(), id)) throw py::key_error("no cell with id " + std::to_string(id));
+            checkEdit(vac::moveToBack(h.get(), id));
         }, py::arg("id"), "Draws the cell first.")
         .def("move_above", [](const LayerHandle& h, vac::Id id, vac::Id below) {
             h.get();
             MutationLock lk(*h.state);
-            if (!vac::moveAbove(h.get(), id, below)) throw py::key_error("no such cells");
+            checkEdit(vac::moveAbove(h.get(), id, below));
         }, py::arg("id"), py::arg("below"), "Draws the cell just in front of `below`.")
         .def_property_readonly("extras", [](const LayerHandle& h) { return extrasDict(h.get().extras); })
         .def("__eq__", [](const LayerHandle& a, const LayerHandle& b) { return a.get() == b.get(); }, py::is_operator())

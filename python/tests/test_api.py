@@ -261,8 +261,11 @@ def test_layer_builder_makes_a_valid_document():
     assert b.next_id == f + 1 and len(layer) == 11
     layer.move_to_back(f)
     assert layer.cells[0].id == f
-    with pytest.raises(KeyError):
+    with pytest.raises(KeyError, match="UNRESOLVED_REFERENCE: no cell with id 12345"):
         layer.move_to_front(12345)
+    with pytest.raises(KeyError, match="id 54321"):
+        layer.move_above(f, 54321)
+    assert layer.cells[0].id == f
     report = vac.validate(doc)
     assert report.valid, list(report)
     back = vac.read(vac.to_bytes(doc))

@@ -411,31 +411,50 @@ long position(const Layer& layer, Id cell) {
     return -1;
 }
 
+void notFound(EditResult& r, Id cell) {
+    Diagnostic d;
+    d.code = Code::UnresolvedReference;
+    d.severity = Severity::Error;
+    d.message = "no cell with id " + std::to_string(cell) + " in the layer's depth order";
+    d.cells = {cell};
+    r.diagnostics.push_back(std::move(d));
+}
+
 }  // namespace
 
-bool moveToFront(Layer& layer, Id cell) {
+EditResult moveToFront(Layer& layer, Id cell) {
+    EditResult r;
     long p = position(layer, cell);
-    if (p < 0) return false;
+    if (p < 0) {
+        notFound(r, cell);
+        return r;
+    }
     std::rotate(layer.order.begin() + p, layer.order.begin() + p + 1, layer.order.end());
-    return true;
+    return r;
 }
 
-bool moveToBack(Layer& layer, Id cell) {
+EditResult moveToBack(Layer& layer, Id cell) {
+    EditResult r;
     long p = position(layer, cell);
-    if (p < 0) return false;
+    if (p < 0) {
+        notFound(r, cell);
+        return r;
+    }
     std::rotate(layer.order.begin(), layer.order.begin() + p, layer.order.begin() + p + 1);
-    return true;
+    return r;
 }
 
-bool moveAbove(Layer& layer, Id cell, Id below) {
+EditResult moveAbove(Layer& layer, Id cell, Id below) {
+    EditResult r;
     long p = position(layer, cell), q = position(layer, below);
-    if (p < 0 || q < 0) return false;
-    if (p == q) return true;
-    CellRef r = layer.order[static_cast<std::size_t>(p)];
+    if (p < 0) notFound(r, cell);
+    if (q < 0) notFound(r, below);
+    if (!r.ok() || p == q) return r;
+    CellRef c = layer.order[static_cast<std::size_t>(p)];
     layer.order.erase(layer.order.begin() + p);
     if (p < q) --q;
-    layer.order.insert(layer.order.begin() + q + 1, r);
-    return true;
+    layer.order.insert(layer.order.begin() + q + 1, c);
+    return r;
 }
 
 AnimatedCycle timeChainCycle(const std::vector<CycleCell>& cells) {
