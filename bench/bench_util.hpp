@@ -83,6 +83,17 @@ inline std::string readFile(const std::string& path) {
     return s;
 }
 
+/// The canonical XML of a document the benchmark made (generated documents are writable):
+/// exits when the writer refuses it, so that no figure is measured on an empty output.
+inline std::string xmlText(const vac::Document& doc) {
+    std::string out;
+    if (vac::WriteResult w = vac::writeXml(doc, out); !w) {
+        std::fprintf(stderr, "writeXml refused the document: %s\n", w.message().c_str());
+        std::exit(1);
+    }
+    return out;
+}
+
 /// Path of the corpus file; generates it when missing.
 inline std::string corpusPath(const CorpusSpec& spec) {
     std::string dir = cacheDir();
@@ -93,8 +104,8 @@ inline std::string corpusPath(const CorpusSpec& spec) {
     vac::GenOptions o;
     o.preset = spec.preset;
     o = vac::scaleGenOptions(o, std::uint64_t(spec.mb) * 1000000u,
-                             [](const vac::Document& d) { return std::uint64_t(vac::writeXml(d).size()); });
-    std::string xml = vac::writeXml(vac::generateDocument(o).document);
+                             [](const vac::Document& d) { return std::uint64_t(xmlText(d).size()); });
+    std::string xml = xmlText(vac::generateDocument(o).document);
     if (vac::WriteResult w = vac::writeFileAtomic(path, xml); !w)
         std::fprintf(stderr, "cannot write %s: %s\n", path.c_str(), w.message().c_str());
     return path;

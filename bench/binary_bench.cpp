@@ -10,6 +10,7 @@
 // count the document's cells. Run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 too: on this
 // VM fresh 4 KiB pages cost ~10 us each (../shared/reference/perf-limits.md).
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -102,7 +103,10 @@ void setup(Document doc, std::string name) {
     d.doc = std::move(doc);
     d.name = std::move(name);
     d.cells = static_cast<double>(d.doc.cellCount());
-    d.xml = writeXml(d.doc);
+    if (WriteResult w = writeXml(d.doc, d.xml); !w) {
+        std::fprintf(stderr, "writeXml refused %s: %s\n", d.name.c_str(), w.message().c_str());
+        std::exit(1);
+    }
     d.binary = encodeBinary(d.doc, false, -1);
     d.zlib1 = encodeBinary(d.doc, true, 1);
     d.zlib6 = encodeBinary(d.doc, true, 6);
@@ -171,7 +175,8 @@ void BM_BinaryReadZlib6(benchmark::State& state) { readEncoded(state, gData->zli
 void BM_XmlWrite(benchmark::State& state) {
     std::size_t n = 0;
     for (auto _ : state) {
-        std::string s = writeXml(gData->doc);
+        std::string s;
+        if (!writeXml(gData->doc, s).ok()) state.SkipWithError("writeXml refused the document");
         n = s.size();
         benchmark::DoNotOptimize(s.data());
     }

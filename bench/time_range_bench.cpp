@@ -114,8 +114,10 @@ bool prepare(const std::string& xml, const std::string& plain, const std::string
             _exit(1);
         auto reader = vac::BinaryRangeReader::open(indexed, vac::ReadOptions{}, d);
         vac::SliceResult part;
-        const bool same = reader && reader->sliceAt(at, part, d) &&
-                          vac::sliceText(part.document, at) == vac::sliceText(vac::slice(r.document, at).document, at);
+        std::string partText, wholeText;
+        const bool same = reader && reader->sliceAt(at, part, d) && vac::sliceText(part.document, at, partText).ok() &&
+                          vac::sliceText(vac::slice(r.document, at).document, at, wholeText).ok() &&
+                          partText == wholeText;
         char line[64];
         const int n = std::snprintf(line, sizeof line, "%.17g %d\n", at, same ? 1 : 0);
         if (write(fds[1], line, static_cast<std::size_t>(n)) != n) _exit(2);

@@ -183,7 +183,7 @@ const Torus& torus() {
         vac::Diagnostics d;
         vac::ReadResult doc = vac::readVec(std::vector<char>(r.vec.begin(), r.vec.end()), vac::ReadOptions{}, d);
         r.cells = doc.document.cellCount();
-        r.xml = vac::writeXml(doc.document);
+        r.xml = vacbench::xmlText(doc.document);
         return r;
     }();
     return t;

@@ -71,7 +71,8 @@ void checkXmlRoundTrip(const Document& doc, bool clean, std::string* xmlOut) {
     if (clean) {
         check(!d.hasErrors(), "written XML of a clean document reads back with errors", &d);
         check(back.document == doc, "XML round trip changed the document");
-        check(writeXml(back.document) == xml, "canonical XML writer is not idempotent");
+        std::string again;
+        check(writeXml(back.document, again).ok() && again == xml, "canonical XML writer is not idempotent");
     }
     if (xmlOut) *xmlOut = std::move(xml);
 }
@@ -94,7 +95,8 @@ void checkBinaryRoundTrip(const Document& doc, bool clean, const std::string* xm
             check(!d.hasErrors(), "written binary of a clean document reads back with errors", &d);
             check(back.document == doc, compress ? "compressed binary round trip changed the document"
                                                  : "binary round trip changed the document");
-            if (xml) check(writeXml(back.document) == *xml, "XML -> binary -> XML changed the bytes");
+            std::string again;
+            if (xml) check(writeXml(back.document, again).ok() && again == *xml, "XML -> binary -> XML changed the bytes");
         }
     }
 }

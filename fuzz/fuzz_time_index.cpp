@@ -35,8 +35,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const bool ok = reader->sliceAt(t, s, sd);
         fuzz::check(ok || sd.hasErrors(), "a range slice failed without an error", &sd);
         if (!ok || !honest) continue;
-        fuzz::check(sliceText(s.document, t) == sliceText(slice(whole.document, t).document, t),
-                    "a range slice differs from the slice of the whole document", &sd);
+        std::string part, all;
+        const bool written = sliceText(s.document, t, part).ok() && sliceText(slice(whole.document, t).document, t, all).ok();
+        fuzz::check(written && part == all, "a range slice differs from the slice of the whole document", &sd);
     }
     return 0;
 }

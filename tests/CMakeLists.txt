@@ -111,3 +111,12 @@ if(Python3_Interpreter_FOUND AND TARGET vac-view)
       --conformance ${PROJECT_SOURCE_DIR}/conformance)
   set_tests_properties(cli.batch PROPERTIES TIMEOUT 120 LABELS cli)
 endif()
+
+# The out-of-memory contract (vac/vac.hpp): a failing allocator under every reader, writer,
+# validate() and slice(). Its own executable: it replaces the global operator new.
+add_executable(vac_out_of_memory out_of_memory.cpp)
+target_link_libraries(vac_out_of_memory PRIVATE vac::vac)
+vac_set_sanitizers(vac_out_of_memory)
+add_test(NAME api.out_of_memory
+  COMMAND vac_out_of_memory ${PROJECT_SOURCE_DIR}/conformance/valid/eval-face-morph.vac)
+set_tests_properties(api.out_of_memory PROPERTIES TIMEOUT 120 LABELS unit)

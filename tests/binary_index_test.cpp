@@ -43,7 +43,7 @@ std::string indexed(const Document& doc, std::size_t chunkCells = 48) {
     return out;
 }
 
-std::string sliceTextAt(const Document& doc, double t) { return sliceText(slice(doc, t).document, t); }
+std::string sliceTextAt(const Document& doc, double t) { return vac::test::sliceTextOf(slice(doc, t).document, t); }
 
 // The file with its index entries changed by `edit` (header lengths and CRC-32 fixed up).
 std::string withEntries(const std::string& file, const std::function<void(std::vector<binary::IndexEntry>&)>& edit) {
@@ -105,7 +105,7 @@ TEST(BinaryTimeIndex, SlicesOfARangeAreSlicesOfTheWhole) {
         SliceResult s;
         Diagnostics sd;
         ASSERT_TRUE(reader->sliceAt(t, s, sd)) << t << "\n" << test::dump(sd);
-        EXPECT_EQ(sliceText(s.document, t), sliceTextAt(doc, t)) << "t = " << t;
+        EXPECT_EQ(vac::test::sliceTextOf(s.document, t), sliceTextAt(doc, t)) << "t = " << t;
         EXPECT_EQ(s.skipped.size(), slice(doc, t).skipped.size()) << t;
         ReadResult part = reader->readRange(t, t, sd);
         ASSERT_TRUE(part.ok());
@@ -150,7 +150,7 @@ TEST(BinaryTimeIndex, FilesWithoutAnIndexStillRead) {
         const double t = keyTimes(doc.layers[0])[1];
         SliceResult s;
         ASSERT_TRUE(reader->sliceAt(t, s, d));
-        EXPECT_EQ(sliceText(s.document, t), sliceTextAt(doc, t));
+        EXPECT_EQ(vac::test::sliceTextOf(s.document, t), sliceTextAt(doc, t));
     }
 }
 
@@ -260,7 +260,7 @@ TEST(BinaryTimeIndex, OpensMappedFiles) {
     const double t = keyTimes(doc.layers[0])[2] + 0.25;
     SliceResult s;
     ASSERT_TRUE(reader->sliceAt(t, s, d));
-    EXPECT_EQ(sliceText(s.document, t), sliceTextAt(doc, t));
+    EXPECT_EQ(vac::test::sliceTextOf(s.document, t), sliceTextAt(doc, t));
     Diagnostics missing;
     EXPECT_FALSE(BinaryRangeReader::open(path + ".none", ReadOptions{}, missing));
     EXPECT_TRUE(missing.has(Code::IoError));

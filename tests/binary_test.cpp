@@ -102,16 +102,16 @@ TEST(BinaryRoundTrip, EveryValidConformanceFileThroughBinaryAndBack) {
     for (const std::string& f : files) {
         auto p = test::parseXml(test::readText(f));
         ASSERT_TRUE(p.result.ok()) << f;
-        const std::string xml = writeXml(p.result.document);
+        const std::string xml = vac::test::xmlOf(p.result.document);
         for (bool compress : {false, true}) {
             std::string bytes = encode(p.result.document, compress);
             Read r = decode(bytes);
             ASSERT_TRUE(r.result.ok()) << f << "\n" << test::dump(r.diags);
             EXPECT_TRUE(r.result.document == p.result.document) << f;
             // XML -> binary -> XML: identical canonical XML bytes.
-            EXPECT_EQ(writeXml(r.result.document), xml) << f << (compress ? " (zlib)" : "");
+            EXPECT_EQ(vac::test::xmlOf(r.result.document), xml) << f << (compress ? " (zlib)" : "");
             // binary -> XML -> binary: identical binary bytes.
-            auto back = test::parseXml(writeXml(r.result.document));
+            auto back = test::parseXml(vac::test::xmlOf(r.result.document));
             ASSERT_TRUE(back.result.ok()) << f;
             EXPECT_EQ(encode(back.result.document, compress), bytes) << f << (compress ? " (zlib)" : "");
             // The source map gives every cell a byte offset inside the container.

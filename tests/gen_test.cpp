@@ -224,7 +224,7 @@ Generated generate(const GenOptions& o) {
     EXPECT_TRUE(r.ok()) << r.error;
     g.doc = std::move(r.document);
     g.stats = r.stats;
-    g.xml = writeXml(g.doc);
+    g.xml = vac::test::xmlOf(g.doc);
     return g;
 }
 
@@ -364,9 +364,9 @@ TEST(Gen, PresetsPlaceUnitsInTime) {
 
 TEST(Gen, ScalesToATargetSize) {
     GenOptions o;
-    auto xmlSize = [](const Document& d) { return static_cast<std::uint64_t>(writeXml(d).size()); };
+    auto xmlSize = [](const Document& d) { return static_cast<std::uint64_t>(vac::test::xmlOf(d).size()); };
     GenOptions s = scaleGenOptions(o, 3000000, xmlSize);
-    std::uint64_t size = writeXml(generateDocument(s).document).size();
+    std::uint64_t size = vac::test::xmlOf(generateDocument(s).document).size();
     EXPECT_GT(size, 2700000u);
     EXPECT_LT(size, 3300000u);
     EXPECT_NEAR(static_cast<double>(s.faces) / s.strokes, 16.0 / 64.0, 0.01);

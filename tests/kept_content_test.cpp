@@ -48,19 +48,19 @@ TEST(KeptContent, XmlToXmlKeepsEveryKind) {
     test::Parsed p = test::parseXml(kDocument);
     ASSERT_TRUE(p.result.ok()) << test::dump(p.diags);
     EXPECT_FALSE(p.diags.hasErrors()) << test::dump(p.diags);
-    std::string xml = writeXml(p.result.document);
+    std::string xml = vac::test::xmlOf(p.result.document);
     for (const char* m : kMarkers) EXPECT_NE(xml.find(m), std::string::npos) << "lost: " << m << "\n" << xml;
     EXPECT_EQ(p.result.document.meta.size(), 2u);
     test::Parsed again = test::parseXml(xml);
     EXPECT_TRUE(again.result.document == p.result.document);
-    EXPECT_EQ(writeXml(again.result.document), xml);
+    EXPECT_EQ(vac::test::xmlOf(again.result.document), xml);
 }
 
 #if VAC_HAVE_BINARY
 TEST(KeptContent, XmlToBinaryToXmlKeepsEveryKind) {
     test::Parsed p = test::parseXml(kDocument);
     ASSERT_TRUE(p.result.ok());
-    const std::string xml = writeXml(p.result.document);
+    const std::string xml = vac::test::xmlOf(p.result.document);
     for (bool compress : {false, true}) {
         std::string bin, error;
         ASSERT_TRUE(writeBinary(p.result.document, WriteOptions{Format::Binary, compress, -1}, bin).ok());
@@ -69,7 +69,7 @@ TEST(KeptContent, XmlToBinaryToXmlKeepsEveryKind) {
         ASSERT_TRUE(r.ok()) << test::dump(d);
         EXPECT_FALSE(d.hasErrors()) << test::dump(d);
         EXPECT_TRUE(r.document == p.result.document);
-        std::string back = writeXml(r.document);
+        std::string back = vac::test::xmlOf(r.document);
         EXPECT_EQ(back, xml);
         for (const char* m : kMarkers) EXPECT_NE(back.find(m), std::string::npos) << "lost through binary: " << m;
         // The same warnings in both encodings (none here: every extension has a prefix).

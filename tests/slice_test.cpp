@@ -231,7 +231,7 @@ TEST(Slice, MatchesGoldenSlices) {
         if (update) std::filesystem::create_directories(dir);
         for (double t : test::goldenTimes(doc)) {
             std::string path = dir + "/" + test::timeName(t) + ".txt";
-            std::string text = sliceText(ev.slice(t).document, t);
+            std::string text = vac::test::sliceTextOf(ev.slice(t).document, t);
             if (update) {
                 std::ofstream(path, std::ios::binary) << text;
                 continue;

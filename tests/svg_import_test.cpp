@@ -322,7 +322,7 @@ TEST(SvgImport, SvgOutOfTheRendererReadsBackAsTheSameDrawing) {
             so.background = false;
             SvgImportOptions io;
             io.tolerance = 0.01;
-            SvgImport in = readSvgDrawing(renderSvg(s, so), io);
+            SvgImport in = readSvgDrawing(vac::test::svgOf(s, so), io);
             ASSERT_TRUE(in.ok());
             EXPECT_TRUE(in.warnings.empty()) << formatSvgWarnings(in.warnings);
             RenderOptions ro;

@@ -29,7 +29,7 @@ std::size_t count(const std::string& s, const std::string& what) {
 
 TEST(Svg, DrawsFacesWithTheirWindingRuleAndStrokesWithCaps) {
     Document doc = load(test::sourcePath("conformance/valid/key-cells.vac"));
-    std::string svg = renderSvg(slice(doc, 0).document);
+    std::string svg = vac::test::svgOf(slice(doc, 0).document);
     EXPECT_NE(svg.find("viewBox=\"0 0 400 300\""), std::string::npos);
     EXPECT_EQ(count(svg, "fill-rule=\"evenodd\""), 2u);  // faces 20 and 22
     EXPECT_EQ(count(svg, "fill-rule=\"nonzero\" d="), 6u);  // 5 open and 1 closed stroke outlines
@@ -47,7 +47,7 @@ TEST(Svg, ContactSheetHoldsEveryFrame) {
     for (double t : {0.0, 2.5, 5.0, 7.5, 10.0}) s.push_back(ev.slice(t));
     std::vector<ContactFrame> frames;
     for (std::size_t k = 0; k < s.size(); ++k) frames.push_back(ContactFrame{&s[k].document, 2.5 * k});
-    std::string svg = renderContactSheet(frames, 3);
+    std::string svg = vac::test::contactSheetOf(frames, 3);
     EXPECT_EQ(count(svg, "<svg x="), 5u);
     EXPECT_NE(svg.find("t = 7.5"), std::string::npos);
     EXPECT_NE(svg.find("viewBox=\"0 0 1240 662\""), std::string::npos);  // 3 columns, 2 rows

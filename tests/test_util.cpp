@@ -9,11 +9,48 @@
 #include <sstream>
 #include <sys/wait.h>
 
+#include <gtest/gtest.h>
+
 #include "vac/report.hpp"
+#include "vac/slice.hpp"
 #include "vac/validate.hpp"
 #include "vac/xml.hpp"
 
 namespace vac::test {
+
+namespace {
+
+// The output of a writer the test expects to succeed.
+template <class Write>
+std::string written(const char* what, Write write) {
+    std::string out;
+    WriteResult w = write(out);
+    if (!w.ok()) ADD_FAILURE() << what << " refused: " << w.message();
+    return out;
+}
+
+}  // namespace
+
+std::string xmlOf(const Document& doc) {
+    return written("writeXml", [&](std::string& out) { return writeXml(doc, out); });
+}
+
+std::string sliceTextOf(const Document& slice, double t) {
+    return written("sliceText", [&](std::string& out) { return sliceText(slice, t, out); });
+}
+
+std::string sliceJsonOf(const Document& slice, double t) {
+    return written("sliceJson", [&](std::string& out) { return sliceJson(slice, t, out); });
+}
+
+std::string svgOf(const Document& slice, const SvgOptions& options) {
+    return written("renderSvg", [&](std::string& out) { return renderSvg(slice, options, out); });
+}
+
+std::string contactSheetOf(const std::vector<ContactFrame>& frames, int columns) {
+    return written("renderContactSheet",
+                   [&](std::string& out) { return renderContactSheet(frames, columns, SvgOptions{}, out); });
+}
 
 std::string sourcePath(const std::string& relative) { return std::string(VAC_SOURCE_DIR) + "/" + relative; }
 

@@ -140,7 +140,7 @@ double importSeconds(const std::string& text, std::size_t& cells) {
 TEST(VpaintExport, TorusRoundTrip) {
     VAC_REQUIRE_TORUS();
     Document a = importTorus();
-    std::string xml1 = writeXml(a);
+    std::string xml1 = vac::test::xmlOf(a);
     test::Parsed viaXml = test::parseXml(xml1);
     ASSERT_TRUE(viaXml.result.ok());
     ASSERT_TRUE(viaXml.result.document == a);
@@ -155,7 +155,7 @@ TEST(VpaintExport, TorusRoundTrip) {
     EXPECT_FALSE(d.hasErrors()) << test::dump(d);
     EXPECT_EQ(d.count(Severity::Warning), 0u) << test::dump(d);
     EXPECT_TRUE(b == a);
-    EXPECT_EQ(writeXml(b), xml1);
+    EXPECT_EQ(vac::test::xmlOf(b), xml1);
     std::string vec2;
     std::string error;
     ASSERT_TRUE(writeVec(b, WriteOptions{}, vec2).ok());

@@ -114,7 +114,7 @@ TEST(VpaintImport, TorusBothVersionsIdentical) {
     EXPECT_EQ(a.diags.count(Severity::Warning), 0u) << test::dump(a.diags);
     EXPECT_EQ(b.diags.count(Severity::Warning), 0u) << test::dump(b.diags);
     EXPECT_TRUE(a.result.document == b.result.document);
-    EXPECT_EQ(writeXml(a.result.document), writeXml(b.result.document));
+    EXPECT_EQ(vac::test::xmlOf(a.result.document), vac::test::xmlOf(b.result.document));
 }
 
 TEST(VpaintImport, TorusCellsByType) {

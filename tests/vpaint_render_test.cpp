@@ -100,7 +100,7 @@ TEST(VpaintRender, EveryFrameSlicesAndValidates) {
     }
     std::vector<ContactFrame> frames;
     for (int f = 0; f <= 47; f += 3) frames.push_back(ContactFrame{&slices[static_cast<std::size_t>(f)].document, double(f)});
-    std::string sheet = renderContactSheet(frames, 4);
+    std::string sheet = vac::test::contactSheetOf(frames, 4);
     writeText(outDir() + "/torus-contact-sheet.svg", sheet);
     EXPECT_NE(sheet.find("t = 45"), std::string::npos);
 }
@@ -122,7 +122,7 @@ TEST(VpaintRender, TorusAgainstVPaintRenders) {
         SliceResult s = ev.slice(f.t);
         ASSERT_TRUE(s.ok()) << f.name;
         std::string svg = dir + "/" + f.name + ".svg", png = dir + "/" + f.name + ".png";
-        writeText(svg, renderSvg(s.document));
+        writeText(svg, vac::test::svgOf(s.document));
         std::string out;
         ASSERT_EQ(test::run("rsvg-convert -w 300 -h 200 -o '" + png + "' '" + svg + "'", &out), 0) << out;
         Image ours, theirs;

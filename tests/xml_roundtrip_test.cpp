@@ -17,13 +17,13 @@ using namespace vac;
 namespace {
 
 void expectRoundTrip(const Document& doc, const std::string& name) {
-    std::string first = writeXml(doc);
+    std::string first = vac::test::xmlOf(doc);
     Diagnostics d;
     ReadResult r = readXml(std::string_view(first), ReadOptions{}, d);
     ASSERT_TRUE(r.ok()) << name << "\n" << test::dump(d);
     EXPECT_FALSE(d.hasErrors()) << name << "\n" << test::dump(d);
     EXPECT_TRUE(r.document == doc) << name << ": the document read back differs";
-    EXPECT_EQ(writeXml(r.document), first) << name << ": writing again changed the bytes";
+    EXPECT_EQ(vac::test::xmlOf(r.document), first) << name << ": writing again changed the bytes";
 }
 
 }  // namespace
@@ -98,7 +98,7 @@ TEST(XmlRoundTrip, CanonicalBytesOfASmallDocument) {
     Id a = b.keyVertex(0, {0, 0});
     Id c = b.keyVertex(0, {10, 0.5});
     b.keyOpenEdge(0, a, c, {{0, 0, 1}, {10, 0.5, 1.5}}, Color{255, 0, 0, 1});
-    EXPECT_EQ(writeXml(doc),
+    EXPECT_EQ(vac::test::xmlOf(doc),
               "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
               "<vac version=\"1.0\">\n"
               "  <layer>\n"
@@ -128,5 +128,4 @@ TEST(XmlRoundTrip, OrderThatIsNotAPermutationIsRefused) {
     EXPECT_FALSE(w.ok());
     EXPECT_TRUE(w.has(vac::Code::UnwritableDepthOrder)) << w.message();
     EXPECT_TRUE(xml.empty());
-    EXPECT_EQ(vac::writeXml(doc), "");
 }

@@ -126,7 +126,10 @@ int main(int argc, char** argv) {
     if (!haveFormat && endsWith(out, ".vacb")) wopt.format = vac::Format::Binary;
     if (targetMb > 0) {
         opt = vac::scaleGenOptions(opt, static_cast<std::uint64_t>(targetMb * 1e6),
-                                   [](const vac::Document& d) { return static_cast<std::uint64_t>(vac::writeXml(d).size()); });
+                                   [](const vac::Document& d) {
+                                       std::string xml;
+                                       return vac::writeXml(d, xml).ok() ? static_cast<std::uint64_t>(xml.size()) : 0;
+                                   });
     }
     vac::GenResult gen = vac::generateDocument(opt);
     if (!gen) return usage(gen.error);
@@ -134,7 +137,11 @@ int main(int argc, char** argv) {
     const vac::GenStats& stats = gen.stats;
     if (out == "-") {
         if (wopt.format != vac::Format::Xml) return usage("standard output takes XML only");
-        std::string text = vac::writeXml(doc);
+        std::string text;
+        if (vac::WriteResult w = vac::writeXml(doc, text); !w) {
+            std::fprintf(stderr, "vac-gen: %s\n", w.message().c_str());
+            return 2;
+        }
         if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size()) return 2;
     } else if (vac::WriteResult w = vac::writeDocumentFile(doc, out, wopt); !w) {
         std::fprintf(stderr, "vac-gen: %s\n", w.message().c_str());

@@ -78,8 +78,6 @@ SliceResult slice(const Document& doc, double t, EvalOptions options = {});
 /// (UNWRITABLE_VALUE), an inbetween cell (UNWRITABLE_CELL) or a depth order that does not list
 /// every cell once (UNWRITABLE_DEPTH_ORDER).
 WriteResult sliceText(const Document& slice, double t, std::string& out);
-/// The same as a string: empty (never a slice text) when refused.
-std::string sliceText(const Document& slice, double t);
 
 /// Compares two canonical texts token by token: words exactly, numbers within
 /// absTol + relTol * max(|a|, |b|). On a difference, `why` says where.
@@ -89,8 +87,6 @@ bool sameSliceText(const std::string& expected, const std::string& actual, std::
 /// The slice as JSON, appended to `out`: every cell with its id, type and sampled geometry.
 /// Refused as sliceText() (JSON has no number that is not finite).
 WriteResult sliceJson(const Document& slice, double t, std::string& out);
-/// The same as a string: empty when refused.
-std::string sliceJson(const Document& slice, double t);
 
 }  // namespace vac
 VAC_API_END

@@ -23,8 +23,6 @@ struct SvgOptions {
 /// to `out`. Refuses, appending nothing, a document whose key cells hold a number that is not
 /// finite or whose outlines overflow (UNWRITABLE_VALUE, spec 7.11).
 WriteResult renderSvg(const Document& slice, const SvgOptions& options, std::string& out);
-/// The same as a string: empty (never an SVG) when refused.
-std::string renderSvg(const Document& slice, const SvgOptions& options = {});
 
 /// One frame of a contact sheet.
 struct ContactFrame {
@@ -36,9 +34,6 @@ struct ContactFrame {
 /// (like the film strips of the paper's figures), appended to `out`; refused as renderSvg().
 WriteResult renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options,
                                std::string& out);
-/// The same as a string: empty when refused.
-std::string renderContactSheet(const std::vector<ContactFrame>& frames, int columns = 6,
-                               const SvgOptions& options = {});
 
 }  // namespace vac
 VAC_API_END

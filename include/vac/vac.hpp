@@ -8,10 +8,20 @@
 //   (evaluation), SliceResult and Frame (what slicing and rendering left out), GenResult,
 //   SvgImport, AnimationResult; validate() returns a ValidateSummary. No public function throws
 //   for bad input; functions marked noexcept never throw; the others may throw std::bad_alloc.
-// - Out of memory: a failed allocation throws std::bad_alloc out of the call (it is not yet
-//   turned into an error result). Everything libvac allocates is owned by standard containers,
-//   so nothing leaks, and the objects the call was writing to are left valid (destructible and
-//   assignable) but with unspecified content.
+// - Out of memory (the one statement of it; spec 12.6): a call whose allocation fails throws
+//   std::bad_alloc out of the call, and only then; it is never turned into a status, so a
+//   ReadStatus, a WriteStatus or a diagnostic always means what the input holds. The program
+//   is never terminated (validate() joins its threads first), nothing leaks, and:
+//   - what the call only reads (documents, bytes, options) is unchanged;
+//   - readers return nothing; validate() returns nothing; the Diagnostics sink may hold part
+//     of what they reported and stays usable (clear() it or destroy it);
+//   - writers never leave part of a document: a writer that appends to `out` (writeXml,
+//     sliceText, sliceJson, renderSvg, renderContactSheet) leaves it as it was, a writer that
+//     replaces `out` (writeBinary, writeVec, encodeDocument) leaves it empty;
+//   - slice() and the evaluator's queries return nothing; their outputs are destructible and
+//     reusable, their content unspecified;
+//   - the next call, once memory is there again, gives the normal result (libvac keeps no
+//     half-built state). Functions marked noexcept do not allocate.
 // - Objects that refer to other objects (Evaluator, DocumentEvaluator, FrameBuilder,
 //   LayerBuilder) cannot be built from temporaries; what they refer to must outlive them.
 // - Thread-safety: plain values may be used from several threads when each has its own

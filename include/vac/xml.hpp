@@ -27,9 +27,6 @@ ReadResult readXmlFile(const std::string& path, const ReadOptions& options, Diag
 /// list every cell once) is refused: nothing is appended and the result names each problem
 /// (UNWRITABLE_VALUE, UNWRITABLE_DEPTH_ORDER). Thread-safe for distinct outputs.
 WriteResult writeXml(const Document& doc, std::string& out);
-/// The same as a string, for documents known to be writable: the empty string (never a
-/// document) when writeXml(doc, out) refuses.
-std::string writeXml(const Document& doc);
 
 /// Shortest decimal form that reads back as the same double (spec 7.6). Appends to `out`.
 void formatNumber(double value, std::string& out);

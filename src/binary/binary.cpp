@@ -337,7 +337,10 @@ WriteResult writeBinary(const Document& doc, const WriteOptions& options, std::s
     rules.orderIsPermutation = false;  // the payload holds any order, as the reader does (10.4.3)
     if (!detail::checkWritable(doc, rules, result)) return result;
     std::string error;
-    if (!encodeBinary(doc, options, out, error)) {
+    detail::AppendGuard guard(out);  // out is empty: a std::bad_alloc leaves it so
+    const bool encoded = encodeBinary(doc, options, out, error);
+    guard.done();
+    if (!encoded) {
         out.clear();
         result.fail(Code::UnwritableValue, error);
     }

@@ -142,26 +142,20 @@ void jsonOf(const Document& slice, double t, std::string& s);
 
 WriteResult sliceText(const Document& slice, double t, std::string& out) {
     WriteResult result;
-    if (sliceWritable(slice, t, result)) textOf(slice, t, out);
+    if (!sliceWritable(slice, t, result)) return result;
+    detail::AppendGuard guard(out);
+    textOf(slice, t, out);
+    guard.done();
     return result;
-}
-
-std::string sliceText(const Document& slice, double t) {
-    std::string s;
-    if (!sliceText(slice, t, s).ok()) s.clear();
-    return s;
 }
 
 WriteResult sliceJson(const Document& slice, double t, std::string& out) {
     WriteResult result;
-    if (sliceWritable(slice, t, result)) jsonOf(slice, t, out);
+    if (!sliceWritable(slice, t, result)) return result;
+    detail::AppendGuard guard(out);
+    jsonOf(slice, t, out);
+    guard.done();
     return result;
-}
-
-std::string sliceJson(const Document& slice, double t) {
-    std::string s;
-    if (!sliceJson(slice, t, s).ok()) s.clear();
-    return s;
 }
 
 namespace {

@@ -253,12 +253,6 @@ WriteResult renderSvg(const Document& doc, const SvgOptions& options, std::strin
     return result;
 }
 
-std::string renderSvg(const Document& doc, const SvgOptions& options) {
-    std::string s;
-    if (!renderSvg(doc, options, s).ok()) s.clear();
-    return s;
-}
-
 WriteResult renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options,
                                std::string& out) {
     WriteResult result;
@@ -317,12 +311,6 @@ WriteResult renderContactSheet(const std::vector<ContactFrame>& frames, int colu
     refuseComputed(w, result);
     if (result.ok()) out += s;
     return result;
-}
-
-std::string renderContactSheet(const std::vector<ContactFrame>& frames, int columns, const SvgOptions& options) {
-    std::string s;
-    if (!renderContactSheet(frames, columns, options, s).ok()) s.clear();
-    return s;
 }
 
 }  // namespace vac

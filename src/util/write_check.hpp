@@ -4,6 +4,9 @@
 // problem is recorded in the WriteResult with the layer, the cell and the value.
 #pragma once
 
+#include <cstddef>
+#include <string>
+
 #include "vac/document.hpp"
 #include "vac/write.hpp"
 
@@ -31,5 +34,24 @@ bool checkWritable(const Document& doc, const WriteRules& rules, WriteResult& ou
 
 /// "layer 0 key-vertex 3" style prefix of writer messages.
 std::string writeSubject(const Layer& layer, int layerIndex, CellRef cell);
+
+/// Keeps a writer's output as it was unless the writer finishes: when an exception
+/// (std::bad_alloc) leaves the writer, the bytes it appended are cut off again (vac/vac.hpp:
+/// a failed allocation never leaves part of a document). Cutting off does not allocate.
+class AppendGuard {
+public:
+    explicit AppendGuard(std::string& out) noexcept : out_(out), size_(out.size()) {}
+    ~AppendGuard() {
+        if (!done_) out_.resize(size_);
+    }
+    AppendGuard(const AppendGuard&) = delete;
+    AppendGuard& operator=(const AppendGuard&) = delete;
+    void done() noexcept { done_ = true; }  ///< The writer finished: keep what it appended.
+
+private:
+    std::string& out_;
+    std::size_t size_;
+    bool done_ = false;
+};
 
 }  // namespace vac::detail

@@ -24,10 +24,17 @@ Workers::Workers(unsigned threads) {
     } catch (const std::system_error&) {
         // No more threads to be had: the ones started share the work (the results do not
         // depend on how many there are).
+    } catch (...) {
+        // std::bad_alloc: the threads started must be joined before it leaves, or their
+        // destruction would terminate the program.
+        stopAll();
+        throw;
     }
 }
 
-Workers::~Workers() {
+Workers::~Workers() { stopAll(); }
+
+void Workers::stopAll() {
     {
         std::lock_guard<std::mutex> lock(mutex_);
         stop_ = true;

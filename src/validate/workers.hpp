@@ -30,6 +30,7 @@ public:
     void run(std::size_t tasks, const std::function<void(std::size_t)>& task);
 
 private:
+    void stopAll();  // ends and joins the threads
     void loop();
     void drain();
     /// Waits a little, without sleeping, until pred() holds: between the steps of one layer

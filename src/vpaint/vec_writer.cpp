@@ -11,6 +11,7 @@
 #include <set>
 
 #include "util/number.hpp"
+#include "util/write_check.hpp"
 #include "vpaint/vec_curves.hpp"
 #include "vac/query.hpp"
 #include "vac/vpaint.hpp"
@@ -636,9 +637,12 @@ void Writer::cell(const Layer& l, const IdIndex& index, CellRef r) {
 
 WriteResult writeVec(const Document& doc, const WriteOptions& options, std::string& out, VecWriteReport* report) {
     VecWriteReport own;
+    out.clear();
+    detail::AppendGuard guard(out);  // out is empty: a std::bad_alloc leaves it so
     Writer w(doc, options, out, report ? *report : own);
     WriteResult r;
     if (!w.run()) r.fail(Code::UnwritableValue, w.error());
+    guard.done();
     return r;
 }
 

@@ -269,15 +269,11 @@ std::size_t estimateSize(const Document& doc) {
 WriteResult writeXml(const Document& doc, std::string& out) {
     WriteResult result;
     if (!detail::checkWritable(doc, detail::WriteRules{}, result)) return result;
+    detail::AppendGuard guard(out);
     out.reserve(out.size() + estimateSize(doc));
     Writer(out).document(doc);
+    guard.done();
     return result;
-}
-
-std::string writeXml(const Document& doc) {
-    std::string s;
-    if (!writeXml(doc, s).ok()) s.clear();
-    return s;
 }
 
 void formatNumber(double value, std::string& out) { appendNumber(out, value); }

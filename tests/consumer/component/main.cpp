@@ -36,7 +36,9 @@ int main() {
     back.document = doc;
 #elif VAC_CONSUMER_XML
     const char* name = "xml";
-    back = vac::readXml(vac::writeXml(doc), {}, readDiags);
+    std::string xml;
+    if (!vac::writeXml(doc, xml)) return 1;
+    back = vac::readXml(xml, {}, readDiags);
 #elif VAC_CONSUMER_BINARY
     const char* name = "binary";
     std::string bytes;
