@@ -347,8 +347,10 @@ def test_the_gil_is_released(tools, tmp_path):
     for name, call in calls.items():
         spans, ticks, done = [], [], threading.Event()
 
+        # Calls of about a millisecond: enough of them that even a busy machine runs the
+        # other thread during one.
         def work():
-            for _ in range(3):
+            for _ in range(20):
                 start = time.perf_counter()
                 call()
                 spans.append((start, time.perf_counter()))
