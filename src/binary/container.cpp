@@ -23,6 +23,14 @@ void putLE(char* p, std::uint64_t v, int n) {
     }
 }
 
+// Ends a zlib stream however the function leaves, std::bad_alloc included (zlib's state is
+// not released otherwise).
+template <int (*End)(z_streamp)>
+struct StreamEnd {
+    z_stream& zs;
+    ~StreamEnd() { End(&zs); }
+};
+
 }  // namespace
 
 Header decodeHeader(const char* b) {
@@ -55,6 +63,7 @@ bool deflateBytes(std::string_view in, int level, std::string& out, std::string&
         error = "zlib: cannot initialise deflate";
         return false;
     }
+    StreamEnd<deflateEnd> end{zs};
     out.resize(deflateBound(&zs, static_cast<uLong>(in.size())));
     zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
     zs.next_out = reinterpret_cast<Bytef*>(out.data());
@@ -71,7 +80,6 @@ bool deflateBytes(std::string_view in, int level, std::string& out, std::string&
         if (rc == Z_BUF_ERROR && outLeft > 0) rc = Z_OK;  // no progress possible this round
     }
     std::size_t produced = out.size() - outLeft;
-    deflateEnd(&zs);
     if (rc != Z_STREAM_END) {
         error = "zlib: deflate failed";
         return false;
@@ -87,6 +95,7 @@ InflateStatus inflateBytes(std::string_view in, char* out, std::size_t expected,
         message = "zlib: cannot initialise inflate";
         return InflateStatus::Corrupt;
     }
+    StreamEnd<inflateEnd> end{zs};
     const char* inNext = in.data();
     std::size_t inLeft = in.size();  // not yet handed to zlib
     char* outNext = out;
@@ -146,7 +155,6 @@ InflateStatus inflateBytes(std::string_view in, char* out, std::size_t expected,
         status = InflateStatus::Corrupt;
         break;
     }
-    inflateEnd(&zs);
     return status;
 }
 
