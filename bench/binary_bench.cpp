@@ -5,6 +5,7 @@
 //
 //   binary_bench [--strokes=N] [--file=FILE.vac|.vacb] [Google Benchmark flags]
 //   binary_bench --profile-read=N   (only N binary reads, to profile the reader)
+//   binary_bench --profile-write=N [--level=L]  (only N binary writes, zlib level L if given)
 //
 // MB/s count the encoded bytes of each stage's input (readers) or output (writers); cells/s
 // count the document's cells. Run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 too: on this
@@ -266,13 +267,15 @@ void BM_Crc32(benchmark::State& state) {
 
 int main(int argc, char** argv) {
     int strokes = 60000;
-    int profileReads = 0;
+    int profileReads = 0, profileWrites = 0, level = 0;
     std::string file;
     std::vector<char*> rest;
     for (int i = 0; i < argc; ++i) {
         if (std::strncmp(argv[i], "--strokes=", 10) == 0) strokes = std::atoi(argv[i] + 10);
         else if (std::strncmp(argv[i], "--file=", 7) == 0) file = argv[i] + 7;
         else if (std::strncmp(argv[i], "--profile-read=", 15) == 0) profileReads = std::atoi(argv[i] + 15);
+        else if (std::strncmp(argv[i], "--profile-write=", 16) == 0) profileWrites = std::atoi(argv[i] + 16);
+        else if (std::strncmp(argv[i], "--level=", 8) == 0) level = std::atoi(argv[i] + 8);
         else rest.push_back(argv[i]);
     }
     if (profileReads > 0) {
@@ -283,6 +286,14 @@ int main(int argc, char** argv) {
             ReadResult r = readBinary(bytes, ReadOptions{}, diags);
             if (!r.ok()) return 1;
         }
+        return 0;
+    }
+    if (profileWrites > 0) {
+        // Only the binary writer (level 0: uncompressed).
+        const Document doc = makeDocument(strokes);
+        std::size_t bytes = 0;
+        for (int i = 0; i < profileWrites; ++i) bytes += encodeBinary(doc, level > 0, level).size();
+        std::printf("%zu bytes written\n", bytes);
         return 0;
     }
     if (!file.empty()) {

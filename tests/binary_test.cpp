@@ -305,6 +305,87 @@ TEST(BinaryDirectEncoder, EqualsLibprotobufOnGeneratedAndEdgeDocuments) {
     expectSameAsLibprotobuf(doc, "zero oneof members");
 }
 
+// The writer's bytes are pinned (spec 10.5.6 and the writer's own choices of scale, order
+// and left-out zeros, which libprotobuf does not make): the binary copies of the valid
+// conformance files are what the writer makes of their XML, and a document of many value
+// shapes hashes to the same bytes in every writer mode, as written when this test was added.
+TEST(BinaryWriterBytes, ConformanceBinaryCopiesAreTheWritersOutput) {
+    std::size_t compared = 0;
+    for (const std::string& f : test::filesIn("conformance/binary/valid", ".vacb")) {
+        const std::string name = f.substr(f.rfind('/') + 1);
+        const std::string xml = test::sourcePath("conformance/valid/" + name.substr(0, name.size() - 1));
+        auto p = test::parseXml(test::readText(xml));
+        ASSERT_TRUE(p.result.ok()) << xml;
+        EXPECT_EQ(encode(p.result.document), test::readText(f)) << name;
+        ++compared;
+    }
+    EXPECT_GE(compared, 10u);
+}
+
+static std::uint64_t fnv1a(const std::string& s) {
+    std::uint64_t h = 14695981039346656037ull;
+    for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+    return h;
+}
+
+// Curves of every kind the scale search meets: short decimals with fewer decimals now and
+// then (exceptions), constant runs (left-out zeros), smooth ramps (higher orders), raw values.
+static Document pinnedDocument() {
+    std::mt19937_64 rng(20261217);
+    Document doc;
+    doc.playback = Playback{0, 48, 24, PlayMode::Loop, false, {}};
+    doc.layers.emplace_back();
+    LayerBuilder b(doc, 0);
+    for (int i = 0; i < 400; ++i) {
+        const int n = 1 + static_cast<int>(rng() % 90), shape = i % 6;
+        const double scale = std::pow(10.0, static_cast<double>(rng() % 7));
+        std::vector<Sample> c;
+        long x = static_cast<long>(rng() % 100000), dx = 0;
+        for (int j = 0; j < n; ++j) {
+            dx += static_cast<long>(rng() % 21) - 10;
+            x += shape == 2 ? 7 : dx;
+            double w = shape == 1 ? 2.5 : static_cast<double>(rng() % 400) / 100.0;
+            double y = static_cast<double>(x) / scale;
+            if (shape == 3 && rng() % 5 == 0) y = static_cast<double>(rng() % 100) / 10.0;
+            if (shape == 4 && rng() % 17 == 0) y = 1.0 / 3.0;
+            if (shape == 5) w = static_cast<double>(j) * 0.25;
+            c.push_back({static_cast<double>(x) / 1000.0, y, w});
+        }
+        const double t = static_cast<double>(i % 48);
+        Id a = b.keyVertex(t, {c.front().x, c.front().y});
+        Id z = b.keyVertex(t, {c.back().x, c.back().y});
+        b.keyOpenEdge(t, a, z, c, Color{static_cast<double>(rng() % 256) / 255.0, 0.5, 0.25, 1});
+    }
+    return doc;
+}
+
+TEST(BinaryWriterBytes, EveryModeWritesThePinnedBytes) {
+    const Document doc = pinnedDocument();
+    auto write = [&](bool compress, int level, bool index) {
+        WriteOptions o{Format::Binary, compress, level};
+        o.timeIndex = index;
+        o.indexChunkCells = 64;
+        std::string out;
+        EXPECT_TRUE(writeBinary(doc, o, out).ok());
+        return out;
+    };
+    const std::string plain = write(false, -1, false);
+    EXPECT_EQ(fnv1a(plain), 0xbddfdb98b288a9d7ull);
+    EXPECT_EQ(fnv1a(write(false, -1, true)), 0xcd6012b79f5acb1dull);
+    // Compressed: one zlib stream of the same payload, as compress2 makes it at that level
+    // (so the pin holds with any zlib build).
+    const std::string payload = payloadOf(plain);
+    for (int level : {1, 6}) {
+        std::string z(compressBound(static_cast<uLong>(payload.size())), '\0');
+        uLongf n = static_cast<uLongf>(z.size());
+        ASSERT_EQ(compress2(reinterpret_cast<Bytef*>(&z[0]), &n, reinterpret_cast<const Bytef*>(payload.data()),
+                            static_cast<uLong>(payload.size()), level),
+                  Z_OK);
+        z.resize(n);
+        EXPECT_EQ(payloadOf(write(true, level, false)), z) << "level " << level;
+    }
+}
+
 TEST(BinaryRoundTrip, ThroughTheIoEntryPoint) {
     Document doc = sampleDocument();
     for (bool compress : {false, true}) {

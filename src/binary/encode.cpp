@@ -238,6 +238,14 @@ struct CellWriter {
     }
 };
 
+// Bytes to reserve for a layer's payload (or only its curve deltas): more than most layers
+// need (samples take 3-4 bytes on typical drawings), as reserving costs no memory until used.
+std::size_t reserveFor(const Layer& l, bool cells = true) {
+    std::size_t samples = 0;
+    for (const KeyEdge& c : l.keyEdges) samples += c.curve.size();
+    return 8 * samples + (cells ? 48 * l.cellCount() : 0);
+}
+
 bool order(Encoder& e, const Layer& l, std::string& error) {
     std::uint32_t next[7] = {0, 0, 0, 0, 0, 0, 0};
     bool implicit = true;
@@ -281,6 +289,7 @@ void background(Encoder& e, const Background& b) {
 bool encodeLayer(Encoder& e, const Layer& l, const std::vector<CellRange>* chunks, std::vector<EncodedChunk>* placed,
                  std::string& error) {
     std::string deltaBytes;
+    deltaBytes.reserve(chunks ? 0 : reserveFor(l, false));
     Encoder deltas(deltaBytes, 0);
     CellWriter w{e, CurveWriter(deltas), {}, error};
     const std::size_t m = e.begin(4);
@@ -353,14 +362,11 @@ void encodeDocumentTail(Encoder& e, const Document& doc) { extras(e, doc.extras)
 
 bool encodePayload(const Document& doc, std::size_t indexChunkCells, std::string& out, std::string& error) {
     const std::size_t base = out.size();
-    // Room for a typical payload up front (a few bytes a sample, some more a cell): growing
-    // copies what is written so far.
+    // Capacity for a large payload up front (the Encoder touches it only as it writes):
+    // growing copies what is written so far.
     std::size_t estimate = 4096;
-    for (const Layer& l : doc.layers) {
-        estimate += 24 * l.cellCount();
-        for (const KeyEdge& c : l.keyEdges) estimate += 4 * c.curve.size();
-    }
-    out.resize(base + estimate);
+    for (const Layer& l : doc.layers) estimate += reserveFor(l);
+    out.reserve(base + estimate);
     Encoder e(out, base);
     encodeDocumentHead(e, doc);
     std::vector<IndexEntry> index;

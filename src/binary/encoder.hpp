@@ -4,6 +4,7 @@
 // helpers, and a message's length fixed up when it ends.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -41,7 +42,7 @@ public:
 
     /// Room for k more bytes; the pointer is valid until the next call.
     char* room(std::size_t k) {
-        if (out_.size() - n_ < k) out_.resize(std::max(out_.size() * 2, n_ + k + 4096));
+        if (out_.size() - n_ < k) grow(k);
         return &out_[n_];
     }
     void advance(char* p) { n_ = static_cast<std::size_t>(p - out_.data()); }
@@ -134,6 +135,15 @@ public:
     }
 
 private:
+    // The string's size follows the writing a step at a time within its capacity (which the
+    // caller may reserve generously up front): a resize zero-fills, so fresh pages are touched
+    // only shortly before they are written, and a reservation is never copied.
+    void grow(std::size_t k) {
+        constexpr std::size_t kStep = std::size_t{1} << 20;
+        const std::size_t want = n_ + k;
+        if (want > out_.capacity()) out_.reserve(std::max(2 * out_.capacity(), want + kStep));
+        out_.resize(std::min(out_.capacity(), std::max(want, out_.size() + kStep)));
+    }
     static char* putDouble(char* p, double v) {
         std::uint64_t bits;
         std::memcpy(&bits, &v, sizeof bits);
