@@ -2,6 +2,7 @@
 // The checks every writer runs before writing (spec 7.11). Internal code of several libraries
 // (the XML, binary and slice writers), so it lives in vac_util: a shared build hides it.
 #include <cmath>
+#include <utility>
 
 #include "util/kept_content.hpp"
 #include "util/number.hpp"
@@ -34,7 +35,7 @@ public:
     void document(const Document& doc) {
         layer_ = -1;
         cell_.clear();
-        where_ = "document";
+        at("document");
         if (!rules_.documentValues) {
             for (std::size_t i = 0; i < doc.layers.size(); ++i) layer(doc.layers[i], static_cast<int>(i));
             return;
@@ -48,7 +49,7 @@ public:
             str(m.value, "meta value");
         }
         if (doc.playback) {
-            where_ = "playback";
+            at("playback");
             num(doc.playback->start, "start");
             num(doc.playback->end, "end");
             num(doc.playback->fps, "fps");
@@ -56,7 +57,7 @@ public:
             extras(doc.playback->extras, kPlaybackAttributes);
         }
         if (doc.canvas) {
-            where_ = "canvas";
+            at("canvas");
             num(doc.canvas->x, "x");
             num(doc.canvas->y, "y");
             num(doc.canvas->width, "width");
@@ -65,7 +66,7 @@ public:
             range(doc.canvas->height, doc.canvas->height >= 0, "height");
             extras(doc.canvas->extras, kCanvasAttributes);
         }
-        where_ = "document";
+        at("document");
         extras(doc.extras, kDocumentAttributes);
         for (std::size_t i = 0; i < doc.layers.size(); ++i) layer(doc.layers[i], static_cast<int>(i));
     }
@@ -76,9 +77,18 @@ private:
     int layer_ = -1;
     std::vector<Id> cell_;
     std::string where_;
+    const Layer* cellLayer_ = nullptr;  // with cellRef_: the cell entered last, if any
+    CellRef cellRef_{};
     CellType type_ = CellType::KeyVertex;  // of the cell entered last
 
-    void fail(Code code, const std::string& what) { out_.fail(code, where_ + ": " + what, layer_, cell_); }
+    void at(std::string where) {
+        where_ = std::move(where);
+        cellLayer_ = nullptr;
+    }
+    void fail(Code code, const std::string& what) {
+        const std::string where = cellLayer_ ? writeSubject(*cellLayer_, layer_, cellRef_) : where_;
+        out_.fail(code, where + ": " + what, layer_, cell_);
+    }
     void num(double v, const char* what) {
         if (!std::isfinite(v)) fail(Code::UnwritableValue, std::string(what) + " is " + shown(v) + ", not a finite number");
     }
@@ -146,7 +156,7 @@ private:
     void layer(const Layer& l, int index) {
         layer_ = index;
         cell_.clear();
-        where_ = "layer " + std::to_string(index);
+        at("layer " + std::to_string(index));
         str(l.name, "name");
         if (l.background && rules_.documentValues) {
             const Background& b = *l.background;
@@ -233,7 +243,8 @@ private:
     void enter(const Layer& l, CellRef r) {
         cell_.assign(1, l.idOf(r));
         type_ = l.typeOf(r);
-        where_ = writeSubject(l, layer_, r);
+        cellLayer_ = &l;  // the subject is spelled out only for a failure
+        cellRef_ = r;
         id(l.idOf(r), "id");
         if (rules_.keyCellsOnly && !isKey(r.kind))
             fail(Code::UnwritableCell, "a slice format holds key cells only");
