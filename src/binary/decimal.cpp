@@ -58,7 +58,16 @@ namespace {
 std::uint64_t zigzag(std::int64_t v) {
     return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
 }
-std::size_t codeSize(std::uint64_t z) { return static_cast<std::size_t>(64 - __builtin_clzll(z | 1) + 6) / 7; }
+// Varint bytes by the count of leading zero bits: a load instead of a division by 7 in the
+// loops that weigh every candidate coding.
+struct VarintBytesByClz {
+    unsigned char v[64] = {};
+    constexpr VarintBytesByClz() {
+        for (int z = 0; z < 64; ++z) v[z] = static_cast<unsigned char>((64 - z + 6) / 7);
+    }
+};
+constexpr VarintBytesByClz kVarintBytesByClz;
+std::size_t codeSize(std::uint64_t z) { return kVarintBytesByClz.v[__builtin_clzll(z | 1)]; }
 std::size_t varintSize(std::int64_t v) { return codeSize(zigzag(v)); }
 
 }  // namespace
@@ -120,6 +129,20 @@ struct MaxScaled {
 };
 constexpr MaxScaled kMaxScaled;
 
+// How many of the last differences of each order (first, second, third) of n are zero.
+void trailingZeros(const std::int64_t* n, std::size_t count, std::size_t zeros[kMaxOrder + 1]) {
+    auto at = [&](std::size_t i, std::size_t back) { return i >= back ? n[i - back] : 0; };
+    for (unsigned o = 0; o <= kMaxOrder; ++o) {
+        std::size_t z = 0;
+        for (std::size_t i = count; i-- > 0; ++z) {
+            const std::int64_t a = at(i, 0), b = at(i, 1), c = at(i, 2), d = at(i, 3);
+            const std::int64_t diff = o == 0 ? a - b : o == 1 ? (a - b) - (b - c) : ((a - b) - (b - c)) - ((b - c) - (c - d));
+            if (diff != 0) break;
+        }
+        zeros[o] = z;
+    }
+}
+
 }  // namespace
 
 bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
@@ -141,8 +164,10 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
     unsigned top = 0, guess = 0;
     for (std::size_t i = 0; i < count; ++i) {
         const double v = values[i * stride];
-        // Neighbours mostly have the same number of decimals: from the previous value's
-        // scale down while exact (exact at k - 1 implies exact at k), else up from 0.
+        // Neighbours mostly have the same number of decimals: from the scale at which the
+        // previous value was first found exact, down while exact (exact at k - 1 implies
+        // exact at k), else up from 0. (Not from the previous value's own scale: a value with
+        // a trailing zero decimal would make the next one miss.)
         unsigned k = guess;
         if (exactAt(v, k, ownN[i])) {
             // Exact at k - 1 exactly when n is a multiple of 10: n / 10^k and (n / 10) /
@@ -153,8 +178,8 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
             k = 0;
             while (k <= kMaxScale && !exactAt(v, k, ownN[i])) ++k;
             if (k > kMaxScale) return false;
+            guess = k;
         }
-        guess = k;
         ownK[i] = k;
         ++own[k];
         top = k > top ? k : top;
@@ -168,45 +193,47 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
         if (k < top) above += own[k + 1];
         if (above * 4 > count) break;
         if (k < top && own[k] == 0) continue;
+        // The n at scale k of each value, and in the same pass the differences of each order
+        // and their varint bytes.
         bool fits = true;
         std::size_t exceptionBytes = 0, exceptions = 0, last = 0;
-        for (std::size_t i = 0; i < count && fits; ++i) {
+        std::size_t bytes[kMaxOrder + 1] = {};
+        std::int64_t p0 = 0, p1 = 0, p2 = 0;
+        for (std::size_t i = 0; i < count; ++i) {
             const unsigned ki = static_cast<unsigned>(ownK[i]);
+            std::int64_t n;
             if (ki <= k) {
                 const std::int64_t f = kPow10Int[k - ki];
                 const std::int64_t bound = kMaxScaled.v[k - ki];
                 fits = ownN[i] == 0 || (f != 0 && ownN[i] <= bound && ownN[i] >= -bound);
-                ns[i] = fits ? ownN[i] * f : 0;
-                continue;
+                if (!fits) break;
+                n = ownN[i] * f;
+            } else {
+                // An exception: the nearest n feeds the differences; the value has its own code.
+                const double scaled = values[i * stride] * kPow10[k];
+                fits = std::fabs(scaled) < 9007199254740992.0;
+                if (!fits) break;
+                n = std::llround(scaled);
+                fits = n <= kMaxMantissa && n >= -kMaxMantissa;
+                if (!fits) break;
+                const std::uint64_t code = (zigzag(ownN[i]) << 5) | ki;  // encodeScalar's code
+                exceptionBytes += codeSize(i - (exceptions ? last + 1 : 0)) + codeSize(code);
+                last = i;
+                ++exceptions;
             }
-            // An exception: the nearest n feeds the differences; the value has its own code.
-            const double scaled = values[i * stride] * kPow10[k];
-            fits = std::fabs(scaled) < 9007199254740992.0;
-            if (!fits) break;
-            ns[i] = std::llround(scaled);
-            fits = ns[i] <= kMaxMantissa && ns[i] >= -kMaxMantissa;
-            const std::uint64_t code = (zigzag(ownN[i]) << 5) | ki;  // encodeScalar's code
-            exceptionBytes += codeSize(i - (exceptions ? last + 1 : 0)) + codeSize(code);
-            last = i;
-            ++exceptions;
+            ns[i] = n;
+            const std::int64_t d1 = n - p0, d2 = d1 - p1, d3 = d2 - p2;
+            p0 = n;
+            p1 = d1;
+            p2 = d2;
+            bytes[0] += varintSize(d1);
+            bytes[1] += varintSize(d2);
+            bytes[2] += varintSize(d3);
         }
         if (!fits) continue;
         if (exceptions) exceptionBytes += 4;  // two tags and lengths
-        // The three orders in one pass: the differences of each level, their varint bytes
-        // and their trailing zeros.
-        std::size_t bytes[kMaxOrder + 1] = {}, zeros[kMaxOrder + 1] = {};
-        std::int64_t p0 = 0, p1 = 0, p2 = 0;
-        for (std::size_t i = 0; i < count; ++i) {
-            const std::int64_t d1 = ns[i] - p0, d2 = d1 - p1, d3 = d2 - p2;
-            p0 = ns[i];
-            p1 = d1;
-            p2 = d2;
-            const std::int64_t d[kMaxOrder + 1] = {d1, d2, d3};
-            for (unsigned o = 0; o <= kMaxOrder; ++o) {
-                bytes[o] += varintSize(d[o]);
-                zeros[o] = d[o] == 0 ? zeros[o] + 1 : 0;
-            }
-        }
+        std::size_t zeros[kMaxOrder + 1];
+        trailingZeros(ns, count, zeros);
         bool improved = false;
         for (unsigned order = 0; order <= kMaxOrder; ++order) {
             const std::size_t leftOut = zerosLeftOut(zeros[order] < count ? zeros[order] : count - 1);
