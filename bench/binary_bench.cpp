@@ -117,6 +117,18 @@ void setup(Document doc, std::string name) {
             std::exit(1);
         }
     }
+    // Self-check: the zlib 1 file holds exactly one compress2 stream of the payload.
+    {
+        std::string z(compressBound(static_cast<uLong>(d.payload.size())), '\0');
+        uLongf n = static_cast<uLongf>(z.size());
+        compress2(reinterpret_cast<Bytef*>(&z[0]), &n, reinterpret_cast<const Bytef*>(d.payload.data()),
+                  static_cast<uLong>(d.payload.size()), 1);
+        z.resize(n);
+        if (d.zlib1.compare(kBinaryHeaderSize, std::string::npos, z) != 0) {
+            std::fprintf(stderr, "self-check failed: zlib 1 stream\n");
+            std::exit(1);
+        }
+    }
     std::string xmlZ;
     {
         uLongf n = compressBound(static_cast<uLong>(d.xml.size()));

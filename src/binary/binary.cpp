@@ -287,10 +287,14 @@ namespace {
 // The container around a checked document; `error` says why when the encoder itself fails.
 bool encodeBinary(const Document& doc, const WriteOptions& options, std::string& out, std::string& error) {
     const int level = options.level < 0 ? kDefaultLevel : options.level;  // 0-9: writeBinary checked it
-    out.assign(kHeaderSize, '\0');
-    if (!encodePayload(doc, options.timeIndex ? std::max<std::size_t>(options.indexChunkCells, 1) : 0, out, error))
+    // Uncompressed, the payload is written in place after the header; compressed, it is
+    // deflated from its own string into `out`.
+    std::string payload;
+    std::string& target = options.compress ? payload : out;
+    target.assign(options.compress ? 0 : kHeaderSize, '\0');
+    if (!encodePayload(doc, options.timeIndex ? std::max<std::size_t>(options.indexChunkCells, 1) : 0, target, error))
         return false;
-    const std::size_t size = out.size() - kHeaderSize;
+    const std::size_t size = target.size() - (options.compress ? 0 : kHeaderSize);
     if (size > static_cast<std::size_t>(INT_MAX)) {
         error = "the document needs " + std::to_string(size) + " bytes of payload; one Protobuf message cannot exceed 2147483647";
         return false;
@@ -305,14 +309,12 @@ bool encodeBinary(const Document& doc, const WriteOptions& options, std::string&
         encodeHeader(h, &out[0]);
         return true;
     }
-    std::string compressed;
-    if (!deflateBytes(std::string_view(out).substr(kHeaderSize), level, compressed, error)) return false;
+    out.assign(kHeaderSize, '\0');
+    if (!deflateBytes(payload, level, out, error)) return false;
     h.compression = static_cast<std::uint32_t>(Compression::Zlib);
-    h.storedLength = compressed.size();
-    h.crc = crc32Of(compressed);
-    out.resize(kHeaderSize);
+    h.storedLength = out.size() - kHeaderSize;
+    h.crc = crc32Of(std::string_view(out).substr(kHeaderSize));
     encodeHeader(h, &out[0]);
-    out += compressed;
     return true;
 }
 

@@ -55,28 +55,37 @@ bool deflateBytes(std::string_view in, int level, std::string& out, std::string&
         error = "zlib: cannot initialise deflate";
         return false;
     }
-    out.resize(deflateBound(&zs, static_cast<uLong>(in.size())));
+    // Appended to `out`: capacity for the worst case up front, the size grown a step at a
+    // time as deflate fills it (a resize zero-fills; untouched capacity costs no memory).
+    // How input and output are handed over does not change the stream's bytes.
+    constexpr std::size_t kStep = std::size_t{1} << 16;
+    const std::size_t base = out.size();
+    out.reserve(base + deflateBound(&zs, static_cast<uLong>(in.size() > ULONG_MAX ? ULONG_MAX : in.size())));
+    std::size_t inLeft = in.size(), produced = 0;
     zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
-    zs.next_out = reinterpret_cast<Bytef*>(out.data());
-    std::size_t inLeft = in.size(), outLeft = out.size();
     int rc = Z_OK;
-    while (rc == Z_OK) {
-        uInt ni = static_cast<uInt>(inLeft > UINT_MAX ? UINT_MAX : inLeft);
-        uInt no = static_cast<uInt>(outLeft > UINT_MAX ? UINT_MAX : outLeft);
-        zs.avail_in = ni;
-        zs.avail_out = no;
-        rc = deflate(&zs, ni == inLeft ? Z_FINISH : Z_NO_FLUSH);
-        inLeft -= ni - zs.avail_in;
-        outLeft -= no - zs.avail_out;
-        if (rc == Z_BUF_ERROR && outLeft > 0) rc = Z_OK;  // no progress possible this round
+    while (rc == Z_OK || rc == Z_BUF_ERROR) {
+        if (zs.avail_in == 0 && inLeft > 0) {
+            zs.avail_in = static_cast<uInt>(inLeft > UINT_MAX ? UINT_MAX : inLeft);
+            inLeft -= zs.avail_in;
+        }
+        if (zs.avail_out == 0) {
+            out.resize(out.size() + kStep);
+            const std::size_t room = out.size() - base - produced;
+            zs.next_out = reinterpret_cast<Bytef*>(&out[base + produced]);
+            zs.avail_out = static_cast<uInt>(room > UINT_MAX ? UINT_MAX : room);
+        }
+        const uInt before = zs.avail_out;
+        rc = deflate(&zs, inLeft == 0 ? Z_FINISH : Z_NO_FLUSH);
+        produced += before - zs.avail_out;
     }
-    std::size_t produced = out.size() - outLeft;
     deflateEnd(&zs);
     if (rc != Z_STREAM_END) {
+        out.resize(base);
         error = "zlib: deflate failed";
         return false;
     }
-    out.resize(produced);
+    out.resize(base + produced);
     return true;
 }
 

@@ -46,7 +46,7 @@ void encodeHeader(const Header& h, char* out);
 /// `diags` (binary.cpp).
 ReadStatus checkContainer(std::string_view bytes, const Limits& limits, bool checkCrc, Diagnostics& diags, Header& h);
 
-/// zlib-compresses `in` into `out` (level 0-9). False with a message on failure.
+/// zlib-compresses `in` (level 0-9), appended to `out`. False with a message on failure.
 bool deflateBytes(std::string_view in, int level, std::string& out, std::string& error);
 
 enum class InflateStatus {
