@@ -262,7 +262,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
     // anything for them, spec 8.3), and where each layer and cell starts. A malformed payload
     // is narrowed down by libprotobuf, the reference for what parses (spec 10.5.4).
     const Scan scan = scanPayload(payload, kHeaderSize, lim, r.sourceMap);
-    if (scan.limit != Code::IoError)
+    if (scan.limited)
         return fail(scan.limit, ReadStatus::LimitExceeded, kHeaderSize + scan.limitAt, scan.limitMessage);
     bool wellFormed = scan.wellFormed;
     if (wellFormed) {

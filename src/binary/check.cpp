@@ -125,6 +125,7 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
     Scan s;
     const Byte* begin = bytesOf(payload);
     auto limitHit = [&](Code code, std::string msg, std::uint64_t at) {
+        s.limited = true;
         s.limit = code;
         s.limitMessage = std::move(msg);
         s.limitAt = at;
@@ -180,7 +181,7 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
                                 return true;
                             });
     });
-    if (!walked && s.limit == Code::IoError) s.wellFormed = false;
+    if (!walked && !s.limited) s.wellFormed = false;
     return s;
 }
 

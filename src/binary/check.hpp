@@ -16,7 +16,8 @@ namespace vac::binary {
 
 struct Scan {
     bool wellFormed = true;
-    Code limit = Code::IoError;  ///< IoError: no limit exceeded
+    bool limited = false;        ///< a limit is exceeded: `limit` says which
+    Code limit = Code::LimitBytes;
     std::string limitMessage;
     std::uint64_t limitAt = 0;   ///< payload offset
     std::vector<view::Layer> layers;  ///< each layer's fields but its cells (those are in the map)

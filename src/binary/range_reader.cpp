@@ -314,7 +314,7 @@ ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, Di
     Diagnostics local;
     const std::string_view view(out);
     const Scan scan = scanPayload(view, kHeaderSize, options.limits, r.sourceMap);
-    if (scan.limit != Code::IoError)
+    if (scan.limited)
         return failed(scan.limit, fileOffset(kHeaderSize + scan.limitAt), "", scan.limitMessage);
     bool ok = scan.wellFormed;
     if (ok) {
