@@ -104,6 +104,7 @@ set(VAC_LIBRARIES vac_core)
 
 # vac::xml: the XML encoding (pugixml stays private).
 vac_add_library(xml
+  src/xml/layer_bodies.cpp
   src/xml/reader.cpp
   src/xml/syntax.cpp
   src/xml/writer.cpp)

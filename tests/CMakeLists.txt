@@ -77,6 +77,12 @@ if(LibXml2_FOUND)
   target_compile_definitions(vac_tests PRIVATE VAC_HAVE_LIBXML2=1)
 endif()
 gtest_discover_tests(vac_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# The XML reader's peak heap: its own executable, as it replaces the allocation functions.
+add_executable(vac_xml_memory_test xml_memory.cpp)
+target_link_libraries(vac_xml_memory_test PRIVATE vac::vac vac_xml vac_util pugixml::pugixml GTest::gtest_main)
+target_include_directories(vac_xml_memory_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+vac_set_sanitizers(vac_xml_memory_test)
+gtest_discover_tests(vac_xml_memory_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Command-line behaviour, through CTest (exit codes and key output).
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake)

@@ -2,6 +2,7 @@
 #include "util/mapped_file.hpp"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 
@@ -61,6 +62,19 @@ bool MappedFile::open(const std::string& path, std::string& error) {
     data_ = copy_.data();
     size_ = copy_.size();
     return true;
+#endif
+}
+
+char* releasePages(char* begin, char* end) {
+#if defined(VAC_HAVE_MMAP) && defined(MADV_DONTNEED)
+    static const std::uintptr_t page = static_cast<std::uintptr_t>(sysconf(_SC_PAGESIZE));
+    const std::uintptr_t from = (reinterpret_cast<std::uintptr_t>(begin) + page - 1) / page * page;
+    const std::uintptr_t to = reinterpret_cast<std::uintptr_t>(end) / page * page;
+    if (from >= to || madvise(reinterpret_cast<void*>(from), to - from, MADV_DONTNEED) != 0) return begin;
+    return begin + (to - reinterpret_cast<std::uintptr_t>(begin));
+#else
+    (void)end;
+    return begin;
 #endif
 }
 

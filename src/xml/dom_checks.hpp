@@ -20,9 +20,15 @@ namespace vac::xml {
 // The readers' parse: checkWellFormed, then pugixml in place with the options that give XML's
 // attribute-value normalisation, line-end handling and references (so every attribute value
 // in `dom` is the one XML defines). False with the problem when the input is not read.
+inline bool parseChecked(char* buffer, std::size_t size, pugi::xml_document& dom, WellFormedError& err);
+
 inline bool parseWellFormed(char* buffer, std::size_t size, pugi::xml_document& dom, WellFormedError& err,
                             const WellFormedNames& names = kVacNames) {
-    if (!checkWellFormed(buffer, size, err, names)) return false;
+    return checkWellFormed(buffer, size, err, names) && parseChecked(buffer, size, dom, err);
+}
+
+// The pugixml half of parseWellFormed, for bytes that passed checkWellFormed.
+inline bool parseChecked(char* buffer, std::size_t size, pugi::xml_document& dom, WellFormedError& err) {
     pugi::xml_parse_result pr = dom.load_buffer_inplace(buffer, size, pugi::parse_default, pugi::encoding_utf8);
     if (pr) return true;
     // Not expected after the check; kept so that a disagreement can never be read as a document.

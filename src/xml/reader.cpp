@@ -10,13 +10,14 @@
 
 #include "util/cell_attributes.hpp"
 #include "util/cell_scratch.hpp"
+#include "util/mapped_file.hpp"
 #include "util/number.hpp"
 #include "util/utf8.hpp"
 #include "vac/version.hpp"
 #include "vac/xml.hpp"
 #include "xml/dom_checks.hpp"
+#include "xml/layer_bodies.hpp"
 #include "xml/syntax.hpp"
-#include "xml/dom_checks.hpp"
 
 namespace vac {
 
@@ -26,15 +27,22 @@ enum class Stage { Meta, Playback, Canvas, Layers };
 
 class Reader {
 public:
-    Reader(const char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags,
+    // `base` is the input, owned by the caller of run() and read by nobody after it. With
+    // `bodies`, `dom` holds `skeleton` (the input without the layers' content, see
+    // parseSkeleton) and each layer's content is parsed in place piece by piece, each piece's
+    // bytes given back once read; without, `dom` is the whole input parsed in place.
+    Reader(char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags,
            ReadResult& result)
-        : base_(base), size_(size), opt_(options), diags_(diags), res_(result) {}
+        : base_(base), size_(size), unreleased_(base), opt_(options), diags_(diags), res_(result) {}
 
-    void run(pugi::xml_document& dom);
+    void run(pugi::xml_document& dom, const xml::Skeleton* skeleton);
 
 private:
-    const char* base_;
+    char* base_;
     std::size_t size_;
+    char* unreleased_;  // the first byte of the input not yet given back (releasePages)
+    const xml::Skeleton* skeleton_ = nullptr;
+    std::uint32_t pieceDepth_ = 0;  // elements above the nodes of a parsed piece (<vac>, <layer>)
     const ReadOptions& opt_;
     Diagnostics& diags_;
     ReadResult& res_;
@@ -54,15 +62,31 @@ private:
     detail::CellScratch scratch_;
 
     // --- locations ---------------------------------------------------------------------
+    // Offset in the input of a byte pugixml points at (in the input or in the skeleton);
+    // kNoOffset for a string that is in neither.
+    std::uint64_t offsetOf(const char* p) const {
+        if (p >= base_ && p <= base_ + size_) return static_cast<std::uint64_t>(p - base_);
+        return skeleton_ ? skeleton_->offsetOf(p) : kNoOffset;
+    }
     std::uint64_t nodeOffset(pugi::xml_node n) const {
-        std::ptrdiff_t o = n.offset_debug();
-        if (o <= 0) return kNoOffset;
-        return static_cast<std::uint64_t>(o - 1);  // point at '<'
+        const char* start = nullptr;  // where pugixml's offset_debug measures from
+        switch (n.type()) {
+            case pugi::node_element:
+            case pugi::node_declaration:
+            case pugi::node_pi: start = n.name(); break;
+            case pugi::node_pcdata:
+            case pugi::node_cdata:
+            case pugi::node_comment:
+            case pugi::node_doctype: start = n.value(); break;
+            default: return kNoOffset;
+        }
+        std::uint64_t o = offsetOf(start);
+        if (o == kNoOffset || o == 0) return kNoOffset;
+        return o - 1;  // point at '<'
     }
     std::uint64_t attrOffset(pugi::xml_node n, pugi::xml_attribute a, std::size_t within = 0) const {
-        const char* v = a.value();
-        if (v >= base_ && v <= base_ + size_) return static_cast<std::uint64_t>(v - base_) + within;
-        return nodeOffset(n);
+        std::uint64_t o = offsetOf(a.value());
+        return o != kNoOffset ? o + within : nodeOffset(n);
     }
     Location at(std::uint64_t offset, std::string path) const {
         Location l = res_.sourceMap.locateOffset(offset);
@@ -218,7 +242,7 @@ private:
     // Nesting limit (spec 8) for an unknown element, kept or dropped, and its subtree: depth
     // counted from <vac> = 1, so that an element is as deep here as anywhere else.
     bool checkDepth(pugi::xml_node root, const std::vector<Id>& cells) {
-        std::uint32_t depth = 0;
+        std::uint32_t depth = pieceDepth_;
         for (pugi::xml_node p = root; p && p.type() == pugi::node_element; p = p.parent()) ++depth;
         pugi::xml_node deep = depth > opt_.limits.maxDepth ? root : xml::tooDeep(root, depth, opt_.limits.maxDepth);
         if (!deep) return true;
@@ -258,7 +282,39 @@ private:
     void readLayer(pugi::xml_node n);
     void readBackground(pugi::xml_node n, Layer& layer);
     void reserveCells(pugi::xml_node n, Layer& layer);
+    void reserve(Layer& layer, const PerKind<std::size_t>& counts, std::size_t total);
+    // What readLayer counts over the children of a layer, wherever they were parsed.
+    struct LayerWalk {
+        bool cellsStarted = false;
+        std::uint64_t cells = 0;
+        std::size_t k = 0;  // index of the child, for childTypes_
+    };
+    bool readLayerChildren(pugi::xml_node first, Layer& layer, LayerWalk& walk);
+    void readLayerPieces(const xml::LayerBody& body, Layer& layer);
     void readCell(pugi::xml_node n, Layer& layer, CellType type);
+
+    // What readCell gathers of one cell besides its scratch cell, until the cell is added.
+    struct CellRead {
+        CellType type;
+        CellKind kind;
+        const detail::CellSpec& spec;
+        Id id = 0;
+        double time = 0.0;
+        Color color{};
+        Extras extras{};
+        unsigned seen = 0;  // attributeBit of every known attribute met
+    };
+    Id startCell(pugi::xml_node n);
+    void readCellAttribute(pugi::xml_node n, pugi::xml_attribute a, unsigned bit, CellRead& cell);
+    void readSide(pugi::xml_node n, pugi::xml_attribute a, bool before, CellType type);
+    void readCellChildren(pugi::xml_node n, Extras& extras);
+    void addCell(pugi::xml_node n, Layer& layer, CellRead& read);
+    // A list-valued attribute: parse(text, error) fills the scratch cell or says what is wrong.
+    template <class F>
+    void list(pugi::xml_node n, pugi::xml_attribute a, F&& parse) {
+        xml::SyntaxError e;
+        if (!parse(sv(a), e)) syntaxError(n, a, e, cellIds_);
+    }
 };
 
 const char* const kWinding[] = {"evenodd", "nonzero", "positive", "negative"};
@@ -319,7 +375,8 @@ bool isKnownElementName(const char* name) {
     return cellTypeFromName(name, t);
 }
 
-void Reader::run(pugi::xml_document& dom) {
+void Reader::run(pugi::xml_document& dom, const xml::Skeleton* skeleton) {
+    skeleton_ = skeleton;
     pugi::xml_node root;
     for (pugi::xml_node c = dom.first_child(); c; c = c.next_sibling())
         if (c.type() == pugi::node_element) {
@@ -530,28 +587,64 @@ void Reader::readLayer(pugi::xml_node n) {
             unknownAttribute(n, a, layer.extras);
         }
     }
-    reserveCells(n, layer);
-    bool cellsStarted = false;
-    std::uint64_t cells = 0;
-    std::size_t k = 0;
-    for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling(), ++k) {
+    if (skeleton_) {
+        const xml::LayerBody& body = skeleton_->bodies[static_cast<std::size_t>(layer_)];
+        reserve(layer, body.cells, body.cellElements);
+        readLayerPieces(body, layer);
+    } else {
+        reserveCells(n, layer);
+        LayerWalk walk;
+        readLayerChildren(n.first_child(), layer, walk);
+    }
+    layer_ = -1;
+}
+
+// The layer's content, one piece at a time: each is parsed in place as a fragment, read, and
+// its tree and bytes given back before the next (nothing refers to them once read).
+void Reader::readLayerPieces(const xml::LayerBody& body, Layer& layer) {
+    LayerWalk walk;
+    pugi::xml_document piece;
+    pieceDepth_ = 2;
+    std::size_t from = body.begin;
+    for (std::size_t to : body.cuts) {
+        if (stopped_) break;
+        pugi::xml_parse_result pr = piece.load_buffer_inplace(base_ + from, to - from,
+                                                              pugi::parse_default | pugi::parse_fragment,
+                                                              pugi::encoding_utf8);
+        if (!pr) {  // not expected after the 7.1 pass; never read as content
+            report(Code::XmlSyntax, std::string("not well-formed XML: ") + pr.description(),
+                   at(from + static_cast<std::uint64_t>(pr.offset), currentPath()));
+            break;
+        }
+        bool more = readLayerChildren(piece.first_child(), layer, walk);
+        piece.reset();
+        unreleased_ = util::releasePages(unreleased_, base_ + to);
+        if (!more) break;
+        from = to;
+    }
+    pieceDepth_ = 0;
+}
+
+// The children of a layer from `first` on: false once the cell limit stops the layer.
+bool Reader::readLayerChildren(pugi::xml_node first, Layer& layer, LayerWalk& walk) {
+    for (pugi::xml_node c = first; c && !stopped_; c = c.next_sibling(), ++walk.k) {
         if (!isElement(c)) continue;
         const char* name = c.name();
         CellType type = CellType::KeyVertex;
         bool cell = false;
-        if (k < childTypes_.size()) {  // past the cell limit the count stopped early
-            cell = childTypes_[k] != kNotACell;
-            if (cell) type = static_cast<CellType>(childTypes_[k]);
+        if (walk.k < childTypes_.size()) {  // past the cell limit the count stopped early
+            cell = childTypes_[walk.k] != kNotACell;
+            if (cell) type = static_cast<CellType>(childTypes_[walk.k]);
         } else {
             cell = cellTypeFromName(name, type);
         }
         if (cell) {
-            cellsStarted = true;
-            if (++cells > opt_.limits.maxCells) {
+            walk.cellsStarted = true;
+            if (++walk.cells > opt_.limits.maxCells) {
                 report(Code::LimitCells, "the layer has more cells than the limit of " +
                                              std::to_string(opt_.limits.maxCells),
                        atNode(c));
-                break;
+                return false;
             }
             readCell(c, layer, type);
             continue;
@@ -559,7 +652,7 @@ void Reader::readLayer(pugi::xml_node n) {
         std::string saved = path_;
         if (std::strcmp(name, "background") == 0) {
             path_ += "/background";
-            if (cellsStarted || layer.background)
+            if (walk.cellsStarted || layer.background)
                 report(Code::ElementOrder, "<background> must come once, before the cells of its layer", atNode(c));
             else
                 readBackground(c, layer);
@@ -571,7 +664,7 @@ void Reader::readLayer(pugi::xml_node n) {
         }
         path_ = saved;
     }
-    layer_ = -1;
+    return true;
 }
 
 // Sizes the layer's arrays (and its source map) once, from a count of the cell elements:
@@ -589,6 +682,10 @@ void Reader::reserveCells(pugi::xml_node n, Layer& layer) {
         ++counts[kindOf(type)];
         ++total;
     }
+    reserve(layer, counts, total);
+}
+
+void Reader::reserve(Layer& layer, const PerKind<std::size_t>& counts, std::size_t total) {
     auto& offsets = res_.sourceMap.layers.back().cells;
     for (CellKind k : kCellKinds) {
         visitCells(layer, k, [&](auto& cells) { cells.reserve(counts[k]); });
@@ -635,138 +732,151 @@ using detail::attributeBit;
 using detail::attributeName;
 using detail::specOf;
 
-void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
-    const detail::CellSpec& spec = specOf(type);
-    const Limits& lim = opt_.limits;
-    // The id first, so that every later diagnostic names the cell.
+// The id first, so that every later diagnostic names the cell: sets cellName_, cellId_ and
+// cellIds_ (empty when the id is missing or unreadable) and returns the id read.
+Id Reader::startCell(pugi::xml_node n) {
     Id cellId = 0;
-    std::vector<Id>& cells = cellIds_;  // reused: no allocation per cell
-    cells.clear();
+    cellIds_.clear();  // reused: no allocation per cell
     pugi::xml_attribute idAttr = n.first_attribute();  // where writers put it
     if (!idAttr || !is(idAttr.name(), "id")) idAttr = n.attribute("id");
+    cellName_ = n.name();
+    if (idAttr) {
+        cellId_ = idAttr.value();
+        if (id(n, idAttr, cellId)) cellIds_.push_back(cellId);
+    }
+    return cellId;
+}
+
+void Reader::readCell(pugi::xml_node n, Layer& layer, CellType type) {
     struct CellScope {  // the path of diagnostics names this cell until we return
         Reader& r;
         ~CellScope() { r.cellName_ = r.cellId_ = nullptr; }
     } scope{*this};
-    cellName_ = n.name();
-    if (idAttr) {
-        cellId_ = idAttr.value();
-        if (id(n, idAttr, cellId)) cells.push_back(cellId);
-    }
-
-    KeyVertex& kv = scratch_.get<KeyVertex>();
-    KeyEdge& ke = scratch_.get<KeyEdge>();
-    KeyFace& kf = scratch_.get<KeyFace>();
-    InbetweenVertex& iv = scratch_.get<InbetweenVertex>();
-    InbetweenEdge& ie = scratch_.get<InbetweenEdge>();
-    InbetweenFace& iff = scratch_.get<InbetweenFace>();
-    const CellKind kind = kindOf(type);
+    CellRead cell{type, kindOf(type), specOf(type), 0, 0.0, Color{}, Extras{}, 0};
+    cell.id = startCell(n);
     // The cell read starts from its defaults (the others are never read).
-    scratch_.visit(kind, [](auto& c) { c = std::decay_t<decltype(c)>{}; });
-    Extras extras;
-    Color col;
-    double time = 0.0;
-    ke.closed = type == CellType::KeyClosedEdge;
-    ie.closed = type == CellType::InbetweenClosedEdge;
+    scratch_.visit(cell.kind, [](auto& c) { c = std::decay_t<decltype(c)>{}; });
+    scratch_.get<KeyEdge>().closed = type == CellType::KeyClosedEdge;
+    scratch_.get<InbetweenEdge>().closed = type == CellType::InbetweenClosedEdge;
 
-    auto list = [&](pugi::xml_attribute a, auto&& parse) {
-        xml::SyntaxError e;
-        if (parse(sv(a), e)) return;
-        syntaxError(n, a, e, cells);
-    };
-
-    unsigned seen = 0;
     for (pugi::xml_attribute a : n.attributes()) {
         if (stopped_) return;
         unsigned bit = attributeBit(a.name());
-        if (!(bit & spec.allowed)) {
-            unknownAttribute(n, a, extras, cells);
+        if (!(bit & cell.spec.allowed)) {
+            unknownAttribute(n, a, cell.extras, cellIds_);
             continue;
         }
-        seen |= bit;
-        switch (bit) {
-            case A_id: break;
-            case A_time: number(n, a, time, cells); break;
-            case A_color: color(n, a, col, cells); break;
-            case A_winding: {
-                WindingRule w = WindingRule::EvenOdd;
-                keyword(n, a, w, kWinding, cells);
-                kf.winding = iff.winding = w;
-                break;
-            }
-            case A_position: vec2(n, a, kv.position, cells); break;
-            case A_curve:
-                list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCurve(s, ke.curve, lim, e); });
-                break;
-            case A_start:
-            case A_end:
-                if (type == CellType::KeyOpenEdge) {
-                    id(n, a, bit == A_start ? ke.start : ke.end, cells);
-                } else {
-                    AnimatedVertex& av = bit == A_start ? ie.start : ie.end;
-                    list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseAnimatedVertex(s, av, lim, e); });
-                }
-                break;
-            case A_cycles:
-                if (type == CellType::KeyFace)
-                    list(a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCycleList(s, kf.cycles, lim, e); });
-                else
-                    list(a, [&](std::string_view s, xml::SyntaxError& e) {
-                        return xml::parseAnimatedCycleList(s, iff.cycles, lim, e);
-                    });
-                break;
-            case A_before:
-            case A_after: {
-                bool before = bit == A_before;
-                switch (type) {
-                    case CellType::InbetweenVertex: id(n, a, before ? iv.before : iv.after, cells); break;
-                    case CellType::InbetweenOpenEdge:
-                        list(a, [&](std::string_view s, xml::SyntaxError& e) {
-                            return xml::parsePath(s, before ? ie.beforePath : ie.afterPath, lim, e);
-                        });
-                        break;
-                    case CellType::InbetweenClosedEdge:
-                        list(a, [&](std::string_view s, xml::SyntaxError& e) {
-                            return xml::parseCycle(s, before ? ie.beforeCycle : ie.afterCycle, lim, e);
-                        });
-                        break;
-                    case CellType::InbetweenFace:
-                        list(a, [&](std::string_view s, xml::SyntaxError& e) {
-                            return xml::parseIdList(s, before ? iff.beforeFaces : iff.afterFaces, lim, e);
-                        });
-                        break;
-                    default: break;
-                }
-                break;
-            }
-            default: break;
-        }
+        cell.seen |= bit;
+        readCellAttribute(n, a, bit, cell);
     }
     if (stopped_) return;
-    unsigned absent = spec.required & ~seen;
+    unsigned absent = cell.spec.required & ~cell.seen;
     for (unsigned bit = 1; absent; bit <<= 1)
         if (absent & bit) {
-            missing(n, attributeName(bit), cells);
+            missing(n, attributeName(bit), cellIds_);
             absent &= ~bit;
         }
-    for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
-        if (!isElement(c, cells)) continue;
-        if (isKnownElementName(c.name()))
-            report(Code::ElementOrder, std::string("<") + c.name() + "> cannot be inside a cell", atNode(c), cells);
-        else
-            unknownElement(c, extras, cells);
-    }
-
+    readCellChildren(n, cell.extras);
     // A cell whose id is missing or unreadable is not added: nothing could reference it.
-    if (!(seen & A_id) || cells.empty()) return;
+    if (!(cell.seen & A_id) || cellIds_.empty()) return;
+    addCell(n, layer, cell);
+}
+
+// One known attribute of the cell (bit is its attributeBit), into the scratch cell of its type.
+void Reader::readCellAttribute(pugi::xml_node n, pugi::xml_attribute a, unsigned bit, CellRead& cell) {
+    const std::vector<Id>& cells = cellIds_;
+    const Limits& lim = opt_.limits;
+    KeyVertex& kv = scratch_.get<KeyVertex>();
+    KeyEdge& ke = scratch_.get<KeyEdge>();
+    KeyFace& kf = scratch_.get<KeyFace>();
+    InbetweenEdge& ie = scratch_.get<InbetweenEdge>();
+    InbetweenFace& iff = scratch_.get<InbetweenFace>();
+    switch (bit) {
+        case A_id: break;
+        case A_time: number(n, a, cell.time, cells); break;
+        case A_color: color(n, a, cell.color, cells); break;
+        case A_winding: {
+            WindingRule w = WindingRule::EvenOdd;
+            keyword(n, a, w, kWinding, cells);
+            kf.winding = iff.winding = w;
+            break;
+        }
+        case A_position: vec2(n, a, kv.position, cells); break;
+        case A_curve:
+            list(n, a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCurve(s, ke.curve, lim, e); });
+            break;
+        case A_start:
+        case A_end:
+            if (cell.type == CellType::KeyOpenEdge) {
+                id(n, a, bit == A_start ? ke.start : ke.end, cells);
+            } else {
+                AnimatedVertex& av = bit == A_start ? ie.start : ie.end;
+                list(n, a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseAnimatedVertex(s, av, lim, e); });
+            }
+            break;
+        case A_cycles:
+            if (cell.type == CellType::KeyFace)
+                list(n, a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCycleList(s, kf.cycles, lim, e); });
+            else
+                list(n, a, [&](std::string_view s, xml::SyntaxError& e) {
+                    return xml::parseAnimatedCycleList(s, iff.cycles, lim, e);
+                });
+            break;
+        case A_before:
+        case A_after: readSide(n, a, bit == A_before, cell.type); break;
+        default: break;
+    }
+}
+
+// 'before' or 'after' of an inbetween cell: what it holds depends on the cell's type.
+void Reader::readSide(pugi::xml_node n, pugi::xml_attribute a, bool before, CellType type) {
+    const Limits& lim = opt_.limits;
+    InbetweenVertex& iv = scratch_.get<InbetweenVertex>();
+    InbetweenEdge& ie = scratch_.get<InbetweenEdge>();
+    InbetweenFace& iff = scratch_.get<InbetweenFace>();
+    switch (type) {
+        case CellType::InbetweenVertex: id(n, a, before ? iv.before : iv.after, cellIds_); break;
+        case CellType::InbetweenOpenEdge:
+            list(n, a, [&](std::string_view s, xml::SyntaxError& e) {
+                return xml::parsePath(s, before ? ie.beforePath : ie.afterPath, lim, e);
+            });
+            break;
+        case CellType::InbetweenClosedEdge:
+            list(n, a, [&](std::string_view s, xml::SyntaxError& e) {
+                return xml::parseCycle(s, before ? ie.beforeCycle : ie.afterCycle, lim, e);
+            });
+            break;
+        case CellType::InbetweenFace:
+            list(n, a, [&](std::string_view s, xml::SyntaxError& e) {
+                return xml::parseIdList(s, before ? iff.beforeFaces : iff.afterFaces, lim, e);
+            });
+            break;
+        default: break;
+    }
+}
+
+// A cell holds no elements of ours; unknown ones are kept in its extras (spec 7.4).
+void Reader::readCellChildren(pugi::xml_node n, Extras& extras) {
+    for (pugi::xml_node c = n.first_child(); c && !stopped_; c = c.next_sibling()) {
+        if (!isElement(c, cellIds_)) continue;
+        if (isKnownElementName(c.name()))
+            report(Code::ElementOrder, std::string("<") + c.name() + "> cannot be inside a cell", atNode(c), cellIds_);
+        else
+            unknownElement(c, extras, cellIds_);
+    }
+}
+
+// Moves the scratch cell of the cell's type into the layer, with its source offset.
+void Reader::addCell(pugi::xml_node n, Layer& layer, CellRead& read) {
     auto& offsets = res_.sourceMap.layers.back().cells;
     std::uint64_t offset = nodeOffset(n);
+    const CellKind kind = read.kind;
     scratch_.visit(kind, [&](auto& cell) {
         using C = std::decay_t<decltype(cell)>;
-        if constexpr (isKey(CellTraits<C>::kind)) cell.time = time;
-        cell.id = cellId;
-        cell.color = col;
-        cell.extras = std::move(extras);
+        if constexpr (isKey(CellTraits<C>::kind)) cell.time = read.time;
+        cell.id = read.id;
+        cell.color = read.color;
+        cell.extras = std::move(read.extras);
         auto& vec = CellTraits<C>::cells(layer);
         layer.order.push_back(CellRef{kind, static_cast<std::uint32_t>(vec.size())});
         vec.push_back(std::move(cell));
@@ -793,12 +903,26 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     // pugixml is not a conforming XML processor: it parses only what our own pass calls
     // well-formed (spec 7.1), so that nothing is read with another meaning.
     xml::WellFormedError wf;
-    pugi::xml_document dom;
-    if (!xml::parseWellFormed(buffer, size, dom, wf))
+    if (!xml::checkWellFormed(buffer, size, wf))
         return fail(wf.code, ReadStatus::SyntaxError, wf.offset, xml::wellFormedMessage(wf, result.sourceMap.lines));
+    // The layers' content is parsed piece by piece (Reader::readLayerPieces) unless the depth
+    // limit is below the depth of cells (run() then checks the whole tree first) or a layer's
+    // content cannot be cut exactly (findLayerBodies).
+    constexpr std::size_t kPieceBytes = std::size_t(1) << 20;
+    xml::Skeleton skeleton;
+    const bool pieces = options.limits.maxDepth >= 3 &&
+                        xml::findLayerBodies(buffer, size, kPieceBytes, options.limits.maxCells, cellTypeFromName,
+                                             skeleton.bodies);
+    if (pieces) skeleton.build(buffer, size);
+    pugi::xml_document dom;
+    char* text = pieces ? skeleton.bytes.data() : buffer;
+    if (!xml::parseChecked(text, pieces ? skeleton.bytes.size() : size, dom, wf)) {
+        std::uint64_t at = pieces ? skeleton.offsetOf(text + wf.offset) : wf.offset;
+        return fail(wf.code, ReadStatus::SyntaxError, at, xml::wellFormedMessage(wf, result.sourceMap.lines));
+    }
 
     Reader reader(buffer, size, options, diags, result);
-    reader.run(dom);
+    reader.run(dom, pieces ? &skeleton : nullptr);
     return result;
 }
 
