@@ -587,10 +587,12 @@ void Reader::readLayer(pugi::xml_node n) {
             unknownAttribute(n, a, layer.extras);
         }
     }
-    if (skeleton_) {
-        const xml::LayerBody& body = skeleton_->bodies[static_cast<std::size_t>(layer_)];
-        reserve(layer, body.cells, body.cellElements);
-        readLayerPieces(body, layer);
+    if (skeleton_) {  // one body per <layer> child of the root, in order
+        if (static_cast<std::size_t>(layer_) < skeleton_->bodies.size()) {
+            const xml::LayerBody& body = skeleton_->bodies[static_cast<std::size_t>(layer_)];
+            reserve(layer, body.cells, body.cellElements);
+            readLayerPieces(body, layer);
+        }
     } else {
         reserveCells(n, layer);
         LayerWalk walk;
@@ -614,6 +616,8 @@ void Reader::readLayerPieces(const xml::LayerBody& body, Layer& layer) {
         if (!pr) {  // not expected after the 7.1 pass; never read as content
             report(Code::XmlSyntax, std::string("not well-formed XML: ") + pr.description(),
                    at(from + static_cast<std::uint64_t>(pr.offset), currentPath()));
+            stopped_ = true;
+            res_.status = ReadStatus::SyntaxError;
             break;
         }
         bool more = readLayerChildren(piece.first_child(), layer, walk);
