@@ -42,6 +42,7 @@ private:
     std::size_t size_;
     char* unreleased_;  // the first byte of the input not yet given back (releasePages)
     const xml::Skeleton* skeleton_ = nullptr;
+    static constexpr std::size_t kReleaseFrom = std::size_t(16) << 20;  // input bytes
     std::uint32_t pieceDepth_ = 0;  // elements above the nodes of a parsed piece (<vac>, <layer>)
     const ReadOptions& opt_;
     Diagnostics& diags_;
@@ -622,7 +623,9 @@ void Reader::readLayerPieces(const xml::LayerBody& body, Layer& layer) {
         }
         bool more = readLayerChildren(piece.first_child(), layer, walk);
         piece.reset();
-        unreleased_ = util::releasePages(unreleased_, base_ + to);
+        // Below a few MiB what is given back would only be faulted in again by the cells that
+        // follow (fresh pages cost more than the bytes are worth there).
+        if (size_ >= kReleaseFrom) unreleased_ = util::releasePages(unreleased_, base_ + to);
         if (!more) break;
         from = to;
     }
