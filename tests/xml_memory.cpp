@@ -68,7 +68,9 @@ std::string generatedXml(std::uint32_t strokes) {
     o.events = strokes / 10;
     vac::GenResult g = vac::generateDocument(o);
     EXPECT_TRUE(g.ok()) << g.error;
-    return vac::writeXml(g.document);
+    std::string xml;
+    EXPECT_TRUE(vac::writeXml(g.document, xml).ok());
+    return xml;
 }
 
 bool anyName(const char*, vac::CellType&) { return false; }
