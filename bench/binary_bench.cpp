@@ -66,7 +66,8 @@ Document makeDocument(int strokes) {
         int n = 20 + static_cast<int>(std::exponential_distribution<double>(1.0 / 18.0)(rng));
         double x0 = static_cast<double>(rng() % 1920000) / 1000.0, y0 = static_cast<double>(rng() % 1080000) / 1000.0;
         std::vector<Sample> c0 = stroke(rng, x0, y0, n), c1 = stroke(rng, x0 + 1.5, y0 - 0.5, n);
-        Color color{static_cast<double>(rng() % 256), static_cast<double>(rng() % 256), static_cast<double>(rng() % 256), 1};
+        Color color{static_cast<double>(rng() % 256), static_cast<double>(rng() % 256),
+                    static_cast<double>(rng() % 256), 1};
         Id a0 = b.keyVertex(t, {c0.front().x, c0.front().y});
         Id b0 = b.keyVertex(t, {c0.back().x, c0.back().y});
         Id e0 = b.keyOpenEdge(t, a0, b0, c0, color);
@@ -237,7 +238,8 @@ void BM_BarePugixmlParse(benchmark::State& state) {
         std::vector<char> copy(gData->xml.begin(), gData->xml.end());
         if (pause) state.ResumeTiming();
         pugi::xml_document dom;
-        pugi::xml_parse_result r = dom.load_buffer_inplace(copy.data(), copy.size(), pugi::parse_default, pugi::encoding_utf8);
+        pugi::xml_parse_result r =
+            dom.load_buffer_inplace(copy.data(), copy.size(), pugi::parse_default, pugi::encoding_utf8);
         if (!r) state.SkipWithError("parse failed");
         benchmark::DoNotOptimize(dom.first_child());
     }
@@ -274,7 +276,8 @@ void BM_Compress2(benchmark::State& state) {
 
 void BM_Crc32(benchmark::State& state) {
     for (auto _ : state) {
-        uLong c = crc32(0, reinterpret_cast<const Bytef*>(gData->payload.data()), static_cast<uInt>(gData->payload.size()));
+        uLong c =
+            crc32(0, reinterpret_cast<const Bytef*>(gData->payload.data()), static_cast<uInt>(gData->payload.size()));
         benchmark::DoNotOptimize(c);
     }
     rates(state, gData->payload.size());
@@ -326,18 +329,19 @@ int main(int argc, char** argv) {
     }
     int n = static_cast<int>(rest.size());
     benchmark::Initialize(&n, rest.data());
-    for (auto* b : {benchmark::RegisterBenchmark("xml/read", BM_XmlRead), benchmark::RegisterBenchmark("xml/write", BM_XmlWrite),
-                    benchmark::RegisterBenchmark("binary/read", BM_BinaryRead),
-                    benchmark::RegisterBenchmark("binary/read_zlib1", BM_BinaryReadZlib1),
-                    benchmark::RegisterBenchmark("binary/read_zlib6", BM_BinaryReadZlib6),
-                    benchmark::RegisterBenchmark("binary/write", BM_BinaryWrite),
-                    benchmark::RegisterBenchmark("binary/write_zlib1", BM_BinaryWriteZlib1),
-                    benchmark::RegisterBenchmark("binary/write_zlib6", BM_BinaryWriteZlib6),
-                    benchmark::RegisterBenchmark("ref/write_via_messages", BM_WriteViaMessages),
-                    benchmark::RegisterBenchmark("ref/pugixml_parse", BM_BarePugixmlParse),
-                    benchmark::RegisterBenchmark("ref/protobuf_parse", BM_BareProtobufParse),
-                    benchmark::RegisterBenchmark("ref/compress2_level1", BM_Compress2),
-                    benchmark::RegisterBenchmark("ref/crc32", BM_Crc32)})
+    for (auto* b :
+         {benchmark::RegisterBenchmark("xml/read", BM_XmlRead), benchmark::RegisterBenchmark("xml/write", BM_XmlWrite),
+          benchmark::RegisterBenchmark("binary/read", BM_BinaryRead),
+          benchmark::RegisterBenchmark("binary/read_zlib1", BM_BinaryReadZlib1),
+          benchmark::RegisterBenchmark("binary/read_zlib6", BM_BinaryReadZlib6),
+          benchmark::RegisterBenchmark("binary/write", BM_BinaryWrite),
+          benchmark::RegisterBenchmark("binary/write_zlib1", BM_BinaryWriteZlib1),
+          benchmark::RegisterBenchmark("binary/write_zlib6", BM_BinaryWriteZlib6),
+          benchmark::RegisterBenchmark("ref/write_via_messages", BM_WriteViaMessages),
+          benchmark::RegisterBenchmark("ref/pugixml_parse", BM_BarePugixmlParse),
+          benchmark::RegisterBenchmark("ref/protobuf_parse", BM_BareProtobufParse),
+          benchmark::RegisterBenchmark("ref/compress2_level1", BM_Compress2),
+          benchmark::RegisterBenchmark("ref/crc32", BM_Crc32)})
         b->Unit(benchmark::kMillisecond);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

@@ -195,14 +195,16 @@ int main(int argc, char** argv) {
             double rss = med(0, st, &Result::rss) / bytes;
             double heap = med(0, st, &Result::heap);
             char ratio4[16] = "", ratioh[16] = "", heapText[16] = "";
-            if (compared) std::snprintf(ratio4, sizeof ratio4, "%.2f", r4), std::snprintf(ratioh, sizeof ratioh, "%.2f", rh);
+            if (compared)
+                std::snprintf(ratio4, sizeof ratio4, "%.2f", r4), std::snprintf(ratioh, sizeof ratioh, "%.2f", rh);
             if (heap > 0) std::snprintf(heapText, sizeof heapText, "%.0f", heap / cells);
             std::printf("%-14s %-12s %9.1f %9.1f %8.2f %10.2f %10s %10s %12.2f %12s\n", st, spec.name().c_str(),
                         bytes / t4 / 1e6, bytes / th / 1e6, t4 / th, cells / th / 1e6, ratio4, ratioh, rss, heapText);
         }
         std::fflush(stdout);
     }
-    std::printf("ratio = parse_convert time / xml_read time under the same malloc (target >= 0.7);\n"
-                "peakRSS/B = peak resident bytes of the process per XML byte (4K); doc B/cell = heap the document holds.\n");
+    std::printf(
+        "ratio = parse_convert time / xml_read time under the same malloc (target >= 0.7);\n"
+        "peakRSS/B = peak resident bytes of the process per XML byte (4K); doc B/cell = heap the document holds.\n");
     return 0;
 }

@@ -33,8 +33,7 @@ std::vector<Sample> segment(double x, double y) {
 
 std::vector<Sample> ring(double x, double y) {
     std::vector<Sample> c;
-    for (int i = 0; i < 16; ++i)
-        c.push_back(Sample{x + 20 * std::cos(i * kPi / 8), y + 20 * std::sin(i * kPi / 8), 2});
+    for (int i = 0; i < 16; ++i) c.push_back(Sample{x + 20 * std::cos(i * kPi / 8), y + 20 * std::sin(i * kPi / 8), 2});
     c.push_back(c.front());
     return c;
 }
@@ -139,8 +138,9 @@ void BM_EvaluatorBuild(benchmark::State& state) {
         benchmark::DoNotOptimize(ev.keyTimes().size());
     }
     state.counters["cells"] = static_cast<double>(doc.cellCount());
-    state.counters["s_per_cell"] = benchmark::Counter(
-        static_cast<double>(doc.cellCount()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["s_per_cell"] =
+        benchmark::Counter(static_cast<double>(doc.cellCount()),
+                           benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_EvaluatorBuild)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 

@@ -130,7 +130,8 @@ bool prepare(const std::string& xml, const std::string& plain, const std::string
     int status = 0;
     waitpid(pid, &status, 0);
     int same = 0;
-    if (n <= 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || std::sscanf(buf, "%lf %d", &t, &same) != 2) return false;
+    if (n <= 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || std::sscanf(buf, "%lf %d", &t, &same) != 2)
+        return false;
     if (!same) std::fprintf(stderr, "the range slice differs from the whole slice at %g\n", t);
     return same == 1;
 }
@@ -151,8 +152,8 @@ int main() {
     const int repeat = std::getenv("VAC_BENCH_REPEAT") ? std::max(1, std::atoi(std::getenv("VAC_BENCH_REPEAT"))) : 5;
     std::printf("one frame of a long animation; fresh process per run, median of %d, process CPU time\n", repeat);
     std::printf("%-10s %10s %10s %9s | %10s %10s %9s %9s | %8s %8s | %9s %9s %9s | %9s %9s\n", "corpus", "XML MB",
-                "bin MB", "cells", "XML ms", "bin ms", "open ms", "range ms", "vs XML", "vs bin", "XML RSS",
-                "bin RSS", "range RSS", "range cells", "open RSS");
+                "bin MB", "cells", "XML ms", "bin ms", "open ms", "range ms", "vs XML", "vs bin", "XML RSS", "bin RSS",
+                "range RSS", "range cells", "open RSS");
     for (unsigned mb : sizes) {
         const CorpusSpec spec{vac::GenPreset::Long, mb};
         Run generated;  // in a child, so that this process stays small for the ones it forks
@@ -168,9 +169,9 @@ int main() {
         std::vector<double> v[4], rss[4], cells[4];
         for (int r = 0; r < repeat; ++r) {
             Run s;
-            const std::function<double()> stages[4] = {[&] { return fullRead(xml, t); }, [&] { return fullRead(plain, t); },
-                                                       [&] { return rangeRead(indexed, t, false); },
-                                                       [&] { return rangeRead(indexed, t, true); }};
+            const std::function<double()> stages[4] = {
+                [&] { return fullRead(xml, t); }, [&] { return fullRead(plain, t); },
+                [&] { return rangeRead(indexed, t, false); }, [&] { return rangeRead(indexed, t, true); }};
             for (int k = 0; k < 4; ++k) {
                 if (!inChild(stages[k], s)) {
                     std::fprintf(stderr, "stage %d failed on %s\n", k, spec.name().c_str());
@@ -182,15 +183,18 @@ int main() {
             }
         }
         const double x = median(v[0]), b = median(v[1]), o = median(v[2]), g = median(v[3]);
-        std::printf("%-10s %10.1f %10.1f %9.0f | %10.2f %10.2f %9.3f %9.3f | %8.0f %8.0f | %8.0fM %8.0fM %8.1fM | %9.0f %8.1fM\n",
-                    spec.name().c_str(), static_cast<double>(std::filesystem::file_size(xml)) / 1e6,
-                    static_cast<double>(std::filesystem::file_size(indexed)) / 1e6, median(cells[0]), x * 1e3, b * 1e3,
-                    o * 1e3, g * 1e3, x / g, b / g, median(rss[0]) / 1e6, median(rss[1]) / 1e6, median(rss[3]) / 1e6,
-                    median(cells[3]), median(rss[2]) / 1e6);
+        std::printf(
+            "%-10s %10.1f %10.1f %9.0f | %10.2f %10.2f %9.3f %9.3f | %8.0f %8.0f | %8.0fM %8.0fM %8.1fM | %9.0f "
+            "%8.1fM\n",
+            spec.name().c_str(), static_cast<double>(std::filesystem::file_size(xml)) / 1e6,
+            static_cast<double>(std::filesystem::file_size(indexed)) / 1e6, median(cells[0]), x * 1e3, b * 1e3, o * 1e3,
+            g * 1e3, x / g, b / g, median(rss[0]) / 1e6, median(rss[1]) / 1e6, median(rss[3]) / 1e6, median(cells[3]),
+            median(rss[2]) / 1e6);
         std::fflush(stdout);
     }
-    std::printf("XML ms, bin ms: read the whole file + slice; open ms: open the indexed file (header + index);\n"
-                "range ms: open + slice one frame; vs XML, vs bin: their time / range ms; RSS: peak resident bytes;\n"
-                "range cells: cells the frame decoded (cells: of the whole document).\n");
+    std::printf(
+        "XML ms, bin ms: read the whole file + slice; open ms: open the indexed file (header + index);\n"
+        "range ms: open + slice one frame; vs XML, vs bin: their time / range ms; RSS: peak resident bytes;\n"
+        "range cells: cells the frame decoded (cells: of the whole document).\n");
     return 0;
 }

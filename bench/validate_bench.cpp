@@ -43,7 +43,8 @@ vac::Document squares(int units) {
                 e[k][i] = b.keyOpenEdge(t, v[k][i], v[k][(i + 1) % 4],
                                         {{a.x, a.y, 1}, {(a.x + c.x) / 2, (a.y + c.y) / 2, 1}, {c.x, c.y, 1}});
             }
-            f[k] = b.keyFace(t, {halfedgeCycle({forward(e[k][0]), forward(e[k][1]), forward(e[k][2]), forward(e[k][3])})});
+            f[k] =
+                b.keyFace(t, {halfedgeCycle({forward(e[k][0]), forward(e[k][1]), forward(e[k][2]), forward(e[k][3])})});
         }
         Id iv[4], ie[4];
         for (int i = 0; i < 4; ++i) iv[i] = b.inbetweenVertex(v[0][i], v[1][i]);
@@ -93,7 +94,8 @@ const vac::Document& corpusDocument(const vacbench::CorpusSpec& spec) {
     auto& slot = cache[spec.name()];
     if (!slot) {
         vac::Diagnostics d;
-        slot = std::make_unique<vac::Document>(vac::readXmlFile(vacbench::corpusPath(spec), vac::ReadOptions{}, d).document);
+        slot = std::make_unique<vac::Document>(
+            vac::readXmlFile(vacbench::corpusPath(spec), vac::ReadOptions{}, d).document);
     }
     return *slot;
 }
@@ -159,8 +161,7 @@ int main(int argc, char** argv) {
     std::vector<vacbench::CorpusSpec> specs;
     if (!std::getenv("VAC_BENCH_SIZES") && !std::getenv("VAC_BENCH_LONG"))
         specs = {{vac::GenPreset::Huge, 50}, {vac::GenPreset::Huge, 200}};
-    else
-        specs = vacbench::corpusSpecs();
+    else specs = vacbench::corpusSpecs();
     std::vector<unsigned> counts = threadCounts();
     for (const vacbench::CorpusSpec& spec : specs) {
         vacbench::corpusPath(spec);  // generate before timing anything

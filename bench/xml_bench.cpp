@@ -36,7 +36,8 @@ namespace {
 
 void setCounters(benchmark::State& state, const Corpus& c, double bytes) {
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * bytes));
-    state.counters["cells/s"] = benchmark::Counter(static_cast<double>(c.cells), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["cells/s"] =
+        benchmark::Counter(static_cast<double>(c.cells), benchmark::Counter::kIsIterationInvariantRate);
     state.counters["bytes"] = bytes;
     state.counters["cells"] = static_cast<double>(c.cells);
 }
@@ -280,8 +281,8 @@ struct Stage {
 const Stage kStages[] = {
     {"mem_read", memRead},           {"pugixml_parse", pugixmlParse}, {"parse_convert", parseConvert},
     {"xml_read", xmlRead},           {"vec_read", vecRead},           {"to_chars_write", toCharsWrite},
-    {"xml_write", xmlWrite},
-    {"validate", validateDoc},       {"validate_rules", validateRules}, {"validate_cold", validateCold},
+    {"xml_write", xmlWrite},         {"validate", validateDoc},       {"validate_rules", validateRules},
+    {"validate_cold", validateCold},
 };
 
 const Sample* find(const std::map<std::string, Sample>& s, const std::string& stage, const CorpusSpec& spec) {
@@ -293,17 +294,16 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
     const auto& s = rep.samples();
     std::printf("\n== Summary (medians over repetitions of %s time; MB = 10^6 bytes of XML input) ==\n",
                 std::getenv("VAC_BENCH_REAL_TIME") ? "wall" : "CPU");
-    std::printf("%-15s %-12s %9s %10s %9s  %-16s %7s\n", "stage", "corpus", "MB/s", "Mcells/s", "ns/cell",
-                "limit", "ratio");
+    std::printf("%-15s %-12s %9s %10s %9s  %-16s %7s\n", "stage", "corpus", "MB/s", "Mcells/s", "ns/cell", "limit",
+                "ratio");
     struct Limit {
         const char* stage;
         const char* limit;
     };
-    const Limit limits[] = {{"mem_read", nullptr},          {"pugixml_parse", "mem_read"},
-                            {"parse_convert", "mem_read"},  {"xml_read", "parse_convert"},
-                            {"to_chars_write", "mem_read"}, {"xml_write", "to_chars_write"},
-                            {"validate", nullptr},          {"validate_rules", nullptr},
-                            {"validate_cold", nullptr}};
+    const Limit limits[] = {
+        {"mem_read", nullptr},         {"pugixml_parse", "mem_read"},  {"parse_convert", "mem_read"},
+        {"xml_read", "parse_convert"}, {"to_chars_write", "mem_read"}, {"xml_write", "to_chars_write"},
+        {"validate", nullptr},         {"validate_rules", nullptr},    {"validate_cold", nullptr}};
     std::map<std::string, std::vector<double>> perCell;  // stage -> ns/cell over the huge sizes
     for (const CorpusSpec& spec : specs) {
         for (const Limit& l : limits) {
@@ -326,9 +326,10 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
         if (const Sample* r = find(s, "xml_read", spec)) {
             double doc = r->extra.count("doc_bytes") ? r->extra.at("doc_bytes") : 0;
             double map = r->extra.count("sourcemap_bytes") ? r->extra.at("sourcemap_bytes") : 0;
-            std::printf("%-15s %-12s document %.0f B/cell, %.2f B per XML byte (target <= 3); source map %.0f "
-                        "B/cell, %.2f B per XML byte\n",
-                        "memory", spec.name().c_str(), doc / r->cells, doc / r->bytes, map / r->cells, map / r->bytes);
+            std::printf(
+                "%-15s %-12s document %.0f B/cell, %.2f B per XML byte (target <= 3); source map %.0f "
+                "B/cell, %.2f B per XML byte\n",
+                "memory", spec.name().c_str(), doc / r->cells, doc / r->bytes, map / r->cells, map / r->bytes);
         }
     }
     std::printf("\n== .vec import against the XML reader on the same animation (MB/s of each file) ==\n");
@@ -354,8 +355,9 @@ void printSummary(const CollectingReporter& rep, const std::vector<CorpusSpec>& 
         for (double v : it->second) std::printf(" %8.1f", v);
         std::printf("   max/min %.2f\n", *hi / *lo);
     }
-    std::printf("\nTargets: xml_read ratio >= 0.70, xml_write ratio >= 0.70, validate >= 5 Mcells/s (ratio >= 1),\n"
-                "document <= 3 bytes per XML byte, vec_read >= 0.70 of xml_read in MB/s.\n");
+    std::printf(
+        "\nTargets: xml_read ratio >= 0.70, xml_write ratio >= 0.70, validate >= 5 Mcells/s (ratio >= 1),\n"
+        "document <= 3 bytes per XML byte, vec_read >= 0.70 of xml_read in MB/s.\n");
 }
 
 }  // namespace
@@ -371,7 +373,8 @@ int main(int argc, char** argv) {
             if (spec.mb >= 50) b->Iterations(spec.mb >= 150 ? 1 : 2);
         }
     if (!torus().vec.empty())
-        for (auto [name, fn] : {std::pair{"xml_read/vpaint/torus", torusXmlRead}, {"vec_read/vpaint/torus", torusVecRead}}) {
+        for (auto [name, fn] :
+             {std::pair{"xml_read/vpaint/torus", torusXmlRead}, {"vec_read/vpaint/torus", torusVecRead}}) {
             auto* b = benchmark::RegisterBenchmark(name, fn);
             b->Unit(benchmark::kMillisecond);
             if (std::getenv("VAC_BENCH_REAL_TIME")) b->UseRealTime();

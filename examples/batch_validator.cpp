@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
     } else {
         std::fwrite(json.data(), 1, json.size(), stdout);
     }
-    std::fprintf(stderr, "%zu files, %zu valid, %zu invalid or unreadable\n", files.size(), files.size() - invalid, invalid);
+    std::fprintf(stderr, "%zu files, %zu valid, %zu invalid or unreadable\n", files.size(), files.size() - invalid,
+                 invalid);
     return invalid == 0 ? 0 : 1;
 }

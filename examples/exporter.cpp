@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
 
     vac::Diagnostics diags;
     const vac::ValidateSummary summary = vac::validate(doc, {}, diags);
-    for (const vac::Diagnostic& d : diags.items()) std::fprintf(stderr, "%s\n", vac::formatDiagnostic("(built)", d).c_str());
+    for (const vac::Diagnostic& d : diags.items())
+        std::fprintf(stderr, "%s\n", vac::formatDiagnostic("(built)", d).c_str());
     std::printf("built %zu cells: %llu errors, %llu warnings\n", doc.cellCount(),
                 static_cast<unsigned long long>(summary.errors), static_cast<unsigned long long>(summary.warnings));
     if (!summary.valid()) return 1;

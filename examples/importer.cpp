@@ -55,8 +55,7 @@ void printDrawing(const vac::Layer& slice) {
                 std::printf("\n");
                 break;
             }
-            default:
-                break;
+            default: break;
         }
     }
 }

@@ -40,9 +40,22 @@ ExtremeModel makeExtremeModel(Next&& next) {
         if (!std::isfinite(v)) m.nonFinite = true;
         return v;
     };
-    constexpr double kPool[] = {0.0, -0.0, 1.0, -1.0, 1e308, -1e308, 1e-308, 4.9e-324, -4.9e-324,
-                                std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(),
-                                1e154, -1e154, 1e300, 0.1, 255.0};
+    constexpr double kPool[] = {0.0,
+                                -0.0,
+                                1.0,
+                                -1.0,
+                                1e308,
+                                -1e308,
+                                1e-308,
+                                4.9e-324,
+                                -4.9e-324,
+                                std::numeric_limits<double>::max(),
+                                -std::numeric_limits<double>::max(),
+                                1e154,
+                                -1e154,
+                                1e300,
+                                0.1,
+                                255.0};
     auto value = [&]() -> double {
         std::uint32_t r = next() % 256;
         if (r == 0) return pick(std::numeric_limits<double>::quiet_NaN());
@@ -109,8 +122,10 @@ ExtremeModel makeExtremeModel(Next&& next) {
     Vec2 c0 = pos(), c1 = pos();
     auto loop = [&](Vec2 c) {
         double r = next() % 2 ? 5.0 : value();
-        std::vector<Sample> s{{pick(c.x + r), c.y, width()}, {c.x, pick(c.y + r), width()},
-                              {pick(c.x - r), c.y, width()}, {pick(c.x + r), c.y, width()}};
+        std::vector<Sample> s{{pick(c.x + r), c.y, width()},
+                              {c.x, pick(c.y + r), width()},
+                              {pick(c.x - r), c.y, width()},
+                              {pick(c.x + r), c.y, width()}};
         return s;
     };
     Id k0 = b.keyClosedEdge(m.t0, loop(c0), color()), k1 = b.keyClosedEdge(m.t1, loop(c1), color());
@@ -164,7 +179,8 @@ inline std::string checkExtremeModel(const ExtremeModel& m) {
         Diagnostics d;
         ReadResult back = readXml(out, ReadOptions{}, d);
         if (!back.ok() || detail::rejects(d))
-            return "the XML reader rejects what writeXml wrote: " + (d.items().empty() ? std::string() : d.items()[0].message);
+            return "the XML reader rejects what writeXml wrote: " +
+                   (d.items().empty() ? std::string() : d.items()[0].message);
         if (!(back.document == doc)) return "XML read-back differs from the model";
     }
     for (bool compress : {false, true}) {
@@ -173,7 +189,8 @@ inline std::string checkExtremeModel(const ExtremeModel& m) {
         std::string bin;
         WriteResult wb = writeBinary(doc, bo, bin);
         if (m.unwritable() != !wb.ok())
-            return m.unwritable() ? "writeBinary wrote a value its reader does not hold" : "writeBinary refused: " + wb.message();
+            return m.unwritable() ? "writeBinary wrote a value its reader does not hold"
+                                  : "writeBinary refused: " + wb.message();
         if (!wb.ok()) {
             if (!detail::refusedCleanly(wb, bin)) return "writeBinary refused without a clear code: " + wb.message();
             continue;
@@ -181,7 +198,8 @@ inline std::string checkExtremeModel(const ExtremeModel& m) {
         Diagnostics d;
         ReadResult back = readBinary(bin, ReadOptions{}, d);
         if (!back.ok() || detail::rejects(d))
-            return "the binary reader rejects what writeBinary wrote: " + (d.items().empty() ? std::string() : d.items()[0].message);
+            return "the binary reader rejects what writeBinary wrote: " +
+                   (d.items().empty() ? std::string() : d.items()[0].message);
         if (!(back.document == doc)) return "binary read-back differs from the model";
     }
     Diagnostics vd;
@@ -189,8 +207,12 @@ inline std::string checkExtremeModel(const ExtremeModel& m) {
     EvalOptions eo;
     eo.maxSamples = 64;  // the invariants do not depend on the sample count; the run time does
     DocumentEvaluator de(doc, eo);
-    std::vector<double> times{m.t0, m.t1, m.t0 + (m.t1 - m.t0) * 0.5, m.t0 + (m.t1 - m.t0) * 0.37,
-                              std::nextafter(m.t0, INFINITY), std::nextafter(m.t1, -INFINITY)};
+    std::vector<double> times{m.t0,
+                              m.t1,
+                              m.t0 + (m.t1 - m.t0) * 0.5,
+                              m.t0 + (m.t1 - m.t0) * 0.37,
+                              std::nextafter(m.t0, INFINITY),
+                              std::nextafter(m.t1, -INFINITY)};
     for (double t : times) {
         if (!std::isfinite(t)) continue;
         SliceResult s = de.slice(t);

@@ -37,7 +37,8 @@ std::string dump(const Diagnostics& d) {
             break;
         }
         s += std::string("  ") + severityName(x.severity) + " " + codeInfo(x.code).name + ": " + x.message;
-        if (x.location.line) s += " (" + std::to_string(x.location.line) + ":" + std::to_string(x.location.column) + ")";
+        if (x.location.line)
+            s += " (" + std::to_string(x.location.line) + ":" + std::to_string(x.location.column) + ")";
         s += "\n";
     }
     return s;
@@ -96,7 +97,8 @@ void checkBinaryRoundTrip(const Document& doc, bool clean, const std::string* xm
             check(back.document == doc, compress ? "compressed binary round trip changed the document"
                                                  : "binary round trip changed the document");
             std::string again;
-            if (xml) check(writeXml(back.document, again).ok() && again == *xml, "XML -> binary -> XML changed the bytes");
+            if (xml)
+                check(writeXml(back.document, again).ok() && again == *xml, "XML -> binary -> XML changed the bytes");
         }
     }
 }
@@ -161,8 +163,8 @@ void checkSlices(const Document& doc, bool valid) {
         if (!strict) continue;
         if (!s.ok()) {
             const SliceSkip& k = s.skipped.front();
-            fail("slice of a valid document left out cell " + std::to_string(k.cell) + " (" +
-                 evalErrorName(k.error) + ") at t=" + std::to_string(t));
+            fail("slice of a valid document left out cell " + std::to_string(k.cell) + " (" + evalErrorName(k.error) +
+                 ") at t=" + std::to_string(t));
         }
         // Evaluated geometry may miss the tolerance of 5.4 by rounding: structure, topology
         // and time must hold, so the geometry checks stay off here.

@@ -36,7 +36,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         fuzz::check(ok || sd.hasErrors(), "a range slice failed without an error", &sd);
         if (!ok || !honest) continue;
         std::string part, all;
-        const bool written = sliceText(s.document, t, part).ok() && sliceText(slice(whole.document, t).document, t, all).ok();
+        const bool written =
+            sliceText(s.document, t, part).ok() && sliceText(slice(whole.document, t).document, t, all).ok();
         fuzz::check(written && part == all, "a range slice differs from the slice of the whole document", &sd);
     }
     return 0;

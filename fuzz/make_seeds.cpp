@@ -114,7 +114,8 @@ int main(int argc, char** argv) {
         written += save(out / own / (stem + in.extension().string()), bytes);
         written += save(out / "roundtrip" / (stem + in.extension().string()), bytes);
         // .vac XML and VPaint's .vec are both XML: both seed the comparison with libxml2.
-        if (f != vac::Format::Binary) written += save(out / "xml_differential" / (stem + in.extension().string()), bytes);
+        if (f != vac::Format::Binary)
+            written += save(out / "xml_differential" / (stem + in.extension().string()), bytes);
         if (!r.ok()) continue;
         struct Encoding {
             vac::Format format;
@@ -132,7 +133,8 @@ int main(int argc, char** argv) {
             bo.timeIndex = true;
             bo.indexChunkCells = 4;
             std::string encoded;
-            if (vac::writeBinary(r.document, bo, encoded).ok()) written += save(out / "time_index" / (stem + ".ix.vacb"), encoded);
+            if (vac::writeBinary(r.document, bo, encoded).ok())
+                written += save(out / "time_index" / (stem + ".ix.vacb"), encoded);
         }
 #endif
         for (const Encoding& e : encodings) {

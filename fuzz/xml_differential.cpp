@@ -54,8 +54,7 @@ bool isNamespaceDeclaration(const char* name) {
 // attribute values come back decoded. No other '&' can be in that string, so the decoding is exact.
 std::string namespaceValue(const char* href) {
     std::string v = href;
-    for (std::size_t at = v.find("&#38;"); at != std::string::npos; at = v.find("&#38;", at + 1))
-        v.replace(at, 5, "&");
+    for (std::size_t at = v.find("&#38;"); at != std::string::npos; at = v.find("&#38;", at + 1)) v.replace(at, 5, "&");
     return v;
 }
 
@@ -73,8 +72,7 @@ std::string compareElement(pugi::xml_node p, xmlNodePtr x) {
             if ((!prefix && !ns->prefix) || (prefix && ns->prefix && std::strcmp(prefix, str(ns->prefix)) == 0)) {
                 std::string href = namespaceValue(str(ns->href));
                 if (href != a.value())
-                    return "on <" + name + ">, " + a.name() + "=\"" + a.value() + "\" is \"" + href +
-                           "\" to libxml2";
+                    return "on <" + name + ">, " + a.name() + "=\"" + a.value() + "\" is \"" + href + "\" to libxml2";
                 break;
             }
     }
@@ -112,8 +110,9 @@ std::string compareTrees(const pugi::xml_document& dom, xmlDocPtr doc) {
     std::vector<std::pair<pugi::xml_node, xmlNodePtr>> stack;
     for (;;) {
         if (!p || !x) {
-            if (p || x) return p ? "libxml2 has no element where libvac has <" + std::string(p.name()) + ">"
-                                 : "libvac has no element where libxml2 has <" + qualifiedName(x->name, x->ns) + ">";
+            if (p || x)
+                return p ? "libxml2 has no element where libvac has <" + std::string(p.name()) + ">"
+                         : "libvac has no element where libxml2 has <" + qualifiedName(x->name, x->ns) + ">";
             if (stack.empty()) return {};
             p = firstElement(stack.back().first.next_sibling());
             x = firstElement(stack.back().second->next);
@@ -137,7 +136,8 @@ constexpr int kLibxml2Options = XML_PARSE_NONET | XML_PARSE_HUGE | XML_PARSE_NOE
 bool libxml2WellFormed(const char* data, std::size_t size) {
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) return false;
-    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, size ? data : "", static_cast<int>(size), nullptr, nullptr, kLibxml2Options);
+    xmlDocPtr doc =
+        xmlCtxtReadMemory(ctxt, size ? data : "", static_cast<int>(size), nullptr, nullptr, kLibxml2Options);
     bool wellFormed = doc && ctxt->wellFormed;
     if (doc) xmlFreeDoc(doc);
     xmlFreeParserCtxt(ctxt);
@@ -198,15 +198,16 @@ XmlComparison compareWithLibxml2(const char* data, std::size_t size) {
         c.detail = "libxml2 has no memory";
         return c;
     }
-    xmlDocPtr doc = xmlCtxtReadMemory(ctxt, size ? data : "", static_cast<int>(size), nullptr, nullptr, kLibxml2Options);
+    xmlDocPtr doc =
+        xmlCtxtReadMemory(ctxt, size ? data : "", static_cast<int>(size), nullptr, nullptr, kLibxml2Options);
     const xmlError* e = xmlCtxtGetLastError(ctxt);
     std::string theirs = e && e->message ? e->message : "";
     while (!theirs.empty() && theirs.back() == '\n') theirs.pop_back();
     if (e) theirs += " (line " + std::to_string(e->line) + ")";
     bool theirsWellFormed = doc && ctxt->wellFormed;
 
-    if (!theirsWellFormed && (theirs.find("Excessive depth") != std::string::npos ||
-                              (e && e->code == XML_ERR_NO_MEMORY))) {
+    if (!theirsWellFormed &&
+        (theirs.find("Excessive depth") != std::string::npos || (e && e->code == XML_ERR_NO_MEMORY))) {
         c.verdict = XmlVerdict::OutOfReach;
         c.detail = theirs;
     } else if (!ours && theirsWellFormed && libxml2AcceptsVersionOneDot(data, size, err)) {
@@ -214,15 +215,17 @@ XmlComparison compareWithLibxml2(const char* data, std::size_t size) {
         c.detail = "libvac: " + err.message + "; libxml2 accepts version=\"1.\" (a known deviation)";
     } else if (!ours && theirsWellFormed && endsAtNul(data, size)) {
         c.verdict = XmlVerdict::BothNotWellFormed;
-        c.detail = "libvac: " + err.message + "; libxml2 ends the document at a NUL byte after the root (a known deviation)";
+        c.detail =
+            "libvac: " + err.message + "; libxml2 ends the document at a NUL byte after the root (a known deviation)";
     } else if (ours && !theirsWellFormed && libxml2RefusesOnlyForColons(data, size)) {
         c.verdict = XmlVerdict::BothWellFormed;
-        c.detail = "libxml2: " + theirs + "; well-formed to it with ':' as '_' (a known deviation of its namespace layer)";
+        c.detail =
+            "libxml2: " + theirs + "; well-formed to it with ':' as '_' (a known deviation of its namespace layer)";
     } else if (ours != theirsWellFormed) {
         c.verdict = XmlVerdict::Disagree;
-        c.detail = ours ? "libvac reads it, libxml2 says: " + theirs
-                        : "libvac says: " + err.message + " (byte " + std::to_string(err.offset) +
-                              "); libxml2 reads it";
+        c.detail = ours
+                       ? "libvac reads it, libxml2 says: " + theirs
+                       : "libvac says: " + err.message + " (byte " + std::to_string(err.offset) + "); libxml2 reads it";
     } else if (!ours) {
         c.verdict = XmlVerdict::BothNotWellFormed;
         c.detail = "libvac: " + err.message + "; libxml2: " + theirs;

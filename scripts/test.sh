@@ -20,6 +20,8 @@ fi
 
 # Every source file carries its licence line (scripts/spdx.sh --fix adds a missing one).
 bash scripts/spdx.sh --check
+# Every C++ source is formatted with .clang-format (scripts/format.sh formats them).
+bash scripts/format.sh --check
 
 # The release build also builds the Python package (python/) for Debian's python3, which
 # deps.sh gives pybind11, NumPy and pytest; CTest runs its pytest suite (python.pytest).

@@ -119,8 +119,7 @@ Id LayerBuilder::inbetweenVertex(Id before, Id after, Color color) {
     return next_ - 1;
 }
 
-Id LayerBuilder::inbetweenOpenEdge(Path before, Path after, AnimatedVertex start,
-                                   AnimatedVertex end, Color color) {
+Id LayerBuilder::inbetweenOpenEdge(Path before, Path after, AnimatedVertex start, AnimatedVertex end, Color color) {
     InbetweenEdge c;
     c.id = next_;
     c.beforePath = std::move(before);
@@ -144,8 +143,7 @@ Id LayerBuilder::inbetweenClosedEdge(Cycle before, Cycle after, Color color) {
 }
 
 Id LayerBuilder::inbetweenFace(std::vector<Id> beforeFaces, std::vector<Id> afterFaces,
-                               std::vector<AnimatedCycle> cycles, Color color,
-                               WindingRule winding) {
+                               std::vector<AnimatedCycle> cycles, Color color, WindingRule winding) {
     InbetweenFace c;
     c.id = next_;
     c.beforeFaces = std::move(beforeFaces);

@@ -66,8 +66,8 @@ std::optional<Code> findCode(std::string_view name) {
 
 Diagnostics::Diagnostics(DiagnosticsOptions options) : options_(std::move(options)) {}
 
-void Diagnostics::report(Code code, std::string message, Location location, int layer,
-                         std::vector<Id> cells, std::optional<double> time) {
+void Diagnostics::report(Code code, std::string message, Location location, int layer, std::vector<Id> cells,
+                         std::optional<double> time) {
     Diagnostic d;
     d.code = code;
     d.severity = codeInfo(code).severity;
@@ -80,8 +80,7 @@ void Diagnostics::report(Code code, std::string message, Location location, int 
 }
 
 void Diagnostics::add(Diagnostic d) {
-    if (std::find(options_.ignore.begin(), options_.ignore.end(), d.code) != options_.ignore.end())
-        return;
+    if (std::find(options_.ignore.begin(), options_.ignore.end(), d.code) != options_.ignore.end()) return;
     // Messages and paths quote the input, which may hold any bytes: reports stay UTF-8.
     detail::makeReportText(d.message);
     detail::makeReportText(d.location.path);

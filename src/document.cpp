@@ -5,9 +5,11 @@ namespace vac {
 
 const char* cellTypeName(CellType type) noexcept {
     switch (type) {
+// clang-format off
 #define VAC_CELL_TYPE(Type, Kind, closed, xmlName) \
     case CellType::Type: return xmlName;
 #include "vac/cells.def"
+        // clang-format on
     }
     return "?";
 }
@@ -16,10 +18,8 @@ CellType Layer::typeOf(CellRef ref) const {
     return visit(*this, ref, [&](const auto& c) {
         using C = std::decay_t<decltype(c)>;
         constexpr bool edge = std::is_same_v<C, KeyEdge> || std::is_same_v<C, InbetweenEdge>;
-        if constexpr (edge)
-            return cellTypeOf(ref.kind, c.closed);
-        else
-            return cellTypeOf(ref.kind, false);
+        if constexpr (edge) return cellTypeOf(ref.kind, c.closed);
+        else return cellTypeOf(ref.kind, false);
     });
 }
 

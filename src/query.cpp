@@ -8,9 +8,7 @@ namespace vac {
 
 namespace {
 
-std::uint64_t pack(CellRef r) {
-    return (static_cast<std::uint64_t>(r.kind) << 32) | r.index;
-}
+std::uint64_t pack(CellRef r) { return (static_cast<std::uint64_t>(r.kind) << 32) | r.index; }
 CellRef unpack(std::uint64_t v) {
     return CellRef{static_cast<CellKind>(v >> 32), static_cast<std::uint32_t>(v & 0xFFFFFFFFu)};
 }
@@ -47,8 +45,8 @@ std::optional<TimeSpan> nodeSpan(const Layer& layer, const IdIndex& index, Id ce
 // Follows before (or after) links from the starting node to the end of the chain; returns
 // that node's span. Bounded by the node count, so malformed links cannot loop; O(N) with
 // one label index per call.
-std::optional<double> animatedCycleEnd(const Layer& layer, const IdIndex& index,
-                                       const AnimatedCycle& cycle, bool before) {
+std::optional<double> animatedCycleEnd(const Layer& layer, const IdIndex& index, const AnimatedCycle& cycle,
+                                       bool before) {
     if (cycle.nodes.empty()) return std::nullopt;
     std::unordered_map<NodeLabel, std::size_t> byLabel;
     byLabel.reserve(cycle.nodes.size());
@@ -151,24 +149,18 @@ std::optional<TimeSpan> timeSpan(const Layer& layer, const IdIndex& index, CellR
         }
         case CellKind::InbetweenEdge: {
             const auto& c = layer.inbetweenEdges[ref.index];
-            auto a = c.closed ? chainTime(layer, index, c.beforeCycle)
-                              : chainTime(layer, index, c.beforePath);
-            auto b = c.closed ? chainTime(layer, index, c.afterCycle)
-                              : chainTime(layer, index, c.afterPath);
+            auto a = c.closed ? chainTime(layer, index, c.beforeCycle) : chainTime(layer, index, c.beforePath);
+            auto b = c.closed ? chainTime(layer, index, c.afterCycle) : chainTime(layer, index, c.afterPath);
             if (!a || !b) return std::nullopt;
             return TimeSpan{*a, *b};
         }
         case CellKind::InbetweenFace: {
             const auto& c = layer.inbetweenFaces[ref.index];
             std::optional<double> a, b;
-            if (!c.beforeFaces.empty())
-                a = keyTime(layer, index, c.beforeFaces.front(), CellKind::KeyFace);
-            else if (!c.cycles.empty())
-                a = animatedCycleEnd(layer, index, c.cycles.front(), true);
-            if (!c.afterFaces.empty())
-                b = keyTime(layer, index, c.afterFaces.front(), CellKind::KeyFace);
-            else if (!c.cycles.empty())
-                b = animatedCycleEnd(layer, index, c.cycles.front(), false);
+            if (!c.beforeFaces.empty()) a = keyTime(layer, index, c.beforeFaces.front(), CellKind::KeyFace);
+            else if (!c.cycles.empty()) a = animatedCycleEnd(layer, index, c.cycles.front(), true);
+            if (!c.afterFaces.empty()) b = keyTime(layer, index, c.afterFaces.front(), CellKind::KeyFace);
+            else if (!c.cycles.empty()) b = animatedCycleEnd(layer, index, c.cycles.front(), false);
             if (!a || !b) return std::nullopt;
             return TimeSpan{*a, *b};
         }
@@ -238,8 +230,8 @@ void directRefs(const Layer& layer, const IdIndex& index, CellRef ref, std::vect
             for (Id f : c.afterFaces) want(f, {CellKind::KeyFace});
             for (const AnimatedCycle& ac : c.cycles)
                 for (const AnimatedCycleNode& n : ac.nodes)
-                    want(n.cell, {CellKind::KeyVertex, CellKind::KeyEdge,
-                                  CellKind::InbetweenVertex, CellKind::InbetweenEdge});
+                    want(n.cell,
+                         {CellKind::KeyVertex, CellKind::KeyEdge, CellKind::InbetweenVertex, CellKind::InbetweenEdge});
             break;
         }
     }
@@ -278,8 +270,7 @@ std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef 
 StarIndex::StarIndex(const Layer& layer, const IdIndex& index) {
     for (CellKind k : kCellKinds) star_[k].resize(layer.count(k));
     for (CellRef r : layer.order)
-        for (CellRef b : boundary(layer, index, r))
-            star_[b.kind][b.index].push_back(r);
+        for (CellRef b : boundary(layer, index, r)) star_[b.kind][b.index].push_back(r);
 }
 
 const std::vector<CellRef>& StarIndex::star(CellRef ref) const {

@@ -60,8 +60,7 @@ const char* readStatusName(ReadStatus s) noexcept {
     return "?";
 }
 
-ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes,
-                    Diagnostics& diags) {
+ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes, Diagnostics& diags) {
     out.clear();
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
@@ -78,8 +77,7 @@ ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64
         long size = std::ftell(f);
         if (size >= 0 && static_cast<std::uint64_t>(size) > maxBytes) {
             diags.report(Code::LimitBytes, "'" + path + "' has " + std::to_string(size) +
-                                               " bytes, more than the limit of " +
-                                               std::to_string(maxBytes));
+                                               " bytes, more than the limit of " + std::to_string(maxBytes));
             std::fclose(f);
             return ReadStatus::LimitExceeded;
         }
@@ -99,8 +97,8 @@ ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64
         std::size_t n = std::fread(out.data() + used, 1, want, f);
         used += n;
         if (used > maxBytes) {
-            diags.report(Code::LimitBytes, "'" + path + "' is larger than the limit of " +
-                                               std::to_string(maxBytes) + " bytes");
+            diags.report(Code::LimitBytes,
+                         "'" + path + "' is larger than the limit of " + std::to_string(maxBytes) + " bytes");
             status = ReadStatus::LimitExceeded;
             break;
         }

@@ -34,10 +34,8 @@ Statistics computeStatistics(const Document& doc) {
 
 static std::string number(double v) {
     std::string s;
-    if (std::isfinite(v))
-        detail::appendNumber(s, v);
-    else
-        s = "null";
+    if (std::isfinite(v)) detail::appendNumber(s, v);
+    else s = "null";
     return s;
 }
 
@@ -111,10 +109,11 @@ std::string jsonString(const std::string& in) {
 }
 
 std::string reportJson(const std::vector<FileReport>& files) {
-    static const char* const typeNames[8] = {"key-vertex",       "key-open-edge",       "key-closed-edge",
-                                             "key-face",         "inbetween-vertex",    "inbetween-open-edge",
-                                             "inbetween-closed-edge", "inbetween-face"};
-    std::string j = "{\n  \"validator\": \"libvac " VAC_VERSION_STRING "\",\n  \"formatVersion\": \"1.0\",\n  \"files\": [";
+    static const char* const typeNames[8] = {
+        "key-vertex",       "key-open-edge",       "key-closed-edge",       "key-face",
+        "inbetween-vertex", "inbetween-open-edge", "inbetween-closed-edge", "inbetween-face"};
+    std::string j =
+        "{\n  \"validator\": \"libvac " VAC_VERSION_STRING "\",\n  \"formatVersion\": \"1.0\",\n  \"files\": [";
     for (std::size_t fi = 0; fi < files.size(); ++fi) {
         const FileReport& f = files[fi];
         const Diagnostics& d = *f.diagnostics;

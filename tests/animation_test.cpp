@@ -231,7 +231,8 @@ std::vector<KeyDrawing> randomDrawings(std::mt19937& rng) {
             Blob a = kept[kept.size() - 2], b = kept.back();
             auto fa = from[from.size() - 2], fb = from.back();
             std::string ra = fa.first.empty() ? a.region : fa.first[0], rb = fb.first.empty() ? b.region : fb.first[0];
-            std::string oa = fa.second.empty() ? a.outer : fa.second[0], ob = fb.second.empty() ? b.outer : fb.second[0];
+            std::string oa = fa.second.empty() ? a.outer : fa.second[0],
+                        ob = fb.second.empty() ? b.outer : fb.second[0];
             bool newA = std::none_of(blobs.begin(), blobs.end(), [&](const Blob& x) { return x.region == ra; });
             bool newB = std::none_of(blobs.begin(), blobs.end(), [&](const Blob& x) { return x.region == rb; });
             if (!newA && !newB && ra != rb) {
@@ -394,7 +395,8 @@ TEST(Animation, DepthPlacementAndCycleHelpersForLayerBuilderUsers) {
     EXPECT_EQ(rc.nodes[0].next, 2u);
     EXPECT_EQ(rc.nodes[0].previous, 2u);
     EXPECT_EQ(rc.nodes[1].next, 1u);
-    AnimatedCycle tc = timeChainCycle({{1, Orientation::Forward}, {2, Orientation::Forward}, {3, Orientation::Forward}});
+    AnimatedCycle tc =
+        timeChainCycle({{1, Orientation::Forward}, {2, Orientation::Forward}, {3, Orientation::Forward}});
     EXPECT_EQ(tc.nodes[0].before, kNullLabel);
     EXPECT_EQ(tc.nodes[1].before, 1u);
     EXPECT_EQ(tc.nodes[1].after, 3u);

@@ -54,7 +54,8 @@ std::string withEntries(const std::string& file, const std::function<void(std::v
     EXPECT_NE(index.data(), nullptr);
     std::vector<binary::IndexEntry> entries = binary::parseIndex(index);
     edit(entries);
-    const std::size_t begin = static_cast<std::size_t>(index.data() - payload.data()) - 1 - binary::varintBytes(index.size());
+    const std::size_t begin =
+        static_cast<std::size_t>(index.data() - payload.data()) - 1 - binary::varintBytes(index.size());
     const std::size_t end = static_cast<std::size_t>(index.data() - payload.data()) + index.size();
     std::string coded;
     binary::Encoder e(coded, 0);
@@ -115,7 +116,8 @@ TEST(BinaryTimeIndex, SlicesOfARangeAreSlicesOfTheWhole) {
         EXPECT_EQ(f.drawables.size(), whole.drawables.size()) << t;
     }
     // 120 strokes in chunks of 16 cells: a slice decodes well under the whole.
-    EXPECT_LT(decoded / static_cast<double>(times(doc).size()), 0.6) << "a slice should decode a part of a long animation";
+    EXPECT_LT(decoded / static_cast<double>(times(doc).size()), 0.6)
+        << "a slice should decode a part of a long animation";
 }
 
 TEST(BinaryTimeIndex, RangesValidateAndReadWithFileOffsets) {
@@ -200,16 +202,22 @@ TEST(BinaryTimeIndex, LyingChunksNeverGiveASlice) {
     const double elsewhere = honest->chunks().back().end + 100;  // a time no cell is near
     const std::vector<std::pair<std::string, std::function<void(std::vector<binary::IndexEntry>&)>>> lies = {
         {"counts", [&](auto& e) { e[j].cells[0] += 1, e[j + 1].cells[0] -= 1; }},
-        {"ids", [&](auto& e) { e[j].maxId = e[j].minId; e[j].start = e[j].end = elsewhere; }},
+        {"ids",
+         [&](auto& e) {
+             e[j].maxId = e[j].minId;
+             e[j].start = e[j].end = elsewhere;
+         }},
         {"a span its key cells are not in", [&](auto& e) { e[j].start = e[j].end = elsewhere; }},
-        {"bytes that are not whole fields", [&](auto& e) { e[j].length -= 1, e[j + 1].offset -= 1, e[j + 1].length += 1; }},
+        {"bytes that are not whole fields",
+         [&](auto& e) { e[j].length -= 1, e[j + 1].offset -= 1, e[j + 1].length += 1; }},
     };
     for (const auto& [name, edit] : lies) {
         const std::string lying = withEntries(bytes, edit);
         Diagnostics d;
         auto reader = BinaryRangeReader::fromBytes(lying, ReadOptions{}, d);
         ASSERT_TRUE(reader) << name << "\n" << test::dump(d);
-        const double t = name == "counts" || name == "bytes that are not whole fields" ? honest->chunks()[j].start : elsewhere;
+        const double t =
+            name == "counts" || name == "bytes that are not whole fields" ? honest->chunks()[j].start : elsewhere;
         SliceResult s;
         EXPECT_FALSE(reader->sliceAt(t, s, d)) << name;
         EXPECT_TRUE(d.has(Code::IndexSpan) || d.has(Code::IndexRange)) << name << "\n" << test::dump(d);

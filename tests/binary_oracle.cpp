@@ -15,12 +15,10 @@ template <class Dec, class Raw>
 void scalar(double v, double def, Dec&& dec, Raw&& raw) {
     if (sameBits(v, def)) return;
     std::uint64_t code = 0;
-    if (encodeScalar(v, code))
-        dec(code);
-    else
-        raw(v);
+    if (encodeScalar(v, code)) dec(code);
+    else raw(v);
 }
-#define VAC_PUT(msg, field, value, def)                                       \
+#define VAC_PUT(msg, field, value, def)                                                  \
     scalar((value), (def), [&](std::uint64_t code_) { (msg).set_##field##_dec(code_); }, \
            [&](double raw_) { (msg).set_##field##_raw(raw_); })
 
@@ -32,10 +30,8 @@ void putColor(M& m, const Color& c, const Color& def) {
     bool decimal = true;
     for (int i = 0; i < 4 && decimal; ++i) decimal = encodeScalar(v[i], codes[i]);
     for (int i = 0; i < 4; ++i) {
-        if (decimal)
-            m.add_color(codes[i]);
-        else
-            m.add_color_raw(v[i]);
+        if (decimal) m.add_color(codes[i]);
+        else m.add_color_raw(v[i]);
     }
 }
 
@@ -71,7 +67,7 @@ struct CurveWriter {
         }
         keepZerosBack(n, zeros);
         pb::Numbers* (pb::KeyEdge::*out[3])() = {&pb::KeyEdge::mutable_curve_x, &pb::KeyEdge::mutable_curve_y,
-                                                &pb::KeyEdge::mutable_curve_width};
+                                                 &pb::KeyEdge::mutable_curve_width};
         for (int j = 0; j < 3; ++j) {
             const SequenceCode& c = code[j];
             const std::size_t left = zeros[j];
@@ -201,7 +197,11 @@ bool putCells(pb::Layer& out, const Layer& l, std::string& error) {
                 const std::uint32_t gap = n.label - previous - 1u;
                 previous = n.label;
                 const std::uint64_t v[6] = {std::uint64_t{gap} * 3 + static_cast<std::uint64_t>(n.orientation),
-                                            n.cell, n.previous + 1u, n.next + 1u, n.before + 1u, n.after + 1u};
+                                            n.cell,
+                                            n.previous + 1u,
+                                            n.next + 1u,
+                                            n.before + 1u,
+                                            n.after + 1u};
                 nodes->Add(v, v + 6);
             }
         }

@@ -50,7 +50,8 @@ void expectRoundTrip(const Document& doc, const std::string& name) {
         Read r = decode(bytes);
         ASSERT_TRUE(r.result.ok()) << name << "\n" << test::dump(r.diags);
         EXPECT_FALSE(r.diags.hasErrors()) << name << "\n" << test::dump(r.diags);
-        EXPECT_TRUE(r.result.document == doc) << name << (compress ? " (zlib)" : "") << ": the document read back differs";
+        EXPECT_TRUE(r.result.document == doc)
+            << name << (compress ? " (zlib)" : "") << ": the document read back differs";
         EXPECT_EQ(encode(r.result.document, compress), bytes) << name << ": writing again changed the bytes";
     }
 }
@@ -119,7 +120,8 @@ TEST(BinaryRoundTrip, EveryValidConformanceFileThroughBinaryAndBack) {
             for (std::size_t li = 0; li < r.result.document.layers.size(); ++li)
                 for (CellRef ref : r.result.document.layers[li].order) {
                     Location loc = r.result.sourceMap.locate(static_cast<int>(li), ref);
-                    EXPECT_TRUE(loc.offset != kNoOffset && loc.offset < kBinaryHeaderSize + (compress ? 1u << 20 : bytes.size()))
+                    EXPECT_TRUE(loc.offset != kNoOffset &&
+                                loc.offset < kBinaryHeaderSize + (compress ? 1u << 20 : bytes.size()))
                         << f;
                 }
         }
@@ -210,7 +212,8 @@ TEST(BinaryRoundTrip, StringsExtrasSettingsAndOrder) {
     Id e = b.keyOpenEdge(0, v, w, {{0, 0, 1}, {10, 0, 1}});
     l.keyVertices[0].extras.attributes.push_back({"ext:weight", "3"});
     l.keyVertices[0].extras.elements.push_back("<ext:note a=\"1\">text &amp; more</ext:note>");
-    Id f = b.keyFace(0, {steinerCycle(v), halfedgeCycle({forward(e), backward(e)}, -0.0)}, Color{}, WindingRule::Negative);
+    Id f =
+        b.keyFace(0, {steinerCycle(v), halfedgeCycle({forward(e), backward(e)}, -0.0)}, Color{}, WindingRule::Negative);
     Id v2 = b.keyVertex(2, {0, 5});
     Id w2 = b.keyVertex(2, {10, 5});
     Id e2 = b.keyOpenEdge(2, v2, w2, {{0, 5, 1}, {10, 5, 1}});
@@ -470,10 +473,8 @@ TEST(BinaryContainer, EveryTruncationAndEveryByteFlipIsReportedNeverACrash) {
             Read r = decode(bad);
             // Every flip is caught by the signature, the header checks or the CRC-32, except
             // in the minor version: that is a legal file of a newer minor version.
-            if (i == 10 || i == 11)
-                EXPECT_TRUE(test::hasCode(r.diags, Code::NewerMinorVersion)) << i;
-            else
-                EXPECT_TRUE(r.diags.hasErrors()) << "byte " << i << (compress ? " (zlib)" : "");
+            if (i == 10 || i == 11) EXPECT_TRUE(test::hasCode(r.diags, Code::NewerMinorVersion)) << i;
+            else EXPECT_TRUE(r.diags.hasErrors()) << "byte " << i << (compress ? " (zlib)" : "");
         }
     }
 }
@@ -533,8 +534,11 @@ TEST(BinaryContainer, NewerMinorVersionIsReadWithAWarningAndUnknownFieldsAreIgno
     // Field 100 of a KeyEdge: unknown to this version.
     std::string payload = m.SerializeAsString();
     pb::Document withUnknown = oneEdge();
-    withUnknown.mutable_layers(0)->mutable_key_edges(0)->GetReflection()->MutableUnknownFields(
-        withUnknown.mutable_layers(0)->mutable_key_edges(0))->AddVarint(100, 5);
+    withUnknown.mutable_layers(0)
+        ->mutable_key_edges(0)
+        ->GetReflection()
+        ->MutableUnknownFields(withUnknown.mutable_layers(0)->mutable_key_edges(0))
+        ->AddVarint(100, 5);
     Read r = decode(wrap(withUnknown));
     ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
     ASSERT_TRUE(test::hasCode(r.diags, Code::UnknownField));
@@ -561,71 +565,92 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
     const Case cases[] = {
         {"raw NaN time", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_time_raw(NAN); },
          Code::NonFiniteNumber, "/layers[0]/key_edges[0]/time"},
-        {"infinite curve", [](pb::Document& m) {
+        {"infinite curve",
+         [](pb::Document& m) {
              pb::Numbers* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
              x->add_raw(INFINITY);
              m.mutable_layers(0)->mutable_curve_deltas()->RemoveLast();
-         }, Code::NonFiniteNumber, "/layers[0]/key_edges[0]/curve_x"},
-        {"colour out of range", [](pb::Document& m) {
+         },
+         Code::NonFiniteNumber, "/layers[0]/key_edges[0]/curve_x"},
+        {"colour out of range",
+         [](pb::Document& m) {
              auto* e = m.mutable_layers(0)->mutable_key_edges(0);
              for (double v : {256.0, 0.0, 0.0, 1.0}) e->add_color_raw(v);
-         }, Code::ColorOutOfRange, "/layers[0]/key_edges[0]/color"},
-        {"alpha out of range", [](pb::Document& m) {
+         },
+         Code::ColorOutOfRange, "/layers[0]/key_edges[0]/color"},
+        {"alpha out of range",
+         [](pb::Document& m) {
              auto* e = m.mutable_layers(0)->mutable_key_edges(0);
              for (std::uint64_t v : {0u, 0u, 0u, 4u << 5}) e->add_color(v);  // alpha 2: zigzag(2) = 4
-         }, Code::ColorOutOfRange, "/layers[0]/key_edges[0]/color"},
-        {"three colour channels", [](pb::Document& m) {
+         },
+         Code::ColorOutOfRange, "/layers[0]/key_edges[0]/color"},
+        {"three colour channels",
+         [](pb::Document& m) {
              auto* e = m.mutable_layers(0)->mutable_key_edges(0);
              for (double v : {1.0, 2.0, 3.0}) e->add_color_raw(v);
-         }, Code::BadField, "/layers[0]/key_edges[0]/color"},
+         },
+         Code::BadField, "/layers[0]/key_edges[0]/color"},
         {"id too large", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_id(3000000000u); },
          Code::BadId, "/layers[0]/key_edges[0]/id"},
-        {"decimal beyond 2^53", [](pb::Document& m) {
-             m.mutable_layers(0)->set_curve_deltas(0, std::int64_t{1} << 53);
-         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
-        {"both raw and deltas", [](pb::Document& m) {
+        {"decimal beyond 2^53",
+         [](pb::Document& m) { m.mutable_layers(0)->set_curve_deltas(0, std::int64_t{1} << 53); }, Code::BadField,
+         "/layers[0]/key_edges[0]/curve_x"},
+        {"both raw and deltas",
+         [](pb::Document& m) {
              m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_raw(1.0);
              m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->set_scale(1);
-         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
-        {"exception index beyond the values", [](pb::Document& m) {
+         },
+         Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
+        {"exception index beyond the values",
+         [](pb::Document& m) {
              auto* x = m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x();
              x->add_exception_index(1);
              x->add_exception_value(5 << 5);
-         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
-        {"exception without its value", [](pb::Document& m) {
-             m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_exception_index(0);
-         }, Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
-        {"order above 2", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y()->set_order(3); },
+         },
+         Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
+        {"exception without its value",
+         [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_x()->add_exception_index(0); },
+         Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
+        {"order above 2",
+         [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->mutable_curve_y()->set_order(3); },
          Code::BadField, "/layers[0]/key_edges[0]/curve_y"},
         {"deltas left over", [](pb::Document& m) { m.mutable_layers(0)->add_curve_deltas(1); }, Code::BadField,
          "/layers[0]/curve_deltas"},
         {"deltas missing", [](pb::Document& m) { m.mutable_layers(0)->mutable_key_edges(0)->set_samples(2); },
          Code::BadField, "/layers[0]/key_edges[0]/curve_x"},
-        {"unknown winding", [](pb::Document& m) {
+        {"unknown winding",
+         [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_key_faces();
              f->set_id(9);
              f->set_winding(static_cast<pb::Winding>(9));
              m.mutable_layers(0)->add_order(pb::KEY_FACE);
-         }, Code::BadField, "/layers[0]/key_faces[0]/winding"},
-        {"unknown cell kind in the order", [](pb::Document& m) { m.mutable_layers(0)->add_order(static_cast<pb::CellKind>(3)); },
-         Code::BadField, "/layers[0]/order"},
+         },
+         Code::BadField, "/layers[0]/key_faces[0]/winding"},
+        {"unknown cell kind in the order",
+         [](pb::Document& m) { m.mutable_layers(0)->add_order(static_cast<pb::CellKind>(3)); }, Code::BadField,
+         "/layers[0]/order"},
         {"bad UTF-8 layer name", [](pb::Document& m) { m.mutable_layers(0)->set_name("\xC3("); }, Code::BadString,
          "/layers[0]/name"},
         {"fps zero", [](pb::Document& m) { m.mutable_playback()->set_fps_dec(0); }, Code::BadValue, "/playback/fps"},
-        {"unknown attribute kept", [](pb::Document& m) {
+        {"unknown attribute kept",
+         [](pb::Document& m) {
              auto* a = m.mutable_layers(0)->mutable_key_edges(0)->mutable_extras()->add_attributes();
              a->set_name("weight");
              a->set_value("1");
-         }, Code::UnknownAttribute, "/layers[0]/key_edges[0]/extras/attributes[0]"},
-        {"kept attribute repeating a known one", [](pb::Document& m) {
+         },
+         Code::UnknownAttribute, "/layers[0]/key_edges[0]/extras/attributes[0]"},
+        {"kept attribute repeating a known one",
+         [](pb::Document& m) {
              auto* a = m.mutable_layers(0)->mutable_key_edges(0)->mutable_extras()->add_attributes();
              a->set_name("curve");
              a->set_value("1");
-         }, Code::BadField, "/layers[0]/key_edges[0]/extras/attributes[0]"},
-        {"kept element not XML", [](pb::Document& m) {
-             m.mutable_layers(0)->mutable_extras()->add_elements("</layer><layer>");
-         }, Code::BadField, "/layers[0]/extras/elements[0]"},
-        {"node label too large", [](pb::Document& m) {
+         },
+         Code::BadField, "/layers[0]/key_edges[0]/extras/attributes[0]"},
+        {"kept element not XML",
+         [](pb::Document& m) { m.mutable_layers(0)->mutable_extras()->add_elements("</layer><layer>"); },
+         Code::BadField, "/layers[0]/extras/elements[0]"},
+        {"node label too large",
+         [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_inbetween_faces();
              f->set_id(5);
              pb::AnimatedCycle* c = f->add_cycles();
@@ -634,13 +659,16 @@ TEST(BinaryPayload, SemanticChecksMatchTheXmlReader) {
                                      std::uint64_t{1}, std::uint64_t{0}, std::uint64_t{0}})
                  c->add_nodes(v);
              m.mutable_layers(0)->add_order(pb::INBETWEEN_FACE);
-         }, Code::BadId, "/layers[0]/inbetween_faces[0]/cycles[0]/nodes"},
-        {"animated cycle not 6 numbers per node", [](pb::Document& m) {
+         },
+         Code::BadId, "/layers[0]/inbetween_faces[0]/cycles[0]/nodes"},
+        {"animated cycle not 6 numbers per node",
+         [](pb::Document& m) {
              auto* f = m.mutable_layers(0)->add_inbetween_faces();
              f->set_id(5);
              for (std::uint64_t v : {1u, 1u, 1u, 1u, 1u}) f->add_cycles()->add_nodes(v);
              m.mutable_layers(0)->add_order(pb::INBETWEEN_FACE);
-         }, Code::BadField, "/layers[0]/inbetween_faces[0]/cycles[0]/nodes"},
+         },
+         Code::BadField, "/layers[0]/inbetween_faces[0]/cycles[0]/nodes"},
     };
     for (const Case& c : cases) {
         pb::Document m = oneEdge();
@@ -664,7 +692,8 @@ TEST(BinaryPayload, UnknownXmlContentIsReportedAlikeInBothEncodings) {
     ASSERT_TRUE(p.result.ok());
     Read r = decode(encode(p.result.document));
     ASSERT_TRUE(r.result.ok());
-    EXPECT_EQ(test::codeNames(r.diags), test::codeNames(p.diags)) << test::dump(r.diags) << "--\n" << test::dump(p.diags);
+    EXPECT_EQ(test::codeNames(r.diags), test::codeNames(p.diags)) << test::dump(r.diags) << "--\n"
+                                                                  << test::dump(p.diags);
     EXPECT_TRUE(r.result.document == p.result.document);
     ReadOptions drop;
     drop.keepExtras = false;
@@ -711,7 +740,8 @@ TEST(BinaryConformance, EveryInvalidFileGivesItsCodeAndExitStatus) {
         std::string bytes = test::readText(file);
         ASSERT_FALSE(bytes.empty()) << file;
         Diagnostics d;
-        static_cast<void>(readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d));  // its diagnostics
+        static_cast<void>(
+            readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d));  // its diagnostics
         EXPECT_EQ(test::codeNames(d).empty() ? "" : test::codeNames(d).front(), code) << file << "\n" << test::dump(d);
         std::string out;
         EXPECT_EQ(test::run(test::tool("vac-validate") + " '" + file + "'", &out), exitStatus) << file << "\n" << out;
@@ -763,7 +793,9 @@ std::string packed(std::initializer_list<std::uint64_t> values) {
     for (std::uint64_t v : values) w.varint(v);
     return w.out;
 }
-std::uint64_t zigzag(std::int64_t v) { return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63); }
+std::uint64_t zigzag(std::int64_t v) {
+    return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
+}
 std::string layerWith(const std::string& cells) { return Wire().bytes(4, cells).out; }
 
 bool libprotobufParses(const std::string& payload) {
@@ -774,7 +806,8 @@ bool libprotobufParses(const std::string& payload) {
 // What a reader reports, without offsets (they move when libprotobuf re-serialises).
 std::string reportOf(const Diagnostics& d) {
     std::string s;
-    for (const Diagnostic& x : d.items()) s += std::string(codeInfo(x.code).name) + " " + x.location.path + ": " + x.message + "\n";
+    for (const Diagnostic& x : d.items())
+        s += std::string(codeInfo(x.code).name) + " " + x.location.path + ": " + x.message + "\n";
     return s;
 }
 
@@ -849,7 +882,8 @@ TEST(BinaryWire, UnpackedAndSplitRepeatedFieldsReadLikePacked) {
                              .uint(12, zigzag(2))
                              .bytes(12, packed({zigzag(0), zigzag(0)}))
                              .out;
-    std::string color = Wire().uint(10, zigzag(10) << 5).bytes(10, packed({zigzag(20) << 5, zigzag(30) << 5})).uint(10, 2 * 32).out;
+    std::string color =
+        Wire().uint(10, zigzag(10) << 5).bytes(10, packed({zigzag(20) << 5, zigzag(30) << 5})).uint(10, 2 * 32).out;
     std::string edge = Wire().uint(1, 4).uint(4, 1).bytes(7, x).uint(12, 3).out + color;
     std::string payload = Wire().bytes(4, Wire().bytes(5, edge).out + deltas).out;
     expectLikeLibprotobuf(payload, "unpacked");
@@ -858,7 +892,7 @@ TEST(BinaryWire, UnpackedAndSplitRepeatedFieldsReadLikePacked) {
     EXPECT_FALSE(r.diags.hasErrors()) << test::dump(r.diags);
     const KeyEdge& e = r.result.document.layers[0].keyEdges[0];
     ASSERT_EQ(e.curve.size(), 3u);
-    EXPECT_EQ(e.curve[0].x, 1.0);   // scale 1: 10 / 10
+    EXPECT_EQ(e.curve[0].x, 1.0);  // scale 1: 10 / 10
     EXPECT_EQ(e.curve[1].x, 1.5);
     EXPECT_EQ(e.curve[2].x, 1.2);
     EXPECT_EQ(e.curve[2].y, 9.0);
@@ -885,8 +919,9 @@ TEST(BinaryWire, RepeatedSubMessagesMergeAndTheLastScalarWins) {
                            .bytes(15, Wire().bytes(1, Wire().bytes(1, "ext:a").bytes(2, "1").out).out)
                            .bytes(15, Wire().bytes(1, Wire().bytes(1, "ext:b").bytes(2, "2").out).out)
                            .out;
-    std::string payload = Wire().bytes(4, Wire().bytes(5, edge).bytes(12, packed({zigzag(125), zigzag(3), zigzag(1)})).out).out +
-                          Wire().bytes(2, Wire().uint(5, zigzag(30) << 5).out).bytes(2, Wire().uint(7, 1).out).out;
+    std::string payload =
+        Wire().bytes(4, Wire().bytes(5, edge).bytes(12, packed({zigzag(125), zigzag(3), zigzag(1)})).out).out +
+        Wire().bytes(2, Wire().uint(5, zigzag(30) << 5).out).bytes(2, Wire().uint(7, 1).out).out;
     expectLikeLibprotobuf(payload, "merged");
     Read r = decode(wrap(payload));
     ASSERT_TRUE(r.result.ok()) << test::dump(r.diags);
@@ -920,7 +955,8 @@ TEST(BinaryWire, UnknownFieldsOfEveryWireTypeAreSkippedAndReported) {
                               .group(103, Wire().uint(1, 5).group(2, Wire().fixed32(3, 9).out).out)
                               .fixed32(104, 7)
                               .out;
-    std::string vertex = Wire().uint(1, 6).out + unknown + Wire().bytes(1, "not an id").uint(4, (zigzag(3) << 5) | 0).out;
+    std::string vertex =
+        Wire().uint(1, 6).out + unknown + Wire().bytes(1, "not an id").uint(4, (zigzag(3) << 5) | 0).out;
     std::string payload = layerWith(Wire().bytes(4, vertex).out + unknown) + unknown;
     expectLikeLibprotobuf(payload, "unknown fields");
     Read r = decode(wrap(payload));
@@ -931,7 +967,8 @@ TEST(BinaryWire, UnknownFieldsOfEveryWireTypeAreSkippedAndReported) {
     for (const Diagnostic& d : r.diags.items()) {
         EXPECT_EQ(d.code, Code::UnknownField) << test::dump(r.diags);
         const bool cell = d.location.path == "/layers[0]/key_vertices[0]";
-        EXPECT_NE(d.message.find(cell ? "100, 101, 102, 103, 104, 1 are" : "100, 101, 102, 103, 104 are"), std::string::npos)
+        EXPECT_NE(d.message.find(cell ? "100, 101, 102, 103, 104, 1 are" : "100, 101, 102, 103, 104 are"),
+                  std::string::npos)
             << d.message;
         paths.push_back(d.location.path);
     }
@@ -949,10 +986,10 @@ TEST(BinaryWire, UnknownFieldsOfEveryWireTypeAreSkippedAndReported) {
 TEST(BinaryWire, MalformedPackedArraysAndOverlongTagsAreBadPayload) {
     const std::string tenContinuations(10, '\x80');
     for (const std::string& curve :
-         {Wire().bytes(7, "\x80").out,                              // a varint cut at the end of its array
+         {Wire().bytes(7, "\x80").out,                                     // a varint cut at the end of its array
           Wire().bytes(7, tenContinuations + std::string(1, '\x01')).out,  // an 11-byte varint
-          Wire().bytes(3, "1234567").out,                           // 7 bytes of doubles
-          std::string("\x88\x80\x80\x80\x80\x00", 6)}) {            // a 6-byte tag
+          Wire().bytes(3, "1234567").out,                                  // 7 bytes of doubles
+          std::string("\x88\x80\x80\x80\x80\x00", 6)}) {                   // a 6-byte tag
         std::string edge = Wire().uint(1, 1).uint(4, 1).bytes(7, curve).out;
         std::string p = layerWith(Wire().bytes(5, edge).out);
         expectLikeLibprotobuf(p, "malformed");
@@ -1003,7 +1040,8 @@ TEST(BinaryWire, TrailingZeroDeltasAreLeftOut) {
             edge->mutable_curve_x()->set_kept(1);
         } else {
             edge->set_samples(17);  // 3 deltas present: at most 16
-            for (pb::Numbers* n : {edge->mutable_curve_x(), edge->mutable_curve_y(), edge->mutable_curve_width()}) n->set_kept(1);
+            for (pb::Numbers* n : {edge->mutable_curve_x(), edge->mutable_curve_y(), edge->mutable_curve_width()})
+                n->set_kept(1);
         }
         Read r = decode(wrap(d));
         EXPECT_TRUE(test::hasCode(r.diags, Code::BadField)) << bad << test::dump(r.diags);
@@ -1014,7 +1052,8 @@ TEST(BinaryWire, TrailingZeroDeltasAreLeftOut) {
     pb::Document huge = oneEdge();
     pb::KeyEdge* edge = huge.mutable_layers(0)->mutable_key_edges(0);
     edge->set_samples(std::uint64_t{1} << 40);
-    for (pb::Numbers* n : {edge->mutable_curve_x(), edge->mutable_curve_y(), edge->mutable_curve_width()}) n->set_kept(1);
+    for (pb::Numbers* n : {edge->mutable_curve_x(), edge->mutable_curve_y(), edge->mutable_curve_width()})
+        n->set_kept(1);
     Read r = decode(wrap(huge));
     EXPECT_TRUE(test::hasCode(r.diags, Code::LimitSamples)) << test::dump(r.diags);
     EXPECT_FALSE(test::hasCode(r.diags, Code::BadField)) << test::dump(r.diags);
@@ -1046,12 +1085,12 @@ TEST(BinaryWire, AnimatedCycleLabelsAreGapCoded) {
     ASSERT_TRUE(m.ParseFromString(payloadOf(encode(doc))));
     const pb::AnimatedCycle& a = m.layers(0).inbetween_faces(0).cycles(0);
     ASSERT_EQ(a.nodes_size(), 30);
-    EXPECT_EQ(a.nodes(0), 1u * 3 + 0);   // label 1: gap 1 from "before the first"
-    EXPECT_EQ(a.nodes(6), 0u * 3 + 1);   // label 2: gap 0, forward
-    EXPECT_EQ(a.nodes(12), 0u * 3 + 2);  // label 3: gap 0, backward
+    EXPECT_EQ(a.nodes(0), 1u * 3 + 0);              // label 1: gap 1 from "before the first"
+    EXPECT_EQ(a.nodes(6), 0u * 3 + 1);              // label 2: gap 0, forward
+    EXPECT_EQ(a.nodes(12), 0u * 3 + 2);             // label 3: gap 0, backward
     EXPECT_EQ(a.nodes(24), 0x80000000ull * 3 + 1);  // label 0 after 2^31 - 1: gap 2^31 (mod 2^32)
-    EXPECT_EQ(a.nodes(2), 0u);           // previous: none
-    EXPECT_EQ(a.nodes(8), 2u);           // previous: label 1, + 1
+    EXPECT_EQ(a.nodes(2), 0u);                      // previous: none
+    EXPECT_EQ(a.nodes(8), 2u);                      // previous: label 1, + 1
 }
 
 // A value not exact at its sequence's scale is an exception (spec 10.4.2): the others keep
@@ -1072,7 +1111,7 @@ TEST(BinaryWire, ExceptionsKeepTheScaleOfTheOtherValues) {
     EXPECT_EQ(x.scale(), 1u);
     ASSERT_EQ(x.exception_index_size(), 2);
     EXPECT_EQ(x.exception_index(0), 11u);
-    EXPECT_EQ(x.exception_index(1), 8u);  // 20 = 11 + 1 + 8
+    EXPECT_EQ(x.exception_index(1), 8u);                                    // 20 = 11 + 1 + 8
     EXPECT_EQ(x.exception_value(1), (std::uint64_t{120123} * 2) << 5 | 3);  // 120.123: n 120123, k 3
 }
 

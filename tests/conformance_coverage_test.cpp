@@ -181,7 +181,8 @@ TEST(ConformanceCoverage, EveryFileReportsExactlyTheExpectedCodesAndCells) {
         }
         EXPECT_TRUE(oneOfTheSets) << f["file"].s << "\n" << test::dump(diags);
         for (const Json& c : should["cells"].a) wantCells.insert(static_cast<Id>(c.n));
-        if (should["cells"].type == Json::Array) EXPECT_EQ(cells, wantCells) << f["file"].s << "\n" << test::dump(diags);
+        if (should["cells"].type == Json::Array)
+            EXPECT_EQ(cells, wantCells) << f["file"].s << "\n" << test::dump(diags);
         EXPECT_EQ(diags.hasErrors(), !f["expect"]["must"]["valid"].b) << f["file"].s << "\n" << test::dump(diags);
     }
 }

@@ -106,7 +106,7 @@ TEST(Eval, ClosedInbetweenEdgeStartsAtS0AndShrinksToAPoint) {
     EvalEngine ev(l);
     std::vector<Sample> c;
     ASSERT_TRUE(ev.edgeCurve(refOf(l, ce), 0, c));
-    EXPECT_EQ(c.size(), 202u);  // floor(400 / 2) + 2
+    EXPECT_EQ(c.size(), 202u);            // floor(400 / 2) + 2
     EXPECT_NEAR(c.front().x, 100, 1e-9);  // a quarter of the way round
     EXPECT_NEAR(c.front().y, 0, 1e-9);
     EXPECT_EQ(c.front().x, c.back().x);
@@ -161,8 +161,7 @@ TEST(Eval, MalformedAnimatedCyclesTerminate) {
     EXPECT_FALSE(ev.animatedCycleAt(open, 5, out, walk, &err));
     EXPECT_EQ(err, EvalError::OpenOrbit);
     // before/after links that ping-pong without reaching t.
-    AnimatedCycle pingPong{{{1, k2, Orientation::Forward, 1, 1, 2, 2},
-                            {2, k2, Orientation::Forward, 2, 2, 1, 1}}};
+    AnimatedCycle pingPong{{{1, k2, Orientation::Forward, 1, 1, 2, 2}, {2, k2, Orientation::Forward, 2, 2, 1, 1}}};
     EXPECT_FALSE(ev.animatedCycleAt(pingPong, 5, out, walk, &err));
     EXPECT_EQ(err, EvalError::NoNodeAtTime);
     AnimatedCycle empty;
@@ -370,7 +369,8 @@ void expectFastPathsAgree(const Layer& l, const std::string& what) {
         if (!bound || !span) continue;
         for (double t : times) {
             if (t < span->first || t > span->last) continue;
-            ASSERT_TRUE(ev.edgeCurve(r, t, curve)) << what << " edge " << l.inbetweenEdges[i].id << ": bounded but unevaluable";
+            ASSERT_TRUE(ev.edgeCurve(r, t, curve))
+                << what << " edge " << l.inbetweenEdges[i].id << ": bounded but unevaluable";
             for (const Sample& s : curve) {
                 EXPECT_LE(std::fabs(s.x), *bound) << what;
                 EXPECT_LE(std::fabs(s.y), *bound) << what;

@@ -100,8 +100,8 @@ Cost measure(const std::function<void()>& work) {
 // (for an optimized, unsanitized build), and prints what was measured.
 void expectWithin(const Cost& c, std::size_t inputBytes, double seconds, const char* what,
                   double multiple = kMemoryMultiple) {
-    std::printf("[hostile] %-40s %10zu bytes  %8.3f s  peak %8.1f MiB (%.1f x input)\n", what, inputBytes,
-                c.seconds, c.peakBytes / (1024.0 * 1024.0), c.peakBytes / static_cast<double>(inputBytes));
+    std::printf("[hostile] %-40s %10zu bytes  %8.3f s  peak %8.1f MiB (%.1f x input)\n", what, inputBytes, c.seconds,
+                c.peakBytes / (1024.0 * 1024.0), c.peakBytes / static_cast<double>(inputBytes));
     EXPECT_LT(c.seconds, seconds * kTimeScale) << what;
     // Sanitizers keep freed memory in quarantine and shadow every byte: memory is only
     // checked in plain builds.
@@ -220,8 +220,8 @@ TEST(Hostile, LongIdTimesManyBadAttributes) {
     // diagnostic must not copy the id, or the work is quadratic.
     std::string attrs;
     for (std::size_t i = 0; i < big(100000); ++i) attrs += " u" + std::to_string(i) + "=\"\"";
-    std::string text = doc("<key-vertex id=\"" + std::string(1u << 20, '0') + "1\" time=\"0\" position=\"0 0\"" +
-                           attrs + "/>");
+    std::string text =
+        doc("<key-vertex id=\"" + std::string(1u << 20, '0') + "1\" time=\"0\" position=\"0 0\"" + attrs + "/>");
     Outcome o = readHostile(text, ReadOptions{});
     EXPECT_TRUE(test::hasCode(o.diags, Code::UnknownAttribute)) << test::dump(o.diags);
     expectWithin(o.cost, text.size(), 2.0, "1 MB id x 100k bad attributes");
@@ -259,15 +259,16 @@ TEST(Hostile, AnimatedCycleWhoseLinksLoopForever) {
         nodes += std::to_string(i) + ":(" + std::to_string(10 + i % 3) + "+," + std::to_string(prev) + "," +
                  std::to_string(next) + "," + std::to_string(next) + "," + std::to_string(prev) + ") ";
     }
-    std::string text = doc(
-        "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>"
-        "<key-vertex id=\"2\" time=\"1\" position=\"0 0\"/>"
-        "<key-closed-edge id=\"10\" time=\"0\" curve=\"0,0,1 10,0,1 0,0,1\"/>"
-        "<key-closed-edge id=\"11\" time=\"1\" curve=\"0,0,1 10,0,1 0,0,1\"/>"
-        "<inbetween-closed-edge id=\"12\" before=\"[10+]\" after=\"[11+]\"/>"
-        "<key-face id=\"20\" time=\"0\" cycles=\"[10+]\"/>"
-        "<key-face id=\"21\" time=\"1\" cycles=\"[11+]\"/>"
-        "<inbetween-face id=\"30\" before=\"20\" after=\"21\" cycles=\"[" + nodes + "]\"/>");
+    std::string text =
+        doc("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>"
+            "<key-vertex id=\"2\" time=\"1\" position=\"0 0\"/>"
+            "<key-closed-edge id=\"10\" time=\"0\" curve=\"0,0,1 10,0,1 0,0,1\"/>"
+            "<key-closed-edge id=\"11\" time=\"1\" curve=\"0,0,1 10,0,1 0,0,1\"/>"
+            "<inbetween-closed-edge id=\"12\" before=\"[10+]\" after=\"[11+]\"/>"
+            "<key-face id=\"20\" time=\"0\" cycles=\"[10+]\"/>"
+            "<key-face id=\"21\" time=\"1\" cycles=\"[11+]\"/>"
+            "<inbetween-face id=\"30\" before=\"20\" after=\"21\" cycles=\"[" +
+            nodes + "]\"/>");
     Outcome o = readHostile(text, ReadOptions{});
     ASSERT_TRUE(o.result.ok()) << test::dump(o.diags);
     // The orbit rules (spec 3.8) belong to the full validator; before it is built only the
@@ -317,11 +318,12 @@ TEST(Hostile, ManyAnimatedCyclesOverManyNodes) {
     }
     std::string cycles;
     for (int c = 0; c < cyclesCount; ++c) cycles += "[" + nodes + "] ";
-    std::string text = doc(
-        "<key-closed-edge id=\"10\" time=\"0\" curve=\"0,0,1 10,0,1 10,10,1 0,0,1\"/>"
-        "<key-closed-edge id=\"11\" time=\"1\" curve=\"0,0,1 10,0,1 10,10,1 0,0,1\"/>"
-        "<inbetween-closed-edge id=\"12\" before=\"[10+]\" after=\"[11+]\"/>"
-        "<inbetween-face id=\"30\" cycles=\"" + cycles + "\"/>");
+    std::string text =
+        doc("<key-closed-edge id=\"10\" time=\"0\" curve=\"0,0,1 10,0,1 10,10,1 0,0,1\"/>"
+            "<key-closed-edge id=\"11\" time=\"1\" curve=\"0,0,1 10,0,1 10,10,1 0,0,1\"/>"
+            "<inbetween-closed-edge id=\"12\" before=\"[10+]\" after=\"[11+]\"/>"
+            "<inbetween-face id=\"30\" cycles=\"" +
+            cycles + "\"/>");
     Outcome o = readHostile(text, ReadOptions{});
     ASSERT_TRUE(o.result.ok()) << test::dump(o.diags);
     expectWithin(o.cost, text.size(), 10.0, "300 animated cycles x 3000 nodes");
@@ -343,15 +345,14 @@ TEST(Hostile, ZlibBomb) {
     wo.compress = true;
     wo.level = 9;
     std::string bytes;
-    if (WriteResult w = encodeDocument(d, wo, bytes); !w) GTEST_SKIP() << "no binary encoding in this build: " << w.message();
+    if (WriteResult w = encodeDocument(d, wo, bytes); !w)
+        GTEST_SKIP() << "no binary encoding in this build: " << w.message();
     d = Document();
     ASSERT_LT(bytes.size(), 1u << 20) << "the payload should compress well";
     for (int which = 0; which < 2; ++which) {
         ReadOptions opt;
-        if (which == 0)
-            opt.limits.maxCompressionRatio = 10;
-        else
-            opt.limits.maxBytes = 1u << 16;  // below the payload: zero samples take a quarter byte each (spec 10.4.2)
+        if (which == 0) opt.limits.maxCompressionRatio = 10;
+        else opt.limits.maxBytes = 1u << 16;  // below the payload: zero samples take a quarter byte each (spec 10.4.2)
         Outcome o = readHostile(bytes, opt, false);
         EXPECT_FALSE(o.result.ok()) << test::dump(o.diags);
         bool limit = false;
@@ -359,7 +360,8 @@ TEST(Hostile, ZlibBomb) {
             limit |= x.severity == Severity::Fatal && std::strncmp(codeInfo(x.code).name, "LIMIT_", 6) == 0;
         EXPECT_TRUE(limit) << test::dump(o.diags);
         // Rejected before inflating: well under the size the payload would take.
-        expectWithin(o.cost, bytes.size(), 1.0, which == 0 ? "zlib bomb, ratio limit 10" : "zlib bomb, byte limit 64 KB");
+        expectWithin(o.cost, bytes.size(), 1.0,
+                     which == 0 ? "zlib bomb, ratio limit 10" : "zlib bomb, byte limit 64 KB");
         if (!kSanitized && o.cost.peakBytes >= 0) EXPECT_LT(o.cost.peakBytes, 32.0 * 1024 * 1024);
     }
 }
@@ -440,4 +442,3 @@ TEST(Hostile, BinaryMillionEmptyCells) {
     EXPECT_TRUE(test::hasCode(small.diags, Code::LimitCells)) << test::dump(small.diags);
     expectWithin(small.cost, bytes.size(), 1.0, "binary: 1 M empty cells, limit 1000", 8.0);
 }
-

@@ -21,12 +21,14 @@ const char* const kDocument =
     "<vac version=\"1.0\" xmlns:x=\"urn:x\" x:root=\"r&amp;1\">\n"
     "  <meta key=\"title &amp; more\" value=\"tab&#9;lf&#10;cr&#13; &lt;&gt;&quot; \xc3\xa9 \xf0\x9f\x99\x82\"/>\n"
     "  <meta key=\"title &amp; more\" value=\"\"/>\n"
-    "  <x:tool name=\"t\">text inside <x:b>bold</x:b> &amp; a tail<!-- a comment --><?pi data?><![CDATA[<raw>]]></x:tool>\n"
+    "  <x:tool name=\"t\">text inside <x:b>bold</x:b> &amp; a tail<!-- a comment --><?pi "
+    "data?><![CDATA[<raw>]]></x:tool>\n"
     "  <playback start=\"0\" end=\"1\" fps=\"24\" x:pb=\"2\"/>\n"
     "  <canvas x=\"0\" y=\"0\" width=\"10\" height=\"10\" x:cv=\"3\"/>\n"
     "  <layer name=\"L\" x:layer=\"4\">\n"
     "    <background color=\"rgba(1,2,3,1)\" x:bg=\"5\"/>\n"
-    "    <key-vertex id=\"1\" time=\"0\" position=\"0 0\" x:weight=\"6\"><x:note lang=\"en\">vertex note</x:note></key-vertex>\n"
+    "    <key-vertex id=\"1\" time=\"0\" position=\"0 0\" x:weight=\"6\"><x:note lang=\"en\">vertex "
+    "note</x:note></key-vertex>\n"
     "    <key-vertex id=\"2\" time=\"0\" position=\"10 0\"/>\n"
     "    <key-open-edge id=\"3\" time=\"0\" start=\"1\" end=\"2\" curve=\"0,0,1 10,0,1\" x:e=\"7\">"
     "<x:deep><x:deeper a=\"1\">  spaced  </x:deeper></x:deep></key-open-edge>\n"
@@ -36,10 +38,22 @@ const char* const kDocument =
     "</vac>\n";
 
 const char* const kMarkers[] = {
-    "x:root=\"r&amp;1\"", "title &amp; more", "&#9;lf&#10;cr&#13; &lt;&gt;&quot; \xc3\xa9 \xf0\x9f\x99\x82", "value=\"\"",
-    "text inside <x:b>bold</x:b> &amp; a tail", "x:pb=\"2\"", "x:cv=\"3\"", "x:layer=\"4\"", "x:bg=\"5\"",
-    "x:weight=\"6\"", "<x:note lang=\"en\">vertex note</x:note>", "x:e=\"7\"", "<x:deeper a=\"1\">  spaced  </x:deeper>",
-    "<x:layer-ext>layer text</x:layer-ext>", "<x:after>after the layers</x:after>", "<![CDATA[<raw>]]>",
+    "x:root=\"r&amp;1\"",
+    "title &amp; more",
+    "&#9;lf&#10;cr&#13; &lt;&gt;&quot; \xc3\xa9 \xf0\x9f\x99\x82",
+    "value=\"\"",
+    "text inside <x:b>bold</x:b> &amp; a tail",
+    "x:pb=\"2\"",
+    "x:cv=\"3\"",
+    "x:layer=\"4\"",
+    "x:bg=\"5\"",
+    "x:weight=\"6\"",
+    "<x:note lang=\"en\">vertex note</x:note>",
+    "x:e=\"7\"",
+    "<x:deeper a=\"1\">  spaced  </x:deeper>",
+    "<x:layer-ext>layer text</x:layer-ext>",
+    "<x:after>after the layers</x:after>",
+    "<![CDATA[<raw>]]>",
 };
 
 }  // namespace

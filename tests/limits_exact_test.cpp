@@ -49,7 +49,12 @@ std::vector<Row> rows() {
     auto list = [](Limits& l, std::uint64_t v) { l.maxListLength = v; };
     auto str = [](Limits& l, std::uint64_t v) { l.maxStringBytes = v; };
     return {
-        {"layers", Code::LimitLayers, [](std::uint32_t n) { Document d; d.layers.resize(n); return d; },
+        {"layers", Code::LimitLayers,
+         [](std::uint32_t n) {
+             Document d;
+             d.layers.resize(n);
+             return d;
+         },
          [](Limits& l, std::uint64_t v) { l.maxLayers = static_cast<std::uint32_t>(v); }},
         {"cells of a layer", Code::LimitCells,
          [](std::uint32_t n) {
@@ -68,7 +73,9 @@ std::vector<Row> rows() {
          },
          [](Limits& l, std::uint64_t v) { l.maxSamplesPerCurve = v; }},
         {"halfedges of a face cycle", Code::LimitCycleLength,
-         [](std::uint32_t n) { return oneLayer([n](Layer& l) { LayerBuilder(l).keyFace(0, {halfedgeCycle(halfedges(n))}); }); },
+         [](std::uint32_t n) {
+             return oneLayer([n](Layer& l) { LayerBuilder(l).keyFace(0, {halfedgeCycle(halfedges(n))}); });
+         },
          list},
         {"cycles of a face", Code::LimitCycleLength,
          [](std::uint32_t n) {
@@ -92,7 +99,9 @@ std::vector<Row> rows() {
          },
          list},
         {"faces before an inbetween face", Code::LimitCycleLength,
-         [](std::uint32_t n) { return oneLayer([n](Layer& l) { LayerBuilder(l).inbetweenFace(std::vector<Id>(n, 3), {}, {}); }); },
+         [](std::uint32_t n) {
+             return oneLayer([n](Layer& l) { LayerBuilder(l).inbetweenFace(std::vector<Id>(n, 3), {}, {}); });
+         },
          list},
         {"animated cycles of a face", Code::LimitCycleLength,
          [](std::uint32_t n) {
@@ -148,7 +157,8 @@ std::vector<Row> rows() {
          },
          depth},
         {"nesting under a layer", Code::LimitDepth,
-         [](std::uint32_t n) { return oneLayer([n](Layer& l) { l.extras.elements.push_back(nested(n - 2)); }); }, depth},
+         [](std::uint32_t n) { return oneLayer([n](Layer& l) { l.extras.elements.push_back(nested(n - 2)); }); },
+         depth},
         {"nesting under the document", Code::LimitDepth,
          [](std::uint32_t n) {
              Document d;
@@ -191,7 +201,9 @@ TEST(LimitsExact, EachLimitFailsAtExactlyLimitPlusOne) {
 // The byte limit counts the input as given (XML) and the container bytes or, compressed, the
 // declared payload (binary).
 TEST(LimitsExact, BytesAndCompressionRatio) {
-    Document doc = oneLayer([](Layer& l) { LayerBuilder(l).keyClosedEdge(0, std::vector<Sample>(500, Sample{1, 2, 3})); });
+    Document doc = oneLayer([](Layer& l) {
+        LayerBuilder(l).keyClosedEdge(0, std::vector<Sample>(500, Sample{1, 2, 3}));
+    });
     std::string xml;
     ASSERT_TRUE(writeXml(doc, xml).ok());
     for (std::uint64_t limit : {std::uint64_t{xml.size()}, std::uint64_t{xml.size() - 1}}) {
@@ -226,7 +238,8 @@ TEST(LimitsExact, BytesAndCompressionRatio) {
         o.limits.maxBytes = limit;
         Diagnostics d;
         static_cast<void>(readBinary(bin, o, d));
-        EXPECT_EQ(d.has(Code::LimitDecompressed) || d.has(Code::LimitBytes), limit < payload) << limit << " " << test::dump(d);
+        EXPECT_EQ(d.has(Code::LimitDecompressed) || d.has(Code::LimitBytes), limit < payload)
+            << limit << " " << test::dump(d);
     }
     for (std::uint64_t limit : {std::uint64_t{plain.size()}, std::uint64_t{plain.size() - 1}}) {
         ReadOptions o;

@@ -42,13 +42,16 @@ TEST(Limits, EachLimitHasItsCode) {
     EXPECT_TRUE(has(readWith(test::layerXml("<key-face id=\"1\" time=\"0\" cycles=\"[2+ 3+ 4+ 5+]\"/>"),
                              [](Limits& l) { l.maxListLength = 3; }),
                     "LIMIT_CYCLE_LENGTH"));
-    EXPECT_TRUE(has(readWith(test::layerXml("<inbetween-face id=\"1\" cycles=\"[1:(2+,1,1,_,_) 2:(2+,2,2,_,_) 3:(2+,3,3,_,_)]\"/>"),
-                             [](Limits& l) { l.maxNodesPerCycle = 2; }),
-                    "LIMIT_NODES"));
-    EXPECT_TRUE(has(readWith(test::layerXml("<key-vertex id=\"1\" time=\"0\" position=\"0 0\" note=\"" + std::string(100, 'x') + "\"/>"),
+    EXPECT_TRUE(has(
+        readWith(test::layerXml("<inbetween-face id=\"1\" cycles=\"[1:(2+,1,1,_,_) 2:(2+,2,2,_,_) 3:(2+,3,3,_,_)]\"/>"),
+                 [](Limits& l) { l.maxNodesPerCycle = 2; }),
+        "LIMIT_NODES"));
+    EXPECT_TRUE(has(readWith(test::layerXml("<key-vertex id=\"1\" time=\"0\" position=\"0 0\" note=\"" +
+                                            std::string(100, 'x') + "\"/>"),
                              [](Limits& l) { l.maxStringBytes = 50; }),
                     "LIMIT_STRING"));
-    EXPECT_TRUE(has(readWith(test::layerXml("<a><b><c><d/></c></b></a>"), [](Limits& l) { l.maxDepth = 3; }), "LIMIT_DEPTH"));
+    EXPECT_TRUE(
+        has(readWith(test::layerXml("<a><b><c><d/></c></b></a>"), [](Limits& l) { l.maxDepth = 3; }), "LIMIT_DEPTH"));
 }
 
 // The reader that finds a file too large says so in its status: what the caller's sink keeps

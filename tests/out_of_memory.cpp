@@ -192,7 +192,8 @@ int main(int argc, char** argv) {
                 if (!w.ok()) return "refused: " + w.message();
                 return out == expected ? "" : "other bytes";
             } catch (const std::bad_alloc&) {
-                if (out != onThrow) return "bad_alloc left the output changed: " + std::to_string(out.size()) + " bytes";
+                if (out != onThrow)
+                    return "bad_alloc left the output changed: " + std::to_string(out.size()) + " bytes";
                 throw;
             }
         };
@@ -218,17 +219,20 @@ int main(int argc, char** argv) {
         {"readXml(buffer)",
          readCase([&](vac::Diagnostics& d) { return vac::readXml(std::vector<char>(xml.begin(), xml.end()), {}, d); })},
         {"readBinary", readCase([&](vac::Diagnostics& d) { return vac::readBinary(binary, {}, d); })},
-        {"writeXml", writeCase("prefix" + referenceXml, "prefix", [&](std::string& out) { return vac::writeXml(doc, out); })},
+        {"writeXml",
+         writeCase("prefix" + referenceXml, "prefix", [&](std::string& out) { return vac::writeXml(doc, out); })},
         {"writeBinary", writeCase(binary, "", [&](std::string& out) { return vac::writeBinary(doc, {}, out); })},
-        {"writeBinary(compressed)", writeCase("", "", [&](std::string& out) {
-             vac::WriteOptions o;
-             o.compress = true;
-             vac::WriteResult w = vac::writeBinary(doc, o, out);
-             if (w.ok()) out.clear();  // the bytes are checked by readBinary; here only the outcome
-             return w;
-         })},
-        {"writeVec(lossy)", writeCase(referenceVec, "",
-                                      [&](std::string& out) { return vac::writeVec(doc, vecOptions, out); })},
+        {"writeBinary(compressed)",
+         writeCase("", "",
+                   [&](std::string& out) {
+                       vac::WriteOptions o;
+                       o.compress = true;
+                       vac::WriteResult w = vac::writeBinary(doc, o, out);
+                       if (w.ok()) out.clear();  // the bytes are checked by readBinary; here only the outcome
+                       return w;
+                   })},
+        {"writeVec(lossy)",
+         writeCase(referenceVec, "", [&](std::string& out) { return vac::writeVec(doc, vecOptions, out); })},
         {"validate", validateCase(1)},
         {"validate(threads=2)", validateCase(2)},
         {"validate(threads=3)", validateCase(3)},

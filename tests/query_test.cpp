@@ -67,7 +67,7 @@ TEST(Query, TimeSpansAndExistence) {
     std::vector<Id> ids;
     for (CellRef r : at5) ids.push_back(l.idOf(r));
     EXPECT_EQ(ids, (std::vector<Id>{15, 7, 8, 9, 12}));  // depth order
-    EXPECT_EQ(cellsAt(l, index, 0.0).size(), 5u);          // faces 13, vertices 1, 2, edge 3, edge 10
+    EXPECT_EQ(cellsAt(l, index, 0.0).size(), 5u);        // faces 13, vertices 1, 2, edge 3, edge 10
 }
 
 TEST(Query, BoundaryAndStar) {

@@ -64,7 +64,7 @@ TEST(Render, OpenStrokeOutlineHasBisectorJoinsAndRoundCaps) {
         EXPECT_NEAR(distanceToSegment(p), 1.0, 1e-12);
         if (p.x > 10 + 1e-9 || p.x < -1e-9) ++onCap;
     }
-    EXPECT_EQ(onCap, 6u);  // the half circles reach beyond the ends
+    EXPECT_EQ(onCap, 6u);                 // the half circles reach beyond the ends
     EXPECT_NEAR(capped[4].x, 11, 1e-12);  // the tip of the end cap, in the middle of its arc
 }
 

@@ -34,7 +34,11 @@ const std::regex kPath(R"(^(/[^/\[\]@]+(\[[0-9]+\])?(\[@id=[^/\]]*\])?)+(/@[^/\[
 bool isUtf8(const std::string& s) {
     for (std::size_t i = 0; i < s.size();) {
         auto c = static_cast<unsigned char>(s[i]);
-        std::size_t n = c < 0x80 ? 1 : c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+        std::size_t n = c < 0x80                 ? 1
+                        : c >= 0xC2 && c <= 0xDF ? 2
+                        : c >= 0xE0 && c <= 0xEF ? 3
+                        : c >= 0xF0 && c <= 0xF4 ? 4
+                                                 : 0;
         if (n == 0 || i + n > s.size()) return false;
         for (std::size_t k = 1; k < n; ++k)
             if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
@@ -89,9 +93,9 @@ TEST(ValidateSummary, TheSummaryLineSaysInvalid) {
 
 // 9.2.1: the reader and the validator name a cell with the same path.
 TEST(LocationPath, ReaderAndValidatorAgreeOnACell) {
-    test::Parsed p = test::parseAndValidate(layerOf(
-        "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n"
-        "<key-open-edge id=\"3\" time=\"0\" start=\"1\" end=\"9\" curve=\"0,0,1 10,0,1\" odd=\"1\"/>"));
+    test::Parsed p = test::parseAndValidate(
+        layerOf("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n"
+                "<key-open-edge id=\"3\" time=\"0\" start=\"1\" end=\"9\" curve=\"0,0,1 10,0,1\" odd=\"1\"/>"));
     std::string reader, validator;
     for (const Diagnostic& x : p.diags.items()) {
         EXPECT_TRUE(std::regex_match(x.location.path, kPath)) << x.location.path;
@@ -115,7 +119,8 @@ TEST(LocationPath, EveryConformanceDiagnosticFollowsTheSyntax) {
         if (r.ok()) validate(r.document, ValidateOptions{}, d, &r.sourceMap);
         for (const Diagnostic& x : d.items()) {
             ++checked;
-            if (!x.location.path.empty()) EXPECT_TRUE(std::regex_match(x.location.path, kPath)) << f << ": " << x.location.path;
+            if (!x.location.path.empty())
+                EXPECT_TRUE(std::regex_match(x.location.path, kPath)) << f << ": " << x.location.path;
         }
 #if VAC_HAVE_BINARY
         if (!r.ok() || bytes.find("<vac") == std::string::npos) continue;
@@ -125,7 +130,8 @@ TEST(LocationPath, EveryConformanceDiagnosticFollowsTheSyntax) {
         ReadResult rb = readBinary(bin, ReadOptions{}, db);
         if (rb.ok()) validate(rb.document, ValidateOptions{}, db, &rb.sourceMap);
         for (const Diagnostic& x : db.items())
-            if (!x.location.path.empty()) EXPECT_TRUE(std::regex_match(x.location.path, kPath)) << f << " (binary): " << x.location.path;
+            if (!x.location.path.empty())
+                EXPECT_TRUE(std::regex_match(x.location.path, kPath)) << f << " (binary): " << x.location.path;
 #endif
     }
     EXPECT_GT(checked, 50u);
@@ -140,11 +146,13 @@ TEST(LocationPath, IdTextIsQuoted) {
 
 // 9.6: bytes that are not UTF-8 are shown as \xNN, and reports stay UTF-8 and JSON.
 TEST(ReportText, InvalidBytesAreEscaped) {
-    EXPECT_EQ(reportText("a\xff" "b"), "a\\xFFb");
-    EXPECT_EQ(reportText("\xc3\xa9\xc3"), "\xc3\xa9\\xC3");           // é kept, a cut sequence escaped
-    EXPECT_EQ(reportText("\xed\xa0\x80"), "\\xED\\xA0\\x80");         // a surrogate
-    EXPECT_EQ(reportText("\xc0\xaf"), "\\xC0\\xAF");                  // an overlong '/'
-    EXPECT_EQ(reportText("tab\there\n"), "tab\\x09here\\x0A");        // controls too (one line each)
+    EXPECT_EQ(reportText("a\xff"
+                         "b"),
+              "a\\xFFb");
+    EXPECT_EQ(reportText("\xc3\xa9\xc3"), "\xc3\xa9\\xC3");     // é kept, a cut sequence escaped
+    EXPECT_EQ(reportText("\xed\xa0\x80"), "\\xED\\xA0\\x80");   // a surrogate
+    EXPECT_EQ(reportText("\xc0\xaf"), "\\xC0\\xAF");            // an overlong '/'
+    EXPECT_EQ(reportText("tab\there\n"), "tab\\x09here\\x0A");  // controls too (one line each)
     EXPECT_EQ(jsonString("\xff\""), "\"\\\\xFF\\\"\"");
     Diagnostics d;
     ReadResult r = readAny(layerOf("<key-vertex id=\"1\xff\" time=\"0\" position=\"0 0\"/><z\xfe/>"), d);

@@ -166,7 +166,7 @@ TEST(Slice, HoleAppearsAndClosedEdgeShrinks) {
     ASSERT_TRUE(s.keyEdges[0].closed);
     for (const Sample& q : s.keyEdges[0].curve) {
         EXPECT_NEAR(q.x, 230, 0.2);  // (30 + 80) / 640 away at most
-        EXPECT_EQ(q.width, 3.0);  // a shrinking edge keeps the before cycle's widths
+        EXPECT_EQ(q.width, 3.0);     // a shrinking edge keeps the before cycle's widths
     }
     Layer at10 = slice(shrink, 10).document.layers[0];
     ASSERT_EQ(at10.keyFaces.size(), 1u);

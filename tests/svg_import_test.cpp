@@ -137,7 +137,8 @@ TEST(SvgImport, CurvesStayWithinTheTolerance) {
         SvgImportOptions o;
         o.tolerance = tol;
         SvgImport in = readSvgDrawing(
-            R"SVG(<svg xmlns="http://www.w3.org/2000/svg"><circle id="c" cx="0" cy="0" r="100" stroke="red"/></svg>)SVG", o);
+            R"SVG(<svg xmlns="http://www.w3.org/2000/svg"><circle id="c" cx="0" cy="0" r="100" stroke="red"/></svg>)SVG",
+            o);
         const KeyStroke* c = stroke(in.drawing, "c");
         ASSERT_TRUE(c);
         const auto& p = c->points;
@@ -194,14 +195,16 @@ TEST(SvgImport, ShapesAndNestedTransforms) {
     const KeyStroke* rc = stroke(in.drawing, "rc#b0");
     ASSERT_TRUE(rc);
     double cx = 0, cy = 0;
-    for (const Sample& p : rc->points) cx += p.x / static_cast<double>(rc->points.size()), cy += p.y / static_cast<double>(rc->points.size());
+    for (const Sample& p : rc->points)
+        cx += p.x / static_cast<double>(rc->points.size()), cy += p.y / static_cast<double>(rc->points.size());
     // rotate(45 10 10) moves the centre (0, 0) to (10, 10 - 10·√2), then scale 2 and move.
     EXPECT_NEAR(cx, 120, 1e-6);
     EXPECT_NEAR(cy, 50 + 2 * (10 - 10 * std::sqrt(2.0)), 1e-6);
 }
 
 TEST(SvgImport, WhatVacCannotHoldIsWarnedNeverDropped) {
-    SvgImport in = readSvgDrawing(R"SVG(<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">
+    SvgImport in =
+        readSvgDrawing(R"SVG(<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink">
   <defs><linearGradient id="g"><stop offset="0" stop-color="red"/></linearGradient>
     <clipPath id="clip"><rect width="5" height="5"/></clipPath></defs>
   <style>path { fill: red; }</style>
@@ -221,9 +224,9 @@ TEST(SvgImport, WhatVacCannotHoldIsWarnedNeverDropped) {
     std::string w = formatSvgWarnings(in.warnings);
     for (const char* s : {"<rect id=\"grad\">: fill 'url(#g)': gradients", "<rect id=\"fallback\">", "fallback colour",
                           "<text id=\"t\">", "<image id=\"img\">", "<use id=\"u\">", "<style>: <style> CSS",
-                          "<path id=\"dash\">: dashes", "<path id=\"filt\">: filter", "<path id=\"clipped\">: clip-path",
-                          "<path id=\"broken\">: path data: bad arguments of 'L'", "<path id=\"wide\">: stroke-width",
-                          "unknown element <blink>"})
+                          "<path id=\"dash\">: dashes", "<path id=\"filt\">: filter",
+                          "<path id=\"clipped\">: clip-path", "<path id=\"broken\">: path data: bad arguments of 'L'",
+                          "<path id=\"wide\">: stroke-width", "unknown element <blink>"})
         EXPECT_NE(w.find(s), std::string::npos) << s << "\n" << w;
     EXPECT_EQ(region(in.drawing, "fallback#fill")->color.g, 255);
     EXPECT_FALSE(region(in.drawing, "grad#fill"));
@@ -242,8 +245,8 @@ TEST(SvgImport, HostileGeometryIsBoundedNotHung) {
     SvgImportOptions o;
     o.tolerance = 1e-6;
     o.maxPoints = 20000;
-    SvgImport in = readSvgDrawing("<svg xmlns='http://www.w3.org/2000/svg'><path id='p' stroke='red' fill='none' d='" + d +
-                                      "'/><path id='q' stroke='red' fill='none' d='" + d + "'/></svg>",
+    SvgImport in = readSvgDrawing("<svg xmlns='http://www.w3.org/2000/svg'><path id='p' stroke='red' fill='none' d='" +
+                                      d + "'/><path id='q' stroke='red' fill='none' d='" + d + "'/></svg>",
                                   o);
     ASSERT_TRUE(in.ok());
     std::string w = formatSvgWarnings(in.warnings);
@@ -253,8 +256,9 @@ TEST(SvgImport, HostileGeometryIsBoundedNotHung) {
     for (const KeyStroke& s : in.drawing.strokes) points += s.points.size();
     EXPECT_LE(points, o.maxPoints + 65536u);  // one cubic may overshoot by its own points
     // Transforms that overflow give points the builder rejects clearly.
-    in = readSvgDrawing("<svg xmlns='http://www.w3.org/2000/svg'><path id='big' stroke='red' "
-                        "transform='scale(1e200)' d='M0 0 L 1e200 1e200'/></svg>");
+    in = readSvgDrawing(
+        "<svg xmlns='http://www.w3.org/2000/svg'><path id='big' stroke='red' "
+        "transform='scale(1e200)' d='M0 0 L 1e200 1e200'/></svg>");
     AnimationResult r = buildAnimation({in.drawing});
     ASSERT_FALSE(r.ok());
     EXPECT_NE(formatAnimationErrors(r.errors).find("big: point 0 is not finite"), std::string::npos);
@@ -287,7 +291,10 @@ TEST(SvgImport, ASequenceOfFilesBuildsAnAnimationByIds) {
     std::ofstream((dir / "b.svg").string()) << b;
     std::string out = (dir / "anim.vac").string(), log;
     EXPECT_EQ(test::run(test::tool("vac-svg") + " " + (dir / "a.svg").string() + " " + (dir / "b.svg").string() +
-                            " --times 0,12 -o " + out, &log), 0) << log;
+                            " --times 0,12 -o " + out,
+                        &log),
+              0)
+        << log;
     EXPECT_EQ(test::run(test::tool("vac-validate") + " " + out, &log), 0) << log;
     EXPECT_EQ(test::run(test::tool("vac-svg") + " " + (dir / "a.svg").string() + " --times 0,1 -o " + out, &log), 2);
     EXPECT_NE(log.find("one time per file"), std::string::npos) << log;

@@ -31,11 +31,11 @@ TEST(Svg, DrawsFacesWithTheirWindingRuleAndStrokesWithCaps) {
     Document doc = load(test::sourcePath("conformance/valid/key-cells.vac"));
     std::string svg = vac::test::svgOf(slice(doc, 0).document);
     EXPECT_NE(svg.find("viewBox=\"0 0 400 300\""), std::string::npos);
-    EXPECT_EQ(count(svg, "fill-rule=\"evenodd\""), 2u);  // faces 20 and 22
-    EXPECT_EQ(count(svg, "fill-rule=\"nonzero\" d="), 6u);  // 5 open and 1 closed stroke outlines
+    EXPECT_EQ(count(svg, "fill-rule=\"evenodd\""), 2u);                       // faces 20 and 22
+    EXPECT_EQ(count(svg, "fill-rule=\"nonzero\" d="), 6u);                    // 5 open and 1 closed stroke outlines
     EXPECT_EQ(count(svg, "fill-opacity=\"0.5\" fill-rule=\"nonzero\""), 1u);  // face 21
-    EXPECT_EQ(count(svg, "<circle"), 2u * 4);  // round caps of the 4 open edges
-    EXPECT_NE(svg.find("fill=\"rgb(255,0,0)\""), std::string::npos);  // edge 3 is red
+    EXPECT_EQ(count(svg, "<circle"), 2u * 4);                                 // round caps of the 4 open edges
+    EXPECT_NE(svg.find("fill=\"rgb(255,0,0)\""), std::string::npos);          // edge 3 is red
     // Depth order: face 20 is drawn before the edges on top of it.
     EXPECT_LT(svg.find("fill=\"rgb(190,230,255)\""), svg.find("<circle"));
 }
@@ -69,8 +69,8 @@ TEST(VacSlice, WritesEveryFormatForEveryValidFileAndTheSvgRenders) {
         std::vector<double> k = test::documentKeyTimes(doc);
         ASSERT_FALSE(k.empty()) << f;
         double a = k.front(), b = k.back(), step = b > a ? (b - a) / 8 : 1;
-        std::string range = test::timeName(a).substr(1) + ":" + test::timeName(b).substr(1) + ":" +
-                            test::timeName(step).substr(1);
+        std::string range =
+            test::timeName(a).substr(1) + ":" + test::timeName(b).substr(1) + ":" + test::timeName(step).substr(1);
         expected += (b > a ? 9 : 1) + 1;  // frames and the contact sheet
         std::string log;
         std::string frames = (out / (stem + "_%04d.svg")).string();

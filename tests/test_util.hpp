@@ -34,10 +34,10 @@ std::string dump(const Diagnostics& d);
 
 /// What the writers give for output the test expects to be writable: a refusal fails the
 /// current test (with the writer's message) and gives "".
-std::string xmlOf(const Document& doc);  // writeXml()
-std::string sliceTextOf(const Document& slice, double t);  // sliceText()
-std::string sliceJsonOf(const Document& slice, double t);  // sliceJson()
-std::string svgOf(const Document& slice, const SvgOptions& options = {});  // renderSvg()
+std::string xmlOf(const Document& doc);                                                // writeXml()
+std::string sliceTextOf(const Document& slice, double t);                              // sliceText()
+std::string sliceJsonOf(const Document& slice, double t);                              // sliceJson()
+std::string svgOf(const Document& slice, const SvgOptions& options = {});              // renderSvg()
 std::string contactSheetOf(const std::vector<ContactFrame>& frames, int columns = 6);  // renderContactSheet()
 
 /// Runs a command; returns its exit status and captures stdout+stderr.

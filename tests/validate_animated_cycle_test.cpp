@@ -16,19 +16,22 @@ namespace {
 
 std::string figure6() { return test::readText(test::sourcePath("conformance/valid/figure6.vac")); }
 
-std::vector<std::string> codesOfDoc(const std::string& doc) { return test::codeNames(test::parseAndValidate(doc).diags); }
+std::vector<std::string> codesOfDoc(const std::string& doc) {
+    return test::codeNames(test::parseAndValidate(doc).diags);
+}
 
 // Closed edges 1 (t0), 2 (t5), 3 (t10); inbetween closed edges 4: 1->2, 5: 2->3, 6: 1->3;
 // key faces 10 (t0) and 11 (t10); inbetween face 20 with the given cycles.
 std::string disc(const std::string& cycles, const std::string& extra = "") {
     std::string c = "0,0,1 5,5,1 0,0,1";
-    return test::layerXml("<key-closed-edge id=\"1\" time=\"0\" curve=\"" + c + "\"/>\n<key-closed-edge id=\"2\" time=\"5\" curve=\"" +
-                          c + "\"/>\n<key-closed-edge id=\"3\" time=\"10\" curve=\"" + c + "\"/>\n" +
-                          "<inbetween-closed-edge id=\"4\" before=\"[1+]\" after=\"[2+]\"/>\n"
-                          "<inbetween-closed-edge id=\"5\" before=\"[2+]\" after=\"[3+]\"/>\n"
-                          "<inbetween-closed-edge id=\"6\" before=\"[1+]\" after=\"[3+]\"/>\n"
-                          "<key-face id=\"10\" time=\"0\" cycles=\"[1+]\"/>\n<key-face id=\"11\" time=\"10\" cycles=\"[3+]\"/>\n" +
-                          extra + "<inbetween-face id=\"20\" before=\"10\" after=\"11\" cycles=\"" + cycles + "\"/>\n");
+    return test::layerXml(
+        "<key-closed-edge id=\"1\" time=\"0\" curve=\"" + c + "\"/>\n<key-closed-edge id=\"2\" time=\"5\" curve=\"" +
+        c + "\"/>\n<key-closed-edge id=\"3\" time=\"10\" curve=\"" + c + "\"/>\n" +
+        "<inbetween-closed-edge id=\"4\" before=\"[1+]\" after=\"[2+]\"/>\n"
+        "<inbetween-closed-edge id=\"5\" before=\"[2+]\" after=\"[3+]\"/>\n"
+        "<inbetween-closed-edge id=\"6\" before=\"[1+]\" after=\"[3+]\"/>\n"
+        "<key-face id=\"10\" time=\"0\" cycles=\"[1+]\"/>\n<key-face id=\"11\" time=\"10\" cycles=\"[3+]\"/>\n" +
+        extra + "<inbetween-face id=\"20\" before=\"10\" after=\"11\" cycles=\"" + cycles + "\"/>\n");
 }
 
 }  // namespace
@@ -95,8 +98,8 @@ TEST(ValidateAnimatedCycle, HostileLinksAreReportedQuickly) {
     std::string nodes = "[";
     const int n = 20000;
     for (int i = 0; i < n; ++i)
-        nodes += std::to_string(i) + ":(6+," + std::to_string((i + n - 1) % n) + "," + std::to_string(i == n - 1 ? 5 : (i + 1) % n) +
-                 ",_,_) ";
+        nodes += std::to_string(i) + ":(6+," + std::to_string((i + n - 1) % n) + "," +
+                 std::to_string(i == n - 1 ? 5 : (i + 1) % n) + ",_,_) ";
     nodes += "]";
     auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(codesOfDoc(disc(nodes)), codes({"CYCLE_ORBIT"}));
@@ -135,13 +138,15 @@ TEST(ValidateAnimatedCycle, EveryCycleOfAFaceIsChecked) {
         for (std::size_t n = 1; n <= 3; ++n)
             for (std::size_t at = 0; at < n; ++at) {
                 std::string cycles;
-                for (std::size_t k = 0; k < n; ++k) cycles += (k ? " " : "") + (k == at ? std::string(bad.cycle) : good);
+                for (std::size_t k = 0; k < n; ++k)
+                    cycles += (k ? " " : "") + (k == at ? std::string(bad.cycle) : good);
                 auto p = test::parseAndValidate(disc(cycles));
                 ASSERT_EQ(test::codeNames(p.diags), codes({bad.code})) << cycles << "\n" << test::dump(p.diags);
                 const Diagnostic& d = p.diags.items()[0];
                 EXPECT_EQ(d.count, 1u) << cycles;
                 EXPECT_NE(d.message.find("animated cycle " + std::to_string(at) + ":"), std::string::npos)
-                    << cycles << "\n" << d.message;
+                    << cycles << "\n"
+                    << d.message;
             }
 }
 
@@ -150,8 +155,8 @@ TEST(ValidateAnimatedCycle, TopologyAndEvaluationAgreeOnTheFuzzedTorus) {
     // (7, 14)) whose next is a key vertex at t=14. 11.6.2 reports it; the 6.14 walk, run
     // alone, rejects the same cycle (FACE_CYCLE_UNDEFINED), so the two tiers agree.
     Diagnostics d;
-    ReadResult r = readDocumentFile(test::sourcePath("fuzz/regressions/vec/face-orbit-open-between-key-times-wellformed.vec"),
-                                    ReadOptions{}, d);
+    ReadResult r = readDocumentFile(
+        test::sourcePath("fuzz/regressions/vec/face-orbit-open-between-key-times-wellformed.vec"), ReadOptions{}, d);
     ASSERT_TRUE(r.ok()) << test::dump(d);
     validate(r.document, ValidateOptions{}, d, &r.sourceMap);
     std::vector<std::string> errors;

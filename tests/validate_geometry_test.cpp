@@ -15,8 +15,9 @@ using test::codesOf;
 namespace {
 
 std::string edge(const char* curve, const char* p1 = "0 0", const char* p2 = "10 0") {
-    return std::string("<key-vertex id=\"1\" time=\"0\" position=\"") + p1 + "\"/>\n<key-vertex id=\"2\" time=\"0\" position=\"" +
-           p2 + "\"/>\n<key-open-edge id=\"3\" time=\"0\" start=\"1\" end=\"2\" curve=\"" + curve + "\"/>\n";
+    return std::string("<key-vertex id=\"1\" time=\"0\" position=\"") + p1 +
+           "\"/>\n<key-vertex id=\"2\" time=\"0\" position=\"" + p2 +
+           "\"/>\n<key-open-edge id=\"3\" time=\"0\" start=\"1\" end=\"2\" curve=\"" + curve + "\"/>\n";
 }
 
 std::vector<std::string> withTolerance(const std::string& cells, double tolerance) {
@@ -56,14 +57,19 @@ TEST(ValidateGeometry, ToleranceIsRelativeBeyondOneUnit) {
 TEST(ValidateGeometry, ClosedCurvesAndStartingPoints) {
     EXPECT_EQ(codesOf("<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1 5,5,1 0,0,1\"/>\n"), codes({}));
     EXPECT_EQ(codesOf("<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1\"/>\n"), codes({}));
-    EXPECT_EQ(codesOf("<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1 5,5,1 0,0.5,1\"/>\n"), codes({"CURVE_NOT_CLOSED"}));
-    std::string ce = "<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1 5,5,1 0,0,1\"/>\n"
-                     "<key-closed-edge id=\"2\" time=\"1\" curve=\"0,0,1 5,5,1 0,0,1\"/>\n";
+    EXPECT_EQ(codesOf("<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1 5,5,1 0,0.5,1\"/>\n"),
+              codes({"CURVE_NOT_CLOSED"}));
+    std::string ce =
+        "<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1 5,5,1 0,0,1\"/>\n"
+        "<key-closed-edge id=\"2\" time=\"1\" curve=\"0,0,1 5,5,1 0,0,1\"/>\n";
     for (const char* s0 : {"0", "0.5", "0.999999"})
         EXPECT_EQ(codesOf(ce + "<key-face id=\"3\" time=\"0\" cycles=\"[1+]@" + s0 + "\"/>\n"), codes({})) << s0;
     for (const char* s0 : {"1", "-0.25", "7"})
-        EXPECT_EQ(codesOf(ce + "<key-face id=\"3\" time=\"0\" cycles=\"[1+]@" + s0 + "\"/>\n"), codes({"S0_OUT_OF_RANGE"})) << s0;
-    EXPECT_EQ(codesOf(ce + "<inbetween-closed-edge id=\"3\" before=\"[1+]@1.5\" after=\"[2+]\"/>\n"), codes({"S0_OUT_OF_RANGE"}));
+        EXPECT_EQ(codesOf(ce + "<key-face id=\"3\" time=\"0\" cycles=\"[1+]@" + s0 + "\"/>\n"),
+                  codes({"S0_OUT_OF_RANGE"}))
+            << s0;
+    EXPECT_EQ(codesOf(ce + "<inbetween-closed-edge id=\"3\" before=\"[1+]@1.5\" after=\"[2+]\"/>\n"),
+              codes({"S0_OUT_OF_RANGE"}));
 }
 
 TEST(ValidateGeometry, NoGeometrySkipsTheBlock) {
@@ -99,7 +105,8 @@ TEST(ValidateGeometry, VPaintTorusFilesValidate) {
         std::string path = std::string(VAC_SHARED_DIR) + "/data/vpaint/" + v + "/torus.vec";
         Diagnostics d;
         ReadResult r = readDocumentFile(path, ReadOptions{}, d);
-        if (!r.ok()) GTEST_SKIP() << "this build cannot read " << path << " (VPaint import not built)\n" << test::dump(d);
+        if (!r.ok())
+            GTEST_SKIP() << "this build cannot read " << path << " (VPaint import not built)\n" << test::dump(d);
         validate(r.document, ValidateOptions{}, d, &r.sourceMap);
         EXPECT_FALSE(d.hasErrors()) << path << "\n" << test::dump(d);
         EXPECT_EQ(r.document.cellCount(), 49u);

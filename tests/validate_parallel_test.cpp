@@ -52,7 +52,8 @@ std::string validated(const Document& doc, const Diagnostics& read, const Source
 std::string expectSameOnEveryThreadCount(const Document& doc, const Diagnostics& read, const SourceMap* map,
                                          const std::string& what, const ValidateOptions& options = {}) {
     std::string serial = validated(doc, read, map, 1, options);
-    for (unsigned t : kThreadCounts) EXPECT_EQ(validated(doc, read, map, t, options), serial) << what << ", " << t << " threads";
+    for (unsigned t : kThreadCounts)
+        EXPECT_EQ(validated(doc, read, map, t, options), serial) << what << ", " << t << " threads";
     EXPECT_EQ(validated(doc, read, map, 0, options), serial) << what << ", automatic thread count";
     return serial;
 }
@@ -61,7 +62,8 @@ std::vector<std::string> conformanceFiles() {
     std::vector<std::string> files;
     for (const auto& e : std::filesystem::recursive_directory_iterator(test::sourcePath("conformance"))) {
         std::string ext = e.path().extension().string();
-        if (e.is_regular_file() && (ext == ".vac" || ext == ".vacb" || ext == ".vec")) files.push_back(e.path().string());
+        if (e.is_regular_file() && (ext == ".vac" || ext == ".vacb" || ext == ".vec"))
+            files.push_back(e.path().string());
     }
     std::sort(files.begin(), files.end());
     return files;
@@ -131,7 +133,9 @@ Document broken(GenPreset preset, std::uint64_t seed, int changes) {
                     f.cycles[0].nodes[1].label = f.cycles[0].nodes[0].label;
                 break;
             }
-            case 11: l.inbetweenFaces[pick(l.inbetweenFaces.size())].afterFaces = {l.keyFaces[pick(l.keyFaces.size())].id}; break;
+            case 11:
+                l.inbetweenFaces[pick(l.inbetweenFaces.size())].afterFaces = {l.keyFaces[pick(l.keyFaces.size())].id};
+                break;
             case 12: l.keyEdges[pick(l.keyEdges.size())].id = l.keyVertices[pick(l.keyVertices.size())].id; break;
             case 13: l.keyVertices[pick(l.keyVertices.size())].color.r = 300; break;
         }

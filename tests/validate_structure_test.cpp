@@ -14,9 +14,7 @@ using namespace vac;
 
 namespace {
 
-std::string wrap(const std::string& cells) {
-    return "<vac version=\"1.0\">\n<layer>\n" + cells + "</layer>\n</vac>\n";
-}
+std::string wrap(const std::string& cells) { return "<vac version=\"1.0\">\n<layer>\n" + cells + "</layer>\n</vac>\n"; }
 
 }  // namespace
 
@@ -29,10 +27,10 @@ TEST(ValidateStructure, ValidConformanceFilesHaveNoErrors) {
 }
 
 TEST(ValidateStructure, UnresolvedAndWrongTypeReferences) {
-    auto p = test::parseAndValidate(wrap(
-        "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n"
-        "<key-open-edge id=\"2\" time=\"0\" start=\"1\" end=\"5\" curve=\"0,0,1\"/>\n"
-        "<inbetween-vertex id=\"3\" before=\"1\" after=\"2\"/>\n"));
+    auto p =
+        test::parseAndValidate(wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n"
+                                    "<key-open-edge id=\"2\" time=\"0\" start=\"1\" end=\"5\" curve=\"0,0,1\"/>\n"
+                                    "<inbetween-vertex id=\"3\" before=\"1\" after=\"2\"/>\n"));
     ASSERT_EQ(test::codeNames(p.diags), (std::vector<std::string>{"UNRESOLVED_REFERENCE", "WRONG_CELL_TYPE"}));
     const Diagnostic& d = p.diags.items()[0];
     EXPECT_EQ(d.cells, (std::vector<Id>{2, 5}));
@@ -42,10 +40,10 @@ TEST(ValidateStructure, UnresolvedAndWrongTypeReferences) {
 }
 
 TEST(ValidateStructure, DuplicateIdsAndNodeLabels) {
-    auto p = test::parseAndValidate(wrap(
-        "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n"
-        "<key-vertex id=\"1\" time=\"1\" position=\"0 0\"/>\n"
-        "<inbetween-face id=\"4\" cycles=\"[1:(1,1,1,_,_) 1:(1,1,1,_,_) 2:(1,1,9,_,_)]\"/>\n"));
+    auto p = test::parseAndValidate(
+        wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n"
+             "<key-vertex id=\"1\" time=\"1\" position=\"0 0\"/>\n"
+             "<inbetween-face id=\"4\" cycles=\"[1:(1,1,1,_,_) 1:(1,1,1,_,_) 2:(1,1,9,_,_)]\"/>\n"));
     EXPECT_EQ(test::codeNames(p.diags),
               (std::vector<std::string>{"DUPLICATE_ID", "DUPLICATE_NODE_LABEL", "UNRESOLVED_NODE_LABEL"}));
     EXPECT_EQ(p.diags.items()[0].location.line, 4u);  // the second use is blamed

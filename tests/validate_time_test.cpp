@@ -54,13 +54,15 @@ TEST(ValidateTime, BeforeStrictlyEarlierThanAfter) {
 }
 
 TEST(ValidateTime, InbetweenFaceTimes) {
-    std::string faces = kce(1, "0") + kce(2, "0") + kce(3, "10") + kce(4, "1") +
-                        "<key-face id=\"5\" time=\"0\" cycles=\"[1+]\"/>\n<key-face id=\"6\" time=\"0\" cycles=\"[2+]\"/>\n"
-                        "<key-face id=\"7\" time=\"10\" cycles=\"[3+]\"/>\n<key-face id=\"8\" time=\"1\" cycles=\"[4+]\"/>\n"
-                        "<inbetween-closed-edge id=\"9\" before=\"[1+]\" after=\"[3+]\"/>\n"
-                        "<inbetween-closed-edge id=\"10\" before=\"[4+]\" after=\"[3+]\"/>\n";
+    std::string faces =
+        kce(1, "0") + kce(2, "0") + kce(3, "10") + kce(4, "1") +
+        "<key-face id=\"5\" time=\"0\" cycles=\"[1+]\"/>\n<key-face id=\"6\" time=\"0\" cycles=\"[2+]\"/>\n"
+        "<key-face id=\"7\" time=\"10\" cycles=\"[3+]\"/>\n<key-face id=\"8\" time=\"1\" cycles=\"[4+]\"/>\n"
+        "<inbetween-closed-edge id=\"9\" before=\"[1+]\" after=\"[3+]\"/>\n"
+        "<inbetween-closed-edge id=\"10\" before=\"[4+]\" after=\"[3+]\"/>\n";
     auto face = [&](const char* b, const char* a, const char* cycles) {
-        return codesOf(faces + "<inbetween-face id=\"20\" before=\"" + b + "\" after=\"" + a + "\" cycles=\"" + cycles + "\"/>\n");
+        return codesOf(faces + "<inbetween-face id=\"20\" before=\"" + b + "\" after=\"" + a + "\" cycles=\"" + cycles +
+                       "\"/>\n");
     };
     EXPECT_EQ(face("5 6", "7", ""), codes({}));
     EXPECT_EQ(face("5 6", "7", "[1:(9+,1,1,_,_)]"), codes({}));

@@ -32,7 +32,9 @@ const std::string kTriangle =
     "<key-open-edge id=\"6\" time=\"0\" start=\"3\" end=\"1\" curve=\"10,10,1 0,0,1\"/>\n"
     "<key-closed-edge id=\"7\" time=\"0\" curve=\"0,0,1 5,5,1 0,0,1\"/>\n";
 
-std::string face(const std::string& cycles) { return kTriangle + "<key-face id=\"9\" time=\"0\" cycles=\"" + cycles + "\"/>\n"; }
+std::string face(const std::string& cycles) {
+    return kTriangle + "<key-face id=\"9\" time=\"0\" cycles=\"" + cycles + "\"/>\n";
+}
 
 }  // namespace
 
@@ -49,7 +51,7 @@ TEST(ValidateTopology, CycleKinds) {
     EXPECT_EQ(codesOf(face("[4+ 5+ 6+]")), codes({}));
     EXPECT_EQ(codesOf(face("[6- 5- 4-]")), codes({}));
     EXPECT_EQ(codesOf(face("[4+ 5+ 6+ 6- 5- 4-]")), codes({}));  // non-simple
-    EXPECT_EQ(codesOf(face("[4+ 4-]")), codes({}));               // slit
+    EXPECT_EQ(codesOf(face("[4+ 4-]")), codes({}));              // slit
     EXPECT_EQ(codesOf(face("[7+ 7+ 7+]")), codes({}));
     EXPECT_EQ(codesOf(face("[1]")), codes({}));
     EXPECT_EQ(codesOf(face("[7+ 7-]")), codes({"CYCLE_MIXED_HALFEDGES"}));
@@ -66,8 +68,8 @@ TEST(ValidateTopology, PathsOfOpenInbetweenEdges) {
         "<inbetween-vertex id=\"13\" before=\"3\" after=\"10\"/>\n"
         "<inbetween-vertex id=\"14\" before=\"2\" after=\"10\"/>\n";
     auto edge = [&](const char* before, const char* end) {
-        return codesOf(kTriangle + later + "<inbetween-open-edge id=\"20\" before=\"" + before + "\" after=\"10\" start=\"12\" end=\"" +
-                       end + "\"/>\n");
+        return codesOf(kTriangle + later + "<inbetween-open-edge id=\"20\" before=\"" + before +
+                       "\" after=\"10\" start=\"12\" end=\"" + end + "\"/>\n");
     };
     EXPECT_EQ(edge("4+ 5+", "13"), codes({}));
     EXPECT_EQ(edge("4+", "14"), codes({}));
@@ -90,19 +92,20 @@ TEST(ValidateTopology, AnimatedVerticesAndTheFourEquations) {
                        "<inbetween-vertex id=\"33\" before=\"1\" after=\"22\"/>\n"
                        "<inbetween-vertex id=\"34\" before=\"3\" after=\"21\"/>\n";
     auto edge = [&](const char* before, const char* after, const char* start, const char* end) {
-        return codesOf(base + "<inbetween-open-edge id=\"40\" before=\"" + before + "\" after=\"" + after + "\" start=\"" +
-                       start + "\" end=\"" + end + "\"/>\n");
+        return codesOf(base + "<inbetween-open-edge id=\"40\" before=\"" + before + "\" after=\"" + after +
+                       "\" start=\"" + start + "\" end=\"" + end + "\"/>\n");
     };
     EXPECT_EQ(edge("4+", "23+", "30 31", "32"), codes({}));
     EXPECT_EQ(edge("4-", "23-", "32", "30 31"), codes({}));
     EXPECT_EQ(edge("4+", "23+", "", "32"), codes({"EMPTY_ANIMATED_VERTEX"}));
     EXPECT_EQ(edge("4+", "23+", "31 30", "32"), codes({"ANIMATED_VERTEX_NOT_CHAINED"}));
     // Each of the four equations on its own.
-    EXPECT_EQ(edge("4+", "23+", "34 ", "32"), codes({"ANIMATED_VERTEX_MISMATCH"}));  // v_start(before)
-    EXPECT_EQ(edge("4+", "23+", "33", "32"), codes({"ANIMATED_VERTEX_MISMATCH"}));   // v_start(after)
+    EXPECT_EQ(edge("4+", "23+", "34 ", "32"), codes({"ANIMATED_VERTEX_MISMATCH"}));    // v_start(before)
+    EXPECT_EQ(edge("4+", "23+", "33", "32"), codes({"ANIMATED_VERTEX_MISMATCH"}));     // v_start(after)
     EXPECT_EQ(edge("4+", "23+", "30 31", "34"), codes({"ANIMATED_VERTEX_MISMATCH"}));  // both ends of end
     EXPECT_EQ(edge("4+", "23+", "30 31", "33"), codes({"ANIMATED_VERTEX_MISMATCH"}));  // v_end(before)
-    auto p = test::parseAndValidate(test::layerXml(base + "<inbetween-open-edge id=\"40\" before=\"4+\" after=\"23+\" start=\"33\" end=\"32\"/>\n"));
+    auto p = test::parseAndValidate(test::layerXml(
+        base + "<inbetween-open-edge id=\"40\" before=\"4+\" after=\"23+\" start=\"33\" end=\"32\"/>\n"));
     ASSERT_EQ(p.diags.items().size(), 1u);
     EXPECT_EQ(p.diags.items()[0].cells, (std::vector<Id>{40, 22, 21}));
     EXPECT_EQ(p.diags.items()[0].time, 10.0);
@@ -116,7 +119,8 @@ TEST(ValidateTopology, ABrokenBoundaryIsNotBlamedAgain) {
     ASSERT_EQ(test::codeNames(p.diags), codes({"UNRESOLVED_REFERENCE"})) << test::dump(p.diags);
     EXPECT_EQ(p.diags.items()[0].cells.front(), 4u);
     // Edge 4's end vertex at another time: the edge is blamed, the face is not.
-    std::string late = test::replaceOnce(face("[4+ 5+ 6+]"), "<key-vertex id=\"2\" time=\"0\"", "<key-vertex id=\"2\" time=\"1\"");
+    std::string late =
+        test::replaceOnce(face("[4+ 5+ 6+]"), "<key-vertex id=\"2\" time=\"0\"", "<key-vertex id=\"2\" time=\"1\"");
     auto q = test::parseAndValidate(test::layerXml(late));
     for (const Diagnostic& d : q.diags.items()) EXPECT_NE(d.cells.front(), 9u) << test::dump(q.diags);
     EXPECT_TRUE(test::hasCode(q.diags, Code::EdgeVertexTime));
@@ -171,6 +175,7 @@ TEST(ValidateTopology, SuppressionReachesEveryCellBuiltOnABrokenOne) {
     ASSERT_EQ(test::codeNames(p.diags), codes({"TIME_ORDER"})) << test::dump(p.diags);
     EXPECT_EQ(p.diags.items()[0].cells.front(), 12u);
     // Fixed, the same document is valid.
-    auto q = test::parseAndValidate(test::layerXml(test::replaceOnce(cells, "before=\"1\" after=\"5\"", "before=\"1\" after=\"3\"")));
+    auto q = test::parseAndValidate(
+        test::layerXml(test::replaceOnce(cells, "before=\"1\" after=\"5\"", "before=\"1\" after=\"3\"")));
     EXPECT_TRUE(q.diags.items().empty()) << test::dump(q.diags);
 }

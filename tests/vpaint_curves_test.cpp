@@ -56,7 +56,8 @@ std::vector<P> vpaintLoad(std::vector<P> c, bool closed, double eps) {
         std::vector<P> out;
         for (std::size_t i = 0; i < n; ++i) {
             double u = static_cast<double>(i) / static_cast<double>(n - 1);
-            out.push_back({c[0].x + u * (c[1].x - c[0].x), c[0].y + u * (c[1].y - c[0].y), c[0].w + u * (c[1].w - c[0].w)});
+            out.push_back(
+                {c[0].x + u * (c[1].x - c[0].x), c[0].y + u * (c[1].y - c[0].y), c[0].w + u * (c[1].w - c[0].w)});
         }
         return out;
     }
@@ -70,7 +71,9 @@ std::vector<P> vpaintLoad(std::vector<P> c, bool closed, double eps) {
             if (norm(p1, p2) > ds) {
                 P p0 = i > 0 ? c[i - 1] : closed ? c[n - 2] : p1;
                 P p3 = i + 2 < n ? c[i + 2] : closed ? c[1] : p2;
-                auto f = [](double a, double b, double cc, double d) { return 9.0 / 16 * (b + cc) - 1.0 / 16 * (a + d); };
+                auto f = [](double a, double b, double cc, double d) {
+                    return 9.0 / 16 * (b + cc) - 1.0 / 16 * (a + d);
+                };
                 out.push_back({f(p0.x, p1.x, p2.x, p3.x), f(p0.y, p1.y, p2.y, p3.y), f(p0.w, p1.w, p2.w, p3.w)});
                 again = true;
             }
@@ -87,7 +90,9 @@ std::vector<P> points(const std::vector<Sample>& s) {
     return p;
 }
 
-bool sixDigits(double a, double b) { return std::fabs(a - b) <= 5e-6 * std::max(1.0, std::max(std::fabs(a), std::fabs(b))); }
+bool sixDigits(double a, double b) {
+    return std::fabs(a - b) <= 5e-6 * std::max(1.0, std::max(std::fabs(a), std::fabs(b)));
+}
 
 double round6(double v) {
     char buf[32];
@@ -120,7 +125,8 @@ void expectFixedPoints(const std::vector<KeyEdge>& edges, const char* what) {
             std::vector<P> saved = loaded;
             for (P& p : saved) p = {round6(p.x), round6(p.y), round6(p.w)};
             for (std::size_t i = 0; i < c.size(); ++i) {
-                EXPECT_TRUE(sixDigits(saved[i].x, c[i].x) && sixDigits(saved[i].y, c[i].y) && sixDigits(saved[i].w, c[i].w))
+                EXPECT_TRUE(sixDigits(saved[i].x, c[i].x) && sixDigits(saved[i].y, c[i].y) &&
+                            sixDigits(saved[i].w, c[i].w))
                     << what << ": edge " << e.id << " sample " << i << " moved to " << saved[i].x << "," << saved[i].y;
             }
         }
@@ -142,7 +148,8 @@ Document denseCurves() {
     Id t = b.keyVertex(0, {103, 100});
     b.keyOpenEdge(0, s, t, {{0, 100, 1}, {1, 100, 1}, {103, 100, 3}});
     std::vector<Sample> circle;
-    for (int i = 0; i < 400; ++i) circle.push_back({200 + 30 * std::cos(i * 2 * M_PI / 400), 50 + 30 * std::sin(i * 2 * M_PI / 400), 1});
+    for (int i = 0; i < 400; ++i)
+        circle.push_back({200 + 30 * std::cos(i * 2 * M_PI / 400), 50 + 30 * std::sin(i * 2 * M_PI / 400), 1});
     circle.push_back(circle.front());
     b.keyClosedEdge(0, circle);
     return d;

@@ -540,9 +540,10 @@ TEST(VpaintImport, TorusWithRenumberedAndReorderedNodes) {
 // and its .vac then failed to read back).
 TEST(VpaintImport, NegativeCanvasSizeAndFpsAreBadValues) {
     const char* const ok = "<canvas position=\"0 0\" size=\"100 100\"/>";
-    const std::pair<const char*, const char*> cases[] = {
-        {"24", "<canvas position=\"0 0\" size=\"100 -100\"/>"}, {"24", "<canvas position=\"0 0\" size=\"-1 100\"/>"},
-        {"-24", ok}, {"0", ok}};
+    const std::pair<const char*, const char*> cases[] = {{"24", "<canvas position=\"0 0\" size=\"100 -100\"/>"},
+                                                         {"24", "<canvas position=\"0 0\" size=\"-1 100\"/>"},
+                                                         {"-24", ok},
+                                                         {"0", ok}};
     for (const auto& [fps, canvas] : cases) {
         std::string text = std::string("<?xml version=\"1.0\"?>\n<vec version=\"1.6\">\n") +
                            "<playback framerange=\"0 10\" fps=\"" + fps +

@@ -70,9 +70,7 @@ std::string outDir() {
     return dir;
 }
 
-void writeText(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
-}
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 Document torus() {
     test::VecParsed p = test::importVecFile(test::torusPath("1.6"));
@@ -99,7 +97,8 @@ TEST(VpaintRender, EveryFrameSlicesAndValidates) {
         slices.push_back(std::move(s));
     }
     std::vector<ContactFrame> frames;
-    for (int f = 0; f <= 47; f += 3) frames.push_back(ContactFrame{&slices[static_cast<std::size_t>(f)].document, double(f)});
+    for (int f = 0; f <= 47; f += 3)
+        frames.push_back(ContactFrame{&slices[static_cast<std::size_t>(f)].document, double(f)});
     std::string sheet = vac::test::contactSheetOf(frames, 4);
     writeText(outDir() + "/torus-contact-sheet.svg", sheet);
     EXPECT_NE(sheet.find("t = 45"), std::string::npos);
@@ -115,8 +114,8 @@ TEST(VpaintRender, TorusAgainstVPaintRenders) {
         double t;
         const char* name;
     };
-    const Frame frames[] = {{0, "torus_f0000"}, {12, "torus_f0012"}, {12.5, "torus_f0012p50"},
-                            {24, "torus_f0024"}, {47, "torus_f0047"}};
+    const Frame frames[] = {
+        {0, "torus_f0000"}, {12, "torus_f0012"}, {12.5, "torus_f0012p50"}, {24, "torus_f0024"}, {47, "torus_f0047"}};
     std::string dir = outDir();
     for (const Frame& f : frames) {
         SliceResult s = ev.slice(f.t);

@@ -17,10 +17,10 @@ inline std::string torusPath(const char* version) {
 
 /// Skips the calling test when ../shared (VPaint's torus, both formats) is not beside the
 /// checkout: a clean clone elsewhere must skip these tests, not crash on an empty document.
-#define VAC_REQUIRE_TORUS()                                                                      \
-    do {                                                                                       \
-        for (const char* v_ : {"1.0", "1.6"})                                                  \
-            if (!std::filesystem::exists(::vac::test::torusPath(v_)))                          \
+#define VAC_REQUIRE_TORUS()                                                                     \
+    do {                                                                                        \
+        for (const char* v_ : {"1.0", "1.6"})                                                   \
+            if (!std::filesystem::exists(::vac::test::torusPath(v_)))                           \
                 GTEST_SKIP() << "shared VPaint data not found: " << ::vac::test::torusPath(v_); \
     } while (0)
 

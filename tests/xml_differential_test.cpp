@@ -84,7 +84,8 @@ TEST(XmlDifferential, EveryXmlFileOfTheProjectAgrees) {
 
 TEST(XmlDifferential, AttributeValuesAfterNormalisationAgree) {
     // Literal tab, line feed, CR LF and CR become spaces; references to them stay.
-    std::string text = "<vac version=\"1.0\"><layer name=\"a\tb\nc\r\nd\re&#9;&#10;&#13;&#32;f &lt;&amp;&quot;\"/></vac>";
+    std::string text =
+        "<vac version=\"1.0\"><layer name=\"a\tb\nc\r\nd\re&#9;&#10;&#13;&#32;f &lt;&amp;&quot;\"/></vac>";
     fuzz::XmlComparison c = fuzz::compareWithLibxml2(text.data(), text.size());
     EXPECT_EQ(c.verdict, XmlVerdict::BothWellFormed) << c.detail;
 }

@@ -47,10 +47,10 @@ TEST(XmlReader, ReadsEveryCellType) {
 }
 
 TEST(XmlReader, ParsesCompactSyntaxes) {
-    auto p = parseXml(wrap(
-        "<key-face id=\"1\" time=\"2.5\" cycles=\"[3+ 4-]@0.5 [7] [9+ 9+]\" winding=\"positive\" "
-        "color=\"rgba(10,20.5,30,0.25)\"/>\n"
-        "<inbetween-open-edge id=\"2\" before=\"12\" after=\" 5+  6- \" start=\"44 57\" end=\"60\"/>\n"));
+    auto p =
+        parseXml(wrap("<key-face id=\"1\" time=\"2.5\" cycles=\"[3+ 4-]@0.5 [7] [9+ 9+]\" winding=\"positive\" "
+                      "color=\"rgba(10,20.5,30,0.25)\"/>\n"
+                      "<inbetween-open-edge id=\"2\" before=\"12\" after=\" 5+  6- \" start=\"44 57\" end=\"60\"/>\n"));
     ASSERT_TRUE(p.result.ok());
     const Layer& l = p.result.document.layers[0];
     const KeyFace& f = l.keyFaces.at(0);
@@ -113,9 +113,10 @@ TEST(XmlReader, RejectsNumbersOutsideTheGrammar) {
 }
 
 TEST(XmlReader, ReportsMissingAttributesAndBadIds) {
-    auto p = parseXml(wrap("<key-open-edge id=\"3\" time=\"0\" start=\"1\" curve=\"0,0,1\"/>\n"
-                           "<key-vertex id=\"-2\" time=\"0\" position=\"0 0\"/>\n"
-                           "<key-vertex id=\"2147483648\" time=\"0\" position=\"0 0\"/>\n"));
+    auto p =
+        parseXml(wrap("<key-open-edge id=\"3\" time=\"0\" start=\"1\" curve=\"0,0,1\"/>\n"
+                      "<key-vertex id=\"-2\" time=\"0\" position=\"0 0\"/>\n"
+                      "<key-vertex id=\"2147483648\" time=\"0\" position=\"0 0\"/>\n"));
     EXPECT_EQ(test::codeNames(p.diags), (std::vector<std::string>{"MISSING_ATTRIBUTE", "BAD_ID", "BAD_ID"}));
     EXPECT_EQ(p.diags.items()[0].location.line, 4u);
     // Cells without a readable id are not added: nothing could refer to them.
@@ -123,8 +124,9 @@ TEST(XmlReader, ReportsMissingAttributesAndBadIds) {
 }
 
 TEST(XmlReader, KeepsUnknownContentAndWarns) {
-    auto p = parseXml(wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\" mood=\"happy\" x:tag=\"7\">"
-                           "<note lang=\"en\">hi</note></key-vertex>\n<frobnicator/>\n"));
+    auto p =
+        parseXml(wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\" mood=\"happy\" x:tag=\"7\">"
+                      "<note lang=\"en\">hi</note></key-vertex>\n<frobnicator/>\n"));
     ASSERT_TRUE(p.result.ok());
     EXPECT_FALSE(p.diags.hasErrors()) << test::dump(p.diags);
     // mood and <note> and <frobnicator> are warned about; the prefixed x:tag is an extension.
@@ -140,7 +142,8 @@ TEST(XmlReader, KeepsUnknownContentAndWarns) {
 }
 
 TEST(XmlReader, VersionHandling) {
-    auto newer = parseXml("<vac version=\"1.7\"><layer><key-vertex id=\"1\" time=\"0\" position=\"0 0\" future=\"1\"/></layer></vac>");
+    auto newer = parseXml(
+        "<vac version=\"1.7\"><layer><key-vertex id=\"1\" time=\"0\" position=\"0 0\" future=\"1\"/></layer></vac>");
     ASSERT_TRUE(newer.result.ok());
     EXPECT_EQ(newer.result.document.versionMinor, 7u);
     EXPECT_FALSE(newer.diags.hasErrors());
@@ -173,16 +176,19 @@ TEST(XmlReader, RejectsWrongRootEmptyAndBinaryInput) {
 }
 
 TEST(XmlReader, ElementOrderAndText) {
-    auto p = parseXml("<vac version=\"1.0\"><layer/><canvas x=\"0\" y=\"0\" width=\"1\" height=\"1\"/>"
-                      "<playback start=\"0\" end=\"1\" fps=\"24\"/><layer>stray text<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>"
-                      "<background/></layer></vac>");
+    auto p = parseXml(
+        "<vac version=\"1.0\"><layer/><canvas x=\"0\" y=\"0\" width=\"1\" height=\"1\"/>"
+        "<playback start=\"0\" end=\"1\" fps=\"24\"/><layer>stray text<key-vertex id=\"1\" time=\"0\" position=\"0 "
+        "0\"/>"
+        "<background/></layer></vac>");
     EXPECT_EQ(test::codeNames(p.diags),
               (std::vector<std::string>{"ELEMENT_ORDER", "ELEMENT_ORDER", "UNEXPECTED_TEXT", "ELEMENT_ORDER"}));
 }
 
 TEST(XmlReader, ColorsAndStrings) {
-    auto p = parseXml(wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\" color=\"rgba(256,0,0,1)\"/>\n"
-                           "<key-vertex id=\"2\" time=\"0\" position=\"0 0\" color=\"rgb(1,2,3)\"/>\n"));
+    auto p =
+        parseXml(wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\" color=\"rgba(256,0,0,1)\"/>\n"
+                      "<key-vertex id=\"2\" time=\"0\" position=\"0 0\" color=\"rgb(1,2,3)\"/>\n"));
     EXPECT_EQ(test::codeNames(p.diags), (std::vector<std::string>{"COLOR_OUT_OF_RANGE", "BAD_VALUE"}));
     // A string XML cannot carry is not well-formed XML (spec 7.1), reported before any value.
     auto q = parseXml("<vac version=\"1.0\"><meta key=\"k\" value=\"a&#1;b\"/><layer name=\"\xC3\x28\"/></vac>");
@@ -193,14 +199,18 @@ TEST(XmlReader, EnforcesLimits) {
     ReadOptions opt;
     opt.limits.maxSamplesPerCurve = 2;
     Diagnostics d;
-    auto r = readXml(std::string_view(wrap("<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1 1,1,1 0,0,1\"/>\n")), opt, d);
+    auto r =
+        readXml(std::string_view(wrap("<key-closed-edge id=\"1\" time=\"0\" curve=\"0,0,1 1,1,1 0,0,1\"/>\n")), opt, d);
     EXPECT_EQ(r.status, ReadStatus::LimitExceeded);
     EXPECT_TRUE(test::hasCode(d, Code::LimitSamples));
 
     ReadOptions o2;
     o2.limits.maxCells = 1;
     Diagnostics d2;
-    auto r2 = readXml(std::string_view(wrap("<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/><key-vertex id=\"2\" time=\"0\" position=\"0 0\"/>")), o2, d2);
+    auto r2 = readXml(
+        std::string_view(wrap(
+            "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/><key-vertex id=\"2\" time=\"0\" position=\"0 0\"/>")),
+        o2, d2);
     EXPECT_EQ(r2.status, ReadStatus::LimitExceeded);
     EXPECT_TRUE(test::hasCode(d2, Code::LimitCells));
 
@@ -228,12 +238,21 @@ TEST(XmlReader, RepeatedAttributesAreFatalEverywhere) {
     const std::string ok = "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>\n";
     const Case cases[] = {
         {"known cell attribute", wrap(ok + "<key-vertex id=\"2\" time=\"0\" position=\"0 0\" time=\"1\"/>\n"), 5},
-        {"unknown cell attribute", wrap(ok + "<key-vertex id=\"2\" u=\"1\" time=\"0\" position=\"0 0\" u=\"2\"/>\n"), 5},
-        {"element inside a cell", wrap(ok + "<key-vertex id=\"2\" time=\"0\" position=\"0 0\"><x:e a=\"1\" a=\"2\"/></key-vertex>\n"), 5},
-        {"background", "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<layer>\n<background color=\"red\" color=\"blue\"/>\n</layer>\n</vac>\n", 4},
+        {"unknown cell attribute", wrap(ok + "<key-vertex id=\"2\" u=\"1\" time=\"0\" position=\"0 0\" u=\"2\"/>\n"),
+         5},
+        {"element inside a cell",
+         wrap(ok + "<key-vertex id=\"2\" time=\"0\" position=\"0 0\"><x:e a=\"1\" a=\"2\"/></key-vertex>\n"), 5},
+        {"background",
+         "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<layer>\n<background color=\"red\" "
+         "color=\"blue\"/>\n</layer>\n</vac>\n",
+         4},
         {"unknown element in a layer", wrap(ok + "<u b=\"1\" b=\"1\"/>\n"), 5},
-        {"layer", "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<layer name=\"a\" name=\"b\">\n</layer>\n</vac>\n", 3},
-        {"playback", "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<playback start=\"0\" end=\"1\" fps=\"24\" fps=\"12\"/>\n</vac>\n", 3},
+        {"layer", "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<layer name=\"a\" name=\"b\">\n</layer>\n</vac>\n",
+         3},
+        {"playback",
+         "<?xml version=\"1.0\"?>\n<vac version=\"1.0\">\n<playback start=\"0\" end=\"1\" fps=\"24\" "
+         "fps=\"12\"/>\n</vac>\n",
+         3},
     };
     for (const Case& c : cases) {
         auto p = parseXml(c.text);
@@ -251,5 +270,6 @@ TEST(XmlReader, RepeatedAttributesAreFatalEverywhere) {
     for (int i = 0; i < 200; ++i) attrs += " u" + std::to_string(i) + "=\"\"";
     auto p = parseXml(wrap("<key-vertex id=\"2\" time=\"0\" position=\"0 0\"" + attrs + " u7=\"x\"/>\n"));
     EXPECT_EQ(p.result.status, ReadStatus::SyntaxError);
-    EXPECT_NE(p.diags.items().back().message.find("'u7' appears twice"), std::string::npos) << p.diags.items().back().message;
+    EXPECT_NE(p.diags.items().back().message.find("'u7' appears twice"), std::string::npos)
+        << p.diags.items().back().message;
 }

@@ -104,7 +104,8 @@ TEST(XmlRoundTrip, CanonicalBytesOfASmallDocument) {
               "  <layer>\n"
               "    <key-vertex id=\"0\" time=\"0\" position=\"0 0\"/>\n"
               "    <key-vertex id=\"1\" time=\"0\" position=\"10 0.5\"/>\n"
-              "    <key-open-edge id=\"2\" time=\"0\" start=\"0\" end=\"1\" curve=\"0,0,1 10,0.5,1.5\" color=\"rgba(255,0,0,1)\"/>\n"
+              "    <key-open-edge id=\"2\" time=\"0\" start=\"0\" end=\"1\" curve=\"0,0,1 10,0.5,1.5\" "
+              "color=\"rgba(255,0,0,1)\"/>\n"
               "  </layer>\n"
               "</vac>\n");
 }

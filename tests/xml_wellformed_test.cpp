@@ -54,8 +54,8 @@ TEST(XmlWellFormed, EveryCorpusDocumentIsReadAsItsNameSays) {
             EXPECT_TRUE(code == "XML_DTD" || code == "XML_ENCODING") << name << "\n" << test::dump(p.diags);
         } else {
             ASSERT_TRUE(startsWith(name, "wf-")) << name;
-            EXPECT_TRUE(code != "XML_SYNTAX" && code != "XML_DTD" && code != "XML_ENCODING")
-                << name << "\n" << test::dump(p.diags);
+            EXPECT_TRUE(code != "XML_SYNTAX" && code != "XML_DTD" && code != "XML_ENCODING") << name << "\n"
+                                                                                             << test::dump(p.diags);
         }
     }
 }
@@ -78,9 +78,13 @@ TEST(XmlWellFormed, ReferencesToWhatXmlForbidsAreSyntaxErrorsAtTheAmpersand) {
         const char* ref;
         const char* says;
     };
-    const Case cases[] = {{"&#0;", "U+0000"},        {"&#x1;", "U+0001"},  {"&#xD800;", "U+D800"},
-                          {"&#xFFFE;", "U+FFFE"},    {"&#x110000;", "no Unicode character"},
-                          {"&nbsp;", "undeclared entity '&nbsp;'"}, {"&AMP;", "undeclared entity '&AMP;'"}};
+    const Case cases[] = {{"&#0;", "U+0000"},
+                          {"&#x1;", "U+0001"},
+                          {"&#xD800;", "U+D800"},
+                          {"&#xFFFE;", "U+FFFE"},
+                          {"&#x110000;", "no Unicode character"},
+                          {"&nbsp;", "undeclared entity '&nbsp;'"},
+                          {"&AMP;", "undeclared entity '&AMP;'"}};
     for (const Case& c : cases) {
         std::string text = "<vac version=\"1.0\"><layer name=\"a" + std::string(c.ref) + "b\"/></vac>";
         auto p = parseXml(text);
@@ -97,8 +101,9 @@ TEST(XmlWellFormed, ReferencesToWhatXmlForbidsAreSyntaxErrorsAtTheAmpersand) {
 TEST(XmlWellFormed, PermittedReferencesKeepTheirCharacters) {
     auto p = parseXml("<vac version=\"1.0\"><layer name=\"&lt;&#x10FFFF;&#9;&#xE000;&#65;\"/></vac>");
     ASSERT_TRUE(p.result.ok()) << test::dump(p.diags);
-    EXPECT_EQ(p.result.document.layers.at(0).name, "<\xF4\x8F\xBF\xBF\t\xEE\x80\x80"
-                                                   "A");
+    EXPECT_EQ(p.result.document.layers.at(0).name,
+              "<\xF4\x8F\xBF\xBF\t\xEE\x80\x80"
+              "A");
 }
 
 TEST(XmlWellFormed, MalformedUtf8IsASyntaxErrorAtItsFirstByte) {
@@ -113,7 +118,8 @@ TEST(XmlWellFormed, MalformedUtf8IsASyntaxErrorAtItsFirstByte) {
 }
 
 TEST(XmlWellFormed, ForbiddenBytesAnywhereAreSyntaxErrors) {
-    for (std::string where : {"<layer name=\"#\"/>", "<layer>#</layer>", "<!--#-->", "<?pi #?>", "<ext:x xmlns:ext=\"u\"><![CDATA[#]]></ext:x>"})
+    for (std::string where : {"<layer name=\"#\"/>", "<layer>#</layer>", "<!--#-->", "<?pi #?>",
+                              "<ext:x xmlns:ext=\"u\"><![CDATA[#]]></ext:x>"})
         for (char c : {'\0', '\x01', '\x0C', '\x1F'}) {
             std::string body = where;
             body[body.find('#')] = c;
@@ -128,7 +134,9 @@ TEST(XmlWellFormed, ForbiddenBytesAnywhereAreSyntaxErrors) {
 
 TEST(XmlWellFormed, DocumentTypeDeclarationsAreRefusedWithTheirOwnCode) {
     // An entity declared in the internal subset is never expanded nor read as text.
-    auto p = parseXml("<?xml version=\"1.0\"?>\n<!DOCTYPE vac [<!ENTITY e \"x\">]>\n<vac version=\"1.0\"><layer name=\"&e;\"/></vac>");
+    auto p = parseXml(
+        "<?xml version=\"1.0\"?>\n<!DOCTYPE vac [<!ENTITY e \"x\">]>\n<vac version=\"1.0\"><layer "
+        "name=\"&e;\"/></vac>");
     const Diagnostic* f = fatal(p.diags);
     ASSERT_TRUE(f) << test::dump(p.diags);
     EXPECT_EQ(f->code, Code::XmlDtd);
@@ -167,8 +175,9 @@ TEST(XmlWellFormed, EncodingsOtherThanUtf8AreRefusedNamingTheEncoding) {
 
 TEST(XmlWellFormed, RepeatedAttributesAreFoundBeforeAnythingIsRead) {
     // A cell with a bad number before the repeated attribute: only the syntax error is reported.
-    auto p = parseXml("<vac version=\"1.0\"><layer><key-vertex id=\"1\" time=\"x\" position=\"0 0\"/>"
-                      "<key-vertex id=\"2\" time=\"0\" time=\"1\" position=\"0 0\"/></layer></vac>");
+    auto p = parseXml(
+        "<vac version=\"1.0\"><layer><key-vertex id=\"1\" time=\"x\" position=\"0 0\"/>"
+        "<key-vertex id=\"2\" time=\"0\" time=\"1\" position=\"0 0\"/></layer></vac>");
     ASSERT_EQ(test::codeNames(p.diags), std::vector<std::string>{"XML_SYNTAX"}) << test::dump(p.diags);
     EXPECT_NE(p.diags.items()[0].message.find("attribute 'time' appears twice"), std::string::npos);
 }

@@ -75,8 +75,8 @@ int main(int argc, char** argv) {
             std::fputs(kUsage, stdout);
             return 0;
         } else if (a == "--version") {
-            std::printf("vac-convert (libvac %s), .vac format %d.%d\n", vac::libraryVersion(),
-                        VAC_FORMAT_VERSION_MAJOR, VAC_FORMAT_VERSION_MINOR);
+            std::printf("vac-convert (libvac %s), .vac format %d.%d\n", vac::libraryVersion(), VAC_FORMAT_VERSION_MAJOR,
+                        VAC_FORMAT_VERSION_MINOR);
             return 0;
         } else if (a == "--to") {
             if (++i >= argc) return usage("--to needs a value");
@@ -125,7 +125,8 @@ int main(int argc, char** argv) {
         }
         if (wopt.compress && (svg || wopt.format != vac::Format::Binary))
             return usage("--compress applies to the binary encoding");
-        if (wopt.lossy && (svg || wopt.format != vac::Format::Vec)) return usage("--lossy applies to the .vec encoding");
+        if (wopt.lossy && (svg || wopt.format != vac::Format::Vec))
+            return usage("--lossy applies to the .vec encoding");
         if (wopt.timeIndex && (svg || wopt.format != vac::Format::Binary || wopt.compress))
             return usage("--time-index applies to the uncompressed binary encoding");
         return convert(inputs[0], out, wopt, svg, force, check);
@@ -138,7 +139,10 @@ int main(int argc, char** argv) {
     if (wopt.lossy && (svg || wopt.format != vac::Format::Vec)) return usage("--lossy applies to the .vec encoding");
     if (wopt.timeIndex && (svg || wopt.format != vac::Format::Binary || wopt.compress))
         return usage("--time-index applies to the uncompressed binary encoding");
-    const char* ext = svg ? ".svg" : wopt.format == vac::Format::Binary ? ".vacb" : wopt.format == vac::Format::Vec ? ".vec" : ".vac";
+    const char* ext = svg                                  ? ".svg"
+                      : wopt.format == vac::Format::Binary ? ".vacb"
+                      : wopt.format == vac::Format::Vec    ? ".vec"
+                                                           : ".vac";
     int status = 0;
     for (const std::string& in : inputs) {
         std::string name = in.substr(in.find_last_of("/\\") + 1);
@@ -166,7 +170,8 @@ int convert(const std::string& in, const std::string& out, const vac::WriteOptio
         if (d.severity != vac::Severity::Info) std::fprintf(stderr, "%s\n", vac::formatDiagnostic(in, d).c_str());
     if (!r.ok()) return 2;
     if (diags.hasErrors() && !force) {
-        std::fprintf(stderr, "vac-convert: '%s' has errors; nothing written (use --force to write anyway)\n", in.c_str());
+        std::fprintf(stderr, "vac-convert: '%s' has errors; nothing written (use --force to write anyway)\n",
+                     in.c_str());
         return 1;
     }
     if (svg) {

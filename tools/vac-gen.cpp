@@ -125,11 +125,10 @@ int main(int argc, char** argv) {
     if (out.empty()) return usage("-o OUT is required");
     if (!haveFormat && endsWith(out, ".vacb")) wopt.format = vac::Format::Binary;
     if (targetMb > 0) {
-        opt = vac::scaleGenOptions(opt, static_cast<std::uint64_t>(targetMb * 1e6),
-                                   [](const vac::Document& d) {
-                                       std::string xml;
-                                       return vac::writeXml(d, xml).ok() ? static_cast<std::uint64_t>(xml.size()) : 0;
-                                   });
+        opt = vac::scaleGenOptions(opt, static_cast<std::uint64_t>(targetMb * 1e6), [](const vac::Document& d) {
+            std::string xml;
+            return vac::writeXml(d, xml).ok() ? static_cast<std::uint64_t>(xml.size()) : 0;
+        });
     }
     vac::GenResult gen = vac::generateDocument(opt);
     if (!gen) return usage(gen.error);
@@ -148,7 +147,8 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (printStats) {
-        std::fprintf(stderr, "vac-gen: %s\nvac-gen: %llu cells, %llu local keyframes, events:", doc.meta[0].value.c_str(),
+        std::fprintf(stderr,
+                     "vac-gen: %s\nvac-gen: %llu cells, %llu local keyframes, events:", doc.meta[0].value.c_str(),
                      static_cast<unsigned long long>(stats.cells), static_cast<unsigned long long>(stats.localKeys));
         for (int e = 0; e < vac::kGenEventKinds; ++e)
             std::fprintf(stderr, " %s %u", vac::genEventName(static_cast<vac::GenEvent>(e)), stats.events[e]);

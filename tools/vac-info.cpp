@@ -10,9 +10,8 @@
 
 namespace {
 
-const char* kTypes[8] = {"key vertices",       "key open edges",       "key closed edges",
-                         "key faces",          "inbetween vertices",   "inbetween open edges",
-                         "inbetween closed edges", "inbetween faces"};
+const char* kTypes[8] = {"key vertices",       "key open edges",       "key closed edges",       "key faces",
+                         "inbetween vertices", "inbetween open edges", "inbetween closed edges", "inbetween faces"};
 
 std::string num(double v) {
     char b[32];
@@ -24,7 +23,9 @@ std::string num(double v) {
 
 int main(int argc, char** argv) {
     if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-        std::printf("usage: vac-info FILE...\n\nPrints what each .vac (or .vec) file holds. Exit 0, or 2 when a file cannot be read.\n");
+        std::printf(
+            "usage: vac-info FILE...\n\nPrints what each .vac (or .vec) file holds. Exit 0, or 2 when a file cannot be "
+            "read.\n");
         return argc < 2 ? 2 : 0;
     }
     if (std::string(argv[1]) == "--version") {
@@ -44,8 +45,8 @@ int main(int argc, char** argv) {
         }
         const vac::Document& doc = r.document;
         vac::Statistics s = vac::computeStatistics(doc);
-        std::printf("%s\n  encoding: %s, format version %u.%u\n", argv[i], vac::formatName(format),
-                    doc.versionMajor, doc.versionMinor);
+        std::printf("%s\n  encoding: %s, format version %u.%u\n", argv[i], vac::formatName(format), doc.versionMajor,
+                    doc.versionMinor);
         for (const vac::MetaEntry& m : doc.meta) std::printf("  meta %s: %s\n", m.key.c_str(), m.value.c_str());
         if (doc.playback)
             std::printf("  playback: %s to %s at %s fps\n", num(doc.playback->start).c_str(),

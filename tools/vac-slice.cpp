@@ -157,7 +157,8 @@ int main(int argc, char** argv) {
         } else if (a == "--block") {
             const char* v = value();
             double k = 0;
-            if (!v || !parseNumber(v, k) || k < 1 || k > 1e6 || std::floor(k) != k) return usage("--block needs an integer >= 1");
+            if (!v || !parseNumber(v, k) || k < 1 || k > 1e6 || std::floor(k) != k)
+                return usage("--block needs an integer >= 1");
             block = static_cast<long>(k);
         } else if (a == "--contact-sheet") {
             const char* v = value();
@@ -189,8 +190,10 @@ int main(int argc, char** argv) {
     int modes = (haveTime ? 1 : 0) + (frames.empty() ? 0 : 1) + (sheet.empty() ? 0 : 1);
     if (modes != 1) return usage("give exactly one of --time, --frames, --contact-sheet");
     double a = 0, b = 0, step = 1;
-    if (!frames.empty() && !parseRange(frames, a, b, step)) return usage("--frames needs A:B[:STEP] with A <= B, STEP > 0");
-    if (!sheet.empty() && !parseRange(sheet, a, b, step)) return usage("--contact-sheet needs A:B[:STEP] with A <= B, STEP > 0");
+    if (!frames.empty() && !parseRange(frames, a, b, step))
+        return usage("--frames needs A:B[:STEP] with A <= B, STEP > 0");
+    if (!sheet.empty() && !parseRange(sheet, a, b, step))
+        return usage("--contact-sheet needs A:B[:STEP] with A <= B, STEP > 0");
     if (shards > 1 && frames.empty()) return usage("--shard applies to --frames");
     if (!frames.empty() && !validPattern(out)) return usage("--frames needs -o with one %d pattern, e.g. out_%04d.svg");
     if (!sheet.empty() && !endsWith(out, ".svg")) return usage("--contact-sheet needs -o FILE.svg");
@@ -198,7 +201,8 @@ int main(int argc, char** argv) {
     vac::Diagnostics diags(vac::DiagnosticsOptions{});
     vac::ReadResult r = vac::readDocumentFile(file, vac::ReadOptions{}, diags);
     if (!r.ok() || diags.hasFatal()) {
-        for (const vac::Diagnostic& d : diags.items()) std::fprintf(stderr, "%s: %s\n", file.c_str(), d.message.c_str());
+        for (const vac::Diagnostic& d : diags.items())
+            std::fprintf(stderr, "%s: %s\n", file.c_str(), d.message.c_str());
         return 2;
     }
     int status = 0;

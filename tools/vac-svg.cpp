@@ -81,7 +81,8 @@ int main(int argc, char** argv) {
             if (!v || !number(v, step) || !(step > 0)) return usage("--step needs a positive number");
         } else if (a == "--tolerance") {
             const char* v = value();
-            if (!v || !number(v, opt.tolerance) || !(opt.tolerance >= 1e-6)) return usage("--tolerance needs a number >= 1e-6");
+            if (!v || !number(v, opt.tolerance) || !(opt.tolerance >= 1e-6))
+                return usage("--tolerance needs a number >= 1e-6");
         } else if (a == "--fps") {
             const char* v = value();
             if (!v || !number(v, fps) || !(fps > 0)) return usage("--fps needs a positive number");

@@ -107,7 +107,8 @@ bool writeHtml(const std::string& output, const std::vector<std::string>& files,
                const std::vector<vac::Format>& formats, const std::vector<vac::ReadResult>& results,
                const std::vector<vac::Diagnostics>& diags) {
     std::string stem = output.size() > 5 && output.compare(output.size() - 5, 5, ".html") == 0
-                           ? output.substr(0, output.size() - 5) : output;
+                           ? output.substr(0, output.size() - 5)
+                           : output;
     std::string base = stem.substr(stem.find_last_of("/\\") + 1);
     std::vector<vacview::ReportFile> rf(files.size());
     for (std::size_t i = 0; i < files.size(); ++i) {
@@ -204,8 +205,9 @@ int main(int argc, char** argv) {
             if (!v) return usage("a severity override needs a code");
             std::vector<vac::Code> list;
             if (!codes(v, list)) return 2;
-            vac::Severity s = a == "--error" ? vac::Severity::Error
-                              : a == "--warning" ? vac::Severity::Warning : vac::Severity::Info;
+            vac::Severity s = a == "--error"     ? vac::Severity::Error
+                              : a == "--warning" ? vac::Severity::Warning
+                                                 : vac::Severity::Info;
             for (vac::Code c : list) dopt.overrides.emplace_back(c, s);
         } else if (a == "--no-geometry") {
             vopt.geometry = false;
@@ -291,7 +293,8 @@ int main(int argc, char** argv) {
             std::string j = vac::reportJson({reports[i]}), line;
             for (std::size_t k = 0; k < j.size(); ++k) {
                 if (j[k] != '\n') line += j[k];
-                else while (k + 1 < j.size() && j[k + 1] == ' ') ++k;
+                else
+                    while (k + 1 < j.size() && j[k + 1] == ' ') ++k;
             }
             std::fprintf(out, "%s\n", line.c_str());
         }
@@ -305,8 +308,7 @@ int main(int argc, char** argv) {
                          static_cast<unsigned long long>(diags[i].dropped()));
         unsigned long long errors = summary.errors;
         unsigned long long warnings = summary.warnings;
-        if (!r.ok())
-            std::fprintf(out, "%s: unreadable\n", name.c_str());
+        if (!r.ok()) std::fprintf(out, "%s: unreadable\n", name.c_str());
         else
             std::fprintf(out, "%s: %s (%llu error%s, %llu warning%s, %zu cells)\n", name.c_str(),
                          summary.valid() ? "valid" : "invalid", errors, errors == 1 ? "" : "s", warnings,

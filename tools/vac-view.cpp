@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
             if (d.severity != vac::Severity::Info) std::fprintf(stderr, "%s\n", vac::formatDiagnostic(file, d).c_str());
         return 2;
     }
-    vacview::Movie movie = vacview::buildMovie(r.document, vacview::playbackTimes(r.document, po.subframes),
-                                                 std::pow(10.0, precision));
+    vacview::Movie movie =
+        vacview::buildMovie(r.document, vacview::playbackTimes(r.document, po.subframes), std::pow(10.0, precision));
     vacview::PageStats st;
     std::string page = vacview::playerHtml(r.document, movie, po, &st);
     if (vac::WriteResult w = vac::writeFileAtomic(out, page); !w) {
@@ -105,11 +105,12 @@ int main(int argc, char** argv) {
         double frames = st.frames ? static_cast<double>(st.frames) : 1.0;
         std::printf("%s: %zu bytes, %zu frames, %zu drawables, %zu distinct shapes\n", out.c_str(), st.pageBytes,
                     st.frames, st.drawables, st.shapes);
-        std::printf("  shapes %zu bytes (%.1f per shape), frame lists %zu bytes (%.1f per frame), "
-                    "%.1f bytes per frame in all, %.1f per drawable\n",
-                    st.shapeBytes, st.shapes ? static_cast<double>(st.shapeBytes) / static_cast<double>(st.shapes) : 0.0,
-                    st.frameBytes, static_cast<double>(st.frameBytes) / frames, static_cast<double>(st.pageBytes) / frames,
-                    st.drawables ? static_cast<double>(st.pageBytes) / static_cast<double>(st.drawables) : 0.0);
+        std::printf(
+            "  shapes %zu bytes (%.1f per shape), frame lists %zu bytes (%.1f per frame), "
+            "%.1f bytes per frame in all, %.1f per drawable\n",
+            st.shapeBytes, st.shapes ? static_cast<double>(st.shapeBytes) / static_cast<double>(st.shapes) : 0.0,
+            st.frameBytes, static_cast<double>(st.frameBytes) / frames, static_cast<double>(st.pageBytes) / frames,
+            st.drawables ? static_cast<double>(st.pageBytes) / static_cast<double>(st.drawables) : 0.0);
     }
     if (movie.skipped) {
         std::fprintf(stderr, "vac-view: %zu cells could not be drawn (the input has errors; see vac-validate)\n",

@@ -26,13 +26,15 @@ int main(int argc, char** argv) {
         return 1;
     }
     vac::FrameBuilder frames(in.document);  // evaluators built once
-    vac::Frame frame;                         // storage reused from frame to frame
+    vac::Frame frame;                       // storage reused from frame to frame
     for (double t : frames.playbackTimes()) {
         frames.frameAt(t, frame);
         std::printf("frame t=%g: %zu drawables\n", t, frame.drawables.size());
         for (const vac::Drawable& d : frame.drawables) {
             if (d.kind == vac::DrawableKind::Stroke) fillPolygons(d.stroke.outline, "nonzero", d.color);
-            else fillPolygons(d.face.rings, d.face.winding == vac::WindingRule::EvenOdd ? "evenodd" : "nonzero", d.color);
+            else
+                fillPolygons(d.face.rings, d.face.winding == vac::WindingRule::EvenOdd ? "evenodd" : "nonzero",
+                             d.color);
         }
     }
     return 0;

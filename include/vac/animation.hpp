@@ -42,7 +42,7 @@ struct KeyStroke {
     /// Coordinates finite, widths finite and >= 0 (full stroke width).
     std::vector<Sample> points;
     bool closed = false;  ///< a closed stroke (a loop)
-    Color color;  ///< r, g, b in [0, 255], a in [0, 1]
+    Color color;          ///< r, g, b in [0, 255], a in [0, 1]
     /// The strokes of the previous key drawing this stroke continues (13.3). Empty: the
     /// stroke of the same id there, if any. Several ids: they merge into this stroke; one id
     /// named by several strokes: it splits. Only strokes of the same kind (open, closed).
@@ -55,7 +55,7 @@ struct KeyRegion {
     std::string id;  ///< as KeyStroke::id
     /// Ids of closed strokes of the same drawing, each at most once, at least one.
     std::vector<std::string> boundary;
-    Color color;  ///< fill colour
+    Color color;                                 ///< fill colour
     WindingRule winding = WindingRule::EvenOdd;  ///< winding rule of its boundary
     /// The regions of the previous key drawing this region continues (13.3), as
     /// KeyStroke::from: empty means the region of the same id there, if any.
@@ -64,7 +64,7 @@ struct KeyRegion {
 
 /// Everything drawn at one key time.
 struct KeyDrawing {
-    double time = 0.0;  ///< finite; key drawings are given in strictly increasing time
+    double time = 0.0;               ///< finite; key drawings are given in strictly increasing time
     std::vector<KeyStroke> strokes;  ///< its strokes
     std::vector<KeyRegion> regions;  ///< its filled regions
     /// Depth order of the drawing, back to front: every stroke and region id exactly once.
@@ -90,11 +90,11 @@ struct AnimationOptions {
 /// The result of buildAnimation(): ok(), or one AnimationError per problem (its diagnostics).
 /// A plain value.
 struct [[nodiscard]] AnimationResult {
-    Layer layer;  ///< the VAC; no cells when errors is not empty
+    Layer layer;                         ///< the VAC; no cells when errors is not empty
     std::vector<AnimationError> errors;  ///< one per problem; empty when ok()
     /// keyCells[k][id]: the key edge or key face that item `id` of key drawing k became.
     std::vector<std::unordered_map<std::string, Id>> keyCells;
-    bool ok() const noexcept { return errors.empty(); }  ///< No error.
+    bool ok() const noexcept { return errors.empty(); }       ///< No error.
     explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 
@@ -110,7 +110,7 @@ std::string formatAnimationErrors(const std::vector<AnimationError>& errors);
 /// of the layer (code UNRESOLVED_REFERENCE, `cells` = {that id}, `layer` unset), and then the
 /// layer is unchanged. A plain value.
 struct [[nodiscard]] EditResult {
-    std::vector<Diagnostic> diagnostics;  ///< one per id that names no cell; empty when ok()
+    std::vector<Diagnostic> diagnostics;                      ///< one per id that names no cell; empty when ok()
     bool ok() const noexcept { return diagnostics.empty(); }  ///< The edit was made.
     explicit operator bool() const noexcept { return ok(); }  ///< ok()
     /// One line per diagnostic, "CODE: message" ("" when ok).
@@ -121,12 +121,12 @@ struct [[nodiscard]] EditResult {
 /// or just in front of `below`. Fails (EditResult, the layer unchanged) when an id names no
 /// cell of the layer. O(number of cells). Thread-safety: the layer is used by one thread.
 EditResult moveToFront(Layer& layer, Id cell);
-EditResult moveToBack(Layer& layer, Id cell);  ///< Moves `cell` to the back (drawn first); see moveToFront().
+EditResult moveToBack(Layer& layer, Id cell);           ///< Moves `cell` to the back (drawn first); see moveToFront().
 EditResult moveAbove(Layer& layer, Id cell, Id below);  ///< Moves `cell` just in front of `below`; see moveToFront().
 
 /// A cell of an animated-cycle node: an edge with its orientation, or a vertex (None).
 struct CycleCell {
-    Id cell = 0;  ///< the vertex or edge
+    Id cell = 0;                                  ///< the vertex or edge
     Orientation orientation = Orientation::None;  ///< edges: Forward or Backward; vertices: None
 };
 

@@ -20,9 +20,9 @@ namespace vac {
 
 /// One chunk of a time index (spec 10.9.3) as the reader found it on opening.
 struct TimeChunkInfo {
-    std::size_t layer = 0;    ///< index of the layer the chunk's cells belong to
-    double start = 0.0;       ///< first time of the span (every time that needs the chunk)
-    double end = 0.0;         ///< last time of the span
+    std::size_t layer = 0;     ///< index of the layer the chunk's cells belong to
+    double start = 0.0;        ///< first time of the span (every time that needs the chunk)
+    double end = 0.0;          ///< last time of the span
     std::uint64_t offset = 0;  ///< file offset of the chunk's bytes
     std::uint64_t length = 0;  ///< number of bytes of the chunk
     std::uint64_t cells = 0;   ///< number of cells in the chunk

@@ -37,27 +37,26 @@ public:
     /// returns its id. Ids they are given (vertices, edges, faces) are not checked.
     Id keyVertex(double time, Vec2 position, Color color = {});
     Id keyOpenEdge(double time, Id start, Id end, std::vector<Sample> curve, Color color = {});  ///< A key open edge.
-    Id keyClosedEdge(double time, std::vector<Sample> curve, Color color = {});  ///< A key closed edge (curve ends where it starts).
+    Id keyClosedEdge(double time, std::vector<Sample> curve,
+                     Color color = {});  ///< A key closed edge (curve ends where it starts).
     /// A key face.
-    Id keyFace(double time, std::vector<Cycle> cycles, Color color = {},
-               WindingRule winding = WindingRule::EvenOdd);
+    Id keyFace(double time, std::vector<Cycle> cycles, Color color = {}, WindingRule winding = WindingRule::EvenOdd);
     Id inbetweenVertex(Id before, Id after, Color color = {});  ///< An inbetween vertex between two key vertices.
     /// An inbetween open edge between two paths.
-    Id inbetweenOpenEdge(Path before, Path after, AnimatedVertex start, AnimatedVertex end,
-                         Color color = {});
-    Id inbetweenClosedEdge(Cycle before, Cycle after, Color color = {});  ///< An inbetween closed edge between two cycles.
+    Id inbetweenOpenEdge(Path before, Path after, AnimatedVertex start, AnimatedVertex end, Color color = {});
+    Id inbetweenClosedEdge(Cycle before, Cycle after,
+                           Color color = {});  ///< An inbetween closed edge between two cycles.
     /// An inbetween face.
-    Id inbetweenFace(std::vector<Id> beforeFaces, std::vector<Id> afterFaces,
-                     std::vector<AnimatedCycle> cycles, Color color = {},
-                     WindingRule winding = WindingRule::EvenOdd);
+    Id inbetweenFace(std::vector<Id> beforeFaces, std::vector<Id> afterFaces, std::vector<AnimatedCycle> cycles,
+                     Color color = {}, WindingRule winding = WindingRule::EvenOdd);
 
     /// Appends a fully specified cell (its id is used as given).
     CellRef add(KeyVertex cell);
-    CellRef add(KeyEdge cell);  ///< Appends a key edge.
-    CellRef add(KeyFace cell);  ///< Appends a key face.
+    CellRef add(KeyEdge cell);          ///< Appends a key edge.
+    CellRef add(KeyFace cell);          ///< Appends a key face.
     CellRef add(InbetweenVertex cell);  ///< Appends an inbetween vertex.
-    CellRef add(InbetweenEdge cell);  ///< Appends an inbetween edge.
-    CellRef add(InbetweenFace cell);  ///< Appends an inbetween face.
+    CellRef add(InbetweenEdge cell);    ///< Appends an inbetween edge.
+    CellRef add(InbetweenFace cell);    ///< Appends an inbetween face.
 
     /// The id the next generated cell gets.
     Id nextId() const noexcept { return next_; }
@@ -65,7 +64,7 @@ public:
 private:
     Document* doc_ = nullptr;  // with index_: the layer, looked up on every call
     std::size_t index_ = 0;
-    Layer* layer_ = nullptr;   // or this one
+    Layer* layer_ = nullptr;  // or this one
     Id next_ = 0;
     Id take(Id used);
 };

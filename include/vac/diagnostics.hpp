@@ -36,7 +36,7 @@ enum class Code : std::uint16_t {
 
 /// Static description of a code, from the catalogue.
 struct CodeInfo {
-    Code code;  ///< the code
+    Code code;            ///< the code
     const char* name;     ///< stable SCREAMING_SNAKE name, e.g. "DUPLICATE_ID"
     Severity severity;    ///< default severity
     const char* clause;   ///< spec clause it enforces
@@ -59,28 +59,28 @@ inline constexpr std::uint64_t kNoOffset = ~std::uint64_t{0};
 /// cell blamed as "/vac/layer[N]/TYPE[@id=ID]" whatever the encoding. Empty when unknown.
 struct Location {
     std::uint64_t offset = kNoOffset;  ///< byte offset in the input, kNoOffset when unknown
-    std::uint32_t line = 0;    ///< 0 = unknown
-    std::uint32_t column = 0;  ///< 0 = unknown
-    std::string path;  ///< element or field path (spec 9.2.1), empty when unknown
+    std::uint32_t line = 0;            ///< 0 = unknown
+    std::uint32_t column = 0;          ///< 0 = unknown
+    std::string path;                  ///< element or field path (spec 9.2.1), empty when unknown
     bool known() const { return offset != kNoOffset || line != 0; }  ///< an offset or a line is known
 };
 
 /// One problem: its code, severity, message, location, and the layer, cells and time it concerns.
 struct Diagnostic {
-    Code code = Code::IoError;  ///< what is wrong (the catalogue entry: codeInfo())
+    Code code = Code::IoError;            ///< what is wrong (the catalogue entry: codeInfo())
     Severity severity = Severity::Error;  ///< the catalogue severity unless overridden
-    std::string message;  ///< what is wrong and where, in words (valid UTF-8)
-    Location location;  ///< where in the input
-    int layer = -1;            ///< layer index, -1 when not about a layer
-    std::vector<Id> cells;     ///< subject cell ids (first = the cell blamed)
-    std::optional<double> time;  ///< the time it concerns, when one
-    std::uint64_t count = 1;   ///< occurrences folded into this one (same code, layer, cell)
+    std::string message;                  ///< what is wrong and where, in words (valid UTF-8)
+    Location location;                    ///< where in the input
+    int layer = -1;                       ///< layer index, -1 when not about a layer
+    std::vector<Id> cells;                ///< subject cell ids (first = the cell blamed)
+    std::optional<double> time;           ///< the time it concerns, when one
+    std::uint64_t count = 1;              ///< occurrences folded into this one (same code, layer, cell)
 };
 
 /// What the caller wants reported (vac-validate --ignore/--error/--warning/--max-issues).
 struct DiagnosticsOptions {
-    std::size_t maxIssues = 0;  ///< distinct issues kept; 0 = no limit
-    std::vector<Code> ignore;  ///< codes not reported at all
+    std::size_t maxIssues = 0;                         ///< distinct issues kept; 0 = no limit
+    std::vector<Code> ignore;                          ///< codes not reported at all
     std::vector<std::pair<Code, Severity>> overrides;  ///< codes reported with another severity
 };
 
@@ -95,21 +95,23 @@ public:
     /// Reports one issue; its severity is taken from the catalogue unless overridden. The
     /// message and the path are stored as report text (spec 9.6): bytes that are not UTF-8,
     /// and control characters, become "\xNN", so every stored diagnostic is valid UTF-8.
-    void report(Code code, std::string message, Location location = {}, int layer = -1,
-                std::vector<Id> cells = {}, std::optional<double> time = std::nullopt);
+    void report(Code code, std::string message, Location location = {}, int layer = -1, std::vector<Id> cells = {},
+                std::optional<double> time = std::nullopt);
     void add(Diagnostic d);  ///< Reports a complete diagnostic (folded, overridden and counted as report() does).
 
     const std::vector<Diagnostic>& items() const { return items_; }  ///< The diagnostics kept, in report order.
     /// Occurrences per severity, including folded and dropped ones.
     std::uint64_t count(Severity s) const { return counts_[static_cast<int>(s)]; }
-    bool hasErrors() const { return count(Severity::Fatal) + count(Severity::Error) > 0; }  ///< A Fatal or Error was reported.
+    bool hasErrors() const {
+        return count(Severity::Fatal) + count(Severity::Error) > 0;
+    }                                                             ///< A Fatal or Error was reported.
     bool hasFatal() const { return count(Severity::Fatal) > 0; }  ///< A Fatal was reported.
     /// True when maxIssues cut the list short.
     bool truncated() const { return dropped_ > 0; }
     std::uint64_t dropped() const { return dropped_; }  ///< Occurrences not kept because of maxIssues.
     /// True when this code was reported (after ignore), whatever its severity.
     bool has(Code code) const;
-    void clear();  ///< Forgets everything reported (the options stay).
+    void clear();                                                   ///< Forgets everything reported (the options stay).
     const DiagnosticsOptions& options() const { return options_; }  ///< The options given at construction.
 
 private:

@@ -49,9 +49,9 @@ enum class CycleKind : std::uint8_t { Steiner, Simple, NonSimple };
 /// polygons and close implicitly instead; they say so.)
 struct FaceCycle {
     CycleKind kind = CycleKind::NonSimple;  ///< what kind of closed curve
-    std::vector<Halfedge> halfedges;  ///< edges alive at t (ids of the source cells)
-    Id vertex = 0;                    ///< Steiner cycles: the vertex alive at t
-    std::vector<Vec2> points;  ///< the closed polyline (see the convention above)
+    std::vector<Halfedge> halfedges;        ///< edges alive at t (ids of the source cells)
+    Id vertex = 0;                          ///< Steiner cycles: the vertex alive at t
+    std::vector<Vec2> points;               ///< the closed polyline (see the convention above)
     /// Largest distance between consecutive pieces at their junctions, and between a vertex
     /// node and the edge ends beside it: 0 for a curve that closes (6.10.4). For animated
     /// cycles only junctions that touch an inbetween edge count (key edges meeting at a key
@@ -63,13 +63,13 @@ struct FaceCycle {
 /// names are stable; the numeric values may change between minor versions.
 enum class EvalError : std::uint8_t {
     None,
-    NotAlive,          ///< the cell does not exist at t
-    BadReference,      ///< a reference does not resolve to a cell of the right kind
-    BadTime,           ///< t1 >= t2, or times of a path or cycle disagree
-    NoNodeAtTime,      ///< no node of an animated cycle exists at t (6.10.1)
-    OpenOrbit,         ///< next_t does not return to the first node within the node count
-    EmptyCycle,        ///< an animated cycle without nodes, or a cycle with nothing alive
-    NonFinite,         ///< the result holds a number that is not finite (6.14.1: invalid input)
+    NotAlive,      ///< the cell does not exist at t
+    BadReference,  ///< a reference does not resolve to a cell of the right kind
+    BadTime,       ///< t1 >= t2, or times of a path or cycle disagree
+    NoNodeAtTime,  ///< no node of an animated cycle exists at t (6.10.1)
+    OpenOrbit,     ///< next_t does not return to the first node within the node count
+    EmptyCycle,    ///< an animated cycle without nodes, or a cycle with nothing alive
+    NonFinite,     ///< the result holds a number that is not finite (6.14.1: invalid input)
 };
 /// "none", "not-alive", "bad-reference", "bad-time", "no-node-at-time", "open-orbit",
 /// "empty-cycle" or "non-finite".
@@ -81,9 +81,9 @@ const char* evalErrorMessage(EvalError e) noexcept;
 /// evaluation's diagnostic). On NonFinite the output holds the non-finite result; on any other
 /// error it is unspecified. A plain value.
 struct [[nodiscard]] EvalStatus {
-    EvalError error = EvalError::None;  ///< None when ok()
+    EvalError error = EvalError::None;                             ///< None when ok()
     bool ok() const noexcept { return error == EvalError::None; }  ///< No error.
-    explicit operator bool() const noexcept { return ok(); }  ///< ok()
+    explicit operator bool() const noexcept { return ok(); }       ///< ok()
 };
 
 /// Evaluates one layer at any time (see the top of this header for lifetime and threads).
@@ -97,7 +97,7 @@ public:
     Evaluator(const Evaluator&) = delete;
     Evaluator& operator=(const Evaluator&) = delete;
 
-    const Layer& layer() const noexcept;  ///< The layer evaluated.
+    const Layer& layer() const noexcept;          ///< The layer evaluated.
     const EvalOptions& options() const noexcept;  ///< The options given at construction.
 
     /// Time span (spec 4.2): a key cell's time, an inbetween cell's (before, after) times;

@@ -44,28 +44,28 @@ const char* genEventName(GenEvent event) noexcept;
 
 /// What to generate (bounded by GenBounds; checkGenOptions() says what is wrong).
 struct GenOptions {
-    std::uint32_t strokes = 64;  ///< animated strokes (a split or merge pair counts two)
-    std::uint32_t keys = 4;      ///< key times per stroke and face (1 = a still image)
-    std::uint32_t samples = 16;  ///< samples per key curve (at least 2)
-    std::uint32_t faces = 16;    ///< animated filled faces
-    std::uint32_t events = 12;   ///< topological events, spread over strokes and faces
-    std::uint64_t seed = 1;  ///< seed of the generator's own PRNG
+    std::uint32_t strokes = 64;          ///< animated strokes (a split or merge pair counts two)
+    std::uint32_t keys = 4;              ///< key times per stroke and face (1 = a still image)
+    std::uint32_t samples = 16;          ///< samples per key curve (at least 2)
+    std::uint32_t faces = 16;            ///< animated filled faces
+    std::uint32_t events = 12;           ///< topological events, spread over strokes and faces
+    std::uint64_t seed = 1;              ///< seed of the generator's own PRNG
     GenPreset preset = GenPreset::Long;  ///< how units are placed in time
 };
 
 /// Upper bounds of the options, so that a typo cannot ask for terabytes.
 struct GenBounds {
     static constexpr std::uint32_t maxUnits = 20000000;  ///< strokes, faces
-    static constexpr std::uint32_t maxKeys = 100000;  ///< key times
+    static constexpr std::uint32_t maxKeys = 100000;     ///< key times
     static constexpr std::uint32_t maxSamples = 100000;  ///< samples per curve
 };
 
 /// What was generated: events actually placed (events that do not fit, e.g. with one key
 /// time or too few strokes, are dropped) and cell counts.
 struct GenStats {
-    std::uint32_t events[kGenEventKinds] = {};  ///< events placed, indexed by GenEvent
-    std::uint64_t localKeys = 0;  ///< key times keying only part of a stroke or face
-    std::uint64_t cells = 0;  ///< cells of the document
+    std::uint32_t events[kGenEventKinds] = {};    ///< events placed, indexed by GenEvent
+    std::uint64_t localKeys = 0;                  ///< key times keying only part of a stroke or face
+    std::uint64_t cells = 0;                      ///< cells of the document
     std::uint32_t placedEvents() const noexcept;  ///< Sum of `events`.
 };
 
@@ -74,10 +74,10 @@ std::string checkGenOptions(const GenOptions& options);
 
 /// A generated document, or why none was (options checkGenOptions() refuses). A plain value.
 struct [[nodiscard]] GenResult {
-    Document document;  ///< one layer; empty when !ok()
-    GenStats stats;  ///< what was generated
-    std::string error;  ///< checkGenOptions()'s message; empty when ok()
-    bool ok() const noexcept { return error.empty(); }  ///< No error.
+    Document document;                                        ///< one layer; empty when !ok()
+    GenStats stats;                                           ///< what was generated
+    std::string error;                                        ///< checkGenOptions()'s message; empty when ok()
+    bool ok() const noexcept { return error.empty(); }        ///< No error.
     explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 

@@ -28,7 +28,6 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
 ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
                             Format* detected = nullptr);
 
-
 /// Encodes a document into `out` (replacing its content) in options.format. Refuses, writing
 /// nothing, a document the encoding cannot hold so that its reader reads it back equal
 /// (spec 7.11, UNWRITABLE_* codes naming the layer, cell and value; for .vec without `lossy`:

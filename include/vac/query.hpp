@@ -43,7 +43,7 @@ private:
 /// Closed time interval [first, last]; key cells have first == last.
 struct TimeSpan {
     double first = 0.0;  ///< start
-    double last = 0.0;  ///< end
+    double last = 0.0;   ///< end
 };
 
 /// Time of a key cell, or the (before, after) times of an inbetween cell derived from its
@@ -61,8 +61,10 @@ std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef 
 /// Inverse of boundary(): for every cell, the cells whose boundary contains it.
 class StarIndex {
 public:
-    StarIndex(const Layer& layer, const IdIndex& index);  ///< Indexes the star of every cell (O(n)); keeps no reference to its arguments.
-    const std::vector<CellRef>& star(CellRef ref) const;  ///< The cells whose boundary contains `ref` (empty for a handle that names no cell).
+    StarIndex(const Layer& layer,
+              const IdIndex& index);  ///< Indexes the star of every cell (O(n)); keeps no reference to its arguments.
+    const std::vector<CellRef>& star(
+        CellRef ref) const;  ///< The cells whose boundary contains `ref` (empty for a handle that names no cell).
 
 private:
     PerKind<std::vector<std::vector<CellRef>>> star_;

@@ -17,7 +17,7 @@ namespace vac {
 /// Fatal diagnostic with its own LIMIT_* code. Defaults fit any real animation.
 struct Limits {
     std::uint64_t maxBytes = 4ull << 30;          ///< input bytes (after decompression)
-    std::uint32_t maxLayers = 10000;  ///< layers in a document
+    std::uint32_t maxLayers = 10000;              ///< layers in a document
     std::uint64_t maxCells = 50000000;            ///< per layer
     std::uint64_t maxSamplesPerCurve = 10000000;  ///< samples of one curve
     std::uint64_t maxListLength = 10000000;       ///< halfedges, cycles, ids in one list
@@ -41,7 +41,8 @@ class LineIndex {
 public:
     LineIndex() = default;
     explicit LineIndex(const char* data, std::size_t size);  ///< Indexes the line starts of the input.
-    void locate(std::uint64_t offset, std::uint32_t& line, std::uint32_t& column) const;  ///< Line and column (1-based, bytes) of an offset.
+    void locate(std::uint64_t offset, std::uint32_t& line,
+                std::uint32_t& column) const;       ///< Line and column (1-based, bytes) of an offset.
     bool empty() const { return starts_.empty(); }  ///< Built from no input.
 
 private:
@@ -53,12 +54,12 @@ private:
 struct SourceMap {
     /// Where one layer and its cells were written.
     struct LayerMap {
-        std::uint64_t offset = kNoOffset;  ///< offset of the layer element
+        std::uint64_t offset = kNoOffset;           ///< offset of the layer element
         PerKind<std::vector<std::uint64_t>> cells;  ///< offsets of the cells of each kind
     };
     std::vector<LayerMap> layers;  ///< one per layer of the document
-    LineIndex lines;  ///< empty for binary input
-    bool binary = false;  ///< read from a binary container (offsets, no lines)
+    LineIndex lines;               ///< empty for binary input
+    bool binary = false;           ///< read from a binary container (offsets, no lines)
 
     /// Location of a cell (unknown location when the map has none).
     Location locate(int layer, CellRef ref) const;
@@ -66,7 +67,7 @@ struct SourceMap {
 };
 
 enum class ReadStatus : std::uint8_t {
-    Ok,           ///< a document was read (it may still have Error diagnostics)
+    Ok,  ///< a document was read (it may still have Error diagnostics)
     IoError,
     SyntaxError,  ///< not well-formed / not a container we can decode
     NotVac,
@@ -82,11 +83,11 @@ const char* readStatusName(ReadStatus s) noexcept;
 /// other status `document` is empty and the sink holds a Fatal diagnostic that says why. A
 /// plain value that owns everything it holds.
 struct [[nodiscard]] ReadResult {
-    ReadStatus status = ReadStatus::Ok;  ///< what happened
-    Document document;  ///< the document read (empty unless ok())
-    SourceMap sourceMap;  ///< where each cell was written
+    ReadStatus status = ReadStatus::Ok;                            ///< what happened
+    Document document;                                             ///< the document read (empty unless ok())
+    SourceMap sourceMap;                                           ///< where each cell was written
     bool ok() const noexcept { return status == ReadStatus::Ok; }  ///< status == Ok
-    explicit operator bool() const noexcept { return ok(); }  ///< ok()
+    explicit operator bool() const noexcept { return ok(); }       ///< ok()
 };
 
 /// Reads a whole file into memory. Returns Ok; IoError when the file cannot be opened or

@@ -51,7 +51,7 @@ struct RenderOptions {
 
 /// A disc (a round cap, or a stroke of one sample).
 struct Disc {
-    Vec2 centre;  ///< centre
+    Vec2 centre;          ///< centre
     double radius = 0.0;  ///< radius (half the width)
 };
 
@@ -86,23 +86,23 @@ enum class DrawableKind : std::uint8_t { Stroke, Face };
 /// One visible cell at t. Vertices are not drawn and have no drawable.
 struct Drawable {
     DrawableKind kind = DrawableKind::Stroke;  ///< stroke or face
-    int layer = 0;           ///< index in Document::layers
-    Id cell = 0;             ///< id of the source cell
-    CellType type = CellType::KeyOpenEdge;  ///< type of the source cell (key or inbetween)
-    Color color;             ///< stroke colour of edges, fill colour of faces
-    StrokeShape stroke;      ///< kind == Stroke
-    FaceShape face;          ///< kind == Face
+    int layer = 0;                             ///< index in Document::layers
+    Id cell = 0;                               ///< id of the source cell
+    CellType type = CellType::KeyOpenEdge;     ///< type of the source cell (key or inbetween)
+    Color color;                               ///< stroke colour of edges, fill colour of faces
+    StrokeShape stroke;                        ///< kind == Stroke
+    FaceShape face;                            ///< kind == Face
 };
 
 /// Everything drawn at one time: drawables back to front, layers bottom to top. ok() when
 /// nothing was left out (a member of the result family: `skipped` is its diagnostics). A
 /// plain value.
 struct [[nodiscard]] Frame {
-    double time = 0.0;  ///< the time drawn
+    double time = 0.0;                ///< the time drawn
     std::vector<Drawable> drawables;  ///< back to front
     /// Cells that could not be evaluated (invalid input only), as the slice reports them.
     std::vector<SliceSkip> skipped;
-    bool ok() const noexcept { return skipped.empty(); }  ///< Nothing was left out.
+    bool ok() const noexcept { return skipped.empty(); }      ///< Nothing was left out.
     explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 
@@ -123,7 +123,7 @@ public:
     FrameBuilder(const FrameBuilder&) = delete;
     FrameBuilder& operator=(const FrameBuilder&) = delete;
 
-    const Document& document() const noexcept;  ///< The document drawn.
+    const Document& document() const noexcept;                          ///< The document drawn.
     const RenderOptions& options() const noexcept { return options_; }  ///< The options given at construction.
 
     /// The drawables at t; `out` is overwritten, and the storage of its drawables reused (a

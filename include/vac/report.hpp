@@ -17,13 +17,13 @@ namespace vac {
 
 /// Counts and times of a document, for reports and `vac-info`.
 struct Statistics {
-    std::size_t layers = 0;  ///< layers
+    std::size_t layers = 0;              ///< layers
     std::array<std::size_t, 8> cells{};  ///< indexed by CellType
-    std::size_t samples = 0;  ///< samples of key edges
+    std::size_t samples = 0;             ///< samples of key edges
     std::size_t animatedCycleNodes = 0;  ///< nodes of animated cycles
-    std::optional<double> firstTime;  ///< earliest key time
-    std::optional<double> lastTime;   ///< latest key time
-    std::vector<double> keyTimes;     ///< distinct key times, sorted
+    std::optional<double> firstTime;     ///< earliest key time
+    std::optional<double> lastTime;      ///< latest key time
+    std::vector<double> keyTimes;        ///< distinct key times, sorted
 };
 Statistics computeStatistics(const Document& doc);
 
@@ -32,11 +32,11 @@ std::string formatDiagnostic(const std::string& file, const Diagnostic& d);
 
 /// One file's entry of the JSON report.
 struct FileReport {
-    std::string file;  ///< the file name, as given
-    std::string format;       ///< "xml", "binary", "vec" or "unknown"
-    bool readable = false;    ///< a document was read
+    std::string file;                          ///< the file name, as given
+    std::string format;                        ///< "xml", "binary", "vec" or "unknown"
+    bool readable = false;                     ///< a document was read
     const Diagnostics* diagnostics = nullptr;  ///< its diagnostics (must outlive reportJson())
-    std::optional<Statistics> statistics;  ///< its statistics, when a document was read
+    std::optional<Statistics> statistics;      ///< its statistics, when a document was read
 };
 std::string reportJson(const std::vector<FileReport>& files);
 

@@ -20,8 +20,8 @@ namespace vac {
 /// evaluation gives a number that is not finite (EvalError::NonFinite, spec 6.14.1), or a
 /// cell its boundary needs was left out.
 struct SliceSkip {
-    int layer = 0;  ///< layer index
-    Id cell = 0;  ///< id of the cell left out
+    int layer = 0;                      ///< layer index
+    Id cell = 0;                        ///< id of the cell left out
     EvalError error = EvalError::None;  ///< why
 };
 
@@ -33,8 +33,8 @@ struct [[nodiscard]] SliceResult {
     Document document;  ///< the slice: key cells at t only
     /// sources[l][k]: the source cell of document.layers[l].order[k].
     std::vector<std::vector<CellRef>> sources;
-    std::vector<SliceSkip> skipped;  ///< the cells left out; empty when ok()
-    bool ok() const noexcept { return skipped.empty(); }  ///< Nothing was left out.
+    std::vector<SliceSkip> skipped;                           ///< the cells left out; empty when ok()
+    bool ok() const noexcept { return skipped.empty(); }      ///< Nothing was left out.
     explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 
@@ -50,7 +50,8 @@ Layer sliceLayer(const Evaluator& ev, double t, std::vector<SliceSkip>& skipped,
 /// const and may be called from several threads at once.
 class DocumentEvaluator {
 public:
-    explicit DocumentEvaluator(const Document& doc, EvalOptions options = {});  ///< Builds the evaluator of every layer of `doc`.
+    explicit DocumentEvaluator(const Document& doc,
+                               EvalOptions options = {});  ///< Builds the evaluator of every layer of `doc`.
     /// Deleted: the evaluator would outlive the temporary document it refers to.
     explicit DocumentEvaluator(const Document&& doc, EvalOptions options = {}) = delete;
     DocumentEvaluator(const DocumentEvaluator&) = delete;
@@ -81,8 +82,8 @@ WriteResult sliceText(const Document& slice, double t, std::string& out);
 
 /// Compares two canonical texts token by token: words exactly, numbers within
 /// absTol + relTol * max(|a|, |b|). On a difference, `why` says where.
-bool sameSliceText(const std::string& expected, const std::string& actual, std::string& why,
-                   double absTol = 1e-6, double relTol = 1e-9);
+bool sameSliceText(const std::string& expected, const std::string& actual, std::string& why, double absTol = 1e-6,
+                   double relTol = 1e-9);
 
 /// The slice as JSON, appended to `out`: every cell with its id, type and sampled geometry.
 /// Refused as sliceText() (JSON has no number that is not finite).

@@ -27,7 +27,7 @@ WriteResult renderSvg(const Document& slice, const SvgOptions& options, std::str
 /// One frame of a contact sheet.
 struct ContactFrame {
     const Document* slice = nullptr;  ///< the slice drawn (must outlive the call)
-    double time = 0.0;  ///< its label
+    double time = 0.0;                ///< its label
 };
 
 /// Several slices side by side in one SVG, in rows of `columns`, each labelled with its time

@@ -58,7 +58,7 @@ struct SvgWarning {
     std::size_t line = 0;  ///< 1-based line of the element (0: the document)
     std::string element;   ///< element name, e.g. "text"
     std::string id;        ///< its id, when it has one
-    std::string message;  ///< what was not read, and why
+    std::string message;   ///< what was not read, and why
 };
 
 /// The result of an SVG import: ok(), or `error`; `warnings` are its other diagnostics. A
@@ -67,9 +67,9 @@ struct [[nodiscard]] SvgImport {
     KeyDrawing drawing;  ///< time 0; set the time before building an animation
     /// The root's viewBox (or its width and height), when given: the animation's canvas.
     std::optional<Canvas> canvas;
-    std::vector<SvgWarning> warnings;  ///< what VAC cannot hold, one per element and reason
-    std::string error;  ///< empty when the SVG was read
-    bool ok() const noexcept { return error.empty(); }  ///< No error.
+    std::vector<SvgWarning> warnings;                         ///< what VAC cannot hold, one per element and reason
+    std::string error;                                        ///< empty when the SVG was read
+    bool ok() const noexcept { return error.empty(); }        ///< No error.
     explicit operator bool() const noexcept { return ok(); }  ///< ok()
 };
 

@@ -32,8 +32,8 @@ struct Vec2 {
 
 /// One sample of a sampled curve: centre-line position and full stroke width.
 struct Sample {
-    double x = 0.0;  ///< x of the centre line
-    double y = 0.0;  ///< y of the centre line
+    double x = 0.0;      ///< x of the centre line
+    double y = 0.0;      ///< y of the centre line
     double width = 0.0;  ///< full stroke width (>= 0)
 };
 
@@ -53,15 +53,15 @@ enum class WindingRule : std::uint8_t { EvenOdd, NonZero, Positive, Negative };
 
 /// A key edge traversed in one direction: forward = from start vertex to end vertex.
 struct Halfedge {
-    Id edge = 0;  ///< id of a key edge
+    Id edge = 0;          ///< id of a key edge
     bool forward = true;  ///< traversed from start to end vertex
 };
 
 /// A path (spec 3.5): a single key vertex when `halfedges` is empty, otherwise a chain of
 /// open halfedges.
 struct Path {
-    std::vector<Halfedge> halfedges;  ///< the chain; empty for a single vertex
-    Id vertex = 0;  ///< only meaningful when halfedges is empty
+    std::vector<Halfedge> halfedges;                     ///< the chain; empty for a single vertex
+    Id vertex = 0;                                       ///< only meaningful when halfedges is empty
     bool isVertex() const { return halfedges.empty(); }  ///< a path of one vertex
 };
 
@@ -69,9 +69,9 @@ struct Path {
 /// closed halfedge repeated N times or a circular chain of open halfedges. `s0` is the
 /// starting point, a fraction of the cycle's arclength in [0, 1).
 struct Cycle {
-    std::vector<Halfedge> halfedges;  ///< the halfedges; empty for a Steiner vertex
-    Id vertex = 0;  ///< only meaningful when halfedges is empty
-    double s0 = 0.0;  ///< starting point, fraction of the arclength in [0, 1)
+    std::vector<Halfedge> halfedges;                     ///< the halfedges; empty for a Steiner vertex
+    Id vertex = 0;                                       ///< only meaningful when halfedges is empty
+    double s0 = 0.0;                                     ///< starting point, fraction of the arclength in [0, 1)
     bool isVertex() const { return halfedges.empty(); }  ///< a Steiner cycle
 };
 
@@ -86,13 +86,13 @@ enum class Orientation : std::uint8_t { None, Forward, Backward };
 
 /// One node of an animated cycle. Links are labels of nodes of the same cycle.
 struct AnimatedCycleNode {
-    NodeLabel label = 0;  ///< label, unique within the cycle
-    Id cell = 0;  ///< the inbetween or key vertex or edge
+    NodeLabel label = 0;                          ///< label, unique within the cycle
+    Id cell = 0;                                  ///< the inbetween or key vertex or edge
     Orientation orientation = Orientation::None;  ///< edge nodes: direction; vertex nodes: None
-    NodeLabel previous = kNullLabel;  ///< previous node in space
-    NodeLabel next = kNullLabel;  ///< next node in space
-    NodeLabel before = kNullLabel;  ///< kNullLabel = none
-    NodeLabel after = kNullLabel;   ///< kNullLabel = none
+    NodeLabel previous = kNullLabel;              ///< previous node in space
+    NodeLabel next = kNullLabel;                  ///< next node in space
+    NodeLabel before = kNullLabel;                ///< kNullLabel = none
+    NodeLabel after = kNullLabel;                 ///< kNullLabel = none
 };
 
 /// An animated cycle (spec 3.8). The first node is the starting node n0.
@@ -102,13 +102,13 @@ struct AnimatedCycle {
 
 /// Content the reader did not know, kept so that a round trip loses nothing (spec 7.4).
 struct ExtraAttribute {
-    std::string name;  ///< qualified name as written
+    std::string name;   ///< qualified name as written
     std::string value;  ///< value as written (unescaped)
 };
 /// Everything kept for one element: its unknown attributes and child elements.
 struct Extras {
-    std::vector<ExtraAttribute> attributes;  ///< unknown attributes, in document order
-    std::vector<std::string> elements;  ///< each one complete XML element, verbatim
+    std::vector<ExtraAttribute> attributes;                                ///< unknown attributes, in document order
+    std::vector<std::string> elements;                                     ///< each one complete XML element, verbatim
     bool empty() const { return attributes.empty() && elements.empty(); }  ///< nothing kept
 };
 

@@ -38,9 +38,9 @@ struct ValidateOptions {
 /// default, a cell dropped because its id was unreadable, ...) counts as much as what the
 /// validator found, so a document whose reading produced an error is never `valid()`.
 struct ValidateSummary {
-    std::uint64_t errors = 0;        ///< Fatal and Error occurrences in the sink
-    std::uint64_t warnings = 0;      ///< Warning occurrences in the sink
-    std::uint64_t readerErrors = 0;  ///< of `errors`, those already in the sink before the call
+    std::uint64_t errors = 0;                            ///< Fatal and Error occurrences in the sink
+    std::uint64_t warnings = 0;                          ///< Warning occurrences in the sink
+    std::uint64_t readerErrors = 0;                      ///< of `errors`, those already in the sink before the call
     bool valid() const noexcept { return errors == 0; }  ///< No Fatal or Error in the sink.
 };
 

@@ -18,7 +18,7 @@ namespace vac {
 struct VecFileInfo {
     std::string version;       ///< the `version` attribute as written ("" when absent)
     std::uint32_t major = 0;   ///< version read from it (0.0 when absent or unreadable)
-    std::uint32_t minor = 0;  ///< minor version read
+    std::uint32_t minor = 0;   ///< minor version read
     bool format10 = false;     ///< read with the 1.0 syntax (VPaint 1.5 files)
     std::uint32_t layers = 0;  ///< `<layer>` elements in the file
 };
@@ -28,17 +28,15 @@ struct VecFileInfo {
 /// diagnostic with line:column, and reading goes on. The source map points into the .vec,
 /// so validator diagnostics on the result point there too. `bytes` is parsed in place.
 ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags);
-ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags,
-                   VecFileInfo* info);
+ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info);
 ReadResult readVecFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
                        VecFileInfo* info = nullptr);
 
-
 /// What the exporter did (appendix A.3).
 struct VecWriteReport {
-    std::string version;                ///< "1.6" or "1.7"
-    std::vector<std::string> lost;      ///< content that was dropped or approximated
-    std::vector<std::string> notes;     ///< lossless changes and things VPaint will do on load
+    std::string version;             ///< "1.6" or "1.7"
+    std::vector<std::string> lost;   ///< content that was dropped or approximated
+    std::vector<std::string> notes;  ///< lossless changes and things VPaint will do on load
 };
 
 /// Exports to .vec (options.lossy and options.densify; the other fields are ignored). Refuses

@@ -27,8 +27,8 @@ const char* formatName(Format f) noexcept;
 /// has no options. Fields a writer does not use are ignored. A plain value.
 struct WriteOptions {
     Format format = Format::Xml;  ///< encoding (encodeDocument(), writeDocumentFile())
-    bool compress = false;  ///< binary only: zlib-compress the payload (spec 10.3)
-    int level = -1;         ///< binary only: zlib level 0-9, -1 = the default (spec 10.3.2: level 1)
+    bool compress = false;        ///< binary only: zlib-compress the payload (spec 10.3)
+    int level = -1;               ///< binary only: zlib level 0-9, -1 = the default (spec 10.3.2: level 1)
     /// .vec only: false: content .vec cannot hold as it is (non-integer key times, winding rules
     /// other than even-odd, a starting point on a before cycle, meta entries, non-integer colour
     /// channels, curves VPaint would thin on load, ...) is an error and nothing is written.
@@ -65,10 +65,10 @@ const char* writeStatusName(WriteStatus s) noexcept;
 /// distinct threads.
 struct [[nodiscard]] WriteResult {
     WriteStatus status = WriteStatus::Ok;  ///< what happened
-    std::vector<Diagnostic> diagnostics;  ///< one Fatal diagnostic per problem
-    std::uint64_t dropped = 0;  ///< problems past kWriteDiagnosticsMax, only counted
+    std::vector<Diagnostic> diagnostics;   ///< one Fatal diagnostic per problem
+    std::uint64_t dropped = 0;             ///< problems past kWriteDiagnosticsMax, only counted
     bool ok() const noexcept { return status == WriteStatus::Ok; }  ///< status == Ok: the bytes were written.
-    explicit operator bool() const noexcept { return ok(); }  ///< ok()
+    explicit operator bool() const noexcept { return ok(); }        ///< ok()
     /// True when a diagnostic with this code was recorded.
     bool has(Code code) const noexcept;
     /// One line per diagnostic, "CODE: message", for tools and logs ("" when ok).

@@ -37,8 +37,7 @@ struct Loop {
 
 class Builder {
 public:
-    Builder(const std::vector<KeyDrawing>& keys, AnimationResult& out)
-        : in_(keys), out_(out), b_(out.layer) {}
+    Builder(const std::vector<KeyDrawing>& keys, AnimationResult& out) : in_(keys), out_(out), b_(out.layer) {}
 
     void run() {
         keys_.resize(in_.size());
@@ -139,7 +138,8 @@ private:
             for (std::size_t i = 0; i < d.order.size(); ++i) {
                 const std::string& id = d.order[i];
                 if (!key.strokeAt.count(id) && !key.regionAt.count(id)) error(k, id, "order names an unknown item");
-                else if (!key.rank.emplace(id, static_cast<double>(i)).second) error(k, id, "order names an item twice");
+                else if (!key.rank.emplace(id, static_cast<double>(i)).second)
+                    error(k, id, "order names an item twice");
             }
             if (key.rank.size() != d.strokes.size() + d.regions.size())
                 error(k, "", "order must name every stroke and region exactly once");
@@ -160,8 +160,9 @@ private:
             if (!s.from.empty()) continue;
             auto it = prev.strokeAt.find(s.id);
             if (it != prev.strokeAt.end() && in_[k - 1].strokes[it->second].closed != s.closed)
-                error(k, s.id, "the stroke of this id in the previous key is " +
-                                   std::string(s.closed ? "open" : "closed") + "; give `from` to tell");
+                error(k, s.id,
+                      "the stroke of this id in the previous key is " + std::string(s.closed ? "open" : "closed") +
+                          "; give `from` to tell");
         }
     }
 
@@ -175,7 +176,8 @@ private:
             it.rank = key.rank[s.id];
             std::vector<Sample> curve = s.points;
             if (s.closed) {
-                if (curve.front().x != curve.back().x || curve.front().y != curve.back().y) curve.push_back(curve.front());
+                if (curve.front().x != curve.back().x || curve.front().y != curve.back().y)
+                    curve.push_back(curve.front());
                 else curve.back() = curve.front();
                 it.edge = b_.keyClosedEdge(d.time, std::move(curve), s.color);
             } else {
@@ -244,7 +246,9 @@ private:
         const Key& kb = keys_[k + 1];
         const std::size_t group = 2 * k + 1;
         const double span = static_cast<double>(std::max<std::size_t>(1, da.strokes.size() + da.regions.size()));
-        auto rankA = [&](const std::string& id) { return ka.rank.at(id) * (1.0 + static_cast<double>(db.strokes.size() + db.regions.size())) / span; };
+        auto rankA = [&](const std::string& id) {
+            return ka.rank.at(id) * (1.0 + static_cast<double>(db.strokes.size() + db.regions.size())) / span;
+        };
         std::vector<Loop> loops;
         std::vector<bool> continued(da.strokes.size(), false);
         for (std::size_t j = 0; j < db.strokes.size(); ++j) {
@@ -337,12 +341,14 @@ private:
                 }
                 for (std::size_t q = 0; q < bs.size(); ++q)
                     if (!coveredS[q])
-                        error(k + 1, t.id, "continues region '" + s.id + "', whose boundary '" + s.boundary[q] +
-                                               "' neither continues into a boundary of this region nor disappears");
+                        error(k + 1, t.id,
+                              "continues region '" + s.id + "', whose boundary '" + s.boundary[q] +
+                                  "' neither continues into a boundary of this region nor disappears");
                 for (std::size_t q = 0; q < bt.size(); ++q)
                     if (!coveredT[q])
-                        error(k + 1, t.id, "boundary '" + t.boundary[q] + "' neither continues a boundary of region '" +
-                                               s.id + "' nor appears");
+                        error(k + 1, t.id,
+                              "boundary '" + t.boundary[q] + "' neither continues a boundary of region '" + s.id +
+                                  "' nor appears");
                 b_.inbetweenFace({ka.regions[i].face}, {kb.regions[j].face}, std::move(cycles), s.color, s.winding);
                 place(group, kb.rank.at(t.id));
             }
@@ -473,7 +479,8 @@ AnimatedCycle ringCycle(const std::vector<CycleCell>& cells) {
     for (std::size_t i = 0; i < n; ++i) {
         NodeLabel l = static_cast<NodeLabel>(i + 1);
         NodeLabel prev = static_cast<NodeLabel>(i == 0 ? n : i), next = static_cast<NodeLabel>(i + 1 == n ? 1 : i + 2);
-        c.nodes.push_back(AnimatedCycleNode{l, cells[i].cell, cells[i].orientation, prev, next, kNullLabel, kNullLabel});
+        c.nodes.push_back(
+            AnimatedCycleNode{l, cells[i].cell, cells[i].orientation, prev, next, kNullLabel, kNullLabel});
     }
     return c;
 }

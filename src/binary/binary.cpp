@@ -127,7 +127,8 @@ void checkIndexOnFullRead(std::string_view payload, const Document& doc, Diagnos
 
 }  // namespace
 
-ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, bool checkCrc, Diagnostics& diags, Header& h) {
+ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, bool checkCrc, Diagnostics& diags,
+                                  Header& h) {
     auto fail = [&](Code code, ReadStatus status, std::uint64_t offset, std::string msg) {
         Location loc;
         loc.offset = offset;
@@ -138,9 +139,9 @@ ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, boo
     const char* b = bytes.data();
     // Chapter 8: the input as given counts against the byte limit, as in XML.
     if (size > lim.maxBytes)
-        return fail(Code::LimitBytes, ReadStatus::LimitExceeded, 0,
-                    "the input has " + std::to_string(size) + " bytes, more than the limit of " +
-                        std::to_string(lim.maxBytes));
+        return fail(
+            Code::LimitBytes, ReadStatus::LimitExceeded, 0,
+            "the input has " + std::to_string(size) + " bytes, more than the limit of " + std::to_string(lim.maxBytes));
 
     // 10.2: signature, then the fixed header.
     if (size < sizeof kMagic || std::memcmp(b, kMagic, sizeof kMagic) != 0) {
@@ -182,11 +183,11 @@ ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, boo
     const bool zlib = h.compression == static_cast<std::uint32_t>(Compression::Zlib);
     if (!zlib && h.payloadLength != h.storedLength)
         return fail(Code::BadCompressedData, ReadStatus::SyntaxError, kOffPayloadLength,
-                    "the payload is stored uncompressed, but its two lengths differ (" + std::to_string(h.storedLength) +
-                        " and " + std::to_string(h.payloadLength) + ")");
-    if (zlib && (h.payloadLength > lim.maxBytes ||
-                 h.payloadLength / lim.maxCompressionRatio > h.storedLength ||
-                 (h.payloadLength / lim.maxCompressionRatio == h.storedLength && h.payloadLength % lim.maxCompressionRatio)))
+                    "the payload is stored uncompressed, but its two lengths differ (" +
+                        std::to_string(h.storedLength) + " and " + std::to_string(h.payloadLength) + ")");
+    if (zlib &&
+        (h.payloadLength > lim.maxBytes || h.payloadLength / lim.maxCompressionRatio > h.storedLength ||
+         (h.payloadLength / lim.maxCompressionRatio == h.storedLength && h.payloadLength % lim.maxCompressionRatio)))
         return fail(Code::LimitDecompressed, ReadStatus::LimitExceeded, kOffPayloadLength,
                     "the payload inflates to " + std::to_string(h.payloadLength) + " bytes from " +
                         std::to_string(h.storedLength) + ": beyond the limit of " + std::to_string(lim.maxBytes) +
@@ -212,10 +213,11 @@ ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, boo
     if (newerMinor) {
         Location loc;
         loc.offset = kOffVersionMinor;
-        diags.report(Code::NewerMinorVersion, "format version " + version + " is newer than this reader (" +
-                                                  std::to_string(VAC_FORMAT_VERSION_MAJOR) + "." +
-                                                  std::to_string(VAC_FORMAT_VERSION_MINOR) +
-                                                  "): fields this reader does not know are ignored", loc);
+        diags.report(Code::NewerMinorVersion,
+                     "format version " + version + " is newer than this reader (" +
+                         std::to_string(VAC_FORMAT_VERSION_MAJOR) + "." + std::to_string(VAC_FORMAT_VERSION_MINOR) +
+                         "): fields this reader does not know are ignored",
+                     loc);
     }
 
     return ReadStatus::Ok;
@@ -262,8 +264,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
     // anything for them, spec 8.3), and where each layer and cell starts. A malformed payload
     // is narrowed down by libprotobuf, the reference for what parses (spec 10.5.4).
     const Scan scan = scanPayload(payload, kHeaderSize, lim, r.sourceMap);
-    if (scan.limited)
-        return fail(scan.limit, ReadStatus::LimitExceeded, kHeaderSize + scan.limitAt, scan.limitMessage);
+    if (scan.limited) return fail(scan.limit, ReadStatus::LimitExceeded, kHeaderSize + scan.limitAt, scan.limitMessage);
     bool wellFormed = scan.wellFormed;
     if (wellFormed) {
         DecodeContext ctx{options, diags, r, newerMinor, kHeaderSize, &scan.layers};
@@ -296,7 +297,8 @@ bool encodeBinary(const Document& doc, const WriteOptions& options, std::string&
         return false;
     const std::size_t size = target.size() - (options.compress ? 0 : kHeaderSize);
     if (size > static_cast<std::size_t>(INT_MAX)) {
-        error = "the document needs " + std::to_string(size) + " bytes of payload; one Protobuf message cannot exceed 2147483647";
+        error = "the document needs " + std::to_string(size) +
+                " bytes of payload; one Protobuf message cannot exceed 2147483647";
         return false;
     }
     Header h;

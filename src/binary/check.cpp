@@ -10,16 +10,43 @@ namespace {
 using Byte = unsigned char;
 
 // The messages of vac.proto whose length-delimited fields need a look inside.
-enum class M { Opaque, PackedVarint, PackedFixed64, Document, Meta, Playback, Canvas, Layer, Background,
-               KeyVertex, KeyEdge, KeyFace, InbetweenVertex, InbetweenEdge, InbetweenFace, Numbers, Path, Cycle,
-               AnimatedCycle, Extras, Attribute, TimeIndex, TimeChunk };
+enum class M {
+    Opaque,
+    PackedVarint,
+    PackedFixed64,
+    Document,
+    Meta,
+    Playback,
+    Canvas,
+    Layer,
+    Background,
+    KeyVertex,
+    KeyEdge,
+    KeyFace,
+    InbetweenVertex,
+    InbetweenEdge,
+    InbetweenFace,
+    Numbers,
+    Path,
+    Cycle,
+    AnimatedCycle,
+    Extras,
+    Attribute,
+    TimeIndex,
+    TimeChunk
+};
 
 // What the length-delimited field `f` of message `m` holds (spec/vac.proto).
 M inside(M m, std::uint64_t f) {
     switch (m) {
         case M::Document:
-            return f == 1 ? M::Meta : f == 2 ? M::Playback : f == 3 ? M::Canvas : f == 4 ? M::Layer
-                 : f == 5 ? M::TimeIndex : f == 15 ? M::Extras : M::Opaque;
+            return f == 1    ? M::Meta
+                   : f == 2  ? M::Playback
+                   : f == 3  ? M::Canvas
+                   : f == 4  ? M::Layer
+                   : f == 5  ? M::TimeIndex
+                   : f == 15 ? M::Extras
+                             : M::Opaque;
         case M::TimeIndex: return f == 1 ? M::TimeChunk : M::Opaque;
         case M::TimeChunk: return f == 6 ? M::PackedVarint : M::Opaque;
         case M::Playback:
@@ -28,20 +55,37 @@ M inside(M m, std::uint64_t f) {
             if (f == 3) return M::Background;
             if (f >= 4 && f <= 9) return static_cast<M>(static_cast<int>(M::KeyVertex) + static_cast<int>(f - 4));
             return f == 10 || f == 11 || f == 12 ? M::PackedVarint : f == 15 ? M::Extras : M::Opaque;
-        case M::Background: return f == 1 ? M::PackedVarint : f == 2 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
-        case M::KeyVertex: return f == 8 ? M::PackedVarint : f == 9 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+        case M::Background:
+            return f == 1 ? M::PackedVarint : f == 2 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+        case M::KeyVertex:
+            return f == 8 ? M::PackedVarint : f == 9 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
         case M::KeyEdge:
-            return f >= 7 && f <= 9 ? M::Numbers : f == 10 ? M::PackedVarint : f == 11 ? M::PackedFixed64
-                 : f == 15 ? M::Extras : M::Opaque;
+            return f >= 7 && f <= 9 ? M::Numbers
+                   : f == 10        ? M::PackedVarint
+                   : f == 11        ? M::PackedFixed64
+                   : f == 15        ? M::Extras
+                                    : M::Opaque;
         case M::KeyFace:
-            return f == 4 ? M::Cycle : f == 6 ? M::PackedVarint : f == 7 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
-        case M::InbetweenVertex: return f == 4 ? M::PackedVarint : f == 5 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+            return f == 4    ? M::Cycle
+                   : f == 6  ? M::PackedVarint
+                   : f == 7  ? M::PackedFixed64
+                   : f == 15 ? M::Extras
+                             : M::Opaque;
+        case M::InbetweenVertex:
+            return f == 4 ? M::PackedVarint : f == 5 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
         case M::InbetweenEdge:
-            return f == 3 || f == 4 ? M::Path : f == 5 || f == 6 || f == 9 ? M::PackedVarint : f == 7 || f == 8 ? M::Cycle
-                 : f == 10 ? M::PackedFixed64 : f == 15 ? M::Extras : M::Opaque;
+            return f == 3 || f == 4             ? M::Path
+                   : f == 5 || f == 6 || f == 9 ? M::PackedVarint
+                   : f == 7 || f == 8           ? M::Cycle
+                   : f == 10                    ? M::PackedFixed64
+                   : f == 15                    ? M::Extras
+                                                : M::Opaque;
         case M::InbetweenFace:
-            return f == 2 || f == 3 || f == 6 ? M::PackedVarint : f == 4 ? M::AnimatedCycle : f == 7 ? M::PackedFixed64
-                 : f == 15 ? M::Extras : M::Opaque;
+            return f == 2 || f == 3 || f == 6 ? M::PackedVarint
+                   : f == 4                   ? M::AnimatedCycle
+                   : f == 7                   ? M::PackedFixed64
+                   : f == 15                  ? M::Extras
+                                              : M::Opaque;
         case M::Numbers: return f == 7 || f == 8 ? M::PackedVarint : f == 3 ? M::PackedFixed64 : M::Opaque;
         case M::Path:
         case M::Cycle: return f == 1 ? M::PackedVarint : M::Opaque;
@@ -101,8 +145,8 @@ const Byte* bytesOf(std::string_view s) { return reinterpret_cast<const Byte*>(s
 }  // namespace
 
 bool cellWellFormed(CellKind kind, std::string_view bytes) {
-    static constexpr PerKind<M> kinds = {{M::KeyVertex, M::KeyEdge, M::KeyFace, M::InbetweenVertex, M::InbetweenEdge,
-                                          M::InbetweenFace}};
+    static constexpr PerKind<M> kinds = {
+        {M::KeyVertex, M::KeyEdge, M::KeyFace, M::InbetweenVertex, M::InbetweenEdge, M::InbetweenFace}};
     if (!isCellKind(kind)) return true;
     return wellFormed(kinds[kind], bytesOf(bytes), bytesOf(bytes) + bytes.size(), wire::kMaxDepth - 2);
 }
@@ -133,54 +177,57 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
     };
     WireError err;
     std::size_t layers = 0;
-    bool walked = wire::fields(payload, 0, "", err, [&](std::uint64_t field, unsigned type, const Byte* b,
-                                                        const Byte* e, std::uint64_t at) {
-        if (type != wire::kLen) return true;
-        if (field != 4) {
-            s.wellFormed = s.wellFormed && content(inside(M::Document, field), b, e, wire::kMaxDepth);
-            return true;
-        }
-        const std::size_t li = layers++;
-        if (li >= lim.maxLayers)
-            return limitHit(Code::LimitLayers, "the document has more layers than the limit of " + std::to_string(lim.maxLayers), at);
-        map.layers.emplace_back();
-        SourceMap::LayerMap& lm = map.layers.back();
-        lm.offset = base + at;
-        std::uint64_t cells = 0;
-        std::string path = "/layers[" + std::to_string(li) + "]";
-        s.layers.emplace_back();
-        view::Layer& lv = s.layers.back();
-        lv.self = view::Msg::of(view::Span{b, e});
-        return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
-                            [&](std::uint64_t f, unsigned t, const Byte* cb, const Byte* ce, std::uint64_t cellAt) {
-                                if (t == wire::kLen && isCellField(f)) {  // a cell: the hot case
-                                    const CellKind kind = kindOfField(f);
-                                    ++lv.cells[kind];
-                                    if (++cells > lim.maxCells)
-                                        return limitHit(Code::LimitCells, "layer " + std::to_string(li) +
-                                                                              " has more cells than the limit of " +
-                                                                              std::to_string(lim.maxCells), cellAt);
-                                    // The decoder checks the cell's content as it reads it.
-                                    lm.cells[kind].push_back(base + cellAt);
-                                    return true;
-                                }
-                                view::Field x;
-                                x.number = static_cast<std::uint32_t>(f);
-                                x.type = t;
-                                x.bytes = view::Span{cb, ce};
-                                if (t == wire::kVarint) {
-                                    const Byte* q = cb;
-                                    wire::varint(q, ce, x.value);
-                                }
-                                if (!view::layerField(lv, x)) lv.unknown.add(x.number);
-                                // Packed arrays were counted (and checked) by layerField.
-                                if (t == wire::kLen && (f < 10 || f > 12))
-                                    s.wellFormed = s.wellFormed && content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - 1);
-                                s.wellFormed = s.wellFormed && !lv.order.malformed && !lv.orderIndex.malformed &&
-                                               !lv.curveDeltas.malformed;
-                                return true;
-                            });
-    });
+    bool walked = wire::fields(
+        payload, 0, "", err, [&](std::uint64_t field, unsigned type, const Byte* b, const Byte* e, std::uint64_t at) {
+            if (type != wire::kLen) return true;
+            if (field != 4) {
+                s.wellFormed = s.wellFormed && content(inside(M::Document, field), b, e, wire::kMaxDepth);
+                return true;
+            }
+            const std::size_t li = layers++;
+            if (li >= lim.maxLayers)
+                return limitHit(Code::LimitLayers,
+                                "the document has more layers than the limit of " + std::to_string(lim.maxLayers), at);
+            map.layers.emplace_back();
+            SourceMap::LayerMap& lm = map.layers.back();
+            lm.offset = base + at;
+            std::uint64_t cells = 0;
+            std::string path = "/layers[" + std::to_string(li) + "]";
+            s.layers.emplace_back();
+            view::Layer& lv = s.layers.back();
+            lv.self = view::Msg::of(view::Span{b, e});
+            return wire::fields(
+                wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
+                [&](std::uint64_t f, unsigned t, const Byte* cb, const Byte* ce, std::uint64_t cellAt) {
+                    if (t == wire::kLen && isCellField(f)) {  // a cell: the hot case
+                        const CellKind kind = kindOfField(f);
+                        ++lv.cells[kind];
+                        if (++cells > lim.maxCells)
+                            return limitHit(Code::LimitCells,
+                                            "layer " + std::to_string(li) + " has more cells than the limit of " +
+                                                std::to_string(lim.maxCells),
+                                            cellAt);
+                        // The decoder checks the cell's content as it reads it.
+                        lm.cells[kind].push_back(base + cellAt);
+                        return true;
+                    }
+                    view::Field x;
+                    x.number = static_cast<std::uint32_t>(f);
+                    x.type = t;
+                    x.bytes = view::Span{cb, ce};
+                    if (t == wire::kVarint) {
+                        const Byte* q = cb;
+                        wire::varint(q, ce, x.value);
+                    }
+                    if (!view::layerField(lv, x)) lv.unknown.add(x.number);
+                    // Packed arrays were counted (and checked) by layerField.
+                    if (t == wire::kLen && (f < 10 || f > 12))
+                        s.wellFormed = s.wellFormed && content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - 1);
+                    s.wellFormed =
+                        s.wellFormed && !lv.order.malformed && !lv.orderIndex.malformed && !lv.curveDeltas.malformed;
+                    return true;
+                });
+        });
     if (!walked && !s.limited) s.wellFormed = false;
     return s;
 }

@@ -16,10 +16,10 @@ namespace vac::binary {
 
 struct Scan {
     bool wellFormed = true;
-    bool limited = false;        ///< a limit is exceeded: `limit` says which
+    bool limited = false;  ///< a limit is exceeded: `limit` says which
     Code limit = Code::LimitBytes;
     std::string limitMessage;
-    std::uint64_t limitAt = 0;   ///< payload offset
+    std::uint64_t limitAt = 0;        ///< payload offset
     std::vector<view::Layer> layers;  ///< each layer's fields but its cells (those are in the map)
 };
 

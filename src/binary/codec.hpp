@@ -26,8 +26,8 @@ struct DecodeContext {
     const ReadOptions& options;
     Diagnostics& diags;
     ReadResult& result;
-    bool newerMinor = false;         ///< the file's minor version is newer than ours
-    std::uint64_t payloadOffset = 0; ///< where the payload starts (for diagnostics)
+    bool newerMinor = false;                           ///< the file's minor version is newer than ours
+    std::uint64_t payloadOffset = 0;                   ///< where the payload starts (for diagnostics)
     const std::vector<view::Layer>* layers = nullptr;  ///< from the first pass
 };
 

@@ -144,8 +144,8 @@ InflateStatus inflateBytes(std::string_view in, char* out, std::size_t expected,
                 message = "the zlib stream inflates to more than the declared " + std::to_string(expected) + " bytes";
                 status = InflateStatus::TooLong;
             } else if (produced < expected) {
-                message = "the zlib stream ends after " + std::to_string(produced) + " bytes, but the header declares " +
-                          std::to_string(expected);
+                message = "the zlib stream ends after " + std::to_string(produced) +
+                          " bytes, but the header declares " + std::to_string(expected);
                 status = InflateStatus::EndsEarly;
             } else if (zs.avail_in > 0 || inLeft > 0) {
                 message = std::to_string(zs.avail_in + inLeft) + " stored bytes follow the end of the zlib stream";

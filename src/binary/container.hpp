@@ -22,9 +22,9 @@ struct Header {
     std::uint16_t versionMinor = 0;
     std::uint32_t flags = 0;
     std::uint32_t compression = 0;
-    std::uint32_t crc = 0;              ///< CRC-32 of the stored payload bytes
-    std::uint64_t storedLength = 0;     ///< bytes after the header
-    std::uint64_t payloadLength = 0;    ///< bytes of the (uncompressed) Protobuf message
+    std::uint32_t crc = 0;            ///< CRC-32 of the stored payload bytes
+    std::uint64_t storedLength = 0;   ///< bytes after the header
+    std::uint64_t payloadLength = 0;  ///< bytes of the (uncompressed) Protobuf message
 };
 
 // Byte offsets of the header fields (spec 10.2, table 10.1).
@@ -39,7 +39,6 @@ inline constexpr std::size_t kOffPayloadLength = 32;
 /// Decodes the fixed fields (no checks); `bytes` has at least kHeaderSize bytes.
 Header decodeHeader(const char* bytes);
 void encodeHeader(const Header& h, char* out);
-
 
 /// The container checks of spec 10.2.6 in their order (steps 1-12; step 10, the CRC-32, only
 /// when `checkCrc`): Ok with `h` decoded, else the status of the first failure, reported into

@@ -46,8 +46,7 @@ VAC_PCLMUL_TARGET inline __m128i fold(__m128i x, __m128i k, __m128i next) {
 }
 
 // `crc` and the result are the internal (pre-inverted) register; n >= 64, a multiple of 16.
-VAC_PCLMUL_TARGET std::uint32_t foldCrc(std::uint32_t crc, const unsigned char* p,
-                                                                std::size_t n) {
+VAC_PCLMUL_TARGET std::uint32_t foldCrc(std::uint32_t crc, const unsigned char* p, std::size_t n) {
     __m128i x1 = load(p), x2 = load(p + 16), x3 = load(p + 32), x4 = load(p + 48);
     x1 = _mm_xor_si128(x1, _mm_cvtsi32_si128(static_cast<int>(crc)));
     __m128i k = _mm_load_si128(reinterpret_cast<const __m128i*>(kK1K2));

@@ -7,9 +7,8 @@
 
 namespace vac::binary {
 
-const double kPow10[kMaxScale + 1] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
-                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
-                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+const double kPow10[kMaxScale + 1] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
 namespace {
 
@@ -102,23 +101,28 @@ std::size_t zerosFieldBytes(std::size_t leftOut) {
 }
 
 constexpr std::int64_t kPow10Int[kMaxScale + 1] = {1,
-                                               10,
-                                               100,
-                                               1000,
-                                               10000,
-                                               100000,
-                                               1000000,
-                                               10000000,
-                                               100000000,
-                                               1000000000,
-                                               10000000000,
-                                               100000000000,
-                                               1000000000000,
-                                               10000000000000,
-                                               100000000000000,
-                                               1000000000000000,
-                                               10000000000000000,
-                                               0, 0, 0, 0, 0, 0};  // beyond 2^53: never a factor
+                                                   10,
+                                                   100,
+                                                   1000,
+                                                   10000,
+                                                   100000,
+                                                   1000000,
+                                                   10000000,
+                                                   100000000,
+                                                   1000000000,
+                                                   10000000000,
+                                                   100000000000,
+                                                   1000000000000,
+                                                   10000000000000,
+                                                   100000000000000,
+                                                   1000000000000000,
+                                                   10000000000000000,
+                                                   0,
+                                                   0,
+                                                   0,
+                                                   0,
+                                                   0,
+                                                   0};  // beyond 2^53: never a factor
 
 // The largest |n| that times 10^j stays within the mantissa bound (0 where 10^j is no factor).
 struct MaxScaled {
@@ -136,7 +140,9 @@ void trailingZeros(const std::int64_t* n, std::size_t count, std::size_t zeros[k
         std::size_t z = 0;
         for (std::size_t i = count; i-- > 0; ++z) {
             const std::int64_t a = at(i, 0), b = at(i, 1), c = at(i, 2), d = at(i, 3);
-            const std::int64_t diff = o == 0 ? a - b : o == 1 ? (a - b) - (b - c) : ((a - b) - (b - c)) - ((b - c) - (c - d));
+            const std::int64_t diff = o == 0   ? a - b
+                                      : o == 1 ? (a - b) - (b - c)
+                                               : ((a - b) - (b - c)) - ((b - c) - (c - d));
             if (diff != 0) break;
         }
         zeros[o] = z;
@@ -237,8 +243,8 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
         bool improved = false;
         for (unsigned order = 0; order <= kMaxOrder; ++order) {
             const std::size_t leftOut = zerosLeftOut(zeros[order] < count ? zeros[order] : count - 1);
-            const std::size_t total = bytes[order] - leftOut + zerosFieldBytes(leftOut) + exceptionBytes +
-                                      (k ? 2 : 0) + (order ? 2 : 0);
+            const std::size_t total =
+                bytes[order] - leftOut + zerosFieldBytes(leftOut) + exceptionBytes + (k ? 2 : 0) + (order ? 2 : 0);
             if (total >= best) continue;
             best = total;
             out.scale = k;

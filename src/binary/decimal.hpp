@@ -49,9 +49,9 @@ void keepZerosBack(std::size_t samples, std::size_t zeros[3]);
 /// The decimal coding of one sequence (spec 10.4.2), as libvac's writer chooses it.
 struct SequenceCode {
     unsigned scale = 0;
-    unsigned order = 0;                  ///< 0: first differences, 1: second, 2: third
-    std::vector<std::int64_t> deltas;    ///< all of them
-    std::size_t zeros = 0;               ///< trailing zero deltas to leave out (zerosLeftOut)
+    unsigned order = 0;                                         ///< 0: first differences, 1: second, 2: third
+    std::vector<std::int64_t> deltas;                           ///< all of them
+    std::size_t zeros = 0;                                      ///< trailing zero deltas to leave out (zerosLeftOut)
     std::vector<std::uint64_t> exceptionIndex, exceptionValue;  ///< gaps, decimal codes
 };
 

@@ -45,7 +45,9 @@ struct Field {
 class Decoder {
 public:
     Decoder(DecodeContext& ctx, std::string_view payload)
-        : c_(ctx), lim_(ctx.options.limits), payload_(reinterpret_cast<const v::Byte*>(payload.data())),
+        : c_(ctx),
+          lim_(ctx.options.limits),
+          payload_(reinterpret_cast<const v::Byte*>(payload.data())),
           payloadEnd_(payload_ + payload.size()) {}
     /// False when a cell is not well-formed (nothing is reported then).
     bool document();
@@ -58,7 +60,7 @@ private:
     bool stopped_ = false;
     int layer_ = -1;
     std::optional<CellKind> kind_;  // cell kind being read, none when not in a cell
-    int index_ = -1;     // its index in the layer's array
+    int index_ = -1;                // its index in the layer's array
     Id cell_ = 0;
     const char* owner_ = "";  // message being read outside cells ("playback", ...)
     bool malformed_ = false;
@@ -93,7 +95,8 @@ private:
         const SourceMap& m = c_.result.sourceMap;
         if (layer_ >= 0 && static_cast<std::size_t>(layer_) < m.layers.size()) {
             const auto& lm = m.layers[static_cast<std::size_t>(layer_)];
-            if (kind_ && static_cast<std::size_t>(index_) < lm.cells[*kind_].size()) return lm.cells[*kind_][static_cast<std::size_t>(index_)];
+            if (kind_ && static_cast<std::size_t>(index_) < lm.cells[*kind_].size())
+                return lm.cells[*kind_][static_cast<std::size_t>(index_)];
             if (lm.offset != kNoOffset) return lm.offset;
         }
         return c_.payloadOffset;
@@ -102,7 +105,8 @@ private:
         Diagnostic d;
         d.code = code;
         d.severity = codeInfo(code).severity;
-        if (c_.newerMinor && (code == Code::UnknownField || code == Code::UnknownAttribute || code == Code::UnknownElement))
+        if (c_.newerMinor &&
+            (code == Code::UnknownField || code == Code::UnknownAttribute || code == Code::UnknownElement))
             d.severity = Severity::Info;
         d.location.offset = offset();
         d.location.path = where(field);
@@ -124,8 +128,7 @@ private:
         if (u.count == 0) return;
         std::string numbers;
         for (int i = 0; i < u.count && i < 8; ++i) numbers += (i ? ", " : "") + std::to_string(u.numbers[i]);
-        report(Code::UnknownField, field,
-               "field number(s) " + numbers + " are not defined by this version (ignored)");
+        report(Code::UnknownField, field, "field number(s) " + numbers + " are not defined by this version (ignored)");
     }
 
     // --- values ------------------------------------------------------------------------------
@@ -133,7 +136,8 @@ private:
         if (s.hasDec) {
             double d = 0;
             if (!decodeScalar(s.dec, d)) {
-                report(Code::BadField, field, "decimal code " + std::to_string(s.dec) + " has a scale above 22 or |n| >= 2^53");
+                report(Code::BadField, field,
+                       "decimal code " + std::to_string(s.dec) + " has a scale above 22 or |n| >= 2^53");
                 return false;
             }
             out = d;
@@ -162,8 +166,9 @@ private:
         std::size_t nd = dec.count, nr = raw.count;
         if (nd == 0 && nr == 0) return;
         if ((nd && nr) || (nd + nr) != 4) {
-            report(Code::BadField, "color", "a colour is 4 decimal codes or 4 doubles; found " + std::to_string(nd) +
-                                                " and " + std::to_string(nr));
+            report(
+                Code::BadField, "color",
+                "a colour is 4 decimal codes or 4 doubles; found " + std::to_string(nd) + " and " + std::to_string(nr));
             return;
         }
         std::uint64_t bits[4];
@@ -218,8 +223,9 @@ private:
         v::elements(owner, in, [&](std::uint64_t h) {
             if (bad) return;
             if ((h >> 1) > kMaxId) {
-                report(Code::BadId, field, "halfedge " + std::to_string(i) + " names edge " + std::to_string(h >> 1) +
-                                               ", larger than 2147483647");
+                report(Code::BadId, field,
+                       "halfedge " + std::to_string(i) + " names edge " + std::to_string(h >> 1) +
+                           ", larger than 2147483647");
                 bad = true;
                 return;
             }
@@ -300,8 +306,8 @@ private:
         const std::size_t present = n.kept ? static_cast<std::size_t>(n.kept) : count;
         if (n.scale > kMaxScale || n.order > kMaxOrder) {
             skipDeltas(present);
-            report(Code::BadField, field, "scale " + std::to_string(n.scale) + " above 22 or order " +
-                                              std::to_string(n.order) + " above 2");
+            report(Code::BadField, field,
+                   "scale " + std::to_string(n.scale) + " above 22 or order " + std::to_string(n.order) + " above 2");
             return false;
         }
         DeltaDecoder d;
@@ -319,7 +325,8 @@ private:
         }
         ok = ok && d.zeros(count - present);  // the deltas after `kept` are 0
         if (!ok) {
-            report(Code::BadField, field, "value " + std::to_string(d.index) + " has |n| >= 2^53 or a difference beyond its bound");
+            report(Code::BadField, field,
+                   "value " + std::to_string(d.index) + " has |n| >= 2^53 or a difference beyond its bound");
             return false;
         }
         return exceptions(n, out, count, field);
@@ -328,8 +335,9 @@ private:
     bool exceptions(const v::Numbers& n, double* out, std::size_t count, const char* field) {
         if (n.exceptionIndex.count == 0 && n.exceptionValue.count == 0) return true;
         if (n.exceptionIndex.count != n.exceptionValue.count) {
-            report(Code::BadField, field, "a sequence has " + std::to_string(n.exceptionIndex.count) +
-                                              " exception indices but " + std::to_string(n.exceptionValue.count) + " values");
+            report(Code::BadField, field,
+                   "a sequence has " + std::to_string(n.exceptionIndex.count) + " exception indices but " +
+                       std::to_string(n.exceptionValue.count) + " values");
             return false;
         }
         // Bounded by the payload: each index is at least one byte of it.
@@ -347,7 +355,8 @@ private:
             next += gap + 1;
         });
         if (bad) {
-            report(Code::BadField, field, "an exception index is beyond the sequence's " + std::to_string(count) + " values");
+            report(Code::BadField, field,
+                   "an exception index is beyond the sequence's " + std::to_string(count) + " values");
             return false;
         }
         std::size_t j = 0;
@@ -374,13 +383,14 @@ private:
                 return false;
             }
             if (n.raw.count == samples) return true;
-            report(Code::BadField, field, "the curve has " + std::to_string(samples) + " samples but the sequence " +
-                                              std::to_string(n.raw.count) + " raw doubles");
+            report(Code::BadField, field,
+                   "the curve has " + std::to_string(samples) + " samples but the sequence " +
+                       std::to_string(n.raw.count) + " raw doubles");
             return false;
         }
         if (n.kept < samples || n.kept == 0) return true;
-        report(Code::BadField, field, "kept " + std::to_string(n.kept) + " is not below the curve's " +
-                                          std::to_string(samples) + " samples");
+        report(Code::BadField, field,
+               "kept " + std::to_string(n.kept) + " is not below the curve's " + std::to_string(samples) + " samples");
         return false;
     }
     // A curve: `samples`, three sequences of that length (spec 10.4.2). The counts are
@@ -395,8 +405,9 @@ private:
         if (!limit(n, lim_.maxSamplesPerCurve, Code::LimitSamples, "samples", "samples")) return;
         const std::uint64_t tx = takes(xs, n), ty = takes(ys, n), tw = takes(ws, n);
         if (tx > left || ty > left - tx || tw > left - tx - ty) {
-            report(Code::BadField, "curve_x", "the curve takes more deltas than the " + std::to_string(left) +
-                                                  " left in the layer's curve_deltas");
+            report(
+                Code::BadField, "curve_x",
+                "the curve takes more deltas than the " + std::to_string(left) + " left in the layer's curve_deltas");
             skipDeltas(left);
             return;
         }
@@ -409,8 +420,9 @@ private:
         if (!numbersOk(xs, n, "curve_x") || !numbersOk(ys, n, "curve_y") || !numbersOk(ws, n, "curve_width")) return;
         const std::uint64_t present = taken + xs.raw.count + ys.raw.count + ws.raw.count;
         if (n > 0 && (n - 1) / kCountRatio > present) {  // n > 4 (present + 1), without overflow
-            report(Code::BadField, "samples", std::to_string(n) + " samples from " + std::to_string(present) +
-                                                  " deltas and raw values: more than 4 per value present, plus 4");
+            report(Code::BadField, "samples",
+                   std::to_string(n) + " samples from " + std::to_string(present) +
+                       " deltas and raw values: more than 4 per value present, plus 4");
             return;
         }
         if (n == 0) return;  // empty: the validator's EMPTY_CURVE (spec 7.8.2, 10)
@@ -454,7 +466,8 @@ private:
                 return;
             }
             if (x.name.find(':') == std::string::npos || c_.newerMinor || !keep)
-                report(Code::UnknownAttribute, field, "unknown attribute '" + x.name + "'" + (keep ? " (kept)" : " (dropped)"));
+                report(Code::UnknownAttribute, field,
+                       "unknown attribute '" + x.name + "'" + (keep ? " (kept)" : " (dropped)"));
             if (keep) out.attributes.push_back(std::move(x));
         });
         i = 0;
@@ -466,7 +479,8 @@ private:
             std::string name;
             if (!element(text, name, field, depth)) return;
             if (name.find(':') == std::string::npos || c_.newerMinor || !keep)
-                report(Code::UnknownElement, field, "unknown element <" + name + ">" + (keep ? " (kept)" : " (dropped)"));
+                report(Code::UnknownElement, field,
+                       "unknown element <" + name + ">" + (keep ? " (kept)" : " (dropped)"));
             if (keep) out.elements.push_back(std::move(text));
         });
     }
@@ -502,12 +516,12 @@ private:
             x = x.next_sibling();
         }
         if (deepest > lim_.maxDepth) {
-            report(Code::LimitDepth, field, "elements are nested deeper than the limit of " + std::to_string(lim_.maxDepth));
+            report(Code::LimitDepth, field,
+                   "elements are nested deeper than the limit of " + std::to_string(lim_.maxDepth));
             return false;
         }
         return true;
     }
-
 
     void enter(CellKind kind, int index, const v::CellCommon& m) {
         kind_ = kind;
@@ -651,7 +665,8 @@ void Decoder::layer(const v::Layer& in, Layer& out) {
     if (stopped_) return;
     kind_.reset();
     if (deltas_.left)
-        report(Code::BadField, "curve_deltas", std::to_string(deltas_.left) + " deltas are left over after the key edges' curves");
+        report(Code::BadField, "curve_deltas",
+               std::to_string(deltas_.left) + " deltas are left over after the key edges' curves");
     order(in, out);
     extras(in.extras, out.extras, detail::kLayerAttributes, 3);
 }
@@ -759,8 +774,8 @@ bool Decoder::animatedCycle(v::Span bytes, AnimatedCycle& out, const std::string
     check(ac);
     unknownFields(ac.unknown, field.c_str());
     if (ac.nodes.count % 6 != 0) {
-        report(Code::BadField, field + ".nodes", "an animated cycle has 6 numbers per node; found " +
-                                                     std::to_string(ac.nodes.count));
+        report(Code::BadField, field + ".nodes",
+               "an animated cycle has 6 numbers per node; found " + std::to_string(ac.nodes.count));
         return true;
     }
     const std::size_t count = ac.nodes.count / 6;
@@ -796,8 +811,9 @@ void Decoder::order(const v::Layer& in, Layer& out) {
     const std::size_t n = in.order.count;
     const bool explicitIndex = in.orderIndex.count > 0;
     if (explicitIndex && in.orderIndex.count != n) {
-        report(Code::BadField, "order_index", "the depth order has " + std::to_string(n) + " kinds but " +
-                                                   std::to_string(in.orderIndex.count) + " indices");
+        report(Code::BadField, "order_index",
+               "the depth order has " + std::to_string(n) + " kinds but " + std::to_string(in.orderIndex.count) +
+                   " indices");
         return;
     }
     std::vector<std::uint32_t> index;
@@ -812,8 +828,9 @@ void Decoder::order(const v::Layer& in, Layer& out) {
         const int k = static_cast<std::int32_t>(static_cast<std::uint32_t>(x));
         const std::size_t at = i++;
         if (k < 0 || k > 6 || k == 3) {
-            report(Code::BadField, "order", "entry " + std::to_string(at) + " has cell kind " + std::to_string(k) +
-                                                ", which the format does not define (dropped)");
+            report(Code::BadField, "order",
+                   "entry " + std::to_string(at) + " has cell kind " + std::to_string(k) +
+                       ", which the format does not define (dropped)");
             return;
         }
         std::uint32_t idx = explicitIndex ? index[at] : next[k]++;
@@ -823,8 +840,6 @@ void Decoder::order(const v::Layer& in, Layer& out) {
 
 }  // namespace
 
-bool decodePayload(std::string_view payload, DecodeContext& ctx) {
-    return Decoder(ctx, payload).document();
-}
+bool decodePayload(std::string_view payload, DecodeContext& ctx) { return Decoder(ctx, payload).document(); }
 
 }  // namespace vac::binary

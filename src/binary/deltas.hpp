@@ -12,11 +12,11 @@ namespace vac::binary {
 
 /// Decoding state of one sequence.
 struct DeltaDecoder {
-    double* out = nullptr;     ///< the next value goes to out[0], then out[stride], ...
+    double* out = nullptr;  ///< the next value goes to out[0], then out[stride], ...
     std::size_t stride = 1;
-    std::size_t index = 0;     ///< of the next value
-    double divisor = 1.0;      ///< 10^scale
-    unsigned order = 0;        ///< 0: first differences, 1: second, 2: third
+    std::size_t index = 0;  ///< of the next value
+    double divisor = 1.0;   ///< 10^scale
+    unsigned order = 0;     ///< 0: first differences, 1: second, 2: third
     std::int64_t value = 0, d1 = 0, d2 = 0;
 
     /// Decodes the next n varints of [p, e) (the caller knows that they are there) and

@@ -24,10 +24,8 @@ using wire::kVarint;
 void scalar(Encoder& e, std::uint32_t dec, std::uint32_t raw, double v, double def) {
     if (sameBits(v, def)) return;
     std::uint64_t code = 0;
-    if (encodeScalar(v, code))
-        e.varintAlways(dec, code);
-    else
-        e.doubleField(raw, v);
+    if (encodeScalar(v, code)) e.varintAlways(dec, code);
+    else e.doubleField(raw, v);
 }
 
 // A colour: four decimal codes (packed `dec`) or, when one channel has none, four doubles.
@@ -212,7 +210,11 @@ struct CellWriter {
                 const std::uint32_t gap = n.label - previous - 1u;
                 previous = n.label;
                 const std::uint64_t v[6] = {std::uint64_t{gap} * 3 + static_cast<std::uint64_t>(n.orientation),
-                                            n.cell, n.previous + 1u, n.next + 1u, n.before + 1u, n.after + 1u};
+                                            n.cell,
+                                            n.previous + 1u,
+                                            n.next + 1u,
+                                            n.before + 1u,
+                                            n.after + 1u};
                 nodes.insert(nodes.end(), v, v + 6);
             }
             const std::size_t cm = e.begin(4);
@@ -259,7 +261,8 @@ bool order(Encoder& e, const Layer& l, std::string& error) {
         ++next[k];
     }
     e.packedVarints(10, l.order.begin(), l.order.end(), [](CellRef r) { return static_cast<std::uint64_t>(r.kind); });
-    if (!implicit) e.packedVarints(11, l.order.begin(), l.order.end(), [](CellRef r) { return std::uint64_t{r.index}; });
+    if (!implicit)
+        e.packedVarints(11, l.order.begin(), l.order.end(), [](CellRef r) { return std::uint64_t{r.index}; });
     return true;
 }
 

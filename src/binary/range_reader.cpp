@@ -216,7 +216,8 @@ bool BinaryRangeReader::Impl::open(Diagnostics& diags) {
         }
     }
     for (const IndexEntry& x : entries)
-        infos.push_back({static_cast<std::size_t>(x.layer), x.start, x.end, kHeaderSize + x.offset, x.length, x.total()});
+        infos.push_back(
+            {static_cast<std::size_t>(x.layer), x.start, x.end, kHeaderSize + x.offset, x.length, x.total()});
     indexed = true;
     return true;
 }
@@ -281,7 +282,8 @@ ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, Di
             if (run < rk.size() && idx >= rk[run].global) {  // mostly in order: move forward
                 while (run + 1 < rk.size() && rk[run + 1].global <= idx) ++run;
             } else {
-                auto it = std::upper_bound(rk.begin(), rk.end(), idx, [](std::uint64_t v, const Run& x) { return v < x.global; });
+                auto it = std::upper_bound(rk.begin(), rk.end(), idx,
+                                           [](std::uint64_t v, const Run& x) { return v < x.global; });
                 if (it == rk.begin()) continue;
                 run = static_cast<std::size_t>(it - rk.begin()) - 1;
             }
@@ -314,14 +316,15 @@ ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, Di
     Diagnostics local;
     const std::string_view view(out);
     const Scan scan = scanPayload(view, kHeaderSize, options.limits, r.sourceMap);
-    if (scan.limited)
-        return failed(scan.limit, fileOffset(kHeaderSize + scan.limitAt), "", scan.limitMessage);
+    if (scan.limited) return failed(scan.limit, fileOffset(kHeaderSize + scan.limitAt), "", scan.limitMessage);
     bool ok = scan.wellFormed;
     if (ok) {
         DecodeContext ctx{options, local, r, header.versionMinor > VAC_FORMAT_VERSION_MINOR, kHeaderSize, &scan.layers};
         ok = decodePayload(view, ctx);
     }
-    if (!ok) return failed(Code::BadPayload, kHeaderSize, "", "a chunk the range needs is not well-formed (read the file whole for where)");
+    if (!ok)
+        return failed(Code::BadPayload, kHeaderSize, "",
+                      "a chunk the range needs is not well-formed (read the file whole for where)");
     r.document.versionMajor = header.versionMajor;
     r.document.versionMinor = header.versionMinor;
     for (Diagnostic d : local.items()) {

@@ -148,7 +148,8 @@ void encodeIndex(Encoder& e, const std::vector<IndexEntry>& entries) {
         e.varintField(3, x.length);
         if (!sameBits(x.start, 0.0)) e.doubleField(4, x.start);
         if (!sameBits(x.end, 0.0)) e.doubleField(5, x.end);
-        e.packedVarints(6, x.cells, x.cells + std::min<std::size_t>(x.cellCounts, 6), [](std::uint64_t v) { return v; });
+        e.packedVarints(6, x.cells, x.cells + std::min<std::size_t>(x.cellCounts, 6),
+                        [](std::uint64_t v) { return v; });
         e.varintField(7, x.minId);
         e.varintField(8, x.maxId);
         e.end(c);
@@ -172,41 +173,56 @@ double doubleOf(const Byte* p) {
 std::vector<IndexEntry> parseIndex(std::string_view bytes) {
     std::vector<IndexEntry> out;
     WireError err;
-    wire::fields(bytes, 0, "/time_index", err, [&](std::uint64_t f, unsigned t, const Byte* b, const Byte* e, std::uint64_t) {
-        if (f != 1 || t != wire::kLen) return true;
-        IndexEntry x;
-        wire::fields(wire::view(b, e), 0, "", err, [&](std::uint64_t g, unsigned u, const Byte* cb, const Byte* ce,
-                                                       std::uint64_t) {
-            std::uint64_t v = 0;
-            const Byte* q = cb;
-            if (u == wire::kVarint) wire::varint(q, ce, v);
-            switch (g) {
-                case 1: if (u == wire::kVarint) x.layer = static_cast<std::uint32_t>(v); break;
-                case 2: if (u == wire::kVarint) x.offset = v; break;
-                case 3: if (u == wire::kVarint) x.length = v; break;
-                case 4: if (u == wire::kFixed64) x.start = doubleOf(cb); break;
-                case 5: if (u == wire::kFixed64) x.end = doubleOf(cb); break;
-                case 6:
-                    if (u == wire::kVarint) {
-                        if (x.cellCounts < 6) x.cells[x.cellCounts] = v;
-                        ++x.cellCounts;
-                    } else if (u == wire::kLen) {
-                        for (const Byte* p = cb; p < ce;) {
-                            if (!wire::varint(p, ce, v)) break;
-                            if (x.cellCounts < 6) x.cells[x.cellCounts] = v;
-                            ++x.cellCounts;
-                        }
-                    }
-                    break;
-                case 7: if (u == wire::kVarint) x.minId = static_cast<std::uint32_t>(v); break;
-                case 8: if (u == wire::kVarint) x.maxId = static_cast<std::uint32_t>(v); break;
-                default: break;
-            }
-            return true;
-        });
-        out.push_back(x);
-        return true;
-    });
+    wire::fields(bytes, 0, "/time_index", err,
+                 [&](std::uint64_t f, unsigned t, const Byte* b, const Byte* e, std::uint64_t) {
+                     if (f != 1 || t != wire::kLen) return true;
+                     IndexEntry x;
+                     wire::fields(wire::view(b, e), 0, "", err,
+                                  [&](std::uint64_t g, unsigned u, const Byte* cb, const Byte* ce, std::uint64_t) {
+                                      std::uint64_t v = 0;
+                                      const Byte* q = cb;
+                                      if (u == wire::kVarint) wire::varint(q, ce, v);
+                                      switch (g) {
+                                          case 1:
+                                              if (u == wire::kVarint) x.layer = static_cast<std::uint32_t>(v);
+                                              break;
+                                          case 2:
+                                              if (u == wire::kVarint) x.offset = v;
+                                              break;
+                                          case 3:
+                                              if (u == wire::kVarint) x.length = v;
+                                              break;
+                                          case 4:
+                                              if (u == wire::kFixed64) x.start = doubleOf(cb);
+                                              break;
+                                          case 5:
+                                              if (u == wire::kFixed64) x.end = doubleOf(cb);
+                                              break;
+                                          case 6:
+                                              if (u == wire::kVarint) {
+                                                  if (x.cellCounts < 6) x.cells[x.cellCounts] = v;
+                                                  ++x.cellCounts;
+                                              } else if (u == wire::kLen) {
+                                                  for (const Byte* p = cb; p < ce;) {
+                                                      if (!wire::varint(p, ce, v)) break;
+                                                      if (x.cellCounts < 6) x.cells[x.cellCounts] = v;
+                                                      ++x.cellCounts;
+                                                  }
+                                              }
+                                              break;
+                                          case 7:
+                                              if (u == wire::kVarint) x.minId = static_cast<std::uint32_t>(v);
+                                              break;
+                                          case 8:
+                                              if (u == wire::kVarint) x.maxId = static_cast<std::uint32_t>(v);
+                                              break;
+                                          default: break;
+                                      }
+                                      return true;
+                                  });
+                     out.push_back(x);
+                     return true;
+                 });
     return out;
 }
 
@@ -214,14 +230,15 @@ bool topLevel(std::string_view payload, std::vector<LayerExtent>& layers, std::s
     WireError err;
     const auto* begin = reinterpret_cast<const Byte*>(payload.data());
     index = std::string_view();
-    return wire::fields(payload, 0, "", err, [&](std::uint64_t f, unsigned t, const Byte* b, const Byte* e, std::uint64_t) {
-        if (t != wire::kLen) return true;
-        if (f == 4)
-            layers.push_back({static_cast<std::uint64_t>(b - begin), static_cast<std::uint64_t>(e - begin)});
-        else if (f == kTimeIndexField)
-            index = wire::view(b, e);  // a repeated occurrence would merge: the last one holds here
-        return true;
-    });
+    return wire::fields(
+        payload, 0, "", err, [&](std::uint64_t f, unsigned t, const Byte* b, const Byte* e, std::uint64_t) {
+            if (t != wire::kLen) return true;
+            if (f == 4)
+                layers.push_back({static_cast<std::uint64_t>(b - begin), static_cast<std::uint64_t>(e - begin)});
+            else if (f == kTimeIndexField)
+                index = wire::view(b, e);  // a repeated occurrence would merge: the last one holds here
+            return true;
+        });
 }
 
 namespace {
@@ -275,7 +292,8 @@ bool checkEntries(std::string_view payload, const std::vector<LayerExtent>& laye
             }
         } else if (x.offset != at) {
             why = std::string(x.offset < at ? "overlaps the previous entry" : "leaves a gap after the previous entry") +
-                  " (it starts at " + std::to_string(x.offset) + ", the previous one ends at " + std::to_string(at) + ")";
+                  " (it starts at " + std::to_string(x.offset) + ", the previous one ends at " + std::to_string(at) +
+                  ")";
             return false;
         }
         at = x.offset + x.length;
@@ -284,7 +302,8 @@ bool checkEntries(std::string_view payload, const std::vector<LayerExtent>& laye
             return false;
         }
         if (!(std::isfinite(x.start) && std::isfinite(x.end) && x.start <= x.end)) {
-            why = "has the span [" + std::to_string(x.start) + ", " + std::to_string(x.end) + "], not finite times in order";
+            why = "has the span [" + std::to_string(x.start) + ", " + std::to_string(x.end) +
+                  "], not finite times in order";
             return false;
         }
         if (x.minId > x.maxId) {
@@ -312,18 +331,18 @@ bool checkChunk(std::string_view chunk, const IndexEntry& entry, Code& code, std
     int lastKind = -1;
     bool deltas = false, whole = true;
     WireError err;
-    const bool walked = wire::fields(chunk, 0, "", err, [&](std::uint64_t f, unsigned t, const Byte*, const Byte*,
-                                                            std::uint64_t) {
-        if (t == wire::kLen && isCellField(f) && !deltas) {
-            const int k = static_cast<int>(f - kFirstCellField);
-            if (k < lastKind) return whole = false;
-            lastKind = k;
-            ++counts[k];
-            return true;
-        }
-        if (t == wire::kLen && f == 12 && !deltas) return deltas = true;
-        return whole = false;
-    });
+    const bool walked =
+        wire::fields(chunk, 0, "", err, [&](std::uint64_t f, unsigned t, const Byte*, const Byte*, std::uint64_t) {
+            if (t == wire::kLen && isCellField(f) && !deltas) {
+                const int k = static_cast<int>(f - kFirstCellField);
+                if (k < lastKind) return whole = false;
+                lastKind = k;
+                ++counts[k];
+                return true;
+            }
+            if (t == wire::kLen && f == 12 && !deltas) return deltas = true;
+            return whole = false;
+        });
     if (!walked || !whole) {
         why = "the chunk's bytes are not whole cell fields in kind order followed by at most one curve_deltas";
         code = Code::IndexRange;
@@ -367,19 +386,19 @@ bool checkSpans(const Document& doc, const std::vector<IndexEntry>& entries, std
                     bad = i;
                     const Id id = cellId(l, k, c);
                     if (id < x.minId || id > x.maxId) {
-                        why = std::string(kCellField.slots[k]) + "[" + std::to_string(c) + "] (id " + std::to_string(id) +
-                              ") is outside the entry's id range [" + std::to_string(x.minId) + ", " +
-                              std::to_string(x.maxId) + "]";
+                        why = std::string(kCellField.slots[k]) + "[" + std::to_string(c) + "] (id " +
+                              std::to_string(id) + ") is outside the entry's id range [" + std::to_string(x.minId) +
+                              ", " + std::to_string(x.maxId) + "]";
                         return false;
                     }
                     // Spans are only known when every cell's could be computed (needSpans).
                     if (!known || flat.base[k] + c >= need.size()) continue;
                     const TimeSpan& s = need[flat.base[k] + c];
                     if (s.first < x.start || s.last > x.end) {
-                        why = std::string(kCellField.slots[k]) + "[" + std::to_string(c) + "] (id " + std::to_string(id) +
-                              ") is needed in [" + std::to_string(s.first) + ", " + std::to_string(s.last) +
-                              "], which the entry's span [" + std::to_string(x.start) + ", " + std::to_string(x.end) +
-                              "] does not hold";
+                        why = std::string(kCellField.slots[k]) + "[" + std::to_string(c) + "] (id " +
+                              std::to_string(id) + ") is needed in [" + std::to_string(s.first) + ", " +
+                              std::to_string(s.last) + "], which the entry's span [" + std::to_string(x.start) + ", " +
+                              std::to_string(x.end) + "] does not hold";
                         return false;
                     }
                 }

@@ -25,7 +25,7 @@ struct IndexEntry {
     std::uint64_t offset = 0, length = 0;  ///< payload offsets
     double start = 0.0, end = 0.0;         ///< the span
     std::uint64_t cells[6] = {0, 0, 0, 0, 0, 0};
-    std::size_t cellCounts = 0;            ///< how many counts the entry had (must be 6)
+    std::size_t cellCounts = 0;  ///< how many counts the entry had (must be 6)
     std::uint64_t minId = 0, maxId = 0;
     std::uint64_t total() const;
 };

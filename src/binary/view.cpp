@@ -85,26 +85,33 @@ namespace {
 // The fields of each kind beyond those of CellCommon; false: unknown.
 bool cellField(KeyVertexCell& c, const Field& x) {
     switch (x.number) {
-        case 2: case 3: return c.time.take(x, x.number == 2);
-        case 4: case 5: return c.x.take(x, x.number == 4);
-        case 6: case 7: return c.y.take(x, x.number == 6);
+        case 2:
+        case 3: return c.time.take(x, x.number == 2);
+        case 4:
+        case 5: return c.x.take(x, x.number == 4);
+        case 6:
+        case 7: return c.y.take(x, x.number == 6);
     }
     return false;
 }
 bool cellField(KeyEdgeCell& c, const Field& x) {
     switch (x.number) {
-        case 2: case 3: return c.time.take(x, x.number == 2);
+        case 2:
+        case 3: return c.time.take(x, x.number == 2);
         case 4: return flag(x, c.closed);
         case 5: return u32(x, c.start);
         case 6: return u32(x, c.end);
-        case 7: case 8: case 9: return sub(x, c.curve[x.number - 7], c.self);
+        case 7:
+        case 8:
+        case 9: return sub(x, c.curve[x.number - 7], c.self);
         case 12: return u64(x, c.samples);
     }
     return false;
 }
 bool cellField(KeyFaceCell& c, const Field& x) {
     switch (x.number) {
-        case 2: case 3: return c.time.take(x, x.number == 2);
+        case 2:
+        case 3: return c.time.take(x, x.number == 2);
         case 4: return count(x, c.cycles);
         case 5: return i32(x, c.winding);
     }
@@ -175,13 +182,18 @@ Background background(const Msg& m) {
             case 1: ok = b.color.take(x); break;
             case 2: ok = b.colorRaw.take(x); break;
             case 3: ok = bytes(x, b.image); break;
-            case 4: case 5: ok = b.positionX.take(x, x.number == 4); break;
-            case 6: case 7: ok = b.positionY.take(x, x.number == 6); break;
+            case 4:
+            case 5: ok = b.positionX.take(x, x.number == 4); break;
+            case 6:
+            case 7: ok = b.positionY.take(x, x.number == 6); break;
             case 8: ok = flag(x, b.fixedSize); break;
-            case 9: case 10: ok = b.width.take(x, x.number == 9); break;
-            case 11: case 12: ok = b.height.take(x, x.number == 11); break;
+            case 9:
+            case 10: ok = b.width.take(x, x.number == 9); break;
+            case 11:
+            case 12: ok = b.height.take(x, x.number == 11); break;
             case 13: ok = i32(x, b.repeat); break;
-            case 14: case 16: ok = b.opacity.take(x, x.number == 14); break;
+            case 14:
+            case 16: ok = b.opacity.take(x, x.number == 14); break;
             case 17: ok = flag(x, b.noHold); break;
             case 15: ok = sub(x, b.extras, b.self); break;
         }
@@ -210,9 +222,12 @@ Playback playback(const Msg& m) {
     eachField(m, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
-            case 1: case 2: ok = p.start.take(x, x.number == 1); break;
-            case 3: case 4: ok = p.end.take(x, x.number == 3); break;
-            case 5: case 6: ok = p.fps.take(x, x.number == 5); break;
+            case 1:
+            case 2: ok = p.start.take(x, x.number == 1); break;
+            case 3:
+            case 4: ok = p.end.take(x, x.number == 3); break;
+            case 5:
+            case 6: ok = p.fps.take(x, x.number == 5); break;
             case 7: ok = i32(x, p.mode); break;
             case 8: ok = flag(x, p.subframes); break;
             case 15: ok = sub(x, p.extras, p.self); break;
@@ -228,10 +243,14 @@ Canvas canvas(const Msg& m) {
     eachField(m, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
-            case 1: case 2: ok = c.x.take(x, x.number == 1); break;
-            case 3: case 4: ok = c.y.take(x, x.number == 3); break;
-            case 5: case 6: ok = c.width.take(x, x.number == 5); break;
-            case 7: case 8: ok = c.height.take(x, x.number == 7); break;
+            case 1:
+            case 2: ok = c.x.take(x, x.number == 1); break;
+            case 3:
+            case 4: ok = c.y.take(x, x.number == 3); break;
+            case 5:
+            case 6: ok = c.width.take(x, x.number == 5); break;
+            case 7:
+            case 8: ok = c.height.take(x, x.number == 7); break;
             case 15: ok = sub(x, c.extras, c.self); break;
         }
         if (!ok) c.unknown.add(x.number);

@@ -35,7 +35,7 @@ struct Span {
 /// by its field numbers from the enclosing repeated element or the document (`root`), so that
 /// a merged one (count > 1) needs no storage of its own.
 struct Msg {
-    Span first;            // the first occurrence
+    Span first;  // the first occurrence
     std::uint32_t count = 0;
     Span root;
     std::uint32_t path[3] = {0, 0, 0};  // vac.proto nests singular messages 2 deep

@@ -68,7 +68,7 @@ inline bool countVarints(const unsigned char* p, const unsigned char* end, std::
     std::size_t n = 0;
     int run = 0;
     for (; end - p >= 8; p += 8) {
-        const std::uint64_t w = loadLittle64(p);  // byte i in bits 8i..8i+7
+        const std::uint64_t w = loadLittle64(p);                // byte i in bits 8i..8i+7
         const std::uint64_t ends = ~w & 0x8080808080808080ull;  // bit 8i+7: byte i ends a varint
         if (ends == 0) {
             if ((run += 8) >= 10) return false;
@@ -144,8 +144,9 @@ bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireEr
                     return false;
                 }
                 if (n > static_cast<std::uint64_t>(end - p)) {
-                    describe(err, at, path, "field " + std::to_string(field) + " declares " + std::to_string(n) +
-                                                " bytes, but only " + std::to_string(end - p) + " are left in its message");
+                    describe(err, at, path,
+                             "field " + std::to_string(field) + " declares " + std::to_string(n) + " bytes, but only " +
+                                 std::to_string(end - p) + " are left in its message");
                     return false;
                 }
                 v = p;
@@ -159,8 +160,9 @@ bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireEr
                 }
                 break;  // f sees type 3: an unknown field whatever its number
             default:
-                describe(err, at, path, "field " + std::to_string(field) + " has wire type " + std::to_string(type) +
-                                            ", which cannot start a field");
+                describe(err, at, path,
+                         "field " + std::to_string(field) + " has wire type " + std::to_string(type) +
+                             ", which cannot start a field");
                 return false;
         }
         if (!f(field, type, v, p, at)) return false;
@@ -182,21 +184,22 @@ template <class L, class C>
 bool walkPayload(std::string_view payload, L&& layer, C&& cell, WireError& err) {
     const auto* begin = reinterpret_cast<const unsigned char*>(payload.data());
     std::size_t layers = 0;
-    return wire::fields(payload, 0, "", err, [&](std::uint64_t field, unsigned type, const unsigned char* b,
-                                                 const unsigned char* e, std::uint64_t at) {
-        if (field != 4 || type != wire::kLen) return true;  // Document.layers
-        std::size_t li = layers++;
-        if (!layer(li, wire::view(b, e), at)) return false;
-        PerKind<std::size_t> counts;
-        std::string path = "/layers[" + std::to_string(li) + "]";
-        return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
-                            [&](std::uint64_t f, unsigned t, const unsigned char* cb, const unsigned char* ce,
-                                std::uint64_t cellAt) {
-                                if (t != wire::kLen || !isCellField(f)) return true;
-                                const CellKind kind = kindOfField(f);
-                                return cell(li, kind, counts[kind]++, wire::view(cb, ce), cellAt);
-                            });
-    });
+    return wire::fields(
+        payload, 0, "", err,
+        [&](std::uint64_t field, unsigned type, const unsigned char* b, const unsigned char* e, std::uint64_t at) {
+            if (field != 4 || type != wire::kLen) return true;  // Document.layers
+            std::size_t li = layers++;
+            if (!layer(li, wire::view(b, e), at)) return false;
+            PerKind<std::size_t> counts;
+            std::string path = "/layers[" + std::to_string(li) + "]";
+            return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
+                                [&](std::uint64_t f, unsigned t, const unsigned char* cb, const unsigned char* ce,
+                                    std::uint64_t cellAt) {
+                                    if (t != wire::kLen || !isCellField(f)) return true;
+                                    const CellKind kind = kindOfField(f);
+                                    return cell(li, kind, counts[kind]++, wire::view(cb, ce), cellAt);
+                                });
+        });
 }
 
 }  // namespace vac::binary

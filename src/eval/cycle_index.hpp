@@ -36,7 +36,7 @@ struct NodeView {
 struct CycleIndex {
     std::vector<std::pair<NodeLabel, std::uint32_t>> labels;  // sorted by label, stable
     std::vector<NodeView> view;
-    bool resolved = true;  // every node names a vertex or edge with a time span
+    bool resolved = true;                                // every node names a vertex or edge with a time span
     std::vector<std::uint32_t> afterChain, beforeChain;  // from n0, n0 excluded
     bool afterMonotone = false, beforeMonotone = false;
 
@@ -51,7 +51,7 @@ struct CycleIndex {
 struct WalkScratch {
     std::vector<long> orbit;
     std::vector<std::pair<Vec2, Vec2>> ends;             // per piece
-    std::vector<bool> inbetween;                          // per piece
+    std::vector<bool> inbetween;                         // per piece
     std::vector<std::pair<std::size_t, Vec2>> vertexAt;  // vertex before piece k
     std::vector<Sample> curve;
 };

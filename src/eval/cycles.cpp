@@ -140,13 +140,13 @@ bool EvalEngine::animatedCycleAt(const AnimatedCycle& cycle, double t, FaceCycle
     return walkAnimatedCycle(cycle, t, out, scratch, error, Walk::Full);
 }
 
-bool EvalEngine::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out,
-                                    detail::WalkScratch& scratch, EvalError* error) const {
+bool EvalEngine::animatedCycleCells(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
+                                    EvalError* error) const {
     return walkAnimatedCycle(cycle, t, out, scratch, error, Walk::Cells);
 }
 
 bool EvalEngine::animatedCycleJunctions(const AnimatedCycle& cycle, double t, FaceCycle& out,
-                                       detail::WalkScratch& scratch, EvalError* error) const {
+                                        detail::WalkScratch& scratch, EvalError* error) const {
     return walkAnimatedCycle(cycle, t, out, scratch, error, Walk::Junctions);
 }
 
@@ -155,12 +155,12 @@ void EvalEngine::prepareCycle(const AnimatedCycle& cycle, detail::CycleIndex& ou
 }
 
 bool EvalEngine::animatedCycleJunctions(const AnimatedCycle& cycle, const detail::CycleIndex& prepared, double t,
-                                       FaceCycle& out, detail::WalkScratch& scratch, EvalError* error) const {
+                                        FaceCycle& out, detail::WalkScratch& scratch, EvalError* error) const {
     return walkIndexed(cycle, prepared, t, out, scratch, error, Walk::Junctions);
 }
 
 bool EvalEngine::walkAnimatedCycle(const AnimatedCycle& cycle, double t, FaceCycle& out, detail::WalkScratch& scratch,
-                                  EvalError* error, Walk mode) const {
+                                   EvalError* error, Walk mode) const {
     auto it = cycleSlot_.find(&cycle);
     if (it != cycleSlot_.end()) return walkIndexed(cycle, *cycleIndex_[it->second], t, out, scratch, error, mode);
     detail::CycleIndex ci;
@@ -254,7 +254,7 @@ double junctionGaps(const detail::WalkScratch& w) {
 }  // namespace
 
 bool EvalEngine::walkIndexed(const AnimatedCycle& cycle, const detail::CycleIndex& ci, double t, FaceCycle& out,
-                            detail::WalkScratch& scratch, EvalError* error, Walk mode) const {
+                             detail::WalkScratch& scratch, EvalError* error, Walk mode) const {
     out.kind = CycleKind::NonSimple;  // as FaceCycle{}, keeping the storage
     out.halfedges.clear();
     out.vertex = 0;
@@ -317,8 +317,8 @@ bool EvalEngine::piecesAt(const AnimatedCycle& cycle, const detail::CycleIndex& 
             continue;
         }
         CellRef c = view[i].cell;
-        bool closed = c.kind == CellKind::KeyEdge ? layer_.keyEdges[c.index].closed
-                                                  : layer_.inbetweenEdges[c.index].closed;
+        bool closed =
+            c.kind == CellKind::KeyEdge ? layer_.keyEdges[c.index].closed : layer_.inbetweenEdges[c.index].closed;
         allClosed = allClosed && closed;
         bool forward = cycle.nodes[i].orientation != Orientation::Backward;
         out.halfedges.push_back(Halfedge{layer_.idOf(c), forward});

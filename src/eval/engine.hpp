@@ -19,11 +19,11 @@ namespace vac {
 
 class EvalEngine;
 namespace detail {
-struct CycleIndex;  // per animated cycle: label index, resolved nodes, temporal chains
-struct FixedEnds;   // the ends of an edge that do not depend on t
+struct CycleIndex;   // per animated cycle: label index, resolved nodes, temporal chains
+struct FixedEnds;    // the ends of an edge that do not depend on t
 struct WalkScratch;  // the storage of animated-cycle walks, owned by the caller
 void buildCycleIndex(const EvalEngine& ev, const AnimatedCycle& cycle, CycleIndex& out);
-}
+}  // namespace detail
 
 /// EvalOptions plus the engine's cache switches.
 struct EngineOptions : EvalOptions {
@@ -72,7 +72,7 @@ public:
     /// curveMagnitude() of every key edge in array order (both must outlive the evaluator;
     /// magnitudes of another size are ignored). What is given is not computed again.
     EvalEngine(const Layer& layer, const IdIndex& index, EngineOptions options = {},
-              const std::vector<double>* keyEdgeMagnitudes = nullptr);
+               const std::vector<double>* keyEdgeMagnitudes = nullptr);
     EvalEngine(const Layer&&, EngineOptions = {}) = delete;
     EvalEngine(const Layer&&, const IdIndex&, EngineOptions = {}, const std::vector<double>* = nullptr) = delete;
     EvalEngine(const Layer&, const IdIndex&&, EngineOptions = {}, const std::vector<double>* = nullptr) = delete;
@@ -101,8 +101,7 @@ public:
     std::optional<Vec2> vertexPosition(CellRef vertex, double t, EvalError* error = nullptr) const;
     /// The inbetween vertex of an animated vertex alive at t, or the key vertex between two
     /// of them when t is its time; t outside the span clamps to the first or last key vertex.
-    std::optional<VertexAt> animatedVertexAt(const AnimatedVertex& av, double t,
-                                             EvalError* error = nullptr) const;
+    std::optional<VertexAt> animatedVertexAt(const AnimatedVertex& av, double t, EvalError* error = nullptr) const;
 
     /// Sampled curve of an edge at t (6.8, 6.9): a key edge's own curve; an inbetween edge's
     /// interpolated curve (t is clamped to its closed span [t1, t2], which the validator uses
@@ -165,12 +164,12 @@ private:
     };
     const Layer& layer_;
     EngineOptions options_;
-    IdIndex ownIndex_;       // empty when the caller's index is borrowed
+    IdIndex ownIndex_;  // empty when the caller's index is borrowed
     const IdIndex& index_;
     PerKind<std::vector<std::optional<TimeSpan>>> spans_;
     std::vector<Vec2> tangents_;
-    std::vector<double> keyEdgeMagnitude_;  // curveMagnitude() of each key edge (cached)
-    const std::vector<double>* keyMagnitudes_ = nullptr;  // keyEdgeMagnitude_, the caller's, or none
+    std::vector<double> keyEdgeMagnitude_;                   // curveMagnitude() of each key edge (cached)
+    const std::vector<double>* keyMagnitudes_ = nullptr;     // keyEdgeMagnitude_, the caller's, or none
     std::vector<std::optional<double>> inbetweenEdgeBound_;  // edgeBound() of each inbetween edge
     double layerEdgeBound_ = INFINITY;
     double keyMagnitude(std::uint32_t keyEdge) const;  // cached or computed

@@ -80,7 +80,7 @@ EvalEngine::EvalEngine(const Layer& layer, EngineOptions options)
 }
 
 EvalEngine::EvalEngine(const Layer& layer, const IdIndex& index, EngineOptions options,
-                     const std::vector<double>* keyEdgeMagnitudes)
+                       const std::vector<double>* keyEdgeMagnitudes)
     : layer_(layer), options_(options), index_(index) {
     if (keyEdgeMagnitudes && keyEdgeMagnitudes->size() == layer.keyEdges.size()) keyMagnitudes_ = keyEdgeMagnitudes;
     build();
@@ -209,8 +209,7 @@ void EvalEngine::buildTimeIndex() {
         // A time that is not a number is never t (and would break the ordering).
         if (isKey(r.kind)) {
             if (!std::isnan(s->first)) keyIndex_.emplace_back(s->first, pos);
-        }
-        else if (s->first < s->last) intervals_.push_back(Interval{s->first, s->last, pos});
+        } else if (s->first < s->last) intervals_.push_back(Interval{s->first, s->last, pos});
     }
     std::sort(keyIndex_.begin(), keyIndex_.end());
     std::sort(intervals_.begin(), intervals_.end(), [](const Interval& a, const Interval& b) {
@@ -377,8 +376,7 @@ struct Resolved {
     detail::Chain chain;
 };
 
-bool resolveChain(const Layer& layer, const IdIndex& index, const std::vector<Halfedge>& hs, Id vertex,
-                  Resolved& out) {
+bool resolveChain(const Layer& layer, const IdIndex& index, const std::vector<Halfedge>& hs, Id vertex, Resolved& out) {
     if (hs.empty()) {
         auto r = index.find(vertex);
         if (!r || r->kind != CellKind::KeyVertex) return false;
@@ -413,8 +411,8 @@ void sampleSide(const Resolved& r, bool closed, double s0, std::size_t n, std::v
 
 struct EvalAccess {
     // Both sides of an inbetween edge, resolved, and its sample count.
-    static bool sides(const EvalEngine& ev, const InbetweenEdge& e, Resolved& b, Resolved& a,
-                      std::size_t& n, EvalError* error) {
+    static bool sides(const EvalEngine& ev, const InbetweenEdge& e, Resolved& b, Resolved& a, std::size_t& n,
+                      EvalError* error) {
         const Layer& l = ev.layer_;
         bool ok = e.closed ? resolveChain(l, ev.index_, e.beforeCycle.halfedges, e.beforeCycle.vertex, b) &&
                                  resolveChain(l, ev.index_, e.afterCycle.halfedges, e.afterCycle.vertex, a)
@@ -683,9 +681,7 @@ bool finite(const std::vector<FaceCycle>& cycles) {
             if (!finite(p)) return false;
     return true;
 }
-EvalStatus checked(EvalStatus s, bool isFinite) {
-    return s.ok() && !isFinite ? EvalStatus{EvalError::NonFinite} : s;
-}
+EvalStatus checked(EvalStatus s, bool isFinite) { return s.ok() && !isFinite ? EvalStatus{EvalError::NonFinite} : s; }
 
 }  // namespace
 

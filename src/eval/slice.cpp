@@ -30,9 +30,7 @@ bool finite(const Color& c) { return finite(c.r) && finite(c.g) && finite(c.b) &
 // A slice cell holds only finite numbers (6.12): a key cell of the source that does not
 // (invalid input, NON_FINITE_NUMBER) or an evaluation that overflowed (6.14.1) is left out.
 bool finiteCell(const KeyVertex& v) { return finite(v.position.x) && finite(v.position.y) && finite(v.color); }
-bool finiteCell(const KeyEdge& e) {
-    return finite(e.color) && curveMagnitude(e.curve) < INFINITY;
-}
+bool finiteCell(const KeyEdge& e) { return finite(e.color) && curveMagnitude(e.curve) < INFINITY; }
 bool finiteCell(const KeyFace& f) {
     for (const Cycle& c : f.cycles)
         if (!c.isVertex() && !finite(c.s0)) return false;

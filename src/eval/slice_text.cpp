@@ -65,7 +65,7 @@ namespace {
 bool sliceWritable(const Document& slice, double t, WriteResult& result) {
     detail::WriteRules rules;
     rules.keyCellsOnly = true;
-    rules.strings = false;  // no string is written
+    rules.strings = false;         // no string is written
     rules.documentValues = false;  // nor anything but the cells
     rules.readerRanges = false;    // numbers are written as they are
     detail::checkWritable(slice, rules, result);
@@ -187,8 +187,9 @@ bool sameSliceText(const std::string& expected, const std::string& actual, std::
             bool gy = static_cast<bool>(wb >> y);
             if (!gx && !gy) break;
             double u = 0, v = 0;
-            bool same = gx && gy && (x == y || (numberToken(x, u) && numberToken(y, v) &&
-                                                std::fabs(u - v) <= absTol + relTol * std::max(std::fabs(u), std::fabs(v))));
+            bool same = gx && gy &&
+                        (x == y || (numberToken(x, u) && numberToken(y, v) &&
+                                    std::fabs(u - v) <= absTol + relTol * std::max(std::fabs(u), std::fabs(v))));
             if (!same) {
                 why = "line " + std::to_string(line) + ": expected '" + la + "', got '" + lb + "'";
                 return false;

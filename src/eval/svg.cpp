@@ -47,7 +47,8 @@ detail::WriteRules svgRules() {
     r.orderIsPermutation = false;
     r.strings = false;
     r.documentValues = false;
-    r.readerRanges = false;  // drawn clamped, as VPaint does  // the canvas and backgrounds are checked as computed numbers
+    r.readerRanges =
+        false;  // drawn clamped, as VPaint does  // the canvas and backgrounds are checked as computed numbers
     return r;
 }
 

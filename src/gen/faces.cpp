@@ -118,7 +118,7 @@ std::vector<std::vector<BoundaryKey>> keyBoundaries(LayerBuilder& builder, Rng& 
     for (std::size_t k = 0; k < fp.keys; ++k) {
         unsigned mask = (1u << fp.boundaries) - 1u;
         if (!full[k]) {
-            mask = 1u + rng.below(mask);  // a local keyframe keys some of the boundaries
+            mask = 1u + rng.below(mask);                  // a local keyframe keys some of the boundaries
             if (fp.hole && k == fp.holeFrom) mask |= 2u;  // so that the hole does become a closed edge
             ++stats.localKeys;
         }

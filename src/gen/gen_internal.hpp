@@ -56,11 +56,9 @@ struct UnitPlan {
 };
 
 /// Adds one stroke (or, for Split and Merge, a pair of strokes meeting at a vertex).
-void addStroke(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint32_t samples,
-               GenStats& stats);
+void addStroke(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint32_t samples, GenStats& stats);
 /// Adds one face (with a hole for the Hole event, shrinking to a point for Shrink).
-void addFace(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint32_t samples,
-             GenStats& stats);
+void addFace(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint32_t samples, GenStats& stats);
 
 /// Which of the key times are full keys (every part keyed) rather than local keyframes.
 /// `mustBeFull[k]` forces key k; the first and last keys are always full.

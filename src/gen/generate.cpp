@@ -13,7 +13,7 @@ namespace {
 
 constexpr std::uint64_t kStrokeSalt = 1, kFaceSalt = 2;
 constexpr double kAliveUnits = 24.0;  // long preset: about this many units alive at any time
-constexpr double kHugeGap = 6.0;       // huge preset: frames between key times
+constexpr double kHugeGap = 6.0;      // huge preset: frames between key times
 
 bool isPairEvent(GenEvent e) { return e == GenEvent::Split || e == GenEvent::Merge; }
 bool isFaceEvent(GenEvent e) { return e == GenEvent::Hole || e == GenEvent::Shrink; }
@@ -102,10 +102,10 @@ std::uint32_t GenStats::placedEvents() const noexcept {
 }
 
 std::string checkGenOptions(const GenOptions& o) {
-    if (o.strokes > GenBounds::maxUnits) return "too many strokes (at most " + std::to_string(GenBounds::maxUnits) + ")";
+    if (o.strokes > GenBounds::maxUnits)
+        return "too many strokes (at most " + std::to_string(GenBounds::maxUnits) + ")";
     if (o.faces > GenBounds::maxUnits) return "too many faces (at most " + std::to_string(GenBounds::maxUnits) + ")";
-    if (o.keys < 1 || o.keys > GenBounds::maxKeys)
-        return "keys must be 1 to " + std::to_string(GenBounds::maxKeys);
+    if (o.keys < 1 || o.keys > GenBounds::maxKeys) return "keys must be 1 to " + std::to_string(GenBounds::maxKeys);
     if (o.samples < 2 || o.samples > GenBounds::maxSamples)
         return "samples must be 2 to " + std::to_string(GenBounds::maxSamples);
     if (o.events > o.strokes + o.faces) return "more events than strokes and faces";

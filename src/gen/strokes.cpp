@@ -64,8 +64,8 @@ struct StrokeKey {
     double time = 0.0;
     bool full = true;
     int m = 1;
-    bool split = false;       ///< m == 2: the middle vertex is two vertices
-    unsigned keyedGroups = 0; ///< local keyframes: bit j = chain vertex j is keyed
+    bool split = false;        ///< m == 2: the middle vertex is two vertices
+    unsigned keyedGroups = 0;  ///< local keyframes: bit j = chain vertex j is keyed
     std::vector<Id> slot;
     std::vector<double> slotU;  ///< curve parameter of each slot's vertex
     std::vector<Halfedge> edges;
@@ -87,9 +87,7 @@ private:
     double t0_ = 0.0;
     std::map<std::pair<Id, Id>, Id> inbetweenVertices_;
 
-    Id vertexAt(const StrokeKey& k, double u) {
-        return b_.keyVertex(k.time, shape_.at(u, k.time - t0_), color_);
-    }
+    Id vertexAt(const StrokeKey& k, double u) { return b_.keyVertex(k.time, shape_.at(u, k.time - t0_), color_); }
     void makeVertices(StrokeKey& k);
     void makeEdges(StrokeKey& k);
     Id inbetweenVertex(Id before, Id after);
@@ -176,8 +174,8 @@ void StrokeBuilder::link(const std::vector<StrokeKey>& keys, std::size_t a, std:
     auto one = [&](Id before, Id after) { return AnimatedVertex{{inbetweenVertex(before, after)}}; };
     if (ka.m == kb.m) {
         for (int i = 0; i < ka.m; ++i)
-            b_.inbetweenOpenEdge(halfedgePath({ka.edges[i]}), halfedgePath({kb.edges[i]}),
-                                 chain(keys, a, b, 2 * i), chain(keys, a, b, 2 * i + 1), color_);
+            b_.inbetweenOpenEdge(halfedgePath({ka.edges[i]}), halfedgePath({kb.edges[i]}), chain(keys, a, b, 2 * i),
+                                 chain(keys, a, b, 2 * i + 1), color_);
     } else if (ka.m == 0 && kb.m == 1) {  // grows from a vertex
         b_.inbetweenOpenEdge(vertexPath(ka.slot[0]), halfedgePath({kb.edges[0]}), one(ka.slot[0], kb.slot[0]),
                              one(ka.slot[0], kb.slot[1]), color_);
@@ -240,8 +238,7 @@ void addStroke(LayerBuilder& builder, Rng& rng, const UnitPlan& plan, std::uint3
 
 std::vector<bool> chooseFullKeys(Rng& rng, std::size_t keys, const std::vector<bool>& mustBeFull) {
     std::vector<bool> full(keys, false);
-    for (std::size_t k = 0; k < keys; ++k)
-        full[k] = k == 0 || k + 1 == keys || mustBeFull[k] || rng.chance(0.4);
+    for (std::size_t k = 0; k < keys; ++k) full[k] = k == 0 || k + 1 == keys || mustBeFull[k] || rng.chance(0.4);
     return full;
 }
 

@@ -19,7 +19,6 @@
 
 namespace vac {
 
-
 namespace {
 
 // The 8-byte signature of the binary container (spec 10.2).
@@ -81,9 +80,8 @@ std::string notVacReason(const char* data, std::size_t size, std::uint64_t& at) 
         const char* name;
     };
     static const Known kKnown[] = {
-        {"\x89PNG\r\n\x1a\n", 8, "a PNG image"}, {"\xFF\xD8\xFF", 3, "a JPEG image"},
-        {"GIF8", 4, "a GIF image"},               {"%PDF-", 5, "a PDF document"},
-        {"PK\x03\x04", 4, "a ZIP archive"},       {"\x1F\x8B", 2, "a gzip stream"},
+        {"\x89PNG\r\n\x1a\n", 8, "a PNG image"}, {"\xFF\xD8\xFF", 3, "a JPEG image"}, {"GIF8", 4, "a GIF image"},
+        {"%PDF-", 5, "a PDF document"},          {"PK\x03\x04", 4, "a ZIP archive"},  {"\x1F\x8B", 2, "a gzip stream"},
     };
     for (const Known& k : kKnown)
         if (startsWith(data, size, k.signature, k.size))
@@ -95,8 +93,7 @@ std::string notVacReason(const char* data, std::size_t size, std::uint64_t& at) 
 }  // namespace
 
 Format detectFormat(const char* data, std::size_t size) {
-    if (size >= sizeof kBinaryMagic && std::memcmp(data, kBinaryMagic, sizeof kBinaryMagic) == 0)
-        return Format::Binary;
+    if (size >= sizeof kBinaryMagic && std::memcmp(data, kBinaryMagic, sizeof kBinaryMagic) == 0) return Format::Binary;
     // A damaged signature (text-mode transfer, truncation) still starts with 89 'V' 'A' 'C':
     // the binary reader explains what happened (spec 10.2).
     if (size >= 4 && std::memcmp(data, kBinaryMagic, 4) == 0) return Format::Binary;
@@ -109,8 +106,7 @@ Format detectFormat(const char* data, std::size_t size) {
     return Format::Unknown;
 }
 
-ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags,
-                        Format* detected) {
+ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags, Format* detected) {
     Format f = detectFormat(bytes.data(), bytes.size());
     if (detected) *detected = f;
     switch (f) {
@@ -144,8 +140,7 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
     return r;
 }
 
-ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
-                            Format* detected) {
+ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags, Format* detected) {
     std::vector<char> bytes;
     if (ReadStatus s = readFile(path, bytes, options.limits.maxBytes, diags); s != ReadStatus::Ok) {
         ReadResult r;

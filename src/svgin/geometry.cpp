@@ -137,8 +137,8 @@ std::string num(double v) {
 }  // namespace
 
 Matrix Matrix::operator*(const Matrix& m) const {
-    return {a * m.a + c * m.b, b * m.a + d * m.b, a * m.c + c * m.d, b * m.c + d * m.d, a * m.e + c * m.f + e,
-            b * m.e + d * m.f + f};
+    return {a * m.a + c * m.b, b * m.a + d * m.b,     a * m.c + c * m.d,
+            b * m.c + d * m.d, a * m.e + c * m.f + e, b * m.e + d * m.f + f};
 }
 
 double Matrix::scale() const { return std::sqrt(std::fabs(a * d - b * c)); }

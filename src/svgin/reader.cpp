@@ -41,9 +41,10 @@ struct Props {
     }
 };
 
-const char* const kProperties[] = {"fill", "stroke", "stroke-width", "fill-rule", "fill-opacity", "stroke-opacity",
-                                   "opacity", "color", "display", "visibility", "stroke-dasharray", "filter",
-                                   "clip-path", "mask", "marker-start", "marker-mid", "marker-end", "marker"};
+const char* const kProperties[] = {
+    "fill",      "stroke", "stroke-width", "fill-rule",  "fill-opacity",     "stroke-opacity",
+    "opacity",   "color",  "display",      "visibility", "stroke-dasharray", "filter",
+    "clip-path", "mask",   "marker-start", "marker-mid", "marker-end",       "marker"};
 
 // Presentation attributes, then `style` declarations (which win).
 Props properties(const pugi::xml_node& n) {
@@ -60,7 +61,8 @@ Props properties(const pugi::xml_node& n) {
         if (colon == std::string_view::npos) continue;
         std::string name(svgin::trim(decl.substr(0, colon)));
         std::string_view value = svgin::trim(decl.substr(colon + 1));
-        if (value.size() > 10 && value.substr(value.size() - 10) == "!important") value = svgin::trim(value.substr(0, value.size() - 10));
+        if (value.size() > 10 && value.substr(value.size() - 10) == "!important")
+            value = svgin::trim(value.substr(0, value.size() - 10));
         p.items.emplace_back(name, std::string(value));
     }
     return p;
@@ -215,7 +217,8 @@ private:
             svgin::parseLength(n.attribute("x").value(), x);
             svgin::parseLength(n.attribute("y").value(), y);
             m = m * Matrix{1, 0, 0, 1, x, y};
-            if (n.attribute("viewBox")) warn(n, "the viewBox of a nested <svg> is not applied (no scaling, no clipping)");
+            if (n.attribute("viewBox"))
+                warn(n, "the viewBox of a nested <svg> is not applied (no scaling, no clipping)");
         }
         if (container) {
             children(n, m, s, opacity);

@@ -13,7 +13,7 @@ namespace vac::svgin {
 /// fallback colour.
 struct Paint {
     enum Kind : std::uint8_t { None, Rgb, Current, Url } kind = None;
-    Color color;            ///< Rgb, and Url with a fallback (hasFallback)
+    Color color;  ///< Rgb, and Url with a fallback (hasFallback)
     bool hasFallback = false;
 };
 

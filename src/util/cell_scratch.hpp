@@ -12,7 +12,9 @@ namespace vac::detail {
 struct CellScratch {
     std::tuple<KeyVertex, KeyEdge, KeyFace, InbetweenVertex, InbetweenEdge, InbetweenFace> cells;
     template <class C>
-    C& get() { return std::get<C>(cells); }
+    C& get() {
+        return std::get<C>(cells);
+    }
     // Calls f on the scratch cell stored as `kind`.
     template <class F>
     decltype(auto) visit(CellKind kind, F&& f) {

@@ -19,8 +19,9 @@ static const double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-static NumberStatus scanSlow(const char*& p, const char* q, const char* end, const char* intStart,
-                             const char* intEnd, bool negative, double& value) {
+static NumberStatus
+scanSlow(const char*& p, const char* q, const char* end, const char* intStart, const char* intEnd, bool negative,
+         double& value) {
     bool hasExponent = q < end && (*q == 'e' || *q == 'E');
     long exponent = 0;
     if (hasExponent) {
@@ -87,7 +88,8 @@ NumberStatus scanNumber(const char*& p, const char* end, double& value) {
     // Exact fast path (Clinger): the mantissa and 10^fraction are exact doubles, so one
     // correctly rounded division gives the nearest double, the same bits as from_chars.
     // (Only where doubles are evaluated in double precision: no x87 double rounding.)
-    if (FLT_EVAL_METHOD == 0 && !hasExponent && digits <= 19 && mantissa <= (std::uint64_t(1) << 53) && fraction <= 22) {
+    if (FLT_EVAL_METHOD == 0 && !hasExponent && digits <= 19 && mantissa <= (std::uint64_t(1) << 53) &&
+        fraction <= 22) {
         double v = static_cast<double>(mantissa);
         if (fraction) v /= kExactPow10[fraction];
         value = negative ? -v : v;

@@ -90,19 +90,22 @@ private:
         out_.fail(code, where + ": " + what, layer_, cell_);
     }
     void num(double v, const char* what) {
-        if (!std::isfinite(v)) fail(Code::UnwritableValue, std::string(what) + " is " + shown(v) + ", not a finite number");
+        if (!std::isfinite(v))
+            fail(Code::UnwritableValue, std::string(what) + " is " + shown(v) + ", not a finite number");
     }
     void vec(Vec2 v, const char* what) {
         if (!std::isfinite(v.x) || !std::isfinite(v.y))
-            fail(Code::UnwritableValue, std::string(what) + " is (" + shown(v.x) + ", " + shown(v.y) +
-                                            "), not finite numbers");
+            fail(Code::UnwritableValue,
+                 std::string(what) + " is (" + shown(v.x) + ", " + shown(v.y) + "), not finite numbers");
     }
     void color(const Color& c) {
-        auto text = [&] { return "color rgba(" + shown(c.r) + "," + shown(c.g) + "," + shown(c.b) + "," + shown(c.a) + ")"; };
+        auto text = [&] {
+            return "color rgba(" + shown(c.r) + "," + shown(c.g) + "," + shown(c.b) + "," + shown(c.a) + ")";
+        };
         if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b) || !std::isfinite(c.a))
             fail(Code::UnwritableValue, text() + " holds a number that is not finite");
-        else if (rules_.readerRanges && !(c.r >= 0 && c.r <= 255 && c.g >= 0 && c.g <= 255 && c.b >= 0 && c.b <= 255 &&
-                                          c.a >= 0 && c.a <= 1))
+        else if (rules_.readerRanges &&
+                 !(c.r >= 0 && c.r <= 255 && c.g >= 0 && c.g <= 255 && c.b >= 0 && c.b <= 255 && c.a >= 0 && c.a <= 1))
             fail(Code::UnwritableValue, text() + " is outside r, g, b in [0, 255] and a in [0, 1] (3.9)");
     }
     void range(double v, bool ok, const char* what) {
@@ -246,8 +249,7 @@ private:
         cellLayer_ = &l;  // the subject is spelled out only for a failure
         cellRef_ = r;
         id(l.idOf(r), "id");
-        if (rules_.keyCellsOnly && !isKey(r.kind))
-            fail(Code::UnwritableCell, "a slice format holds key cells only");
+        if (rules_.keyCellsOnly && !isKey(r.kind)) fail(Code::UnwritableCell, "a slice format holds key cells only");
     }
 
     static std::size_t cells(const Layer& l) {

@@ -171,8 +171,10 @@ private:
         if (c >= 0xC2 && c <= 0xDF) len = 2, cp = c & 0x1F, min = 0x80;
         else if (c >= 0xE0 && c <= 0xEF) len = 3, cp = c & 0x0F, min = 0x800;
         else if (c >= 0xF0 && c <= 0xF4) len = 4, cp = c & 0x07, min = 0x10000;
-        else if (c >= 0x80 && c <= 0xBF) return fail(p, "malformed UTF-8: byte " + hexByte(c) + " continues no sequence");
-        else if (c == 0xC0 || c == 0xC1) return fail(p, "malformed UTF-8: byte " + hexByte(c) + " begins an overlong sequence");
+        else if (c >= 0x80 && c <= 0xBF)
+            return fail(p, "malformed UTF-8: byte " + hexByte(c) + " continues no sequence");
+        else if (c == 0xC0 || c == 0xC1)
+            return fail(p, "malformed UTF-8: byte " + hexByte(c) + " begins an overlong sequence");
         else return fail(p, "malformed UTF-8: byte " + hexByte(c) + " never occurs in UTF-8");
         for (int i = 1; i < len; ++i) {
             if (p + i == e_) return ended("a UTF-8 sequence");
@@ -180,9 +182,12 @@ private:
                 return fail(p, "malformed UTF-8: the sequence starting with " + hexByte(c) + " is cut short");
             cp = (cp << 6) | (p[i] & 0x3F);
         }
-        if (cp < min) return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " is an overlong encoding of " + hexCode(cp));
-        if (cp >= 0xD800 && cp <= 0xDFFF) return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " encodes the surrogate " + hexCode(cp));
-        if (cp > 0x10FFFF) return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " encodes " + hexCode(cp) + ", beyond U+10FFFF");
+        if (cp < min)
+            return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " is an overlong encoding of " + hexCode(cp));
+        if (cp >= 0xD800 && cp <= 0xDFFF)
+            return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " encodes the surrogate " + hexCode(cp));
+        if (cp > 0x10FFFF)
+            return fail(p, "malformed UTF-8: " + hexBytes(p, len) + " encodes " + hexCode(cp) + ", beyond U+10FFFF");
         return true;
     }
 
@@ -215,7 +220,8 @@ private:
 #if defined(__GNUC__)
     __attribute__((noinline))
 #endif
-    bool nameSlow(const char* what) {
+    bool
+    nameSlow(const char* what) {
         if (p_ == e_) return ended(what);
         std::uint32_t cp;
         int len;
@@ -289,8 +295,8 @@ bool Scanner::reference() {
     if (*p_ != ';') return fail(amp, "'&' must begin a reference such as &amp; (write &amp; for a literal '&')");
     ++p_;
     if (n == "lt" || n == "gt" || n == "amp" || n == "apos" || n == "quot") return true;
-    return fail(amp, "undeclared entity '&" + quoted(start, n.size()) +
-                         ";': a " + names_.kind + " document has no document type declaration, so only &lt; &gt; "
+    return fail(amp, "undeclared entity '&" + quoted(start, n.size()) + ";': a " + names_.kind +
+                         " document has no document type declaration, so only &lt; &gt; "
                          "&amp; &apos; &quot; and character references exist");
 }
 
@@ -350,8 +356,8 @@ bool Scanner::uniqueAttributes() {
         for (std::size_t i = 1; i < attrs_.size(); ++i)
             for (std::size_t j = 0; j < i; ++j)
                 if (attrs_[i].len == attrs_[j].len && std::memcmp(attrs_[i].name, attrs_[j].name, attrs_[i].len) == 0)
-                    return fail(attrs_[i].name,
-                                "attribute '" + quoted(attrs_[i].name, attrs_[i].len) + "' appears twice on one element");
+                    return fail(attrs_[i].name, "attribute '" + quoted(attrs_[i].name, attrs_[i].len) +
+                                                    "' appears twice on one element");
         return true;
     }
     // By name, then by position: of equal names, the later ones follow the first.
@@ -404,8 +410,7 @@ bool Scanner::startTag() {
         ++p_;
         if (p_ < e_ && *p_ != '"' && *p_ != '\'') skipSpace();
         if (p_ == e_) return endedInTag();
-        if (*p_ != '"' && *p_ != '\'')
-            return fail(p_, "the value of attribute '" + quoted(a, an) + "' must be quoted");
+        if (*p_ != '"' && *p_ != '\'') return fail(p_, "the value of attribute '" + quoted(a, an) + "' must be quoted");
         if (!attributeValue()) return false;
     }
 }
@@ -423,7 +428,8 @@ bool Scanner::endTag() {
     if (*p_ != '>') return fail(p_, "expected '>' to end the end tag </" + quoted(n, len) + ">");
     if (len != o.len || std::memcmp(n, o.name, len) != 0) {
         err_.openOffset = o.offset;
-        return fail(lt, "the end tag </" + quoted(n, len) + "> does not match the start tag <" + quoted(o.name, o.len) + ">");
+        return fail(
+            lt, "the end tag </" + quoted(n, len) + "> does not match the start tag <" + quoted(o.name, o.len) + ">");
     }
     ++p_;
     open_.pop_back();
@@ -497,10 +503,8 @@ bool Scanner::cdata() {
             p_ += 3;
             return true;
         }
-        if (*p_ < 0x80 && (*p_ >= 0x20 || (kClass.c[*p_] & kSpace)))
-            ++p_;
-        else if (!character())
-            return false;
+        if (*p_ < 0x80 && (*p_ >= 0x20 || (kClass.c[*p_] & kSpace))) ++p_;
+        else if (!character()) return false;
     }
 }
 
@@ -520,12 +524,14 @@ bool Scanner::xmlDeclaration() {
     const uchar* vs = nullptr;
     const uchar* ve = nullptr;
     auto value = [&](const char* what) {
-        if (*p_ != '"' && *p_ != '\'') return fail(p_, std::string("the ") + what + " in the XML declaration must be quoted");
+        if (*p_ != '"' && *p_ != '\'')
+            return fail(p_, std::string("the ") + what + " in the XML declaration must be quoted");
         uchar q = *p_++;
         vs = p_;
         while (p_ < e_ && *p_ != q && *p_ >= 0x20 && *p_ < 0x80 && *p_ != '<') ++p_;
         if (p_ == e_) return ended("the XML declaration");
-        if (*p_ != q) return fail(p_, std::string("the ") + what + " in the XML declaration holds a character it cannot");
+        if (*p_ != q)
+            return fail(p_, std::string("the ") + what + " in the XML declaration holds a character it cannot");
         ve = p_++;
         return true;
     };
@@ -557,8 +563,7 @@ bool Scanner::xmlDeclaration() {
             encoding = true;
             if (!eq("encoding") || !value("encoding")) return false;
             bool ok = ve > vs && ((*vs | 0x20) >= 'a' && (*vs | 0x20) <= 'z');
-            for (const uchar* c = vs; ok && c < ve; ++c)
-                ok = (kClass.c[*c] & kName) && *c != ':';
+            for (const uchar* c = vs; ok && c < ve; ++c) ok = (kClass.c[*c] & kName) && *c != ':';
             if (!ok) return fail(vs, "'" + quoted(vs, off(ve) - off(vs)) + "' is not an encoding name");
             std::string_view enc(reinterpret_cast<const char*>(vs), off(ve) - off(vs));
             std::string lower(enc);
@@ -573,8 +578,9 @@ bool Scanner::xmlDeclaration() {
             std::string_view sd(reinterpret_cast<const char*>(vs), off(ve) - off(vs));
             if (sd != "yes" && sd != "no") return fail(vs, "standalone must be 'yes' or 'no'");
         } else {
-            return fail(p_, "the XML declaration holds version, then optionally encoding and standalone, "
-                            "in this order and once each");
+            return fail(p_,
+                        "the XML declaration holds version, then optionally encoding and standalone, "
+                        "in this order and once each");
         }
     }
 }
@@ -598,8 +604,9 @@ bool Scanner::misc(bool beforeRoot) {
                 }
                 if (c < 0) return ended("a comment");
                 if (beforeRoot && match("<!DOCTYPE") != 0)
-                    return fail(p_, std::string("a document type declaration (<!DOCTYPE): ") + names_.kind +
-                                        " documents have none; entity declarations are not read (" + names_.clause + ")",
+                    return fail(p_,
+                                std::string("a document type declaration (<!DOCTYPE): ") + names_.kind +
+                                    " documents have none; entity declarations are not read (" + names_.clause + ")",
                                 Code::XmlDtd);
                 return fail(p_, beforeRoot ? "'<!' before the root element begins no comment"
                                            : "'<!' after the root element begins no comment");
@@ -609,7 +616,8 @@ bool Scanner::misc(bool beforeRoot) {
             const uchar* q = n;
             while (q < e_ && (kClass.c[*q] & kName)) ++q;
             if (q > n && (kClass.c[*n] & kNameStart))
-                return fail(p_, "a second root element <" + quoted(n, off(q) - off(n)) + ">: a document has one root element");
+                return fail(
+                    p_, "a second root element <" + quoted(n, off(q) - off(n)) + ">: a document has one root element");
             return fail(p_, "markup after the end of the root element");
         }
         if (*p_ == '<') return beforeRoot ? ended("the markup before the root element") : ended("markup");
@@ -681,8 +689,7 @@ bool Scanner::document() {
     else if (starts({0xFE, 0xFF}) || starts({0x00, 0x3C, 0x00})) other = "UTF-16 (big-endian)";
     else if (starts({0xFF, 0xFE}) || starts({0x3C, 0x00, 0x3F})) other = "UTF-16 (little-endian)";
     else if (starts({0x4C, 0x6F, 0xA7, 0x94})) other = "EBCDIC";
-    if (other)
-        return fail(b_, std::string("the input is ") + other + ": " + mustBeUtf8(), Code::XmlEncoding);
+    if (other) return fail(b_, std::string("the input is ") + other + ": " + mustBeUtf8(), Code::XmlEncoding);
     if (starts({0xEF, 0xBB, 0xBF})) p_ += 3;
     if (match("<?xml") > 0 && e_ - p_ > 5 && ((kClass.c[p_[5]] & kSpace) || p_[5] == '?'))
         if (!xmlDeclaration()) return false;

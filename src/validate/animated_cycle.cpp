@@ -18,10 +18,19 @@ namespace vac::detail {
 
 namespace {
 
-enum class NodeKind : std::uint8_t { KeyVertex, KeyOpenEdge, KeyClosedEdge, InbetweenVertex, InbetweenOpenEdge, InbetweenClosedEdge };
+enum class NodeKind : std::uint8_t {
+    KeyVertex,
+    KeyOpenEdge,
+    KeyClosedEdge,
+    InbetweenVertex,
+    InbetweenOpenEdge,
+    InbetweenClosedEdge
+};
 bool isVertex(NodeKind k) { return k == NodeKind::KeyVertex || k == NodeKind::InbetweenVertex; }
 bool isClosed(NodeKind k) { return k == NodeKind::KeyClosedEdge || k == NodeKind::InbetweenClosedEdge; }
-bool isKeyNode(NodeKind k) { return k == NodeKind::KeyVertex || k == NodeKind::KeyOpenEdge || k == NodeKind::KeyClosedEdge; }
+bool isKeyNode(NodeKind k) {
+    return k == NodeKind::KeyVertex || k == NodeKind::KeyOpenEdge || k == NodeKind::KeyClosedEdge;
+}
 
 constexpr std::int32_t kNone = -1;
 
@@ -74,7 +83,8 @@ private:
     const InbetweenFace& f() const { return ctx_.layer.inbetweenFaces[face_.index]; }
     std::string label(std::int32_t i) const { return std::to_string(cycle_->nodes[static_cast<std::size_t>(i)].label); }
     std::string where() const { return "animated cycle " + std::to_string(cycleIndex_); }
-    void report(Code code, const std::string& msg, std::vector<Id> related = {}, std::optional<double> t = std::nullopt) {
+    void report(Code code, const std::string& msg, std::vector<Id> related = {},
+                std::optional<double> t = std::nullopt) {
         ctx_.report(code, face_, where() + ": " + msg, std::move(related), t);
     }
 
@@ -141,8 +151,8 @@ bool FaceChecker::resolveNodes() {
     for (std::size_t i = 0; i < src.size(); ++i) {
         const AnimatedCycleNode& s = src[i];
         NodeInfo& d = w_.nodes[i];
-        auto r = ctx_.lookup(s.cell, {CellKind::KeyVertex, CellKind::KeyEdge, CellKind::InbetweenVertex,
-                                      CellKind::InbetweenEdge});
+        auto r = ctx_.lookup(
+            s.cell, {CellKind::KeyVertex, CellKind::KeyEdge, CellKind::InbetweenVertex, CellKind::InbetweenEdge});
         if (!r || ctx_.broken(*r)) return false;
         auto span = timeSpan(l, ctx_.index, *r);
         if (!span) return false;
@@ -158,7 +168,8 @@ bool FaceChecker::resolveNodes() {
                 break;
             case CellKind::InbetweenVertex: d.kind = NodeKind::InbetweenVertex; break;
             default:
-                d.kind = l.inbetweenEdges[r->index].closed ? NodeKind::InbetweenClosedEdge : NodeKind::InbetweenOpenEdge;
+                d.kind =
+                    l.inbetweenEdges[r->index].closed ? NodeKind::InbetweenClosedEdge : NodeKind::InbetweenOpenEdge;
         }
         d.previous = w_.find(s.previous);
         d.next = w_.find(s.next);
@@ -185,8 +196,9 @@ bool FaceChecker::nodeLinks(std::int32_t i, bool reportErrors) {
     if (vertex != (s.orientation == Orientation::None)) {
         if (reportErrors)
             report(Code::NodeOrientation,
-                   "node " + label(i) + (vertex ? " is a vertex node but has an orientation"
-                                                : " is an edge node but has no orientation (+ or -)"),
+                   "node " + label(i) +
+                       (vertex ? " is a vertex node but has an orientation"
+                               : " is an edge node but has no orientation (+ or -)"),
                    {d.cell});
         ok = false;
     }
@@ -195,10 +207,8 @@ bool FaceChecker::nodeLinks(std::int32_t i, bool reportErrors) {
         if (m == kNone) continue;
         const NodeInfo& o = w_.nodes[static_cast<std::size_t>(m)];
         bool good;
-        if (isKeyNode(d.kind))
-            good = !isKeyNode(o.kind) && (beforeSide ? o.last == d.first : o.first == d.first);
-        else
-            good = isKeyNode(o.kind) && (beforeSide ? o.first == d.first : o.first == d.last);
+        if (isKeyNode(d.kind)) good = !isKeyNode(o.kind) && (beforeSide ? o.last == d.first : o.first == d.first);
+        else good = isKeyNode(o.kind) && (beforeSide ? o.first == d.first : o.first == d.last);
         if (good) continue;
         if (reportErrors)
             report(Code::BadTemporalLink,
@@ -274,7 +284,8 @@ bool FaceChecker::faceTimes() {
     if (!side[0] || !side[1]) {
         ctx_.report(Code::FaceNoTime, face_,
                     std::string("the face has no ") + (!side[0] ? "before" : "after") +
-                        " face and no animated cycle, so its " + (!side[0] ? "before" : "after") + " time is undefined");
+                        " face and no animated cycle, so its " + (!side[0] ? "before" : "after") +
+                        " time is undefined");
         return false;
     }
     tb_ = *side[0];
@@ -322,8 +333,9 @@ bool FaceChecker::nodeRules() {
         }
         if (d.before == kNone && (key || d.first != tb_)) {
             report(Code::MissingTemporalLink,
-                   "node " + label(ii) + " (cell " + std::to_string(d.cell) + ") has no before link, but it starts at " +
-                       num(d.first) + ", after the face's before time " + num(tb_),
+                   "node " + label(ii) + " (cell " + std::to_string(d.cell) +
+                       ") has no before link, but it starts at " + num(d.first) + ", after the face's before time " +
+                       num(tb_),
                    {d.cell}, d.first);
             ok = false;
         }
@@ -502,14 +514,15 @@ bool FaceChecker::continuousAt(double t) {
         const NodeInfo& e = w_.nodes[static_cast<std::size_t>(i)];
         if (isVertex(e.kind)) continue;
         for (bool atEnd : {true, false}) {
-            const NodeInfo& v =
-                w_.nodes[static_cast<std::size_t>(atEnd ? w_.nextT[static_cast<std::size_t>(i)] : w_.prevT[static_cast<std::size_t>(i)])];
+            const NodeInfo& v = w_.nodes[static_cast<std::size_t>(atEnd ? w_.nextT[static_cast<std::size_t>(i)]
+                                                                        : w_.prevT[static_cast<std::size_t>(i)])];
             Id want = vertexAt(e, atEnd, t);
             if (want == v.cell) continue;
             report(Code::SpatialDiscontinuity,
-                   "at time " + num(t) + ", node " + label(i) + " (edge " + std::to_string(e.cell) + (e.forward ? "+" : "-") +
-                       ") " + (atEnd ? "ends" : "starts") + " at vertex " + std::to_string(want) + ", but its " +
-                       (atEnd ? "next" : "previous") + " node is vertex " + std::to_string(v.cell),
+                   "at time " + num(t) + ", node " + label(i) + " (edge " + std::to_string(e.cell) +
+                       (e.forward ? "+" : "-") + ") " + (atEnd ? "ends" : "starts") + " at vertex " +
+                       std::to_string(want) + ", but its " + (atEnd ? "next" : "previous") + " node is vertex " +
+                       std::to_string(v.cell),
                    {e.cell, v.cell}, t);
             return false;
         }

@@ -51,8 +51,7 @@ void keyFaces(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
             if (!info || info->time == f.time) continue;
             Id first = cy.isVertex() ? cy.vertex : cy.halfedges.front().edge;
             ctx.report(Code::FaceCycleTime, c,
-                       what + " is at time " + num(info->time) + ", the face at time " + num(f.time), {first},
-                       f.time);
+                       what + " is at time " + num(info->time) + ", the face at time " + num(f.time), {first}, f.time);
             ctx.markBroken(c);
         }
     }
@@ -73,8 +72,8 @@ void inbetweenVertices(LayerContext& ctx, std::uint32_t begin, std::uint32_t end
         double t1 = l.keyVertices[b->index].time, t2 = l.keyVertices[a->index].time;
         if (t1 < t2) continue;
         ctx.report(Code::TimeOrder, c,
-                   "before vertex " + std::to_string(v.before) + " is at time " + num(t1) + ", not earlier than after vertex " +
-                       std::to_string(v.after) + " at time " + num(t2),
+                   "before vertex " + std::to_string(v.before) + " is at time " + num(t1) +
+                       ", not earlier than after vertex " + std::to_string(v.after) + " at time " + num(t2),
                    {v.before, v.after}, t1);
         ctx.markBroken(c);
     }
@@ -141,15 +140,17 @@ void openInbetweenEdge(LayerContext& ctx, CellRef c, const InbetweenEdge& e) {
         if (!av) return;
         if (av->before != pathBefore) {
             ctx.report(Code::AnimatedVertexMismatch, c,
-                       std::string("the ") + which + " animated vertex starts at key vertex " + std::to_string(av->before) +
-                           ", but the before path's " + which + " vertex is " + std::to_string(pathBefore),
+                       std::string("the ") + which + " animated vertex starts at key vertex " +
+                           std::to_string(av->before) + ", but the before path's " + which + " vertex is " +
+                           std::to_string(pathBefore),
                        {av->before, pathBefore}, before->time);
             ctx.markBroken(c);
         }
         if (av->after != pathAfter) {
             ctx.report(Code::AnimatedVertexMismatch, c,
-                       std::string("the ") + which + " animated vertex ends at key vertex " + std::to_string(av->after) +
-                           ", but the after path's " + which + " vertex is " + std::to_string(pathAfter),
+                       std::string("the ") + which + " animated vertex ends at key vertex " +
+                           std::to_string(av->after) + ", but the after path's " + which + " vertex is " +
+                           std::to_string(pathAfter),
                        {av->after, pathAfter}, after->time);
             ctx.markBroken(c);
         }
@@ -175,10 +176,8 @@ void inbetweenEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
         CellRef c{CellKind::InbetweenEdge, i};
         if (ctx.broken(c)) continue;
         const InbetweenEdge& e = l.inbetweenEdges[i];
-        if (e.closed)
-            closedInbetweenEdge(ctx, c, e);
-        else
-            openInbetweenEdge(ctx, c, e);
+        if (e.closed) closedInbetweenEdge(ctx, c, e);
+        else openInbetweenEdge(ctx, c, e);
     }
 }
 

@@ -9,8 +9,8 @@ namespace {
 std::string halfedgeName(const Halfedge& h) { return std::to_string(h.edge) + (h.forward ? "+" : "-"); }
 }  // namespace
 
-std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std::vector<Halfedge>& hs,
-                                    Id vertex, bool cycle, const char* what) {
+std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std::vector<Halfedge>& hs, Id vertex,
+                                    bool cycle, const char* what) {
     const Layer& l = ctx.layer;
     if (hs.empty()) {
         auto v = ctx.lookup(vertex, {CellKind::KeyVertex});
@@ -57,10 +57,10 @@ std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std:
     } else {
         for (const Halfedge& h : hs)
             if (edge(h).closed) {
-                ctx.report(Code::CycleMixedHalfedges, owner,
-                           std::string(what) + " cycle of open halfedges also holds the closed halfedge " +
-                               halfedgeName(h),
-                           {h.edge});
+                ctx.report(
+                    Code::CycleMixedHalfedges, owner,
+                    std::string(what) + " cycle of open halfedges also holds the closed halfedge " + halfedgeName(h),
+                    {h.edge});
                 ctx.markBroken(owner);
                 return std::nullopt;
             }

@@ -21,8 +21,8 @@ struct ChainInfo {
 /// Reports PATH_CLOSED_EDGE, PATH_NOT_CHAINED, CYCLE_MIXED_HALFEDGES or CYCLE_NOT_CHAINED and
 /// marks the owner broken. Returns nothing after an error, or silently (the owner is marked
 /// broken, not blamed) when a cell of the chain is itself broken (cascade suppression).
-std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std::vector<Halfedge>& hs,
-                                    Id vertex, bool cycle, const char* what);
+std::optional<ChainInfo> checkChain(LayerContext& ctx, CellRef owner, const std::vector<Halfedge>& hs, Id vertex,
+                                    bool cycle, const char* what);
 
 /// Start and end vertex of an open key edge traversed forward or backward.
 inline Id halfedgeStart(const KeyEdge& e, bool forward) { return forward ? e.start : e.end; }

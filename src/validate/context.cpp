@@ -34,8 +34,8 @@ std::size_t rangeCount(std::size_t cells, const Workers* workers) {
 
 }  // namespace
 
-LayerState::LayerState(const Document& d, int li, const ValidateOptions& o, const Diagnostics& sink,
-                       const SourceMap* m, Workers* w)
+LayerState::LayerState(const Document& d, int li, const ValidateOptions& o, const Diagnostics& sink, const SourceMap* m,
+                       Workers* w)
     : doc(d), layerIndex(li), layer(d.layers[static_cast<std::size_t>(li)]), options(o), map(m), workers(w) {
     for (CellKind k : kCellKinds) broken[k].resize(layer.count(k));
     // Three independent passes over the layer, side by side on the workers: the id index, the
@@ -65,22 +65,41 @@ LayerState::LayerState(const Document& d, int li, const ValidateOptions& o, cons
     // Cascade suppression across the reader: a cell the reader already reported an error for
     // (its attribute was unreadable and got a default) is not blamed again for the default.
     for (const Diagnostic& x : sink.items()) {
-        if (x.layer != li || x.cells.empty() || (x.severity != Severity::Error && x.severity != Severity::Fatal)) continue;
+        if (x.layer != li || x.cells.empty() || (x.severity != Severity::Error && x.severity != Severity::Fatal))
+            continue;
         if (auto r = index.find(x.cells.front())) broken[r->kind][r->index] |= kReaderBroken;
     }
 }
 
-LayerContext::LayerContext(const Document& d, int li, const ValidateOptions& o, Diagnostics& sink,
-                           const SourceMap* m, Workers* workers)
-    : own_(std::make_unique<LayerState>(d, li, o, sink, m, workers)), state_(*own_), doc(d), layerIndex(li),
-      layer(state_.layer), options(o), map(m), index(state_.index), topologyChecked(state_.topologyChecked),
-      depthOrder(state_.depthOrder), keyEdgeMagnitude(state_.keyEdgeMagnitude), negativeWidths(state_.negativeWidths),
+LayerContext::LayerContext(const Document& d, int li, const ValidateOptions& o, Diagnostics& sink, const SourceMap* m,
+                           Workers* workers)
+    : own_(std::make_unique<LayerState>(d, li, o, sink, m, workers)),
+      state_(*own_),
+      doc(d),
+      layerIndex(li),
+      layer(state_.layer),
+      options(o),
+      map(m),
+      index(state_.index),
+      topologyChecked(state_.topologyChecked),
+      depthOrder(state_.depthOrder),
+      keyEdgeMagnitude(state_.keyEdgeMagnitude),
+      negativeWidths(state_.negativeWidths),
       out_(sink) {}
 
 LayerContext::LayerContext(LayerContext& parent, Diagnostics& buffer)
-    : state_(parent.state_), doc(parent.doc), layerIndex(parent.layerIndex), layer(parent.layer),
-      options(parent.options), map(parent.map), index(parent.index), topologyChecked(parent.topologyChecked),
-      depthOrder(parent.depthOrder), keyEdgeMagnitude(parent.keyEdgeMagnitude), negativeWidths(parent.negativeWidths), out_(buffer) {}
+    : state_(parent.state_),
+      doc(parent.doc),
+      layerIndex(parent.layerIndex),
+      layer(parent.layer),
+      options(parent.options),
+      map(parent.map),
+      index(parent.index),
+      topologyChecked(parent.topologyChecked),
+      depthOrder(parent.depthOrder),
+      keyEdgeMagnitude(parent.keyEdgeMagnitude),
+      negativeWidths(parent.negativeWidths),
+      out_(buffer) {}
 
 void LayerContext::report(Code code, CellRef cell, std::string message, std::vector<Id> related,
                           std::optional<double> time) {
@@ -108,16 +127,14 @@ std::optional<CellRef> LayerContext::resolveSlow(CellRef from, Id id, std::initi
     auto r = index.find(id);
     if (!r) {
         report(Code::UnresolvedReference, from,
-               std::string(what) + " refers to id " + std::to_string(id) + ", which is no cell of this layer",
-               {id});
+               std::string(what) + " refers to id " + std::to_string(id) + ", which is no cell of this layer", {id});
         markBroken(from);
         return std::nullopt;
     }
     for (CellKind k : allowed)
         if (r->kind == k) return r;
     report(Code::WrongCellType, from,
-           std::string(what) + " must be a " + kindList(allowed) + ", but " + describe(*r) + " is not",
-           {id});
+           std::string(what) + " must be a " + kindList(allowed) + ", but " + describe(*r) + " is not", {id});
     markBroken(from);
     return std::nullopt;
 }

@@ -27,8 +27,8 @@ class Workers;
 struct LayerState {
     /// Builds the id index and reads every key edge's curve (keyEdgeMagnitude,
     /// negativeWidths) and the depth order, on `workers` when given.
-    LayerState(const Document& d, int layerIndex, const ValidateOptions& o, const Diagnostics& sink,
-               const SourceMap* m, Workers* workers);
+    LayerState(const Document& d, int layerIndex, const ValidateOptions& o, const Diagnostics& sink, const SourceMap* m,
+               Workers* workers);
 
     const Document& doc;
     int layerIndex;
@@ -56,8 +56,8 @@ struct LayerState {
 struct LayerContext {
     /// The context of layer `layerIndex`, reporting into `sink`, its cells checked on
     /// `workers` (null: the calling thread alone).
-    LayerContext(const Document& d, int layerIndex, const ValidateOptions& o, Diagnostics& sink,
-                 const SourceMap* m, Workers* workers = nullptr);
+    LayerContext(const Document& d, int layerIndex, const ValidateOptions& o, Diagnostics& sink, const SourceMap* m,
+                 Workers* workers = nullptr);
     /// A context over `parent`'s layer that reports into `buffer` (a range's, see runRules()).
     LayerContext(LayerContext& parent, Diagnostics& buffer);
     LayerContext(const LayerContext&) = delete;
@@ -103,8 +103,7 @@ public:
     /// Resolves a reference made by `from`. Reports UNRESOLVED_REFERENCE or WRONG_CELL_TYPE
     /// (and marks `from` broken) when it fails. `what` names the attribute, e.g. "start".
     /// Inline for the common case (resolved, of an allowed kind), the rest out of line.
-    std::optional<CellRef> resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed,
-                                   const char* what) {
+    std::optional<CellRef> resolve(CellRef from, Id id, std::initializer_list<CellKind> allowed, const char* what) {
         if (!(state_.broken[from.kind][from.index] & LayerState::kReaderBroken))
             if (auto r = lookup(id, allowed)) return r;
         return resolveSlow(from, id, allowed, what);
@@ -127,8 +126,7 @@ public:
     std::string describe(CellRef c) const;
 
 private:
-    std::optional<CellRef> resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed,
-                                       const char* what);
+    std::optional<CellRef> resolveSlow(CellRef from, Id id, std::initializer_list<CellKind> allowed, const char* what);
     Diagnostics& out_;
 };
 
@@ -152,8 +150,7 @@ struct RangeRule {
 /// `alongside`, when given, runs on one of the threads meanwhile (first, so that it overlaps
 /// the ranges): work that reports nothing and touches no flag, such as building a structure
 /// that a later call reads.
-void runRules(LayerContext& ctx, std::initializer_list<RangeRule> rules,
-              const std::function<void()>& alongside = {});
+void runRules(LayerContext& ctx, std::initializer_list<RangeRule> rules, const std::function<void()>& alongside = {});
 
 /// Samples of a curve with a negative width (spec 5.1).
 inline std::uint32_t countNegativeWidths(const std::vector<Sample>& curve) {
@@ -166,8 +163,8 @@ inline std::uint32_t countNegativeWidths(const std::vector<Sample>& curve) {
 std::string num(double v);
 
 /// Rule families, run in this order for each layer.
-void checkStructure(LayerContext& ctx);  // ids, references, labels, depth order, numbers
-void checkCells(LayerContext& ctx);      // paths, cycles, animated vertices, times (cells.cpp)
+void checkStructure(LayerContext& ctx);       // ids, references, labels, depth order, numbers
+void checkCells(LayerContext& ctx);           // paths, cycles, animated vertices, times (cells.cpp)
 void checkAnimatedCycles(LayerContext& ctx);  // inbetween faces, per-time orbits (animated_cycle.cpp)
 // Static geometry: widths, ends, closure, s0 (geometry.cpp); `alongside` as for runRules().
 void checkGeometry(LayerContext& ctx, const std::function<void()>& alongside = {});

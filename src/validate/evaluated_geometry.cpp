@@ -39,7 +39,8 @@ void checkTimes(std::vector<double>& keys, double t1, double t2, bool includeEnd
     keys.erase(std::remove_if(keys.begin(), keys.end(), [&](double t) { return !(t >= t1 && t <= t2); }), keys.end());
     if (keys.size() > kMaxCheckpoints) {
         std::vector<double> thin;
-        for (std::size_t k = 0; k < kMaxCheckpoints; ++k) thin.push_back(keys[k * (keys.size() - 1) / (kMaxCheckpoints - 1)]);
+        for (std::size_t k = 0; k < kMaxCheckpoints; ++k)
+            thin.push_back(keys[k * (keys.size() - 1) / (kMaxCheckpoints - 1)]);
         keys.swap(thin);
     }
     out.clear();
@@ -127,8 +128,8 @@ bool brokenAround(const LayerContext& ctx, CellRef r) {
         if (e.closed)
             return chain(e.beforeCycle.halfedges, e.beforeCycle.vertex) ||
                    chain(e.afterCycle.halfedges, e.afterCycle.vertex);
-        return chain(e.beforePath.halfedges, e.beforePath.vertex) ||
-               chain(e.afterPath.halfedges, e.afterPath.vertex) || animated(e.start) || animated(e.end);
+        return chain(e.beforePath.halfedges, e.beforePath.vertex) || chain(e.afterPath.halfedges, e.afterPath.vertex) ||
+               animated(e.start) || animated(e.end);
     }
     if (r.kind == CellKind::InbetweenFace)
         for (const AnimatedCycle& c : ctx.layer.inbetweenFaces[r.index].cycles)
@@ -153,8 +154,7 @@ std::optional<Vec2> pathVertex(const LayerContext& ctx, const Path& p, bool end)
 }
 
 // An open edge's ends at t1 or t2 against the ends of its before or after path.
-void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bool atStart, Vec2 a, Vec2 b,
-                   Worst& w) {
+void checkPathEnds(const LayerContext& ctx, const InbetweenEdge& e, double t, bool atStart, Vec2 a, Vec2 b, Worst& w) {
     const Path& p = atStart ? e.beforePath : e.afterPath;
     auto ps = pathVertex(ctx, p, false), pe = pathVertex(ctx, p, true);
     if (ps) w.add(distance(a, *ps), *ps, t, "the edge's start is off its path's start vertex");
@@ -284,8 +284,9 @@ void checkEvaluationRange(LayerContext& ctx, const EvalEngine& ev, CellRef r) {
     std::optional<double> bound = r.kind == CellKind::InbetweenVertex ? ev.vertexBound(r) : ev.edgeBound(r);
     if (!bound || *bound < kEvaluationLimit) return;  // unevaluable: the reference and time rules say why
     ctx.report(Code::EvaluationOverflow, r,
-               "the evaluation bound " + num(*bound) + " is not below 2^1000: evaluating the cell can give a "
-               "number that is not finite");
+               "the evaluation bound " + num(*bound) +
+                   " is not below 2^1000: evaluating the cell can give a "
+                   "number that is not finite");
     ctx.markBroken(r);
 }
 

@@ -41,9 +41,9 @@ void keyEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
         }
         std::size_t negative = ctx.negativeWidths[i];
         if (negative)
-            ctx.report(Code::NegativeWidth, c,
-                       std::to_string(negative) + " of " + std::to_string(e.curve.size()) +
-                           " samples have a negative width");
+            ctx.report(
+                Code::NegativeWidth, c,
+                std::to_string(negative) + " of " + std::to_string(e.curve.size()) + " samples have a negative width");
         const Sample& a = e.curve.front();
         const Sample& b = e.curve.back();
         if (e.closed) {
@@ -74,7 +74,8 @@ void keyFaces(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     for (std::uint32_t i = begin; i < end; ++i) {
         const KeyFace& f = ctx.layer.keyFaces[i];
         for (std::size_t k = 0; k < f.cycles.size(); ++k)
-            startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k], [k] { return "cycle " + std::to_string(k); });
+            startingPoint(ctx, CellRef{CellKind::KeyFace, i}, f.cycles[k],
+                          [k] { return "cycle " + std::to_string(k); });
     }
 }
 
@@ -82,8 +83,10 @@ void inbetweenEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
     for (std::uint32_t i = begin; i < end; ++i) {
         const InbetweenEdge& e = ctx.layer.inbetweenEdges[i];
         if (!e.closed) continue;
-        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle, [] { return std::string("the before cycle"); });
-        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle, [] { return std::string("the after cycle"); });
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.beforeCycle,
+                      [] { return std::string("the before cycle"); });
+        startingPoint(ctx, CellRef{CellKind::InbetweenEdge, i}, e.afterCycle,
+                      [] { return std::string("the after cycle"); });
     }
 }
 
@@ -92,7 +95,8 @@ void inbetweenEdges(LayerContext& ctx, std::uint32_t begin, std::uint32_t end) {
 // Nothing here marks a cell broken.
 void checkGeometry(LayerContext& ctx, const std::function<void()>& alongside) {
     const Layer& l = ctx.layer;
-    runRules(ctx, {{l.keyEdges.size(), keyEdges}, {l.keyFaces.size(), keyFaces}, {l.inbetweenEdges.size(), inbetweenEdges}},
+    runRules(ctx,
+             {{l.keyEdges.size(), keyEdges}, {l.keyFaces.size(), keyFaces}, {l.inbetweenEdges.size(), inbetweenEdges}},
              alongside);
 }
 

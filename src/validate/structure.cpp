@@ -36,8 +36,8 @@ void finite(LayerContext& ctx, CellRef c, double v, const char* what) {
 }
 
 void colorRange(LayerContext& ctx, CellRef c, const Color& col) {
-    bool ok = col.r >= 0 && col.r <= 255 && col.g >= 0 && col.g <= 255 && col.b >= 0 && col.b <= 255 &&
-              col.a >= 0 && col.a <= 1;
+    bool ok = col.r >= 0 && col.r <= 255 && col.g >= 0 && col.g <= 255 && col.b >= 0 && col.b <= 255 && col.a >= 0 &&
+              col.a <= 1;
     if (!ok) ctx.report(Code::ColorOutOfRange, c, "colour channels must be r, g, b in [0,255] and a in [0,1]");
 }
 
@@ -204,8 +204,7 @@ void checkStructure(LayerContext& ctx) {
     const Layer& l = ctx.layer;
     for (const auto& [id, ref] : ctx.index.duplicates()) {
         auto first = ctx.index.find(id);
-        ctx.report(Code::DuplicateId, ref,
-                   "id " + std::to_string(id) + " is already used by " + ctx.describe(*first),
+        ctx.report(Code::DuplicateId, ref, "id " + std::to_string(id) + " is already used by " + ctx.describe(*first),
                    {});
         ctx.markBroken(ref);
     }

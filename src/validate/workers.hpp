@@ -43,8 +43,8 @@ private:
     std::condition_variable wake_, done_;
     const std::function<void(std::size_t)>* task_ = nullptr;
     std::size_t tasks_ = 0;
-    std::size_t next_ = 0;      // the next task to start
-    std::size_t running_ = 0;   // threads inside drain()
+    std::size_t next_ = 0;     // the next task to start
+    std::size_t running_ = 0;  // threads inside drain()
     std::size_t generation_ = 0;
     bool stop_ = false;
     // Copies of generation_ and of "every task has returned", read without the mutex while

@@ -112,7 +112,8 @@ StableCurve makeVpaintStable(const std::vector<Sample>& c, bool closed) {
         double len = dist(a, b);
         if (len > hi && std::isfinite(len)) {
             auto m = static_cast<std::size_t>(std::ceil(len / hi));
-            for (std::size_t j = 1; j < m; ++j) out.push_back(lerp(a, b, static_cast<double>(j) / static_cast<double>(m)));
+            for (std::size_t j = 1; j < m; ++j)
+                out.push_back(lerp(a, b, static_cast<double>(j) / static_cast<double>(m)));
             from.resize(out.size(), SIZE_MAX);
             r.split = true;
         }

@@ -15,9 +15,9 @@ inline constexpr double kVecStep = 5.0;
 /// What makeVpaintStable did to a curve.
 struct StableCurve {
     std::vector<Sample> samples;
-    bool split = false;     ///< samples added on straight segments (the polyline is unchanged)
-    bool thinned = false;   ///< samples removed (the polyline changed)
-    double moved = 0.0;     ///< largest distance of a removed sample to the curve written
+    bool split = false;    ///< samples added on straight segments (the polyline is unchanged)
+    bool thinned = false;  ///< samples removed (the polyline changed)
+    double moved = 0.0;    ///< largest distance of a removed sample to the curve written
 };
 
 /// True when VPaint's load-time rule (cleaning, then subdivision) leaves `c` as it is, within

@@ -58,7 +58,14 @@ CellKind kindOf(VecCell c) { return kCellKinds[static_cast<int>(c)]; }
 // What a cell element is once its attributes say whether an edge is closed: the attributes
 // it may have and needs depend on it.
 enum class Shape : std::uint8_t {
-    Vertex, OpenEdge, ClosedEdge, Face, InbetweenVertex, InbetweenOpenEdge, InbetweenClosedEdge, InbetweenFace
+    Vertex,
+    OpenEdge,
+    ClosedEdge,
+    Face,
+    InbetweenVertex,
+    InbetweenOpenEdge,
+    InbetweenClosedEdge,
+    InbetweenFace
 };
 constexpr unsigned shapeBit(Shape s) { return 1u << static_cast<unsigned>(s); }
 constexpr unsigned kEdgeShapes = shapeBit(Shape::OpenEdge) | shapeBit(Shape::ClosedEdge);
@@ -109,8 +116,8 @@ struct PendingNode {
 
 class Reader {
 public:
-    Reader(const char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags,
-           ReadResult& result, VecFileInfo& info)
+    Reader(const char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags, ReadResult& result,
+           VecFileInfo& info)
         : base_(base), size_(size), opt_(options), diags_(diags), res_(result), info_(info) {}
 
     void run(pugi::xml_document& dom);
@@ -126,9 +133,9 @@ private:
     Diagnostics& diags_;
     ReadResult& res_;
     VecFileInfo& info_;
-    bool v10_ = false;      // the file declares format 1.0
+    bool v10_ = false;                    // the file declares format 1.0
     std::uint32_t minor_ = kNewestMinor;  // the VPaint 1.x whose reading the file asks for
-    bool stopped_ = false;  // a Fatal diagnostic: stop reading
+    bool stopped_ = false;                // a Fatal diagnostic: stop reading
     int layer_ = -1;
     std::string path_;
     std::vector<PendingNode> pending_;
@@ -179,8 +186,8 @@ private:
         return !is.failed;
     }
     void missing(pugi::xml_node n, const char* attr, const std::vector<Id>& cells, const char* why) {
-        report(Code::MissingAttribute, std::string("<") + n.name() + "> requires attribute '" + attr + "' (" + why + ")",
-               atNode(n), cells);
+        report(Code::MissingAttribute,
+               std::string("<") + n.name() + "> requires attribute '" + attr + "' (" + why + ")", atNode(n), cells);
     }
     void offDialect(pugi::xml_node n, pugi::xml_attribute a, const char* what, const std::vector<Id>& cells = {}) {
         std::string subject = a && std::strcmp(what, "value") == 0 ? std::string("attribute '") + a.name() + "'" : what;
@@ -197,16 +204,27 @@ private:
     // into a .vac cell or attribute (or repeat one) when the document is written as .vac: it
     // is dropped instead (reported like any dropped content).
     static bool vacMeaning(std::string_view element, std::string_view name, bool isElement) {
-        static const std::string_view elements[] = {"vac", "meta", "playback", "canvas", "layer", "background",
-                                                    "key-vertex", "key-open-edge", "key-closed-edge", "key-face",
-                                                    "inbetween-vertex", "inbetween-open-edge",
-                                                    "inbetween-closed-edge", "inbetween-face"};
-        static const std::string_view cellAttributes[] = {"id", "time", "position", "start", "end", "curve",
-                                                          "cycles", "winding", "before", "after", "color"};
+        static const std::string_view elements[] = {"vac",
+                                                    "meta",
+                                                    "playback",
+                                                    "canvas",
+                                                    "layer",
+                                                    "background",
+                                                    "key-vertex",
+                                                    "key-open-edge",
+                                                    "key-closed-edge",
+                                                    "key-face",
+                                                    "inbetween-vertex",
+                                                    "inbetween-open-edge",
+                                                    "inbetween-closed-edge",
+                                                    "inbetween-face"};
+        static const std::string_view cellAttributes[] = {"id",     "time",    "position", "start", "end",  "curve",
+                                                          "cycles", "winding", "before",   "after", "color"};
         static const std::string_view playback[] = {"start", "end", "fps", "mode", "subframes"};
         static const std::string_view canvas[] = {"x", "y", "width", "height"};
         static const std::string_view layer[] = {"name", "visible"};
-        static const std::string_view background[] = {"color", "image", "position", "size", "repeat", "opacity", "hold"};
+        static const std::string_view background[] = {"color",  "image",   "position", "size",
+                                                      "repeat", "opacity", "hold"};
         static const std::string_view root[] = {"version"};
         auto in = [&](const auto& list) {
             for (std::string_view x : list)
@@ -228,15 +246,18 @@ private:
         report(Code::UnknownAttribute,
                std::string("attribute '") + a.name() + "' of <" + n.name() + "> is not part of .vec" +
                    (why ? std::string(" ") + why : std::string()) + "; VPaint ignores it" +
-                   (keep ? " (kept)" : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)" : " (dropped)"),
+                   (keep              ? " (kept)"
+                    : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)"
+                                      : " (dropped)"),
                atAttr(n, a), cells);
         if (!keep) return;
         // Names and values are XML 1.0 (the input passed 7.1), so they read back as they are.
         std::string_view v = sv(a);
         std::string_view name(a.name());
         if (v.size() > opt_.limits.maxStringBytes || name.size() > opt_.limits.maxStringBytes) {
-            report(Code::LimitString, std::string("kept attribute '") + a.name() + "' is longer than the limit of " +
-                                          std::to_string(opt_.limits.maxStringBytes) + " bytes",
+            report(Code::LimitString,
+                   std::string("kept attribute '") + a.name() + "' is longer than the limit of " +
+                       std::to_string(opt_.limits.maxStringBytes) + " bytes",
                    atAttr(n, a), cells);
             return;
         }
@@ -248,16 +269,18 @@ private:
         bool keep = opt_.keepExtras && !vacMeaning("", c.name(), true);
         report(Code::UnknownElement,
                std::string("element <") + c.name() + "> is not part of .vec here; VPaint skips it" +
-                   (keep ? " (kept)" : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)" : " (dropped)"),
+                   (keep              ? " (kept)"
+                    : opt_.keepExtras ? " (dropped: .vac gives the name a meaning)"
+                                      : " (dropped)"),
                atNode(c), cells);
         if (keep && depthOk(c, cells)) {
             std::string text = xml::keptElementText(c);
             if (text.size() > opt_.limits.maxStringBytes)
-                report(Code::LimitString, "kept element is longer than the limit of " +
-                                              std::to_string(opt_.limits.maxStringBytes) + " bytes",
-                       atNode(c), cells);
-            else
-                extras.elements.push_back(std::move(text));
+                report(
+                    Code::LimitString,
+                    "kept element is longer than the limit of " + std::to_string(opt_.limits.maxStringBytes) + " bytes",
+                    atNode(c), cells);
+            else extras.elements.push_back(std::move(text));
         }
         path_ = saved;
     }
@@ -343,8 +366,9 @@ bool Reader::readVersion(pugi::xml_node root) {
     if (version) {
         info_.version = version.value();
         std::vector<vec::Token> parts;
-        vec::forEachToken(sv(version), 0, [](char c) { return c == '.' || c == ' '; },
-                          [&](const vec::Token& t) { parts.push_back(t); });
+        vec::forEachToken(
+            sv(version), 0, [](char c) { return c == '.' || c == ' '; },
+            [&](const vec::Token& t) { parts.push_back(t); });
         std::int64_t mj = 0, mn = 0;
         if (parts.size() >= 2 && vec::parseInt(parts[0].text, mj) == vec::IntStatus::Ok &&
             vec::parseInt(parts[1].text, mn) == vec::IntStatus::Ok && mj >= 0 && mn >= 0) {
@@ -355,7 +379,8 @@ bool Reader::readVersion(pugi::xml_node root) {
     }
     if (known && info_.major > 1) {
         report(Code::UnsupportedVersion,
-               ".vec format " + info_.version + " is not supported: this importer reads 1.0 to 1.7 (VPaint refuses it too)",
+               ".vec format " + info_.version +
+                   " is not supported: this importer reads 1.0 to 1.7 (VPaint refuses it too)",
                atAttr(root, version));
         res_.status = ReadStatus::UnsupportedVersion;
         return false;
@@ -419,7 +444,8 @@ void Reader::readRoot(pugi::xml_node root) {
         doc.playback = Playback{0.0, 47.0, 24.0, PlayMode::Normal, false, {}};
     }
     if (!canvas) {
-        report(Code::VecMissingElement, "<canvas> is missing: VPaint's default is used (0 0, 1280 x 720)", atNode(root));
+        report(Code::VecMissingElement, "<canvas> is missing: VPaint's default is used (0 0, 1280 x 720)",
+               atNode(root));
         doc.canvas = Canvas{0.0, 0.0, 1280.0, 720.0, {}};
     }
     if (info_.layers > 1 && minor_ < 7)
@@ -467,7 +493,8 @@ void Reader::readPlayback(pugi::xml_node n) {
             if (m == "loop") p.mode = PlayMode::Loop;
             else if (m == "bounce") p.mode = PlayMode::Bounce;
             else if (m != "normal")
-                report(Code::BadValue, "attribute 'playmode' must be normal, loop or bounce: read as normal", atAttr(n, a));
+                report(Code::BadValue, "attribute 'playmode' must be normal, loop or bounce: read as normal",
+                       atAttr(n, a));
         } else {
             unknownAttribute(n, a, p.extras);
         }
@@ -508,7 +535,8 @@ void Reader::readCanvas(pugi::xml_node n) {
             double v = 0.0;
             Issues is;
             vec::parseRealValue(sv(a), "value", v, is);
-            if (issues(n, a, is, {})) (eq(name, "left") ? c.x : eq(name, "top") ? c.y : eq(name, "width") ? c.width : c.height) = v;
+            if (issues(n, a, is, {}))
+                (eq(name, "left") ? c.x : eq(name, "top") ? c.y : eq(name, "width") ? c.width : c.height) = v;
             if (eq(name, "width") || eq(name, "height")) nonNegative(n, a, v, 0.0);
         } else {
             unknownAttribute(n, a, c.extras);
@@ -541,8 +569,7 @@ void Reader::readLayerAttributes(pugi::xml_node n, Layer& layer) {
                 report(Code::LimitString, "the layer name is longer than the limit", atAttr(n, a));
             else if (!detail::isValidXmlString(v.data(), v.size()))
                 report(Code::BadString, "the layer name is not valid UTF-8", atAttr(n, a));
-            else
-                layer.name = std::string(v);
+            else layer.name = std::string(v);
         } else if (eq(name, "visible")) {
             if (sv(a) == "false") layer.visible = false;
             else if (sv(a) != "true")
@@ -555,8 +582,8 @@ void Reader::readLayerAttributes(pugi::xml_node n, Layer& layer) {
             readStyle(n, a, bg, "background-color", found, {});
             if (found) {
                 if (layer.background)
-                    report(Code::VecRepeatedElement, "the layer has both a style background and <background>: the last is used",
-                           atAttr(n, a));
+                    report(Code::VecRepeatedElement,
+                           "the layer has both a style background and <background>: the last is used", atAttr(n, a));
                 Background b;
                 b.color = bg;
                 layer.background = std::move(b);
@@ -571,9 +598,8 @@ void Reader::readLayer(pugi::xml_node n) {
     Document& doc = res_.document;
     ++info_.layers;
     if (doc.layers.size() >= opt_.limits.maxLayers) {
-        report(Code::LimitLayers, "the document has more layers than the limit of " +
-                                      std::to_string(opt_.limits.maxLayers),
-               atNode(n));
+        report(Code::LimitLayers,
+               "the document has more layers than the limit of " + std::to_string(opt_.limits.maxLayers), atNode(n));
         return;
     }
     layer_ = static_cast<int>(doc.layers.size());
@@ -585,7 +611,7 @@ void Reader::readLayer(pugi::xml_node n) {
     pending_.clear();
     edgeCurveOffsets_.clear();
     readLayerAttributes(n, layer);
-    bool started = false;   // cells were read (an <objects> or 1.0 direct children)
+    bool started = false;  // cells were read (an <objects> or 1.0 direct children)
     bool objects = false;
     forChildren(n, [&](pugi::xml_node c) {
         const char* name = c.name();
@@ -605,8 +631,8 @@ void Reader::readLayer(pugi::xml_node n) {
             path_ += "/objects";
             if (v10_) offDialect(c, pugi::xml_attribute(), "<objects>");
             if (objects || started) {
-                report(Code::VecRepeatedElement, "a layer's cells are given again: VPaint clears the layer, so only these are kept",
-                       atNode(c));
+                report(Code::VecRepeatedElement,
+                       "a layer's cells are given again: VPaint clears the layer, so only these are kept", atNode(c));
                 clearCells(layer);
             }
             objects = true;
@@ -668,8 +694,7 @@ void Reader::readBackground(pugi::xml_node n, Layer& layer) {
         } else if (eq(name, "image")) {
             if (v.size() <= opt_.limits.maxStringBytes && detail::isValidXmlString(v.data(), v.size()))
                 b.image = std::string(v);
-            else
-                report(Code::BadString, "the image path is too long or not valid UTF-8", atAttr(n, a));
+            else report(Code::BadString, "the image path is too long or not valid UTF-8", atAttr(n, a));
         } else if (eq(name, "position") || (eq(name, "size") && v != "cover")) {
             Vec2 p;
             Issues is;
@@ -761,18 +786,18 @@ const CellAttribute Reader::kCellAttributes[] = {
     {"endvertex", shapeBit(Shape::OpenEdge), &Reader::cellEdgeVertex, shapeBit(Shape::OpenEdge),
      "an edge with a start vertex needs one"},
     {"cycles", shapeBit(Shape::Face), &Reader::cellFaceCycles, 0, nullptr},
-    {"beforevertex", shapeBit(Shape::InbetweenVertex), &Reader::cellInbetweenVertex,
-     shapeBit(Shape::InbetweenVertex), kCrashes},
-    {"aftervertex", shapeBit(Shape::InbetweenVertex), &Reader::cellInbetweenVertex,
-     shapeBit(Shape::InbetweenVertex), kCrashes},
+    {"beforevertex", shapeBit(Shape::InbetweenVertex), &Reader::cellInbetweenVertex, shapeBit(Shape::InbetweenVertex),
+     kCrashes},
+    {"aftervertex", shapeBit(Shape::InbetweenVertex), &Reader::cellInbetweenVertex, shapeBit(Shape::InbetweenVertex),
+     kCrashes},
     {"beforecycle", shapeBit(Shape::InbetweenClosedEdge), &Reader::cellInbetweenCycle, 0, nullptr},
     {"aftercycle", shapeBit(Shape::InbetweenClosedEdge), &Reader::cellInbetweenCycle,
      shapeBit(Shape::InbetweenClosedEdge), kCrashes},
     {"cycleoffset", shapeBit(Shape::InbetweenClosedEdge), &Reader::cellCycleOffset, 0, nullptr},
-    {"beforepath", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellInbetweenPath,
-     shapeBit(Shape::InbetweenOpenEdge), kCrashes},
-    {"afterpath", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellInbetweenPath,
-     shapeBit(Shape::InbetweenOpenEdge), kCrashes},
+    {"beforepath", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellInbetweenPath, shapeBit(Shape::InbetweenOpenEdge),
+     kCrashes},
+    {"afterpath", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellInbetweenPath, shapeBit(Shape::InbetweenOpenEdge),
+     kCrashes},
     {"startanimatedvertex", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellAnimatedVertex,
      shapeBit(Shape::InbetweenOpenEdge), "without it VPaint takes the edge as closed"},
     {"endanimatedvertex", shapeBit(Shape::InbetweenOpenEdge), &Reader::cellAnimatedVertex,
@@ -874,7 +899,8 @@ void Reader::cellCurve(CellRead& c, pugi::xml_attribute a) {
     double ds = 5.0;
     vec::parseCurve(sv(a), v10_, opt_.limits, ke.curve, ds, is);
     if (!is.failed && !ke.curve.empty() && !sameBits(ds, 5.0))
-        is.add(Code::VecSamplingStep, 0, "the sampling step is not 5; VPaint resamples with 5 anyway (the step is not kept)");
+        is.add(Code::VecSamplingStep, 0,
+               "the sampling step is not 5; VPaint resamples with 5 anyway (the step is not kept)");
     issues(c.n, a, is, c.cells);
 }
 
@@ -1099,7 +1125,8 @@ void Reader::finishLayer(Layer& layer) {
 void Reader::fixClosedEdge(Layer& layer, std::uint32_t i) {
     KeyEdge& e = layer.keyEdges[i];
     if (e.curve.empty()) {
-        report(Code::VecEmptyCurve, "closed edge " + std::to_string(e.id) + " has no samples (VPaint makes a degenerate loop at the origin)",
+        report(Code::VecEmptyCurve,
+               "closed edge " + std::to_string(e.id) + " has no samples (VPaint makes a degenerate loop at the origin)",
                at(edgeCurveOffsets_[i], ""), {e.id});
         return;
     }
@@ -1110,7 +1137,8 @@ void Reader::fixClosedEdge(Layer& layer, std::uint32_t i) {
     Sample first = f;
     e.curve.push_back(first);
     report(Code::VecCurveNotClosed,
-           "closed edge " + std::to_string(e.id) + ": the curve does not end on its first sample; that sample is repeated at the end",
+           "closed edge " + std::to_string(e.id) +
+               ": the curve does not end on its first sample; that sample is repeated at the end",
            at(edgeCurveOffsets_[i], ""), {e.id});
 }
 

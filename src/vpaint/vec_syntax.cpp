@@ -138,16 +138,17 @@ bool parseRealValue(std::string_view s, const char* what, double& v, Issues& is)
     return is.fail(Code::BadNumber, base, std::string(what) + " " + quoted(t) + " is not a number (VPaint reads 0)");
 }
 
-bool parsePair(std::string_view s, char vpaintSeparator, bool integers, const char* what, Vec2& out,
-               Issues& is) {
+bool parsePair(std::string_view s, char vpaintSeparator, bool integers, const char* what, Vec2& out, Issues& is) {
     Token toks[2];
     std::size_t count = 0;
     char sep = 0;
     bool fragile = false;
-    forEachToken(s, 0, [](char c) { return isWhite(c) || c == ','; }, [&](const Token& t) {
-        if (count < 2) toks[count] = t;
-        ++count;
-    });
+    forEachToken(
+        s, 0, [](char c) { return isWhite(c) || c == ','; },
+        [&](const Token& t) {
+            if (count < 2) toks[count] = t;
+            ++count;
+        });
     if (count != 2)
         return is.fail(Code::BadValue, 0,
                        std::string(what) + " must be two numbers, found " + std::to_string(count) + " items");
@@ -203,8 +204,7 @@ bool parseColor(std::string_view s, Color& out, Issues& is) {
         kept = c;
     }
     if (kept.size() < 6 || kept.compare(0, 5, "rgba(") != 0 || kept.back() != ')')
-        return is.fail(Code::BadValue, 0,
-                       "colour " + quoted(s) + " is not rgba(r,g,b,a), the only form VPaint reads");
+        return is.fail(Code::BadValue, 0, "colour " + quoted(s) + " is not rgba(r,g,b,a), the only form VPaint reads");
     std::string_view body(kept.data() + 5, kept.size() - 6);
     Token parts[4];
     std::size_t count = 0, start = 0;
@@ -214,8 +214,7 @@ bool parseColor(std::string_view s, Color& out, Issues& is) {
             ++count;
             start = i + 1;
         }
-    if (count != 4)
-        return is.fail(Code::BadValue, 0, "colour " + quoted(s) + " must have 4 components");
+    if (count != 4) return is.fail(Code::BadValue, 0, "colour " + quoted(s) + " must have 4 components");
     double ch[4];
     for (int k = 0; k < 4; ++k) {
         std::size_t off = !white ? parts[k].offset : parts[k].offset < at.size() ? at[parts[k].offset] : 0;
@@ -230,7 +229,8 @@ bool parseColor(std::string_view s, Color& out, Issues& is) {
                     x = 0;
                     break;
                 case IntStatus::Bad:
-                    return is.fail(Code::BadNumber, off, "colour channel " + quoted(parts[k].text) + " is not a number");
+                    return is.fail(Code::BadNumber, off,
+                                   "colour channel " + quoted(parts[k].text) + " is not a number");
             }
             ch[k] = static_cast<double>(x);
             if (ch[k] < 0.0 || ch[k] > 255.0) {
@@ -242,13 +242,13 @@ bool parseColor(std::string_view s, Color& out, Issues& is) {
         } else {
             switch (parseReal(parts[k].text, ch[k])) {
                 case RealStatus::Ok: break;
-                case RealStatus::NonFinite:
-                    return is.fail(Code::NonFiniteNumber, off, "colour alpha is not finite");
+                case RealStatus::NonFinite: return is.fail(Code::NonFiniteNumber, off, "colour alpha is not finite");
                 case RealStatus::Bad:
                     return is.fail(Code::BadNumber, off, "colour alpha " + quoted(parts[k].text) + " is not a number");
             }
             if (ch[k] < 0.0 || ch[k] > 1.0) {
-                is.add(Code::ColorOutOfRange, off, "colour alpha " + quoted(parts[k].text) + " is outside [0, 1]; clamped");
+                is.add(Code::ColorOutOfRange, off,
+                       "colour alpha " + quoted(parts[k].text) + " is outside [0, 1]; clamped");
                 is.failed = true;
                 ch[k] = ch[k] < 0.0 ? 0.0 : 1.0;
             }
@@ -293,8 +293,8 @@ bool readPlainCurve(std::string_view data, const Limits& limits, std::vector<Sam
 
 }  // namespace
 
-bool parseCurve(std::string_view s, bool format10, const Limits& limits, std::vector<Sample>& out,
-                double& ds, Issues& is) {
+bool parseCurve(std::string_view s, bool format10, const Limits& limits, std::vector<Sample>& out, double& ds,
+                Issues& is) {
     out.clear();
     ds = 5.0;
     std::size_t base = 0;
@@ -303,10 +303,8 @@ bool parseCurve(std::string_view s, bool format10, const Limits& limits, std::ve
     std::size_t dataBase = 0;
     constexpr std::string_view k16 = "xywdense(", k10 = "xyw-dense:";
     if (t.substr(0, k16.size()) == k16) {
-        if (format10)
-            is.add(Code::VecFragileSyntax, base, "curve uses the 1.6 syntax xywdense(...) in a 1.0 file");
-        if (t.back() != ')')
-            return is.fail(Code::BadValue, base + t.size(), "curve 'xywdense(' is not closed by ')'");
+        if (format10) is.add(Code::VecFragileSyntax, base, "curve uses the 1.6 syntax xywdense(...) in a 1.0 file");
+        if (t.back() != ')') return is.fail(Code::BadValue, base + t.size(), "curve 'xywdense(' is not closed by ')'");
         data = t.substr(k16.size(), t.size() - k16.size() - 1);
         dataBase = base + k16.size();
     } else if (t.substr(0, k10.size()) == k10) {
@@ -408,8 +406,8 @@ bool parseKeyList(std::string_view s, const Limits& limits, KeyList& out, Issues
     if (!findBlocks(s, limits, blocks, is)) return false;
     if (blocks.size() != 1)
         return is.fail(blocks.empty() ? Code::VecEmptyList : Code::BadValue, 0,
-                       blocks.empty() ? "expected a list \"[...]\"" : "expected one list \"[...]\", found " +
-                                                                         std::to_string(blocks.size()));
+                       blocks.empty() ? "expected a list \"[...]\""
+                                      : "expected one list \"[...]\", found " + std::to_string(blocks.size()));
     return parseKeyListBody(s.substr(blocks[0].begin, blocks[0].size), blocks[0].begin, limits, out, is);
 }
 
@@ -440,28 +438,29 @@ bool findBlocks(std::string_view s, const Limits& limits, std::vector<Block>& ou
 bool parseAnimatedVertex(std::string_view s, const Limits& limits, AnimatedVertex& out, Issues& is) {
     out.vertices.clear();
     bool ok = true;
-    forEachToken(s, 0, [](char c) { return isListSep(c) || c == '[' || c == ']'; }, [&](const Token& t) {
-        if (!ok) return;
-        if (out.vertices.size() >= limits.maxListLength) {
-            ok = is.fail(Code::LimitCycleLength, t.offset,
-                         "the animated vertex has more items than the limit of " + std::to_string(limits.maxListLength));
-            return;
-        }
-        Id v = 0;
-        ok = parseIdToken(t, "inbetween vertex id", v, is);
-        out.vertices.push_back(v);
-    });
+    forEachToken(
+        s, 0, [](char c) { return isListSep(c) || c == '[' || c == ']'; },
+        [&](const Token& t) {
+            if (!ok) return;
+            if (out.vertices.size() >= limits.maxListLength) {
+                ok = is.fail(
+                    Code::LimitCycleLength, t.offset,
+                    "the animated vertex has more items than the limit of " + std::to_string(limits.maxListLength));
+                return;
+            }
+            Id v = 0;
+            ok = parseIdToken(t, "inbetween vertex id", v, is);
+            out.vertices.push_back(v);
+        });
     if (!ok) return false;
     if (out.vertices.empty()) return is.fail(Code::VecEmptyList, 0, "the animated vertex \"[]\" is empty");
     return true;
 }
 
-bool parseAnimatedCycleBody(std::string_view body, std::size_t base, const Limits& limits,
-                            std::vector<RawNode>& out, Issues& is) {
+bool parseAnimatedCycleBody(std::string_view body, std::size_t base, const Limits& limits, std::vector<RawNode>& out,
+                            Issues& is) {
     out.clear();
-    auto sep = [](char c) {
-        return isListSep(c) || c == '[' || c == ']' || c == '(' || c == ')' || c == ':';
-    };
+    auto sep = [](char c) { return isListSep(c) || c == '[' || c == ']' || c == '(' || c == ')' || c == ':'; };
     Token group[6];
     int k = 0;
     bool ok = true;
@@ -485,8 +484,9 @@ bool parseAnimatedCycleBody(std::string_view body, std::size_t base, const Limit
         if (k < 6) return;
         k = 0;
         if (out.size() >= limits.maxNodesPerCycle) {
-            ok = is.fail(Code::LimitNodes, t.offset,
-                         "the animated cycle has more nodes than the limit of " + std::to_string(limits.maxNodesPerCycle));
+            ok = is.fail(
+                Code::LimitNodes, t.offset,
+                "the animated cycle has more nodes than the limit of " + std::to_string(limits.maxNodesPerCycle));
             return;
         }
         RawNode rn;

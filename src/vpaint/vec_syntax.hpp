@@ -26,9 +26,7 @@ struct Issue {
 struct Issues {
     std::vector<Issue> list;
     bool failed = false;
-    void add(Code code, std::size_t offset, std::string message) {
-        list.push_back({code, offset, std::move(message)});
-    }
+    void add(Code code, std::size_t offset, std::string message) { list.push_back({code, offset, std::move(message)}); }
     bool fail(Code code, std::size_t offset, std::string message) {
         add(code, offset, std::move(message));
         failed = true;
@@ -73,15 +71,14 @@ bool parseRealValue(std::string_view s, const char* what, double& v, Issues& is)
 
 /// "a b" (VPaint splits on exactly one space; the 1.0 position uses one comma). Any run of
 /// whitespace or one comma is accepted; another form than VPaint's is VEC_FRAGILE_SYNTAX.
-bool parsePair(std::string_view s, char vpaintSeparator, bool integers, const char* what, Vec2& out,
-               Issues& is);
+bool parsePair(std::string_view s, char vpaintSeparator, bool integers, const char* what, Vec2& out, Issues& is);
 
 /// "rgba(r,g,b,a)" with integer r, g, b in [0,255] and a in [0,1], whitespace anywhere.
 bool parseColor(std::string_view s, Color& out, Issues& is);
 
 /// "xywdense(ds x,y,w ...)" or, in 1.0, "xyw-dense: ds x,y,w ...". `ds` is the sampling step.
-bool parseCurve(std::string_view s, bool format10, const Limits& limits, std::vector<Sample>& out,
-                double& ds, Issues& is);
+bool parseCurve(std::string_view s, bool format10, const Limits& limits, std::vector<Sample>& out, double& ds,
+                Issues& is);
 
 /// The content of one "[...]" cycle or path: a single vertex id, or signed halfedges.
 struct KeyList {
@@ -112,8 +109,8 @@ struct RawNode {
 };
 /// The body of one animated-cycle block: groups of six tokens
 /// label, cell[+|-], previous, next, before|_, after|_.
-bool parseAnimatedCycleBody(std::string_view body, std::size_t base, const Limits& limits,
-                            std::vector<RawNode>& out, Issues& is);
+bool parseAnimatedCycleBody(std::string_view body, std::size_t base, const Limits& limits, std::vector<RawNode>& out,
+                            Issues& is);
 
 /// "1 2 3": ids separated by whitespace (beforefaces, afterfaces).
 bool parseIdList(std::string_view s, const Limits& limits, std::vector<Id>& out, Issues& is);

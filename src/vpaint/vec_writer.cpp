@@ -35,7 +35,8 @@ public:
     void add(const std::string& kind, bool blocking, int layer, Id id) {
         Entry& e = entries_[kind];
         e.blocking |= blocking;
-        if (e.subjects.size() < 8) e.subjects.push_back("layer " + std::to_string(layer) + " cell " + std::to_string(id));
+        if (e.subjects.size() < 8)
+            e.subjects.push_back("layer " + std::to_string(layer) + " cell " + std::to_string(id));
         ++e.count;
     }
     void add(const std::string& kind, bool blocking) {
@@ -49,7 +50,8 @@ public:
             if (!e.subjects.empty()) {
                 line += " (";
                 for (std::size_t i = 0; i < e.subjects.size(); ++i) line += (i ? ", " : "") + e.subjects[i];
-                if (e.count > e.subjects.size()) line += ", and " + std::to_string(e.count - e.subjects.size()) + " more";
+                if (e.count > e.subjects.size())
+                    line += ", and " + std::to_string(e.count - e.subjects.size()) + " more";
                 line += ")";
             }
             (e.blocking ? blocking : lost).push_back(line);
@@ -85,7 +87,7 @@ private:
     LossLog notes_;  // lossless changes, and what VPaint will do on load
     bool nonFinite_ = false;
     double maxMoved_ = 0.0;  // the farthest a curve sample moved (thinned curves)
-    std::string where_;         // what is being written, for the error on a non-finite number
+    std::string where_;      // what is being written, for the error on a non-finite number
     std::string nonFiniteWhere_;
     void markNonFinite() {
         if (!nonFinite_) nonFiniteWhere_ = where_.empty() ? "document" : where_;
@@ -177,7 +179,8 @@ private:
     void extrasAttributes(int level, const Extras& x, Id id, bool cell) {
         for (const ExtraAttribute& a : x.attributes) {
             if (written_.count(a.name)) {
-                if (cell) lost_.add("kept attributes whose name .vec uses for something else (dropped)", false, layer_, id);
+                if (cell)
+                    lost_.add("kept attributes whose name .vec uses for something else (dropped)", false, layer_, id);
                 else lost_.add("kept attributes whose name .vec uses for something else (dropped)", false);
                 continue;
             }
@@ -228,7 +231,9 @@ private:
     }
     void label(NodeLabel l, bool nullable, Id face) {
         if (l == kNullLabel) {
-            if (!nullable) lost_.add("animated-cycle nodes without previous or next (VPaint cannot draw them)", true, layer_, face);
+            if (!nullable)
+                lost_.add("animated-cycle nodes without previous or next (VPaint cannot draw them)", true, layer_,
+                          face);
             out_ += '_';
             return;
         }
@@ -305,8 +310,7 @@ bool Writer::run() {
         rep_.lost.push_back("thinned curves moved by at most " + m + " units");
     }
     if (nonFinite_) {
-        error_ = "the document holds numbers that are not finite (" + nonFiniteWhere_ +
-                     "); .vec cannot hold them";
+        error_ = "the document holds numbers that are not finite (" + nonFiniteWhere_ + "); .vec cannot hold them";
     } else if ((!blocking.empty() || !rep_.lost.empty()) && !opt_.lossy) {
         // Strict: nothing is lost or approximated without the caller asking (A.3.2).
         error_ = "the document cannot be written as .vec without losing or changing content:";
@@ -460,13 +464,15 @@ void Writer::curve(const KeyEdge& e, const Layer& l, const IdIndex& index) {
                        false, layer_, e.id);
         if (st.thinned) {
             maxMoved_ = std::max(maxMoved_, st.moved);
-            lost_.add("curves with samples closer than 2.5 (half VPaint's step), which VPaint drops on load: "
-                      "written without them, so that VPaint keeps the curve as written",
-                      false, layer_, e.id);
+            lost_.add(
+                "curves with samples closer than 2.5 (half VPaint's step), which VPaint drops on load: "
+                "written without them, so that VPaint keeps the curve as written",
+                false, layer_, e.id);
         }
         c = std::move(st.samples);
     }
-    if (c.empty()) notes_.add("curves without samples (VPaint draws a zero-width segment or nothing)", false, layer_, e.id);
+    if (c.empty())
+        notes_.add("curves without samples (VPaint draws a zero-width segment or nothing)", false, layer_, e.id);
     attrStart(3, "curve");
     out_ += "xywdense(5";
     for (const Sample& s : c) {
@@ -487,8 +493,9 @@ void Writer::animatedCycles(const InbetweenFace& f, const IdIndex& index) {
         out_ += '[';
         const AnimatedCycle& ac = f.cycles[c];
         if (!ac.nodes.empty() && ac.nodes.front().before != kNullLabel)
-            notes_.add("animated cycles whose first node has a 'before' (VPaint 1.6/1.7 then start from the earliest node)",
-                       false, layer_, f.id);
+            notes_.add(
+                "animated cycles whose first node has a 'before' (VPaint 1.6/1.7 then start from the earliest node)",
+                false, layer_, f.id);
         for (std::size_t i = 0; i < ac.nodes.size(); ++i) {
             const AnimatedCycleNode& n = ac.nodes[i];
             if (i) out_ += ' ';
@@ -514,7 +521,8 @@ void Writer::animatedCycles(const InbetweenFace& f, const IdIndex& index) {
             label(n.after, true, f.id);
             out_ += ')';
         }
-        if (ac.nodes.empty()) notes_.add("animated cycles without nodes (VPaint 1.6 crashes on them)", false, layer_, f.id);
+        if (ac.nodes.empty())
+            notes_.add("animated cycles without nodes (VPaint 1.6 crashes on them)", false, layer_, f.id);
         out_ += ']';
     }
     out_ += '"';
@@ -552,8 +560,8 @@ void Writer::quotedList(const char* name, const std::vector<Id>& ids, bool brack
 void Writer::inbetweenEdge(const InbetweenEdge& c) {
     if (c.closed) {
         if (c.beforeCycle.s0 != 0.0)
-            lost_.add("starting points of before cycles of inbetween edges (.vec stores only the after cycle's)",
-                      true, layer_, c.id);
+            lost_.add("starting points of before cycles of inbetween edges (.vec stores only the after cycle's)", true,
+                      layer_, c.id);
         cellAttr("beforecycle", [&] { cycle(c.beforeCycle); });
         cellAttr("aftercycle", [&] { cycle(c.afterCycle); });
         if (c.afterCycle.s0 != 0.0) attrNumber(3, "cycleoffset", c.afterCycle.s0);
@@ -568,7 +576,8 @@ void Writer::inbetweenEdge(const InbetweenEdge& c) {
 void Writer::cell(const Layer& l, const IdIndex& index, CellRef r) {
     where_ = "layer " + std::to_string(layer_) + ", cell " + std::to_string(l.idOf(r));
     if (l.idOf(r) >= 16384)
-        notes_.add("ids of 16384 or more (VPaint loads them, but its mouse picking confuses them)", false, layer_, l.idOf(r));
+        notes_.add("ids of 16384 or more (VPaint loads them, but its mouse picking confuses them)", false, layer_,
+                   l.idOf(r));
     switch (r.kind) {
         case CellKind::KeyVertex: {
             const KeyVertex& c = l.keyVertices[r.index];
@@ -595,7 +604,8 @@ void Writer::cell(const Layer& l, const IdIndex& index, CellRef r) {
             winding(c.winding, c.id);
             for (const Cycle& cy : c.cycles)
                 if (cy.s0 != 0.0)
-                    notes_.add("starting points of key-face cycles (dropped: they do not change the fill)", false, layer_, c.id);
+                    notes_.add("starting points of key-face cycles (dropped: they do not change the fill)", false,
+                               layer_, c.id);
             element("face", c, [&] {
                 frame(3, c.time, c.id);
                 cellAttr("cycles", [&] {

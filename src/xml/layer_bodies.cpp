@@ -41,7 +41,7 @@ std::size_t tagEnd(const char* data, std::size_t size, std::size_t from) {
 bool findLayerBodies(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
                      bool (*isCell)(const char* name, CellType& type), std::vector<LayerBody>& out) {
     out.clear();
-    std::size_t depth = 0;   // elements open
+    std::size_t depth = 0;      // elements open
     LayerBody* body = nullptr;  // the layer whose content is being scanned (depth 2)
     std::size_t pieceStart = 0, lastEnd = 0;
     std::size_t p = 0;
@@ -130,8 +130,9 @@ void Skeleton::build(const char* data, std::size_t size) {
 std::uint64_t Skeleton::offsetOf(const char* p) const {
     if (bytes.empty() || p < bytes.data() || p > bytes.data() + bytes.size()) return kNoOffset;
     const std::size_t at = static_cast<std::size_t>(p - bytes.data());
-    auto run = std::upper_bound(runs.begin(), runs.end(), at,
-                                [](std::size_t v, const std::pair<std::size_t, std::size_t>& r) { return v < r.first; });
+    auto run =
+        std::upper_bound(runs.begin(), runs.end(), at,
+                         [](std::size_t v, const std::pair<std::size_t, std::size_t>& r) { return v < r.first; });
     --run;  // runs[0] starts at 0
     return static_cast<std::uint64_t>(run->second + (at - run->first));
 }

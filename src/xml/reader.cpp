@@ -31,8 +31,7 @@ public:
     // `bodies`, `dom` holds `skeleton` (the input without the layers' content, see
     // parseSkeleton) and each layer's content is parsed in place piece by piece, each piece's
     // bytes given back once read; without, `dom` is the whole input parsed in place.
-    Reader(char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags,
-           ReadResult& result)
+    Reader(char* base, std::size_t size, const ReadOptions& options, Diagnostics& diags, ReadResult& result)
         : base_(base), size_(size), unreleased_(base), opt_(options), diags_(diags), res_(result) {}
 
     void run(pugi::xml_document& dom, const xml::Skeleton* skeleton);
@@ -50,7 +49,7 @@ private:
     bool newerMinor_ = false;
     bool stopped_ = false;  // a limit was exceeded: stop reading
     int layer_ = -1;
-    std::string path_;      // element path of the element being read, for diagnostics
+    std::string path_;  // element path of the element being read, for diagnostics
     // The cell element being read: its path suffix is built only when a diagnostic needs it.
     const char* cellName_ = nullptr;
     const char* cellId_ = nullptr;
@@ -131,10 +130,8 @@ private:
         }
         diags_.add(std::move(d));
     }
-    void syntaxError(pugi::xml_node n, pugi::xml_attribute a, const xml::SyntaxError& e,
-                     const std::vector<Id>& cells) {
-        report(e.code, std::string("attribute '") + a.name() + "': " + e.message,
-               atAttr(n, a, e.offset), cells);
+    void syntaxError(pugi::xml_node n, pugi::xml_attribute a, const xml::SyntaxError& e, const std::vector<Id>& cells) {
+        report(e.code, std::string("attribute '") + a.name() + "': " + e.message, atAttr(n, a, e.offset), cells);
     }
 
     // --- values --------------------------------------------------------------------------
@@ -142,17 +139,17 @@ private:
         const char* v = a.value();
         return std::string_view(v, std::strlen(v));
     }
-    bool checkString(pugi::xml_node n, pugi::xml_attribute a, std::string_view s,
-                     const std::vector<Id>& cells = {}) {
+    bool checkString(pugi::xml_node n, pugi::xml_attribute a, std::string_view s, const std::vector<Id>& cells = {}) {
         if (s.size() > opt_.limits.maxStringBytes) {
-            report(Code::LimitString, std::string("attribute '") + a.name() + "' is longer than the limit of " +
-                                          std::to_string(opt_.limits.maxStringBytes) + " bytes",
+            report(Code::LimitString,
+                   std::string("attribute '") + a.name() + "' is longer than the limit of " +
+                       std::to_string(opt_.limits.maxStringBytes) + " bytes",
                    atAttr(n, a), cells);
             return false;
         }
         if (!detail::isValidXmlString(s.data(), s.size())) {
-            report(Code::BadString, std::string("attribute '") + a.name() +
-                                        "' is not valid UTF-8 or holds a control character",
+            report(Code::BadString,
+                   std::string("attribute '") + a.name() + "' is not valid UTF-8 or holds a control character",
                    atAttr(n, a), cells);
             return false;
         }
@@ -191,14 +188,12 @@ private:
             }
         std::string list;
         for (std::size_t i = 0; i < N; ++i) list += (i ? ", " : "") + std::string(names[i]);
-        report(Code::BadValue, std::string("attribute '") + a.name() + "' must be one of " + list,
-               atAttr(n, a), cells);
+        report(Code::BadValue, std::string("attribute '") + a.name() + "' must be one of " + list, atAttr(n, a), cells);
         return false;
     }
 
     // --- unknown content ---------------------------------------------------------------
-    void unknownAttribute(pugi::xml_node n, pugi::xml_attribute a, Extras& extras,
-                          const std::vector<Id>& cells = {}) {
+    void unknownAttribute(pugi::xml_node n, pugi::xml_attribute a, Extras& extras, const std::vector<Id>& cells = {}) {
         std::string_view name(a.name());
         bool extension = name.find(':') != std::string_view::npos;
         if (!extension || newerMinor_ || !opt_.keepExtras)
@@ -227,14 +222,14 @@ private:
         if (checkDepth(child, cells) && opt_.keepExtras) {
             std::string text = xml::keptElementText(child);
             if (text.size() > opt_.limits.maxStringBytes)
-                report(Code::LimitString, "kept element is longer than the limit of " +
-                                              std::to_string(opt_.limits.maxStringBytes) + " bytes",
-                       atNode(child), cells);
+                report(
+                    Code::LimitString,
+                    "kept element is longer than the limit of " + std::to_string(opt_.limits.maxStringBytes) + " bytes",
+                    atNode(child), cells);
             else if (!detail::isValidXmlString(text.data(), text.size()))
-                report(Code::BadString, "kept element holds invalid UTF-8 or a control character",
-                       atNode(child), cells);
-            else
-                extras.elements.push_back(std::move(text));
+                report(Code::BadString, "kept element holds invalid UTF-8 or a control character", atNode(child),
+                       cells);
+            else extras.elements.push_back(std::move(text));
         }
         path_ = saved;
         cellName_ = savedCell;
@@ -271,8 +266,8 @@ private:
     }
 
     void missing(pugi::xml_node n, const char* attr, const std::vector<Id>& cells = {}) {
-        report(Code::MissingAttribute, std::string("<") + n.name() + "> requires attribute '" + attr + "'",
-               atNode(n), cells);
+        report(Code::MissingAttribute, std::string("<") + n.name() + "> requires attribute '" + attr + "'", atNode(n),
+               cells);
     }
 
     // --- elements --------------------------------------------------------------------------
@@ -396,13 +391,13 @@ void Reader::run(pugi::xml_document& dom, const xml::Skeleton* skeleton) {
         pugi::xml_node deep = opt_.limits.maxDepth == 0 ? root : xml::tooDeep(root, 1, opt_.limits.maxDepth);
         if (deep) {
             report(Code::LimitDepth,
-                   "elements are nested deeper than the limit of " + std::to_string(opt_.limits.maxDepth), atNode(deep));
+                   "elements are nested deeper than the limit of " + std::to_string(opt_.limits.maxDepth),
+                   atNode(deep));
             return;
         }
     }
     if (std::strcmp(root.name(), "vac") != 0) {
-        report(Code::NotVac, std::string("the root element is <") + root.name() + ">, not <vac>",
-               atNode(root));
+        report(Code::NotVac, std::string("the root element is <") + root.name() + ">, not <vac>", atNode(root));
         res_.status = ReadStatus::NotVac;
         return;
     }
@@ -611,9 +606,8 @@ void Reader::readLayerPieces(const xml::LayerBody& body, Layer& layer) {
     std::size_t from = body.begin;
     for (std::size_t to : body.cuts) {
         if (stopped_) break;
-        pugi::xml_parse_result pr = piece.load_buffer_inplace(base_ + from, to - from,
-                                                              pugi::parse_default | pugi::parse_fragment,
-                                                              pugi::encoding_utf8);
+        pugi::xml_parse_result pr = piece.load_buffer_inplace(
+            base_ + from, to - from, pugi::parse_default | pugi::parse_fragment, pugi::encoding_utf8);
         if (!pr) {  // not expected after the 7.1 pass; never read as content
             report(Code::XmlSyntax, std::string("not well-formed XML: ") + pr.description(),
                    at(from + static_cast<std::uint64_t>(pr.offset), currentPath()));
@@ -648,9 +642,8 @@ bool Reader::readLayerChildren(pugi::xml_node first, Layer& layer, LayerWalk& wa
         if (cell) {
             walk.cellsStarted = true;
             if (++walk.cells > opt_.limits.maxCells) {
-                report(Code::LimitCells, "the layer has more cells than the limit of " +
-                                             std::to_string(opt_.limits.maxCells),
-                       atNode(c));
+                report(Code::LimitCells,
+                       "the layer has more cells than the limit of " + std::to_string(opt_.limits.maxCells), atNode(c));
                 return false;
             }
             readCell(c, layer, type);
@@ -661,8 +654,7 @@ bool Reader::readLayerChildren(pugi::xml_node first, Layer& layer, LayerWalk& wa
             path_ += "/background";
             if (walk.cellsStarted || layer.background)
                 report(Code::ElementOrder, "<background> must come once, before the cells of its layer", atNode(c));
-            else
-                readBackground(c, layer);
+            else readBackground(c, layer);
         } else if (isKnownElementName(name)) {
             path_ += std::string("/") + name;
             report(Code::ElementOrder, std::string("<") + name + "> cannot be a child of <layer>", atNode(c));
@@ -743,7 +735,7 @@ using detail::specOf;
 // cellIds_ (empty when the id is missing or unreadable) and returns the id read.
 Id Reader::startCell(pugi::xml_node n) {
     Id cellId = 0;
-    cellIds_.clear();  // reused: no allocation per cell
+    cellIds_.clear();                                  // reused: no allocation per cell
     pugi::xml_attribute idAttr = n.first_attribute();  // where writers put it
     if (!idAttr || !is(idAttr.name(), "id")) idAttr = n.attribute("id");
     cellName_ = n.name();
@@ -818,12 +810,15 @@ void Reader::readCellAttribute(pugi::xml_node n, pugi::xml_attribute a, unsigned
                 id(n, a, bit == A_start ? ke.start : ke.end, cells);
             } else {
                 AnimatedVertex& av = bit == A_start ? ie.start : ie.end;
-                list(n, a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseAnimatedVertex(s, av, lim, e); });
+                list(n, a,
+                     [&](std::string_view s, xml::SyntaxError& e) { return xml::parseAnimatedVertex(s, av, lim, e); });
             }
             break;
         case A_cycles:
             if (cell.type == CellType::KeyFace)
-                list(n, a, [&](std::string_view s, xml::SyntaxError& e) { return xml::parseCycleList(s, kf.cycles, lim, e); });
+                list(n, a, [&](std::string_view s, xml::SyntaxError& e) {
+                    return xml::parseCycleList(s, kf.cycles, lim, e);
+                });
             else
                 list(n, a, [&](std::string_view s, xml::SyntaxError& e) {
                     return xml::parseAnimatedCycleList(s, iff.cycles, lim, e);
@@ -868,8 +863,7 @@ void Reader::readCellChildren(pugi::xml_node n, Extras& extras) {
         if (!isElement(c, cellIds_)) continue;
         if (isKnownElementName(c.name()))
             report(Code::ElementOrder, std::string("<") + c.name() + "> cannot be inside a cell", atNode(c), cellIds_);
-        else
-            unknownElement(c, extras, cellIds_);
+        else unknownElement(c, extras, cellIds_);
     }
 }
 
@@ -894,8 +888,7 @@ void Reader::addCell(pugi::xml_node n, Layer& layer, CellRead& read) {
 ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags) {
     ReadResult result;
     if (size > options.limits.maxBytes) {
-        diags.report(Code::LimitBytes, "the input has " + std::to_string(size) +
-                                           " bytes, more than the limit of " +
+        diags.report(Code::LimitBytes, "the input has " + std::to_string(size) + " bytes, more than the limit of " +
                                            std::to_string(options.limits.maxBytes));
         result.status = ReadStatus::LimitExceeded;
         return result;
@@ -917,9 +910,9 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     // content cannot be cut exactly (findLayerBodies).
     constexpr std::size_t kPieceBytes = std::size_t(1) << 20;
     xml::Skeleton skeleton;
-    const bool pieces = options.limits.maxDepth >= 3 &&
-                        xml::findLayerBodies(buffer, size, kPieceBytes, options.limits.maxCells, cellTypeFromName,
-                                             skeleton.bodies);
+    const bool pieces =
+        options.limits.maxDepth >= 3 &&
+        xml::findLayerBodies(buffer, size, kPieceBytes, options.limits.maxCells, cellTypeFromName, skeleton.bodies);
     if (pieces) skeleton.build(buffer, size);
     pugi::xml_document dom;
     char* text = pieces ? skeleton.bytes.data() : buffer;

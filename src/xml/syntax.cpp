@@ -30,8 +30,8 @@ std::size_t countByte(std::string_view s, char b) {
     for (; i + 8 <= s.size(); i += 8) {
         std::uint64_t w;
         std::memcpy(&w, s.data() + i, 8);
-        std::uint64_t x = w ^ pattern;                    // zero bytes where w has b
-        std::uint64_t t = ((x & low7) + low7) | x;        // high bit set where the byte is non-zero
+        std::uint64_t x = w ^ pattern;              // zero bytes where w has b
+        std::uint64_t t = ((x & low7) + low7) | x;  // high bit set where the byte is non-zero
         n += static_cast<std::size_t>((((~t & (ones << 7)) >> 7) * ones) >> 56);  // sum of the flags
     }
     for (; i < s.size(); ++i) n += s[i] == b;
@@ -138,8 +138,7 @@ bool halfedgeOrVertex(Cursor& c, bool& isHalfedge, Halfedge& h, Id& vertex) {
 }
 
 // body := vertex-id | halfedge (ws halfedge)*   (up to `close`, or to the end when '\0')
-bool chainBody(Cursor& c, std::vector<Halfedge>& hs, Id& vertex, char close, const Limits& limits,
-               const char* what) {
+bool chainBody(Cursor& c, std::vector<Halfedge>& hs, Id& vertex, char close, const Limits& limits, const char* what) {
     hs.clear();
     c.space();
     bool first = true;
@@ -152,16 +151,17 @@ bool chainBody(Cursor& c, std::vector<Halfedge>& hs, Id& vertex, char close, con
         if (!halfedgeOrVertex(c, isH, h, v)) return false;
         if (!isH) {
             if (!first)
-                return c.fail(Code::BadValue,
-                              std::string("a ") + what + " is a single vertex id or a list of signed halfedges (id+ or id-)", at);
+                return c.fail(
+                    Code::BadValue,
+                    std::string("a ") + what + " is a single vertex id or a list of signed halfedges (id+ or id-)", at);
             single = true;
             vertex = v;
         } else {
             if (single)
-                return c.fail(Code::BadValue,
-                              std::string("a ") + what + " is a single vertex id or a list of signed halfedges (id+ or id-)", at);
-            if (!limit(c, hs.size(), limits.maxListLength, Code::LimitCycleLength, "halfedges"))
-                return false;
+                return c.fail(
+                    Code::BadValue,
+                    std::string("a ") + what + " is a single vertex id or a list of signed halfedges (id+ or id-)", at);
+            if (!limit(c, hs.size(), limits.maxListLength, Code::LimitCycleLength, "halfedges")) return false;
             hs.push_back(h);
         }
         first = false;
@@ -229,8 +229,7 @@ bool parseColor(std::string_view s, Color& out, SyntaxError& err) {
     for (int i = 0; i < 3; ++i)
         if (!(v[i] >= 0.0 && v[i] <= 255.0))
             return c.fail(Code::ColorOutOfRange, std::string(names[i]) + " channel must be in [0, 255]", at[i]);
-    if (!(v[3] >= 0.0 && v[3] <= 1.0))
-        return c.fail(Code::ColorOutOfRange, "alpha must be in [0, 1]", at[3]);
+    if (!(v[3] >= 0.0 && v[3] <= 1.0)) return c.fail(Code::ColorOutOfRange, "alpha must be in [0, 1]", at[3]);
     out = Color{v[0], v[1], v[2], v[3]};
     return true;
 }
@@ -269,8 +268,8 @@ bool parseCurve(std::string_view s, std::vector<Sample>& out, const Limits& limi
     // Size the array once: every sample has exactly two commas.
     std::size_t expected = countByte(s, ',') / 2;
     if (expected > limits.maxSamplesPerCurve)
-        return c.fail(Code::LimitSamples, "the curve has more samples than the limit of " +
-                                              std::to_string(limits.maxSamplesPerCurve));
+        return c.fail(Code::LimitSamples,
+                      "the curve has more samples than the limit of " + std::to_string(limits.maxSamplesPerCurve));
     out.clear();
     out.reserve(expected);
     c.space();
@@ -353,7 +352,8 @@ bool label(Cursor& c, NodeLabel& v, bool nullable) {
         v = static_cast<NodeLabel>(x);
         return true;
     }
-    return c.fail(Code::BadId, std::string(nullable ? "expected a node label or '_'" : "expected a node label") + c.describe(), at);
+    return c.fail(Code::BadId,
+                  std::string(nullable ? "expected a node label or '_'" : "expected a node label") + c.describe(), at);
 }
 
 // node := label ":(" id [sign] "," label "," label "," label|"_" "," label|"_" ")"
@@ -387,8 +387,7 @@ bool parseAnimatedCycleList(std::string_view s, std::vector<AnimatedCycle>& out,
     out.clear();
     c.space();
     while (!c.atEnd()) {
-        if (!limit(c, out.size(), limits.maxListLength, Code::LimitCycleLength, "animated cycles"))
-            return false;
+        if (!limit(c, out.size(), limits.maxListLength, Code::LimitCycleLength, "animated cycles")) return false;
         out.emplace_back();
         auto& nodes = out.back().nodes;
         if (!c.expect('[', "to open an animated cycle")) return false;
@@ -482,10 +481,8 @@ void writeIdList(std::string& out, const std::vector<Id>& ids) {
 }
 
 static void writeLabel(std::string& out, NodeLabel l) {
-    if (l == kNullLabel)
-        out += '_';
-    else
-        appendUnsigned(out, l);
+    if (l == kNullLabel) out += '_';
+    else appendUnsigned(out, l);
 }
 
 void writeAnimatedCycleList(std::string& out, const std::vector<AnimatedCycle>& cycles) {

@@ -45,7 +45,8 @@ std::string animatedSvg(const vac::Document& doc, const Movie& m, double fps, in
     }
     for (std::size_t i = 0; i < m.shapes.size(); ++i) {
         const vac::Drawable& d = m.shapes[i];
-        if (static_cast<std::size_t>(d.layer) < doc.layers.size() && !doc.layers[static_cast<std::size_t>(d.layer)].visible)
+        if (static_cast<std::size_t>(d.layer) < doc.layers.size() &&
+            !doc.layers[static_cast<std::size_t>(d.layer)].visible)
             continue;
         appendShapeSvg(s, d, " id=\"s" + std::to_string(i) + "\"");
         s += '\n';
@@ -78,8 +79,9 @@ std::string animatedSvg(const vac::Document& doc, const Movie& m, double fps, in
                 values += now ? "inline" : "none";
                 appendNum(keyTimes, static_cast<double>(p) / static_cast<double>(seq.size()), 6);
             }
-            s += std::string(" display=\"") + (k == 0 ? "inline" : "none") + "\"><animate attributeName=\"display\" values=\"" +
-                 values + "\" keyTimes=\"" + keyTimes + "\" calcMode=\"discrete\" dur=\"";
+            s += std::string(" display=\"") + (k == 0 ? "inline" : "none") +
+                 "\"><animate attributeName=\"display\" values=\"" + values + "\" keyTimes=\"" + keyTimes +
+                 "\" calcMode=\"discrete\" dur=\"";
             appendNum(s, total, 6);
             s += mode == 0 ? "s\" fill=\"freeze\"/>" : "s\" repeatCount=\"indefinite\"/>";
         } else {

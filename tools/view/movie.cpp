@@ -164,7 +164,8 @@ Movie buildMovie(const vac::Document& doc, const std::vector<double>& times, dou
     }
     if (!canvasBox(doc, m.box)) {
         if (extent.x0 <= extent.x1 && extent.y0 <= extent.y1)
-            m.box = Box{extent.x0, extent.y0, std::max(extent.x1 - extent.x0, 1.0), std::max(extent.y1 - extent.y0, 1.0)};
+            m.box =
+                Box{extent.x0, extent.y0, std::max(extent.x1 - extent.x0, 1.0), std::max(extent.y1 - extent.y0, 1.0)};
     }
     return m;
 }
@@ -241,7 +242,8 @@ void appendShapeSvg(std::string& s, const vac::Drawable& d, const std::string& e
     if (d.kind == vac::DrawableKind::Face) {
         s += "<path" + extra + " fill=\"" + rgb(d.color) + "\" fill-opacity=\"";
         appendNum(s, a);
-        s += d.face.winding == vac::WindingRule::EvenOdd ? "\" fill-rule=\"evenodd\" d=\"" : "\" fill-rule=\"nonzero\" d=\"";
+        s += d.face.winding == vac::WindingRule::EvenOdd ? "\" fill-rule=\"evenodd\" d=\""
+                                                         : "\" fill-rule=\"nonzero\" d=\"";
         rings(s, d.face.rings);
         s += "\"/>";
         return;

@@ -90,20 +90,27 @@ bool wantsPictures(const ReportFile& f) {
 }
 
 std::string reportHtml(const std::vector<ReportFile>& files, const ReportOptions& options) {
-    std::string h = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>VAC validation report</title>\n<style>\n";
+    std::string h =
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>VAC validation "
+        "report</title>\n<style>\n";
     h += kStyle;
-    h += "</style>\n</head>\n<body>\n<h1>VAC validation report</h1>\n<p class=\"key\">In the pictures:<b style=\"background:rgb(220,0,0)\"></b>the cell blamed"
-         "<b style=\"background:rgb(0,90,220)\"></b>related cells; the others faded. A picture opens the player at its time.</p>\n";
+    h += "</style>\n</head>\n<body>\n<h1>VAC validation report</h1>\n<p class=\"key\">In the pictures:<b "
+         "style=\"background:rgb(220,0,0)\"></b>the cell blamed"
+         "<b style=\"background:rgb(0,90,220)\"></b>related cells; the others faded. A picture opens the player at its "
+         "time.</p>\n";
     h += "<table><tr><th>file</th><th>format</th><th>result</th><th>errors</th><th>warnings</th><th>info</th></tr>\n";
     for (std::size_t i = 0; i < files.size(); ++i) {
         const ReportFile& f = files[i];
         const vac::Diagnostics& d = *f.diagnostics;
         bool valid = f.document && !d.hasErrors();
-        h += "<tr><td><a href=\"#file" + std::to_string(i) + "\">" + escape(f.file) + "</a></td><td>" + escape(f.format) +
-             "</td><td class=\"" + (valid ? "valid\">valid" : f.document ? "invalid\">invalid" : "invalid\">unreadable") +
+        h += "<tr><td><a href=\"#file" + std::to_string(i) + "\">" + escape(f.file) + "</a></td><td>" +
+             escape(f.format) + "</td><td class=\"" +
+             (valid        ? "valid\">valid"
+              : f.document ? "invalid\">invalid"
+                           : "invalid\">unreadable") +
              "</td><td>" + std::to_string(d.count(vac::Severity::Error) + d.count(vac::Severity::Fatal)) + "</td><td>" +
-             std::to_string(d.count(vac::Severity::Warning)) + "</td><td>" + std::to_string(d.count(vac::Severity::Info)) +
-             "</td></tr>\n";
+             std::to_string(d.count(vac::Severity::Warning)) + "</td><td>" +
+             std::to_string(d.count(vac::Severity::Info)) + "</td></tr>\n";
     }
     h += "</table>\n";
     static const vac::Severity order[4] = {vac::Severity::Fatal, vac::Severity::Error, vac::Severity::Warning,
@@ -125,7 +132,8 @@ std::string reportHtml(const std::vector<ReportFile>& files, const ReportOptions
                 if (x.severity != sev) continue;
                 if (!any) {
                     h += std::string("<h3 class=\"") + vac::severityName(sev) + "\">" + vac::severityName(sev) +
-                         "</h3>\n<table><tr><th>code</th><th>severity</th><th>clause</th><th>message</th><th>location</th>"
+                         "</h3>\n<table><tr><th>code</th><th>severity</th><th>clause</th><th>message</th><th>location</"
+                         "th>"
                          "<th>layer</th><th>cells</th><th>time</th><th>count</th><th>picture</th></tr>\n";
                     any = true;
                 }
@@ -142,7 +150,9 @@ std::string reportHtml(const std::vector<ReportFile>& files, const ReportOptions
                     ++pictures;
                     std::string t;
                     appendNum(t, *x.time, 6);
-                    if (!f.player.empty()) h += "<a href=\"" + escape(f.player) + "#t=" + t + "\" title=\"open the player at t=" + t + "\">";
+                    if (!f.player.empty())
+                        h += "<a href=\"" + escape(f.player) + "#t=" + t + "\" title=\"open the player at t=" + t +
+                             "\">";
                     h += picture(*f.document, x);
                     if (!f.player.empty()) h += "</a>";
                 }
@@ -150,8 +160,7 @@ std::string reportHtml(const std::vector<ReportFile>& files, const ReportOptions
             }
             if (any) h += "</table>\n";
         }
-        if (d.truncated())
-            h += "<p>" + std::to_string(d.dropped()) + " more issues not shown (--max-issues).</p>\n";
+        if (d.truncated()) h += "<p>" + std::to_string(d.dropped()) + " more issues not shown (--max-issues).</p>\n";
     }
     h += "</body>\n</html>\n";
     return h;
