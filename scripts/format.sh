@@ -18,7 +18,8 @@ if [ $# -gt 0 ]; then
   files=("$@")
 else
   mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.hpp' 'include/*.hpp' 'tools/*.cpp' 'tests/*.cpp' 'tests/*.hpp' \
-                                    'bench/*.cpp' 'bench/*.hpp' 'fuzz/*.cpp' 'fuzz/*.hpp' 'examples/*.cpp')
+                                    'bench/*.cpp' 'bench/*.hpp' 'fuzz/*.cpp' 'fuzz/*.hpp' 'examples/*.cpp' \
+                                    'python/*.cpp' 'python/*.hpp')
 fi
 bad=0
 for f in "${files[@]}"; do

@@ -65,46 +65,69 @@ void bindBuild(py::module_& m) {
         .def(py::init<LayerHandle>(), py::arg("layer"))
         .def_property_readonly("layer", &PyLayerBuilder::layer)
         .def_property_readonly("next_id", &PyLayerBuilder::nextId, "The id the next cell gets.")
-        .def("key_vertex", [](PyLayerBuilder& b, double t, const py::sequence& p, vac::Color c) {
-            vac::Vec2 v = toVec2(p);
-            return b.add([&](B& x) { return x.keyVertex(t, v, c); });
-        }, py::arg("time"), py::arg("position"), py::arg("color") = vac::Color{})
-        .def("key_open_edge", [](PyLayerBuilder& b, double t, vac::Id start, vac::Id end, const py::object& samples,
-                                 vac::Color c) {
-            auto s = toSamples(samples);
-            return b.add([&](B& x) { return x.keyOpenEdge(t, start, end, std::move(s), c); });
-        }, py::arg("time"), py::arg("start"), py::arg("end"), py::arg("samples"), py::arg("color") = vac::Color{},
-           "samples: (N, 3) array-like of x, y, width.")
-        .def("key_closed_edge", [](PyLayerBuilder& b, double t, const py::object& samples, vac::Color c) {
-            auto s = toSamples(samples);
-            return b.add([&](B& x) { return x.keyClosedEdge(t, std::move(s), c); });
-        }, py::arg("time"), py::arg("samples"), py::arg("color") = vac::Color{})
-        .def("key_face", [](PyLayerBuilder& b, double t, std::vector<vac::Cycle> cycles, vac::Color c,
-                            vac::WindingRule w) {
-            return b.add([&](B& x) { return x.keyFace(t, std::move(cycles), c, w); });
-        }, py::arg("time"), py::arg("cycles"), py::arg("color") = vac::Color{},
-           py::arg("winding") = vac::WindingRule::EvenOdd)
-        .def("inbetween_vertex", [](PyLayerBuilder& b, vac::Id before, vac::Id after, vac::Color c) {
-            return b.add([&](B& x) { return x.inbetweenVertex(before, after, c); });
-        }, py::arg("before"), py::arg("after"), py::arg("color") = vac::Color{})
-        .def("inbetween_open_edge", [](PyLayerBuilder& b, vac::Path before, vac::Path after,
-                                       std::vector<vac::Id> start, std::vector<vac::Id> end, vac::Color c) {
-            return b.add([&](B& x) {
-                return x.inbetweenOpenEdge(std::move(before), std::move(after), vac::AnimatedVertex{std::move(start)},
-                                           vac::AnimatedVertex{std::move(end)}, c);
-            });
-        }, py::arg("before"), py::arg("after"), py::arg("start"), py::arg("end"), py::arg("color") = vac::Color{},
-           "start, end: the animated vertices, inbetween vertex ids in time order.")
-        .def("inbetween_closed_edge", [](PyLayerBuilder& b, vac::Cycle before, vac::Cycle after, vac::Color c) {
-            return b.add([&](B& x) { return x.inbetweenClosedEdge(std::move(before), std::move(after), c); });
-        }, py::arg("before"), py::arg("after"), py::arg("color") = vac::Color{})
-        .def("inbetween_face", [](PyLayerBuilder& b, std::vector<vac::Id> before, std::vector<vac::Id> after,
-                                  std::vector<vac::AnimatedCycle> cycles, vac::Color c, vac::WindingRule w) {
-            return b.add([&](B& x) {
-                return x.inbetweenFace(std::move(before), std::move(after), std::move(cycles), c, w);
-            });
-        }, py::arg("before_faces"), py::arg("after_faces"), py::arg("cycles"), py::arg("color") = vac::Color{},
-           py::arg("winding") = vac::WindingRule::EvenOdd)
+        .def(
+            "key_vertex",
+            [](PyLayerBuilder& b, double t, const py::sequence& p, vac::Color c) {
+                vac::Vec2 v = toVec2(p);
+                return b.add([&](B& x) { return x.keyVertex(t, v, c); });
+            },
+            py::arg("time"), py::arg("position"), py::arg("color") = vac::Color{})
+        .def(
+            "key_open_edge",
+            [](PyLayerBuilder& b, double t, vac::Id start, vac::Id end, const py::object& samples, vac::Color c) {
+                auto s = toSamples(samples);
+                return b.add([&](B& x) { return x.keyOpenEdge(t, start, end, std::move(s), c); });
+            },
+            py::arg("time"), py::arg("start"), py::arg("end"), py::arg("samples"), py::arg("color") = vac::Color{},
+            "samples: (N, 3) array-like of x, y, width.")
+        .def(
+            "key_closed_edge",
+            [](PyLayerBuilder& b, double t, const py::object& samples, vac::Color c) {
+                auto s = toSamples(samples);
+                return b.add([&](B& x) { return x.keyClosedEdge(t, std::move(s), c); });
+            },
+            py::arg("time"), py::arg("samples"), py::arg("color") = vac::Color{})
+        .def(
+            "key_face",
+            [](PyLayerBuilder& b, double t, std::vector<vac::Cycle> cycles, vac::Color c, vac::WindingRule w) {
+                return b.add([&](B& x) { return x.keyFace(t, std::move(cycles), c, w); });
+            },
+            py::arg("time"), py::arg("cycles"), py::arg("color") = vac::Color{},
+            py::arg("winding") = vac::WindingRule::EvenOdd)
+        .def(
+            "inbetween_vertex",
+            [](PyLayerBuilder& b, vac::Id before, vac::Id after, vac::Color c) {
+                return b.add([&](B& x) { return x.inbetweenVertex(before, after, c); });
+            },
+            py::arg("before"), py::arg("after"), py::arg("color") = vac::Color{})
+        .def(
+            "inbetween_open_edge",
+            [](PyLayerBuilder& b, vac::Path before, vac::Path after, std::vector<vac::Id> start,
+               std::vector<vac::Id> end, vac::Color c) {
+                return b.add([&](B& x) {
+                    return x.inbetweenOpenEdge(std::move(before), std::move(after),
+                                               vac::AnimatedVertex{std::move(start)},
+                                               vac::AnimatedVertex{std::move(end)}, c);
+                });
+            },
+            py::arg("before"), py::arg("after"), py::arg("start"), py::arg("end"), py::arg("color") = vac::Color{},
+            "start, end: the animated vertices, inbetween vertex ids in time order.")
+        .def(
+            "inbetween_closed_edge",
+            [](PyLayerBuilder& b, vac::Cycle before, vac::Cycle after, vac::Color c) {
+                return b.add([&](B& x) { return x.inbetweenClosedEdge(std::move(before), std::move(after), c); });
+            },
+            py::arg("before"), py::arg("after"), py::arg("color") = vac::Color{})
+        .def(
+            "inbetween_face",
+            [](PyLayerBuilder& b, std::vector<vac::Id> before, std::vector<vac::Id> after,
+               std::vector<vac::AnimatedCycle> cycles, vac::Color c, vac::WindingRule w) {
+                return b.add([&](B& x) {
+                    return x.inbetweenFace(std::move(before), std::move(after), std::move(cycles), c, w);
+                });
+            },
+            py::arg("before_faces"), py::arg("after_faces"), py::arg("cycles"), py::arg("color") = vac::Color{},
+            py::arg("winding") = vac::WindingRule::EvenOdd)
         .def("__repr__", [](const PyLayerBuilder& b) {
             return "<vac.LayerBuilder of layer " + std::to_string(b.layer().index) + ">";
         });
@@ -114,14 +137,20 @@ void bindBuild(py::module_& m) {
         for (const auto& [id, o] : cells) out.push_back(vac::CycleCell{id, o});
         return out;
     };
-    m.def("time_chain_cycle", [cycleCells](const std::vector<std::pair<vac::Id, vac::Orientation>>& cells) {
-        return vac::timeChainCycle(cycleCells(cells));
-    }, py::arg("cells"),
-       "An animated cycle that is one node at every time (spec 3.8): (id, Orientation) pairs in time order, "
-       "alternating inbetween and key cells, first and last inbetween.");
-    m.def("ring_cycle", [cycleCells](const std::vector<std::pair<vac::Id, vac::Orientation>>& cells) {
-        return vac::ringCycle(cycleCells(cells));
-    }, py::arg("cells"), "An animated cycle over one time span: (id, Orientation) pairs around the boundary.");
+    m.def(
+        "time_chain_cycle",
+        [cycleCells](const std::vector<std::pair<vac::Id, vac::Orientation>>& cells) {
+            return vac::timeChainCycle(cycleCells(cells));
+        },
+        py::arg("cells"),
+        "An animated cycle that is one node at every time (spec 3.8): (id, Orientation) pairs in time order, "
+        "alternating inbetween and key cells, first and last inbetween.");
+    m.def(
+        "ring_cycle",
+        [cycleCells](const std::vector<std::pair<vac::Id, vac::Orientation>>& cells) {
+            return vac::ringCycle(cycleCells(cells));
+        },
+        py::arg("cells"), "An animated cycle over one time span: (id, Orientation) pairs around the boundary.");
 
     py::class_<vac::KeyStroke>(m, "KeyStroke", "One stroke of a key drawing (spec 13.2).")
         .def(py::init([](std::string id, const py::object& points, bool closed, vac::Color color,
@@ -139,8 +168,9 @@ void bindBuild(py::module_& m) {
              "points: (N, 3) array-like of x, y, width; from_: ids of the strokes of the previous key drawing "
              "this one continues (empty: the same id).")
         .def_readwrite("id", &vac::KeyStroke::id)
-        .def_property("points", [](const vac::KeyStroke& s) { return ownedSamples(std::vector<vac::Sample>(s.points)); },
-                      [](vac::KeyStroke& s, const py::object& p) { s.points = toSamples(p); })
+        .def_property(
+            "points", [](const vac::KeyStroke& s) { return ownedSamples(std::vector<vac::Sample>(s.points)); },
+            [](vac::KeyStroke& s, const py::object& p) { s.points = toSamples(p); })
         .def_readwrite("closed", &vac::KeyStroke::closed)
         .def_readwrite("color", &vac::KeyStroke::color)
         .def_readwrite("from_", &vac::KeyStroke::from)

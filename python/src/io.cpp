@@ -126,73 +126,82 @@ void bindIo(py::module_& m) {
     py::class_<Report>(m, "Report",
                        "What vac.validate() found: a sequence of Diagnostic (the reader's first), with the "
                        "verdict. A plain result: invalid documents give a Report, not an exception.")
-        .def_property_readonly("valid", [](const Report& r) { return r.summary.valid(); },
-                               "No fatal and no error diagnostic (spec 9.5.1).")
-        .def_property_readonly("errors", [](const Report& r) { return r.summary.errors; },
-                               "Fatal and error occurrences, folded and dropped ones included.")
+        .def_property_readonly(
+            "valid", [](const Report& r) { return r.summary.valid(); },
+            "No fatal and no error diagnostic (spec 9.5.1).")
+        .def_property_readonly(
+            "errors", [](const Report& r) { return r.summary.errors; },
+            "Fatal and error occurrences, folded and dropped ones included.")
         .def_property_readonly("warnings", [](const Report& r) { return r.summary.warnings; })
-        .def_property_readonly("truncated", [](const Report& r) { return r.diagnostics.truncated(); },
-                               "max_issues cut the list short.")
+        .def_property_readonly(
+            "truncated", [](const Report& r) { return r.diagnostics.truncated(); }, "max_issues cut the list short.")
         .def_property_readonly("dropped", [](const Report& r) { return r.diagnostics.dropped(); })
         .def_property_readonly("diagnostics", [](const Report& r) { return diagnosticList(r.diagnostics.items()); })
-        .def_property_readonly("codes", [](const Report& r) {
-            py::set s;
-            for (const vac::Diagnostic& d : r.diagnostics.items()) s.add(py::str(vac::codeInfo(d.code).name));
-            return s;
-        }, "The set of code names reported.")
+        .def_property_readonly(
+            "codes",
+            [](const Report& r) {
+                py::set s;
+                for (const vac::Diagnostic& d : r.diagnostics.items()) s.add(py::str(vac::codeInfo(d.code).name));
+                return s;
+            },
+            "The set of code names reported.")
         .def("__len__", [](const Report& r) { return r.diagnostics.items().size(); })
-        .def("__getitem__", [](const Report& r, py::ssize_t i) {
-            py::ssize_t n = static_cast<py::ssize_t>(r.diagnostics.items().size());
-            if (i < 0) i += n;
-            if (i < 0 || i >= n) throw py::index_error("diagnostic index out of range");
-            return r.diagnostics.items()[static_cast<std::size_t>(i)];
-        })
+        .def("__getitem__",
+             [](const Report& r, py::ssize_t i) {
+                 py::ssize_t n = static_cast<py::ssize_t>(r.diagnostics.items().size());
+                 if (i < 0) i += n;
+                 if (i < 0 || i >= n) throw py::index_error("diagnostic index out of range");
+                 return r.diagnostics.items()[static_cast<std::size_t>(i)];
+             })
         .def("__iter__", [](const Report& r) { return py::iter(diagnosticList(r.diagnostics.items())); })
-        .def("json", [](const Report& r, const std::string& file) {
-            vac::FileReport fr;
-            fr.file = file;
-            fr.format = vac::formatName(r.state->format);
-            fr.readable = true;
-            fr.diagnostics = &r.diagnostics;
-            {
-                ReadAccess ra(*r.state);
-                fr.statistics = vac::computeStatistics(r.state->doc);
-            }
-            return vac::reportJson({fr});
-        }, py::arg("file") = "", "The JSON report of vac-validate --format json (spec/report.schema.json).")
+        .def(
+            "json",
+            [](const Report& r, const std::string& file) {
+                vac::FileReport fr;
+                fr.file = file;
+                fr.format = vac::formatName(r.state->format);
+                fr.readable = true;
+                fr.diagnostics = &r.diagnostics;
+                {
+                    ReadAccess ra(*r.state);
+                    fr.statistics = vac::computeStatistics(r.state->doc);
+                }
+                return vac::reportJson({fr});
+            },
+            py::arg("file") = "", "The JSON report of vac-validate --format json (spec/report.schema.json).")
         .def("__repr__", [](const Report& r) {
             return std::string("<vac.Report ") + (r.summary.valid() ? "valid" : "invalid") + ", " +
-                   std::to_string(r.summary.errors) + " errors, " + std::to_string(r.summary.warnings) +
-                   " warnings>";
+                   std::to_string(r.summary.errors) + " errors, " + std::to_string(r.summary.warnings) + " warnings>";
         });
 
-    m.def("validate",
-          [](const StatePtr& s, bool geometry, bool evaluated, double tolerance, const std::vector<std::string>& ignore,
-             const std::map<std::string, vac::Severity>& severity, std::size_t maxIssues) {
-              vac::DiagnosticsOptions dopt;
-              dopt.maxIssues = maxIssues;
-              for (const std::string& c : ignore) dopt.ignore.push_back(toCode(c));
-              for (const auto& [c, sev] : severity) {
-                  if (sev == vac::Severity::Fatal) throw py::value_error("severity overrides cannot be FATAL");
-                  dopt.overrides.emplace_back(toCode(c), sev);
-              }
-              if (!(tolerance >= 0)) throw py::value_error("tolerance must be a non-negative number");
-              vac::ValidateOptions vopt;
-              vopt.geometry = geometry;
-              vopt.evaluated = evaluated;
-              vopt.tolerance = tolerance;
-              auto report = std::make_unique<Report>(Report{vac::Diagnostics(dopt), {}, s});
-              {
-                  ReadAccess ra(*s);
-                  for (const vac::Diagnostic& d : s->readDiagnostics) report->diagnostics.add(d);
-                  report->summary = vac::validate(s->doc, vopt, report->diagnostics, s->sourceMapOrNull());
-              }
-              return report;
-          },
-          py::arg("doc"), py::kw_only(), py::arg("geometry") = true, py::arg("evaluated") = true,
-          py::arg("tolerance") = 1e-3, py::arg("ignore") = std::vector<std::string>{},
-          py::arg("severity") = std::map<std::string, vac::Severity>{}, py::arg("max_issues") = 0,
-          R"(Checks every invariant of the catalogue (spec 9, spec/invariants.md).
+    m.def(
+        "validate",
+        [](const StatePtr& s, bool geometry, bool evaluated, double tolerance, const std::vector<std::string>& ignore,
+           const std::map<std::string, vac::Severity>& severity, std::size_t maxIssues) {
+            vac::DiagnosticsOptions dopt;
+            dopt.maxIssues = maxIssues;
+            for (const std::string& c : ignore) dopt.ignore.push_back(toCode(c));
+            for (const auto& [c, sev] : severity) {
+                if (sev == vac::Severity::Fatal) throw py::value_error("severity overrides cannot be FATAL");
+                dopt.overrides.emplace_back(toCode(c), sev);
+            }
+            if (!(tolerance >= 0)) throw py::value_error("tolerance must be a non-negative number");
+            vac::ValidateOptions vopt;
+            vopt.geometry = geometry;
+            vopt.evaluated = evaluated;
+            vopt.tolerance = tolerance;
+            auto report = std::make_unique<Report>(Report{vac::Diagnostics(dopt), {}, s});
+            {
+                ReadAccess ra(*s);
+                for (const vac::Diagnostic& d : s->readDiagnostics) report->diagnostics.add(d);
+                report->summary = vac::validate(s->doc, vopt, report->diagnostics, s->sourceMapOrNull());
+            }
+            return report;
+        },
+        py::arg("doc"), py::kw_only(), py::arg("geometry") = true, py::arg("evaluated") = true,
+        py::arg("tolerance") = 1e-3, py::arg("ignore") = std::vector<std::string>{},
+        py::arg("severity") = std::map<std::string, vac::Severity>{}, py::arg("max_issues") = 0,
+        R"(Checks every invariant of the catalogue (spec 9, spec/invariants.md).
 
 Returns a Report (a sequence of Diagnostic) that also holds what the reader reported. Options
 as vac-validate's: geometry=False skips the geometric invariants, evaluated=False the
@@ -222,12 +231,15 @@ max_issues keeps at most that many distinct issues (0 = all). Releases the GIL.)
         }
         return writeResult(w, lost);
     });
-    m.def("detect_format", [](const py::bytes& head) -> py::object {
-        std::string b = head;
-        vac::Format f = vac::detectFormat(b.data(), b.size());
-        if (f == vac::Format::Unknown) return py::none();
-        return py::str(vac::formatName(f));
-    }, py::arg("head"), "The encoding of bytes that start a file ('xml', 'binary', 'vec'), or None (spec 7.1.1).");
+    m.def(
+        "detect_format",
+        [](const py::bytes& head) -> py::object {
+            std::string b = head;
+            vac::Format f = vac::detectFormat(b.data(), b.size());
+            if (f == vac::Format::Unknown) return py::none();
+            return py::str(vac::formatName(f));
+        },
+        py::arg("head"), "The encoding of bytes that start a file ('xml', 'binary', 'vec'), or None (spec 7.1.1).");
 }
 
 }  // namespace vacpy

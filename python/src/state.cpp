@@ -76,13 +76,11 @@ py::object wrapCell(const StatePtr& state, std::size_t layer, vac::CellRef ref) 
     throw py::value_error("not a cell kind");
 }
 
-py::object arrayView(const double* data, std::size_t count, std::size_t cols, std::size_t stride,
-                     py::handle base) {
+py::object arrayView(const double* data, std::size_t count, std::size_t cols, std::size_t stride, py::handle base) {
     static const double empty[3] = {0, 0, 0};
-    py::array a(py::dtype::of<double>(),
-                {static_cast<py::ssize_t>(count), static_cast<py::ssize_t>(cols)},
-                {static_cast<py::ssize_t>(stride), static_cast<py::ssize_t>(sizeof(double))},
-                data ? data : empty, base);
+    py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(count), static_cast<py::ssize_t>(cols)},
+                {static_cast<py::ssize_t>(stride), static_cast<py::ssize_t>(sizeof(double))}, data ? data : empty,
+                base);
     py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
     return std::move(a);
 }
@@ -93,8 +91,7 @@ static py::object owned(std::vector<T>&& v) {
     py::capsule base(holder, [](void* p) { delete static_cast<std::vector<T>*>(p); });
     const std::size_t cols = sizeof(T) / sizeof(double);
     static const double empty[3] = {0, 0, 0};
-    py::array a(py::dtype::of<double>(),
-                {static_cast<py::ssize_t>(holder->size()), static_cast<py::ssize_t>(cols)},
+    py::array a(py::dtype::of<double>(), {static_cast<py::ssize_t>(holder->size()), static_cast<py::ssize_t>(cols)},
                 {static_cast<py::ssize_t>(sizeof(T)), static_cast<py::ssize_t>(sizeof(double))},
                 holder->empty() ? empty : &holder->front().x, base);
     return std::move(a);
@@ -106,8 +103,7 @@ std::vector<vac::Sample> toSamples(py::handle points) {
     auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(points);
     if (!a) throw py::type_error("samples must be an (N, 3) array-like of x, y, width");
     if (a.ndim() == 1 && a.shape(0) == 0) return {};
-    if (a.ndim() != 2 || a.shape(1) != 3)
-        throw py::value_error("samples must have shape (N, 3): x, y, width");
+    if (a.ndim() != 2 || a.shape(1) != 3) throw py::value_error("samples must have shape (N, 3): x, y, width");
     std::vector<vac::Sample> out(static_cast<std::size_t>(a.shape(0)));
     auto r = a.unchecked<2>();
     for (py::ssize_t i = 0; i < a.shape(0); ++i)

@@ -127,8 +127,7 @@ py::object wrapCell(const StatePtr& state, std::size_t layer, vac::CellRef ref);
 
 /// A read-only NumPy view of `count` rows of `cols` doubles at `data` (row stride `stride`
 /// bytes), kept alive by `base`.
-py::object arrayView(const double* data, std::size_t count, std::size_t cols, std::size_t stride,
-                     py::handle base);
+py::object arrayView(const double* data, std::size_t count, std::size_t cols, std::size_t stride, py::handle base);
 template <class T>
 py::object rowsView(const std::vector<T>& v, py::handle base) {
     static_assert(sizeof(T) % sizeof(double) == 0, "rows of doubles");
