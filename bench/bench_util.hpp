@@ -7,6 +7,8 @@
 #pragma once
 
 #include <malloc.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -206,6 +208,18 @@ struct Sample {
     double bytes = 0, cells = 0;
     std::map<std::string, double> extra;  ///< other counters, last value
 };
+
+// Reads a child process's output from `fd` to its end (closing `fd`) and waits for the child;
+// true when it exited with status 0.
+inline bool childOutput(int fd, pid_t pid, std::string& text) {
+    char buf[256];
+    ssize_t n;
+    while ((n = read(fd, buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
+    close(fd);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
 
 inline double median(std::vector<double> v) {
     if (v.empty()) return 0;

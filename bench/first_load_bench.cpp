@@ -138,13 +138,7 @@ bool spawnChild(const std::string& self, const std::string& stage, const std::st
         return false;
     }
     std::string text;
-    char buf[256];
-    ssize_t n;
-    while ((n = read(fds[0], buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
-    close(fds[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return false;
+    if (!childOutput(fds[0], pid, text)) return false;
     return std::sscanf(text.c_str(), "%lf %lf %lf %lf", &out.seconds, &out.cells, &out.heap, &out.rss) == 4;
 }
 

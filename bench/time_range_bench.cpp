@@ -57,13 +57,7 @@ bool inChild(F&& f, Run& out) {
     }
     close(fds[1]);
     std::string text;
-    char buf[256];
-    ssize_t n;
-    while ((n = read(fds[0], buf, sizeof buf)) > 0) text.append(buf, static_cast<std::size_t>(n));
-    close(fds[0]);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return false;
+    if (!childOutput(fds[0], pid, text)) return false;
     return std::sscanf(text.c_str(), "%lf %lf %lf", &out.seconds, &out.rss, &out.cells) == 3;
 }
 
