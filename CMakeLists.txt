@@ -61,7 +61,7 @@ configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/vers
 # vac_util: internal code that several libraries use (cmake/VacTargets.cmake says how).
 vac_add_library(util INTERNAL
   src/util/kept_content.cpp
-  src/util/mapped_file.cpp
+  src/util/platform.cpp
   src/util/number.cpp
   src/util/utf8.cpp
   src/util/write_check.cpp
@@ -72,6 +72,7 @@ vac_add_library(core
   src/builder.cpp
   src/diagnostics.cpp
   src/document.cpp
+  src/number.cpp
   src/query.cpp
   src/read.cpp
   src/report.cpp
@@ -132,7 +133,7 @@ vac_add_library(svgin
   src/svgin/geometry.cpp
   src/svgin/reader.cpp
   src/svgin/style.cpp)
-target_link_libraries(vac_svgin PUBLIC vac_core PRIVATE pugixml::pugixml)
+target_link_libraries(vac_svgin PUBLIC vac_core PRIVATE vac_util pugixml::pugixml)
 list(APPEND VAC_LIBRARIES vac_svgin)
 
 # vac::io: one entry point that reads or writes any encoding built here, detected from the
@@ -140,7 +141,7 @@ list(APPEND VAC_LIBRARIES vac_svgin)
 # uses vac::xml and needs neither Protobuf nor zlib.
 vac_add_library(io
   src/io/io.cpp)
-target_link_libraries(vac_io PUBLIC ${VAC_LIBRARIES})
+target_link_libraries(vac_io PUBLIC ${VAC_LIBRARIES} PRIVATE vac_util)
 foreach(lib IN LISTS VAC_LIBRARIES)
   string(TOUPPER ${lib} _def)
   target_compile_definitions(vac_io PRIVATE VAC_HAVE_${_def}=1)

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include <sys/stat.h>
+#include "util/platform.hpp"
 
 namespace vac {
 
@@ -62,8 +62,7 @@ const char* readStatusName(ReadStatus s) noexcept {
 
 ReadStatus readFile(const std::string& path, std::vector<char>& out, std::uint64_t maxBytes, Diagnostics& diags) {
     out.clear();
-    struct stat st;
-    if (::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+    if (util::isDirectory(path)) {
         diags.report(Code::IoError, "'" + path + "' is a directory, not a file");
         return ReadStatus::IoError;
     }

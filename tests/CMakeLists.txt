@@ -21,6 +21,7 @@ set(VAC_TEST_SOURCES
   extreme_values_test.cpp
   gen_test.cpp
   hostile_test.cpp
+  io_test.cpp
   kept_content_test.cpp
   invariants_catalogue_test.cpp
   limits_exact_test.cpp

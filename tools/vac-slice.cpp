@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "util/number.hpp"
 #include "vac/io.hpp"
+#include "vac/number.hpp"
 #include "vac/slice.hpp"
 #include "vac/svg.hpp"
 #include "vac/validate.hpp"
@@ -51,11 +51,7 @@ int usage(const char* msg) {
     return 2;
 }
 
-bool parseNumber(const std::string& s, double& v) {
-    const char* p = s.data();
-    const char* end = p + s.size();
-    return !s.empty() && vac::detail::scanNumber(p, end, v) == vac::detail::NumberStatus::Ok && p == end;
-}
+bool parseNumber(const std::string& s, double& v) { return vac::parseNumber(s, v); }
 
 bool parseRange(const std::string& s, double& a, double& b, double& step) {
     std::size_t c1 = s.find(':');

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "util/number.hpp"
 #include "vac/animation.hpp"
 #include "vac/io.hpp"
+#include "vac/number.hpp"
 #include "vac/svg_import.hpp"
 
 namespace {
@@ -40,12 +40,7 @@ int usage(const char* msg) {
     return 2;
 }
 
-bool number(const std::string& s, double& v) {
-    const char* p = s.data();
-    const char* end = p + s.size();
-    return !s.empty() && vac::detail::scanNumber(p, end, v) == vac::detail::NumberStatus::Ok && p == end &&
-           std::isfinite(v);
-}
+bool number(const std::string& s, double& v) { return vac::parseNumber(s, v); }
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vac/read.hpp"
@@ -24,6 +25,11 @@ Format detectFormat(const char* data, std::size_t size);
 /// diagnostic (XML_SYNTAX for malformed XML). Diagnostics go to `diags`; the status says
 /// whether a document was read. Thread-safe for distinct `diags`.
 ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags,
+                        Format* detected = nullptr);
+/// Same, from bytes the caller keeps (a memory-mapped file, data embedded in a program): only
+/// read during the call, never kept. Binary input is read where it lies; XML and .vec input is
+/// copied once, as their parsers work in place.
+ReadResult readDocument(std::string_view bytes, const ReadOptions& options, Diagnostics& diags,
                         Format* detected = nullptr);
 ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
                             Format* detected = nullptr);

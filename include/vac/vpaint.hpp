@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "vac/read.hpp"
@@ -29,6 +30,9 @@ struct VecFileInfo {
 /// so validator diagnostics on the result point there too. `bytes` is parsed in place.
 ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags);
 ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info);
+/// Same, from bytes the caller keeps (only read during the call; copied once, as the parse is
+/// in place).
+ReadResult readVec(std::string_view bytes, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info = nullptr);
 ReadResult readVecFile(const std::string& path, const ReadOptions& options, Diagnostics& diags,
                        VecFileInfo* info = nullptr);
 

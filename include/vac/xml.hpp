@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vac/number.hpp"  // formatNumber, declared here before
 #include "vac/read.hpp"
 #include "vac/write.hpp"
 
@@ -27,9 +28,6 @@ ReadResult readXmlFile(const std::string& path, const ReadOptions& options, Diag
 /// list every cell once) is refused: nothing is appended and the result names each problem
 /// (UNWRITABLE_VALUE, UNWRITABLE_DEPTH_ORDER). Thread-safe for distinct outputs.
 WriteResult writeXml(const Document& doc, std::string& out);
-
-/// Shortest decimal form that reads back as the same double (spec 7.6). Appends to `out`.
-void formatNumber(double value, std::string& out);
 
 }  // namespace vac
 VAC_API_END

@@ -13,7 +13,7 @@
 #include "binary/encoder.hpp"
 #include "binary/time_index.hpp"
 #include "binary/wire.hpp"
-#include "util/mapped_file.hpp"
+#include "util/platform.hpp"
 #include "vac/binary.hpp"
 #include "vac/query.hpp"
 #include "vac/version.hpp"

@@ -5,10 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
+#include "util/platform.hpp"
 #include "vac/xml.hpp"
 #if VAC_HAVE_VAC_BINARY
 #include "vac/binary.hpp"
@@ -32,9 +29,10 @@ std::string rootName(const char* p, const char* end, const char*& tag) {
         while (p < end && (*p == ' ' || *p == '\t' || *p == '\r' || *p == '\n')) ++p;
         if (p >= end || *p != '<') return {};
         if (end - p >= 4 && std::memcmp(p, "<!--", 4) == 0) {
-            const char* q = static_cast<const char*>(memmem(p + 4, static_cast<std::size_t>(end - p - 4), "-->", 3));
-            if (!q) return {};
-            p = q + 3;
+            const std::string_view rest(p + 4, static_cast<std::size_t>(end - p - 4));
+            const std::size_t close = rest.find("-->");
+            if (close == std::string_view::npos) return {};
+            p = rest.data() + close + 3;
         } else if (end - p >= 2 && (p[1] == '?' || p[1] == '!')) {
             const char* q = static_cast<const char*>(std::memchr(p, '>', static_cast<std::size_t>(end - p)));
             if (!q) return {};
@@ -140,6 +138,15 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
     return r;
 }
 
+ReadResult readDocument(std::string_view bytes, const ReadOptions& options, Diagnostics& diags, Format* detected) {
+    const Format f = detectFormat(bytes.data(), bytes.size());
+    if (detected) *detected = f;
+#if VAC_HAVE_VAC_BINARY
+    if (f == Format::Binary) return readBinary(bytes, options, diags);
+#endif
+    return readDocument(std::vector<char>(bytes.begin(), bytes.end()), options, diags);
+}
+
 ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags, Format* detected) {
     std::vector<char> bytes;
     if (ReadStatus s = readFile(path, bytes, options.limits.maxBytes, diags); s != ReadStatus::Ok) {
@@ -176,59 +183,11 @@ WriteResult encodeDocument(const Document& doc, const WriteOptions& options, std
     return r;
 }
 
-namespace {
-
-bool writeAtomic(const std::string& path, const std::string& bytes, std::string& error) {
-    std::string tmp = path + ".tmp-XXXXXX";
-    std::vector<char> name(tmp.begin(), tmp.end());
-    name.push_back('\0');
-    int fd = mkstemp(name.data());
-    if (fd < 0) {
-        error = "cannot create a temporary file beside '" + path + "': " + std::strerror(errno);
-        return false;
-    }
-    const char* p = bytes.data();
-    std::size_t left = bytes.size();
-    bool ok = true;
-    while (left > 0) {
-        ssize_t n = ::write(fd, p, left);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            error = "cannot write '" + path + "': " + std::strerror(errno);
-            ok = false;
-            break;
-        }
-        p += n;
-        left -= static_cast<std::size_t>(n);
-    }
-    if (ok && ::fsync(fd) != 0) {
-        error = "cannot flush '" + path + "': " + std::strerror(errno);
-        ok = false;
-    }
-    if (::close(fd) != 0 && ok) {
-        error = "cannot close '" + path + "': " + std::strerror(errno);
-        ok = false;
-    }
-    // mkstemp creates 0600 files; give the result the usual permissions.
-    if (ok) {
-        mode_t mask = ::umask(0);
-        ::umask(mask);
-        ::chmod(name.data(), 0666 & ~mask);
-    }
-    if (ok && std::rename(name.data(), path.c_str()) != 0) {
-        error = "cannot rename the temporary file to '" + path + "': " + std::strerror(errno);
-        ok = false;
-    }
-    if (!ok) ::unlink(name.data());
-    return ok;
-}
-
-}  // namespace
-
 WriteResult writeFileAtomic(const std::string& path, const std::string& bytes) {
     WriteResult r;
     std::string error;
-    if (!writeAtomic(path, bytes, error)) r.fail(Code::IoError, std::move(error), -1, {}, WriteStatus::IoError);
+    if (!util::writeFileAtomically(path, bytes, error))
+        r.fail(Code::IoError, std::move(error), -1, {}, WriteStatus::IoError);
     return r;
 }
 

@@ -1237,6 +1237,10 @@ ReadResult readVec(std::vector<char>&& bytes, const ReadOptions& options, Diagno
     return readVec(std::move(bytes), options, diags, nullptr);
 }
 
+ReadResult readVec(std::string_view bytes, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info) {
+    return readVec(std::vector<char>(bytes.begin(), bytes.end()), options, diags, info);
+}
+
 ReadResult readVecFile(const std::string& path, const ReadOptions& options, Diagnostics& diags, VecFileInfo* info) {
     std::vector<char> bytes;
     if (ReadStatus s = readFile(path, bytes, options.limits.maxBytes, diags); s != ReadStatus::Ok) {

@@ -10,7 +10,7 @@
 
 #include "util/cell_attributes.hpp"
 #include "util/cell_scratch.hpp"
-#include "util/mapped_file.hpp"
+#include "util/platform.hpp"
 #include "util/number.hpp"
 #include "util/utf8.hpp"
 #include "vac/version.hpp"

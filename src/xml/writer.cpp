@@ -276,6 +276,4 @@ WriteResult writeXml(const Document& doc, std::string& out) {
     return result;
 }
 
-void formatNumber(double value, std::string& out) { appendNumber(out, value); }
-
 }  // namespace vac

@@ -6,7 +6,7 @@
 #include <limits>
 #include <unordered_map>
 
-#include "util/number.hpp"
+#include "vac/number.hpp"
 
 namespace vacview {
 
@@ -178,7 +178,7 @@ std::string rgb(const vac::Color& c) {
 double alpha(const vac::Color& c) { return std::isfinite(c.a) ? std::clamp(c.a, 0.0, 1.0) : 1.0; }
 
 void appendNum(std::string& s, double v, int decimals) {
-    if (!vac::detail::appendFixed(s, std::isfinite(v) ? v : 0.0, decimals)) s += "0";
+    if (!vac::formatFixed(std::isfinite(v) ? v : 0.0, decimals, s)) s += "0";
 }
 
 std::string escape(const std::string& in) {

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
-// A file mapped read-only into memory: its bytes are paged in when first touched, so opening
-// costs nothing per byte. POSIX mmap where there is one; elsewhere the file is read whole.
-// Also the one other use of the platform's memory-mapping calls: giving back the pages of a
-// buffer whose bytes are no longer needed (releasePages).
+// The one place for the operating system's file and memory calls (POSIX where there is one,
+// standard C++ elsewhere), so that every other file of libvac is portable C++17:
+// - a file mapped read-only into memory;
+// - giving back the pages of a buffer whose bytes are no longer needed;
+// - whether a path names a directory;
+// - writing a file atomically (a temporary file beside it, flushed, renamed over it).
 #pragma once
 
 #include <string>
@@ -11,6 +13,8 @@
 
 namespace vac::util {
 
+/// A file mapped read-only: its bytes are paged in when first touched, so opening costs
+/// nothing per byte. Without mmap the file is read whole.
 class MappedFile {
 public:
     MappedFile() = default;
@@ -37,5 +41,15 @@ private:
 /// of the first and last page outside the range are left alone. Returns the end of the last
 /// page released, or `begin` when none was.
 char* releasePages(char* begin, char* end);
+
+/// True when `path` exists and is a directory (opening one for reading succeeds on some
+/// systems and then fails on the first read with a less helpful reason).
+bool isDirectory(const std::string& path);
+
+/// Writes `bytes` to `path` so that `path` holds either its old content or all of `bytes`,
+/// never a part: a new file beside it, written and flushed, then renamed over it, with the
+/// permissions a newly created file gets. False with `error` set (what failed, the path and
+/// the system's reason); the temporary file is removed then.
+bool writeFileAtomically(const std::string& path, std::string_view bytes, std::string& error);
 
 }  // namespace vac::util
