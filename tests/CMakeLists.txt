@@ -26,6 +26,7 @@ set(VAC_TEST_SOURCES
   invariants_catalogue_test.cpp
   limits_exact_test.cpp
   limits_test.cpp
+  locale_test.cpp
   number_fast_test.cpp
   query_test.cpp
   render_test.cpp

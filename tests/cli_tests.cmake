@@ -21,6 +21,15 @@ vac_cli_test(validate_no_args EXIT 2 MATCH "no input file"
   COMMAND $<TARGET_FILE:vac-validate>)
 vac_cli_test(validate_bad_option EXIT 2 MATCH "unknown option"
   COMMAND $<TARGET_FILE:vac-validate> --frobnicate x.vac)
+vac_cli_test(validate_tolerance EXIT 0 MATCH "key-cells.vac: valid"
+  COMMAND $<TARGET_FILE:vac-validate> --tolerance 1.5e-3 ${CONF}/valid/key-cells.vac)
+# Spec 7.6's number grammar: no infinity, no hexadecimal, no sign '+', no spaces.
+set(_n 0)
+foreach(bad inf 0x10 +1 " 1")
+  math(EXPR _n "${_n} + 1")
+  vac_cli_test(validate_tolerance_bad_${_n} EXIT 2 MATCH "--tolerance needs a non-negative number"
+    COMMAND $<TARGET_FILE:vac-validate> --tolerance ${bad} ${CONF}/valid/key-cells.vac)
+endforeach()
 vac_cli_test(validate_missing_file EXIT 2 MATCH "IO_ERROR"
   COMMAND $<TARGET_FILE:vac-validate> ${DATA}/does-not-exist.vac)
 vac_cli_test(validate_empty EXIT 2 MATCH "NOT_VAC: the input is empty"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "vac/io.hpp"
+#include "vac/number.hpp"
 #include "vac/report.hpp"
 #include "vac/validate.hpp"
 #include "vac/version.hpp"
@@ -215,10 +216,9 @@ int main(int argc, char** argv) {
             vopt.evaluated = false;
         } else if (a == "--tolerance") {
             const char* v = next("tolerance");
-            char* end = nullptr;
             if (!v) return usage("--tolerance needs a value");
-            vopt.tolerance = std::strtod(v, &end);
-            if (!*v || *end || !(vopt.tolerance >= 0)) return usage("--tolerance needs a non-negative number");
+            if (!vac::parseNumber(v, vopt.tolerance) || !(vopt.tolerance >= 0))
+                return usage("--tolerance needs a non-negative number");
         } else if (a == "--limit") {
             const char* v = next("limit");
             if (!v) return usage("--limit needs NAME=N");

@@ -2,6 +2,7 @@
 // Path data (SVG 1.1 8.3, SVG 2 9.3), transforms (SVG 1.1 7.6) and flattening of Bézier
 // curves and elliptical arcs (SVG 1.1 F.6) within a distance tolerance.
 #include "svgin/geometry.hpp"
+#include "svgin/style.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,28 +27,9 @@ struct Scanner {
     // A number as SVG writes it: sign, digits, point, digits, exponent; "1.5.5" is 1.5 then .5.
     bool number(double& v) {
         skip();
-        std::size_t j = i;
-        if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
-        std::size_t digits = 0;
-        while (j < s.size() && s[j] >= '0' && s[j] <= '9') ++j, ++digits;
-        if (j < s.size() && s[j] == '.') {
-            ++j;
-            while (j < s.size() && s[j] >= '0' && s[j] <= '9') ++j, ++digits;
-        }
-        if (digits == 0) return false;
-        if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
-            std::size_t k = j + 1;
-            if (k < s.size() && (s[k] == '+' || s[k] == '-')) ++k;
-            if (k < s.size() && s[k] >= '0' && s[k] <= '9') {
-                while (k < s.size() && s[k] >= '0' && s[k] <= '9') ++k;
-                j = k;
-            }
-        }
-        std::string tmp(s.substr(i, j - i));
-        v = std::strtod(tmp.c_str(), nullptr);
-        if (!std::isfinite(v)) return false;
-        i = j;
-        return true;
+        const std::size_t used = scanNumber(s.substr(i), v);
+        i += used;
+        return used > 0;
     }
     bool flag(bool& f) {
         skip();
@@ -187,142 +169,166 @@ bool parseTransform(std::string_view text, Matrix& out, std::string& why) {
     return true;
 }
 
-bool flattenPath(std::string_view d, const Matrix& m, double tol, std::size_t budget, std::vector<Polyline>& subpaths,
-                 std::string& why) {
-    Scanner sc{d};
-    Vec2 cur{0, 0}, start{0, 0}, lastCtrl{0, 0};
-    char prev = 0, cmd = 0;
-    Polyline* open = nullptr;
-    std::size_t done = 0;  // points of the subpaths before the open one
-    auto begin = [&](Vec2 p) {
-        if (open) done += open->points.size();
-        subpaths.emplace_back();
-        open = &subpaths.back();
-        open->points.push_back(m.apply(p));
-    };
-    auto ensure = [&]() {  // a drawing command right after Z starts again at the subpath's start
-        if (!open) begin(cur);
-    };
-    while (!sc.done()) {
-        char c = d[sc.i];
-        if (std::isalpha(static_cast<unsigned char>(c))) {
-            cmd = c;
-            ++sc.i;
-        } else if (cmd == 0 || cmd == 'Z' || cmd == 'z') {
-            why = "path data: expected a command at offset " + std::to_string(sc.i);
-            return false;
-        } else if (cmd == 'M') {
-            cmd = 'L';  // coordinates after a moveto are lineto
-        } else if (cmd == 'm') {
-            cmd = 'l';
+namespace {
+
+// Path data command by command (SVG 1.1, 8.3): the current point, the open subpath and the
+// last control point (for S and T) carried from one command to the next.
+class PathFlattener {
+public:
+    PathFlattener(std::string_view d, const Matrix& m, double tol, std::vector<Polyline>& subpaths, std::string& why)
+        : d_(d), sc_{d}, m_(m), tol_(tol), subpaths_(subpaths), why_(why) {}
+
+    bool run(std::size_t budget) {
+        char cmd = 0;
+        while (!sc_.done()) {
+            const char c = d_[sc_.i];
+            if (std::isalpha(static_cast<unsigned char>(c))) {
+                cmd = c;
+                ++sc_.i;
+            } else if (cmd == 0 || cmd == 'Z' || cmd == 'z') {
+                why_ = "path data: expected a command at offset " + std::to_string(sc_.i);
+                return false;
+            } else if (cmd == 'M') {
+                cmd = 'L';  // coordinates after a moveto are lineto
+            } else if (cmd == 'm') {
+                cmd = 'l';
+            }
+            if (!command(cmd)) return false;
+            prev_ = cmd;
+            if (done_ + (open_ ? open_->points.size() : 0) > budget) {
+                why_ = "path data: more points than the reader's budget (SvgImportOptions::maxPoints)";
+                return false;
+            }
+            if ((cmd == 'Z' || cmd == 'z') && sc_.peekNumber()) {  // Z takes no arguments
+                why_ = "path data: numbers after 'Z' at offset " + std::to_string(sc_.i);
+                return false;
+            }
         }
-        bool rel = std::islower(static_cast<unsigned char>(cmd)) != 0;
-        char up = static_cast<char>(std::toupper(static_cast<unsigned char>(cmd)));
-        Vec2 o = rel ? cur : Vec2{0, 0};
-        auto bad = [&]() {
-            why = std::string("path data: bad arguments of '") + cmd + "' at offset " + std::to_string(sc.i);
-            return false;
-        };
+        return true;
+    }
+
+private:
+    bool command(char cmd) {
+        const bool rel = std::islower(static_cast<unsigned char>(cmd)) != 0;
+        const char up = static_cast<char>(std::toupper(static_cast<unsigned char>(cmd)));
+        const Vec2 o = rel ? cur_ : Vec2{0, 0};
         double x, y;
         switch (up) {
             case 'M':
-                if (!sc.number(x) || !sc.number(y)) return bad();
-                cur = start = {o.x + x, o.y + y};
-                begin(cur);
-                break;
+                if (!sc_.number(x) || !sc_.number(y)) return bad(cmd);
+                cur_ = start_ = {o.x + x, o.y + y};
+                begin(cur_);
+                return true;
             case 'Z':
-                if (open) {
-                    done += open->points.size();
-                    open->closed = true;
-                    open = nullptr;
+                if (open_) {
+                    done_ += open_->points.size();
+                    open_->closed = true;
+                    open_ = nullptr;
                 }
-                cur = start;
-                break;
+                cur_ = start_;
+                return true;
             case 'L':
-                if (!sc.number(x) || !sc.number(y)) return bad();
-                ensure();
-                cur = {o.x + x, o.y + y};
-                open->points.push_back(m.apply(cur));
-                break;
+                if (!sc_.number(x) || !sc_.number(y)) return bad(cmd);
+                return lineTo({o.x + x, o.y + y});
             case 'H':
-                if (!sc.number(x)) return bad();
-                ensure();
-                cur.x = o.x + x;
-                open->points.push_back(m.apply(cur));
-                break;
+                if (!sc_.number(x)) return bad(cmd);
+                return lineTo({o.x + x, cur_.y});
             case 'V':
-                if (!sc.number(y)) return bad();
-                ensure();
-                cur.y = (rel ? cur.y : 0) + y;
-                open->points.push_back(m.apply(cur));
-                break;
+                if (!sc_.number(y)) return bad(cmd);
+                return lineTo({cur_.x, (rel ? cur_.y : 0) + y});
             case 'C':
             case 'S':
             case 'Q':
-            case 'T': {
-                Vec2 c1, c2, p;
-                double v[6];
-                int count = up == 'C' ? 6 : up == 'T' ? 2 : 4;
-                for (int k = 0; k < count; ++k)
-                    if (!sc.number(v[k])) return bad();
-                ensure();
-                char pu = static_cast<char>(std::toupper(static_cast<unsigned char>(prev)));
-                Vec2 reflect = (up == 'S' && (pu == 'C' || pu == 'S')) || (up == 'T' && (pu == 'Q' || pu == 'T'))
-                                   ? Vec2{2 * cur.x - lastCtrl.x, 2 * cur.y - lastCtrl.y}
-                                   : cur;
-                Vec2 q;  // quadratic control point
-                if (up == 'C') {
-                    c1 = {o.x + v[0], o.y + v[1]};
-                    c2 = {o.x + v[2], o.y + v[3]};
-                    p = {o.x + v[4], o.y + v[5]};
-                    lastCtrl = c2;
-                } else if (up == 'S') {
-                    c1 = reflect;
-                    c2 = {o.x + v[0], o.y + v[1]};
-                    p = {o.x + v[2], o.y + v[3]};
-                    lastCtrl = c2;
-                } else {
-                    q = up == 'Q' ? Vec2{o.x + v[0], o.y + v[1]} : reflect;
-                    p = up == 'Q' ? Vec2{o.x + v[2], o.y + v[3]} : Vec2{o.x + v[0], o.y + v[1]};
-                    c1 = {cur.x + 2.0 / 3 * (q.x - cur.x), cur.y + 2.0 / 3 * (q.y - cur.y)};
-                    c2 = {p.x + 2.0 / 3 * (q.x - p.x), p.y + 2.0 / 3 * (q.y - p.y)};
-                    lastCtrl = q;
-                }
-                cubic(open->points, m.apply(cur), m.apply(c1), m.apply(c2), m.apply(p), tol, 0);
-                cur = p;
-                break;
-            }
-            case 'A': {
-                double rx, ry, phi;
-                bool large, sweep;
-                if (!sc.number(rx) || !sc.number(ry) || !sc.number(phi) || !sc.flag(large) || !sc.flag(sweep) ||
-                    !sc.number(x) || !sc.number(y))
-                    return bad();
-                ensure();
-                Vec2 p{o.x + x, o.y + y};
-                arc(open->points, m, cur, rx, ry, phi, large, sweep, p, tol);
-                cur = p;
-                break;
-            }
+            case 'T': return curve(cmd, up, o);
+            case 'A': return arcTo(cmd, o);
             default:
-                why = std::string("path data: unknown command '") + cmd + "' at offset " + std::to_string(sc.i - 1);
+                why_ = std::string("path data: unknown command '") + cmd + "' at offset " + std::to_string(sc_.i - 1);
                 return false;
-        }
-        prev = cmd;
-        std::size_t used = done + (open ? open->points.size() : 0);
-        if (used > budget) {
-            why = "path data: more points than the reader's budget (SvgImportOptions::maxPoints)";
-            return false;
-        }
-        if (up == 'Z') {
-            // Z takes no arguments; numbers after it are an error.
-            if (sc.peekNumber()) {
-                why = "path data: numbers after 'Z' at offset " + std::to_string(sc.i);
-                return false;
-            }
         }
     }
-    return true;
+
+    bool lineTo(Vec2 p) {
+        ensure();
+        cur_ = p;
+        open_->points.push_back(m_.apply(cur_));
+        return true;
+    }
+
+    // C and S as cubics; Q and T as the cubics equal to them. S and T reflect the previous
+    // command's last control point when it was of their family, else start at the current point.
+    bool curve(char cmd, char up, Vec2 o) {
+        double v[6];
+        const int count = up == 'C' ? 6 : up == 'T' ? 2 : 4;
+        for (int k = 0; k < count; ++k)
+            if (!sc_.number(v[k])) return bad(cmd);
+        ensure();
+        const char pu = static_cast<char>(std::toupper(static_cast<unsigned char>(prev_)));
+        const Vec2 reflect = (up == 'S' && (pu == 'C' || pu == 'S')) || (up == 'T' && (pu == 'Q' || pu == 'T'))
+                                 ? Vec2{2 * cur_.x - lastCtrl_.x, 2 * cur_.y - lastCtrl_.y}
+                                 : cur_;
+        Vec2 c1, c2, p;
+        if (up == 'C' || up == 'S') {
+            c1 = up == 'C' ? Vec2{o.x + v[0], o.y + v[1]} : reflect;
+            const double* rest = up == 'C' ? v + 2 : v;
+            c2 = {o.x + rest[0], o.y + rest[1]};
+            p = {o.x + rest[2], o.y + rest[3]};
+            lastCtrl_ = c2;
+        } else {
+            const Vec2 q = up == 'Q' ? Vec2{o.x + v[0], o.y + v[1]} : reflect;  // the quadratic's control
+            p = up == 'Q' ? Vec2{o.x + v[2], o.y + v[3]} : Vec2{o.x + v[0], o.y + v[1]};
+            c1 = {cur_.x + 2.0 / 3 * (q.x - cur_.x), cur_.y + 2.0 / 3 * (q.y - cur_.y)};
+            c2 = {p.x + 2.0 / 3 * (q.x - p.x), p.y + 2.0 / 3 * (q.y - p.y)};
+            lastCtrl_ = q;
+        }
+        cubic(open_->points, m_.apply(cur_), m_.apply(c1), m_.apply(c2), m_.apply(p), tol_, 0);
+        cur_ = p;
+        return true;
+    }
+
+    bool arcTo(char cmd, Vec2 o) {
+        double rx, ry, phi, x, y;
+        bool large, sweep;
+        if (!sc_.number(rx) || !sc_.number(ry) || !sc_.number(phi) || !sc_.flag(large) || !sc_.flag(sweep) ||
+            !sc_.number(x) || !sc_.number(y))
+            return bad(cmd);
+        ensure();
+        const Vec2 p{o.x + x, o.y + y};
+        arc(open_->points, m_, cur_, rx, ry, phi, large, sweep, p, tol_);
+        cur_ = p;
+        return true;
+    }
+
+    void begin(Vec2 p) {
+        if (open_) done_ += open_->points.size();
+        subpaths_.emplace_back();
+        open_ = &subpaths_.back();
+        open_->points.push_back(m_.apply(p));
+    }
+    void ensure() {  // a drawing command right after Z starts again at the subpath's start
+        if (!open_) begin(cur_);
+    }
+    bool bad(char cmd) {
+        why_ = std::string("path data: bad arguments of '") + cmd + "' at offset " + std::to_string(sc_.i);
+        return false;
+    }
+
+    std::string_view d_;
+    Scanner sc_;
+    const Matrix& m_;
+    double tol_;
+    std::vector<Polyline>& subpaths_;
+    std::string& why_;
+    Vec2 cur_{0, 0}, start_{0, 0}, lastCtrl_{0, 0};
+    char prev_ = 0;
+    Polyline* open_ = nullptr;
+    std::size_t done_ = 0;  // points of the subpaths before the open one
+};
+
+}  // namespace
+
+bool flattenPath(std::string_view d, const Matrix& m, double tol, std::size_t budget, std::vector<Polyline>& subpaths,
+                 std::string& why) {
+    return PathFlattener(d, m, tol, subpaths, why).run(budget);
 }
 
 std::string ellipsePath(double cx, double cy, double rx, double ry) {

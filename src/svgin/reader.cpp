@@ -69,10 +69,11 @@ Props properties(const pugi::xml_node& n) {
 }
 
 double unitValue(const std::string& s, double fallback) {
-    char* end = nullptr;
-    double v = std::strtod(s.c_str(), &end);
-    if (end == s.c_str() || !std::isfinite(v)) return fallback;
-    if (*end == '%') v /= 100;
+    const std::string_view t = svgin::trim(s);
+    double v = 0;
+    const std::size_t used = svgin::scanNumber(t, v);
+    if (used == 0) return fallback;
+    if (used < t.size() && t[used] == '%') v /= 100;
     return std::clamp(v, 0.0, 1.0);
 }
 

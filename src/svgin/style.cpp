@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "util/number.hpp"
+
 namespace vac::svgin {
 
 namespace {
@@ -186,16 +188,54 @@ bool channel(std::string_view s, double& v) {
     s = trim(s);
     bool percent = !s.empty() && s.back() == '%';
     if (percent) s.remove_suffix(1);
-    std::string t(s);
-    char* end = nullptr;
-    v = std::strtod(t.c_str(), &end);
-    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v)) return false;
+    if (s.empty() || scanNumber(s, v) != s.size()) return false;
     if (percent) v = v * 255 / 100;
     v = std::clamp(v, 0.0, 255.0);
     return true;
 }
 
 }  // namespace
+
+std::size_t scanNumber(std::string_view s, double& v) {
+    auto digits = [&](std::size_t& j) {
+        const std::size_t from = j;
+        while (j < s.size() && s[j] >= '0' && s[j] <= '9') ++j;
+        return j - from;
+    };
+    std::size_t j = 0;
+    const bool negative = j < s.size() && s[j] == '-';
+    if (j < s.size() && (s[j] == '+' || s[j] == '-')) ++j;
+    const std::size_t intFrom = j, intDigits = digits(j);
+    std::size_t fracFrom = j, fracDigits = 0;
+    if (j < s.size() && s[j] == '.') {
+        fracFrom = ++j;
+        fracDigits = digits(j);
+    }
+    if (intDigits + fracDigits == 0) return 0;
+    std::size_t expFrom = j, expEnd = j;
+    if (j < s.size() && (s[j] == 'e' || s[j] == 'E')) {
+        std::size_t k = j + 1;
+        if (k < s.size() && (s[k] == '+' || s[k] == '-')) ++k;
+        if (digits(k) > 0) expFrom = j + 1, expEnd = j = k;
+    }
+    // The same number in the grammar of spec 7.6, which the library's scanner converts.
+    std::string t;
+    t.reserve(j + 3);
+    if (negative) t += '-';
+    if (intDigits) t.append(s.substr(intFrom, intDigits));
+    else t += '0';
+    if (fracDigits) t.append(".").append(s.substr(fracFrom, fracDigits));
+    if (expEnd > expFrom) {
+        t += 'e';
+        const std::string_view e = s.substr(expFrom, expEnd - expFrom);
+        t.append(e[0] == '+' ? e.substr(1) : e);
+    }
+    const char* p = t.data();
+    double value = 0;
+    if (detail::scanNumber(p, t.data() + t.size(), value) != detail::NumberStatus::Ok) return 0;
+    v = value;
+    return j;
+}
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
@@ -240,7 +280,9 @@ bool parseColor(std::string_view text, Color& out) {
             double a = 0;
             if (!channel(parts[3], a)) return false;
             std::string_view p = trim(parts[3]);
-            c.a = p.back() == '%' ? a / 255 : std::clamp(std::strtod(std::string(p).c_str(), nullptr), 0.0, 1.0);
+            double alpha = 0;
+            scanNumber(p, alpha);  // channel() read it whole
+            c.a = p.back() == '%' ? a / 255 : std::clamp(alpha, 0.0, 1.0);
         }
         out = c;
         return true;
@@ -280,11 +322,11 @@ bool parsePaint(std::string_view text, Paint& out) {
 }
 
 bool parseLength(std::string_view text, double& out) {
-    std::string t(trim(text));
-    char* end = nullptr;
-    double v = std::strtod(t.c_str(), &end);
-    if (t.empty() || end == t.c_str() || !std::isfinite(v)) return false;
-    std::string unit = lower(trim(std::string_view(end)));
+    const std::string_view t = trim(text);
+    double v = 0;
+    const std::size_t used = scanNumber(t, v);
+    if (used == 0) return false;
+    std::string unit = lower(trim(t.substr(used)));
     double f = 0;
     if (unit.empty() || unit == "px") f = 1;
     else if (unit == "mm") f = 96 / 25.4;

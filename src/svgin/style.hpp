@@ -27,4 +27,11 @@ bool parseLength(std::string_view text, double& out);
 
 std::string_view trim(std::string_view s);
 
+/// The number of SVG and CSS at the start of `text` (no leading space):
+///   ["+" | "-"] (digit+ ["." digit*] | "." digit+) [("e" | "E") ["+" | "-"] digit+]
+/// converted to the nearest double whatever the C locale (strtod would read "1.5" as 1 in a
+/// locale whose decimal mark is a comma). Returns how many characters it used, 0 when `text`
+/// does not start with a number or the number is beyond the doubles (then `v` is unchanged).
+std::size_t scanNumber(std::string_view text, double& v);
+
 }  // namespace vac::svgin

@@ -3,8 +3,10 @@
 // in code goes through that component's encoding and back. Prints "<component>: ok".
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 #include <vac/builder.hpp>
+#include <vac/number.hpp>
 #include <vac/validate.hpp>
 #if VAC_CONSUMER_XML
 #include <vac/xml.hpp>
@@ -20,6 +22,11 @@
 #endif
 
 int main() {
+    // The number functions are part of the core component.
+    double parsed = 0;
+    std::string formatted;
+    vac::formatNumber(0.1, formatted);
+    if (!vac::parseNumber(formatted, parsed) || parsed != 0.1) return 1;
     vac::Document doc;
     doc.layers.emplace_back();
     vac::LayerBuilder b(doc, 0);
@@ -48,7 +55,7 @@ int main() {
     const char* name = "vpaint";
     std::string bytes;
     if (!vac::writeVec(doc, {}, bytes)) return 1;
-    back = vac::readVec(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
+    back = vac::readVec(std::string_view(bytes), {}, readDiags);  // bytes the caller keeps
 #elif VAC_CONSUMER_SVGIN
     // An SVG picture becomes a key drawing, and the animation builder makes a VAC of it.
     const char* name = "svgin";
@@ -65,7 +72,7 @@ int main() {
     vac::WriteOptions options;
     options.format = vac::Format::Binary;
     if (!vac::encodeDocument(doc, options, bytes)) return 1;
-    back = vac::readDocument(std::vector<char>(bytes.begin(), bytes.end()), {}, readDiags);
+    back = vac::readDocument(std::string_view(bytes), {}, readDiags);  // read where the bytes lie
 #endif
     if (!back.ok() || readDiags.hasErrors() || back.document.cellCount() != doc.cellCount() ||
         !vac::validate(back.document, {}, readDiags).valid()) {
