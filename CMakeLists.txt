@@ -17,7 +17,7 @@ if(BUILD_SHARED_LIBS)
 endif()
 option(VAC_BUILD_TOOLS "Build the command-line tools" ${VAC_TOP_LEVEL})
 option(VAC_BUILD_TESTS "Build the tests" ${VAC_TOP_LEVEL})
-option(VAC_BUILD_BINARY "Build the binary encoding (needs Protobuf and zlib)" ON)
+option(VAC_BUILD_BINARY "Build the binary encoding (needs zlib; its tests need Protobuf)" ON)
 option(VAC_BUILD_FUZZERS "Build the fuzz targets (libFuzzer with clang, replay main otherwise)" ${_vac_in_tree})
 option(VAC_BUILD_BENCH "Build the benchmarks (needs Google Benchmark)" OFF)
 option(VAC_BUILD_PYTHON "Build the Python package vac (needs pybind11 and the Python headers)" OFF)
@@ -49,8 +49,11 @@ include(cmake/VacTargets.cmake)
 
 find_package(pugixml 1.13 REQUIRED)
 if(VAC_BUILD_BINARY)
-  find_package(Protobuf REQUIRED)
   find_package(ZLIB REQUIRED)
+  # Only the tests (the independent oracle) and the benchmarks use libprotobuf.
+  if(VAC_BUILD_TESTS OR VAC_BUILD_BENCH)
+    find_package(Protobuf REQUIRED)
+  endif()
 endif()
 
 configure_file(include/vac/version.hpp.in ${PROJECT_BINARY_DIR}/include/vac/version.hpp @ONLY)
@@ -111,7 +114,7 @@ vac_add_library(xml
 target_link_libraries(vac_xml PUBLIC vac_core PRIVATE vac_util pugixml::pugixml)
 list(APPEND VAC_LIBRARIES vac_xml)
 
-# vac::binary: the binary encoding (Protobuf and zlib stay private).
+# vac::binary: the binary encoding (zlib stays private).
 if(VAC_BUILD_BINARY)
   add_subdirectory(src/binary)
   list(APPEND VAC_LIBRARIES vac_binary)
@@ -137,7 +140,7 @@ list(APPEND VAC_LIBRARIES vac_svgin)
 
 # vac::io: one entry point that reads or writes any encoding built here, detected from the
 # content. It links every encoding, so it is its own component: an XML-only consumer
-# uses vac::xml and needs neither Protobuf nor zlib.
+# uses vac::xml and does not need zlib.
 vac_add_library(io
   src/io/io.cpp)
 target_link_libraries(vac_io PUBLIC ${VAC_LIBRARIES})

@@ -17,8 +17,8 @@ vac_check_listed("bench/*_bench.cpp" ${_listed})
 
 # binary_bench also times a bare Protobuf parse and a bare pugixml parse as reference limits.
 if(TARGET binary_bench AND TARGET vac_binary)
-  target_link_libraries(binary_bench PRIVATE protobuf::libprotobuf pugixml::pugixml ZLIB::ZLIB)
-  target_include_directories(binary_bench PRIVATE ${VAC_BINARY_PROTO_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(binary_bench PRIVATE vac_proto pugixml::pugixml ZLIB::ZLIB)
+  target_include_directories(binary_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   # The write through libprotobuf messages (the tests' oracle) as the reference writer.
   target_sources(binary_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/binary_oracle.cpp)
 endif()

@@ -14,7 +14,6 @@ get_property(VAC_COMPONENTS GLOBAL PROPERTY VAC_COMPONENTS)
 # module. Needed by a consumer only when the libraries are static.
 set(_vac_third_party
   pugixml::pugixml pugixml pugixml
-  protobuf::libprotobuf Protobuf protobuf
   ZLIB::ZLIB ZLIB zlib)
 
 # The pkg-config files are relocatable: the prefix is found from where the file is.

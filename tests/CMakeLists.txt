@@ -93,11 +93,11 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/reports.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/compile_fail.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/docs.cmake)
 
-# The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code.
+# The binary encoding's tests (binary_test.cpp) also parse payloads with the generated code,
+# the independent oracle (the library itself does not link libprotobuf).
 if(TARGET vac_binary)
   target_sources(vac_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/binary_oracle.cpp)
-  target_link_libraries(vac_tests PRIVATE protobuf::libprotobuf)
-  target_include_directories(vac_tests PRIVATE ${VAC_BINARY_PROTO_DIR})
+  target_link_libraries(vac_tests PRIVATE vac_proto)
   target_compile_definitions(vac_tests PRIVATE VAC_HAVE_BINARY=1)
 endif()
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The binary encoding of .vac (spec/binary.md, chapter 10): a framed container (signature,
 // version, feature flags, compression, lengths, CRC-32) around a Protobuf payload
-// (spec/vac.proto). Protobuf and zlib stay private to the library.
+// (spec/vac.proto), read and written by the library itself; zlib stays private to it.
 #pragma once
 
 #include <string>

@@ -8,9 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <type_traits>
-
-#include <google/protobuf/arena.h>
 
 #include "binary/check.hpp"
 #include "binary/codec.hpp"
@@ -18,7 +15,6 @@
 #include "binary/crc.hpp"
 #include "binary/time_index.hpp"
 #include "binary/wire.hpp"
-#include "vac.pb.h"
 #include "util/write_check.hpp"
 #include "vac/version.hpp"
 
@@ -32,70 +28,13 @@ using namespace binary;
 // over level 1 and deflates much slower (figures: binary.md 10.7).
 constexpr int kDefaultLevel = 1;
 
-google::protobuf::ArenaOptions arenaOptions() {
-    google::protobuf::ArenaOptions o;
-    o.start_block_size = 64 << 10;
-    o.max_block_size = 16 << 20;  // few, large blocks for large documents
-    return o;
-}
-
-template <class M>
-bool parses(std::string_view bytes) {
-    google::protobuf::Arena arena(arenaOptions());
-    M* m = google::protobuf::Arena::CreateMessage<M>(&arena);
-    return m->ParseFromArray(bytes.data(), static_cast<int>(bytes.size()));
-}
-
-// The generated message of each kind is named as in vac/cells.def.
-bool cellParses(CellKind kind, std::string_view bytes) {
-    return visitKind(kind, [&](auto tag) {
-        using C = typename decltype(tag)::type;
-#define VAC_CELL_KIND(Kind, member, Spatial, Temporal, vecName, pbField, pbNumber, pbMessage) \
-    if constexpr (std::is_same_v<C, Kind>) return parses<pb::Kind>(bytes);
-#include "vac/cells.def"
-        return true;
-    });
-}
-
-// Protobuf says only "failed": find the smallest part that does not parse (spec 10.5).
-void diagnoseParseFailure(std::string_view payload, std::uint64_t base, Diagnostics& diags) {
-    WireError err;
-    std::string path, message;
-    std::uint64_t at = base;
-    bool found = false;
-    auto noLayer = [](std::size_t, std::string_view, std::uint64_t) { return true; };
-    auto cell = [&](std::size_t li, CellKind kind, std::size_t index, std::string_view bytes, std::uint64_t offset) {
-        if (cellParses(kind, bytes)) return true;
-        path = "/layers[" + std::to_string(li) + "]/" + kCellField[kind] + "[" + std::to_string(index) + "]";
-        message = std::string("the cell is not a well-formed vac.pb.") + kCellMessage[kind] + " message";
-        at = base + offset;
-        found = true;
-        return false;
-    };
-    bool walked = walkPayload(payload, noLayer, cell, err);
-    if (!walked && !found) {
-        path = err.path;
-        message = err.message;
-        at = base + err.offset;
-        found = true;
-    }
-    if (!found) {
-        auto layer = [&](std::size_t li, std::string_view bytes, std::uint64_t offset) {
-            if (parses<pb::Layer>(bytes)) return true;
-            path = "/layers[" + std::to_string(li) + "]";
-            message = "the layer is not a well-formed vac.pb.Layer message";
-            at = base + offset;
-            found = true;
-            return false;
-        };
-        auto anyCell = [](std::size_t, CellKind, std::size_t, std::string_view, std::uint64_t) { return true; };
-        walkPayload(payload, layer, anyCell, err);
-    }
-    if (!found) message = "the payload is not a well-formed vac.pb.Document message";
+// A malformed payload gives BAD_PAYLOAD and nothing else, where it fails first (spec 10.5.4).
+void reportMalformed(std::string_view payload, std::uint64_t base, Diagnostics& diags) {
+    const WireError err = diagnoseMalformed(payload);
     Location loc;
-    loc.offset = at;
-    loc.path = path;
-    diags.report(Code::BadPayload, path.empty() ? message : path + ": " + message, loc);
+    loc.offset = base + err.offset;
+    loc.path = err.path;
+    diags.report(Code::BadPayload, err.path.empty() ? err.message : err.path + ": " + err.message, loc);
 }
 
 // A full reader does not need the time index, but checks it (spec 10.9.6) so that a lying
@@ -262,7 +201,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
 
     // First pass: well-formed, within the layer and cell limits (before the model allocates
     // anything for them, spec 8.3), and where each layer and cell starts. A malformed payload
-    // is narrowed down by libprotobuf, the reference for what parses (spec 10.5.4).
+    // is narrowed down by the same walk over the schema (spec 10.5.4).
     const Scan scan = scanPayload(payload, kHeaderSize, lim, r.sourceMap);
     if (scan.limited) return fail(scan.limit, ReadStatus::LimitExceeded, kHeaderSize + scan.limitAt, scan.limitMessage);
     bool wellFormed = scan.wellFormed;
@@ -277,7 +216,7 @@ ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagno
         r.document.versionMajor = major;
         r.document.versionMinor = minor;
         r.sourceMap = SourceMap();
-        diagnoseParseFailure(payload, kHeaderSize, diags);
+        reportMalformed(payload, kHeaderSize, diags);
         r.status = ReadStatus::SyntaxError;
     }
     return r;

@@ -111,44 +111,38 @@ bool content(M m, const Byte* b, const Byte* e, int depth) {
     }
 }
 
+// `depth`: what is left of the nesting budget at this message (spec 10.4.5 rule 6).
 bool wellFormed(M m, const Byte* p, const Byte* end, int depth) {
     if (depth < 0) return false;
     while (p < end) {
-        std::uint64_t t = 0, n = 0;
-        if (!wire::tag(p, end, t)) return false;
-        switch (static_cast<unsigned>(t & 7)) {
-            case wire::kVarint:
-                if (!wire::varint(p, end, n)) return false;
-                break;
-            case wire::kFixed64:
-            case wire::kFixed32: {
-                std::size_t size = (t & 7) == wire::kFixed64 ? 8 : 4;
-                if (static_cast<std::size_t>(end - p) < size) return false;
-                p += size;
-                break;
-            }
-            case wire::kLen:
-                if (!wire::length(p, end, n) || !content(inside(m, t >> 3), p, p + n, depth)) return false;
-                p += n;
-                break;
-            case wire::kStartGroup:
-                if (!wire::skipGroup(p, end, t >> 3, depth)) return false;
-                break;
-            default: return false;
-        }
+        wire::Field x;
+        if (wire::next(p, end, x, depth) != wire::Fault::None) return false;
+        if (x.type == wire::kLen && !content(inside(m, x.number), x.bytes.b, x.bytes.e, depth)) return false;
     }
     return true;
 }
 
 const Byte* bytesOf(std::string_view s) { return reinterpret_cast<const Byte*>(s.data()); }
 
+M messageOf(Message m) {
+    static constexpr M kMessages[] = {M::Document, M::Layer,           M::KeyVertex,     M::KeyEdge,
+                                      M::KeyFace,  M::InbetweenVertex, M::InbetweenEdge, M::InbetweenFace};
+    return kMessages[static_cast<int>(m)];
+}
+
 }  // namespace
 
+Message cellMessage(CellKind kind) {
+    return static_cast<Message>(static_cast<int>(Message::KeyVertex) + static_cast<int>(kCellFieldNumber[kind] - kFirstCellField));
+}
+
+bool wellFormed(Message m, std::string_view bytes, int depth) {
+    return wellFormed(messageOf(m), bytesOf(bytes), bytesOf(bytes) + bytes.size(), depth);
+}
+
 bool cellWellFormed(CellKind kind, std::string_view bytes) {
-    static constexpr PerKind<M> kinds = {
-        {M::KeyVertex, M::KeyEdge, M::KeyFace, M::InbetweenVertex, M::InbetweenEdge, M::InbetweenFace}};
     if (!isCellKind(kind)) return true;
-    return wellFormed(kinds[kind], bytesOf(bytes), bytesOf(bytes) + bytes.size(), wire::kMaxDepth - 2);
+    return wellFormed(cellMessage(kind), bytes, wire::kMaxDepth - 2);
 }
 
 bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceMap& map) {
@@ -230,6 +224,31 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
         });
     if (!walked && !s.limited) s.wellFormed = false;
     return s;
+}
+
+WireError diagnoseMalformed(std::string_view payload) {
+    WireError err;
+    auto noLayer = [](std::size_t, std::string_view, std::uint64_t) { return true; };
+    auto cell = [&](std::size_t li, CellKind kind, std::size_t index, std::string_view bytes, std::uint64_t offset) {
+        if (wellFormed(cellMessage(kind), bytes)) return true;
+        wire::describe(err, offset,
+                       "/layers[" + std::to_string(li) + "]/" + kCellField[kind] + "[" + std::to_string(index) + "]",
+                       std::string("the cell is not a well-formed vac.pb.") + kCellMessage[kind] + " message");
+        return false;
+    };
+    // The first malformed cell, or the first fault of the document and layer levels, in
+    // payload order.
+    if (!walkPayload(payload, noLayer, cell, err)) return err;
+    auto layer = [&](std::size_t li, std::string_view bytes, std::uint64_t offset) {
+        if (wellFormed(Message::Layer, bytes)) return true;
+        wire::describe(err, offset, "/layers[" + std::to_string(li) + "]",
+                       "the layer is not a well-formed vac.pb.Layer message");
+        return false;
+    };
+    auto anyCell = [](std::size_t, CellKind, std::size_t, std::string_view, std::uint64_t) { return true; };
+    if (!walkPayload(payload, layer, anyCell, err)) return err;
+    wire::describe(err, 0, "", "the payload is not a well-formed vac.pb.Document message");
+    return err;
 }
 
 }  // namespace vac::binary

@@ -29,8 +29,22 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
 /// True when every cell of `map` is well-formed (`payload` starts at file offset `base`).
 bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceMap& map);
 
-/// True when `bytes` is a well-formed message of the given cell kind, with every
-/// sub-message and packed array of vac.proto well-formed.
+/// True when `bytes` is a well-formed message of the given cell kind inside a document
+/// (two levels down), with every sub-message and packed array of vac.proto well-formed.
 bool cellWellFormed(CellKind kind, std::string_view bytes);
+
+/// The messages of vac.proto whose well-formedness the reader decides on its own.
+enum class Message { Document, Layer, KeyVertex, KeyEdge, KeyFace, InbetweenVertex, InbetweenEdge, InbetweenFace };
+Message cellMessage(CellKind kind);
+
+/// True when `bytes` is a well-formed message `m` (spec 10.4.5 rule 6), from the schema of
+/// vac.proto: which fields of each message are sub-messages and packed arrays. `depth` is
+/// the nesting budget: kMaxDepth for a message parsed on its own.
+bool wellFormed(Message m, std::string_view bytes, int depth = wire::kMaxDepth);
+
+/// Where a malformed payload fails (spec 10.5.4): the first malformed cell or fault of the
+/// document and layer levels in payload order, else the first malformed layer, else the
+/// payload itself (offset 0, empty path). Offsets are payload offsets.
+WireError diagnoseMalformed(std::string_view payload);
 
 }  // namespace vac::binary

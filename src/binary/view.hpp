@@ -22,14 +22,9 @@
 
 namespace vac::binary::view {
 
-using Byte = unsigned char;
-
-struct Span {
-    const Byte* b = nullptr;
-    const Byte* e = nullptr;
-    std::size_t size() const { return static_cast<std::size_t>(e - b); }
-    std::string_view str() const { return wire::view(b, e); }
-};
+using Byte = wire::Byte;
+using Span = wire::Span;
+using Field = wire::Field;  ///< one field as the walk meets it (groups: type 3)
 
 /// A message: the concatenation of its occurrences. A singular sub-message is found again
 /// by its field numbers from the enclosing repeated element or the document (`root`), so that
@@ -51,49 +46,14 @@ struct Msg {
     void each(F&& f) const;
 };
 
-/// One field as the walk meets it.
-struct Field {
-    std::uint32_t number = 0;
-    unsigned type = 0;
-    std::uint64_t value = 0;  // varint
-    Span bytes;               // length-delimited, or the 8 / 4 bytes of a fixed value
-};
-
-/// Calls f(Field) for each field of a span (groups: type 3, bytes unset). False when the
-/// span is not a well-formed message (the walk stops there).
+/// Calls f(Field) for each field of a span. False when the span is not a well-formed
+/// message (the walk stops there).
 template <class F>
 bool eachField(Span s, F&& f) {
     const Byte* p = s.b;
     while (p < s.e) {
-        std::uint64_t tag = 0;
-        if (!wire::tag(p, s.e, tag)) return false;
         Field x;
-        x.number = static_cast<std::uint32_t>(tag >> 3);
-        x.type = static_cast<unsigned>(tag & 7);
-        switch (x.type) {
-            case wire::kVarint:
-                if (!wire::varint(p, s.e, x.value)) return false;
-                break;
-            case wire::kFixed64:
-            case wire::kFixed32: {
-                std::size_t n = x.type == wire::kFixed64 ? 8 : 4;
-                if (static_cast<std::size_t>(s.e - p) < n) return false;
-                x.bytes = Span{p, p + n};
-                p += n;
-                break;
-            }
-            case wire::kLen: {
-                std::uint64_t n = 0;
-                if (!wire::length(p, s.e, n)) return false;
-                x.bytes = Span{p, p + n};
-                p += n;
-                break;
-            }
-            case wire::kStartGroup:
-                if (!wire::skipGroup(p, s.e, x.number, wire::kMaxDepth)) return false;
-                break;
-            default: return false;
-        }
+        if (wire::next(p, s.e, x, wire::kMaxDepth) != wire::Fault::None) return false;
         f(x);
     }
     return true;

@@ -9,34 +9,23 @@ void describe(WireError& err, std::uint64_t offset, const std::string& path, std
     err.message = std::move(message);
 }
 
-bool skipGroup(const unsigned char*& p, const unsigned char* end, std::uint64_t number, int depth) {
-    if (--depth < 0) return false;
-    while (p < end) {
-        std::uint64_t t = 0, n = 0;
-        if (!tag(p, end, t)) return false;
-        switch (static_cast<unsigned>(t & 7)) {
-            case kVarint:
-                if (!varint(p, end, n)) return false;
-                break;
-            case kFixed64:
-            case kFixed32: {
-                std::size_t size = (t & 7) == kFixed64 ? 8 : 4;
-                if (static_cast<std::size_t>(end - p) < size) return false;
-                p += size;
-                break;
-            }
-            case kLen:
-                if (!length(p, end, n)) return false;
-                p += n;
-                break;
-            case kStartGroup:
-                if (!skipGroup(p, end, t >> 3, depth)) return false;
-                break;
-            case kEndGroup: return (t >> 3) == number;
-            default: return false;
-        }
+std::string faultMessage(Fault f, const Field& x) {
+    const std::string field = "field " + std::to_string(x.number);
+    switch (f) {
+        case Fault::Tag: return "the field tag is a truncated or overlong varint";
+        case Fault::FieldNumber: return "field number " + std::to_string(x.number) + " is not valid";
+        case Fault::Varint: return field + ": truncated varint";
+        case Fault::Fixed: return field + ": truncated fixed-size value";
+        case Fault::Length: return field + ": truncated or overlong length";
+        case Fault::PastEnd:
+            return field + " declares " + std::to_string(x.value) + " bytes, but only " +
+                   std::to_string(x.bytes.size()) + " are left in its message";
+        case Fault::Group: return field + ": a malformed or unterminated group";
+        case Fault::WireType:
+            return field + " has wire type " + std::to_string(x.type) + ", which cannot start a field";
+        case Fault::None: break;
     }
-    return false;  // no end tag
+    return {};
 }
 
 }  // namespace vac::binary::wire

@@ -90,82 +90,120 @@ inline bool countVarints(const unsigned char* p, const unsigned char* end, std::
     return run == 0;
 }
 
+using Byte = unsigned char;
+
+/// Bytes of the payload (a message, a packed array, a value).
+struct Span {
+    const Byte* b = nullptr;
+    const Byte* e = nullptr;
+    std::size_t size() const { return static_cast<std::size_t>(e - b); }
+    std::string_view str() const {
+        return std::string_view(reinterpret_cast<const char*>(b), static_cast<std::size_t>(e - b));
+    }
+};
+
+/// One field as the walker meets it.
+struct Field {
+    std::uint32_t number = 0;
+    unsigned type = 0;
+    std::uint64_t value = 0;  // a varint's value; a length that runs past its message (Fault::PastEnd)
+    Span bytes;               // the value's bytes: a length-delimited field's content, a group's body
+};
+
+/// Why the bytes at a field's tag are not a well-formed field (spec 10.4.5 rule 6).
+enum class Fault : unsigned char {
+    None,
+    Tag,          // the tag is a truncated varint or longer than 5 bytes
+    FieldNumber,  // the tag is 2^32 or more, or names field 0
+    Varint,       // a varint value is truncated or longer than 10 bytes
+    Fixed,        // a fixed-size value is cut short
+    Length,       // a length is truncated, longer than 5 bytes or 2^31 or more
+    PastEnd,      // a length runs past its message
+    Group,        // a group is malformed, unterminated or nested too deep
+    WireType      // wire type 4 outside a group, 6 or 7
+};
+
+Fault skipGroup(const Byte*& p, const Byte* end, std::uint32_t number, int depth);
+
+/// The one walker of the wire format: reads the field that starts at p (p < end) into x and
+/// moves p past it. `depth` is what is left of the nesting budget (kMaxDepth for a message
+/// parsed on its own, one less at each level below): a group takes one level. On a fault p
+/// is left inside the field, and x holds what was read of it.
+inline Fault next(const Byte*& p, const Byte* end, Field& x, int depth) {
+    const Byte* start = p;
+    std::uint64_t t = 0;
+    if (!varint(p, end, t) || p - start > 5) return Fault::Tag;
+    x.number = static_cast<std::uint32_t>(t >> 3);
+    x.type = static_cast<unsigned>(t & 7);
+    if (x.number == 0 || (t >> 32) != 0) return Fault::FieldNumber;
+    const Byte* v = p;
+    switch (x.type) {
+        case kVarint:
+            if (!varint(p, end, x.value)) return Fault::Varint;
+            break;
+        case kFixed64:
+        case kFixed32: {
+            const std::size_t size = x.type == kFixed64 ? 8 : 4;
+            if (static_cast<std::size_t>(end - p) < size) return Fault::Fixed;
+            p += size;
+            break;
+        }
+        case kLen: {
+            if (!varint(p, end, x.value) || p - v > 5 || x.value >= (std::uint64_t{1} << 31)) return Fault::Length;
+            v = p;
+            if (x.value > static_cast<std::uint64_t>(end - p)) {
+                x.bytes = Span{p, end};
+                return Fault::PastEnd;
+            }
+            p += x.value;
+            break;
+        }
+        case kStartGroup: {
+            const Fault f = skipGroup(p, end, x.number, depth);
+            if (f != Fault::None) return f;
+            break;
+        }
+        default: return Fault::WireType;
+    }
+    x.bytes = Span{v, p};
+    return Fault::None;
+}
+
 /// Skips the rest of a group (after its start tag) up to its matching end tag. Groups are
 /// not used by vac.proto, but a conforming parser skips them as unknown fields.
-bool skipGroup(const unsigned char*& p, const unsigned char* end, std::uint64_t number, int depth);
+inline Fault skipGroup(const Byte*& p, const Byte* end, std::uint32_t number, int depth) {
+    if (--depth < 0) return Fault::Group;
+    while (p < end) {
+        Field x;
+        const Fault f = next(p, end, x, depth);
+        if (f == Fault::WireType && x.type == kEndGroup) return x.number == number ? Fault::None : Fault::Group;
+        if (f != Fault::None) return Fault::Group;
+    }
+    return Fault::Group;  // no end tag
+}
 
 void describe(WireError& err, std::uint64_t offset, const std::string& path, std::string message);
+
+/// The text of a fault of the field whose tag is at `x` (spec 10.5.4).
+std::string faultMessage(Fault f, const Field& x);
 
 /// Calls f(field, type, valueBegin, valueEnd, tagOffset) for each field of one message
 /// (`base` = offset of `bytes` in the payload). False, with `err` set, for a malformed field
 /// or when f returns false.
 template <class F>
 bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireError& err, F&& f) {
-    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
-    const unsigned char* p = b;
-    const unsigned char* end = b + bytes.size();
+    const auto* b = reinterpret_cast<const Byte*>(bytes.data());
+    const Byte* p = b;
+    const Byte* end = b + bytes.size();
     while (p < end) {
         const std::uint64_t at = base + static_cast<std::uint64_t>(p - b);
-        std::uint64_t t = 0;
-        const unsigned char* tagStart = p;
-        if (!varint(p, end, t) || p - tagStart > 5) {
-            describe(err, at, path, "the field tag is a truncated or overlong varint");
+        Field x;
+        const Fault fault = next(p, end, x, kMaxDepth);
+        if (fault != Fault::None) {
+            describe(err, at, path, faultMessage(fault, x));
             return false;
         }
-        const std::uint64_t field = t >> 3;
-        const unsigned type = static_cast<unsigned>(t & 7);
-        if (field == 0 || field > 536870911) {
-            describe(err, at, path, "field number " + std::to_string(field) + " is not valid");
-            return false;
-        }
-        const unsigned char* v = p;
-        std::uint64_t n = 0;
-        switch (type) {
-            case kVarint:
-                if (!varint(p, end, n)) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": truncated varint");
-                    return false;
-                }
-                break;
-            case kFixed64:
-            case kFixed32: {
-                std::size_t size = type == kFixed64 ? 8 : 4;
-                if (static_cast<std::size_t>(end - p) < size) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": truncated fixed-size value");
-                    return false;
-                }
-                p += size;
-                break;
-            }
-            case kLen: {
-                const unsigned char* lengthStart = p;
-                if (!varint(p, end, n) || p - lengthStart > 5 || n >= (std::uint64_t{1} << 31)) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": truncated or overlong length");
-                    return false;
-                }
-                if (n > static_cast<std::uint64_t>(end - p)) {
-                    describe(err, at, path,
-                             "field " + std::to_string(field) + " declares " + std::to_string(n) + " bytes, but only " +
-                                 std::to_string(end - p) + " are left in its message");
-                    return false;
-                }
-                v = p;
-                p += n;
-                break;
-            }
-            case kStartGroup:
-                if (!skipGroup(p, end, field, kMaxDepth)) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": a malformed or unterminated group");
-                    return false;
-                }
-                break;  // f sees type 3: an unknown field whatever its number
-            default:
-                describe(err, at, path,
-                         "field " + std::to_string(field) + " has wire type " + std::to_string(type) +
-                             ", which cannot start a field");
-                return false;
-        }
-        if (!f(field, type, v, p, at)) return false;
+        if (!f(std::uint64_t{x.number}, x.type, x.bytes.b, x.bytes.e, at)) return false;
     }
     return true;
 }
