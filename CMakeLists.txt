@@ -51,7 +51,7 @@ find_package(pugixml 1.13 REQUIRED)
 if(VAC_BUILD_BINARY)
   find_package(ZLIB REQUIRED)
   # Only the tests (the independent oracle) and the benchmarks use libprotobuf.
-  if(VAC_BUILD_TESTS OR VAC_BUILD_BENCH)
+  if((VAC_BUILD_TESTS AND NOT BUILD_SHARED_LIBS) OR VAC_BUILD_BENCH)
     find_package(Protobuf REQUIRED)
   endif()
 endif()

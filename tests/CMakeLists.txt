@@ -15,6 +15,7 @@ set(VAC_TEST_SOURCES
   animation_test.cpp
   binary_index_test.cpp
   binary_test.cpp
+  binary_wire_test.cpp
   builder_test.cpp
   conformance_coverage_test.cpp
   eval_test.cpp
