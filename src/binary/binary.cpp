@@ -66,100 +66,143 @@ void checkIndexOnFullRead(std::string_view payload, const Document& doc, Diagnos
 
 }  // namespace
 
-ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, bool checkCrc, Diagnostics& diags,
-                                  Header& h) {
-    auto fail = [&](Code code, ReadStatus status, std::uint64_t offset, std::string msg) {
-        Location loc;
-        loc.offset = offset;
-        diags.report(code, std::move(msg), loc);
-        return status;
-    };
+namespace {
+
+// Why a container is refused: the code, the status and where in the header.
+struct Refusal {
+    Code code = Code::BadMagic;
+    ReadStatus status = ReadStatus::SyntaxError;
+    std::uint64_t offset = 0;
+    std::string message;
+};
+
+bool refuse(Refusal& r, Code code, ReadStatus status, std::uint64_t offset, std::string message) {
+    r = Refusal{code, status, offset, std::move(message)};
+    return false;
+}
+
+std::string versionOf(const Header& h) { return std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor); }
+
+// Chapter 8: the input as given counts against the byte limit, as in XML; 10.2: the
+// signature, then a whole fixed header.
+bool checkFraming(std::string_view bytes, const Limits& lim, Refusal& r) {
     const std::size_t size = bytes.size();
     const char* b = bytes.data();
-    // Chapter 8: the input as given counts against the byte limit, as in XML.
     if (size > lim.maxBytes)
-        return fail(
-            Code::LimitBytes, ReadStatus::LimitExceeded, 0,
+        return refuse(
+            r, Code::LimitBytes, ReadStatus::LimitExceeded, 0,
             "the input has " + std::to_string(size) + " bytes, more than the limit of " + std::to_string(lim.maxBytes));
-
-    // 10.2: signature, then the fixed header.
     if (size < sizeof kMagic || std::memcmp(b, kMagic, sizeof kMagic) != 0) {
         if (size < sizeof kMagic && (size == 0 || std::memcmp(b, kMagic, size) == 0))
-            return fail(Code::Truncated, ReadStatus::SyntaxError, size, "the input ends inside the 8-byte signature");
+            return refuse(r, Code::Truncated, ReadStatus::SyntaxError, size,
+                          "the input ends inside the 8-byte signature");
         if (size >= 4 && std::memcmp(b, kMagic, 4) == 0)
-            return fail(Code::BadMagic, ReadStatus::SyntaxError, 4,
-                        "the signature's bytes 4-7 are not 0D 0A 1A 0A: the file was damaged, typically by a "
-                        "text-mode transfer that converted line endings");
-        return fail(Code::BadMagic, ReadStatus::SyntaxError, 0,
-                    "the input does not start with the .vac binary signature 89 56 41 43 0D 0A 1A 0A");
+            return refuse(r, Code::BadMagic, ReadStatus::SyntaxError, 4,
+                          "the signature's bytes 4-7 are not 0D 0A 1A 0A: the file was damaged, typically by a "
+                          "text-mode transfer that converted line endings");
+        return refuse(r, Code::BadMagic, ReadStatus::SyntaxError, 0,
+                      "the input does not start with the .vac binary signature 89 56 41 43 0D 0A 1A 0A");
     }
     if (size < kHeaderSize)
-        return fail(Code::Truncated, ReadStatus::SyntaxError, size,
-                    "the input ends after " + std::to_string(size) + " bytes, inside the " +
-                        std::to_string(kHeaderSize) + "-byte header");
-    h = decodeHeader(b);
-    const std::string version = std::to_string(h.versionMajor) + "." + std::to_string(h.versionMinor);
+        return refuse(r, Code::Truncated, ReadStatus::SyntaxError, size,
+                      "the input ends after " + std::to_string(size) + " bytes, inside the " +
+                          std::to_string(kHeaderSize) + "-byte header");
+    return true;
+}
+
+// 10.3: the payload length against the stored length and the limits.
+bool checkLengths(const Header& h, const Limits& lim, Refusal& r) {
+    const bool zlib = h.compression == static_cast<std::uint32_t>(Compression::Zlib);
+    if (!zlib && h.payloadLength != h.storedLength)
+        return refuse(r, Code::BadCompressedData, ReadStatus::SyntaxError, kOffPayloadLength,
+                      "the payload is stored uncompressed, but its two lengths differ (" +
+                          std::to_string(h.storedLength) + " and " + std::to_string(h.payloadLength) + ")");
+    const std::uint64_t ratio = lim.maxCompressionRatio;
+    if (zlib && (h.payloadLength > lim.maxBytes || h.payloadLength / ratio > h.storedLength ||
+                 (h.payloadLength / ratio == h.storedLength && h.payloadLength % ratio)))
+        return refuse(r, Code::LimitDecompressed, ReadStatus::LimitExceeded, kOffPayloadLength,
+                      "the payload inflates to " + std::to_string(h.payloadLength) + " bytes from " +
+                          std::to_string(h.storedLength) + ": beyond the limit of " + std::to_string(lim.maxBytes) +
+                          " bytes or the ratio limit of " + std::to_string(lim.maxCompressionRatio));
+    if (h.payloadLength > static_cast<std::uint64_t>(INT_MAX))
+        return refuse(r, Code::LimitBytes, ReadStatus::LimitExceeded, kOffPayloadLength,
+                      "the payload has " + std::to_string(h.payloadLength) +
+                          " bytes; one Protobuf message cannot exceed 2147483647");
+    return true;
+}
+
+// 10.2, 10.3: the header's version, flags and compression, then its two lengths against
+// the `left` bytes after the header and the limits.
+bool checkHeader(const Header& h, std::uint64_t left, const Limits& lim, Refusal& r) {
     if (h.versionMajor != VAC_FORMAT_VERSION_MAJOR)
-        return fail(Code::UnsupportedVersion, ReadStatus::UnsupportedVersion, kOffVersionMajor,
-                    "format version " + version + " is not supported: this reader reads " +
-                        std::to_string(VAC_FORMAT_VERSION_MAJOR) + ".x");
-    const bool newerMinor = h.versionMinor > VAC_FORMAT_VERSION_MINOR;
+        return refuse(r, Code::UnsupportedVersion, ReadStatus::UnsupportedVersion, kOffVersionMajor,
+                      "format version " + versionOf(h) + " is not supported: this reader reads " +
+                          std::to_string(VAC_FORMAT_VERSION_MAJOR) + ".x");
     if (h.flags & ~kKnownFlags) {
         char hex[16];
         std::snprintf(hex, sizeof hex, "0x%08x", static_cast<unsigned>(h.flags & ~kKnownFlags));
-        return fail(Code::UnknownFlag, ReadStatus::SyntaxError, kOffFlags,
-                    std::string("the header sets feature flags ") + hex + " that this reader does not know");
+        return refuse(r, Code::UnknownFlag, ReadStatus::SyntaxError, kOffFlags,
+                      std::string("the header sets feature flags ") + hex + " that this reader does not know");
     }
     if (h.compression != static_cast<std::uint32_t>(Compression::None) &&
         h.compression != static_cast<std::uint32_t>(Compression::Zlib))
-        return fail(Code::UnknownCompression, ReadStatus::SyntaxError, kOffCompression,
-                    "compression method " + std::to_string(h.compression) + " is not defined (0 none, 1 zlib)");
-    const std::uint64_t left = size - kHeaderSize;
+        return refuse(r, Code::UnknownCompression, ReadStatus::SyntaxError, kOffCompression,
+                      "compression method " + std::to_string(h.compression) + " is not defined (0 none, 1 zlib)");
     if (h.storedLength > left)
-        return fail(Code::LengthBeyondFile, ReadStatus::SyntaxError, kOffStoredLength,
-                    "the header declares a payload of " + std::to_string(h.storedLength) + " bytes, but only " +
-                        std::to_string(left) + " follow the header (the file is cut short or the length is corrupt)");
-    const bool zlib = h.compression == static_cast<std::uint32_t>(Compression::Zlib);
-    if (!zlib && h.payloadLength != h.storedLength)
-        return fail(Code::BadCompressedData, ReadStatus::SyntaxError, kOffPayloadLength,
-                    "the payload is stored uncompressed, but its two lengths differ (" +
-                        std::to_string(h.storedLength) + " and " + std::to_string(h.payloadLength) + ")");
-    if (zlib &&
-        (h.payloadLength > lim.maxBytes || h.payloadLength / lim.maxCompressionRatio > h.storedLength ||
-         (h.payloadLength / lim.maxCompressionRatio == h.storedLength && h.payloadLength % lim.maxCompressionRatio)))
-        return fail(Code::LimitDecompressed, ReadStatus::LimitExceeded, kOffPayloadLength,
-                    "the payload inflates to " + std::to_string(h.payloadLength) + " bytes from " +
-                        std::to_string(h.storedLength) + ": beyond the limit of " + std::to_string(lim.maxBytes) +
-                        " bytes or the ratio limit of " + std::to_string(lim.maxCompressionRatio));
-    if (h.payloadLength > static_cast<std::uint64_t>(INT_MAX))
-        return fail(Code::LimitBytes, ReadStatus::LimitExceeded, kOffPayloadLength,
-                    "the payload has " + std::to_string(h.payloadLength) +
-                        " bytes; one Protobuf message cannot exceed 2147483647");
-    const std::string_view stored(b + kHeaderSize, static_cast<std::size_t>(h.storedLength));
+        return refuse(r, Code::LengthBeyondFile, ReadStatus::SyntaxError, kOffStoredLength,
+                      "the header declares a payload of " + std::to_string(h.storedLength) + " bytes, but only " +
+                          std::to_string(left) +
+                          " follow the header (the file is cut short or the length is corrupt)");
+    return checkLengths(h, lim, r);
+}
+
+// 10.2: the CRC-32 of the stored payload (a range reader may skip it: `checkCrc`).
+bool checkChecksum(std::string_view stored, const Header& h, bool checkCrc, Refusal& r) {
     const std::uint32_t crc = checkCrc ? crc32Of(stored) : h.crc;
-    if (crc != h.crc) {
-        char msg[128];
-        std::snprintf(msg, sizeof msg, "the CRC-32 of the stored payload is %08x, the header says %08x",
-                      static_cast<unsigned>(crc), static_cast<unsigned>(h.crc));
-        return fail(Code::BadChecksum, ReadStatus::SyntaxError, kOffCrc, msg);
-    }
+    if (crc == h.crc) return true;
+    char msg[128];
+    std::snprintf(msg, sizeof msg, "the CRC-32 of the stored payload is %08x, the header says %08x",
+                  static_cast<unsigned>(crc), static_cast<unsigned>(h.crc));
+    return refuse(r, Code::BadChecksum, ReadStatus::SyntaxError, kOffCrc, msg);
+}
+
+// The warnings of a container that is read: bytes after the payload, a newer minor version.
+void reportContainerWarnings(const Header& h, std::uint64_t left, Diagnostics& diags) {
     if (h.storedLength < left) {
         Location loc;
         loc.offset = kHeaderSize + h.storedLength;
         diags.report(Code::TrailingBytes,
                      std::to_string(left - h.storedLength) + " bytes follow the payload the header declares", loc);
     }
-    if (newerMinor) {
+    if (h.versionMinor > VAC_FORMAT_VERSION_MINOR) {
         Location loc;
         loc.offset = kOffVersionMinor;
         diags.report(Code::NewerMinorVersion,
-                     "format version " + version + " is newer than this reader (" +
+                     "format version " + versionOf(h) + " is newer than this reader (" +
                          std::to_string(VAC_FORMAT_VERSION_MAJOR) + "." + std::to_string(VAC_FORMAT_VERSION_MINOR) +
                          "): fields this reader does not know are ignored",
                      loc);
     }
+}
 
-    return ReadStatus::Ok;
+}  // namespace
+
+ReadStatus binary::checkContainer(std::string_view bytes, const Limits& lim, bool checkCrc, Diagnostics& diags,
+                                  Header& h) {
+    Refusal r;
+    if (checkFraming(bytes, lim, r)) {
+        h = decodeHeader(bytes.data());
+        const std::uint64_t left = bytes.size() - kHeaderSize;
+        if (checkHeader(h, left, lim, r) &&
+            checkChecksum(bytes.substr(kHeaderSize, static_cast<std::size_t>(h.storedLength)), h, checkCrc, r)) {
+            reportContainerWarnings(h, left, diags);
+            return ReadStatus::Ok;
+        }
+    }
+    Location loc;
+    loc.offset = r.offset;
+    diags.report(r.code, std::move(r.message), loc);
+    return r.status;
 }
 
 ReadResult readBinary(std::string_view bytes, const ReadOptions& options, Diagnostics& diags) {
