@@ -152,9 +152,9 @@ bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceM
         for (CellKind kind : kCellKinds)
             for (std::uint64_t at : lm.cells[kind]) {
                 const Byte* p = b + (at - base);
-                std::uint64_t tag = 0, n = 0;
-                if (!wire::varint(p, end, tag) || !wire::length(p, end, n)) return false;
-                if (!cellWellFormed(kind, wire::view(p, p + n))) return false;
+                wire::Field x;
+                if (wire::next(p, end, x, wire::kMaxDepth - 1) != wire::Fault::None) return false;
+                if (!cellWellFormed(kind, x.bytes.str())) return false;
             }
     return true;
 }

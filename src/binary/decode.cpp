@@ -540,11 +540,9 @@ private:
     // The bytes of the cell whose field tag is at file offset `at` (from the first pass).
     v::Span cellBytes(std::uint64_t at) const {
         const v::Byte* p = payload_ + (at - c_.payloadOffset);
-        std::uint64_t tag = 0, n = 0;
-        if (!wire::varint(p, payloadEnd_, tag) || !wire::varint(p, payloadEnd_, n) ||
-            n > static_cast<std::uint64_t>(payloadEnd_ - p))
-            return v::Span{p, p};
-        return v::Span{p, p + n};
+        v::Field x;
+        if (wire::next(p, payloadEnd_, x, wire::kMaxDepth - 1) != wire::Fault::None) return v::Span{p, p};
+        return x.bytes;
     }
     template <class View, class C, class F>
     void eachCell(std::vector<C>& out, F&& f) {

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
-// A walk over the Protobuf wire format of a payload (spec 10.4), independent of the
-// generated code: it finds where each layer and cell starts (for the source map), and
-// narrows down where a payload that fails to parse is malformed (spec 10.5.4).
+// The one walker of the Protobuf wire format (spec 10.4.5), independent of any generated
+// code. `next` reads one field and says which fault of rule 6 stops it, if any; on it are
+// built `fields` (a message's fields, with the text of a fault), the views of the direct
+// decoder (view.hpp), the well-formedness of each message of vac.proto from its schema and
+// the first pass over a payload (check.cpp), and the narrowing down of a malformed payload
+// (spec 10.5.4). What a field holds (a sub-message, a packed array, opaque bytes) is the
+// schema's business, not the walker's.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +30,7 @@ enum Type : unsigned { kVarint = 0, kFixed64 = 1, kLen = 2, kStartGroup = 3, kEn
 /// Nesting of messages and groups a reader accepts (libprotobuf's default; spec 10.4.5).
 inline constexpr int kMaxDepth = 100;
 
+/// A varint of at most 10 bytes (bits beyond 64 are dropped, as Protobuf parsers do).
 inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
     v = 0;
     for (int shift = 0; shift < 64; shift += 7) {
@@ -35,20 +40,6 @@ inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint6
         if (!(b & 0x80)) return true;
     }
     return false;
-}
-
-/// A tag or a length: a varint of at most 5 bytes below 2^32 (a tag) or 2^31 (a length), as
-/// Protobuf parsers read them (spec 10.4.5).
-inline bool varint32(const unsigned char*& p, const unsigned char* end, std::uint64_t& v, std::uint64_t bound) {
-    const unsigned char* start = p;
-    if (!varint(p, end, v)) return false;
-    return p - start <= 5 && v < bound;
-}
-inline bool tag(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
-    return varint32(p, end, v, std::uint64_t{1} << 32) && (v >> 3) != 0;
-}
-inline bool length(const unsigned char*& p, const unsigned char* end, std::uint64_t& n) {
-    return varint32(p, end, n, std::uint64_t{1} << 31) && n <= static_cast<std::uint64_t>(end - p);
 }
 
 /// Eight bytes as a little-endian integer, in one load (the byte loop is not always folded).
