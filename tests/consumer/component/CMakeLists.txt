@@ -6,7 +6,8 @@ project(vac_component_consumer LANGUAGES CXX)
 find_package(vac 0.1 REQUIRED COMPONENTS ${COMPONENT})
 
 # Nothing the component does not need is loaded: no other vac component (beyond those it
-# links), no vac::vac, and no Protobuf or zlib unless it is the binary encoding's.
+# links), no vac::vac, no Protobuf (no library links it), and no zlib unless it is the binary
+# encoding's.
 set(needs_core core xml binary vpaint svgin io)
 set(needs_xml xml vpaint io)
 set(needs_binary binary io)
@@ -24,8 +25,11 @@ endforeach()
 if(NOT COMPONENT STREQUAL "io" AND TARGET vac::vac)
   message(FATAL_ERROR "find_package(vac COMPONENTS ${COMPONENT}) also loaded vac::vac")
 endif()
-if(NOT COMPONENT MATCHES "^(binary|io)$" AND (TARGET protobuf::libprotobuf OR TARGET ZLIB::ZLIB))
-  message(FATAL_ERROR "find_package(vac COMPONENTS ${COMPONENT}) needed Protobuf or zlib")
+if(TARGET protobuf::libprotobuf)
+  message(FATAL_ERROR "find_package(vac COMPONENTS ${COMPONENT}) needed Protobuf, which no library links")
+endif()
+if(NOT COMPONENT MATCHES "^(binary|io)$" AND TARGET ZLIB::ZLIB)
+  message(FATAL_ERROR "find_package(vac COMPONENTS ${COMPONENT}) needed zlib")
 endif()
 
 add_executable(consumer main.cpp)
