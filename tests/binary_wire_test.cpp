@@ -23,11 +23,11 @@ using binary::Message;
 
 namespace {
 
-constexpr Message kMessages[] = {Message::Document,        Message::Layer,         Message::KeyVertex,
-                                 Message::KeyEdge,         Message::KeyFace,       Message::InbetweenVertex,
-                                 Message::InbetweenEdge,   Message::InbetweenFace};
-constexpr const char* kNames[] = {"Document",        "Layer",         "KeyVertex",    "KeyEdge", "KeyFace",
-                                  "InbetweenVertex", "InbetweenEdge", "InbetweenFace"};
+constexpr Message kMessages[] = {Message::Document,      Message::Layer,        Message::KeyVertex,
+                                 Message::KeyEdge,       Message::KeyFace,      Message::InbetweenVertex,
+                                 Message::InbetweenEdge, Message::InbetweenFace};
+constexpr const char* kNames[] = {"Document", "Layer",           "KeyVertex",     "KeyEdge",
+                                  "KeyFace",  "InbetweenVertex", "InbetweenEdge", "InbetweenFace"};
 
 template <class T>
 bool parses(const std::string& bytes) {
@@ -88,12 +88,13 @@ struct Agreement {
             const std::string part(reinterpret_cast<const char*>(b), static_cast<std::size_t>(e - b));
             expect(part, what + " (a part)");
             binary::WireError inner;
-            binary::wire::fields(part, 0, "", inner, [&](std::uint64_t, unsigned u, const auto* cb, const auto* ce, auto) {
-                if (u == binary::wire::kLen)
-                    expect(std::string(reinterpret_cast<const char*>(cb), static_cast<std::size_t>(ce - cb)),
-                           what + " (a part of a part)");
-                return true;
-            });
+            binary::wire::fields(
+                part, 0, "", inner, [&](std::uint64_t, unsigned u, const auto* cb, const auto* ce, auto) {
+                    if (u == binary::wire::kLen)
+                        expect(std::string(reinterpret_cast<const char*>(cb), static_cast<std::size_t>(ce - cb)),
+                               what + " (a part of a part)");
+                    return true;
+                });
             return true;
         });
     }
@@ -189,20 +190,34 @@ TEST(BinaryWalker, AgreesWithLibprotobufOnTheEdgesOfRule6) {
     Agreement a;
     const std::string ten(9, '\x80');
     const std::vector<std::string> cases = {
-        tag(1, 0) + ten + "\x01",                          // a 10-byte varint
-        tag(1, 0) + ten + "\x80\x01",                      // an 11-byte varint
-        std::string("\x88\x80\x80\x80\x00\x00", 6),        // a 5-byte tag
-        std::string("\x88\x80\x80\x80\x80\x00\x00", 7),    // a 6-byte tag
-        std::string("\xf8\xff\xff\xff\x0f\x00", 6),        // the largest field number
+        tag(1, 0) + ten + "\x01",                            // a 10-byte varint
+        tag(1, 0) + ten + "\x80\x01",                        // an 11-byte varint
+        std::string("\x88\x80\x80\x80\x00\x00", 6),          // a 5-byte tag
+        std::string("\x88\x80\x80\x80\x80\x00\x00", 7),      // a 6-byte tag
+        std::string("\xf8\xff\xff\xff\x0f\x00", 6),          // the largest field number
         tag(1, 2) + std::string("\xff\xff\xff\xff\x07", 5),  // a length of 2^31 - 1, past the end
         tag(1, 2) + std::string("\x80\x80\x80\x80\x08", 5),  // a length of 2^31
-        tag(1, 4), tag(1, 6), tag(1, 7), std::string(1, '\0'),
-        tag(5, 1) + "1234567", tag(5, 5) + "123",
-        tag(100, 3) + tag(100, 4), tag(100, 3) + tag(101, 4), tag(100, 3),
-        len(8, "\x80"), len(9, "1234567"), len(9, "12345678"),  // packed arrays of KeyVertex
-        len(10, "\x80"), len(12, ten + "\x80\x01"),            // of Layer
-        len(15, len(1, len(1, "a") + tag(2, 7))),              // an Extras / Attribute at fault
-        len(1, "\x80"), len(2, "\x80"), len(3, "\x80"), len(4, "\x80"), len(5, "\x80"), len(7, "\x80"),
+        tag(1, 4),
+        tag(1, 6),
+        tag(1, 7),
+        std::string(1, '\0'),
+        tag(5, 1) + "1234567",
+        tag(5, 5) + "123",
+        tag(100, 3) + tag(100, 4),
+        tag(100, 3) + tag(101, 4),
+        tag(100, 3),
+        len(8, "\x80"),
+        len(9, "1234567"),
+        len(9, "12345678"),  // packed arrays of KeyVertex
+        len(10, "\x80"),
+        len(12, ten + "\x80\x01"),                 // of Layer
+        len(15, len(1, len(1, "a") + tag(2, 7))),  // an Extras / Attribute at fault
+        len(1, "\x80"),
+        len(2, "\x80"),
+        len(3, "\x80"),
+        len(4, "\x80"),
+        len(5, "\x80"),
+        len(7, "\x80"),
     };
     for (const std::string& c : cases) a.expectWithParts(c, "edge case");
     // Nesting: groups alone, and inside a cell inside a layer inside a document.

@@ -151,8 +151,7 @@ bool checkHeader(const Header& h, std::uint64_t left, const Limits& lim, Refusal
     if (h.storedLength > left)
         return refuse(r, Code::LengthBeyondFile, ReadStatus::SyntaxError, kOffStoredLength,
                       "the header declares a payload of " + std::to_string(h.storedLength) + " bytes, but only " +
-                          std::to_string(left) +
-                          " follow the header (the file is cut short or the length is corrupt)");
+                          std::to_string(left) + " follow the header (the file is cut short or the length is corrupt)");
     return checkLengths(h, lim, r);
 }
 

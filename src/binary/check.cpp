@@ -133,7 +133,8 @@ M messageOf(Message m) {
 }  // namespace
 
 Message cellMessage(CellKind kind) {
-    return static_cast<Message>(static_cast<int>(Message::KeyVertex) + static_cast<int>(kCellFieldNumber[kind] - kFirstCellField));
+    return static_cast<Message>(static_cast<int>(Message::KeyVertex) +
+                                static_cast<int>(kCellFieldNumber[kind] - kFirstCellField));
 }
 
 bool wellFormed(Message m, std::string_view bytes, int depth) {
