@@ -152,10 +152,7 @@ bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceM
     for (const SourceMap::LayerMap& lm : map.layers)
         for (CellKind kind : kCellKinds)
             for (std::uint64_t at : lm.cells[kind]) {
-                const Byte* p = b + (at - base);
-                wire::Field x;
-                if (wire::next(p, end, x, wire::kMaxDepth - 1) != wire::Fault::None) return false;
-                if (!cellWellFormed(kind, x.bytes.str())) return false;
+                if (!cellWellFormed(kind, wire::valueAt(b + (at - base), end).str())) return false;
             }
     return true;
 }

@@ -538,12 +538,7 @@ private:
     }
 
     // The bytes of the cell whose field tag is at file offset `at` (from the first pass).
-    v::Span cellBytes(std::uint64_t at) const {
-        const v::Byte* p = payload_ + (at - c_.payloadOffset);
-        v::Field x;
-        if (wire::next(p, payloadEnd_, x, wire::kMaxDepth - 1) != wire::Fault::None) return v::Span{p, p};
-        return x.bytes;
-    }
+    v::Span cellBytes(std::uint64_t at) const { return wire::valueAt(payload_ + (at - c_.payloadOffset), payloadEnd_); }
     template <class View, class C, class F>
     void eachCell(std::vector<C>& out, F&& f) {
         const CellKind kind = View::kKind;

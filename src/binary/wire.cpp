@@ -9,6 +9,17 @@ void describe(WireError& err, std::uint64_t offset, const std::string& path, std
     err.message = std::move(message);
 }
 
+Fault skipGroup(const Byte*& p, const Byte* end, std::uint32_t number, int depth) {
+    if (--depth < 0) return Fault::Group;
+    while (p < end) {
+        Field x;
+        const Fault f = next(p, end, x, depth);
+        if (f == Fault::WireType && x.type == kEndGroup) return x.number == number ? Fault::None : Fault::Group;
+        if (f != Fault::None) return Fault::Group;
+    }
+    return Fault::Group;  // no end tag
+}
+
 std::string faultMessage(Fault f, const Field& x) {
     const std::string field = "field " + std::to_string(x.number);
     switch (f) {

@@ -114,6 +114,9 @@ enum class Fault : unsigned char {
     WireType      // wire type 4 outside a group, 6 or 7
 };
 
+/// Skips the rest of a group (after its start tag) up to its matching end tag, within the
+/// nesting budget `depth`. Groups are not used by vac.proto, but a conforming parser skips them
+/// as unknown fields (out of line: the rare case, and it keeps `next` a leaf).
 Fault skipGroup(const Byte*& p, const Byte* end, std::uint32_t number, int depth);
 
 /// The one walker of the wire format: reads the field that starts at p (p < end) into x and
@@ -160,17 +163,12 @@ inline Fault next(const Byte*& p, const Byte* end, Field& x, int depth) {
     return Fault::None;
 }
 
-/// Skips the rest of a group (after its start tag) up to its matching end tag. Groups are
-/// not used by vac.proto, but a conforming parser skips them as unknown fields.
-inline Fault skipGroup(const Byte*& p, const Byte* end, std::uint32_t number, int depth) {
-    if (--depth < 0) return Fault::Group;
-    while (p < end) {
-        Field x;
-        const Fault f = next(p, end, x, depth);
-        if (f == Fault::WireType && x.type == kEndGroup) return x.number == number ? Fault::None : Fault::Group;
-        if (f != Fault::None) return Fault::Group;
-    }
-    return Fault::Group;  // no end tag
+/// The content of the length-delimited field whose tag is at p, a field that a walk already
+/// found well-formed (a cell at its source-map offset); empty if it is not one after all.
+inline Span valueAt(const Byte* p, const Byte* end) {
+    std::uint64_t t = 0, n = 0;
+    if (!varint(p, end, t) || !varint(p, end, n) || n > static_cast<std::uint64_t>(end - p)) return Span{p, p};
+    return Span{p, p + n};
 }
 
 void describe(WireError& err, std::uint64_t offset, const std::string& path, std::string message);
