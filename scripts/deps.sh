@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(
   g++ clang cmake ninja-build pkg-config ccache binutils
-  libpugixml-dev libprotobuf-dev protobuf-compiler zlib1g-dev
+  libpugixml-dev zlib1g-dev
+  libprotobuf-dev protobuf-compiler  # the tests' oracle and the benchmarks; no library links it
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-utils librsvg2-bin libpng-dev python3
   chromium
