@@ -538,14 +538,7 @@ private:
     }
 
     // The bytes of the cell whose field tag is at file offset `at` (from the first pass).
-    v::Span cellBytes(std::uint64_t at) const {
-        const v::Byte* p = payload_ + (at - c_.payloadOffset);
-        std::uint64_t tag = 0, n = 0;
-        if (!wire::varint(p, payloadEnd_, tag) || !wire::varint(p, payloadEnd_, n) ||
-            n > static_cast<std::uint64_t>(payloadEnd_ - p))
-            return v::Span{p, p};
-        return v::Span{p, p + n};
-    }
+    v::Span cellBytes(std::uint64_t at) const { return wire::valueAt(payload_ + (at - c_.payloadOffset), payloadEnd_); }
     template <class View, class C, class F>
     void eachCell(std::vector<C>& out, F&& f) {
         const CellKind kind = View::kKind;

@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
-// A walk over the Protobuf wire format of a payload (spec 10.4), independent of the
-// generated code: it finds where each layer and cell starts (for the source map), and
-// narrows down where a payload that fails to parse is malformed (spec 10.5.4).
+// The one walker of the Protobuf wire format (spec 10.4.5), independent of any generated
+// code. `next` reads one field and says which fault of rule 6 stops it, if any; on it are
+// built `fields` (a message's fields, with the text of a fault), the views of the direct
+// decoder (view.hpp), the well-formedness of each message of vac.proto from its schema and
+// the first pass over a payload (check.cpp), and the narrowing down of a malformed payload
+// (spec 10.5.4). What a field holds (a sub-message, a packed array, opaque bytes) is the
+// schema's business, not the walker's.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +30,7 @@ enum Type : unsigned { kVarint = 0, kFixed64 = 1, kLen = 2, kStartGroup = 3, kEn
 /// Nesting of messages and groups a reader accepts (libprotobuf's default; spec 10.4.5).
 inline constexpr int kMaxDepth = 100;
 
+/// A varint of at most 10 bytes (bits beyond 64 are dropped, as Protobuf parsers do).
 inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
     v = 0;
     for (int shift = 0; shift < 64; shift += 7) {
@@ -35,20 +40,6 @@ inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint6
         if (!(b & 0x80)) return true;
     }
     return false;
-}
-
-/// A tag or a length: a varint of at most 5 bytes below 2^32 (a tag) or 2^31 (a length), as
-/// Protobuf parsers read them (spec 10.4.5).
-inline bool varint32(const unsigned char*& p, const unsigned char* end, std::uint64_t& v, std::uint64_t bound) {
-    const unsigned char* start = p;
-    if (!varint(p, end, v)) return false;
-    return p - start <= 5 && v < bound;
-}
-inline bool tag(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
-    return varint32(p, end, v, std::uint64_t{1} << 32) && (v >> 3) != 0;
-}
-inline bool length(const unsigned char*& p, const unsigned char* end, std::uint64_t& n) {
-    return varint32(p, end, n, std::uint64_t{1} << 31) && n <= static_cast<std::uint64_t>(end - p);
 }
 
 /// Eight bytes as a little-endian integer, in one load (the byte loop is not always folded).
@@ -90,82 +81,118 @@ inline bool countVarints(const unsigned char* p, const unsigned char* end, std::
     return run == 0;
 }
 
-/// Skips the rest of a group (after its start tag) up to its matching end tag. Groups are
-/// not used by vac.proto, but a conforming parser skips them as unknown fields.
-bool skipGroup(const unsigned char*& p, const unsigned char* end, std::uint64_t number, int depth);
+using Byte = unsigned char;
+
+/// Bytes of the payload (a message, a packed array, a value).
+struct Span {
+    const Byte* b = nullptr;
+    const Byte* e = nullptr;
+    std::size_t size() const { return static_cast<std::size_t>(e - b); }
+    std::string_view str() const {
+        return std::string_view(reinterpret_cast<const char*>(b), static_cast<std::size_t>(e - b));
+    }
+};
+
+/// One field as the walker meets it.
+struct Field {
+    std::uint32_t number = 0;
+    unsigned type = 0;
+    std::uint64_t value = 0;  // a varint's value; a length that runs past its message (Fault::PastEnd)
+    Span bytes;               // the value's bytes: a length-delimited field's content, a group's body
+};
+
+/// Why the bytes at a field's tag are not a well-formed field (spec 10.4.5 rule 6).
+enum class Fault : unsigned char {
+    None,
+    Tag,          // the tag is a truncated varint or longer than 5 bytes
+    FieldNumber,  // the tag is 2^32 or more, or names field 0
+    Varint,       // a varint value is truncated or longer than 10 bytes
+    Fixed,        // a fixed-size value is cut short
+    Length,       // a length is truncated, longer than 5 bytes or 2^31 or more
+    PastEnd,      // a length runs past its message
+    Group,        // a group is malformed, unterminated or nested too deep
+    WireType      // wire type 4 outside a group, 6 or 7
+};
+
+/// Skips the rest of a group (after its start tag) up to its matching end tag, within the
+/// nesting budget `depth`. Groups are not used by vac.proto, but a conforming parser skips them
+/// as unknown fields (out of line: the rare case, and it keeps `next` a leaf).
+Fault skipGroup(const Byte*& p, const Byte* end, std::uint32_t number, int depth);
+
+/// The one walker of the wire format: reads the field that starts at p (p < end) into x and
+/// moves p past it. `depth` is what is left of the nesting budget (kMaxDepth for a message
+/// parsed on its own, one less at each level below): a group takes one level. On a fault p
+/// is left inside the field, and x holds what was read of it.
+inline Fault next(const Byte*& p, const Byte* end, Field& x, int depth) {
+    const Byte* start = p;
+    std::uint64_t t = 0;
+    if (!varint(p, end, t) || p - start > 5) return Fault::Tag;
+    x.number = static_cast<std::uint32_t>(t >> 3);
+    x.type = static_cast<unsigned>(t & 7);
+    if (x.number == 0 || (t >> 32) != 0) return Fault::FieldNumber;
+    const Byte* v = p;
+    switch (x.type) {
+        case kVarint:
+            if (!varint(p, end, x.value)) return Fault::Varint;
+            break;
+        case kFixed64:
+        case kFixed32: {
+            const std::size_t size = x.type == kFixed64 ? 8 : 4;
+            if (static_cast<std::size_t>(end - p) < size) return Fault::Fixed;
+            p += size;
+            break;
+        }
+        case kLen: {
+            if (!varint(p, end, x.value) || p - v > 5 || x.value >= (std::uint64_t{1} << 31)) return Fault::Length;
+            v = p;
+            if (x.value > static_cast<std::uint64_t>(end - p)) {
+                x.bytes = Span{p, end};
+                return Fault::PastEnd;
+            }
+            p += x.value;
+            break;
+        }
+        case kStartGroup: {
+            const Fault f = skipGroup(p, end, x.number, depth);
+            if (f != Fault::None) return f;
+            break;
+        }
+        default: return Fault::WireType;
+    }
+    x.bytes = Span{v, p};
+    return Fault::None;
+}
+
+/// The content of the length-delimited field whose tag is at p, a field that a walk already
+/// found well-formed (a cell at its source-map offset); empty if it is not one after all.
+inline Span valueAt(const Byte* p, const Byte* end) {
+    std::uint64_t t = 0, n = 0;
+    if (!varint(p, end, t) || !varint(p, end, n) || n > static_cast<std::uint64_t>(end - p)) return Span{p, p};
+    return Span{p, p + n};
+}
 
 void describe(WireError& err, std::uint64_t offset, const std::string& path, std::string message);
+
+/// The text of a fault of the field whose tag is at `x` (spec 10.5.4).
+std::string faultMessage(Fault f, const Field& x);
 
 /// Calls f(field, type, valueBegin, valueEnd, tagOffset) for each field of one message
 /// (`base` = offset of `bytes` in the payload). False, with `err` set, for a malformed field
 /// or when f returns false.
 template <class F>
 bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireError& err, F&& f) {
-    const auto* b = reinterpret_cast<const unsigned char*>(bytes.data());
-    const unsigned char* p = b;
-    const unsigned char* end = b + bytes.size();
+    const auto* b = reinterpret_cast<const Byte*>(bytes.data());
+    const Byte* p = b;
+    const Byte* end = b + bytes.size();
     while (p < end) {
         const std::uint64_t at = base + static_cast<std::uint64_t>(p - b);
-        std::uint64_t t = 0;
-        const unsigned char* tagStart = p;
-        if (!varint(p, end, t) || p - tagStart > 5) {
-            describe(err, at, path, "the field tag is a truncated or overlong varint");
+        Field x;
+        const Fault fault = next(p, end, x, kMaxDepth);
+        if (fault != Fault::None) {
+            describe(err, at, path, faultMessage(fault, x));
             return false;
         }
-        const std::uint64_t field = t >> 3;
-        const unsigned type = static_cast<unsigned>(t & 7);
-        if (field == 0 || field > 536870911) {
-            describe(err, at, path, "field number " + std::to_string(field) + " is not valid");
-            return false;
-        }
-        const unsigned char* v = p;
-        std::uint64_t n = 0;
-        switch (type) {
-            case kVarint:
-                if (!varint(p, end, n)) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": truncated varint");
-                    return false;
-                }
-                break;
-            case kFixed64:
-            case kFixed32: {
-                std::size_t size = type == kFixed64 ? 8 : 4;
-                if (static_cast<std::size_t>(end - p) < size) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": truncated fixed-size value");
-                    return false;
-                }
-                p += size;
-                break;
-            }
-            case kLen: {
-                const unsigned char* lengthStart = p;
-                if (!varint(p, end, n) || p - lengthStart > 5 || n >= (std::uint64_t{1} << 31)) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": truncated or overlong length");
-                    return false;
-                }
-                if (n > static_cast<std::uint64_t>(end - p)) {
-                    describe(err, at, path,
-                             "field " + std::to_string(field) + " declares " + std::to_string(n) + " bytes, but only " +
-                                 std::to_string(end - p) + " are left in its message");
-                    return false;
-                }
-                v = p;
-                p += n;
-                break;
-            }
-            case kStartGroup:
-                if (!skipGroup(p, end, field, kMaxDepth)) {
-                    describe(err, at, path, "field " + std::to_string(field) + ": a malformed or unterminated group");
-                    return false;
-                }
-                break;  // f sees type 3: an unknown field whatever its number
-            default:
-                describe(err, at, path,
-                         "field " + std::to_string(field) + " has wire type " + std::to_string(type) +
-                             ", which cannot start a field");
-                return false;
-        }
-        if (!f(field, type, v, p, at)) return false;
+        if (!f(std::uint64_t{x.number}, x.type, x.bytes.b, x.bytes.e, at)) return false;
     }
     return true;
 }
