@@ -61,6 +61,16 @@ bool inChild(F&& f, Run& out) {
     return std::sscanf(text.c_str(), "%lf %lf %lf", &out.seconds, &out.rss, &out.cells) == 3;
 }
 
+// The machine's 1-minute load average (the figures of a shared machine need it); -1 if unknown.
+double loadAverage() {
+    double load = -1;
+    if (FILE* f = std::fopen("/proc/loadavg", "r")) {
+        if (std::fscanf(f, "%lf", &load) != 1) load = -1;
+        std::fclose(f);
+    }
+    return load;
+}
+
 double sliceOf(const vac::ReadResult& r, double t) {
     if (!r.ok()) return -1;
     vac::SliceResult s = vac::slice(r.document, t);
@@ -145,9 +155,9 @@ int main() {
     }
     const int repeat = std::getenv("VAC_BENCH_REPEAT") ? std::max(1, std::atoi(std::getenv("VAC_BENCH_REPEAT"))) : 5;
     std::printf("one frame of a long animation; fresh process per run, median of %d, process CPU time\n", repeat);
-    std::printf("%-10s %10s %10s %9s | %10s %10s %9s %9s | %8s %8s | %9s %9s %9s | %9s %9s\n", "corpus", "XML MB",
-                "bin MB", "cells", "XML ms", "bin ms", "open ms", "range ms", "vs XML", "vs bin", "XML RSS", "bin RSS",
-                "range RSS", "range cells", "open RSS");
+    std::printf("%-10s %10s %10s %9s | %10s %10s %9s %9s | %8s %8s | %9s %9s %9s | %9s %9s | %5s\n", "corpus",
+                "XML MB", "bin MB", "cells", "XML ms", "bin ms", "open ms", "range ms", "vs XML", "vs bin", "XML RSS",
+                "bin RSS", "range RSS", "range cells", "open RSS", "load");
     for (unsigned mb : sizes) {
         const CorpusSpec spec{vac::GenPreset::Long, mb};
         Run generated;  // in a child, so that this process stays small for the ones it forks
@@ -179,16 +189,16 @@ int main() {
         const double x = median(v[0]), b = median(v[1]), o = median(v[2]), g = median(v[3]);
         std::printf(
             "%-10s %10.1f %10.1f %9.0f | %10.2f %10.2f %9.3f %9.3f | %8.0f %8.0f | %8.0fM %8.0fM %8.1fM | %9.0f "
-            "%8.1fM\n",
+            "%8.1fM | %5.2f\n",
             spec.name().c_str(), static_cast<double>(std::filesystem::file_size(xml)) / 1e6,
             static_cast<double>(std::filesystem::file_size(indexed)) / 1e6, median(cells[0]), x * 1e3, b * 1e3, o * 1e3,
             g * 1e3, x / g, b / g, median(rss[0]) / 1e6, median(rss[1]) / 1e6, median(rss[3]) / 1e6, median(cells[3]),
-            median(rss[2]) / 1e6);
+            median(rss[2]) / 1e6, loadAverage());
         std::fflush(stdout);
     }
     std::printf(
         "XML ms, bin ms: read the whole file + slice; open ms: open the indexed file (header + index);\n"
         "range ms: open + slice one frame; vs XML, vs bin: their time / range ms; RSS: peak resident bytes;\n"
-        "range cells: cells the frame decoded (cells: of the whole document).\n");
+        "range cells: cells the frame decoded (cells: of the whole document); load: 1-minute load average.\n");
     return 0;
 }

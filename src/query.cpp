@@ -179,62 +179,9 @@ namespace {
 
 // Direct references of a cell that resolve to a cell of an allowed kind.
 void directRefs(const Layer& layer, const IdIndex& index, CellRef ref, std::vector<CellRef>& out) {
-    auto want = [&](Id id, std::initializer_list<CellKind> kinds) {
-        auto r = index.find(id);
-        if (!r) return;
-        for (CellKind k : kinds)
-            if (r->kind == k) {
-                out.push_back(*r);
-                return;
-            }
-    };
-    auto chain = [&](const std::vector<Halfedge>& hs, Id vertex) {
-        if (hs.empty()) want(vertex, {CellKind::KeyVertex});
-        for (const Halfedge& h : hs) want(h.edge, {CellKind::KeyEdge});
-    };
-    switch (ref.kind) {
-        case CellKind::KeyVertex: break;
-        case CellKind::KeyEdge: {
-            const auto& c = layer.keyEdges[ref.index];
-            if (!c.closed) {
-                want(c.start, {CellKind::KeyVertex});
-                want(c.end, {CellKind::KeyVertex});
-            }
-            break;
-        }
-        case CellKind::KeyFace:
-            for (const Cycle& cy : layer.keyFaces[ref.index].cycles) chain(cy.halfedges, cy.vertex);
-            break;
-        case CellKind::InbetweenVertex: {
-            const auto& c = layer.inbetweenVertices[ref.index];
-            want(c.before, {CellKind::KeyVertex});
-            want(c.after, {CellKind::KeyVertex});
-            break;
-        }
-        case CellKind::InbetweenEdge: {
-            const auto& c = layer.inbetweenEdges[ref.index];
-            if (c.closed) {
-                chain(c.beforeCycle.halfedges, c.beforeCycle.vertex);
-                chain(c.afterCycle.halfedges, c.afterCycle.vertex);
-            } else {
-                chain(c.beforePath.halfedges, c.beforePath.vertex);
-                chain(c.afterPath.halfedges, c.afterPath.vertex);
-                for (Id v : c.start.vertices) want(v, {CellKind::InbetweenVertex});
-                for (Id v : c.end.vertices) want(v, {CellKind::InbetweenVertex});
-            }
-            break;
-        }
-        case CellKind::InbetweenFace: {
-            const auto& c = layer.inbetweenFaces[ref.index];
-            for (Id f : c.beforeFaces) want(f, {CellKind::KeyFace});
-            for (Id f : c.afterFaces) want(f, {CellKind::KeyFace});
-            for (const AnimatedCycle& ac : c.cycles)
-                for (const AnimatedCycleNode& n : ac.nodes)
-                    want(n.cell,
-                         {CellKind::KeyVertex, CellKind::KeyEdge, CellKind::InbetweenVertex, CellKind::InbetweenEdge});
-            break;
-        }
-    }
+    forEachReference(layer, ref, [&](Id id, CellKindSet kinds) {
+        if (std::optional<CellRef> r = index.find(id); r && (kinds & kindSet(r->kind))) out.push_back(*r);
+    });
 }
 
 }  // namespace

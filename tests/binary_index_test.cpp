@@ -3,8 +3,10 @@
 // whole, files without an index still read, and every kind of lying index is caught
 // (INDEX_RANGE, INDEX_SPAN) before it could give a wrong slice.
 #if VAC_HAVE_BINARY
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -118,6 +120,39 @@ TEST(BinaryTimeIndex, SlicesOfARangeAreSlicesOfTheWhole) {
     // 120 strokes in chunks of 16 cells: a slice decodes well under the whole.
     EXPECT_LT(decoded / static_cast<double>(times(doc).size()), 0.6)
         << "a slice should decode a part of a long animation";
+}
+
+// The depth order of a range is the whole one restricted to the decoded cells, in the same
+// relative order, also when order_index is explicit and jumps between chunks.
+TEST(BinaryTimeIndex, TheDepthOrderOfARangeIsTheWholeOneRestricted) {
+    for (int shuffle = 0; shuffle < 2; ++shuffle) {
+        Document doc = longDocument();
+        std::vector<CellRef>& order = doc.layers[0].order;
+        if (shuffle) {
+            std::mt19937 rng(7);
+            std::shuffle(order.begin(), order.end(), rng);
+        } else {
+            std::reverse(order.begin(), order.end());
+        }
+        const std::string bytes = indexed(doc, 16);
+        Diagnostics d;
+        auto reader = BinaryRangeReader::fromBytes(bytes, ReadOptions{}, d);
+        ASSERT_TRUE(reader && reader->indexed()) << test::dump(d);
+        const Layer& whole = doc.layers[0];
+        for (double t : times(doc)) {
+            Diagnostics rd;
+            ReadResult part = reader->readRange(t, t, rd);
+            ASSERT_TRUE(part.ok()) << test::dump(rd);
+            const Layer& l = part.document.layers[0];
+            ASSERT_LT(l.order.size(), whole.order.size()) << "t = " << t << ": the range should be a part";
+            const IdIndex index(l);
+            std::vector<CellRef> expected;
+            for (CellRef r : whole.order)
+                if (std::optional<CellRef> p = index.find(whole.idOf(r))) expected.push_back(*p);
+            EXPECT_TRUE(expected == l.order) << "shuffle " << shuffle << ", t = " << t;
+            EXPECT_EQ(vac::test::sliceTextOf(slice(part.document, t).document, t), sliceTextAt(doc, t)) << t;
+        }
+    }
 }
 
 TEST(BinaryTimeIndex, RangesValidateAndReadWithFileOffsets) {

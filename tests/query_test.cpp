@@ -89,6 +89,32 @@ TEST(Query, BoundaryAndStar) {
     EXPECT_EQ(s10, (std::vector<Id>{12, 13, 15}));
 }
 
+TEST(Query, EachReferenceWithTheKindsItMayName) {
+    const Layer& l = animatedLayer();
+    IdIndex index(l);
+    auto refs = [&](Id id) {
+        std::vector<std::pair<Id, CellKindSet>> out;
+        forEachReference(l, ref(index, id), [&](Id r, CellKindSet kinds) { out.emplace_back(r, kinds); });
+        return out;
+    };
+    const CellKindSet kv = kindSet(CellKind::KeyVertex), ke = kindSet(CellKind::KeyEdge),
+                      kf = kindSet(CellKind::KeyFace), iv = kindSet(CellKind::InbetweenVertex),
+                      ie = kindSet(CellKind::InbetweenEdge);
+    using Refs = std::vector<std::pair<Id, CellKindSet>>;
+    EXPECT_EQ(refs(1), Refs{});                                  // a key vertex references nothing
+    EXPECT_EQ(refs(3), (Refs{{1, kv}, {2, kv}}));                // start, end
+    EXPECT_EQ(refs(10), Refs{});                                 // a closed key edge neither
+    EXPECT_EQ(refs(13), (Refs{{10, ke}}));                       // its cycle's halfedge
+    EXPECT_EQ(refs(7), (Refs{{1, kv}, {4, kv}}));                // before, after
+    EXPECT_EQ(refs(9), (Refs{{3, ke}, {6, ke}, {7, iv}, {8, iv}}));  // paths, then animated vertices
+    EXPECT_EQ(refs(12), (Refs{{10, ke}, {11, ke}}));             // before and after cycles
+    EXPECT_EQ(refs(15), (Refs{{13, kf}, {14, kf}, {12, kv | ke | iv | ie}}));  // faces, then nodes
+    // A handle that names no cell references nothing.
+    bool called = false;
+    forEachReference(l, CellRef{CellKind::KeyEdge, 99}, [&](Id, CellKindSet) { called = true; });
+    EXPECT_FALSE(called);
+}
+
 TEST(Version, LibraryAndFormatVersions) {
     EXPECT_EQ(std::string(libraryVersion()), VAC_VERSION_STRING);
     EXPECT_EQ(VAC_VERSION, VAC_VERSION_MAJOR * 10000 + VAC_VERSION_MINOR * 100 + VAC_VERSION_PATCH);

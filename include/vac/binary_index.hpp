@@ -29,8 +29,9 @@ struct TimeChunkInfo {
 };
 
 /// A binary .vac file opened for reading by time (spec 10.9.5). Opening maps the file and
-/// reads its header and time index only, so it costs the same for any file size; each read
-/// then decodes the chunks it needs. The checks of spec 10.9.6 are made before anything is
+/// reads its header and time index only: no cell is decoded, and the cost grows with the
+/// number of index entries (one per about 4096 cells), not with the bytes of the cells; each
+/// read then decodes the chunks it needs. The checks of spec 10.9.6 are made before anything is
 /// returned: a read that meets a lying index (INDEX_RANGE, INDEX_SPAN) fails and returns no
 /// document, no slice and no frame. The payload's CRC-32 is not checked (it needs every byte:
 /// validate a file from an untrusted source once with the full reader).
@@ -59,7 +60,8 @@ public:
     /// False, with INDEX_RANGE or INDEX_SPAN (or the codes that stopped the read), when it does
     /// not hold. True for a file without an index.
     bool checkIndex(Diagnostics& diags) const;
-    /// The index's chunks (empty when not indexed).
+    /// The index's chunks (empty when not indexed), made on the first call (opening does not
+    /// pay for them); the reference stays valid as long as the reader.
     const std::vector<TimeChunkInfo>& chunks() const;
 
     /// The document of the times [t0, t1] (spec 10.9.5): the cells those times need, with the

@@ -58,6 +58,65 @@ bool existsAt(const Layer& layer, const IdIndex& index, CellRef ref, double t);
 /// order they are first referenced. Unresolved ids are skipped.
 std::vector<CellRef> boundary(const Layer& layer, const IdIndex& index, CellRef ref);
 
+/// A set of cell kinds: bit kindSlot(k) for each kind k in it.
+using CellKindSet = unsigned;
+/// The set that holds only `k` (one of the six kinds).
+constexpr CellKindSet kindSet(CellKind k) { return 1u << kindSlot(k); }
+
+/// Calls f(id, kinds) for each id the definition of cell `ref` references (spec 3.2), in the
+/// order boundary() meets them, whether it resolves or not; `kinds` is the set of kinds the
+/// reference may name (an open key edge's `start`: key vertices). Nothing for a handle that
+/// names no cell. The one description of what a cell references: boundary() and the time
+/// index's range reader both walk it.
+template <class F>
+void forEachReference(const Layer& layer, CellRef ref, F&& f) {
+    constexpr CellKindSet kv = kindSet(CellKind::KeyVertex), ke = kindSet(CellKind::KeyEdge),
+                          kf = kindSet(CellKind::KeyFace), iv = kindSet(CellKind::InbetweenVertex),
+                          ie = kindSet(CellKind::InbetweenEdge);
+    if (!layer.contains(ref)) return;
+    auto chain = [&](const std::vector<Halfedge>& hs, Id vertex) {
+        if (hs.empty()) f(vertex, kv);
+        for (const Halfedge& h : hs) f(h.edge, ke);
+    };
+    switch (ref.kind) {
+        case CellKind::KeyVertex: break;
+        case CellKind::KeyEdge: {
+            const KeyEdge& c = layer.keyEdges[ref.index];
+            if (!c.closed) f(c.start, kv), f(c.end, kv);
+            break;
+        }
+        case CellKind::KeyFace:
+            for (const Cycle& cy : layer.keyFaces[ref.index].cycles) chain(cy.halfedges, cy.vertex);
+            break;
+        case CellKind::InbetweenVertex: {
+            const InbetweenVertex& c = layer.inbetweenVertices[ref.index];
+            f(c.before, kv), f(c.after, kv);
+            break;
+        }
+        case CellKind::InbetweenEdge: {
+            const InbetweenEdge& c = layer.inbetweenEdges[ref.index];
+            if (c.closed) {
+                chain(c.beforeCycle.halfedges, c.beforeCycle.vertex);
+                chain(c.afterCycle.halfedges, c.afterCycle.vertex);
+            } else {
+                chain(c.beforePath.halfedges, c.beforePath.vertex);
+                chain(c.afterPath.halfedges, c.afterPath.vertex);
+                for (Id v : c.start.vertices) f(v, iv);
+                for (Id v : c.end.vertices) f(v, iv);
+            }
+            break;
+        }
+        case CellKind::InbetweenFace: {
+            const InbetweenFace& c = layer.inbetweenFaces[ref.index];
+            for (Id id : c.beforeFaces) f(id, kf);
+            for (Id id : c.afterFaces) f(id, kf);
+            for (const AnimatedCycle& ac : c.cycles)
+                for (const AnimatedCycleNode& n : ac.nodes) f(n.cell, kv | ke | iv | ie);
+            break;
+        }
+    }
+}
+
 /// Inverse of boundary(): for every cell, the cells whose boundary contains it.
 class StarIndex {
 public:

@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <array>
+#include <mutex>
+#include <optional>
+#include <unordered_set>
 
 #include "binary/check.hpp"
 #include "binary/codec.hpp"
@@ -100,52 +103,155 @@ void appendVarint(std::string& s, std::uint64_t v) {
     s.append(buf, static_cast<std::size_t>(putVarint(buf, v) - buf));
 }
 
-// The ids a cell references (spec 3.2), resolved or not, each with the kind slots it may
-// name (bit k for kCellKinds[k]).
-enum : unsigned { kKV = 1, kKE = 2, kKF = 4, kIV = 8, kIE = 16 };
-
+// Calls f(v) for each value of a repeated varint field given as pieces, as ValueCursor reads
+// them (a piece's values end at its first varint that does not decode), without its per-value
+// calls: the depth order has one value per cell of the layer.
 template <class F>
-void referencedIds(const Layer& l, CellRef r, F&& f) {
-    auto path = [&](const std::vector<Halfedge>& hs, Id vertex) {
-        for (const Halfedge& h : hs) f(h.edge, kKE);
-        if (hs.empty()) f(vertex, kKV);
-    };
-    switch (r.kind) {
-        case CellKind::KeyVertex: break;
-        case CellKind::KeyEdge: {
-            const KeyEdge& c = l.keyEdges[r.index];
-            if (!c.closed) f(c.start, kKV), f(c.end, kKV);
-            break;
-        }
-        case CellKind::KeyFace:
-            for (const Cycle& cy : l.keyFaces[r.index].cycles) path(cy.halfedges, cy.vertex);
-            break;
-        case CellKind::InbetweenVertex:
-            f(l.inbetweenVertices[r.index].before, kKV), f(l.inbetweenVertices[r.index].after, kKV);
-            break;
-        case CellKind::InbetweenEdge: {
-            const InbetweenEdge& c = l.inbetweenEdges[r.index];
-            if (c.closed) {
-                path(c.beforeCycle.halfedges, c.beforeCycle.vertex);
-                path(c.afterCycle.halfedges, c.afterCycle.vertex);
-            } else {
-                path(c.beforePath.halfedges, c.beforePath.vertex);
-                path(c.afterPath.halfedges, c.afterPath.vertex);
-                for (Id v : c.start.vertices) f(v, kKV | kIV);
-                for (Id v : c.end.vertices) f(v, kKV | kIV);
-            }
-            break;
-        }
-        case CellKind::InbetweenFace: {
-            const InbetweenFace& c = l.inbetweenFaces[r.index];
-            for (Id id : c.beforeFaces) f(id, kKF);
-            for (Id id : c.afterFaces) f(id, kKF);
-            for (const AnimatedCycle& ac : c.cycles)
-                for (const AnimatedCycleNode& n : ac.nodes) f(n.cell, kKV | kKE | kIV | kIE);
-            break;
+void forEachValue(std::string_view payload, const std::vector<Piece>& pieces, F&& f) {
+    const auto* base = reinterpret_cast<const Byte*>(payload.data());
+    for (const Piece& piece : pieces) {
+        const Byte* p = base + piece.begin;
+        const Byte* e = base + piece.end;
+        std::uint64_t tag = 0, v = 0;
+        wire::varint(p, e, tag);
+        const bool single = (tag & 7) == wire::kVarint;
+        if (!single && ((tag & 7) != wire::kLen || !wire::varint(p, e, v))) continue;
+        while (p < e) {
+            if (*p < 0x80)
+                v = *p++;
+            else if (!wire::varint(p, e, v))
+                break;
+            f(v);  // one call site, so that f is inlined
+            if (single) break;
         }
     }
 }
+
+// The selected cells of one kind of a layer: `count` cells from the layer's cell `global` are
+// at `sub` in the range's array. Per kind, in increasing order of both.
+struct Run {
+    std::uint64_t global = 0, sub = 0, count = 0;
+};
+using Runs = std::array<std::vector<Run>, 6>;
+
+// Where the indices of one kind stand against its runs: in [lo, hi) (run `sub` there), or past
+// it and before `next`, the start of the following run: a depth order mostly in array order
+// then costs two comparisons per entry.
+struct Window {
+    std::uint64_t lo = 0, hi = 0, sub = 0, next = 0;
+};
+
+// The window of the run that holds or precedes idx.
+void locate(const std::vector<Run>& runs, std::uint64_t idx, Window& w) {
+    auto it = std::upper_bound(runs.begin(), runs.end(), idx, [](std::uint64_t v, const Run& x) { return v < x.global; });
+    w.next = it == runs.end() ? ~std::uint64_t{0} : it->global;
+    if (it == runs.begin()) {
+        w.lo = w.hi = w.sub = 0;
+        return;
+    }
+    --it;
+    w.lo = it->global, w.hi = it->global + it->count, w.sub = it->sub;
+}
+
+// The depth order of a layer restricted to the cells of `runs`, renumbered to the range's
+// arrays, in the same relative order.
+void restrictOrder(std::string_view payload, const LayerParts& parts, const Runs& runs,
+                   std::vector<std::uint64_t>& keptKinds, std::vector<std::uint64_t>& keptIndices) {
+    ValueCursor indices(payload, parts.indices);
+    const bool explicitIndex = !parts.indices.empty() && indices.count() == ValueCursor(payload, parts.kinds).count();
+    // Per kind value (0-6, 3 unused): the next implied index, and the window of its runs.
+    struct PerValue {
+        std::uint64_t next = 0;
+        Window w;
+        const std::vector<Run>* runs = nullptr;
+    } kinds[7];
+    for (CellKind k : kCellKinds) {
+        PerValue& v = kinds[static_cast<unsigned>(k)];
+        v.runs = &runs[static_cast<std::size_t>(kindSlot(k))];
+        locate(*v.runs, 0, v.w);
+    }
+    forEachValue(payload, parts.kinds, [&](std::uint64_t kind) {
+        std::uint64_t idx = 0;
+        if (explicitIndex) indices.next(idx);
+        kind &= 0xFFFFFFFFu;
+        if (kind > 6 || kind == 3) return;
+        PerValue& v = kinds[kind];
+        if (!explicitIndex) idx = v.next++;
+        if (idx >= v.w.hi && idx < v.w.next) return;  // between two runs
+        if (idx < v.w.lo || idx >= v.w.hi) locate(*v.runs, idx, v.w);
+        if (idx < v.w.lo || idx >= v.w.hi) return;
+        keptKinds.push_back(kind);
+        keptIndices.push_back(v.w.sub + (idx - v.w.lo));
+    });
+}
+
+// Where the bytes of an assembled payload come from: (its offset, payload offset) pairs in
+// increasing order, the payload offset kNoOffset for bytes made by the range reader.
+class Places {
+public:
+    void add(std::uint64_t at, std::uint64_t from) { v_.emplace_back(at, from); }
+    // The file offset of file offset `at` of the assembled file (the start of its piece for
+    // bytes made here).
+    std::uint64_t fileOffset(std::uint64_t at) const {
+        if (at == kNoOffset || at < kHeaderSize) return at;
+        const std::uint64_t q = at - kHeaderSize;
+        auto it = std::upper_bound(v_.begin(), v_.end(), std::make_pair(q, kNoOffset));
+        if (it == v_.begin()) return at;
+        --it;
+        return it->second == kNoOffset ? kNoOffset : kHeaderSize + it->second + (q - it->first);
+    }
+
+    template <class F>
+    void forEach(F&& f) const {
+        for (const auto& [at, from] : v_) f(at, from);
+    }
+
+private:
+    std::vector<std::pair<std::uint64_t, std::uint64_t>> v_;
+};
+
+// Appends the bytes [p.begin, p.end) of the payload to `to`, noting where they come from.
+void copyPiece(std::string_view payload, const Piece& p, std::string& to, Places& places) {
+    places.add(to.size(), p.begin);
+    to.append(payload.data() + p.begin, static_cast<std::size_t>(p.end - p.begin));
+}
+
+// A check of a range read that failed: it is reported and the read returns nothing.
+struct Fault {
+    Code code = Code::IndexSpan;
+    std::uint64_t offset = kNoOffset;
+    std::string path, message;
+};
+
+std::string entryPath(std::size_t i) { return "/time_index/chunks[" + std::to_string(i) + "]"; }
+
+std::string interval(double a, double b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; }
+
+// The entries of one layer by id range, to find the chunks that may hold an id: sorted by
+// min_id, with the largest max_id up to each (the search stops below it).
+class IdRanges {
+public:
+    IdRanges(const std::vector<IndexEntry>& entries, const std::vector<std::size_t>& mine) {
+        for (std::size_t i : mine) v_.push_back({entries[i].minId, entries[i].maxId, 0, i});
+        std::sort(v_.begin(), v_.end(), [](const Item& a, const Item& b) { return a.min < b.min; });
+        std::uint64_t top = 0;
+        for (Item& x : v_) x.upTo = top = std::max(top, x.max);
+    }
+    // Calls f(entry) for each entry whose id range holds id.
+    template <class F>
+    void find(std::uint64_t id, F&& f) const {
+        auto it = std::upper_bound(v_.begin(), v_.end(), id, [](std::uint64_t v, const Item& x) { return v < x.min; });
+        while (it != v_.begin() && (--it)->upTo >= id)
+            if (it->max >= id) f(it->entry);
+    }
+
+private:
+    struct Item {
+        std::uint64_t min, max, upTo;
+        std::size_t entry;
+    };
+    std::vector<Item> v_;
+};
 
 }  // namespace
 
@@ -156,19 +262,27 @@ struct BinaryRangeReader::Impl {
     Header header;
     bool indexed = false;
     std::vector<IndexEntry> entries;
-    std::vector<std::array<std::uint64_t, 6>> first;  // per entry: its layer's cells before it, per kind
-    std::vector<TimeChunkInfo> infos;
+    mutable std::once_flag infosMade;  // chunks() makes them on its first call
+    mutable std::vector<TimeChunkInfo> infos;
     std::vector<Piece> documentFields;  // the top-level fields but layers and the index
     std::vector<LayerParts> layers;
 
     bool open(Diagnostics& diags);
-    ReadResult decode(const std::vector<bool>& selected, Diagnostics& diags) const;
+    void splitLayers(const std::vector<LayerExtent>& extents);
     ReadResult range(double t0, double t1, Diagnostics& diags) const;
-    void fail(Diagnostics& diags, Code code, std::uint64_t offset, std::string path, std::string message) const {
+    bool selectReferenced(const Document& part, std::vector<std::unordered_set<Id>>& have,
+                          std::vector<bool>& selected, std::vector<bool>& next, std::vector<IdRanges>& byId) const;
+    ReadResult decode(const std::vector<bool>& selected, bool whole, Diagnostics& diags) const;
+    std::optional<Fault> assembleLayer(std::size_t li, const std::vector<bool>& selected, bool withOrder,
+                                       std::string& out, Places& places) const;
+    bool decodeAssembled(std::string_view assembled, const Places& places, ReadResult& r, Diagnostics& diags,
+                         std::optional<Fault>& fault) const;
+    std::optional<Fault> checkCells(std::size_t li, const std::vector<bool>& selected, const Layer& l) const;
+    void report(Diagnostics& diags, const Fault& f) const {
         Location loc;
-        loc.offset = offset;
-        loc.path = path;
-        diags.report(code, path + ": " + message, loc);
+        loc.offset = f.offset;
+        loc.path = f.path;
+        diags.report(f.code, f.path + ": " + f.message, loc);
     }
 };
 
@@ -183,12 +297,12 @@ bool BinaryRangeReader::Impl::open(Diagnostics& diags) {
     entries = parseIndex(index);
     std::size_t bad = 0;
     std::string why;
-    const std::uint64_t indexAt = kHeaderSize + static_cast<std::uint64_t>(index.data() - payload.data());
     if (!checkEntries(payload, extents, entries, bad, why)) {
-        fail(diags, Code::IndexRange, indexAt, "/time_index/chunks[" + std::to_string(bad) + "]", "the entry " + why);
+        const std::uint64_t indexAt = kHeaderSize + static_cast<std::uint64_t>(index.data() - payload.data());
+        report(diags, {Code::IndexRange, indexAt, entryPath(bad), "the entry " + why});
         return false;
     }
-    // The document's other fields, and each layer's parts outside its chunks.
+    // The document's other fields.
     WireError err;
     const auto* base = reinterpret_cast<const Byte*>(payload.data());
     wire::fields(payload, 0, "", err, [&](std::uint64_t f, unsigned t, const Byte*, const Byte* end, std::uint64_t at) {
@@ -196,9 +310,15 @@ bool BinaryRangeReader::Impl::open(Diagnostics& diags) {
             documentFields.push_back({at, static_cast<std::uint64_t>(end - base)});
         return true;
     });
+    splitLayers(extents);
+    indexed = true;
+    return true;
+}
+
+// Each layer's parts outside its chunks (checkEntries made sure no cell is there).
+void BinaryRangeReader::Impl::splitLayers(const std::vector<LayerExtent>& extents) {
     layers.resize(extents.size());
     for (std::size_t i = 0; i < entries.size(); ++i) layers[entries[i].layer].entries.push_back(i);
-    first.resize(entries.size());
     for (std::size_t li = 0; li < extents.size(); ++li) {
         LayerParts& parts = layers[li];
         if (parts.entries.empty()) {
@@ -209,216 +329,201 @@ bool BinaryRangeReader::Impl::open(Diagnostics& diags) {
         const IndexEntry& z = entries[parts.entries.back()];
         split(payload, extents[li].begin, a.offset, parts);
         split(payload, z.offset + z.length, extents[li].end, parts);
-        std::array<std::uint64_t, 6> before{};
-        for (std::size_t i : parts.entries) {
-            first[i] = before;
-            for (int k = 0; k < 6; ++k) before[k] += entries[i].cells[k];
-        }
     }
-    for (const IndexEntry& x : entries)
-        infos.push_back(
-            {static_cast<std::size_t>(x.layer), x.start, x.end, kHeaderSize + x.offset, x.length, x.total()});
-    indexed = true;
+}
+
+// Layer li's message with its selected chunks (their bytes checked against their entries
+// first) and, `withOrder`, the depth order restricted to their cells.
+std::optional<Fault> BinaryRangeReader::Impl::assembleLayer(std::size_t li, const std::vector<bool>& selected,
+                                                             bool withOrder, std::string& out, Places& places) const {
+    const LayerParts& parts = layers[li];
+    std::string body;
+    Places inBody;
+    for (const Piece& p : parts.other) copyPiece(payload, p, body, inBody);
+    Runs runs;
+    std::array<std::uint64_t, 6> before{}, sub{};  // the layer's cells before the entry; the range's
+    for (std::size_t i : parts.entries) {
+        const IndexEntry& x = entries[i];
+        if (selected[i]) {
+            Code code = Code::IndexRange;
+            std::string why;
+            if (!checkChunk(payload.substr(x.offset, x.length), x, code, why))
+                return Fault{code, kHeaderSize + x.offset, entryPath(i), why};
+            copyPiece(payload, {x.offset, x.offset + x.length}, body, inBody);
+            for (std::size_t k = 0; k < 6; ++k) {
+                runs[k].push_back({before[k], sub[k], x.cells[k]});
+                sub[k] += x.cells[k];
+            }
+        }
+        for (std::size_t k = 0; k < 6; ++k) before[k] += x.cells[k];
+    }
+    std::vector<std::uint64_t> keptKinds, keptIndices;
+    if (withOrder) restrictOrder(payload, parts, runs, keptKinds, keptIndices);
+    const std::size_t orderAt = body.size();
+    Encoder e(body, body.size());
+    e.packedVarints(10, keptKinds.begin(), keptKinds.end(), [](std::uint64_t v) { return v; });
+    e.packedVarints(11, keptIndices.begin(), keptIndices.end(), [](std::uint64_t v) { return v; });
+    e.finish();
+    places.add(out.size(), kNoOffset);  // the layer's tag: no place in the file
+    out.push_back(static_cast<char>((4 << 3) | wire::kLen));
+    appendVarint(out, body.size());
+    inBody.add(orderAt, kNoOffset);  // the order: made here
+    inBody.forEach([&](std::uint64_t at, std::uint64_t from) { places.add(out.size() + at, from); });
+    out += body;
+    return std::nullopt;
+}
+
+// The assembled payload through the first pass and the direct decoder, as readBinary reads
+// any payload; diagnostics and the source map get file offsets. False with `fault` set when
+// it cannot be read.
+bool BinaryRangeReader::Impl::decodeAssembled(std::string_view assembled, const Places& places, ReadResult& r,
+                                              Diagnostics& diags, std::optional<Fault>& fault) const {
+    Diagnostics local;
+    const Scan scan = scanPayload(assembled, kHeaderSize, options.limits, r.sourceMap);
+    if (scan.limited) {
+        fault = Fault{scan.limit, places.fileOffset(kHeaderSize + scan.limitAt), "", scan.limitMessage};
+        return false;
+    }
+    bool ok = scan.wellFormed;
+    if (ok) {
+        DecodeContext ctx{options, local, r, header.versionMinor > VAC_FORMAT_VERSION_MINOR, kHeaderSize, &scan.layers};
+        ok = decodePayload(assembled, ctx);
+    }
+    if (!ok) {
+        fault = Fault{Code::BadPayload, kHeaderSize, "",
+                      "a chunk the range needs is not well-formed (read the file whole for where)"};
+        return false;
+    }
+    r.document.versionMajor = header.versionMajor;
+    r.document.versionMinor = header.versionMinor;
+    for (Diagnostic d : local.items()) {
+        d.location.offset = places.fileOffset(d.location.offset);
+        diags.add(std::move(d));
+    }
+    for (SourceMap::LayerMap& lm : r.sourceMap.layers) {
+        lm.offset = places.fileOffset(lm.offset);
+        for (CellKind kind : kCellKinds)
+            for (std::uint64_t& at : lm.cells[kind]) at = places.fileOffset(at);
+    }
     return true;
 }
 
-ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, Diagnostics& diags) const {
-    ReadResult r;
-    r.sourceMap.binary = true;
-    auto failed = [&](Code code, std::uint64_t offset, const std::string& path, const std::string& message) {
-        fail(diags, code, offset, path, message);
+// The decoded cells of layer li against their entries (spec 10.9.6): ids, own intervals, and
+// the span of the chunks of each cell's boundary.
+std::optional<Fault> BinaryRangeReader::Impl::checkCells(std::size_t li, const std::vector<bool>& selected,
+                                                         const Layer& l) const {
+    for (int k = 0; k < 6; ++k) {  // the decoder kept every cell the entries count, else no check can align
+        std::uint64_t n = 0;
+        for (std::size_t i : layers[li].entries) n += selected[i] ? entries[i].cells[k] : 0;
+        if (n != l.count(kCellKinds[k])) return std::nullopt;
+    }
+    std::vector<TimeSpan> own;
+    std::vector<std::vector<std::size_t>> bounds;
+    const bool spans = ownSpans(l, own, bounds);
+    std::vector<std::size_t> entryOf;  // flat cell -> entry
+    std::array<std::size_t, 6> at{};
+    for (int k = 0; k < 6; ++k)
+        for (std::size_t i : layers[li].entries) {
+            if (!selected[i]) continue;
+            const IndexEntry& x = entries[i];
+            for (std::uint64_t j = 0; j < x.cells[k]; ++j, ++at[k]) {
+                const std::size_t c = entryOf.size();
+                entryOf.push_back(i);
+                const Id id = l.idOf(CellRef{kCellKinds[k], static_cast<std::uint32_t>(at[k])});
+                if (id < x.minId || id > x.maxId)
+                    return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(i),
+                                 "cell " + std::to_string(id) + " is outside the entry's id range [" +
+                                     std::to_string(x.minId) + ", " + std::to_string(x.maxId) + "]"};
+                if (spans && (own[c].first < x.start || own[c].last > x.end))
+                    return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(i),
+                                 "cell " + std::to_string(id) + " lives in " + interval(own[c].first, own[c].last) +
+                                     ", outside the entry's span " + interval(x.start, x.end)};
+            }
+        }
+    if (!spans) return std::nullopt;
+    // A cell's boundary is needed whenever the cell lives (spec 10.9.4).
+    for (std::size_t c = 0; c < bounds.size() && c < entryOf.size(); ++c)
+        for (std::size_t d : bounds[c]) {
+            const IndexEntry& x = entries[entryOf[d]];
+            if (own[c].first < x.start || own[c].last > x.end)
+                return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(entryOf[d]),
+                             "the entry's span " + interval(x.start, x.end) + " misses " +
+                                 interval(own[c].first, own[c].last) +
+                                 ", where a cell whose boundary holds one of its cells lives"};
+        }
+    return std::nullopt;
+}
+
+// The document of the selected chunks: assembled into a smaller payload, decoded and checked;
+// not `whole`, only their cells, unchecked and without a depth order (to see what they
+// reference).
+ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, bool whole, Diagnostics& diags) const {
+    auto failed = [&](const Fault& f) {
+        report(diags, f);
         ReadResult bad;
         bad.status = ReadStatus::SyntaxError;
         return bad;
     };
-    // The smaller payload, and where its pieces come from (for file offsets).
-    std::string out;
-    std::vector<std::pair<std::uint64_t, std::uint64_t>> from;  // (offset in `out`, payload offset)
-    auto copy = [&](std::string& to, std::vector<std::pair<std::uint64_t, std::uint64_t>>& places, const Piece& p) {
-        places.emplace_back(to.size(), p.begin);
-        to.append(payload.data() + p.begin, static_cast<std::size_t>(p.end - p.begin));
-    };
-    for (const Piece& p : documentFields) copy(out, from, p);
-    struct Run {
-        std::uint64_t global, sub, count;
-    };
-    for (std::size_t li = 0; li < layers.size(); ++li) {
-        const LayerParts& parts = layers[li];
-        std::string body;
-        std::vector<std::pair<std::uint64_t, std::uint64_t>> places;
-        for (const Piece& p : parts.other) copy(body, places, p);
-        // Selected chunks, after checking their bytes against their entries.
-        std::array<std::vector<Run>, 6> runs;
-        std::array<std::uint64_t, 6> sub{};
-        for (std::size_t i : parts.entries) {
-            if (!selected[i]) continue;
-            const IndexEntry& x = entries[i];
-            Code code = Code::IndexRange;
-            std::string why;
-            if (!checkChunk(payload.substr(x.offset, x.length), x, code, why))
-                return failed(code, kHeaderSize + x.offset, "/time_index/chunks[" + std::to_string(i) + "]", why);
-            copy(body, places, {x.offset, x.offset + x.length});
-            for (int k = 0; k < 6; ++k) {
-                runs[k].push_back({first[i][k], sub[k], x.cells[k]});
-                sub[k] += x.cells[k];
-            }
-        }
-        // The depth order restricted to the selected cells, in the same relative order: the
-        // order's varints are streamed (a frame of a long animation keeps few of them).
-        ValueCursor kinds(payload, parts.kinds), indices(payload, parts.indices);
-        const bool explicitIndex = !parts.indices.empty() && indices.count() == kinds.count();
-        std::uint64_t next[7] = {0, 0, 0, 0, 0, 0, 0};
-        std::size_t at[6] = {0, 0, 0, 0, 0, 0};  // per kind, the run the last index fell in
-        std::vector<std::uint64_t> keptKinds, keptIndices;
-        for (std::uint64_t kind = 0; kinds.next(kind);) {
-            std::uint64_t idx = 0;
-            if (explicitIndex) indices.next(idx);
-            kind &= 0xFFFFFFFFu;
-            if (kind > 6 || kind == 3) continue;
-            if (!explicitIndex) idx = next[kind]++;
-            const int k = kindSlot(static_cast<CellKind>(kind));
-            const auto& rk = runs[static_cast<std::size_t>(k)];
-            std::size_t& run = at[k];
-            if (run < rk.size() && idx >= rk[run].global) {  // mostly in order: move forward
-                while (run + 1 < rk.size() && rk[run + 1].global <= idx) ++run;
-            } else {
-                auto it = std::upper_bound(rk.begin(), rk.end(), idx,
-                                           [](std::uint64_t v, const Run& x) { return v < x.global; });
-                if (it == rk.begin()) continue;
-                run = static_cast<std::size_t>(it - rk.begin()) - 1;
-            }
-            if (run >= rk.size() || idx < rk[run].global || idx - rk[run].global >= rk[run].count) continue;
-            keptKinds.push_back(kind);
-            keptIndices.push_back(rk[run].sub + (idx - rk[run].global));
-        }
-        const std::size_t orderAt = body.size();
-        Encoder e(body, body.size());
-        e.packedVarints(10, keptKinds.begin(), keptKinds.end(), [](std::uint64_t v) { return v; });
-        e.packedVarints(11, keptIndices.begin(), keptIndices.end(), [](std::uint64_t v) { return v; });
-        e.finish();
-        from.emplace_back(out.size(), ~std::uint64_t{0});  // the layer's tag: no place in the file
-        out.push_back(static_cast<char>((4 << 3) | wire::kLen));
-        appendVarint(out, body.size());
-        for (const auto& pl : places) from.emplace_back(out.size() + pl.first, pl.second);
-        from.emplace_back(out.size() + orderAt, ~std::uint64_t{0});  // the order: made here
-        out += body;
-    }
-    // The file offset of an offset in `out` (the start of its piece for synthesised bytes).
-    auto fileOffset = [&](std::uint64_t at) -> std::uint64_t {
-        if (at == kNoOffset || at < kHeaderSize) return at;
-        const std::uint64_t q = at - kHeaderSize;
-        auto it = std::upper_bound(from.begin(), from.end(), std::make_pair(q, ~std::uint64_t{0}));
-        if (it == from.begin()) return at;
-        --it;
-        return it->second == ~std::uint64_t{0} ? kNoOffset : kHeaderSize + it->second + (q - it->first);
-    };
-
-    Diagnostics local;
-    const std::string_view view(out);
-    const Scan scan = scanPayload(view, kHeaderSize, options.limits, r.sourceMap);
-    if (scan.limited) return failed(scan.limit, fileOffset(kHeaderSize + scan.limitAt), "", scan.limitMessage);
-    bool ok = scan.wellFormed;
-    if (ok) {
-        DecodeContext ctx{options, local, r, header.versionMinor > VAC_FORMAT_VERSION_MINOR, kHeaderSize, &scan.layers};
-        ok = decodePayload(view, ctx);
-    }
-    if (!ok)
-        return failed(Code::BadPayload, kHeaderSize, "",
-                      "a chunk the range needs is not well-formed (read the file whole for where)");
-    r.document.versionMajor = header.versionMajor;
-    r.document.versionMinor = header.versionMinor;
-    for (Diagnostic d : local.items()) {
-        d.location.offset = fileOffset(d.location.offset);
-        diags.add(std::move(d));
-    }
-    for (SourceMap::LayerMap& lm : r.sourceMap.layers) {
-        lm.offset = fileOffset(lm.offset);
-        for (CellKind kind : kCellKinds)
-            for (std::uint64_t& at : lm.cells[kind]) at = fileOffset(at);
-    }
-    // The decoded cells against their entries (spec 10.9.6): ids, key times, needs.
-    for (std::size_t li = 0; li < layers.size() && li < r.document.layers.size(); ++li) {
-        const Layer& l = r.document.layers[li];
-        std::vector<TimeSpan> own;
-        std::vector<std::vector<std::size_t>> bounds;
-        bool whole = true;  // the decoder kept every cell the entries count (else no check can align)
-        for (int k = 0; k < 6; ++k) {
-            std::uint64_t n = 0;
-            for (std::size_t i : layers[li].entries) n += selected[i] ? entries[i].cells[k] : 0;
-            whole = whole && n == l.count(kCellKinds[k]);
-        }
-        if (!whole) continue;
-        const bool spans = ownSpans(l, own, bounds);
-        std::vector<std::size_t> entryOf;  // flat cell -> entry
-        std::size_t flat = 0;
-        std::array<std::size_t, 6> at{};
-        for (int k = 0; k < 6; ++k)
-            for (std::size_t i : layers[li].entries) {
-                if (!selected[i]) continue;
-                const IndexEntry& x = entries[i];
-                for (std::uint64_t j = 0; j < x.cells[k]; ++j, ++at[k], ++flat) {
-                    entryOf.push_back(i);
-                    const std::size_t c = at[k];
-                    const Id id = l.idOf(CellRef{kCellKinds[k], static_cast<std::uint32_t>(c)});
-                    const std::string where = "/time_index/chunks[" + std::to_string(i) + "]";
-                    if (id < x.minId || id > x.maxId)
-                        return failed(Code::IndexSpan, kHeaderSize + x.offset, where,
-                                      "cell " + std::to_string(id) + " is outside the entry's id range [" +
-                                          std::to_string(x.minId) + ", " + std::to_string(x.maxId) + "]");
-                    if (spans && (own[flat].first < x.start || own[flat].last > x.end))
-                        return failed(Code::IndexSpan, kHeaderSize + x.offset, where,
-                                      "cell " + std::to_string(id) + " lives in [" + std::to_string(own[flat].first) +
-                                          ", " + std::to_string(own[flat].last) + "], outside the entry's span [" +
-                                          std::to_string(x.start) + ", " + std::to_string(x.end) + "]");
-                }
-            }
-        if (!spans) continue;
-        // A cell's boundary is needed whenever the cell lives (spec 10.9.4).
-        for (std::size_t c = 0; c < bounds.size() && c < entryOf.size(); ++c)
-            for (std::size_t d : bounds[c]) {
-                const IndexEntry& x = entries[entryOf[d]];
-                if (own[c].first < x.start || own[c].last > x.end)
-                    return failed(Code::IndexSpan, kHeaderSize + x.offset,
-                                  "/time_index/chunks[" + std::to_string(entryOf[d]) + "]",
-                                  "the entry's span [" + std::to_string(x.start) + ", " + std::to_string(x.end) +
-                                      "] misses [" + std::to_string(own[c].first) + ", " + std::to_string(own[c].last) +
-                                      "], where a cell whose boundary holds one of its cells lives");
-            }
-    }
+    std::string assembled;
+    Places places;
+    for (const Piece& p : documentFields) copyPiece(payload, p, assembled, places);
+    for (std::size_t li = 0; li < layers.size(); ++li)
+        if (std::optional<Fault> f = assembleLayer(li, selected, whole, assembled, places)) return failed(*f);
+    ReadResult r;
+    r.sourceMap.binary = true;
+    std::optional<Fault> fault;
+    if (!decodeAssembled(assembled, places, r, diags, fault)) return failed(*fault);
+    for (std::size_t li = 0; whole && li < layers.size() && li < r.document.layers.size(); ++li)
+        if (std::optional<Fault> f = checkCells(li, selected, r.document.layers[li])) return failed(*f);
     return r;
 }
 
+// Adds the ids of `part` (cells just decoded) to `have`, and selects, in `selected` and `next`,
+// the chunks that may hold a cell they reference that is in none of `have` (spec 10.9.5: by id
+// range, among the chunks that hold a kind the reference can name). True when it selected one.
+bool BinaryRangeReader::Impl::selectReferenced(const Document& part, std::vector<std::unordered_set<Id>>& have,
+                                               std::vector<bool>& selected, std::vector<bool>& next,
+                                               std::vector<IdRanges>& byId) const {
+    bool more = false;
+    for (std::size_t li = 0; li < part.layers.size() && li < layers.size(); ++li) {
+        const Layer& l = part.layers[li];
+        for (CellKind kind : kCellKinds)
+            for (std::uint32_t i = 0; i < l.count(kind); ++i) have[li].insert(l.idOf(CellRef{kind, i}));
+        auto want = [&](Id id, CellKindSet kinds) {
+            if (have[li].count(id)) return;
+            if (byId.empty())
+                for (const LayerParts& parts : layers) byId.emplace_back(entries, parts.entries);
+            byId[li].find(id, [&](std::size_t i) {
+                bool holds = false;
+                for (std::size_t k = 0; k < 6; ++k) holds = holds || ((kinds >> k & 1u) && entries[i].cells[k]);
+                if (holds && !selected[i]) selected[i] = next[i] = more = true;
+            });
+        };
+        for (CellKind kind : kCellKinds)
+            for (std::uint32_t i = 0; i < l.count(kind); ++i) forEachReference(l, CellRef{kind, i}, want);
+    }
+    return more;
+}
+
+// The chunks of the times, then those their cells reference, until none is missing: each
+// batch decoded alone for its references, then all of them once, whole.
 ReadResult BinaryRangeReader::Impl::range(double t0, double t1, Diagnostics& diags) const {
     if (!indexed) return readBinary(bytes, options, diags);
     std::vector<bool> selected(entries.size());
     for (std::size_t i = 0; i < entries.size(); ++i) selected[i] = entries[i].start <= t1 && entries[i].end >= t0;
-    for (;;) {
-        Diagnostics attempt;
-        ReadResult r = decode(selected, attempt);
-        // References to cells of chunks not decoded yet: their chunks by id range (10.9.5).
-        bool more = false;
-        if (r.ok())
-            for (std::size_t li = 0; li < r.document.layers.size(); ++li) {
-                const Layer& l = r.document.layers[li];
-                const IdIndex index(l);
-                auto want = [&](Id id, unsigned kinds) {
-                    if (index.find(id)) return;
-                    for (std::size_t i : layers[li].entries) {
-                        bool holds = false;  // a cell of a kind the reference may name
-                        for (int k = 0; k < 6; ++k) holds = holds || ((kinds >> k & 1u) && entries[i].cells[k]);
-                        if (holds && !selected[i] && entries[i].minId <= id && id <= entries[i].maxId) {
-                            selected[i] = true;
-                            more = true;
-                        }
-                    }
-                };
-                for (CellRef ref : cellsInDepthOrder(l)) referencedIds(l, ref, want);
-            }
-        if (!more) {
-            for (const Diagnostic& d : attempt.items()) diags.add(d);
-            return r;
-        }
+    std::vector<bool> batch = selected;
+    std::vector<std::unordered_set<Id>> have(layers.size());
+    std::vector<IdRanges> byId;  // made the first time a reference is missing
+    for (bool more = true; more;) {
+        if (std::find(selected.begin(), selected.end(), false) == selected.end()) break;  // all: nothing to add
+        Diagnostics ignored;  // the whole decode below reports what matters
+        const ReadResult part = decode(batch, false, ignored);
+        if (!part.ok()) break;
+        std::vector<bool> next(entries.size());
+        more = selectReferenced(part.document, have, selected, next, byId);
+        batch.swap(next);
     }
+    return decode(selected, true, diags);
 }
 
 BinaryRangeReader::BinaryRangeReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -460,7 +565,14 @@ bool BinaryRangeReader::checkIndex(Diagnostics& diags) const {
     }
     return ok;
 }
-const std::vector<TimeChunkInfo>& BinaryRangeReader::chunks() const { return impl_->infos; }
+const std::vector<TimeChunkInfo>& BinaryRangeReader::chunks() const {
+    std::call_once(impl_->infosMade, [this] {
+        for (const IndexEntry& x : impl_->entries)
+            impl_->infos.push_back(
+                {static_cast<std::size_t>(x.layer), x.start, x.end, kHeaderSize + x.offset, x.length, x.total()});
+    });
+    return impl_->infos;
+}
 
 ReadResult BinaryRangeReader::readRange(double t0, double t1, Diagnostics& diags) const {
     return impl_->range(t0, t1, diags);

@@ -168,10 +168,52 @@ double doubleOf(const Byte* p) {
     return v;
 }
 
+// One field of a TimeChunk (table 10.4) into x; fields of another wire type are skipped.
+void entryField(IndexEntry& x, std::uint64_t field, unsigned type, const Byte* b, const Byte* e) {
+    std::uint64_t v = 0;
+    const Byte* q = b;
+    if (type == wire::kVarint) wire::varint(q, e, v);
+    auto count = [&](std::uint64_t c) {
+        if (x.cellCounts < 6) x.cells[x.cellCounts] = c;
+        ++x.cellCounts;
+    };
+    const bool varint = type == wire::kVarint, fixed = type == wire::kFixed64;
+    switch (field) {
+        case 1:
+            if (varint) x.layer = static_cast<std::uint32_t>(v);
+            break;
+        case 2:
+            if (varint) x.offset = v;
+            break;
+        case 3:
+            if (varint) x.length = v;
+            break;
+        case 4:
+            if (fixed) x.start = doubleOf(b);
+            break;
+        case 5:
+            if (fixed) x.end = doubleOf(b);
+            break;
+        case 6:
+            if (varint) count(v);
+            if (type == wire::kLen)
+                for (const Byte* p = b; p < e && wire::varint(p, e, v);) count(v);
+            break;
+        case 7:
+            if (varint) x.minId = static_cast<std::uint32_t>(v);
+            break;
+        case 8:
+            if (varint) x.maxId = static_cast<std::uint32_t>(v);
+            break;
+        default: break;
+    }
+}
+
 }  // namespace
 
 std::vector<IndexEntry> parseIndex(std::string_view bytes) {
     std::vector<IndexEntry> out;
+    out.reserve(bytes.size() / 32);  // an entry takes about 40 bytes: one allocation, mostly
     WireError err;
     wire::fields(bytes, 0, "/time_index", err,
                  [&](std::uint64_t f, unsigned t, const Byte* b, const Byte* e, std::uint64_t) {
@@ -179,45 +221,7 @@ std::vector<IndexEntry> parseIndex(std::string_view bytes) {
                      IndexEntry x;
                      wire::fields(wire::view(b, e), 0, "", err,
                                   [&](std::uint64_t g, unsigned u, const Byte* cb, const Byte* ce, std::uint64_t) {
-                                      std::uint64_t v = 0;
-                                      const Byte* q = cb;
-                                      if (u == wire::kVarint) wire::varint(q, ce, v);
-                                      switch (g) {
-                                          case 1:
-                                              if (u == wire::kVarint) x.layer = static_cast<std::uint32_t>(v);
-                                              break;
-                                          case 2:
-                                              if (u == wire::kVarint) x.offset = v;
-                                              break;
-                                          case 3:
-                                              if (u == wire::kVarint) x.length = v;
-                                              break;
-                                          case 4:
-                                              if (u == wire::kFixed64) x.start = doubleOf(cb);
-                                              break;
-                                          case 5:
-                                              if (u == wire::kFixed64) x.end = doubleOf(cb);
-                                              break;
-                                          case 6:
-                                              if (u == wire::kVarint) {
-                                                  if (x.cellCounts < 6) x.cells[x.cellCounts] = v;
-                                                  ++x.cellCounts;
-                                              } else if (u == wire::kLen) {
-                                                  for (const Byte* p = cb; p < ce;) {
-                                                      if (!wire::varint(p, ce, v)) break;
-                                                      if (x.cellCounts < 6) x.cells[x.cellCounts] = v;
-                                                      ++x.cellCounts;
-                                                  }
-                                              }
-                                              break;
-                                          case 7:
-                                              if (u == wire::kVarint) x.minId = static_cast<std::uint32_t>(v);
-                                              break;
-                                          case 8:
-                                              if (u == wire::kVarint) x.maxId = static_cast<std::uint32_t>(v);
-                                              break;
-                                          default: break;
-                                      }
+                                      entryField(x, g, u, cb, ce);
                                       return true;
                                   });
                      out.push_back(x);
