@@ -155,9 +155,9 @@ int main() {
     }
     const int repeat = std::getenv("VAC_BENCH_REPEAT") ? std::max(1, std::atoi(std::getenv("VAC_BENCH_REPEAT"))) : 5;
     std::printf("one frame of a long animation; fresh process per run, median of %d, process CPU time\n", repeat);
-    std::printf("%-10s %10s %10s %9s | %10s %10s %9s %9s | %8s %8s | %9s %9s %9s | %9s %9s | %5s\n", "corpus",
-                "XML MB", "bin MB", "cells", "XML ms", "bin ms", "open ms", "range ms", "vs XML", "vs bin", "XML RSS",
-                "bin RSS", "range RSS", "range cells", "open RSS", "load");
+    std::printf("%-10s %10s %10s %9s | %10s %10s %9s %9s | %8s %8s | %9s %9s %9s | %9s %9s | %5s\n", "corpus", "XML MB",
+                "bin MB", "cells", "XML ms", "bin ms", "open ms", "range ms", "vs XML", "vs bin", "XML RSS", "bin RSS",
+                "range RSS", "range cells", "open RSS", "load");
     for (unsigned mb : sizes) {
         const CorpusSpec spec{vac::GenPreset::Long, mb};
         Run generated;  // in a child, so that this process stays small for the ones it forks

@@ -101,13 +101,13 @@ TEST(Query, EachReferenceWithTheKindsItMayName) {
                       kf = kindSet(CellKind::KeyFace), iv = kindSet(CellKind::InbetweenVertex),
                       ie = kindSet(CellKind::InbetweenEdge);
     using Refs = std::vector<std::pair<Id, CellKindSet>>;
-    EXPECT_EQ(refs(1), Refs{});                                  // a key vertex references nothing
-    EXPECT_EQ(refs(3), (Refs{{1, kv}, {2, kv}}));                // start, end
-    EXPECT_EQ(refs(10), Refs{});                                 // a closed key edge neither
-    EXPECT_EQ(refs(13), (Refs{{10, ke}}));                       // its cycle's halfedge
-    EXPECT_EQ(refs(7), (Refs{{1, kv}, {4, kv}}));                // before, after
-    EXPECT_EQ(refs(9), (Refs{{3, ke}, {6, ke}, {7, iv}, {8, iv}}));  // paths, then animated vertices
-    EXPECT_EQ(refs(12), (Refs{{10, ke}, {11, ke}}));             // before and after cycles
+    EXPECT_EQ(refs(1), Refs{});                                                // a key vertex references nothing
+    EXPECT_EQ(refs(3), (Refs{{1, kv}, {2, kv}}));                              // start, end
+    EXPECT_EQ(refs(10), Refs{});                                               // a closed key edge neither
+    EXPECT_EQ(refs(13), (Refs{{10, ke}}));                                     // its cycle's halfedge
+    EXPECT_EQ(refs(7), (Refs{{1, kv}, {4, kv}}));                              // before, after
+    EXPECT_EQ(refs(9), (Refs{{3, ke}, {6, ke}, {7, iv}, {8, iv}}));            // paths, then animated vertices
+    EXPECT_EQ(refs(12), (Refs{{10, ke}, {11, ke}}));                           // before and after cycles
     EXPECT_EQ(refs(15), (Refs{{13, kf}, {14, kf}, {12, kv | ke | iv | ie}}));  // faces, then nodes
     // A handle that names no cell references nothing.
     bool called = false;

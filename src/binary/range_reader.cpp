@@ -117,10 +117,8 @@ void forEachValue(std::string_view payload, const std::vector<Piece>& pieces, F&
         const bool single = (tag & 7) == wire::kVarint;
         if (!single && ((tag & 7) != wire::kLen || !wire::varint(p, e, v))) continue;
         while (p < e) {
-            if (*p < 0x80)
-                v = *p++;
-            else if (!wire::varint(p, e, v))
-                break;
+            if (*p < 0x80) v = *p++;
+            else if (!wire::varint(p, e, v)) break;
             f(v);  // one call site, so that f is inlined
             if (single) break;
         }
@@ -143,7 +141,8 @@ struct Window {
 
 // The window of the run that holds or precedes idx.
 void locate(const std::vector<Run>& runs, std::uint64_t idx, Window& w) {
-    auto it = std::upper_bound(runs.begin(), runs.end(), idx, [](std::uint64_t v, const Run& x) { return v < x.global; });
+    auto it =
+        std::upper_bound(runs.begin(), runs.end(), idx, [](std::uint64_t v, const Run& x) { return v < x.global; });
     w.next = it == runs.end() ? ~std::uint64_t{0} : it->global;
     if (it == runs.begin()) {
         w.lo = w.hi = w.sub = 0;
@@ -270,8 +269,8 @@ struct BinaryRangeReader::Impl {
     bool open(Diagnostics& diags);
     void splitLayers(const std::vector<LayerExtent>& extents);
     ReadResult range(double t0, double t1, Diagnostics& diags) const;
-    bool selectReferenced(const Document& part, std::vector<std::unordered_set<Id>>& have,
-                          std::vector<bool>& selected, std::vector<bool>& next, std::vector<IdRanges>& byId) const;
+    bool selectReferenced(const Document& part, std::vector<std::unordered_set<Id>>& have, std::vector<bool>& selected,
+                          std::vector<bool>& next, std::vector<IdRanges>& byId) const;
     ReadResult decode(const std::vector<bool>& selected, bool whole, Diagnostics& diags) const;
     std::optional<Fault> assembleLayer(std::size_t li, const std::vector<bool>& selected, bool withOrder,
                                        std::string& out, Places& places) const;
@@ -335,7 +334,7 @@ void BinaryRangeReader::Impl::splitLayers(const std::vector<LayerExtent>& extent
 // Layer li's message with its selected chunks (their bytes checked against their entries
 // first) and, `withOrder`, the depth order restricted to their cells.
 std::optional<Fault> BinaryRangeReader::Impl::assembleLayer(std::size_t li, const std::vector<bool>& selected,
-                                                             bool withOrder, std::string& out, Places& places) const {
+                                                            bool withOrder, std::string& out, Places& places) const {
     const LayerParts& parts = layers[li];
     std::string body;
     Places inBody;
