@@ -16,6 +16,7 @@
 #include "vac/gen.hpp"
 #include "vac/xml.hpp"
 #include "xml/layer_bodies.hpp"
+#include "xml/read_pieces.hpp"
 
 namespace {
 
@@ -78,7 +79,7 @@ bool anyName(const char*, vac::CellType&) { return false; }
 // Where the reader cuts the layer's content into pieces (as src/xml/reader.cpp does).
 std::vector<std::size_t> cuts(const std::string& xml) {
     std::vector<vac::xml::LayerBody> bodies;
-    EXPECT_TRUE(vac::xml::findLayerBodies(xml.data(), xml.size(), std::size_t(1) << 20, 1u << 30, anyName, bodies));
+    EXPECT_TRUE(vac::xml::findLayerBodies(xml.data(), xml.size(), vac::xml::kPieceBytes, 1u << 30, anyName, bodies));
     EXPECT_EQ(bodies.size(), 1u);
     return bodies.empty() ? std::vector<std::size_t>{} : bodies[0].cuts;
 }

@@ -96,8 +96,10 @@ std::string quoted(const uchar* p, std::size_t n) {
 
 class Scanner {
 public:
-    Scanner(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names)
-        : b_(reinterpret_cast<const uchar*>(data)), p_(b_), e_(b_ + size), err_(err), names_(names) {}
+    Scanner(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names,
+            OutlineObserver* outline = nullptr)
+        : b_(reinterpret_cast<const uchar*>(data)), p_(b_), e_(b_ + size), err_(err), names_(names),
+          outline_(outline) {}
 
     bool document();
     bool element();
@@ -114,6 +116,8 @@ private:
     const uchar* e_;
     WellFormedError& err_;
     const WellFormedNames& names_;
+    OutlineObserver* outline_;
+    static constexpr std::size_t kOutlineDepth = 2;  // the deepest items told to outline_
     std::vector<Open> open_;
     struct Attribute {
         const uchar* name;
@@ -252,6 +256,9 @@ private:
     bool cdata();
     bool xmlDeclaration();
     bool content();
+    void otherMarkupEnded() {
+        if (outline_ && open_.size() <= kOutlineDepth) outline_->otherMarkup(open_.size(), off(p_));
+    }
     bool misc(bool beforeRoot);
     bool uniqueAttributes();
 };
@@ -378,8 +385,15 @@ bool Scanner::startTag() {
     const uchar* n = p_;
     if (!name("an element name")) return false;
     std::size_t len = off(p_) - off(n);
+    const std::size_t depth = open_.size();
     open_.push_back({off(lt), n, len});
     auto tag = [&]() { return "the start tag of <" + quoted(n, len) + ">"; };
+    auto done = [&](bool empty) {
+        if (!uniqueAttributes()) return false;
+        if (outline_ && depth <= kOutlineDepth)
+            outline_->startTag(depth, reinterpret_cast<const char*>(n), len, off(p_), empty);
+        return true;
+    };
     auto endedInTag = [&]() {
         open_.pop_back();  // the parent is the element still open
         return ended(tag());
@@ -390,14 +404,14 @@ bool Scanner::startTag() {
         if (p_ == e_) return endedInTag();
         if (*p_ == '>') {
             ++p_;
-            return uniqueAttributes();
+            return done(false);
         }
         if (*p_ == '/') {
             if (e_ - p_ < 2) return endedInTag();
             if (p_[1] != '>') return fail(p_, "'/' in a start tag must be followed by '>'");
             p_ += 2;
             open_.pop_back();
-            return uniqueAttributes();
+            return done(true);
         }
         if (!space) return fail(p_, "expected whitespace, '>' or '/>' in " + tag());
         const uchar* a = p_;
@@ -433,6 +447,7 @@ bool Scanner::endTag() {
     }
     ++p_;
     open_.pop_back();
+    if (outline_ && open_.size() <= kOutlineDepth) outline_->endTag(open_.size(), off(lt), off(p_));
     return true;
 }
 
@@ -652,15 +667,18 @@ bool Scanner::content() {
             if (!endTag()) return false;
         } else if (c == '?') {
             if (!pi()) return false;
+            otherMarkupEnded();
         } else if (c == '!') {
             int m = match("<!--");
             if (m > 0) {
                 if (!comment()) return false;
+                otherMarkupEnded();
                 continue;
             }
             int d = match("<![CDATA[");
             if (d > 0) {
                 if (!cdata()) return false;
+                otherMarkupEnded();
                 continue;
             }
             if (m < 0 || d < 0) return ended("markup");
@@ -730,9 +748,10 @@ bool checkWellFormedElement(const char* data, std::size_t size, WellFormedError&
     return Scanner(data, size, err, kVacNames).element();
 }
 
-bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names) {
+bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names,
+                     OutlineObserver* outline) {
     err = WellFormedError{};
-    return Scanner(data, size, err, names).document();
+    return Scanner(data, size, err, names, outline).document();
 }
 
 }  // namespace vac::xml

@@ -10,105 +10,81 @@ namespace {
 
 bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
-// The end (one past) of `what` found from `from`, or `size` when absent (not in checked input).
-std::size_t after(const char* data, std::size_t size, std::size_t from, const char* what) {
-    const std::size_t n = std::strlen(what);
-    for (std::size_t i = from; i + n <= size; ++i) {
-        const void* q = std::memchr(data + i, what[0], size - i);
-        if (!q) break;
-        i = static_cast<std::size_t>(static_cast<const char*>(q) - data);
-        if (i + n <= size && std::memcmp(data + i, what, n) == 0) return i + n;
-    }
-    return size;
-}
-
-// The '>' that ends the start tag at `from` (quoted attribute values may hold '>').
-std::size_t tagEnd(const char* data, std::size_t size, std::size_t from) {
-    std::size_t i = from;
-    while (i < size && data[i] != '>') {
-        if (data[i] == '"' || data[i] == '\'') {
-            const void* q = std::memchr(data + i + 1, data[i], size - i - 1);
-            if (!q) return size;
-            i = static_cast<std::size_t>(static_cast<const char*>(q) - data);
-        }
-        ++i;
-    }
-    return i;
-}
-
 }  // namespace
+
+LayerBodyFinder::LayerBodyFinder(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
+                                 bool (*isCell)(const char*, CellType&), std::vector<LayerBody>& out)
+    : data_(data), size_(size), pieceBytes_(std::max<std::size_t>(pieceBytes, 1)), maxCells_(maxCells), isCell_(isCell),
+      out_(out) {
+    out_.clear();
+}
+
+void LayerBodyFinder::startTag(std::size_t depth, const char* name, std::size_t nameLength, std::size_t end,
+                               bool empty) {
+    if (!exact_) return;
+    if (depth == 1) {
+        if (nameLength == 5 && std::memcmp(name, "layer", 5) == 0) {
+            out_.emplace_back();
+            out_.back().begin = out_.back().end = end;
+            if (!empty) {
+                inBody_ = true;
+                pieceStart_ = lastEnd_ = end;
+            }
+        }
+        return;
+    }
+    if (!inBody_ || depth != 2) return;
+    LayerBody& body = out_.back();
+    if (body.cellElements < maxCells_ && nameLength < 32) {
+        char nul[32];
+        std::memcpy(nul, name, nameLength);
+        nul[nameLength] = 0;
+        CellType type;
+        if (isCell_(nul, type)) {
+            ++body.cellElements;
+            ++body.cells[kindOf(type)];
+        }
+    }
+    if (empty) itemEnded(end);
+}
+
+void LayerBodyFinder::endTag(std::size_t depth, std::size_t begin, std::size_t end) {
+    if (!exact_ || !inBody_) return;
+    if (depth == 2) {
+        itemEnded(end);
+        return;
+    }
+    // </layer> (depth 1): pugixml would read text after the last child differently in a piece.
+    LayerBody& body = out_.back();
+    inBody_ = false;
+    body.end = begin;
+    for (std::size_t k = lastEnd_; k < begin; ++k)
+        if (!isSpace(data_[k])) exact_ = false;
+    if (body.begin < begin) {
+        if (static_cast<unsigned char>(data_[body.begin]) == 0xEF) exact_ = false;
+        if (body.cuts.empty() || body.cuts.back() != begin) body.cuts.push_back(begin);
+    }
+}
+
+void LayerBodyFinder::otherMarkup(std::size_t depth, std::size_t end) {
+    if (exact_ && inBody_ && depth == 2) itemEnded(end);
+}
+
+// An item of the layer's content ended at `end`: the piece may end there, unless a U+FEFF
+// (which pugixml would skip as a byte-order mark at the start of a piece) follows.
+void LayerBodyFinder::itemEnded(std::size_t end) {
+    lastEnd_ = end;
+    if (end - pieceStart_ >= pieceBytes_ && end < size_ && static_cast<unsigned char>(data_[end]) != 0xEF) {
+        out_.back().cuts.push_back(end);
+        pieceStart_ = end;
+    }
+}
 
 bool findLayerBodies(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
                      bool (*isCell)(const char* name, CellType& type), std::vector<LayerBody>& out) {
-    out.clear();
-    std::size_t depth = 0;      // elements open
-    LayerBody* body = nullptr;  // the layer whose content is being scanned (depth 2)
-    std::size_t pieceStart = 0, lastEnd = 0;
-    std::size_t p = 0;
-    while (p < size) {
-        const void* lt = std::memchr(data + p, '<', size - p);
-        if (!lt) break;
-        const std::size_t i = static_cast<std::size_t>(static_cast<const char*>(lt) - data);
-        std::size_t end;  // one past the item that starts at i
-        if (i + 1 < size && data[i + 1] == '/') {
-            end = tagEnd(data, size, i) + 1;
-            if (body && depth == 2) {  // </layer>
-                body->end = i;
-                for (std::size_t k = lastEnd; k < i; ++k)
-                    if (!isSpace(data[k])) return false;
-                if (body->begin < i) {
-                    if (static_cast<unsigned char>(data[body->begin]) == 0xEF) return false;
-                    if (body->cuts.empty() || body->cuts.back() != i) body->cuts.push_back(i);
-                }
-                body = nullptr;
-            }
-            --depth;
-        } else if (i + 3 < size && std::memcmp(data + i, "<!--", 4) == 0) {
-            end = after(data, size, i + 4, "-->");
-        } else if (i + 8 < size && std::memcmp(data + i, "<![CDATA[", 9) == 0) {
-            end = after(data, size, i + 9, "]]>");
-        } else if (i + 1 < size && data[i + 1] == '?') {
-            end = after(data, size, i + 2, "?>");
-        } else if (i + 1 < size && data[i + 1] == '!') {
-            end = tagEnd(data, size, i) + 1;
-        } else {
-            const std::size_t gt = tagEnd(data, size, i);
-            end = gt + 1;
-            const bool empty = gt < size && data[gt - 1] == '/';
-            std::size_t nameEnd = i + 1;
-            while (nameEnd < gt && !isSpace(data[nameEnd]) && data[nameEnd] != '/') ++nameEnd;
-            const std::size_t nameLen = nameEnd - i - 1;
-            if (depth == 1 && nameLen == 5 && std::memcmp(data + i + 1, "layer", 5) == 0) {
-                out.emplace_back();
-                out.back().begin = out.back().end = end;
-                if (!empty) {
-                    body = &out.back();
-                    pieceStart = lastEnd = end;
-                }
-            } else if (body && depth == 2 && body->cellElements < maxCells) {
-                char name[32];
-                CellType type;
-                if (nameLen < sizeof name) {
-                    std::memcpy(name, data + i + 1, nameLen);
-                    name[nameLen] = 0;
-                    if (isCell(name, type)) {
-                        ++body->cellElements;
-                        ++body->cells[kindOf(type)];
-                    }
-                }
-            }
-            if (!empty) ++depth;
-        }
-        p = end > i ? end : i + 1;
-        if (body && depth == 2) {  // an item of the layer's content ended at `end`
-            lastEnd = end;
-            if (end - pieceStart >= pieceBytes && end < size && static_cast<unsigned char>(data[end]) != 0xEF) {
-                body->cuts.push_back(end);
-                pieceStart = end;
-            }
-        }
-    }
-    return true;
+    LayerBodyFinder finder(data, size, pieceBytes, maxCells, isCell, out);
+    WellFormedError err;
+    return checkWellFormed(data, size, err, kVacNames, &finder) && finder.exact();
 }
 
 void Skeleton::build(const char* data, std::size_t size) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Where the content of each <layer> lies in a document already checked well-formed (7.1), cut
+// Where the content of each <layer> lies, found during the well-formedness pass (7.1), cut
 // between the layer's children into pieces of about a given size: the XML reader parses the
 // rest of the document once and the layers' content one piece at a time, so that the parser's
 // tree never holds more than one piece of the cells.
@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "util/xml_wellformed.hpp"
 #include "vac/diagnostics.hpp"
 #include "vac/document.hpp"
 
@@ -25,11 +26,40 @@ struct LayerBody {
     PerKind<std::size_t> cells;    ///< the same by kind
 };
 
-/// The content of every child element of the root named "layer", in document order, for bytes
-/// that passed checkWellFormed. `isCell(name, type)` classifies a child's NUL-terminated name.
-/// False when a layer's content cannot be parsed apart exactly as the whole document would be
-/// (text that is not whitespace after its last child, or a U+FEFF where a piece would start):
-/// the caller then parses the whole document.
+/// Finds the content of every child element of the root named "layer", in document order,
+/// while checkWellFormed reads the document (pass it as the outline), so that nothing scans
+/// the input again. `isCell(name, type)` classifies a child's NUL-terminated name. The bodies
+/// hold only when the pass returns true and exact() is true: exact() is false when a layer's
+/// content cannot be parsed apart exactly as the whole document would be (text that is not
+/// whitespace after its last child, or a U+FEFF where a piece would start), and the caller
+/// then parses the whole document.
+class LayerBodyFinder final : public OutlineObserver {
+public:
+    LayerBodyFinder(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
+                    bool (*isCell)(const char* name, CellType& type), std::vector<LayerBody>& out);
+
+    bool exact() const { return exact_; }
+
+    void startTag(std::size_t depth, const char* name, std::size_t nameLength, std::size_t end, bool empty) override;
+    void endTag(std::size_t depth, std::size_t begin, std::size_t end) override;
+    void otherMarkup(std::size_t depth, std::size_t end) override;
+
+private:
+    const char* data_;
+    std::size_t size_;
+    std::size_t pieceBytes_;
+    std::size_t maxCells_;
+    bool (*isCell_)(const char*, CellType&);
+    std::vector<LayerBody>& out_;
+    bool exact_ = true;
+    bool inBody_ = false;          // out_.back() is the layer whose content is being read
+    std::size_t pieceStart_ = 0;   // where the piece being grown starts
+    std::size_t lastEnd_ = 0;      // one past the last item of the layer's content
+    void itemEnded(std::size_t end);
+};
+
+/// The layers' bodies of `data` as the reader finds them: the 7.1 pass with a LayerBodyFinder.
+/// False when the document is not well-formed or a body cannot be cut exactly.
 bool findLayerBodies(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
                      bool (*isCell)(const char* name, CellType& type), std::vector<LayerBody>& out);
 

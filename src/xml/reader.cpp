@@ -17,6 +17,7 @@
 #include "vac/xml.hpp"
 #include "xml/dom_checks.hpp"
 #include "xml/layer_bodies.hpp"
+#include "xml/read_pieces.hpp"
 #include "xml/syntax.hpp"
 
 namespace vac {
@@ -885,7 +886,8 @@ void Reader::addCell(pugi::xml_node n, Layer& layer, CellRead& read) {
     });
 }
 
-ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags) {
+ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Diagnostics& diags,
+                 std::size_t pieceBytes) {
     ReadResult result;
     if (size > options.limits.maxBytes) {
         diags.report(Code::LimitBytes, "the input has " + std::to_string(size) + " bytes, more than the limit of " +
@@ -901,18 +903,18 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     };
     if (size == 0) return fail(Code::XmlSyntax, ReadStatus::SyntaxError, 0, "the input is empty");
     // pugixml is not a conforming XML processor: it parses only what our own pass calls
-    // well-formed (spec 7.1), so that nothing is read with another meaning.
-    xml::WellFormedError wf;
-    if (!xml::checkWellFormed(buffer, size, wf))
-        return fail(wf.code, ReadStatus::SyntaxError, wf.offset, xml::wellFormedMessage(wf, result.sourceMap.lines));
-    // The layers' content is parsed piece by piece (Reader::readLayerPieces) unless the depth
-    // limit is below the depth of cells (run() then checks the whole tree first) or a layer's
-    // content cannot be cut exactly (findLayerBodies).
-    constexpr std::size_t kPieceBytes = std::size_t(1) << 20;
+    // well-formed (spec 7.1), so that nothing is read with another meaning. The same pass finds
+    // the layers' content, which is parsed piece by piece (Reader::readLayerPieces) unless the
+    // depth limit is below the depth of cells (run() then checks the whole tree first) or a
+    // layer's content cannot be cut exactly (LayerBodyFinder).
     xml::Skeleton skeleton;
-    const bool pieces =
-        options.limits.maxDepth >= 3 &&
-        xml::findLayerBodies(buffer, size, kPieceBytes, options.limits.maxCells, cellTypeFromName, skeleton.bodies);
+    xml::LayerBodyFinder finder(buffer, size, pieceBytes, options.limits.maxCells, cellTypeFromName,
+                                skeleton.bodies);
+    const bool cut = options.limits.maxDepth >= 3;
+    xml::WellFormedError wf;
+    if (!xml::checkWellFormed(buffer, size, wf, xml::kVacNames, cut ? &finder : nullptr))
+        return fail(wf.code, ReadStatus::SyntaxError, wf.offset, xml::wellFormedMessage(wf, result.sourceMap.lines));
+    const bool pieces = cut && finder.exact();
     if (pieces) skeleton.build(buffer, size);
     pugi::xml_document dom;
     char* text = pieces ? skeleton.bytes.data() : buffer;
@@ -929,8 +931,13 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
 }  // namespace
 
 ReadResult readXml(std::vector<char>&& buffer, const ReadOptions& options, Diagnostics& diags) {
+    return xml::readXmlInPieces(std::move(buffer), options, diags, xml::kPieceBytes);
+}
+
+ReadResult xml::readXmlInPieces(std::vector<char>&& buffer, const ReadOptions& options, Diagnostics& diags,
+                                std::size_t pieceBytes) {
     std::vector<char> owned = std::move(buffer);
-    return parse(owned.data(), owned.size(), options, diags);
+    return parse(owned.data(), owned.size(), options, diags, pieceBytes);
 }
 
 ReadResult readXml(std::string_view bytes, const ReadOptions& options, Diagnostics& diags) {
