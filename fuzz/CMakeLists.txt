@@ -74,6 +74,9 @@ function(vac_add_fuzzer name)
 endfunction()
 
 vac_add_fuzzer(xml)
+# fuzz_xml reads through the reader's internal piece size (src/xml/read_pieces.hpp).
+target_include_directories(fuzz_xml PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fuzz_xml PRIVATE vac_xml)
 vac_add_fuzzer(roundtrip)
 if(TARGET vac_binary)
   vac_add_fuzzer(binary)

@@ -74,7 +74,7 @@ std::string generatedXml(std::uint32_t strokes) {
     return xml;
 }
 
-bool anyName(const char*, vac::CellType&) { return false; }
+bool anyName(std::string_view, vac::CellType&) { return false; }
 
 // Where the reader cuts the layer's content into pieces (as src/xml/reader.cpp does).
 std::vector<std::size_t> cuts(const std::string& xml) {

@@ -2,8 +2,12 @@
 // The XML reader: values, syntaxes, and exact diagnostic positions (spec 7).
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "same_read.hpp"
 #include "test_util.hpp"
 #include "vac/xml.hpp"
+#include "xml/read_pieces.hpp"
 
 using namespace vac;
 using vac::test::parseXml;
@@ -272,4 +276,43 @@ TEST(XmlReader, RepeatedAttributesAreFatalEverywhere) {
     EXPECT_EQ(p.result.status, ReadStatus::SyntaxError);
     EXPECT_NE(p.diags.items().back().message.find("'u7' appears twice"), std::string::npos)
         << p.diags.items().back().message;
+}
+
+// The layers' content is parsed in pieces (src/xml/read_pieces.hpp): whatever the piece size,
+// even one child per piece, every file of the project reads exactly as when the whole
+// document is parsed at once (status, document, source map, every diagnostic).
+TEST(XmlReader, EveryPieceSizeReadsAsTheWholeDocument) {
+    std::size_t files = 0, cut = 0;
+    auto check = [&](const std::string& bytes, const std::string& name) {
+        auto read = [&](std::size_t pieceBytes, Diagnostics& d) {
+            return xml::readXmlInPieces(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d, pieceBytes);
+        };
+        Diagnostics whole;
+        ReadResult w = read(0, whole);
+        ++files;
+        for (const Layer& l : w.document.layers) cut += l.order.size() > 1;
+        for (std::size_t pieceBytes : {std::size_t(1), std::size_t(5), std::size_t(64), xml::kPieceBytes}) {
+            Diagnostics d;
+            ReadResult r = read(pieceBytes, d);
+            EXPECT_TRUE(fuzz::sameRead(r, d, w, whole)) << name << ", pieces of " << pieceBytes << " bytes";
+        }
+    };
+    for (const char* dir : {"conformance", "tests/data", "fuzz/regressions/xml", "fuzz/regressions/xml_differential"}) {
+        std::error_code ec;
+        for (auto it = std::filesystem::recursive_directory_iterator(test::sourcePath(dir), ec);
+             !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec))
+            if (it->is_regular_file() && it->file_size() <= (std::uintmax_t(1) << 20))
+                check(test::readText(it->path().string()), it->path().string());
+    }
+    // What a cut must respect: text after a layer's last child, a U+FEFF after a child (where a
+    // piece would start), markup other than elements between cells, unknown elements and
+    // empty layers.
+    const std::string v = "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>";
+    const std::string w = "<key-vertex id=\"2\" time=\"0\" position=\"1 1\"/>";
+    for (const std::string& content : {v + w + "x", v + w + " x ", v + "\xEF\xBB\xBF" + w, v + w + "\xEF\xBB\xBF",
+                                       v + "<!-- c -->" + w + "<?pi x?>", v + "<![CDATA[ ]]>" + w + "<![CDATA[t]]>",
+                                       v + "<x:a><b/>t</x:a>" + w, v + "t" + w, "\xEF\xBB\xBF" + v + w})
+        check("<vac version=\"1.0\"><layer/><layer>" + content + "</layer><layer>" + w + "</layer></vac>", content);
+    EXPECT_GT(files, 1000u);
+    EXPECT_GT(cut, 50u);  // layers of several cells, so cut into several pieces
 }

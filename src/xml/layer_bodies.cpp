@@ -13,7 +13,7 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 }  // namespace
 
 LayerBodyFinder::LayerBodyFinder(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
-                                 bool (*isCell)(const char*, CellType&), std::vector<LayerBody>& out)
+                                 bool (*isCell)(std::string_view, CellType&), std::vector<LayerBody>& out)
     : data_(data), size_(size), pieceBytes_(std::max<std::size_t>(pieceBytes, 1)), maxCells_(maxCells), isCell_(isCell),
       out_(out) {
     out_.clear();
@@ -35,12 +35,11 @@ void LayerBodyFinder::startTag(std::size_t depth, const char* name, std::size_t 
     }
     if (!inBody_ || depth != 2) return;
     LayerBody& body = out_.back();
-    if (body.cellElements < maxCells_ && nameLength < 32) {
-        char nul[32];
-        std::memcpy(nul, name, nameLength);
-        nul[nameLength] = 0;
+    if (body.cellElements < maxCells_) {
         CellType type;
-        if (isCell_(nul, type)) {
+        const bool cell = isCell_(std::string_view(name, nameLength), type);
+        body.types.push_back(cell ? static_cast<std::uint8_t>(type) : kNotACell);
+        if (cell) {
             ++body.cellElements;
             ++body.cells[kindOf(type)];
         }
@@ -81,7 +80,7 @@ void LayerBodyFinder::itemEnded(std::size_t end) {
 }
 
 bool findLayerBodies(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
-                     bool (*isCell)(const char* name, CellType& type), std::vector<LayerBody>& out) {
+                     bool (*isCell)(std::string_view name, CellType& type), std::vector<LayerBody>& out) {
     LayerBodyFinder finder(data, size, pieceBytes, maxCells, isCell, out);
     WellFormedError err;
     return checkWellFormed(data, size, err, kVacNames, &finder) && finder.exact();

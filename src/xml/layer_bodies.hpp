@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -16,6 +17,8 @@
 
 namespace vac::xml {
 
+inline constexpr std::uint8_t kNotACell = 0xFF;
+
 struct LayerBody {
     std::size_t begin = 0;  ///< the byte after the '>' of <layer ...>
     std::size_t end = 0;    ///< the '<' of </layer> (begin for <layer/>)
@@ -24,11 +27,14 @@ struct LayerBody {
     std::vector<std::size_t> cuts;
     std::size_t cellElements = 0;  ///< children whose name `isCell` accepted (at most maxCells)
     PerKind<std::size_t> cells;    ///< the same by kind
+    /// The CellType of each child element in order (kNotACell for other elements), up to the
+    /// one that makes cellElements reach maxCells.
+    std::vector<std::uint8_t> types;
 };
 
 /// Finds the content of every child element of the root named "layer", in document order,
 /// while checkWellFormed reads the document (pass it as the outline), so that nothing scans
-/// the input again. `isCell(name, type)` classifies a child's NUL-terminated name. The bodies
+/// the input again. `isCell(name, type)` classifies the name of a child. The bodies
 /// hold only when the pass returns true and exact() is true: exact() is false when a layer's
 /// content cannot be parsed apart exactly as the whole document would be (text that is not
 /// whitespace after its last child, or a U+FEFF where a piece would start), and the caller
@@ -36,7 +42,7 @@ struct LayerBody {
 class LayerBodyFinder final : public OutlineObserver {
 public:
     LayerBodyFinder(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
-                    bool (*isCell)(const char* name, CellType& type), std::vector<LayerBody>& out);
+                    bool (*isCell)(std::string_view name, CellType& type), std::vector<LayerBody>& out);
 
     bool exact() const { return exact_; }
 
@@ -49,7 +55,7 @@ private:
     std::size_t size_;
     std::size_t pieceBytes_;
     std::size_t maxCells_;
-    bool (*isCell_)(const char*, CellType&);
+    bool (*isCell_)(std::string_view, CellType&);
     std::vector<LayerBody>& out_;
     bool exact_ = true;
     bool inBody_ = false;          // out_.back() is the layer whose content is being read
@@ -61,7 +67,7 @@ private:
 /// The layers' bodies of `data` as the reader finds them: the 7.1 pass with a LayerBodyFinder.
 /// False when the document is not well-formed or a body cannot be cut exactly.
 bool findLayerBodies(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
-                     bool (*isCell)(const char* name, CellType& type), std::vector<LayerBody>& out);
+                     bool (*isCell)(std::string_view name, CellType& type), std::vector<LayerBody>& out);
 
 /// The input without the content of its layers (each <layer ...> directly followed by its end
 /// tag), for pugixml to parse in place: a copy, so that the input's bytes stay where they are

@@ -15,7 +15,8 @@ namespace vac::xml {
 /// reaches it).
 inline constexpr std::size_t kPieceBytes = std::size_t(1) << 20;
 
-/// vac::readXml with pieces of about `pieceBytes` bytes (1 is the smallest: one child each).
+/// vac::readXml with pieces of about `pieceBytes` bytes (1: one child each), or with the whole
+/// document parsed at once when `pieceBytes` is 0 (the reference the pieces are compared with).
 ReadResult readXmlInPieces(std::vector<char>&& buffer, const ReadOptions& options, Diagnostics& diags,
                            std::size_t pieceBytes);
 

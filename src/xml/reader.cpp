@@ -55,9 +55,10 @@ private:
     const char* cellName_ = nullptr;
     const char* cellId_ = nullptr;
     std::vector<Id> cellIds_;  // the id of the cell being read, for diagnostics (0 or 1 entry)
-    // The cell type of each child of the layer being read, found once by reserveCells().
-    static constexpr std::uint8_t kNotACell = 0xFF;
-    std::vector<std::uint8_t> childTypes_;
+    // The cell type of each child element of the layer being read (xml::LayerBody::types),
+    // found once: by the 7.1 pass for a layer read in pieces, else by reserveCells().
+    const std::vector<std::uint8_t>* childTypes_ = nullptr;
+    std::vector<std::uint8_t> ownChildTypes_;
     // Reused: readCell resets only the cell it reads, so no cell is built and destroyed per
     // element.
     detail::CellScratch scratch_;
@@ -284,7 +285,7 @@ private:
     struct LayerWalk {
         bool cellsStarted = false;
         std::uint64_t cells = 0;
-        std::size_t k = 0;  // index of the child, for childTypes_
+        std::size_t k = 0;  // index of the child element, for childTypes_
     };
     bool readLayerChildren(pugi::xml_node first, Layer& layer, LayerWalk& walk);
     void readLayerPieces(const xml::LayerBody& body, Layer& layer);
@@ -324,43 +325,32 @@ bool is(const char* name, const char (&lit)[N]) {
     return detail::sameName(name, lit);
 }
 
-// name starts with lit (without its NUL).
-template <std::size_t N>
-bool startsWith(const char* name, const char (&lit)[N]) {
-    for (std::size_t i = 0; i + 1 < N; ++i)
-        if (name[i] != lit[i]) return false;
-    return true;
-}
-
-// Two NUL-terminated strings are equal (inline: runs once per element).
-bool same(const char* a, const char* b) {
-    for (; *a == *b; ++a, ++b)
-        if (!*a) return true;
-    return false;
-}
-
-bool cellTypeFromName(const char* name, CellType& type) {
-    // Dispatch on the two letters that tell the names apart, then confirm the rest (this
-    // runs once per cell).
-    static const CellType keys[] = {CellType::KeyVertex, CellType::KeyOpenEdge, CellType::KeyClosedEdge,
-                                    CellType::KeyFace};
-    static const CellType inbetweens[] = {CellType::InbetweenVertex, CellType::InbetweenOpenEdge,
-                                          CellType::InbetweenClosedEdge, CellType::InbetweenFace};
-    const CellType* family;
-    std::size_t prefix;
-    if (startsWith(name, "key-")) family = keys, prefix = 4;
-    else if (startsWith(name, "inbetween-")) family = inbetweens, prefix = 10;
-    else return false;
-    int which;
-    switch (name[prefix]) {
-        case 'v': which = 0; break;
-        case 'o': which = 1; break;
-        case 'c': which = 2; break;
-        case 'f': which = 3; break;
-        default: return false;
+// The cell elements' names by length: the eight names have eight lengths (checked below), so
+// the length picks the only candidate and one comparison confirms it (this runs once per cell).
+struct CellNamesByLength {
+    static constexpr std::size_t kMax = 32;
+    static constexpr std::uint8_t kNone = 0xFF;
+    std::uint8_t type[kMax] = {};
+    const char* name[kMax] = {};
+    bool distinct = true;
+    constexpr CellNamesByLength() {
+        for (std::uint8_t& t : type) t = kNone;
+#define VAC_CELL_TYPE(Type, Kind, closed, xmlName)                 \
+    distinct = distinct && type[sizeof(xmlName) - 1] == kNone;      \
+    name[sizeof(xmlName) - 1] = xmlName;                           \
+    type[sizeof(xmlName) - 1] = static_cast<std::uint8_t>(CellType::Type);
+#include "vac/cells.def"
     }
-    if (!same(name + prefix, cellTypeName(family[which]) + prefix)) return false;
-    type = family[which];
+};
+constexpr CellNamesByLength kCellNamesByLength;
+static_assert(kCellNamesByLength.distinct, "cellTypeFromName needs cell names of distinct lengths");
+
+bool cellTypeFromName(std::string_view name, CellType& type) {
+    if (name.size() >= CellNamesByLength::kMax) return false;
+    const std::uint8_t t = kCellNamesByLength.type[name.size()];
+    if (t == CellNamesByLength::kNone) return false;
+    if (std::memcmp(name.data(), kCellNamesByLength.name[name.size()], name.size()) != 0) return false;
+    type = static_cast<CellType>(t);
     return true;
 }
 
@@ -588,6 +578,7 @@ void Reader::readLayer(pugi::xml_node n) {
         if (static_cast<std::size_t>(layer_) < skeleton_->bodies.size()) {
             const xml::LayerBody& body = skeleton_->bodies[static_cast<std::size_t>(layer_)];
             reserve(layer, body.cells, body.cellElements);
+            childTypes_ = &body.types;
             readLayerPieces(body, layer);
         }
     } else {
@@ -629,14 +620,16 @@ void Reader::readLayerPieces(const xml::LayerBody& body, Layer& layer) {
 
 // The children of a layer from `first` on: false once the cell limit stops the layer.
 bool Reader::readLayerChildren(pugi::xml_node first, Layer& layer, LayerWalk& walk) {
-    for (pugi::xml_node c = first; c && !stopped_; c = c.next_sibling(), ++walk.k) {
+    const std::vector<std::uint8_t>& types = *childTypes_;
+    for (pugi::xml_node c = first; c && !stopped_; c = c.next_sibling()) {
         if (!isElement(c)) continue;
+        const std::size_t k = walk.k++;
         const char* name = c.name();
         CellType type = CellType::KeyVertex;
         bool cell = false;
-        if (walk.k < childTypes_.size()) {  // past the cell limit the count stopped early
-            cell = childTypes_[walk.k] != kNotACell;
-            if (cell) type = static_cast<CellType>(childTypes_[walk.k]);
+        if (k < types.size()) {  // past the cell limit the count stopped early
+            cell = types[k] != xml::kNotACell;
+            if (cell) type = static_cast<CellType>(types[k]);
         } else {
             cell = cellTypeFromName(name, type);
         }
@@ -673,11 +666,13 @@ bool Reader::readLayerChildren(pugi::xml_node first, Layer& layer, LayerWalk& wa
 void Reader::reserveCells(pugi::xml_node n, Layer& layer) {
     PerKind<std::size_t> counts;
     std::size_t total = 0;
-    childTypes_.clear();
+    ownChildTypes_.clear();
+    childTypes_ = &ownChildTypes_;
     for (pugi::xml_node c = n.first_child(); c && total < opt_.limits.maxCells; c = c.next_sibling()) {
+        if (c.type() != pugi::node_element) continue;
         CellType type;
-        bool cell = c.type() == pugi::node_element && cellTypeFromName(c.name(), type);
-        childTypes_.push_back(cell ? static_cast<std::uint8_t>(type) : kNotACell);
+        bool cell = cellTypeFromName(c.name(), type);
+        ownChildTypes_.push_back(cell ? static_cast<std::uint8_t>(type) : xml::kNotACell);
         if (!cell) continue;
         ++counts[kindOf(type)];
         ++total;
@@ -905,12 +900,12 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     // pugixml is not a conforming XML processor: it parses only what our own pass calls
     // well-formed (spec 7.1), so that nothing is read with another meaning. The same pass finds
     // the layers' content, which is parsed piece by piece (Reader::readLayerPieces) unless the
-    // depth limit is below the depth of cells (run() then checks the whole tree first) or a
-    // layer's content cannot be cut exactly (LayerBodyFinder).
+    // depth limit is below the depth of cells (run() then checks the whole tree first), a
+    // layer's content cannot be cut exactly (LayerBodyFinder) or pieceBytes is 0.
     xml::Skeleton skeleton;
     xml::LayerBodyFinder finder(buffer, size, pieceBytes, options.limits.maxCells, cellTypeFromName,
                                 skeleton.bodies);
-    const bool cut = options.limits.maxDepth >= 3;
+    const bool cut = options.limits.maxDepth >= 3 && pieceBytes > 0;
     xml::WellFormedError wf;
     if (!xml::checkWellFormed(buffer, size, wf, xml::kVacNames, cut ? &finder : nullptr))
         return fail(wf.code, ReadStatus::SyntaxError, wf.offset, xml::wellFormedMessage(wf, result.sourceMap.lines));

@@ -38,6 +38,19 @@ std::size_t countByte(std::string_view s, char b) {
     return n;
 }
 
+// The bytes that would continue a number's token: ASCII letters and digits, '.', '_', '+', '-'
+// (a table: this is asked after every number).
+struct TokenBytes {
+    bool of[256] = {};
+    constexpr TokenBytes() {
+        for (int c = '0'; c <= '9'; ++c) of[c] = true;
+        for (int c = 'a'; c <= 'z'; ++c) of[c] = true;
+        for (int c = 'A'; c <= 'Z'; ++c) of[c] = true;
+        for (int c : {'.', '_', '+', '-'}) of[c] = true;
+    }
+};
+constexpr TokenBytes kContinuesToken;
+
 // A cursor over one attribute value that knows how to report errors at its position.
 struct Cursor {
     const char* begin;
@@ -80,10 +93,7 @@ struct Cursor {
         if (st == NumberStatus::Ok) return true;
         return numberFailed(st, what, at);
     }
-    static bool continuesToken(char c) {
-        return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '.' || c == '_' ||
-               c == '+' || c == '-';
-    }
+    static bool continuesToken(char c) { return kContinuesToken.of[static_cast<unsigned char>(c)]; }
     VAC_COLD bool numberFailed(NumberStatus st, const char* what, const char* at) {
         if (st == NumberStatus::NonFinite)
             return fail(Code::NonFiniteNumber, std::string(what) + " is not a finite double", at);
