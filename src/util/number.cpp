@@ -2,7 +2,6 @@
 #include "util/number.hpp"
 
 #include <algorithm>
-#include <cfloat>
 #include <charconv>
 #include <cmath>
 
@@ -10,18 +9,10 @@ namespace vac::detail {
 
 static inline bool isDigit(char c) { return c >= '0' && c <= '9'; }
 
-// Powers of ten that are exact doubles (10^22 is the largest).
-static const double kExactPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-                                     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
-
-// The general case: exponents, long mantissas. Out of line, so that the fast path of
-// scanNumber() stays small.
-#if defined(__GNUC__)
-__attribute__((noinline))
-#endif
-static NumberStatus
-scanSlow(const char*& p, const char* q, const char* end, const char* intStart, const char* intEnd, bool negative,
-         double& value) {
+// The general case of scanNumber: exponents, long mantissas (q is where the fast path
+// stopped, after the digits and the fraction).
+NumberStatus scanNumberSlow(const char*& p, const char* q, const char* end, const char* intStart, const char* intEnd,
+                            bool negative, double& value) {
     bool hasExponent = q < end && (*q == 'e' || *q == 'E');
     long exponent = 0;
     if (hasExponent) {
@@ -49,54 +40,6 @@ scanSlow(const char*& p, const char* q, const char* end, const char* intStart, c
     }
     p = q;
     return NumberStatus::Ok;
-}
-
-// Appends the decimal digits at q to mantissa (wrapping past 19 digits); returns the end.
-static inline const char* accumulateDigits(const char* q, const char* end, std::uint64_t& mantissa) {
-    for (; q < end; ++q) {
-        unsigned d = static_cast<unsigned>(static_cast<unsigned char>(*q)) - '0';
-        if (d > 9) break;
-        mantissa = mantissa * 10 + d;
-    }
-    return q;
-}
-
-NumberStatus scanNumber(const char*& p, const char* end, double& value) {
-    const char* q = p;
-    bool negative = false;
-    if (q < end && *q == '-') {
-        negative = true;
-        ++q;
-    }
-    // One pass over the digits, accumulating them as an integer mantissa (it wraps when
-    // there are more than 19 digits; the fast path below is then not taken).
-    std::uint64_t mantissa = 0;
-    const char* intStart = q;
-    q = accumulateDigits(q, end, mantissa);
-    if (q == intStart) return NumberStatus::Bad;
-    const char* intEnd = q;
-    int fraction = 0;
-    if (q < end && *q == '.') {
-        ++q;
-        const char* f = q;
-        q = accumulateDigits(q, end, mantissa);
-        if (q == f) return NumberStatus::Bad;
-        fraction = static_cast<int>(q - f);
-    }
-    const std::ptrdiff_t digits = (intEnd - intStart) + fraction;
-    bool hasExponent = q < end && (*q == 'e' || *q == 'E');
-    // Exact fast path (Clinger): the mantissa and 10^fraction are exact doubles, so one
-    // correctly rounded division gives the nearest double, the same bits as from_chars.
-    // (Only where doubles are evaluated in double precision: no x87 double rounding.)
-    if (FLT_EVAL_METHOD == 0 && !hasExponent && digits <= 19 && mantissa <= (std::uint64_t(1) << 53) &&
-        fraction <= 22) {
-        double v = static_cast<double>(mantissa);
-        if (fraction) v /= kExactPow10[fraction];
-        value = negative ? -v : v;
-        p = q;
-        return NumberStatus::Ok;
-    }
-    return scanSlow(p, q, end, intStart, intEnd, negative, value);
 }
 
 bool scanUnsigned(const char*& p, const char* end, std::uint64_t maxValue, std::uint64_t& value) {
