@@ -309,9 +309,9 @@ TEST(XmlReader, EveryPieceSizeReadsAsTheWholeDocument) {
     // empty layers.
     const std::string v = "<key-vertex id=\"1\" time=\"0\" position=\"0 0\"/>";
     const std::string w = "<key-vertex id=\"2\" time=\"0\" position=\"1 1\"/>";
-    for (const std::string& content : {v + w + "x", v + w + " x ", v + "\xEF\xBB\xBF" + w, v + w + "\xEF\xBB\xBF",
-                                       v + "<!-- c -->" + w + "<?pi x?>", v + "<![CDATA[ ]]>" + w + "<![CDATA[t]]>",
-                                       v + "<x:a><b/>t</x:a>" + w, v + "t" + w, "\xEF\xBB\xBF" + v + w})
+    for (const std::string& content :
+         {v + w + "x", v + w + " x ", v + "\xEF\xBB\xBF" + w, v + w + "\xEF\xBB\xBF", v + "<!-- c -->" + w + "<?pi x?>",
+          v + "<![CDATA[ ]]>" + w + "<![CDATA[t]]>", v + "<x:a><b/>t</x:a>" + w, v + "t" + w, "\xEF\xBB\xBF" + v + w})
         check("<vac version=\"1.0\"><layer/><layer>" + content + "</layer><layer>" + w + "</layer></vac>", content);
     EXPECT_GT(files, 1000u);
     EXPECT_GT(cut, 50u);  // layers of several cells, so cut into several pieces

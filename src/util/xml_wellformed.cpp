@@ -98,7 +98,11 @@ class Scanner {
 public:
     Scanner(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names,
             OutlineObserver* outline = nullptr)
-        : b_(reinterpret_cast<const uchar*>(data)), p_(b_), e_(b_ + size), err_(err), names_(names),
+        : b_(reinterpret_cast<const uchar*>(data)),
+          p_(b_),
+          e_(b_ + size),
+          err_(err),
+          names_(names),
           outline_(outline) {}
 
     bool document();

@@ -42,8 +42,7 @@ inline constexpr WellFormedNames kVecNames{".vec", "spec A.2.1"};
 class OutlineObserver {
 public:
     /// A start tag (`empty` for <name .../>); `end` is one past its '>'.
-    virtual void startTag(std::size_t depth, const char* name, std::size_t nameLength, std::size_t end,
-                          bool empty) = 0;
+    virtual void startTag(std::size_t depth, const char* name, std::size_t nameLength, std::size_t end, bool empty) = 0;
     /// An end tag from its '<' at `begin` to one past its '>' at `end`.
     virtual void endTag(std::size_t depth, std::size_t begin, std::size_t end) = 0;
     /// A comment, processing instruction or CDATA section ending at `end` (one past its '>').
@@ -56,8 +55,8 @@ protected:
 // True when bytes [data, data + size) are a well-formed XML 1.0 document under 7.1; otherwise
 // false with the first problem found, in document order. `outline`, when given, is told of
 // the markup near the root during the pass.
-bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err,
-                     const WellFormedNames& names = kVacNames, OutlineObserver* outline = nullptr);
+bool checkWellFormed(const char* data, std::size_t size, WellFormedError& err, const WellFormedNames& names = kVacNames,
+                     OutlineObserver* outline = nullptr);
 
 // True when s is an XML 1.0 Name (Fifth Edition: NameStartChar NameChar*, valid UTF-8): what
 // a kept attribute's name must be for the XML writer to write it.

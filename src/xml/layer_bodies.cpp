@@ -14,7 +14,11 @@ bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 LayerBodyFinder::LayerBodyFinder(const char* data, std::size_t size, std::size_t pieceBytes, std::size_t maxCells,
                                  bool (*isCell)(std::string_view, CellType&), std::vector<LayerBody>& out)
-    : data_(data), size_(size), pieceBytes_(std::max<std::size_t>(pieceBytes, 1)), maxCells_(maxCells), isCell_(isCell),
+    : data_(data),
+      size_(size),
+      pieceBytes_(std::max<std::size_t>(pieceBytes, 1)),
+      maxCells_(maxCells),
+      isCell_(isCell),
       out_(out) {
     out_.clear();
 }

@@ -58,9 +58,9 @@ private:
     bool (*isCell_)(std::string_view, CellType&);
     std::vector<LayerBody>& out_;
     bool exact_ = true;
-    bool inBody_ = false;          // out_.back() is the layer whose content is being read
-    std::size_t pieceStart_ = 0;   // where the piece being grown starts
-    std::size_t lastEnd_ = 0;      // one past the last item of the layer's content
+    bool inBody_ = false;         // out_.back() is the layer whose content is being read
+    std::size_t pieceStart_ = 0;  // where the piece being grown starts
+    std::size_t lastEnd_ = 0;     // one past the last item of the layer's content
     void itemEnded(std::size_t end);
 };
 

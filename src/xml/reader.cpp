@@ -335,9 +335,9 @@ struct CellNamesByLength {
     bool distinct = true;
     constexpr CellNamesByLength() {
         for (std::uint8_t& t : type) t = kNone;
-#define VAC_CELL_TYPE(Type, Kind, closed, xmlName)                 \
-    distinct = distinct && type[sizeof(xmlName) - 1] == kNone;      \
-    name[sizeof(xmlName) - 1] = xmlName;                           \
+#define VAC_CELL_TYPE(Type, Kind, closed, xmlName)             \
+    distinct = distinct && type[sizeof(xmlName) - 1] == kNone; \
+    name[sizeof(xmlName) - 1] = xmlName;                       \
     type[sizeof(xmlName) - 1] = static_cast<std::uint8_t>(CellType::Type);
 #include "vac/cells.def"
     }
@@ -903,8 +903,7 @@ ReadResult parse(char* buffer, std::size_t size, const ReadOptions& options, Dia
     // depth limit is below the depth of cells (run() then checks the whole tree first), a
     // layer's content cannot be cut exactly (LayerBodyFinder) or pieceBytes is 0.
     xml::Skeleton skeleton;
-    xml::LayerBodyFinder finder(buffer, size, pieceBytes, options.limits.maxCells, cellTypeFromName,
-                                skeleton.bodies);
+    xml::LayerBodyFinder finder(buffer, size, pieceBytes, options.limits.maxCells, cellTypeFromName, skeleton.bodies);
     const bool cut = options.limits.maxDepth >= 3 && pieceBytes > 0;
     xml::WellFormedError wf;
     if (!xml::checkWellFormed(buffer, size, wf, xml::kVacNames, cut ? &finder : nullptr))
