@@ -149,25 +149,11 @@ void trailingZeros(const std::int64_t* n, std::size_t count, std::size_t zeros[k
     }
 }
 
-}  // namespace
-
-bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
-                    std::vector<std::int64_t>& scratch) {
-    out.zeros = 0;
-    out.scale = 0;
-    out.order = 0;
-    out.deltas.clear();
-    out.exceptionIndex.clear();
-    out.exceptionValue.clear();
-    // Each value's own smallest scale and n there; a value without a decimal code makes the
-    // sequence raw. scratch: [0, count) own n, [count, 2 count) own scale, [2 count, 3 count)
-    // the n of a candidate scale.
-    scratch.resize(3 * count);
-    std::int64_t* ownN = scratch.data();
-    std::int64_t* ownK = ownN + count;
-    std::int64_t* ns = ownK + count;
-    unsigned own[kMaxScale + 2] = {};  // how many values have each smallest scale
-    unsigned top = 0, guess = 0;
+// Each value's own smallest scale (ownK) and n there (ownN), and how many values have each
+// scale (own); false when a value has no decimal code (the sequence is then raw).
+bool ownScales(const double* values, std::size_t count, std::size_t stride, std::int64_t* ownN, std::int64_t* ownK,
+               unsigned* own, unsigned& top) {
+    unsigned guess = 0;
     for (std::size_t i = 0; i < count; ++i) {
         const double v = values[i * stride];
         // Neighbours mostly have the same number of decimals: from the scale at which the
@@ -190,61 +176,100 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
         ++own[k];
         top = k > top ? k : top;
     }
+    return true;
+}
+
+// What coding the sequence at scale k costs before its zeros are left out: the n of each
+// value (ns), the varint bytes of the differences of each order, and the bytes of the
+// exceptions (values whose own scale is above k). False when a value does not fit at k.
+struct ScaleCost {
+    std::size_t bytes[kMaxOrder + 1] = {};
+    std::size_t exceptionBytes = 0;
+};
+bool costAt(unsigned k, const double* values, std::size_t count, std::size_t stride, const std::int64_t* ownN,
+            const std::int64_t* ownK, std::int64_t* ns, ScaleCost& cost) {
+    std::size_t exceptions = 0, last = 0;
+    std::int64_t p0 = 0, p1 = 0, p2 = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const unsigned ki = static_cast<unsigned>(ownK[i]);
+        std::int64_t n;
+        if (ki <= k) {
+            // A value exact at ki with n is exact at k with n 10^(k - ki) while that stays
+            // below 2^53: the real quotient is the same, both operands still exact doubles.
+            const std::int64_t f = kPow10Int[k - ki];
+            const std::int64_t bound = kMaxScaled.v[k - ki];
+            if (!(ownN[i] == 0 || (f != 0 && ownN[i] <= bound && ownN[i] >= -bound))) return false;
+            n = ownN[i] * f;
+        } else {
+            // An exception: the nearest n feeds the differences; the value has its own code.
+            const double scaled = values[i * stride] * kPow10[k];
+            if (!(std::fabs(scaled) < 9007199254740992.0)) return false;
+            n = std::llround(scaled);
+            if (!(n <= kMaxMantissa && n >= -kMaxMantissa)) return false;
+            const std::uint64_t code = (zigzag(ownN[i]) << 5) | ki;  // encodeScalar's code
+            cost.exceptionBytes += codeSize(i - (exceptions ? last + 1 : 0)) + codeSize(code);
+            last = i;
+            ++exceptions;
+        }
+        ns[i] = n;
+        const std::int64_t d1 = n - p0, d2 = d1 - p1, d3 = d2 - p2;
+        p0 = n;
+        p1 = d1;
+        p2 = d2;
+        cost.bytes[0] += varintSize(d1);
+        cost.bytes[1] += varintSize(d2);
+        cost.bytes[2] += varintSize(d3);
+    }
+    if (exceptions) cost.exceptionBytes += 4;  // two tags and lengths
+    return true;
+}
+
+// The exceptions of the chosen scale: gaps between their indices, and their own codes.
+void exceptionsOf(const std::int64_t* ownN, const std::int64_t* ownK, std::size_t count, SequenceCode& out) {
+    for (std::size_t i = 0, previous = 0; i < count; ++i)
+        if (static_cast<unsigned>(ownK[i]) > out.scale) {
+            out.exceptionIndex.push_back(out.exceptionIndex.empty() ? i : i - previous - 1);
+            out.exceptionValue.push_back((zigzag(ownN[i]) << 5) | static_cast<std::uint64_t>(ownK[i]));
+            previous = i;
+        }
+}
+
+}  // namespace
+
+bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
+                    std::vector<std::int64_t>& scratch) {
+    out.zeros = 0;
+    out.scale = 0;
+    out.order = 0;
+    out.deltas.clear();
+    out.exceptionIndex.clear();
+    out.exceptionValue.clear();
+    // scratch: [0, count) own n, [count, 2 count) own scale, [2 count, 3 count) the n of a
+    // candidate scale.
+    scratch.resize(3 * count);
+    std::int64_t* ownN = scratch.data();
+    std::int64_t* ownK = ownN + count;
+    std::int64_t* ns = ownK + count;
+    unsigned own[kMaxScale + 2] = {};  // how many values have each smallest scale
+    unsigned top = 0;
+    if (!ownScales(values, count, stride, ownN, ownK, own, top)) return false;
     // Candidate scales: those at which at most a quarter of the values are exceptions (the
-    // largest has none). A value exact at k with n is exact at k + j with n 10^j while
-    // |n 10^j| < 2^53: the real quotient is the same, both operands still exact doubles.
+    // largest has none). Each candidate is costed at every order; the smallest total wins.
     std::size_t best = ~std::size_t{0};
     std::size_t above = 0;
     for (unsigned k = top + 1; k-- > 0;) {
         if (k < top) above += own[k + 1];
         if (above * 4 > count) break;
         if (k < top && own[k] == 0) continue;
-        // The n at scale k of each value, and in the same pass the differences of each order
-        // and their varint bytes.
-        bool fits = true;
-        std::size_t exceptionBytes = 0, exceptions = 0, last = 0;
-        std::size_t bytes[kMaxOrder + 1] = {};
-        std::int64_t p0 = 0, p1 = 0, p2 = 0;
-        for (std::size_t i = 0; i < count; ++i) {
-            const unsigned ki = static_cast<unsigned>(ownK[i]);
-            std::int64_t n;
-            if (ki <= k) {
-                const std::int64_t f = kPow10Int[k - ki];
-                const std::int64_t bound = kMaxScaled.v[k - ki];
-                fits = ownN[i] == 0 || (f != 0 && ownN[i] <= bound && ownN[i] >= -bound);
-                if (!fits) break;
-                n = ownN[i] * f;
-            } else {
-                // An exception: the nearest n feeds the differences; the value has its own code.
-                const double scaled = values[i * stride] * kPow10[k];
-                fits = std::fabs(scaled) < 9007199254740992.0;
-                if (!fits) break;
-                n = std::llround(scaled);
-                fits = n <= kMaxMantissa && n >= -kMaxMantissa;
-                if (!fits) break;
-                const std::uint64_t code = (zigzag(ownN[i]) << 5) | ki;  // encodeScalar's code
-                exceptionBytes += codeSize(i - (exceptions ? last + 1 : 0)) + codeSize(code);
-                last = i;
-                ++exceptions;
-            }
-            ns[i] = n;
-            const std::int64_t d1 = n - p0, d2 = d1 - p1, d3 = d2 - p2;
-            p0 = n;
-            p1 = d1;
-            p2 = d2;
-            bytes[0] += varintSize(d1);
-            bytes[1] += varintSize(d2);
-            bytes[2] += varintSize(d3);
-        }
-        if (!fits) continue;
-        if (exceptions) exceptionBytes += 4;  // two tags and lengths
+        ScaleCost cost;
+        if (!costAt(k, values, count, stride, ownN, ownK, ns, cost)) continue;
         std::size_t zeros[kMaxOrder + 1];
         trailingZeros(ns, count, zeros);
         bool improved = false;
         for (unsigned order = 0; order <= kMaxOrder; ++order) {
             const std::size_t leftOut = zerosLeftOut(zeros[order] < count ? zeros[order] : count - 1);
-            const std::size_t total =
-                bytes[order] - leftOut + zerosFieldBytes(leftOut) + exceptionBytes + (k ? 2 : 0) + (order ? 2 : 0);
+            const std::size_t total = cost.bytes[order] - leftOut + zerosFieldBytes(leftOut) + cost.exceptionBytes +
+                                      (k ? 2 : 0) + (order ? 2 : 0);
             if (total >= best) continue;
             best = total;
             out.scale = k;
@@ -256,12 +281,7 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
     }
     if (best == ~std::size_t{0}) return false;
     difference(out.deltas.data(), count, out.order);
-    for (std::size_t i = 0, previous = 0; i < count; ++i)
-        if (static_cast<unsigned>(ownK[i]) > out.scale) {
-            out.exceptionIndex.push_back(out.exceptionIndex.empty() ? i : i - previous - 1);
-            out.exceptionValue.push_back((zigzag(ownN[i]) << 5) | static_cast<std::uint64_t>(ownK[i]));
-            previous = i;
-        }
+    exceptionsOf(ownN, ownK, count, out);
     return true;
 }
 

@@ -814,19 +814,19 @@ void Decoder::order(const v::Layer& in, Layer& out) {
         index.reserve(n);
         v::elements(in.self, in.orderIndex, [&](std::uint64_t x) { index.push_back(static_cast<std::uint32_t>(x)); });
     }
-    std::uint32_t next[7] = {0, 0, 0, 0, 0, 0, 0};
+    PerKind<std::uint32_t> next;
     out.order.reserve(n);
     std::size_t i = 0;
     v::elements(in.self, in.order, [&](std::uint64_t x) {
         const int k = static_cast<std::int32_t>(static_cast<std::uint32_t>(x));
         const std::size_t at = i++;
-        if (k < 0 || k > 6 || k == 3) {
+        if (k < 0 || k > 6 || !isCellKind(static_cast<CellKind>(k))) {
             report(Code::BadField, "order",
                    "entry " + std::to_string(at) + " has cell kind " + std::to_string(k) +
                        ", which the format does not define (dropped)");
             return;
         }
-        std::uint32_t idx = explicitIndex ? index[at] : next[k]++;
+        std::uint32_t idx = explicitIndex ? index[at] : next[static_cast<CellKind>(k)]++;
         out.order.push_back(CellRef{static_cast<CellKind>(k), idx});
     });
 }

@@ -249,16 +249,16 @@ std::size_t reserveFor(const Layer& l, bool cells = true) {
 }
 
 bool order(Encoder& e, const Layer& l, std::string& error) {
-    std::uint32_t next[7] = {0, 0, 0, 0, 0, 0, 0};
+    PerKind<std::uint32_t> next;
     bool implicit = true;
     for (CellRef r : l.order) {
-        const unsigned k = static_cast<unsigned>(r.kind);
-        if (k > 6 || k == 3) {
-            error = "the depth order holds a cell kind (" + std::to_string(k) + ") the format does not define";
+        if (!isCellKind(r.kind)) {
+            error = "the depth order holds a cell kind (" + std::to_string(static_cast<unsigned>(r.kind)) +
+                    ") the format does not define";
             return false;
         }
-        implicit = implicit && r.index == next[k];
-        ++next[k];
+        implicit = implicit && r.index == next[r.kind];
+        ++next[r.kind];
     }
     e.packedVarints(10, l.order.begin(), l.order.end(), [](CellRef r) { return static_cast<std::uint64_t>(r.kind); });
     if (!implicit)

@@ -158,14 +158,15 @@ void restrictOrder(std::string_view payload, const LayerParts& parts, const Runs
                    std::vector<std::uint64_t>& keptKinds, std::vector<std::uint64_t>& keptIndices) {
     ValueCursor indices(payload, parts.indices);
     const bool explicitIndex = !parts.indices.empty() && indices.count() == ValueCursor(payload, parts.kinds).count();
-    // Per kind value (0-6, 3 unused): the next implied index, and the window of its runs.
+    // Per kind: the next implied index, and the window of its runs.
     struct PerValue {
         std::uint64_t next = 0;
         Window w;
         const std::vector<Run>* runs = nullptr;
-    } kinds[7];
+    };
+    PerKind<PerValue> kinds;
     for (CellKind k : kCellKinds) {
-        PerValue& v = kinds[static_cast<unsigned>(k)];
+        PerValue& v = kinds[k];
         v.runs = &runs[static_cast<std::size_t>(kindSlot(k))];
         locate(*v.runs, 0, v.w);
     }
@@ -173,8 +174,8 @@ void restrictOrder(std::string_view payload, const LayerParts& parts, const Runs
         std::uint64_t idx = 0;
         if (explicitIndex) indices.next(idx);
         kind &= 0xFFFFFFFFu;
-        if (kind > 6 || kind == 3) return;
-        PerValue& v = kinds[kind];
+        if (kind > 6 || !isCellKind(static_cast<CellKind>(kind))) return;
+        PerValue& v = kinds[static_cast<CellKind>(kind)];
         if (!explicitIndex) idx = v.next++;
         if (idx >= v.w.hi && idx < v.w.next) return;  // between two runs
         if (idx < v.w.lo || idx >= v.w.hi) locate(*v.runs, idx, v.w);

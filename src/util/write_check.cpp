@@ -173,74 +173,61 @@ private:
         }
         if (rules_.documentValues) extras(l.extras, kLayerAttributes);
         order(l);
-        for (std::uint32_t i = 0; i < l.keyVertices.size(); ++i) {
-            const KeyVertex& c = l.keyVertices[i];
-            enter(l, CellRef{CellKind::KeyVertex, i});
-            num(c.time, "time");
-            vec(c.position, "position");
-            color(c.color);
-            extras(c.extras);
-        }
-        for (std::uint32_t i = 0; i < l.keyEdges.size(); ++i) {
-            const KeyEdge& c = l.keyEdges[i];
-            enter(l, CellRef{CellKind::KeyEdge, i});
-            num(c.time, "time");
-            if (!c.closed) {
-                id(c.start, "start");
-                id(c.end, "end");
-            }
-            curve(c.curve);
-            color(c.color);
-            extras(c.extras);
-        }
-        for (std::uint32_t i = 0; i < l.keyFaces.size(); ++i) {
-            const KeyFace& c = l.keyFaces[i];
-            enter(l, CellRef{CellKind::KeyFace, i});
-            num(c.time, "time");
-            for (const Cycle& cy : c.cycles) cycle(cy);
-            color(c.color);
-            extras(c.extras);
-        }
-        for (std::uint32_t i = 0; i < l.inbetweenVertices.size(); ++i) {
-            const InbetweenVertex& c = l.inbetweenVertices[i];
-            enter(l, CellRef{CellKind::InbetweenVertex, i});
-            id(c.before, "before");
-            id(c.after, "after");
-            color(c.color);
-            extras(c.extras);
-        }
-        for (std::uint32_t i = 0; i < l.inbetweenEdges.size(); ++i) {
-            const InbetweenEdge& c = l.inbetweenEdges[i];
-            enter(l, CellRef{CellKind::InbetweenEdge, i});
-            if (c.closed) {
-                cycle(c.beforeCycle);
-                cycle(c.afterCycle);
-            } else {
-                halfedges(c.beforePath.halfedges, c.beforePath.vertex);
-                halfedges(c.afterPath.halfedges, c.afterPath.vertex);
-                for (Id v : c.start.vertices) id(v, "start vertex");
-                for (Id v : c.end.vertices) id(v, "end vertex");
-            }
-            color(c.color);
-            extras(c.extras);
-        }
-        for (std::uint32_t i = 0; i < l.inbetweenFaces.size(); ++i) {
-            const InbetweenFace& c = l.inbetweenFaces[i];
-            enter(l, CellRef{CellKind::InbetweenFace, i});
-            for (Id f : c.beforeFaces) id(f, "before face");
-            for (Id f : c.afterFaces) id(f, "after face");
-            for (const AnimatedCycle& ac : c.cycles)
-                for (const AnimatedCycleNode& n : ac.nodes) {
-                    label(n.label, "node label", false);
-                    id(n.cell, "node cell");
-                    label(n.previous, "node previous link", true);
-                    label(n.next, "node next link", true);
-                    label(n.before, "node before link", true);
-                    label(n.after, "node after link", true);
+        for (CellKind k : kCellKinds)
+            visitCells(l, k, [&](const auto& cells) {
+                for (std::uint32_t i = 0; i < cells.size(); ++i) {
+                    enter(l, CellRef{k, i});
+                    fields(cells[i]);
+                    color(cells[i].color);
+                    extras(cells[i].extras);
                 }
-            color(c.color);
-            extras(c.extras);
+            });
+    }
+
+    // The values of each cell type beyond its colour and kept content.
+    void fields(const KeyVertex& c) {
+        num(c.time, "time");
+        vec(c.position, "position");
+    }
+    void fields(const KeyEdge& c) {
+        num(c.time, "time");
+        if (!c.closed) {
+            id(c.start, "start");
+            id(c.end, "end");
         }
+        curve(c.curve);
+    }
+    void fields(const KeyFace& c) {
+        num(c.time, "time");
+        for (const Cycle& cy : c.cycles) cycle(cy);
+    }
+    void fields(const InbetweenVertex& c) {
+        id(c.before, "before");
+        id(c.after, "after");
+    }
+    void fields(const InbetweenEdge& c) {
+        if (c.closed) {
+            cycle(c.beforeCycle);
+            cycle(c.afterCycle);
+        } else {
+            halfedges(c.beforePath.halfedges, c.beforePath.vertex);
+            halfedges(c.afterPath.halfedges, c.afterPath.vertex);
+            for (Id v : c.start.vertices) id(v, "start vertex");
+            for (Id v : c.end.vertices) id(v, "end vertex");
+        }
+    }
+    void fields(const InbetweenFace& c) {
+        for (Id f : c.beforeFaces) id(f, "before face");
+        for (Id f : c.afterFaces) id(f, "after face");
+        for (const AnimatedCycle& ac : c.cycles)
+            for (const AnimatedCycleNode& n : ac.nodes) {
+                label(n.label, "node label", false);
+                id(n.cell, "node cell");
+                label(n.previous, "node previous link", true);
+                label(n.next, "node next link", true);
+                label(n.before, "node before link", true);
+                label(n.after, "node after link", true);
+            }
     }
 
     void enter(const Layer& l, CellRef r) {
