@@ -704,6 +704,16 @@ def time_index_vacb(lie=None):
     return vacb(head + pb_len(5, index))
 
 
+def nested_groups_vacb(depth):
+    """A key vertex (id 1) holding `depth` nested groups of the unknown field 100 (10.4.5 rule
+    6: the cell is 2 levels below the document, so its groups may nest 98 deep)."""
+    groups = b''
+    for _ in range(depth):
+        groups = varint(100 << 3 | 3) + groups + varint(100 << 3 | 4)
+    vertex = varint(1 << 3) + varint(1) + groups                 # KeyVertex { id 1, groups }
+    return vacb(pb_len(4, pb_len(4, vertex)))                    # Document.layers { key_vertices }
+
+
 # Files that are bytes rather than text (code, name, bytes, also, cells, clauses, what): input
 # that is not a .vac at all (7.1.1), and bytes that are not UTF-8 where reports quote the input
 # (9.6: the report must still be UTF-8 and JSON).
@@ -734,6 +744,8 @@ def _bytes_invalid():
          'a time-index entry whose bytes lie past the end of its layer (the document still reads)'),
         ('INDEX_SPAN', 'span-misses-key-time.vacb', time_index_vacb('span'), [], [], ['10.9.4', '10.9.6'],
          'a time-index entry spanning [0, 0] for a chunk whose key vertex is at time 5'),
+        ('BAD_PAYLOAD', 'groups-too-deep-in-cell.vacb', nested_groups_vacb(99), [], [], ['10.4.5', '10.5.4'],
+         'a key vertex holding 99 nested groups: 2 levels below the document, they nest 101 deep (100 at most)'),
     ]
 
 

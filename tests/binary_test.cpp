@@ -983,6 +983,83 @@ TEST(BinaryWire, UnknownFieldsOfEveryWireTypeAreSkippedAndReported) {
     }
 }
 
+// Spec 10.4.5 rule 6: messages and groups nest at most 100 deep, counted from the document
+// (level 0). Groups at the edge of the budget in a message at each level, read whole: the
+// reader, libprotobuf's parse of the Document and the rule agree, and a malformed payload is
+// narrowed down as spec 10.5.4 says (the group's own field at the document and layer levels,
+// else its cell, else its layer, else the payload).
+TEST(BinaryWire, GroupsNestWithinTheBudgetLeftAtTheirLevel) {
+    auto groups = [](int n) {
+        std::string g;
+        for (int i = 0; i < n; ++i) g = Wire().group(100, g).out;
+        return g;
+    };
+    const std::string vertex = Wire().uint(1, 1).out;
+    const std::string attribute = Wire().bytes(1, "ext:a").bytes(2, "v").out;
+    // The payload with the groups `g` in the place `what`, and the payload offset the
+    // narrowing gives when it is malformed.
+    auto payloadFor = [&](const std::string& what, const std::string& g, std::uint64_t& at) {
+        const std::string v = Wire().bytes(4, vertex).out;
+        at = layerWith(v).size();
+        if (what == "document") return layerWith(v) + g;  // the group's tag
+        at = 0;                                           // the payload itself
+        if (what == "playback") return layerWith(v) + Wire().bytes(2, g).out;
+        std::string layer;
+        if (what == "layer") layer = v + g;
+        else if (what == "background") layer = v + Wire().bytes(3, g).out;
+        else if (what == "cell") layer = Wire().bytes(4, vertex + g).out;
+        else if (what == "cell extras") layer = Wire().bytes(4, vertex + Wire().bytes(15, g).out).out;
+        else if (what == "merged cell extras")
+            layer = Wire().bytes(4, vertex + Wire().bytes(15, "").bytes(15, g).out).out;
+        else if (what == "cell attribute")
+            layer = Wire().bytes(4, vertex + Wire().bytes(15, Wire().bytes(1, attribute + g).out).out).out;
+        else if (what == "key face cycle") layer = Wire().bytes(6, vertex + Wire().bytes(4, g).out).out;
+        else if (what == "animated cycle") layer = Wire().bytes(9, vertex + Wire().bytes(4, g).out).out;
+        const std::string payload = layerWith(layer);
+        const std::uint64_t layerAt = payload.size() - layer.size();  // the layer's first field
+        // The group's tag; the layer's tag (offset 0); the cell's tag.
+        at = what == "layer" ? layerAt + v.size() : what == "background" ? 0 : layerAt;
+        return payload;
+    };
+    struct Case {
+        const char* what;
+        int level;         // of the message holding the groups
+        const char* path;  // where a malformed payload is narrowed down to
+    };
+    const Case cases[] = {
+        {"document", 0, ""},
+        {"playback", 1, ""},
+        {"layer", 1, "/layers[0]"},
+        {"background", 2, "/layers[0]"},
+        {"cell", 2, "/layers[0]/key_vertices[0]"},
+        {"cell extras", 3, "/layers[0]/key_vertices[0]"},
+        {"merged cell extras", 3, "/layers[0]/key_vertices[0]"},
+        {"cell attribute", 4, "/layers[0]/key_vertices[0]"},
+        {"key face cycle", 3, "/layers[0]/key_faces[0]"},
+        {"animated cycle", 3, "/layers[0]/inbetween_faces[0]"},
+    };
+    for (const Case& c : cases)
+        for (int n = 95; n <= 101; ++n) {
+            const std::string what = std::string("groups ") + std::to_string(n) + " deep in a " + c.what;
+            std::uint64_t at = 0;
+            const std::string payload = payloadFor(c.what, groups(n), at);
+            const bool wellFormed = c.level + n <= 100;  // the rule
+            ASSERT_EQ(libprotobufParses(payload), wellFormed) << what;
+            expectLikeLibprotobuf(payload, what);
+            Read r = decode(wrap(payload));
+            const bool bad = test::hasCode(r.diags, Code::BadPayload);
+            EXPECT_EQ(bad, !wellFormed) << what << "\n" << test::dump(r.diags);
+            if (bad == wellFormed) continue;
+            if (wellFormed) {
+                EXPECT_TRUE(r.result.ok()) << what << "\n" << test::dump(r.diags);
+                continue;
+            }
+            EXPECT_EQ(r.diags.items().size(), 1u) << what << "\n" << test::dump(r.diags);
+            EXPECT_EQ(r.diags.items()[0].location.path, c.path) << what;
+            EXPECT_EQ(r.diags.items()[0].location.offset, kBinaryHeaderSize + at) << what;
+        }
+}
+
 TEST(BinaryWire, MalformedPackedArraysAndOverlongTagsAreBadPayload) {
     const std::string tenContinuations(10, '\x80');
     for (const std::string& curve :

@@ -220,10 +220,12 @@ TEST(BinaryWalker, AgreesWithLibprotobufOnTheEdgesOfRule6) {
         len(7, "\x80"),
     };
     for (const std::string& c : cases) a.expectWithParts(c, "edge case");
-    // Nesting: groups alone, and inside a cell inside a layer inside a document.
-    for (int depth : {98, 99, 100, 101, 102}) {
+    // Nesting: groups alone, and inside a layer, a cell and a cell's extras inside a document.
+    for (int depth : {96, 97, 98, 99, 100, 101, 102}) {
         a.expect(groups(depth), "groups " + std::to_string(depth) + " deep");
+        a.expect(len(4, groups(depth)), "groups " + std::to_string(depth) + " deep in a layer");
         a.expect(len(4, len(4, groups(depth))), "groups " + std::to_string(depth) + " deep in a cell");
+        a.expect(len(4, len(4, len(15, groups(depth)))), "groups " + std::to_string(depth) + " deep in a cell's extras");
         a.expect(len(5, len(15, len(1, groups(depth)))), "groups " + std::to_string(depth) + " deep in an attribute");
     }
     EXPECT_EQ(a.excused, 0u);

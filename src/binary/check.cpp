@@ -143,7 +143,7 @@ bool wellFormed(Message m, std::string_view bytes, int depth) {
 
 bool cellWellFormed(CellKind kind, std::string_view bytes) {
     if (!isCellKind(kind)) return true;
-    return wellFormed(cellMessage(kind), bytes, wire::kMaxDepth - 2);
+    return wellFormed(cellMessage(kind), bytes, wire::kMaxDepth - wire::kCellLevel);
 }
 
 bool cellsWellFormed(std::string_view payload, std::uint64_t base, const SourceMap& map) {
@@ -187,7 +187,7 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
             std::string path = "/layers[" + std::to_string(li) + "]";
             s.layers.emplace_back();
             view::Layer& lv = s.layers.back();
-            lv.self = view::Msg::of(view::Span{b, e});
+            lv.self = view::Msg::of(view::Span{b, e}, wire::kLayerLevel);
             return wire::fields(
                 wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
                 [&](std::uint64_t f, unsigned t, const Byte* cb, const Byte* ce, std::uint64_t cellAt) {
@@ -214,11 +214,13 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
                     if (!view::layerField(lv, x)) lv.unknown.add(x.number);
                     // Packed arrays were counted (and checked) by layerField.
                     if (t == wire::kLen && (f < 10 || f > 12))
-                        s.wellFormed = s.wellFormed && content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - 1);
+                        s.wellFormed = s.wellFormed &&
+                                       content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - wire::kLayerLevel);
                     s.wellFormed =
                         s.wellFormed && !lv.order.malformed && !lv.orderIndex.malformed && !lv.curveDeltas.malformed;
                     return true;
-                });
+                },
+                wire::kLayerLevel);
         });
     if (!walked && !s.limited) s.wellFormed = false;
     return s;
@@ -228,7 +230,7 @@ WireError diagnoseMalformed(std::string_view payload) {
     WireError err;
     auto noLayer = [](std::size_t, std::string_view, std::uint64_t) { return true; };
     auto cell = [&](std::size_t li, CellKind kind, std::size_t index, std::string_view bytes, std::uint64_t offset) {
-        if (wellFormed(cellMessage(kind), bytes)) return true;
+        if (cellWellFormed(kind, bytes)) return true;
         wire::describe(err, offset,
                        "/layers[" + std::to_string(li) + "]/" + kCellField[kind] + "[" + std::to_string(index) + "]",
                        std::string("the cell is not a well-formed vac.pb.") + kCellMessage[kind] + " message");
@@ -238,7 +240,7 @@ WireError diagnoseMalformed(std::string_view payload) {
     // payload order.
     if (!walkPayload(payload, noLayer, cell, err)) return err;
     auto layer = [&](std::size_t li, std::string_view bytes, std::uint64_t offset) {
-        if (wellFormed(Message::Layer, bytes)) return true;
+        if (wellFormed(Message::Layer, bytes, wire::kMaxDepth - wire::kLayerLevel)) return true;
         wire::describe(err, offset, "/layers[" + std::to_string(li) + "]",
                        "the layer is not a well-formed vac.pb.Layer message");
         return false;

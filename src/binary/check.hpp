@@ -39,12 +39,14 @@ Message cellMessage(CellKind kind);
 
 /// True when `bytes` is a well-formed message `m` (spec 10.4.5 rule 6), from the schema of
 /// vac.proto: which fields of each message are sub-messages and packed arrays. `depth` is
-/// the nesting budget: kMaxDepth for a message parsed on its own.
+/// the nesting budget: kMaxDepth for a message parsed on its own, kMaxDepth - L for one at
+/// level L of a document.
 bool wellFormed(Message m, std::string_view bytes, int depth = wire::kMaxDepth);
 
 /// Where a malformed payload fails (spec 10.5.4): the first malformed cell or fault of the
 /// document and layer levels in payload order, else the first malformed layer, else the
-/// payload itself (offset 0, empty path). Offsets are payload offsets.
+/// payload itself (offset 0, empty path). Layers and cells are checked at their level in the
+/// document. Offsets are payload offsets.
 WireError diagnoseMalformed(std::string_view payload);
 
 }  // namespace vac::binary

@@ -454,7 +454,7 @@ private:
         std::size_t i = 0;
         v::occurrences(e.self, 1, [&](v::Span s) {
             if (stopped_) return;
-            const v::Attribute a = v::attribute(s);
+            const v::Attribute a = v::attribute(s, e.self.level + 1);
             check(a);
             std::string field = "extras.attributes[" + std::to_string(i++) + "]";
             unknownFields(a.unknown, field.c_str());
@@ -713,7 +713,7 @@ void Decoder::cells(const v::Layer&, Layer& out) {
         std::size_t j = 0;
         v::occurrences(m.self, 4, [&](v::Span s) {
             if (stopped_) return;
-            cycle(v::Msg::of(s), c.cycles[j], "cycles[" + std::to_string(j) + "]");
+            cycle(v::Msg::of(s, m.self.level + 1), c.cycles[j], "cycles[" + std::to_string(j) + "]");
             ++j;
         });
         c.winding = enumValue(m.winding, 4, WindingRule::EvenOdd, "winding");

@@ -24,9 +24,9 @@ Numbers numbers(const Msg& m) {
     return n;
 }
 
-Attribute attribute(Span s) {
+Attribute attribute(Span s, int level) {
     Attribute a;
-    const bool walked = eachField(s, [&](const Field& x) {
+    const bool walked = eachField(s, level, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = bytes(x, a.name); break;
@@ -72,8 +72,8 @@ Path path(const Msg& m, bool cycle) {
 
 AnimatedCycle animatedCycle(Span s) {
     AnimatedCycle c;
-    c.self = Msg::of(s);
-    const bool walked = eachField(s, [&](const Field& x) {
+    c.self = Msg::of(s, wire::kCellLevel + 1);  // in an InbetweenFace
+    const bool walked = eachField(s, c.self.level, [&](const Field& x) {
         if (!(x.number == 2 && c.nodes.take(x))) c.unknown.add(x.number);
     });
     c.ok = walked && !c.nodes.malformed;
@@ -151,10 +151,10 @@ bool cellField(InbetweenFaceCell& c, const Field& x) {
 template <class C>
 C cell(Span s) {
     C c;
-    c.self = Msg::of(s);
+    c.self = Msg::of(s, wire::kCellLevel);
     c.color.number = C::kColor;
     c.colorRaw.number = C::kColor + 1;
-    const bool walked = eachField(s, [&](const Field& x) {
+    const bool walked = eachField(s, wire::kCellLevel, [&](const Field& x) {
         bool ok;
         if (x.number == 1) ok = u32(x, c.id);
         else if (x.number == static_cast<std::uint32_t>(C::kColor)) ok = c.color.take(x);
@@ -260,7 +260,7 @@ Canvas canvas(const Msg& m) {
 
 MetaEntry metaEntry(Span s) {
     MetaEntry e;
-    eachField(s, [&](const Field& x) {
+    eachField(s, 1, [&](const Field& x) {  // an entry of the Document (level 0)
         bool ok = false;
         switch (x.number) {
             case 1: ok = bytes(x, e.key); break;
@@ -273,8 +273,8 @@ MetaEntry metaEntry(Span s) {
 
 Document document(Span s) {
     Document d;
-    d.self = Msg::of(s);
-    eachField(s, [&](const Field& x) {
+    d.self = Msg::of(s, 0);
+    eachField(s, 0, [&](const Field& x) {
         bool ok = false;
         switch (x.number) {
             case 1: ok = count(x, d.meta); break;

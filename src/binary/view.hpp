@@ -32,28 +32,32 @@ using Field = wire::Field;  ///< one field as the walk meets it (groups: type 3)
 struct Msg {
     Span first;  // the first occurrence
     std::uint32_t count = 0;
+    int level = 0;  // its nesting level in the document (wire::kLayerLevel, ...)
     Span root;
     std::uint32_t path[3] = {0, 0, 0};  // vac.proto nests singular messages 2 deep
-    int depth = 0;
+    int depth = 0;                      // below root
     bool present() const { return count > 0; }
-    static Msg of(Span s) {
+    static Msg of(Span s, int level) {
         Msg m;
         m.first = m.root = s;
         m.count = 1;
+        m.level = level;
         return m;
     }
     template <class F>
     void each(F&& f) const;
 };
 
-/// Calls f(Field) for each field of a span. False when the span is not a well-formed
-/// message (the walk stops there).
+/// Calls f(Field) for each field of a span, a message at nesting `level` of the document
+/// (its groups get what is left of the budget). False when the span is not a well-formed
+/// message there (the walk stops there).
 template <class F>
-bool eachField(Span s, F&& f) {
+bool eachField(Span s, int level, F&& f) {
+    const int budget = wire::kMaxDepth - level;
     const Byte* p = s.b;
     while (p < s.e) {
         Field x;
-        if (wire::next(p, s.e, x, wire::kMaxDepth) != wire::Fault::None) return false;
+        if (wire::next(p, s.e, x, budget) != wire::Fault::None) return false;
         f(x);
     }
     return true;
@@ -61,7 +65,7 @@ bool eachField(Span s, F&& f) {
 template <class F>
 bool eachField(const Msg& m, F&& f) {
     bool ok = true;
-    m.each([&](Span s) { ok = eachField(s, f) && ok; });
+    m.each([&](Span s) { ok = eachField(s, m.level, f) && ok; });
     return ok;
 }
 
@@ -70,10 +74,10 @@ void Msg::each(F&& f) const {
     if (count == 0) return;
     if (count == 1) return f(first);
     // Merged: every occurrence, found again from the root along the path.
-    auto down = [&](auto&& self, Span s, int level) -> void {
-        if (level == depth) return f(s);
-        eachField(s, [&](const Field& x) {
-            if (x.number == path[level] && x.type == wire::kLen) self(self, x.bytes, level + 1);
+    auto down = [&](auto&& self, Span s, int below) -> void {
+        if (below == depth) return f(s);
+        eachField(s, level - depth + below, [&](const Field& x) {
+            if (x.number == path[below] && x.type == wire::kLen) self(self, x.bytes, below + 1);
         });
     };
     down(down, root, 0);
@@ -218,6 +222,7 @@ inline bool sub(const Field& x, Msg& out, const Msg& parent) {
     if (out.count++ == 0) {
         out.first = x.bytes;
         out.root = parent.root;
+        out.level = parent.level + 1;
         out.depth = parent.depth + 1;
         for (int i = 0; i < parent.depth; ++i) out.path[i] = parent.path[i];
         out.path[parent.depth] = x.number;
@@ -247,7 +252,8 @@ struct Attribute {
     Span name, value;
     Unknown unknown;
 };
-Attribute attribute(Span s);
+/// An attribute of an Extras at `level` - 1.
+Attribute attribute(Span s, int level);
 
 struct Extras {
     Msg self;
@@ -330,7 +336,7 @@ struct InbetweenFaceCell : CellCommon {
         return CellCommon::arraysWellFormed() && !beforeFaces.malformed && !afterFaces.malformed;
     }
 };
-/// The view of one cell message of type C (one of the six above).
+/// The view of one cell message of type C (one of the six above), at wire::kCellLevel.
 template <class C>
 C cell(Span s);
 

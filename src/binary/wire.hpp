@@ -30,6 +30,11 @@ enum Type : unsigned { kVarint = 0, kFixed64 = 1, kLen = 2, kStartGroup = 3, kEn
 /// Nesting of messages and groups a reader accepts (libprotobuf's default; spec 10.4.5).
 inline constexpr int kMaxDepth = 100;
 
+/// Nesting levels in a Document, which is at level 0: a message at level L leaves its groups
+/// a budget of kMaxDepth - L (spec 10.4.5 rule 6).
+inline constexpr int kLayerLevel = 1;
+inline constexpr int kCellLevel = 2;
+
 /// A varint of at most 10 bytes (bits beyond 64 are dropped, as Protobuf parsers do).
 inline bool varint(const unsigned char*& p, const unsigned char* end, std::uint64_t& v) {
     v = 0;
@@ -177,17 +182,18 @@ void describe(WireError& err, std::uint64_t offset, const std::string& path, std
 std::string faultMessage(Fault f, const Field& x);
 
 /// Calls f(field, type, valueBegin, valueEnd, tagOffset) for each field of one message
-/// (`base` = offset of `bytes` in the payload). False, with `err` set, for a malformed field
-/// or when f returns false.
+/// (`base` = offset of `bytes` in the payload) at nesting `level` of the document. False,
+/// with `err` set, for a malformed field or when f returns false. Level 0 (the whole budget)
+/// also suits a walk that only finds fields whose bytes are judged at their level elsewhere.
 template <class F>
-bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireError& err, F&& f) {
+bool fields(std::string_view bytes, std::uint64_t base, const char* path, WireError& err, F&& f, int level = 0) {
     const auto* b = reinterpret_cast<const Byte*>(bytes.data());
     const Byte* p = b;
     const Byte* end = b + bytes.size();
     while (p < end) {
         const std::uint64_t at = base + static_cast<std::uint64_t>(p - b);
         Field x;
-        const Fault fault = next(p, end, x, kMaxDepth);
+        const Fault fault = next(p, end, x, kMaxDepth - level);
         if (fault != Fault::None) {
             describe(err, at, path, faultMessage(fault, x));
             return false;
@@ -225,7 +231,8 @@ bool walkPayload(std::string_view payload, L&& layer, C&& cell, WireError& err) 
                                     if (t != wire::kLen || !isCellField(f)) return true;
                                     const CellKind kind = kindOfField(f);
                                     return cell(li, kind, counts[kind]++, wire::view(cb, ce), cellAt);
-                                });
+                                },
+                                wire::kLayerLevel);
         });
 }
 
