@@ -225,7 +225,8 @@ TEST(BinaryWalker, AgreesWithLibprotobufOnTheEdgesOfRule6) {
         a.expect(groups(depth), "groups " + std::to_string(depth) + " deep");
         a.expect(len(4, groups(depth)), "groups " + std::to_string(depth) + " deep in a layer");
         a.expect(len(4, len(4, groups(depth))), "groups " + std::to_string(depth) + " deep in a cell");
-        a.expect(len(4, len(4, len(15, groups(depth)))), "groups " + std::to_string(depth) + " deep in a cell's extras");
+        a.expect(len(4, len(4, len(15, groups(depth)))),
+                 "groups " + std::to_string(depth) + " deep in a cell's extras");
         a.expect(len(5, len(15, len(1, groups(depth)))), "groups " + std::to_string(depth) + " deep in an attribute");
     }
     EXPECT_EQ(a.excused, 0u);

@@ -214,8 +214,8 @@ Scan scanPayload(std::string_view payload, std::uint64_t base, const Limits& lim
                     if (!view::layerField(lv, x)) lv.unknown.add(x.number);
                     // Packed arrays were counted (and checked) by layerField.
                     if (t == wire::kLen && (f < 10 || f > 12))
-                        s.wellFormed = s.wellFormed &&
-                                       content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - wire::kLayerLevel);
+                        s.wellFormed =
+                            s.wellFormed && content(inside(M::Layer, f), cb, ce, wire::kMaxDepth - wire::kLayerLevel);
                     s.wellFormed =
                         s.wellFormed && !lv.order.malformed && !lv.orderIndex.malformed && !lv.curveDeltas.malformed;
                     return true;

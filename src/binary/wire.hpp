@@ -225,14 +225,15 @@ bool walkPayload(std::string_view payload, L&& layer, C&& cell, WireError& err) 
             if (!layer(li, wire::view(b, e), at)) return false;
             PerKind<std::size_t> counts;
             std::string path = "/layers[" + std::to_string(li) + "]";
-            return wire::fields(wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
-                                [&](std::uint64_t f, unsigned t, const unsigned char* cb, const unsigned char* ce,
-                                    std::uint64_t cellAt) {
-                                    if (t != wire::kLen || !isCellField(f)) return true;
-                                    const CellKind kind = kindOfField(f);
-                                    return cell(li, kind, counts[kind]++, wire::view(cb, ce), cellAt);
-                                },
-                                wire::kLayerLevel);
+            return wire::fields(
+                wire::view(b, e), static_cast<std::uint64_t>(b - begin), path.c_str(), err,
+                [&](std::uint64_t f, unsigned t, const unsigned char* cb, const unsigned char* ce,
+                    std::uint64_t cellAt) {
+                    if (t != wire::kLen || !isCellField(f)) return true;
+                    const CellKind kind = kindOfField(f);
+                    return cell(li, kind, counts[kind]++, wire::view(cb, ce), cellAt);
+                },
+                wire::kLayerLevel);
         });
 }
 
