@@ -34,25 +34,19 @@ struct Outcome {
     std::string diagnostics;  // every diagnostic with its location
 };
 
-Outcome fromSpan(std::string_view bytes) {
+// The bytes read through the span form (the caller keeps them) or the buffer form.
+Outcome readThrough(bool span, std::string_view bytes) {
     Outcome o;
     Diagnostics d;
-    ReadResult r = readDocument(bytes, ReadOptions{}, d, &o.format);
+    ReadResult r = span ? readDocument(bytes, ReadOptions{}, d, &o.format)
+                        : readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d, &o.format);
     o.status = r.status;
     if (r.ok()) o.xml = test::xmlOf(r.document);
     o.diagnostics = test::dump(d);
     return o;
 }
-
-Outcome fromBuffer(std::string_view bytes) {
-    Outcome o;
-    Diagnostics d;
-    ReadResult r = readDocument(std::vector<char>(bytes.begin(), bytes.end()), ReadOptions{}, d, &o.format);
-    o.status = r.status;
-    if (r.ok()) o.xml = test::xmlOf(r.document);
-    o.diagnostics = test::dump(d);
-    return o;
-}
+Outcome fromSpan(std::string_view bytes) { return readThrough(true, bytes); }
+Outcome fromBuffer(std::string_view bytes) { return readThrough(false, bytes); }
 
 void expectSame(const Outcome& a, const Outcome& b, const std::string& what) {
     EXPECT_EQ(a.status, b.status) << what;

@@ -51,23 +51,22 @@ int usage(const char* msg) {
     return 2;
 }
 
-bool parseNumber(const std::string& s, double& v) { return vac::parseNumber(s, v); }
-
 bool parseRange(const std::string& s, double& a, double& b, double& step) {
     std::size_t c1 = s.find(':');
     if (c1 == std::string::npos) return false;
     std::size_t c2 = s.find(':', c1 + 1);
     step = 1;
-    if (!parseNumber(s.substr(0, c1), a)) return false;
-    if (!parseNumber(s.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), b)) return false;
-    if (c2 != std::string::npos && !parseNumber(s.substr(c2 + 1), step)) return false;
+    if (!vac::parseNumber(s.substr(0, c1), a)) return false;
+    if (!vac::parseNumber(s.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1), b)) return false;
+    if (c2 != std::string::npos && !vac::parseNumber(s.substr(c2 + 1), step)) return false;
     return step > 0 && a <= b && (b - a) / step < 100000;
 }
 
 bool parseShard(const std::string& s, long& shard, long& shards) {
     std::size_t slash = s.find('/');
     double i = 0, n = 0;
-    if (slash == std::string::npos || !parseNumber(s.substr(0, slash), i) || !parseNumber(s.substr(slash + 1), n))
+    if (slash == std::string::npos || !vac::parseNumber(s.substr(0, slash), i) ||
+        !vac::parseNumber(s.substr(slash + 1), n))
         return false;
     if (std::floor(i) != i || std::floor(n) != n || n < 1 || n > 1e6 || i < 0 || i >= n) return false;
     shard = static_cast<long>(i);
@@ -141,7 +140,7 @@ int main(int argc, char** argv) {
             return 0;
         } else if (a == "--time") {
             const char* v = value();
-            if (!v || !parseNumber(v, time)) return usage("--time needs a number");
+            if (!v || !vac::parseNumber(v, time)) return usage("--time needs a number");
             haveTime = true;
         } else if (a == "--frames") {
             const char* v = value();
@@ -153,7 +152,7 @@ int main(int argc, char** argv) {
         } else if (a == "--block") {
             const char* v = value();
             double k = 0;
-            if (!v || !parseNumber(v, k) || k < 1 || k > 1e6 || std::floor(k) != k)
+            if (!v || !vac::parseNumber(v, k) || k < 1 || k > 1e6 || std::floor(k) != k)
                 return usage("--block needs an integer >= 1");
             block = static_cast<long>(k);
         } else if (a == "--contact-sheet") {
@@ -163,11 +162,11 @@ int main(int argc, char** argv) {
         } else if (a == "--columns") {
             const char* v = value();
             double c = 0;
-            if (!v || !parseNumber(v, c) || c < 1 || c > 1000) return usage("--columns needs a number in 1..1000");
+            if (!v || !vac::parseNumber(v, c) || c < 1 || c > 1000) return usage("--columns needs a number in 1..1000");
             columns = static_cast<int>(c);
         } else if (a == "--ds") {
             const char* v = value();
-            if (!v || !parseNumber(v, eopt.ds) || !(eopt.ds > 0)) return usage("--ds needs a positive number");
+            if (!v || !vac::parseNumber(v, eopt.ds) || !(eopt.ds > 0)) return usage("--ds needs a positive number");
         } else if (a == "-o" || a == "--output") {
             const char* v = value();
             if (!v) return usage("-o needs a file name");

@@ -40,8 +40,6 @@ int usage(const char* msg) {
     return 2;
 }
 
-bool number(const std::string& s, double& v) { return vac::parseNumber(s, v); }
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,7 +63,7 @@ int main(int argc, char** argv) {
             while (true) {
                 std::size_t c = s.find(',', at);
                 double t = 0;
-                if (!number(s.substr(at, c == std::string::npos ? std::string::npos : c - at), t))
+                if (!vac::parseNumber(s.substr(at, c == std::string::npos ? std::string::npos : c - at), t))
                     return usage("--times needs numbers separated by commas");
                 times.push_back(t);
                 if (c == std::string::npos) break;
@@ -73,14 +71,14 @@ int main(int argc, char** argv) {
             }
         } else if (a == "--step") {
             const char* v = value();
-            if (!v || !number(v, step) || !(step > 0)) return usage("--step needs a positive number");
+            if (!v || !vac::parseNumber(v, step) || !(step > 0)) return usage("--step needs a positive number");
         } else if (a == "--tolerance") {
             const char* v = value();
-            if (!v || !number(v, opt.tolerance) || !(opt.tolerance >= 1e-6))
+            if (!v || !vac::parseNumber(v, opt.tolerance) || !(opt.tolerance >= 1e-6))
                 return usage("--tolerance needs a number >= 1e-6");
         } else if (a == "--fps") {
             const char* v = value();
-            if (!v || !number(v, fps) || !(fps > 0)) return usage("--fps needs a positive number");
+            if (!v || !vac::parseNumber(v, fps) || !(fps > 0)) return usage("--fps needs a positive number");
         } else if (a == "--strict") {
             strict = true;
         } else if (a == "-o" || a == "--output") {

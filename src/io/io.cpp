@@ -104,9 +104,10 @@ Format detectFormat(const char* data, std::size_t size) {
     return Format::Unknown;
 }
 
-ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags, Format* detected) {
-    Format f = detectFormat(bytes.data(), bytes.size());
-    if (detected) *detected = f;
+namespace {
+
+// The reader of format f (detected from `bytes`), which it consumes.
+ReadResult readAs(Format f, std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags) {
     switch (f) {
         case Format::Xml: return readXml(std::move(bytes), options, diags);
 #if VAC_HAVE_VAC_BINARY
@@ -138,13 +139,21 @@ ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, D
     return r;
 }
 
+}  // namespace
+
+ReadResult readDocument(std::vector<char>&& bytes, const ReadOptions& options, Diagnostics& diags, Format* detected) {
+    const Format f = detectFormat(bytes.data(), bytes.size());
+    if (detected) *detected = f;
+    return readAs(f, std::move(bytes), options, diags);
+}
+
 ReadResult readDocument(std::string_view bytes, const ReadOptions& options, Diagnostics& diags, Format* detected) {
     const Format f = detectFormat(bytes.data(), bytes.size());
     if (detected) *detected = f;
 #if VAC_HAVE_VAC_BINARY
     if (f == Format::Binary) return readBinary(bytes, options, diags);
 #endif
-    return readDocument(std::vector<char>(bytes.begin(), bytes.end()), options, diags);
+    return readAs(f, std::vector<char>(bytes.begin(), bytes.end()), options, diags);
 }
 
 ReadResult readDocumentFile(const std::string& path, const ReadOptions& options, Diagnostics& diags, Format* detected) {
