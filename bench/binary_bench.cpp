@@ -5,7 +5,8 @@
 //
 //   binary_bench [--strokes=N] [--file=FILE.vac|.vacb] [Google Benchmark flags]
 //   binary_bench --profile-read=N   (only N binary reads, to profile the reader)
-//   binary_bench --profile-write=N [--level=L]  (only N binary writes, zlib level L if given)
+//   binary_bench --profile-write=N [--level=L] [--threads=T]  (only N binary writes, zlib level L
+//                                  and WriteOptions::threads T if given)
 //
 // MB/s count the encoded bytes of each stage's input (readers) or output (writers); cells/s
 // count the document's cells. Run with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 too: on this
@@ -90,9 +91,12 @@ struct Data {
 
 Data* gData = nullptr;
 
-std::string encodeBinary(const Document& doc, bool compress, int level) {
+// threads: WriteOptions::threads (0: one per core for a large layer).
+std::string encodeBinary(const Document& doc, bool compress, int level, unsigned threads = 0) {
     std::string out;
-    if (WriteResult w = writeBinary(doc, WriteOptions{Format::Binary, compress, level}, out); !w) {
+    WriteOptions options{Format::Binary, compress, level};
+    options.threads = threads;
+    if (WriteResult w = writeBinary(doc, options, out); !w) {
         std::fprintf(stderr, "writeBinary: %s\n", w.message().c_str());
         std::exit(1);
     }
@@ -197,17 +201,19 @@ void BM_XmlWrite(benchmark::State& state) {
     rates(state, n);
 }
 
-void writeBinaryBench(benchmark::State& state, bool compress, int level) {
+void writeBinaryBench(benchmark::State& state, bool compress, int level, unsigned threads = 0) {
     std::size_t n = 0;
     for (auto _ : state) {
-        std::string s = encodeBinary(gData->doc, compress, level);
+        std::string s = encodeBinary(gData->doc, compress, level, threads);
         n = s.size();
         benchmark::DoNotOptimize(s.data());
     }
     rates(state, n);
 }
 void BM_BinaryWrite(benchmark::State& state) { writeBinaryBench(state, false, -1); }
+void BM_BinaryWrite1Thread(benchmark::State& state) { writeBinaryBench(state, false, -1, 1); }
 void BM_BinaryWriteZlib1(benchmark::State& state) { writeBinaryBench(state, true, 1); }
+void BM_BinaryWriteZlib1OneThread(benchmark::State& state) { writeBinaryBench(state, true, 1, 1); }
 void BM_BinaryWriteZlib6(benchmark::State& state) { writeBinaryBench(state, true, 6); }
 
 // The writer as it was before the direct encoder: the document as a libprotobuf message tree
@@ -288,6 +294,7 @@ void BM_Crc32(benchmark::State& state) {
 int main(int argc, char** argv) {
     int strokes = 60000;
     int profileReads = 0, profileWrites = 0, level = 0;
+    unsigned threads = 0;
     std::string file;
     std::vector<char*> rest;
     for (int i = 0; i < argc; ++i) {
@@ -296,6 +303,7 @@ int main(int argc, char** argv) {
         else if (std::strncmp(argv[i], "--profile-read=", 15) == 0) profileReads = std::atoi(argv[i] + 15);
         else if (std::strncmp(argv[i], "--profile-write=", 16) == 0) profileWrites = std::atoi(argv[i] + 16);
         else if (std::strncmp(argv[i], "--level=", 8) == 0) level = std::atoi(argv[i] + 8);
+        else if (std::strncmp(argv[i], "--threads=", 10) == 0) threads = static_cast<unsigned>(std::atoi(argv[i] + 10));
         else rest.push_back(argv[i]);
     }
     if (profileReads > 0) {
@@ -312,7 +320,7 @@ int main(int argc, char** argv) {
         // Only the binary writer (level 0: uncompressed).
         const Document doc = makeDocument(strokes);
         std::size_t bytes = 0;
-        for (int i = 0; i < profileWrites; ++i) bytes += encodeBinary(doc, level > 0, level).size();
+        for (int i = 0; i < profileWrites; ++i) bytes += encodeBinary(doc, level > 0, level, threads).size();
         std::printf("%zu bytes written\n", bytes);
         return 0;
     }
@@ -335,14 +343,16 @@ int main(int argc, char** argv) {
           benchmark::RegisterBenchmark("binary/read_zlib1", BM_BinaryReadZlib1),
           benchmark::RegisterBenchmark("binary/read_zlib6", BM_BinaryReadZlib6),
           benchmark::RegisterBenchmark("binary/write", BM_BinaryWrite),
+          benchmark::RegisterBenchmark("binary/write_1thread", BM_BinaryWrite1Thread),
           benchmark::RegisterBenchmark("binary/write_zlib1", BM_BinaryWriteZlib1),
+          benchmark::RegisterBenchmark("binary/write_zlib1_1thread", BM_BinaryWriteZlib1OneThread),
           benchmark::RegisterBenchmark("binary/write_zlib6", BM_BinaryWriteZlib6),
           benchmark::RegisterBenchmark("ref/write_via_messages", BM_WriteViaMessages),
           benchmark::RegisterBenchmark("ref/pugixml_parse", BM_BarePugixmlParse),
           benchmark::RegisterBenchmark("ref/protobuf_parse", BM_BareProtobufParse),
           benchmark::RegisterBenchmark("ref/compress2_level1", BM_Compress2),
           benchmark::RegisterBenchmark("ref/crc32", BM_Crc32)})
-        b->Unit(benchmark::kMillisecond);
+        b->Unit(benchmark::kMillisecond)->UseRealTime();  // the writers may use several threads
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

@@ -73,7 +73,7 @@ struct CurveWriter {
             const std::size_t left = zeros[j];
             // An absent Numbers is scale 0, order 0, nothing left out: the message is omitted.
             if (decimal[j] && !c.scale && !c.order && !left && c.exceptionIndex.empty()) {
-                layerDeltas->Add(c.deltas.begin(), c.deltas.end());
+                forEachDelta(c, n, [&](std::int64_t d) { layerDeltas->Add(d); });
                 continue;
             }
             pb::Numbers& o = *(m.*out[j])();
@@ -87,7 +87,7 @@ struct CurveWriter {
             o.set_scale(c.scale);
             o.set_order(c.order);
             if (left) o.set_kept(n - left);
-            layerDeltas->Add(c.deltas.begin(), c.deltas.end() - static_cast<std::ptrdiff_t>(left));
+            forEachDelta(c, n - left, [&](std::int64_t d) { layerDeltas->Add(d); });
             o.mutable_exception_index()->Add(c.exceptionIndex.begin(), c.exceptionIndex.end());
             o.mutable_exception_value()->Add(c.exceptionValue.begin(), c.exceptionValue.end());
         }

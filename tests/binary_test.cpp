@@ -2,6 +2,7 @@
 // The binary encoding (spec 10): lossless and deterministic round trips, the container's
 // checks, the payload's checks, and every invalid conformance file.
 #if VAC_HAVE_BINARY
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,6 +15,7 @@
 #include <google/protobuf/util/message_differencer.h>
 
 #include "binary/crc.hpp"
+#include "binary/decimal.hpp"
 #include "binary_oracle.hpp"
 #include "test_util.hpp"
 #include "vac.pb.h"
@@ -360,6 +362,157 @@ static Document pinnedDocument() {
         b.keyOpenEdge(t, a, z, c, Color{static_cast<double>(rng() % 256) / 255.0, 0.5, 0.25, 1});
     }
     return doc;
+}
+
+// The one-pass path of encodeSequence and the search over every scale choose the same
+// coding (spec 10.4.2, libvac's writer) on sequences made to reach each branch of either:
+// mixed decimals, trailing zeros, exceptions, values near 2^51 and 2^53, -0, 1/3, huge and
+// tiny magnitudes, constant runs and ramps.
+TEST(BinaryWriterBytes, OnePassSequenceCodingEqualsTheSearch) {
+    std::mt19937_64 rng(20261218);
+    auto pick = [&](std::size_t n) { return static_cast<std::size_t>(rng() % n); };
+    std::size_t fast = 0, compared = 0;
+    for (int round = 0; round < 20000; ++round) {
+        const std::size_t n = 1 + pick(round % 7 == 0 ? 400 : 40);
+        const int decimals = static_cast<int>(pick(8)), kind = static_cast<int>(pick(10));
+        const double p = std::pow(10.0, decimals);
+        std::vector<double> v(n);
+        long x = static_cast<long>(rng() % 2000000) - 1000000, dx = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            dx += static_cast<long>(pick(21)) - 10;
+            x += kind == 1 ? 5 : dx;
+            double value = static_cast<double>(kind == 2 ? x * 10 : x) / p;            // 2: trailing zeros
+            if (kind == 3 && pick(6) == 0) value = static_cast<double>(x) / (p * 10);  // an exception
+            if (kind == 4 && pick(3) == 0) value = static_cast<double>(x / 100) / p;   // fewer decimals
+            if (kind == 5 && pick(20) == 0) value = pick(2) ? -0.0 : 1.0 / 3.0;        // no code
+            if (kind == 6) value = static_cast<double>((std::int64_t{1} << (49 + pick(5))) - pick(1000)) / p;
+            if (kind == 7) value = static_cast<double>(x) * 1e-15;
+            if (kind == 8) value = static_cast<double>(x) * 1e12;
+            if (kind == 9 && i > n / 2) value = v[i - 1];  // a constant tail
+            v[i] = value;
+        }
+        const std::size_t stride = 1 + pick(3);  // as in a curve's samples
+        std::vector<double> strided(n * stride, 7.0);
+        for (std::size_t i = 0; i < n; ++i) strided[i * stride] = v[i];
+        binary::SequenceCode a, b;
+        std::vector<std::int64_t> sa, sb;
+        const bool da = binary::encodeSequence(strided.data(), n, stride, a, sa);
+        const bool db = binary::encodeSequenceBySearch(strided.data(), n, stride, b, sb);
+        ASSERT_EQ(da, db) << "round " << round;
+        if (!da) continue;
+        ++compared;
+        fast += a.exceptionIndex.empty() && b.exceptionIndex.empty();
+        ASSERT_EQ(a.scale, b.scale) << "round " << round;
+        ASSERT_EQ(a.order, b.order) << "round " << round;
+        ASSERT_EQ(a.zeros, b.zeros) << "round " << round;
+        ASSERT_EQ(a.count, n);
+        ASSERT_EQ(b.count, n);
+        ASSERT_TRUE(std::equal(a.ns.begin(), a.ns.begin() + static_cast<std::ptrdiff_t>(n), b.ns.begin()))
+            << "round " << round;
+        ASSERT_EQ(a.exceptionIndex, b.exceptionIndex) << "round " << round;
+        ASSERT_EQ(a.exceptionValue, b.exceptionValue) << "round " << round;
+    }
+    EXPECT_GT(compared, 12000u);
+    EXPECT_GT(fast, 8000u);
+}
+
+// The cells of a layer encoded by several threads (WriteOptions::threads) give the bytes of
+// one thread, on every valid conformance file, on generated documents of several layers, on
+// the pinned document, compressed or not, and for thread counts up to more than the cells.
+TEST(BinaryWriterBytes, EveryThreadCountWritesTheSameBytes) {
+    std::vector<std::pair<std::string, Document>> docs;
+    for (const std::string& f : test::filesIn("conformance/valid", ".vac")) {
+        auto p = test::parseXml(test::readText(f));
+        ASSERT_TRUE(p.result.ok()) << f;
+        docs.emplace_back(f, std::move(p.result.document));
+    }
+    GenOptions g;
+    g.strokes = 300;
+    Document two = generateDocument(g).document;
+    g.seed = 2;
+    two.layers.push_back(generateDocument(g).document.layers[0]);
+    docs.emplace_back("two generated layers", std::move(two));
+    docs.emplace_back("pinned", pinnedDocument());
+    ASSERT_GT(docs.size(), 10u);
+    std::size_t multi = 0;
+    for (const auto& [name, doc] : docs)
+        for (bool compress : {false, true}) {
+            WriteOptions o{Format::Binary, compress, 1};
+            o.threads = 1;
+            std::string one;
+            ASSERT_TRUE(writeBinary(doc, o, one).ok()) << name;
+            for (unsigned threads : {2u, 3u, 7u, 1000u}) {
+                o.threads = threads;
+                std::string many;
+                ASSERT_TRUE(writeBinary(doc, o, many).ok()) << name;
+                EXPECT_TRUE(many == one) << name << ", " << threads << " threads";
+                multi += doc.cellCount() > threads;
+            }
+        }
+    EXPECT_GT(multi, 20u);
+}
+
+// The binary writer leaves curve samples to its encoder (spec 7.11: it meets each one as it
+// codes it) but reports a curve value that is not finite as every writer does: the same
+// diagnostics as the XML writer, with the other problems of the document, in the same order,
+// with one thread or several.
+TEST(BinaryWriterBytes, CurveValuesThatAreNotFiniteAreReportedAsByTheXmlWriter) {
+    for (int shape = 0; shape < 4; ++shape) {
+        Document doc;
+        doc.layers.emplace_back();
+        LayerBuilder b(doc, 0);
+        Id first = 0;
+        for (int i = 0; i < 40; ++i) {
+            std::vector<Sample> c;
+            for (int j = 0; j < 30; ++j) c.push_back({j * 0.5, i * 0.25, 1.5});
+            if (i == 7) c[3].width = INFINITY;
+            if (i == 31 && shape >= 1) c[29].x = NAN;
+            Id a = b.keyVertex(0, {0, 0}), z = b.keyVertex(0, {1, 1});
+            if (!first) first = a;
+            b.keyOpenEdge(0, a, z, c);
+        }
+        if (shape >= 2) doc.layers[0].keyVertices[5].position.y = NAN;  // a problem before the curves
+        if (shape == 3) doc.layers[0].keyEdges[7].curve[3].width = 2;   // only the NaN x is left
+        std::string xml, bin = "kept";
+        const WriteResult wx = writeXml(doc, xml);
+        ASSERT_FALSE(wx.ok());
+        for (unsigned threads : {1u, 2u, 5u}) {
+            WriteOptions o{Format::Binary, false, -1};
+            o.threads = threads;
+            const WriteResult wb = writeBinary(doc, o, bin);
+            EXPECT_TRUE(bin.empty());
+            ASSERT_EQ(wb.diagnostics.size(), wx.diagnostics.size()) << shape << " " << wb.message();
+            for (std::size_t k = 0; k < wx.diagnostics.size(); ++k) {
+                EXPECT_EQ(wb.diagnostics[k].code, wx.diagnostics[k].code);
+                EXPECT_EQ(wb.diagnostics[k].message, wx.diagnostics[k].message);
+                EXPECT_EQ(wb.diagnostics[k].cells, wx.diagnostics[k].cells);
+            }
+        }
+        EXPECT_NE(wx.message().find("curve sample"), std::string::npos) << wx.message();
+    }
+}
+
+// A scalar's code looked for at a guessed scale first is the code of the search from scale
+// 0 (spec 10.4.1: the smallest exact scale), whatever the guess.
+TEST(BinaryWriterBytes, GuessedScalarScaleGivesTheSmallestScale) {
+    std::mt19937_64 rng(7);
+    std::size_t coded = 0;
+    for (int round = 0; round < 200000; ++round) {
+        const int decimals = static_cast<int>(rng() % 24);
+        double v =
+            static_cast<double>(static_cast<std::int64_t>(rng() % 20000001) - 10000000) / std::pow(10.0, decimals);
+        if (round % 11 == 0)
+            v = static_cast<double>((std::int64_t{1} << (45 + rng() % 9)) - static_cast<std::int64_t>(rng() % 99)) /
+                std::pow(10.0, static_cast<double>(rng() % 5));
+        if (round % 13 == 0) v = 1.0 / static_cast<double>(1 + rng() % 9);
+        std::uint64_t plain = 0, guessed = 0;
+        unsigned guess = static_cast<unsigned>(rng() % 26);
+        const bool a = binary::encodeScalar(v, plain), b = binary::encodeScalar(v, guessed, guess);
+        ASSERT_EQ(a, b) << v;
+        if (a) ASSERT_EQ(plain, guessed) << v << " guess " << guess;
+        coded += a;
+    }
+    EXPECT_GT(coded, 150000u);
 }
 
 TEST(BinaryWriterBytes, EveryModeWritesThePinnedBytes) {

@@ -47,6 +47,13 @@ struct WriteOptions {
     /// the write is refused (UNSUPPORTED_FORMAT).
     bool timeIndex = false;
     std::size_t indexChunkCells = 4096;  ///< binary time index: about this many cells a chunk (spec 10.9.9)
+    /// Binary only: threads that encode the cells of each layer, the calling thread included.
+    /// 1: the calling thread alone. N > 1: N threads for every layer (at most one a cell).
+    /// 0 (the default): one per core (std::thread::hardware_concurrency()) for layers of
+    /// 16384 cells or more, the calling thread alone for the others. The bytes written do not
+    /// depend on it. The threads are started and joined within the call; a layer written with
+    /// a time index is encoded by the calling thread alone.
+    unsigned threads = 0;
 };
 
 enum class WriteStatus : std::uint8_t {

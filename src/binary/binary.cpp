@@ -274,7 +274,8 @@ bool encodeBinary(const Document& doc, const WriteOptions& options, std::string&
     std::string payload;
     std::string& target = options.compress ? payload : out;
     target.assign(options.compress ? 0 : kHeaderSize, '\0');
-    if (!encodePayload(doc, options.timeIndex ? std::max<std::size_t>(options.indexChunkCells, 1) : 0, target, error))
+    if (!encodePayload(doc, options.timeIndex ? std::max<std::size_t>(options.indexChunkCells, 1) : 0, options.threads,
+                       target, error))
         return false;
     const std::size_t size = target.size() - (options.compress ? 0 : kHeaderSize);
     if (size > static_cast<std::size_t>(INT_MAX)) {
@@ -320,14 +321,23 @@ WriteResult writeBinary(const Document& doc, const WriteOptions& options, std::s
     }
     detail::WriteRules rules;
     rules.orderIsPermutation = false;  // the payload holds any order, as the reader does (10.4.3)
-    if (!detail::checkWritable(doc, rules, result)) return result;
+    rules.curves = false;              // the encoder checks each sample as it codes it
+    auto fullCheck = [&] {
+        result = WriteResult();
+        rules.curves = true;
+        return detail::checkWritable(doc, rules, result);
+    };
+    if (!detail::checkWritable(doc, rules, result)) {
+        fullCheck();  // the report of every problem, curves included
+        return result;
+    }
     std::string error;
     detail::AppendGuard guard(out);  // out is empty: a std::bad_alloc leaves it so
     const bool encoded = encodeBinary(doc, options, out, error);
     guard.done();
     if (!encoded) {
         out.clear();
-        result.fail(Code::UnwritableValue, error);
+        if (fullCheck()) result.fail(Code::UnwritableValue, error);  // else it says why
     }
     return result;
 }

@@ -12,8 +12,9 @@ namespace vac::binary {
 /// Model -> payload (encode.cpp): the wire bytes of spec 10.4 written directly, in the
 /// canonical order of spec 10.5.6, appended to `out`; with indexChunkCells > 0, in chunks of
 /// about that many cells with a time index (spec 10.9). False (with a message) only for a
-/// model the format cannot express.
-bool encodePayload(const Document& doc, std::size_t indexChunkCells, std::string& out, std::string& error);
+/// model the format cannot express. `threads`: WriteOptions::threads (encoderThreads()).
+bool encodePayload(const Document& doc, std::size_t indexChunkCells, unsigned threads, std::string& out,
+                   std::string& error);
 
 /// Byte offsets of the parts of a payload, from a walk of its wire format (wire.cpp):
 /// offsets of each layer and of each cell, by kind, in payload order.

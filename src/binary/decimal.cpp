@@ -32,12 +32,46 @@ bool exactAt(double v, unsigned k, std::int64_t& n) {
     return sameBits(decodeDecimal(n, k), v);
 }
 
+namespace {
+
+// Below this bound on |n| no two integers at one scale give the same double (the spacing of
+// doubles near v is at most 2^-52 |v|), and the rounding of v 10^k finds that integer: a value's
+// n at a scale is the same however it is found.
+constexpr double kUniqueBound = 2251799813685248.0;     // 2^51
+constexpr double kRoundToInteger = 6755399441055744.0;  // 1.5 2^52
+
+std::uint64_t scalarCode(std::int64_t n, unsigned k) {
+    const std::uint64_t zz = (static_cast<std::uint64_t>(n) << 1) ^ static_cast<std::uint64_t>(n >> 63);
+    return (zz << 5) | k;
+}
+
+}  // namespace
+
 bool encodeScalar(double v, std::uint64_t& code) {
     std::int64_t n = 0;
     for (unsigned k = 0; k <= kMaxScale; ++k)
         if (exactAt(v, k, n)) {
-            std::uint64_t zz = (static_cast<std::uint64_t>(n) << 1) ^ static_cast<std::uint64_t>(n >> 63);
-            code = (zz << 5) | k;
+            code = scalarCode(n, k);
+            return true;
+        }
+    return false;
+}
+
+bool encodeScalar(double v, std::uint64_t& code, unsigned& guess) {
+    // Exact at the guess with |n| < 2^51: exact at guess - 1 exactly when n is a multiple of
+    // 10 (with n / 10), and then at no scale below unless again so; the smallest scale is
+    // the search's.
+    std::int64_t n = 0;
+    unsigned k = guess;
+    if (k > 0 && k <= kMaxScale && exactAt(v, k, n) && std::fabs(static_cast<double>(n)) < kUniqueBound) {
+        while (k > 0 && n % 10 == 0) n /= 10, --k;
+        code = scalarCode(n, k);
+        return true;
+    }
+    for (k = 0; k <= kMaxScale; ++k)
+        if (exactAt(v, k, n)) {
+            code = scalarCode(n, k);
+            guess = k;
             return true;
         }
     return false;
@@ -57,16 +91,16 @@ namespace {
 std::uint64_t zigzag(std::int64_t v) {
     return (static_cast<std::uint64_t>(v) << 1) ^ static_cast<std::uint64_t>(v >> 63);
 }
-// Varint bytes by the count of leading zero bits: a load instead of a division by 7 in the
-// loops that weigh every candidate coding.
-struct VarintBytesByClz {
+// Varint bytes by the index of the highest bit set: a load instead of a division by 7 in the
+// loops that weigh every candidate coding (63 ^ clz is that index, one instruction on x86).
+struct VarintBytesByTopBit {
     unsigned char v[64] = {};
-    constexpr VarintBytesByClz() {
-        for (int z = 0; z < 64; ++z) v[z] = static_cast<unsigned char>((64 - z + 6) / 7);
+    constexpr VarintBytesByTopBit() {
+        for (int b = 0; b < 64; ++b) v[b] = static_cast<unsigned char>(b / 7 + 1);
     }
 };
-constexpr VarintBytesByClz kVarintBytesByClz;
-std::size_t codeSize(std::uint64_t z) { return kVarintBytesByClz.v[__builtin_clzll(z | 1)]; }
+constexpr VarintBytesByTopBit kVarintBytesByTopBit;
+std::size_t codeSize(std::uint64_t z) { return kVarintBytesByTopBit.v[63 ^ __builtin_clzll(z | 1)]; }
 std::size_t varintSize(std::int64_t v) { return codeSize(zigzag(v)); }
 
 }  // namespace
@@ -88,12 +122,6 @@ void keepZerosBack(std::size_t n, std::size_t zeros[3]) {
 }
 
 namespace {
-
-// Differences of n of order `order` + 1, in place.
-void difference(std::int64_t* d, std::size_t count, unsigned order) {
-    for (unsigned o = 0; o <= order; ++o)
-        for (std::size_t i = count; i-- > 1;) d[i] -= d[i - 1];
-}
 
 // The `kept` field the writer pays for leaving `leftOut` zeros out (about: tag and varint).
 std::size_t zerosFieldBytes(std::size_t leftOut) {
@@ -234,19 +262,128 @@ void exceptionsOf(const std::int64_t* ownN, const std::int64_t* ownK, std::size_
         }
 }
 
-}  // namespace
+// The orders' costs of a sequence at scale k (`bytes`: before its zeros are left out), and the
+// choice among them (spec 10.4.2, libvac's writer): the fewest bytes, on a tie the smaller
+// order; a scale tried earlier (a larger one) keeps a tie. True when `best` improved.
+bool chooseOrder(unsigned k, const std::size_t bytes[kMaxOrder + 1], std::size_t exceptionBytes, const std::int64_t* ns,
+                 std::size_t count, std::size_t& best, SequenceCode& out) {
+    std::size_t zeros[kMaxOrder + 1];
+    trailingZeros(ns, count, zeros);
+    bool improved = false;
+    for (unsigned order = 0; order <= kMaxOrder; ++order) {
+        const std::size_t leftOut = zerosLeftOut(zeros[order] < count ? zeros[order] : count - 1);
+        const std::size_t total =
+            bytes[order] - leftOut + zerosFieldBytes(leftOut) + exceptionBytes + (k ? 2 : 0) + (order ? 2 : 0);
+        if (total >= best) continue;
+        best = total;
+        out.scale = k;
+        out.order = order;
+        out.zeros = leftOut;
+        improved = true;
+    }
+    return improved;
+}
 
-bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
-                    std::vector<std::int64_t>& scratch) {
+// The common case in one pass, without each value's own scale: every value exact at one
+// scale k with |n| < 2^51, and more than a quarter of them not exact at k - 1 (n not a
+// multiple of 10). Then k is the largest own scale and the only candidate (at k - 1 more than
+// a quarter of the values would be exceptions), there are no exceptions, and each n is the
+// one the search derives: the search's coding, found with a fraction of its work. False when
+// the sequence is not such a case, or has a value with no decimal code: the search decides.
+// The varint bytes of the differences of each order of n (orderBytes): one pass over 64-bit
+// integers, or, when every |n_i| < 2^28 (then every difference fits in 32 bits), over their
+// low halves, a loop the compiler vectorises (no value is carried from one step to the next).
+void orderBytes(const std::int64_t* n, std::size_t count, std::int64_t magnitude, std::size_t bytes[kMaxOrder + 1]) {
+    std::size_t i = 0;
+    std::int64_t p0 = 0, p1 = 0, p2 = 0;
+    auto step = [&](std::int64_t x) {
+        const std::int64_t d1 = x - p0, d2 = d1 - p1, d3 = d2 - p2;
+        p0 = x;
+        p1 = d1;
+        p2 = d2;
+        bytes[0] += varintSize(d1);
+        bytes[1] += varintSize(d2);
+        bytes[2] += varintSize(d3);
+    };
+    if (magnitude >= (std::int64_t{1} << 28)) {
+        for (; i < count; ++i) step(n[i]);
+        return;
+    }
+    for (; i < count && i < 3; ++i) step(n[i]);
+    std::uint32_t b0 = 0, b1 = 0, b2 = 0;
+    auto size = [](std::uint32_t d) {
+        const std::uint32_t z = (d << 1) ^ static_cast<std::uint32_t>(static_cast<std::int32_t>(d) >> 31);
+        return 1u + (z > 0x7fu) + (z > 0x3fffu) + (z > 0x1fffffu) + (z > 0xfffffffu);
+    };
+    for (; i < count; ++i) {
+        const std::uint32_t x0 = static_cast<std::uint32_t>(n[i]), x1 = static_cast<std::uint32_t>(n[i - 1]),
+                            x2 = static_cast<std::uint32_t>(n[i - 2]), x3 = static_cast<std::uint32_t>(n[i - 3]);
+        b0 += size(x0 - x1);
+        b1 += size(x0 - 2 * x1 + x2);
+        b2 += size(x0 - 3 * x1 + 3 * x2 - x3);
+    }
+    bytes[0] += b0;
+    bytes[1] += b1;
+    bytes[2] += b2;
+}
+
+// The common case in one pass, without each value's own scale: every value exact at one
+// scale k with |n| < 2^51, and more than a quarter of them not exact at k - 1 (n not a
+// multiple of 10). Then k is the largest own scale and the only candidate (at k - 1 more than
+// a quarter of the values would be exceptions), there are no exceptions, and each n is the
+// one the search derives: the search's coding, found with a fraction of its work. False when
+// the sequence is not such a case, or has a value with no decimal code: the search decides.
+bool singleScale(const double* values, std::size_t count, std::size_t stride, SequenceCode& out, std::int64_t* ns) {
+    unsigned k = 0;
+    for (;;) {  // from the start again at a larger k when a value needs one: at most 22 times
+        const double p = kPow10[k];
+        std::size_t own = 0, i = 0;
+        std::int64_t magnitude = 0;  // at least the largest |n|
+        for (; i < count; ++i) {
+            const double v = values[i * stride];
+            const double scaled = v * p;
+            if (!(std::fabs(scaled) < kUniqueBound)) return false;
+            // The nearest integer, as a double: adding 1.5 2^52 leaves no fraction bits. (Its
+            // ties go to even where exactAt's go away from zero: a tie is never exact.)
+            const double r = (scaled + kRoundToInteger) - kRoundToInteger;
+            if (!sameBits(r / p, v)) break;  // p is 1 at k = 0: r / 1 is r
+            const std::int64_t n = static_cast<std::int64_t>(r);
+            own += n % 10 != 0;
+            magnitude |= n < 0 ? -n : n;
+            ns[i] = n;
+        }
+        if (i == count) {
+            if (k > 0 && own * 4 <= count) return false;  // smaller scales are candidates too
+            std::size_t bytes[kMaxOrder + 1] = {0, 0, 0}, best = ~std::size_t{0};
+            orderBytes(ns, count, magnitude, bytes);
+            chooseOrder(k, bytes, 0, ns, count, best, out);
+            return true;
+        }
+        // Not exact at k, so at no smaller scale either (|n| < 2^51): its scale is above k.
+        std::int64_t n = 0;
+        do ++k;
+        while (k <= kMaxScale && !exactAt(values[i * stride], k, n));
+        if (k > kMaxScale) return false;
+    }
+}
+
+void reset(SequenceCode& out) {
     out.zeros = 0;
     out.scale = 0;
     out.order = 0;
-    out.deltas.clear();
     out.exceptionIndex.clear();
     out.exceptionValue.clear();
+}
+
+}  // namespace
+
+bool encodeSequenceBySearch(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
+                            std::vector<std::int64_t>& scratch) {
+    reset(out);
+    out.count = count;
     // scratch: [0, count) own n, [count, 2 count) own scale, [2 count, 3 count) the n of a
-    // candidate scale.
-    scratch.resize(3 * count);
+    // candidate scale. (Grown only: a vector's resize writes every new element.)
+    if (scratch.size() < 3 * count) scratch.resize(3 * count);
     std::int64_t* ownN = scratch.data();
     std::int64_t* ownK = ownN + count;
     std::int64_t* ns = ownK + count;
@@ -263,26 +400,21 @@ bool encodeSequence(const double* values, std::size_t count, std::size_t stride,
         if (k < top && own[k] == 0) continue;
         ScaleCost cost;
         if (!costAt(k, values, count, stride, ownN, ownK, ns, cost)) continue;
-        std::size_t zeros[kMaxOrder + 1];
-        trailingZeros(ns, count, zeros);
-        bool improved = false;
-        for (unsigned order = 0; order <= kMaxOrder; ++order) {
-            const std::size_t leftOut = zerosLeftOut(zeros[order] < count ? zeros[order] : count - 1);
-            const std::size_t total = cost.bytes[order] - leftOut + zerosFieldBytes(leftOut) + cost.exceptionBytes +
-                                      (k ? 2 : 0) + (order ? 2 : 0);
-            if (total >= best) continue;
-            best = total;
-            out.scale = k;
-            out.order = order;
-            out.zeros = leftOut;
-            improved = true;
-        }
-        if (improved) out.deltas.assign(ns, ns + count);  // a smaller scale may still win
+        if (chooseOrder(k, cost.bytes, cost.exceptionBytes, ns, count, best, out))
+            out.ns.assign(ns, ns + count);  // a smaller scale may still win
     }
     if (best == ~std::size_t{0}) return false;
-    difference(out.deltas.data(), count, out.order);
     exceptionsOf(ownN, ownK, count, out);
     return true;
+}
+
+bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
+                    std::vector<std::int64_t>& scratch) {
+    reset(out);
+    out.count = count;
+    if (out.ns.size() < count) out.ns.resize(count);
+    if (singleScale(values, count, stride, out, out.ns.data())) return true;
+    return encodeSequenceBySearch(values, count, stride, out, scratch);
 }
 
 }  // namespace vac::binary

@@ -26,6 +26,9 @@ bool exactAt(double v, unsigned k, std::int64_t& n);
 
 /// A single scalar: code = zigzag(n) * 32 + k (spec 10.4.1).
 bool encodeScalar(double v, std::uint64_t& code);
+/// The same code, looked for first at scale `guess` (values of one field mostly have the same
+/// decimals), which is set to the scale found when that guess fails.
+bool encodeScalar(double v, std::uint64_t& code, unsigned& guess);
 /// False when k > 22 or |n| >= 2^53.
 bool decodeScalar(std::uint64_t code, double& v);
 
@@ -49,16 +52,48 @@ void keepZerosBack(std::size_t samples, std::size_t zeros[3]);
 /// The decimal coding of one sequence (spec 10.4.2), as libvac's writer chooses it.
 struct SequenceCode {
     unsigned scale = 0;
-    unsigned order = 0;                                         ///< 0: first differences, 1: second, 2: third
-    std::vector<std::int64_t> deltas;                           ///< all of them
-    std::size_t zeros = 0;                                      ///< trailing zero deltas to leave out (zerosLeftOut)
+    unsigned order = 0;            ///< 0: first differences, 1: second, 2: third
+    std::vector<std::int64_t> ns;  ///< the integers n_i at `scale`: the first `count` (a buffer that only grows)
+    std::size_t count = 0;         ///< values in the sequence
+    std::size_t zeros = 0;         ///< trailing zero deltas to leave out (zerosLeftOut)
     std::vector<std::uint64_t> exceptionIndex, exceptionValue;  ///< gaps, decimal codes
 };
+
+/// Calls f with each of the first `count` deltas of c: its n_i differenced order + 1 times
+/// (spec 10.4.2), computed as they are written.
+template <class F>
+void forEachDelta(const SequenceCode& c, std::size_t count, F f) {
+    const std::int64_t* n = c.ns.data();
+    std::int64_t p0 = 0, p1 = 0, p2 = 0;
+    if (c.order == 0)
+        for (std::size_t i = 0; i < count; ++i) f(n[i] - (i ? n[i - 1] : 0));
+    else if (c.order == 1)
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::int64_t d1 = n[i] - p0;
+            f(d1 - p1);
+            p0 = n[i];
+            p1 = d1;
+        }
+    else
+        for (std::size_t i = 0; i < count; ++i) {
+            const std::int64_t d1 = n[i] - p0, d2 = d1 - p1;
+            f(d2 - p2);
+            p0 = n[i];
+            p1 = d1;
+            p2 = d2;
+        }
+}
 
 /// The smallest coding of a sequence among the scales at which at most a few values are
 /// exceptions, and the orders 0-2; false (use raw doubles) when some value has no decimal
 /// code at all. `scratch` is reused between calls.
 bool encodeSequence(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
                     std::vector<std::int64_t>& scratch);
+
+/// The same coding found by the search over every candidate scale alone, without the
+/// one-pass path that encodeSequence takes first in the common case (for tests: both must
+/// agree on every sequence).
+bool encodeSequenceBySearch(const double* values, std::size_t count, std::size_t stride, SequenceCode& out,
+                            std::vector<std::int64_t>& scratch);
 
 }  // namespace vac::binary

@@ -4,7 +4,11 @@
 // cell's kind, so that the binary encoding holds every document the model can hold; fields
 // equal to the model's default are omitted (proto3).
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <exception>
+#include <system_error>
+#include <thread>
 
 #include "binary/codec.hpp"
 #include "binary/decimal.hpp"
@@ -21,24 +25,34 @@ using wire::kVarint;
 
 // A double of a oneof `dec`/`raw` pair: omitted when it is the default (bit for bit), else
 // the decimal code or the raw bits. A oneof member is written even when it is 0.
-void scalar(Encoder& e, std::uint32_t dec, std::uint32_t raw, double v, double def) {
+// `guess`: the scale at which to look for the decimal code first (encodeScalar), kept per
+// field by a writer of many cells.
+void scalar(Encoder& e, std::uint32_t dec, std::uint32_t raw, double v, double def, unsigned& guess) {
     if (sameBits(v, def)) return;
     std::uint64_t code = 0;
-    if (encodeScalar(v, code)) e.varintAlways(dec, code);
+    if (encodeScalar(v, code, guess)) e.varintAlways(dec, code);
     else e.doubleField(raw, v);
+}
+void scalar(Encoder& e, std::uint32_t dec, std::uint32_t raw, double v, double def) {
+    unsigned guess = 0;
+    scalar(e, dec, raw, v, def, guess);
 }
 
 // A colour: four decimal codes (packed `dec`) or, when one channel has none, four doubles.
-void color(Encoder& e, std::uint32_t dec, std::uint32_t raw, const Color& c, const Color& def) {
+void color(Encoder& e, std::uint32_t dec, std::uint32_t raw, const Color& c, const Color& def, unsigned& guess) {
     if (c == def) return;
     const double v[4] = {c.r, c.g, c.b, c.a};
     std::uint64_t codes[4];
     for (int i = 0; i < 4; ++i)
-        if (!encodeScalar(v[i], codes[i])) {
+        if (!encodeScalar(v[i], codes[i], guess)) {
             e.packedDoubles(raw, v, 4, 1);
             return;
         }
     e.packedVarints(dec, codes, codes + 4, [](std::uint64_t x) { return x; });
+}
+void color(Encoder& e, std::uint32_t dec, std::uint32_t raw, const Color& c, const Color& def) {
+    unsigned guess = 0;
+    color(e, dec, raw, c, def, guess);
 }
 
 void extras(Encoder& e, const Extras& x) {
@@ -84,7 +98,9 @@ public:
     explicit CurveWriter(Encoder& deltas) : deltas_(deltas) {}
 
     // Fields 7, 8, 9 (curve_x, curve_y, curve_width) of a KeyEdge; `samples` is the caller's.
-    void put(Encoder& e, const std::vector<Sample>& curve) {
+    // False for a value that is not finite (checkWritable leaves curves to the encoder, which
+    // meets every value anyway: only a sequence without a decimal coding can hold one).
+    bool put(Encoder& e, const std::vector<Sample>& curve) {
         const std::size_t n = curve.size(), stride = sizeof(Sample) / sizeof(double);
         std::size_t zeros[3] = {0, 0, 0};
         for (int j = 0; j < 3; ++j) {
@@ -96,14 +112,17 @@ public:
             const SequenceCode& c = code_[j];
             const std::uint32_t field = 7 + static_cast<std::uint32_t>(j);
             if (!decimal_[j]) {
+                for (std::size_t i = 0; i < n; ++i)
+                    if (!std::isfinite((&curve[0].x)[j + i * stride])) return false;
                 const std::size_t m = e.begin(field);
                 e.packedDoubles(3, &curve[0].x + j, n, stride);
                 e.end(m);
                 continue;
             }
             const std::size_t left = zeros[j];
-            const auto last = c.deltas.end() - static_cast<std::ptrdiff_t>(left);
-            deltas_.rawVarints(c.deltas.begin(), last, zigzag);
+            char* p = deltas_.room(10 * (n - left) + 1);  // + 1: putVarintPadded's byte
+            forEachDelta(c, n - left, [&p](std::int64_t d) { p = putVarintPadded(p, zigzag(d)); });
+            deltas_.advance(p);
             // An absent Numbers is scale 0, order 0, nothing left out: the message is omitted.
             if (!c.scale && !c.order && !left && c.exceptionIndex.empty()) continue;
             const std::size_t m = e.begin(field);
@@ -114,6 +133,7 @@ public:
             e.packedVarints(8, c.exceptionValue.begin(), c.exceptionValue.end(), same);
             e.end(m);
         }
+        return true;
     }
 
 private:
@@ -132,37 +152,42 @@ struct CellWriter {
     CurveWriter curves;
     std::vector<std::uint64_t> nodes;
     std::string& error;
+    unsigned timeScale = 0, positionScale = 0, colorScale = 0;  // encodeScalar's guesses
 
     void keyVertex(const KeyVertex& c) {
         const std::size_t m = e.begin(4);
         e.varintField(1, c.id);
-        scalar(e, 2, 3, c.time, 0.0);
-        scalar(e, 4, 5, c.position.x, 0.0);
-        scalar(e, 6, 7, c.position.y, 0.0);
-        color(e, 8, 9, c.color, kBlack);
+        scalar(e, 2, 3, c.time, 0.0, timeScale);
+        scalar(e, 4, 5, c.position.x, 0.0, positionScale);
+        scalar(e, 6, 7, c.position.y, 0.0, positionScale);
+        color(e, 8, 9, c.color, kBlack, colorScale);
         extras(e, c.extras);
         e.end(m);
     }
-    void keyEdge(const KeyEdge& c) {
+    bool keyEdge(const KeyEdge& c) {
         const std::size_t m = e.begin(5);
         e.varintField(1, c.id);
-        scalar(e, 2, 3, c.time, 0.0);
+        scalar(e, 2, 3, c.time, 0.0, timeScale);
         e.varintField(4, c.closed);
         e.varintField(5, c.start);
         e.varintField(6, c.end);
-        if (!c.curve.empty()) curves.put(e, c.curve);
-        color(e, 10, 11, c.color, kBlack);
+        if (!c.curve.empty() && !curves.put(e, c.curve)) {
+            error = "key edge " + std::to_string(c.id) + ": a curve value is not finite";
+            return false;
+        }
+        color(e, 10, 11, c.color, kBlack, colorScale);
         e.varintField(12, c.curve.size());
         extras(e, c.extras);
         e.end(m);
+        return true;
     }
     void keyFace(const KeyFace& c) {
         const std::size_t m = e.begin(6);
         e.varintField(1, c.id);
-        scalar(e, 2, 3, c.time, 0.0);
+        scalar(e, 2, 3, c.time, 0.0, timeScale);
         for (const Cycle& cy : c.cycles) cycle(e, 4, cy);
         e.enumField(5, static_cast<int>(c.winding));
-        color(e, 6, 7, c.color, kBlack);
+        color(e, 6, 7, c.color, kBlack, colorScale);
         extras(e, c.extras);
         e.end(m);
     }
@@ -171,7 +196,7 @@ struct CellWriter {
         e.varintField(1, c.id);
         e.varintField(2, c.before);
         e.varintField(3, c.after);
-        color(e, 4, 5, c.color, kBlack);
+        color(e, 4, 5, c.color, kBlack, colorScale);
         extras(e, c.extras);
         e.end(m);
     }
@@ -187,7 +212,7 @@ struct CellWriter {
         e.packedVarints(6, c.end.vertices.begin(), c.end.vertices.end(), same);
         if (!(c.beforeCycle == noCycle)) cycle(e, 7, c.beforeCycle);
         if (!(c.afterCycle == noCycle)) cycle(e, 8, c.afterCycle);
-        color(e, 9, 10, c.color, kBlack);
+        color(e, 9, 10, c.color, kBlack, colorScale);
         extras(e, c.extras);
         e.end(m);
     }
@@ -222,7 +247,7 @@ struct CellWriter {
             e.end(cm);
         }
         e.enumField(5, static_cast<int>(c.winding));
-        color(e, 6, 7, c.color, kBlack);
+        color(e, 6, 7, c.color, kBlack, colorScale);
         extras(e, c.extras);
         e.end(m);
         return true;
@@ -230,7 +255,8 @@ struct CellWriter {
 
     bool cells(const Layer& l, const CellRange& r) {
         for (std::size_t i = r.from[0]; i < r.to[0]; ++i) keyVertex(l.keyVertices[i]);
-        for (std::size_t i = r.from[1]; i < r.to[1]; ++i) keyEdge(l.keyEdges[i]);
+        for (std::size_t i = r.from[1]; i < r.to[1]; ++i)
+            if (!keyEdge(l.keyEdges[i])) return false;
         for (std::size_t i = r.from[2]; i < r.to[2]; ++i) keyFace(l.keyFaces[i]);
         for (std::size_t i = r.from[3]; i < r.to[3]; ++i) inbetweenVertex(l.inbetweenVertices[i]);
         for (std::size_t i = r.from[4]; i < r.to[4]; ++i) inbetweenEdge(l.inbetweenEdges[i]);
@@ -287,10 +313,116 @@ void background(Encoder& e, const Background& b) {
     e.end(m);
 }
 
+// Every cell of a layer.
+CellRange allCells(const Layer& l) {
+    CellRange all;
+    all.to[0] = l.keyVertices.size();
+    all.to[1] = l.keyEdges.size();
+    all.to[2] = l.keyFaces.size();
+    all.to[3] = l.inbetweenVertices.size();
+    all.to[4] = l.inbetweenEdges.size();
+    all.to[5] = l.inbetweenFaces.size();
+    return all;
+}
+
+// The cells of a layer cut into `parts` ranges that follow each other in the Layer's field
+// order, of about equal work: a cell costs about as much as 8 curve values.
+std::vector<CellRange> splitCells(const Layer& l, unsigned parts) {
+    const CellRange all = allCells(l);
+    auto weight = [&](int kind, std::size_t i) {
+        return kind == 1 ? 8 + 3 * l.keyEdges[i].curve.size() : std::size_t{8};
+    };
+    std::size_t total = 0;
+    for (int kind = 0; kind < 6; ++kind)
+        for (std::size_t i = 0; i < all.to[kind]; ++i) total += weight(kind, i);
+    std::vector<CellRange> ranges(parts);
+    std::size_t done = 0;
+    unsigned part = 0;
+    for (int kind = 0; kind < 6; ++kind) {
+        for (unsigned p = part; p < parts; ++p) ranges[p].from[kind] = ranges[p].to[kind] = 0;
+        ranges[part].from[kind] = 0;
+        for (std::size_t i = 0; i < all.to[kind]; ++i) {
+            // Part p ends where the work done reaches (p + 1) / parts of the total.
+            while (part + 1 < parts && done * parts >= (part + 1) * total) {
+                ranges[part].to[kind] = i;
+                ++part;
+                ranges[part].from[kind] = i;
+            }
+            done += weight(kind, i);
+        }
+        ranges[part].to[kind] = all.to[kind];
+        for (unsigned p = part + 1; p < parts; ++p) ranges[p].from[kind] = ranges[p].to[kind] = all.to[kind];
+    }
+    return ranges;
+}
+
+// The cells of a layer with their curve deltas, as one thread writes them: the first range
+// into `w` (and `deltas`), each other range by its own thread into its own strings, appended
+// in order once every thread has ended. Each range's cells and deltas follow those of the
+// range before, so the bytes do not depend on the thread count. An exception in a thread is
+// thrown again here, after every thread has ended.
+bool cellsInParallel(CellWriter& w, Encoder& deltas, const Layer& l, unsigned threads) {
+    const std::vector<CellRange> ranges = splitCells(l, threads);
+    struct Part {
+        std::string cells, deltas, error;
+        bool ok = true;
+        std::exception_ptr thrown;
+    };
+    std::vector<Part> parts(ranges.size());
+    auto encodePart = [&](std::size_t k) {
+        Part& part = parts[k];
+        try {
+            Encoder cells(part.cells, 0), partDeltas(part.deltas, 0);
+            CellWriter pw{cells, CurveWriter(partDeltas), {}, part.error};
+            part.ok = pw.cells(l, ranges[k]);
+            cells.finish();
+            partDeltas.finish();
+        } catch (...) {
+            part.thrown = std::current_exception();
+        }
+    };
+    std::vector<std::thread> running;
+    running.reserve(ranges.size());
+    auto joinAll = [&running] {
+        for (std::thread& t : running) t.join();
+    };
+    for (std::size_t k = 1; k < ranges.size(); ++k) {
+        try {
+            running.emplace_back(encodePart, k);
+        } catch (const std::system_error&) {
+            encodePart(k);  // no thread to be had: the caller does this range too
+        } catch (...) {
+            joinAll();  // a thread left running would end the program when destroyed
+            throw;
+        }
+    }
+    encodePart(0);
+    joinAll();
+    for (std::size_t k = 0; k < parts.size(); ++k) {
+        Part& part = parts[k];
+        if (part.thrown) std::rethrow_exception(part.thrown);
+        if (!part.ok) {
+            w.error = part.error;
+            return false;
+        }
+        w.e.bytes(part.cells);
+        deltas.bytes(part.deltas);
+    }
+    return true;
+}
+
 }  // namespace
 
+unsigned encoderThreads(const Layer& l, unsigned requested) {
+    if (requested != 0)
+        return static_cast<unsigned>(std::min<std::size_t>(requested, std::max<std::size_t>(l.cellCount(), 1)));
+    if (l.cellCount() < kParallelMinCells) return 1;
+    const unsigned cores = std::thread::hardware_concurrency();
+    return cores ? cores : 1;
+}
+
 bool encodeLayer(Encoder& e, const Layer& l, const std::vector<CellRange>* chunks, std::vector<EncodedChunk>* placed,
-                 std::string& error) {
+                 std::string& error, unsigned threads) {
     std::string deltaBytes;
     deltaBytes.reserve(chunks ? 0 : reserveFor(l, false));
     Encoder deltas(deltaBytes, 0);
@@ -300,14 +432,8 @@ bool encodeLayer(Encoder& e, const Layer& l, const std::vector<CellRange>* chunk
     e.varintField(2, !l.visible);
     if (l.background) background(e, *l.background);
     if (!chunks) {
-        CellRange all;
-        all.to[0] = l.keyVertices.size();
-        all.to[1] = l.keyEdges.size();
-        all.to[2] = l.keyFaces.size();
-        all.to[3] = l.inbetweenVertices.size();
-        all.to[4] = l.inbetweenEdges.size();
-        all.to[5] = l.inbetweenFaces.size();
-        if (!w.cells(l, all) || !order(e, l, error)) return false;
+        const unsigned n = encoderThreads(l, threads);
+        if (!(n > 1 ? cellsInParallel(w, deltas, l, n) : w.cells(l, allCells(l))) || !order(e, l, error)) return false;
         e.lengthField(12, deltas.view());
     } else {
         // Chunks (spec 10.9): each one the cells of its ranges, then their curve deltas.
@@ -363,7 +489,8 @@ void encodeDocumentHead(Encoder& e, const Document& doc) {
 
 void encodeDocumentTail(Encoder& e, const Document& doc) { extras(e, doc.extras); }
 
-bool encodePayload(const Document& doc, std::size_t indexChunkCells, std::string& out, std::string& error) {
+bool encodePayload(const Document& doc, std::size_t indexChunkCells, unsigned threads, std::string& out,
+                   std::string& error) {
     const std::size_t base = out.size();
     // Capacity for a large payload up front (the Encoder touches it only as it writes):
     // growing copies what is written so far.
@@ -376,14 +503,14 @@ bool encodePayload(const Document& doc, std::size_t indexChunkCells, std::string
     for (std::size_t li = 0; li < doc.layers.size(); ++li) {
         const Layer& l = doc.layers[li];
         if (!indexChunkCells) {
-            if (!encodeLayer(e, l, nullptr, nullptr, error)) return false;
+            if (!encodeLayer(e, l, nullptr, nullptr, error, threads)) return false;
             continue;
         }
         std::vector<CellRange> ranges;
         std::vector<IndexEntry> entries;
         std::vector<EncodedChunk> placed;
         planChunks(l, indexChunkCells, ranges, entries);
-        if (!encodeLayer(e, l, &ranges, &placed, error)) return false;
+        if (!encodeLayer(e, l, &ranges, &placed, error, 1)) return false;
         for (std::size_t j = 0; j < entries.size(); ++j) {
             entries[j].layer = li;
             entries[j].offset = placed[j].begin - base;

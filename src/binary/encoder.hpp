@@ -30,6 +30,16 @@ inline char* putVarint(char* p, std::uint64_t v) {
     return p;
 }
 
+/// putVarint for a run of many varints: one or two bytes (most deltas) without a loop. It may
+/// write one byte past the varint: the caller's room must have it.
+inline char* putVarintPadded(char* p, std::uint64_t v) {
+    if (v >= 0x4000) return putVarint(p, v);
+    const bool two = v >= 0x80;
+    p[0] = static_cast<char>(v | (two ? 0x80u : 0u));
+    p[1] = static_cast<char>(v >> 7);
+    return p + 1 + two;
+}
+
 class Encoder {
 public:
     /// Appends to `out` from byte `at` (what is before stays); finish() trims it.
@@ -82,6 +92,13 @@ public:
         if (!s.empty()) std::memcpy(p, s.data(), s.size());
         advance(p + s.size());
     }
+    /// Bytes as they are, with no tag (encoded elsewhere).
+    void bytes(std::string_view s) {
+        if (s.empty()) return;
+        char* p = room(s.size());
+        std::memcpy(p, s.data(), s.size());
+        advance(p + s.size());
+    }
     /// Ready-made packed bytes (a packed field's content), left out when empty.
     void lengthField(std::uint32_t field, std::string_view s) { bytesField(field, s); }
 
@@ -94,13 +111,6 @@ public:
         char* p = putVarint(room(20 + len), (std::uint64_t{field} << 3) | wire::kLen);
         p = putVarint(p, len);
         for (It i = b; i != e; ++i) p = putVarint(p, static_cast<std::uint64_t>(map(*i)));
-        advance(p);
-    }
-    /// The varints of map(x) for x in [b, e) with no tag: the content of a packed field.
-    template <class It, class F>
-    void rawVarints(It b, It e, F map) {
-        char* p = room(10 * static_cast<std::size_t>(e - b));
-        for (It i = b; i != e; ++i) p = putVarint(p, map(*i));
         advance(p);
     }
     /// A packed repeated double field of every `stride`-th value of v[0, n), left out when n = 0.
@@ -165,13 +175,22 @@ struct EncodedChunk {
     std::size_t begin = 0, end = 0;
 };
 
+/// With WriteOptions::threads automatic (0), layers of fewer cells are encoded by the calling
+/// thread alone: below it, starting threads costs about what they save.
+inline constexpr std::size_t kParallelMinCells = 16384;
+
+/// The threads that encode the cells of `l` for WriteOptions::threads = `requested`: that many
+/// (at most one a cell), or for 0 one per core on a layer of kParallelMinCells cells or more.
+unsigned encoderThreads(const Layer& l, unsigned requested);
+
 /// The parts of the payload, for writers that place an index between them (encode.cpp).
 void encodeDocumentHead(Encoder& e, const Document& doc);
 /// One Layer field; with `chunks`, its cells in those ranges (each closed by its curve
-/// deltas), their places appended to `placed`. False (with a message) for a model the format
-/// cannot express.
+/// deltas), their places appended to `placed`. Without chunks, its cells are encoded by
+/// encoderThreads(l, threads) threads (the bytes do not depend on how many). False (with a
+/// message) for a model the format cannot express.
 bool encodeLayer(Encoder& e, const Layer& l, const std::vector<CellRange>* chunks, std::vector<EncodedChunk>* placed,
-                 std::string& error);
+                 std::string& error, unsigned threads);
 void encodeDocumentTail(Encoder& e, const Document& doc);
 
 }  // namespace vac::binary

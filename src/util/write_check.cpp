@@ -2,6 +2,7 @@
 // The checks every writer runs before writing (spec 7.11). Internal code of several libraries
 // (the XML, binary and slice writers), so it lives in vac_util: a shared build hides it.
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "util/kept_content.hpp"
@@ -20,6 +21,22 @@ std::string writeSubject(const Layer& layer, int layerIndex, CellRef cell) {
 }
 
 namespace {
+
+// True when no value of the curve is infinite or NaN (exponent bits all ones): one pass of
+// integer operations over its doubles, which the compiler vectorises; a failure is then
+// looked for sample by sample.
+bool allFinite(const std::vector<Sample>& c) {
+    static_assert(sizeof(Sample) == 3 * sizeof(double), "a curve is an array of doubles");
+    if (c.empty()) return true;
+    const double* v = &c[0].x;
+    std::uint64_t bad = 0;
+    for (std::size_t i = 0; i < 3 * c.size(); ++i) {
+        std::uint64_t bits;
+        std::memcpy(&bits, v + i, sizeof bits);
+        bad |= (((bits >> 52) & 0x7ff) + 1) >> 11;  // 1 exactly when the exponent is 0x7ff
+    }
+    return bad == 0;
+}
 
 std::string shown(double v) {
     std::string s;
@@ -148,6 +165,7 @@ private:
         if (!c.isVertex()) num(c.s0, "s0");
     }
     void curve(const std::vector<Sample>& c) {
+        if (allFinite(c)) return;
         for (std::size_t k = 0; k < c.size(); ++k)
             if (!std::isfinite(c[k].x) || !std::isfinite(c[k].y) || !std::isfinite(c[k].width)) {
                 fail(Code::UnwritableValue, "curve sample " + std::to_string(k) + " is (" + shown(c[k].x) + ", " +
@@ -195,7 +213,7 @@ private:
             id(c.start, "start");
             id(c.end, "end");
         }
-        curve(c.curve);
+        if (rules_.curves) curve(c.curve);
     }
     void fields(const KeyFace& c) {
         num(c.time, "time");

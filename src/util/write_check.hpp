@@ -26,6 +26,10 @@ struct WriteRules {
     /// The ranges the readers hold (XML and binary readers keep nothing outside them): colour
     /// channels (3.9), a positive fps, a canvas size not negative, a background opacity in [0, 1].
     bool readerRanges = true;
+    /// Every curve sample finite. false: the writer checks them itself as it encodes them,
+    /// and runs the checks again with this set when it finds one that is not (binary: a
+    /// pass over every sample fewer).
+    bool curves = true;
 };
 
 /// Appends to `out` every problem of `doc` under `rules`: numbers that are not finite, ids
