@@ -146,6 +146,22 @@ private:
     std::vector<std::int64_t> scratch_;
 };
 
+// Asks for the first bytes of the next curve while this one is coded: each curve is an
+// allocation of its own, which the processor's own prefetching cannot foresee.
+void prefetchCurve(const std::vector<Sample>& curve) {
+    const char* p = reinterpret_cast<const char*>(curve.data());
+    const std::size_t bytes = std::min<std::size_t>(curve.size() * sizeof(Sample), 1024);
+    for (std::size_t at = 0; at < bytes; at += 64) __builtin_prefetch(p + at);
+}
+
+// The same for the lists of an inbetween edge a few cells ahead (each its own allocation).
+void prefetchLists(const InbetweenEdge& c) {
+    __builtin_prefetch(c.beforePath.halfedges.data());
+    __builtin_prefetch(c.afterPath.halfedges.data());
+    __builtin_prefetch(c.start.vertices.data());
+    __builtin_prefetch(c.end.vertices.data());
+}
+
 // The cells [from[k], to[k]) of each kind slot k, in the Layer's field order (spec 10.4).
 struct CellWriter {
     Encoder& e;
@@ -255,11 +271,16 @@ struct CellWriter {
 
     bool cells(const Layer& l, const CellRange& r) {
         for (std::size_t i = r.from[0]; i < r.to[0]; ++i) keyVertex(l.keyVertices[i]);
-        for (std::size_t i = r.from[1]; i < r.to[1]; ++i)
+        for (std::size_t i = r.from[1]; i < r.to[1]; ++i) {
+            if (i + 1 < r.to[1]) prefetchCurve(l.keyEdges[i + 1].curve);
             if (!keyEdge(l.keyEdges[i])) return false;
+        }
         for (std::size_t i = r.from[2]; i < r.to[2]; ++i) keyFace(l.keyFaces[i]);
         for (std::size_t i = r.from[3]; i < r.to[3]; ++i) inbetweenVertex(l.inbetweenVertices[i]);
-        for (std::size_t i = r.from[4]; i < r.to[4]; ++i) inbetweenEdge(l.inbetweenEdges[i]);
+        for (std::size_t i = r.from[4]; i < r.to[4]; ++i) {
+            if (i + 2 < r.to[4]) prefetchLists(l.inbetweenEdges[i + 2]);
+            inbetweenEdge(l.inbetweenEdges[i]);
+        }
         for (std::size_t i = r.from[5]; i < r.to[5]; ++i)
             if (!inbetweenFace(l.inbetweenFaces[i])) return false;
         return true;
@@ -372,6 +393,12 @@ bool cellsInParallel(CellWriter& w, Encoder& deltas, const Layer& l, unsigned th
     auto encodePart = [&](std::size_t k) {
         Part& part = parts[k];
         try {
+            const CellRange& r = ranges[k];
+            std::size_t cellCount = 0, samples = 0;
+            for (int kind = 0; kind < 6; ++kind) cellCount += r.to[kind] - r.from[kind];
+            for (std::size_t i = r.from[1]; i < r.to[1]; ++i) samples += l.keyEdges[i].curve.size();
+            part.cells.reserve(48 * cellCount);  // as reserveFor(): touched only as written
+            part.deltas.reserve(8 * samples);
             Encoder cells(part.cells, 0), partDeltas(part.deltas, 0);
             CellWriter pw{cells, CurveWriter(partDeltas), {}, part.error};
             part.ok = pw.cells(l, ranges[k]);
@@ -396,9 +423,17 @@ bool cellsInParallel(CellWriter& w, Encoder& deltas, const Layer& l, unsigned th
             throw;
         }
     }
-    encodePart(0);
+    bool first = false;  // the first range straight into the layer's strings
+    std::exception_ptr thrown;
+    try {
+        first = w.cells(l, ranges[0]);
+    } catch (...) {
+        thrown = std::current_exception();
+    }
     joinAll();
-    for (std::size_t k = 0; k < parts.size(); ++k) {
+    if (thrown) std::rethrow_exception(thrown);
+    if (!first) return false;
+    for (std::size_t k = 1; k < parts.size(); ++k) {
         Part& part = parts[k];
         if (part.thrown) std::rethrow_exception(part.thrown);
         if (!part.ok) {
