@@ -680,9 +680,11 @@ def samples_beyond_limit_vacb():
     payload = varint(4 << 3 | 2) + varint(len(layer)) + layer  # Document.layers
     return b"\x89VAC\r\n\x1a\n" + struct.pack("<HHIIIQQ", 1, 0, 0, 0, zlib.crc32(payload) & 0xFFFFFFFF,
                                                  len(payload), len(payload)) + payload
-def time_index_vacb(lie=None):
+def time_index_vacb(lie=None, form='chunks'):
     """Two key vertices (ids 1 and 2, at times 0 and 5) in two chunks with a time index
-    (spec 10.9): `lie` names the entry field to falsify (None: an honest index)."""
+    (spec 10.9): `lie` names the entry field to falsify (None: an honest index), or 'count'
+    (an entry table one record short of its count) or 'both' (both forms of the index);
+    `form` is 'chunks' (TimeChunk messages, field 5) or 'table' (the entry table, field 6)."""
     import struct
     kv1 = pb_len(4, varint(1 << 3) + varint(1))                            # Layer.key_vertices { id 1 }
     kv2 = pb_len(4, varint(1 << 3) + varint(2) + varint(2 << 3) + varint(320))  # { id 2, time_dec 5 }
@@ -695,13 +697,19 @@ def time_index_vacb(lie=None):
                       varint(length) + varint(4 << 3 | 1) + struct.pack('<d', start) + varint(5 << 3 | 1) +
                       struct.pack('<d', end) + pb_len(6, b'\x01\x00\x00\x00\x00\x00') + varint(7 << 3) +
                       varint(lo) + varint(8 << 3) + varint(hi))
+    def record(offset, length, start, end, lo, hi):                       # table 10.5
+        return struct.pack('<QIIddII6I', offset, length, 0, start, end, lo, hi, 1, 0, 0, 0, 0, 0)
+    first = (at, len(kv1), 0.0, 0.0, 1, 1)
     second = (at + len(kv1), len(kv2), 5.0, 5.0, 2, 2)
     if lie == 'beyond':
         second = (at + len(kv1) + 1000, len(kv2), 5.0, 5.0, 2, 2)
     elif lie == 'span':
         second = (at + len(kv1), len(kv2), 0.0, 0.0, 2, 2)
-    index = chunk(at, len(kv1), 0.0, 0.0, 1, 1) + chunk(*second)
-    return vacb(head + pb_len(5, index))
+    chunks = pb_len(5, chunk(*first) + chunk(*second))
+    table = pb_len(6, struct.pack('<II', 64, 3 if lie == 'count' else 2) + record(*first) + record(*second))
+    if lie == 'both':
+        return vacb(head + chunks + table)
+    return vacb(head + (table if form == 'table' else chunks))
 
 
 def nested_groups_vacb(depth):
@@ -744,6 +752,14 @@ def _bytes_invalid():
          'a time-index entry whose bytes lie past the end of its layer (the document still reads)'),
         ('INDEX_SPAN', 'span-misses-key-time.vacb', time_index_vacb('span'), [], [], ['10.9.4', '10.9.6'],
          'a time-index entry spanning [0, 0] for a chunk whose key vertex is at time 5'),
+        ('INDEX_RANGE', 'table-entry-beyond-layer.vacb', time_index_vacb('beyond', 'table'), [], [],
+         ['10.9.3', '10.9.6'], 'an entry-table record whose bytes lie past the end of its layer'),
+        ('INDEX_SPAN', 'table-span-misses-key-time.vacb', time_index_vacb('span', 'table'), [], [],
+         ['10.9.4', '10.9.6'], 'an entry-table record spanning [0, 0] for a chunk whose key vertex is at time 5'),
+        ('INDEX_RANGE', 'table-count-beyond-records.vacb', time_index_vacb('count', 'table'), [], [],
+         ['10.9.3', '10.9.6'], 'an entry table whose header counts 3 records where it holds 2'),
+        ('INDEX_RANGE', 'index-in-both-forms.vacb', time_index_vacb('both'), [], [], ['10.9.1', '10.9.6'],
+         'a payload with both a time_index (field 5) and a time_table (field 6)'),
         ('BAD_PAYLOAD', 'groups-too-deep-in-cell.vacb', nested_groups_vacb(99), [], [], ['10.4.5', '10.5.4'],
          'a key vertex holding 99 nested groups: 2 levels below the document, they nest 101 deep (100 at most)'),
     ]

@@ -374,7 +374,7 @@ TEST(BinaryWriterBytes, EveryModeWritesThePinnedBytes) {
     };
     const std::string plain = write(false, -1, false);
     EXPECT_EQ(fnv1a(plain), 0xbddfdb98b288a9d7ull);
-    EXPECT_EQ(fnv1a(write(false, -1, true)), 0xcd6012b79f5acb1dull);
+    EXPECT_EQ(fnv1a(write(false, -1, true)), 0xe4e298a58a289c1eull);  // with an entry table (spec 10.9.3)
     // Compressed: one zlib stream of the same payload, as compress2 makes it at that level
     // (so the pin holds with any zlib build).
     const std::string payload = payloadOf(plain);

@@ -29,20 +29,24 @@ struct TimeChunkInfo {
 };
 
 /// A binary .vac file opened for reading by time (spec 10.9.5). Opening maps the file and
-/// reads its header and time index only: no cell is decoded, and the cost grows with the
-/// number of index entries (one per about 4096 cells), not with the bytes of the cells; each
-/// read then decodes the chunks it needs. The checks of spec 10.9.6 are made before anything is
-/// returned: a read that meets a lying index (INDEX_RANGE, INDEX_SPAN) fails and returns no
-/// document, no slice and no frame. The payload's CRC-32 is not checked (it needs every byte:
+/// reads its header and finds its time index: no cell is decoded. For an entry table (what
+/// WriteOptions::timeIndex writes, spec 10.9.3) opening reads the table's header only, so its
+/// cost does not depend on the size of the file, and the first read checks the records (one
+/// pass over fixed-size records); the entries of earlier writers (TimeChunk messages) are
+/// parsed and checked on opening, at a cost that grows with their number (one per about 4096
+/// cells). Each read then decodes the chunks it needs. The checks of spec 10.9.6 are made
+/// before anything is returned: a read that meets a lying index (INDEX_RANGE, INDEX_SPAN)
+/// fails and returns no document, no slice and no frame. The payload's CRC-32 is not checked (it needs every byte:
 /// validate a file from an untrusted source once with the full reader).
 ///
 /// Thread-safety: the const member functions may run concurrently, each with its own sink.
 /// Lifetime: fromBytes() readers use the caller's bytes, which must outlive the reader.
 class BinaryRangeReader {
 public:
-    /// Maps `path` and checks its header (spec 10.2.6 but the CRC-32) and index entries.
-    /// Null when the file cannot be opened, is no binary .vac, or its header or index is
-    /// wrong: the diagnostics say why (IO_ERROR, BAD_MAGIC, ..., INDEX_RANGE).
+    /// Maps `path` and checks its header (spec 10.2.6 but the CRC-32) and its index as far as
+    /// opening does (spec 10.9.6, first item). Null when the file cannot be opened, is no
+    /// binary .vac, or its header or index is wrong: the diagnostics say why (IO_ERROR,
+    /// BAD_MAGIC, ..., INDEX_RANGE).
     static std::unique_ptr<BinaryRangeReader> open(const std::string& path, const ReadOptions& options,
                                                    Diagnostics& diags);
     /// The same over bytes in memory.
@@ -60,8 +64,9 @@ public:
     /// False, with INDEX_RANGE or INDEX_SPAN (or the codes that stopped the read), when it does
     /// not hold. True for a file without an index.
     bool checkIndex(Diagnostics& diags) const;
-    /// The index's chunks (empty when not indexed), made on the first call (opening does not
-    /// pay for them); the reference stays valid as long as the reader.
+    /// The index's chunks as its entries say (empty when not indexed; not checked: see
+    /// checkIndex), made on the first call (opening does not pay for them); the reference
+    /// stays valid as long as the reader.
     const std::vector<TimeChunkInfo>& chunks() const;
 
     /// The document of the times [t0, t1] (spec 10.9.5): the cells those times need, with the

@@ -42,25 +42,28 @@ void reportMalformed(std::string_view payload, std::uint64_t base, Diagnostics& 
 // every cell.
 void checkIndexOnFullRead(std::string_view payload, const Document& doc, Diagnostics& diags) {
     std::vector<LayerExtent> layers;
-    std::string_view index;
-    if (!topLevel(payload, layers, index) || !index.data()) return;
-    const std::vector<IndexEntry> entries = parseIndex(index);
-    std::size_t bad = 0;
+    IndexBytes index;
+    if (!topLevel(payload, layers, index) || !index.present()) return;
+    Entries entries;
+    std::size_t bad = entryNone;
     std::string why;
     Code code = Code::IndexRange;
-    if (checkEntries(payload, layers, entries, bad, why)) {
-        for (bad = 0; bad < entries.size(); ++bad)
-            if (!checkChunk(payload.substr(entries[bad].offset, entries[bad].length), entries[bad], code, why)) break;
+    const bool opened = openEntries(index, entries, why);  // else a fault of the whole index
+    if (opened && checkEntries(payload, layers, entries, bad, why)) {
+        for (bad = 0; bad < entries.size(); ++bad) {
+            const IndexEntry x = entries[bad];
+            if (!checkChunk(payload.substr(x.offset, x.length), x, code, why)) break;
+        }
         if (bad == entries.size()) {
             code = Code::IndexSpan;
             if (checkSpans(doc, entries, bad, why)) return;
         }
-    } else {
+    } else if (opened) {
         why = "the entry " + why;
     }
     Location loc;
-    loc.offset = kHeaderSize + static_cast<std::uint64_t>(index.data() - payload.data());
-    loc.path = "/time_index/chunks[" + std::to_string(bad) + "]";
+    loc.offset = kHeaderSize + static_cast<std::uint64_t>(index.bytes().data() - payload.data());
+    loc.path = entryPath(index, bad);
     diags.report(code, loc.path + ": " + why, loc);
 }
 

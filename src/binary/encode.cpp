@@ -391,7 +391,7 @@ bool encodePayload(const Document& doc, std::size_t indexChunkCells, std::string
             index.push_back(entries[j]);
         }
     }
-    encodeIndex(e, index);  // field 5: after the layers, before the extras
+    encodeTable(e, index);  // field 6: after the layers, before the extras
     encodeDocumentTail(e, doc);
     e.finish();
     return true;

@@ -38,7 +38,7 @@ struct Piece {
 // fields (10 and 11), as pieces of the payload.
 struct LayerParts {
     std::vector<Piece> other, kinds, indices;
-    std::vector<std::size_t> entries;  // its index entries, in payload order
+    std::size_t first = 0, last = 0;  // its index entries [first, last), in payload order
 };
 
 // Splits the fields of [b, e) of the payload into `parts`.
@@ -103,11 +103,15 @@ void appendVarint(std::string& s, std::uint64_t v) {
     s.append(buf, static_cast<std::size_t>(putVarint(buf, v) - buf));
 }
 
+// Bytes of packed values that skipBlock() looks at together.
+constexpr std::ptrdiff_t kBlock = 32;
+
 // Calls f(v) for each value of a repeated varint field given as pieces, as ValueCursor reads
 // them (a piece's values end at its first varint that does not decode), without its per-value
-// calls: the depth order has one value per cell of the layer.
-template <class F>
-void forEachValue(std::string_view payload, const std::vector<Piece>& pieces, F&& f) {
+// calls: the depth order has one value per cell of the layer. Before each kBlock bytes of a
+// packed piece, skip(p) may take them whole (it returns true when it did).
+template <class F, class S>
+void forEachValue(std::string_view payload, const std::vector<Piece>& pieces, F&& f, S&& skip) {
     const auto* base = reinterpret_cast<const Byte*>(payload.data());
     for (const Piece& piece : pieces) {
         const Byte* p = base + piece.begin;
@@ -116,13 +120,31 @@ void forEachValue(std::string_view payload, const std::vector<Piece>& pieces, F&
         wire::varint(p, e, tag);
         const bool single = (tag & 7) == wire::kVarint;
         if (!single && ((tag & 7) != wire::kLen || !wire::varint(p, e, v))) continue;
+        const Byte* oneByOne = p;  // values before it are read one at a time
         while (p < e) {
+            if (!single && p >= oneByOne && e - p >= kBlock) {
+                if (skip(p)) {
+                    p += kBlock;
+                    continue;
+                }
+                oneByOne = p + kBlock;
+            }
             if (*p < 0x80) v = *p++;
             else if (!wire::varint(p, e, v)) break;
             f(v);  // one call site, so that f is inlined
             if (single) break;
         }
     }
+}
+
+// How many of the kBlock bytes at p are `value` (a one-byte varint), when every byte is a
+// one-byte varint (high bit clear); eight bytes at a time: a byte b < 0x80 is zero exactly when
+// b + 0x7f leaves its high bit clear.
+std::uint64_t countByte(const std::uint64_t (&words)[kBlock / 8], unsigned value) {
+    const std::uint64_t pattern = 0x0101010101010101ull * value;
+    std::uint64_t zeros = 0;  // per byte lane: how many words have a zero there (at most 4)
+    for (std::uint64_t w : words) zeros += (~((w ^ pattern) + 0x7f7f7f7f7f7f7f7full) & 0x8080808080808080ull) >> 7;
+    return (zeros * 0x0101010101010101ull) >> 56;
 }
 
 // The selected cells of one kind of a layer: `count` cells from the layer's cell `global` are
@@ -170,19 +192,38 @@ void restrictOrder(std::string_view payload, const LayerParts& parts, const Runs
         v.runs = &runs[static_cast<std::size_t>(kindSlot(k))];
         locate(*v.runs, 0, v.w);
     }
-    forEachValue(payload, parts.kinds, [&](std::uint64_t kind) {
-        std::uint64_t idx = 0;
-        if (explicitIndex) indices.next(idx);
-        kind &= 0xFFFFFFFFu;
-        if (kind > 6 || !isCellKind(static_cast<CellKind>(kind))) return;
-        PerValue& v = kinds[static_cast<CellKind>(kind)];
-        if (!explicitIndex) idx = v.next++;
-        if (idx >= v.w.hi && idx < v.w.next) return;  // between two runs
-        if (idx < v.w.lo || idx >= v.w.hi) locate(*v.runs, idx, v.w);
-        if (idx < v.w.lo || idx >= v.w.hi) return;
-        keptKinds.push_back(kind);
-        keptIndices.push_back(v.w.sub + (idx - v.w.lo));
-    });
+    // Without order_index, a block of one-byte kinds none of whose implied indices is in a run
+    // only moves the counters on: a range's cells are a small part of a long layer.
+    auto skip = [&](const Byte* p) {
+        if (explicitIndex) return false;
+        std::uint64_t words[kBlock / 8], high = 0;
+        for (int i = 0; i < kBlock / 8; ++i) high |= words[i] = wire::loadLittle64(p + 8 * i);
+        if (high & 0x8080808080808080ull) return false;
+        std::uint64_t n[6];
+        for (int k = 0; k < 6; ++k) {
+            n[k] = countByte(words, static_cast<unsigned>(kCellKinds[k]));
+            const PerValue& v = kinds[kCellKinds[k]];
+            if (n[k] && !(v.next >= v.w.hi && v.next + n[k] <= v.w.next)) return false;
+        }
+        for (int k = 0; k < 6; ++k) kinds[kCellKinds[k]].next += n[k];
+        return true;
+    };
+    forEachValue(
+        payload, parts.kinds,
+        [&](std::uint64_t kind) {
+            std::uint64_t idx = 0;
+            if (explicitIndex) indices.next(idx);
+            kind &= 0xFFFFFFFFu;
+            if (kind > 6 || !isCellKind(static_cast<CellKind>(kind))) return;
+            PerValue& v = kinds[static_cast<CellKind>(kind)];
+            if (!explicitIndex) idx = v.next++;
+            if (idx >= v.w.hi && idx < v.w.next) return;  // between two runs
+            if (idx < v.w.lo || idx >= v.w.hi) locate(*v.runs, idx, v.w);
+            if (idx < v.w.lo || idx >= v.w.hi) return;
+            keptKinds.push_back(kind);
+            keptIndices.push_back(v.w.sub + (idx - v.w.lo));
+        },
+        skip);
 }
 
 // Where the bytes of an assembled payload come from: (its offset, payload offset) pairs in
@@ -223,16 +264,18 @@ struct Fault {
     std::string path, message;
 };
 
-std::string entryPath(std::size_t i) { return "/time_index/chunks[" + std::to_string(i) + "]"; }
-
 std::string interval(double a, double b) { return "[" + std::to_string(a) + ", " + std::to_string(b) + "]"; }
 
 // The entries of one layer by id range, to find the chunks that may hold an id: sorted by
 // min_id, with the largest max_id up to each (the search stops below it).
 class IdRanges {
 public:
-    IdRanges(const std::vector<IndexEntry>& entries, const std::vector<std::size_t>& mine) {
-        for (std::size_t i : mine) v_.push_back({entries[i].minId, entries[i].maxId, 0, i});
+    IdRanges(const Entries& entries, const LayerParts& layer) {
+        v_.reserve(layer.last - layer.first);
+        for (std::size_t i = layer.first; i < layer.last; ++i) {
+            const IndexEntry x = entries[i];
+            v_.push_back({x.minId, x.maxId, 0, i});
+        }
         std::sort(v_.begin(), v_.end(), [](const Item& a, const Item& b) { return a.min < b.min; });
         std::uint64_t top = 0;
         for (Item& x : v_) x.upTo = top = std::max(top, x.max);
@@ -261,14 +304,20 @@ struct BinaryRangeReader::Impl {
     ReadOptions options;
     Header header;
     bool indexed = false;
-    std::vector<IndexEntry> entries;
+    IndexBytes index;
+    Entries entries;
+    std::vector<LayerExtent> extents;
     mutable std::once_flag infosMade;  // chunks() makes them on its first call
     mutable std::vector<TimeChunkInfo> infos;
-    std::vector<Piece> documentFields;  // the top-level fields but layers and the index
-    std::vector<LayerParts> layers;
+    // Made by prepare(): on opening for TimeChunk entries, on the first read for a table.
+    mutable std::once_flag prepared;
+    mutable std::optional<Fault> lie;           // the entries' fault, if any
+    mutable std::vector<Piece> documentFields;  // the top-level fields but layers and the index
+    mutable std::vector<LayerParts> layers;
 
     bool open(Diagnostics& diags);
-    void splitLayers(const std::vector<LayerExtent>& extents);
+    const std::optional<Fault>& prepare() const;
+    void splitLayers() const;
     ReadResult range(double t0, double t1, Diagnostics& diags) const;
     bool selectReferenced(const Document& part, std::vector<std::unordered_set<Id>>& have, std::vector<bool>& selected,
                           std::vector<bool>& next, std::vector<IdRanges>& byId) const;
@@ -284,49 +333,81 @@ struct BinaryRangeReader::Impl {
         loc.path = f.path;
         diags.report(f.code, f.path + ": " + f.message, loc);
     }
+    // A read that met a fault: reported, and nothing in the document.
+    ReadResult failed(Diagnostics& diags, const Fault& f) const {
+        report(diags, f);
+        ReadResult bad;
+        bad.status = ReadStatus::SyntaxError;
+        return bad;
+    }
 };
 
+// Opening reads the header, finds the index among the top-level fields and, for a table,
+// checks its size only (spec 10.9.6, first item): its cost does not grow with the entries.
 bool BinaryRangeReader::Impl::open(Diagnostics& diags) {
     if (checkContainer(bytes, options.limits, false, diags, header) != ReadStatus::Ok) return false;
     if (header.compression != static_cast<std::uint32_t>(Compression::None)) return true;  // whole reads only
     payload = bytes.substr(kHeaderSize, static_cast<std::size_t>(header.storedLength));
-    std::vector<LayerExtent> extents;
-    std::string_view index;
     if (!topLevel(payload, extents, index)) return true;  // malformed: the whole read reports it
-    if (!index.data()) return true;
-    entries = parseIndex(index);
-    std::size_t bad = 0;
+    if (!index.present()) return true;
     std::string why;
-    if (!checkEntries(payload, extents, entries, bad, why)) {
-        const std::uint64_t indexAt = kHeaderSize + static_cast<std::uint64_t>(index.data() - payload.data());
-        report(diags, {Code::IndexRange, indexAt, entryPath(bad), "the entry " + why});
+    if (!openEntries(index, entries, why)) {
+        report(diags,
+               {Code::IndexRange, kHeaderSize + static_cast<std::uint64_t>(index.bytes().data() - payload.data()),
+                entryPath(index, entryNone), why});
         return false;
     }
-    // The document's other fields.
-    WireError err;
-    const auto* base = reinterpret_cast<const Byte*>(payload.data());
-    wire::fields(payload, 0, "", err, [&](std::uint64_t f, unsigned t, const Byte*, const Byte* end, std::uint64_t at) {
-        if (!(t == wire::kLen && (f == 4 || f == kTimeIndexField)))
-            documentFields.push_back({at, static_cast<std::uint64_t>(end - base)});
-        return true;
-    });
-    splitLayers(extents);
     indexed = true;
+    if (entries.fromTable()) return true;
+    if (const std::optional<Fault>& f = prepare()) {
+        report(diags, *f);
+        return false;
+    }
     return true;
 }
 
-// Each layer's parts outside its chunks (checkEntries made sure no cell is there).
-void BinaryRangeReader::Impl::splitLayers(const std::vector<LayerExtent>& extents) {
+// The checks of the entries that need all of them (spec 10.9.6, first item), then the
+// document's and layers' fields outside the chunks; once.
+const std::optional<Fault>& BinaryRangeReader::Impl::prepare() const {
+    std::call_once(prepared, [this] {
+        std::size_t bad = 0;
+        std::string why;
+        if (!checkEntries(payload, extents, entries, bad, why)) {
+            lie =
+                Fault{Code::IndexRange, kHeaderSize + static_cast<std::uint64_t>(index.bytes().data() - payload.data()),
+                      entryPath(index, bad), "the entry " + why};
+            return;
+        }
+        WireError err;
+        const auto* base = reinterpret_cast<const Byte*>(payload.data());
+        wire::fields(payload, 0, "", err,
+                     [&](std::uint64_t f, unsigned t, const Byte*, const Byte* end, std::uint64_t at) {
+                         if (!(t == wire::kLen && (f == 4 || f == kTimeIndexField || f == kTimeTableField)))
+                             documentFields.push_back({at, static_cast<std::uint64_t>(end - base)});
+                         return true;
+                     });
+        splitLayers();
+    });
+    return lie;
+}
+
+// Each layer's parts outside its chunks (checkEntries made sure no cell is there, and that
+// the entries of a layer follow each other).
+void BinaryRangeReader::Impl::splitLayers() const {
     layers.resize(extents.size());
-    for (std::size_t i = 0; i < entries.size(); ++i) layers[entries[i].layer].entries.push_back(i);
+    for (std::size_t i = entries.size(); i-- > 0;) {
+        LayerParts& parts = layers[entries[i].layer];
+        if (parts.last == 0) parts.last = i + 1;
+        parts.first = i;
+    }
     for (std::size_t li = 0; li < extents.size(); ++li) {
         LayerParts& parts = layers[li];
-        if (parts.entries.empty()) {
+        if (parts.first == parts.last) {
             split(payload, extents[li].begin, extents[li].end, parts);
             continue;
         }
-        const IndexEntry& a = entries[parts.entries.front()];
-        const IndexEntry& z = entries[parts.entries.back()];
+        const IndexEntry a = entries[parts.first];
+        const IndexEntry z = entries[parts.last - 1];
         split(payload, extents[li].begin, a.offset, parts);
         split(payload, z.offset + z.length, extents[li].end, parts);
     }
@@ -342,13 +423,13 @@ std::optional<Fault> BinaryRangeReader::Impl::assembleLayer(std::size_t li, cons
     for (const Piece& p : parts.other) copyPiece(payload, p, body, inBody);
     Runs runs;
     std::array<std::uint64_t, 6> before{}, sub{};  // the layer's cells before the entry; the range's
-    for (std::size_t i : parts.entries) {
-        const IndexEntry& x = entries[i];
+    for (std::size_t i = parts.first; i < parts.last; ++i) {
+        const IndexEntry x = entries[i];
         if (selected[i]) {
             Code code = Code::IndexRange;
             std::string why;
             if (!checkChunk(payload.substr(x.offset, x.length), x, code, why))
-                return Fault{code, kHeaderSize + x.offset, entryPath(i), why};
+                return Fault{code, kHeaderSize + x.offset, entryPath(index, i), why};
             copyPiece(payload, {x.offset, x.offset + x.length}, body, inBody);
             for (std::size_t k = 0; k < 6; ++k) {
                 runs[k].push_back({before[k], sub[k], x.cells[k]});
@@ -414,7 +495,8 @@ std::optional<Fault> BinaryRangeReader::Impl::checkCells(std::size_t li, const s
                                                          const Layer& l) const {
     for (int k = 0; k < 6; ++k) {  // the decoder kept every cell the entries count, else no check can align
         std::uint64_t n = 0;
-        for (std::size_t i : layers[li].entries) n += selected[i] ? entries[i].cells[k] : 0;
+        for (std::size_t i = layers[li].first; i < layers[li].last; ++i)
+            if (selected[i]) n += entries[i].cells[k];
         if (n != l.count(kCellKinds[k])) return std::nullopt;
     }
     std::vector<TimeSpan> own;
@@ -423,19 +505,19 @@ std::optional<Fault> BinaryRangeReader::Impl::checkCells(std::size_t li, const s
     std::vector<std::size_t> entryOf;  // flat cell -> entry
     std::array<std::size_t, 6> at{};
     for (int k = 0; k < 6; ++k)
-        for (std::size_t i : layers[li].entries) {
+        for (std::size_t i = layers[li].first; i < layers[li].last; ++i) {
             if (!selected[i]) continue;
-            const IndexEntry& x = entries[i];
+            const IndexEntry x = entries[i];
             for (std::uint64_t j = 0; j < x.cells[k]; ++j, ++at[k]) {
                 const std::size_t c = entryOf.size();
                 entryOf.push_back(i);
                 const Id id = l.idOf(CellRef{kCellKinds[k], static_cast<std::uint32_t>(at[k])});
                 if (id < x.minId || id > x.maxId)
-                    return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(i),
+                    return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(index, i),
                                  "cell " + std::to_string(id) + " is outside the entry's id range [" +
                                      std::to_string(x.minId) + ", " + std::to_string(x.maxId) + "]"};
                 if (spans && (own[c].first < x.start || own[c].last > x.end))
-                    return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(i),
+                    return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(index, i),
                                  "cell " + std::to_string(id) + " lives in " + interval(own[c].first, own[c].last) +
                                      ", outside the entry's span " + interval(x.start, x.end)};
             }
@@ -444,9 +526,9 @@ std::optional<Fault> BinaryRangeReader::Impl::checkCells(std::size_t li, const s
     // A cell's boundary is needed whenever the cell lives (spec 10.9.4).
     for (std::size_t c = 0; c < bounds.size() && c < entryOf.size(); ++c)
         for (std::size_t d : bounds[c]) {
-            const IndexEntry& x = entries[entryOf[d]];
+            const IndexEntry x = entries[entryOf[d]];
             if (own[c].first < x.start || own[c].last > x.end)
-                return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(entryOf[d]),
+                return Fault{Code::IndexSpan, kHeaderSize + x.offset, entryPath(index, entryOf[d]),
                              "the entry's span " + interval(x.start, x.end) + " misses " +
                                  interval(own[c].first, own[c].last) +
                                  ", where a cell whose boundary holds one of its cells lives"};
@@ -458,23 +540,17 @@ std::optional<Fault> BinaryRangeReader::Impl::checkCells(std::size_t li, const s
 // not `whole`, only their cells, unchecked and without a depth order (to see what they
 // reference).
 ReadResult BinaryRangeReader::Impl::decode(const std::vector<bool>& selected, bool whole, Diagnostics& diags) const {
-    auto failed = [&](const Fault& f) {
-        report(diags, f);
-        ReadResult bad;
-        bad.status = ReadStatus::SyntaxError;
-        return bad;
-    };
     std::string assembled;
     Places places;
     for (const Piece& p : documentFields) copyPiece(payload, p, assembled, places);
     for (std::size_t li = 0; li < layers.size(); ++li)
-        if (std::optional<Fault> f = assembleLayer(li, selected, whole, assembled, places)) return failed(*f);
+        if (std::optional<Fault> f = assembleLayer(li, selected, whole, assembled, places)) return failed(diags, *f);
     ReadResult r;
     r.sourceMap.binary = true;
     std::optional<Fault> fault;
-    if (!decodeAssembled(assembled, places, r, diags, fault)) return failed(*fault);
+    if (!decodeAssembled(assembled, places, r, diags, fault)) return failed(diags, *fault);
     for (std::size_t li = 0; whole && li < layers.size() && li < r.document.layers.size(); ++li)
-        if (std::optional<Fault> f = checkCells(li, selected, r.document.layers[li])) return failed(*f);
+        if (std::optional<Fault> f = checkCells(li, selected, r.document.layers[li])) return failed(diags, *f);
     return r;
 }
 
@@ -492,10 +568,11 @@ bool BinaryRangeReader::Impl::selectReferenced(const Document& part, std::vector
         auto want = [&](Id id, CellKindSet kinds) {
             if (have[li].count(id)) return;
             if (byId.empty())
-                for (const LayerParts& parts : layers) byId.emplace_back(entries, parts.entries);
+                for (const LayerParts& parts : layers) byId.emplace_back(entries, parts);
             byId[li].find(id, [&](std::size_t i) {
                 bool holds = false;
-                for (std::size_t k = 0; k < 6; ++k) holds = holds || ((kinds >> k & 1u) && entries[i].cells[k]);
+                const IndexEntry x = entries[i];
+                for (std::size_t k = 0; k < 6; ++k) holds = holds || ((kinds >> k & 1u) && x.cells[k]);
                 if (holds && !selected[i]) selected[i] = next[i] = more = true;
             });
         };
@@ -509,8 +586,12 @@ bool BinaryRangeReader::Impl::selectReferenced(const Document& part, std::vector
 // batch decoded alone for its references, then all of them once, whole.
 ReadResult BinaryRangeReader::Impl::range(double t0, double t1, Diagnostics& diags) const {
     if (!indexed) return readBinary(bytes, options, diags);
+    if (const std::optional<Fault>& f = prepare()) return failed(diags, *f);
     std::vector<bool> selected(entries.size());
-    for (std::size_t i = 0; i < entries.size(); ++i) selected[i] = entries[i].start <= t1 && entries[i].end >= t0;
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const TimeSpan s = entries.span(i);
+        selected[i] = s.first <= t1 && s.last >= t0;
+    }
     std::vector<bool> batch = selected;
     std::vector<std::unordered_set<Id>> have(layers.size());
     std::vector<IdRanges> byId;  // made the first time a reference is missing
@@ -567,9 +648,11 @@ bool BinaryRangeReader::checkIndex(Diagnostics& diags) const {
 }
 const std::vector<TimeChunkInfo>& BinaryRangeReader::chunks() const {
     std::call_once(impl_->infosMade, [this] {
-        for (const IndexEntry& x : impl_->entries)
+        for (std::size_t i = 0; i < impl_->entries.size(); ++i) {
+            const IndexEntry x = impl_->entries[i];
             impl_->infos.push_back(
                 {static_cast<std::size_t>(x.layer), x.start, x.end, kHeaderSize + x.offset, x.length, x.total()});
+        }
     });
     return impl_->infos;
 }

@@ -138,6 +138,57 @@ void planChunks(const Layer& l, std::size_t target, std::vector<CellRange>& rang
         }
 }
 
+namespace {
+
+void put32(std::string& s, std::size_t at, std::uint64_t v) {
+    for (int i = 0; i < 4; ++i) s[at + i] = static_cast<char>(v >> (8 * i) & 0xFF);
+}
+
+void put64(std::string& s, std::size_t at, std::uint64_t v) {
+    put32(s, at, v & 0xFFFFFFFFu);
+    put32(s, at + 4, v >> 32);
+}
+
+std::uint64_t bitsOf(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    return bits;
+}
+
+// Table 10.5: where each field of a record is.
+enum RecordAt : std::size_t {
+    kOffsetAt = 0,
+    kLengthAt = 8,
+    kLayerAt = 12,
+    kStartAt = 16,
+    kEndAt = 24,
+    kMinIdAt = 32,
+    kMaxIdAt = 36,
+    kCellsAt = 40
+};
+
+}  // namespace
+
+void encodeTable(Encoder& e, const std::vector<IndexEntry>& entries) {
+    if (entries.empty()) return;
+    std::string t(kTableHeaderSize + kTableRecordSize * entries.size(), '\0');
+    put32(t, 0, kTableRecordSize);
+    put32(t, 4, entries.size());
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const IndexEntry& x = entries[i];
+        const std::size_t r = kTableHeaderSize + kTableRecordSize * i;
+        put64(t, r + kOffsetAt, x.offset);
+        put32(t, r + kLengthAt, x.length);
+        put32(t, r + kLayerAt, x.layer);
+        put64(t, r + kStartAt, bitsOf(x.start));
+        put64(t, r + kEndAt, bitsOf(x.end));
+        put32(t, r + kMinIdAt, x.minId);
+        put32(t, r + kMaxIdAt, x.maxId);
+        for (std::size_t k = 0; k < 6; ++k) put32(t, r + kCellsAt + 4 * k, x.cells[k]);
+    }
+    e.bytesField(kTimeTableField, t);
+}
+
 void encodeIndex(Encoder& e, const std::vector<IndexEntry>& entries) {
     if (entries.empty()) return;
     const std::size_t m = e.begin(kTimeIndexField);
@@ -166,6 +217,11 @@ double doubleOf(const Byte* p) {
     double v;
     std::memcpy(&v, &bits, sizeof v);
     return v;
+}
+
+std::uint32_t load32(const Byte* p) {
+    return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+           static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
 }
 
 // One field of a TimeChunk (table 10.4) into x; fields of another wire type are skipped.
@@ -230,19 +286,90 @@ std::vector<IndexEntry> parseIndex(std::string_view bytes) {
     return out;
 }
 
-bool topLevel(std::string_view payload, std::vector<LayerExtent>& layers, std::string_view& index) {
+Entries Entries::ofTable(std::string_view table) {
+    Entries x;
+    x.table_ = reinterpret_cast<const Byte*>(table.data()) + kTableHeaderSize;
+    x.stride_ = load32(x.table_ - kTableHeaderSize);
+    x.count_ = load32(x.table_ - kTableHeaderSize + 4);
+    return x;
+}
+
+IndexEntry Entries::record(std::size_t i) const {
+    const Byte* r = table_ + stride_ * i;
+    IndexEntry x;
+    x.offset = wire::loadLittle64(r + kOffsetAt);
+    x.length = load32(r + kLengthAt);
+    x.layer = load32(r + kLayerAt);
+    x.start = doubleOf(r + kStartAt);
+    x.end = doubleOf(r + kEndAt);
+    x.minId = load32(r + kMinIdAt);
+    x.maxId = load32(r + kMaxIdAt);
+    for (std::size_t k = 0; k < 6; ++k) x.cells[k] = load32(r + kCellsAt + 4 * k);
+    x.cellCounts = 6;
+    return x;
+}
+
+TimeSpan Entries::span(std::size_t i) const {
+    if (!table_) return TimeSpan{parsed_[i].start, parsed_[i].end};
+    const Byte* r = table_ + stride_ * i;
+    return TimeSpan{doubleOf(r + kStartAt), doubleOf(r + kEndAt)};
+}
+
+bool checkTable(std::string_view table, std::string& why) {
+    const auto* p = reinterpret_cast<const Byte*>(table.data());
+    if (table.size() < kTableHeaderSize) {
+        why = "the entry table has " + std::to_string(table.size()) + " bytes, less than its header";
+        return false;
+    }
+    const std::uint64_t stride = load32(p), count = load32(p + 4);
+    if (stride < kTableRecordSize) {
+        why = "the entry table's records have " + std::to_string(stride) + " bytes, fewer than the " +
+              std::to_string(kTableRecordSize) + " of their fields";
+        return false;
+    }
+    if (table.size() - kTableHeaderSize != stride * count) {  // both below 2^32: no overflow
+        why = "the entry table has " + std::to_string(table.size()) + " bytes, where its header says " +
+              std::to_string(count) + " records of " + std::to_string(stride);
+        return false;
+    }
+    return true;
+}
+
+bool topLevel(std::string_view payload, std::vector<LayerExtent>& layers, IndexBytes& index) {
     WireError err;
     const auto* begin = reinterpret_cast<const Byte*>(payload.data());
-    index = std::string_view();
+    index = IndexBytes();
+    // A repeated occurrence of the index would merge (10.4.5): the last one holds here, and the
+    // entries of the others make it lie.
     return wire::fields(
         payload, 0, "", err, [&](std::uint64_t f, unsigned t, const Byte* b, const Byte* e, std::uint64_t) {
             if (t != wire::kLen) return true;
             if (f == 4)
                 layers.push_back({static_cast<std::uint64_t>(b - begin), static_cast<std::uint64_t>(e - begin)});
-            else if (f == kTimeIndexField)
-                index = wire::view(b, e);  // a repeated occurrence would merge: the last one holds here
+            else if (f == kTimeIndexField) index.chunks = wire::view(b, e);
+            else if (f == kTimeTableField) index.table = wire::view(b, e);
             return true;
         });
+}
+
+std::string entryPath(const IndexBytes& index, std::size_t i) {
+    const std::string base = index.table.data() ? "/time_table" : "/time_index";
+    if (i == entryNone) return base;
+    return base + (index.table.data() ? "/records[" : "/chunks[") + std::to_string(i) + "]";
+}
+
+bool openEntries(const IndexBytes& index, Entries& entries, std::string& why) {
+    if (index.chunks.data() && index.table.data()) {
+        why = "the payload has both a time_index and a time_table: at most one index is allowed";
+        return false;
+    }
+    if (!index.table.data()) {
+        entries = Entries(parseIndex(index.chunks));
+        return true;
+    }
+    if (!checkTable(index.table, why)) return false;
+    entries = Entries::ofTable(index.table);
+    return true;
 }
 
 namespace {
@@ -262,19 +389,20 @@ std::string span(const IndexEntry& x) {
 
 }  // namespace
 
-bool checkEntries(std::string_view payload, const std::vector<LayerExtent>& layers,
-                  const std::vector<IndexEntry>& entries, std::size_t& bad, std::string& why) {
+bool checkEntries(std::string_view payload, const std::vector<LayerExtent>& layers, const Entries& entries,
+                  std::size_t& bad, std::string& why) {
     std::uint64_t at = 0;  // where the next entry of the current layer must start
-    for (std::size_t i = 0; i < entries.size(); ++i) {
-        const IndexEntry& x = entries[i];
+    IndexEntry previous, x;
+    for (std::size_t i = 0; i < entries.size(); ++i, previous = x) {
+        x = entries[i];
         bad = i;
         if (x.layer >= layers.size()) {
             why = "names layer " + std::to_string(x.layer) + ", but the payload has " + std::to_string(layers.size());
             return false;
         }
         const LayerExtent& l = layers[x.layer];
-        const bool firstOfLayer = i == 0 || entries[i - 1].layer != x.layer;
-        if (i > 0 && x.layer < entries[i - 1].layer) {
+        const bool firstOfLayer = i == 0 || previous.layer != x.layer;
+        if (i > 0 && x.layer < previous.layer) {
             why = "comes after an entry of a later layer";
             return false;
         }
@@ -284,7 +412,7 @@ bool checkEntries(std::string_view payload, const std::vector<LayerExtent>& laye
             return false;
         }
         if (firstOfLayer) {
-            for (std::uint64_t k = (i == 0 ? 0 : entries[i - 1].layer + 1); k < x.layer; ++k)
+            for (std::uint64_t k = (i == 0 ? 0 : previous.layer + 1); k < x.layer; ++k)
                 if (!noCells(payload, layers[k].begin, layers[k].end)) {
                     why = "leaves the cells of layer " + std::to_string(k) + " out of the index";
                     bad = i;
@@ -320,7 +448,7 @@ bool checkEntries(std::string_view payload, const std::vector<LayerExtent>& laye
             return false;
         }
     }
-    const std::uint64_t from = entries.empty() ? 0 : entries.back().layer + 1;
+    const std::uint64_t from = entries.size() == 0 ? 0 : entries[entries.size() - 1].layer + 1;
     for (std::uint64_t k = from; k < layers.size(); ++k)
         if (!noCells(payload, layers[k].begin, layers[k].end)) {
             bad = entries.size();
@@ -362,7 +490,7 @@ bool checkChunk(std::string_view chunk, const IndexEntry& entry, Code& code, std
     return true;
 }
 
-bool checkSpans(const Document& doc, const std::vector<IndexEntry>& entries, std::size_t& bad, std::string& why) {
+bool checkSpans(const Document& doc, const Entries& entries, std::size_t& bad, std::string& why) {
     for (std::size_t li = 0; li < doc.layers.size(); ++li) {
         const Layer& l = doc.layers[li];
         std::vector<std::size_t> mine;
@@ -385,7 +513,7 @@ bool checkSpans(const Document& doc, const std::vector<IndexEntry>& entries, std
         for (int k = 0; k < 6; ++k) {
             std::size_t c = 0;
             for (std::size_t i : mine) {
-                const IndexEntry& x = entries[i];
+                const IndexEntry x = entries[i];
                 for (std::uint64_t j = 0; j < x.cells[k]; ++j, ++c) {
                     bad = i;
                     const Id id = cellId(l, k, c);

@@ -281,7 +281,8 @@ Document document(Span s) {
             case 2: ok = sub(x, d.playback, d.self); break;
             case 3: ok = sub(x, d.canvas, d.self); break;
             case 4: ok = count(x, d.layers); break;
-            case 5: ok = x.type == wire::kLen; break;  // the time index (spec 10.9): not part of the model
+            case 5:  // the time index and its entry table (spec 10.9): not part of the model
+            case 6: ok = x.type == wire::kLen; break;
             case 15: ok = sub(x, d.extras, d.self); break;
         }
         if (!ok) d.unknown.add(x.number);
