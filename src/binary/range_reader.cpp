@@ -74,10 +74,23 @@ public:
             }
         }
     }
+    // How many values next() gives: a packed piece eight bytes at a time (wire::countVarints),
+    // a single value or a piece whose varints do not all decode one at a time.
     std::size_t count() const {
         std::size_t n = 0;
         ValueCursor c(payload_, pieces_);
-        for (std::uint64_t v = 0; c.next(v);) ++n;
+        for (const Piece& piece : pieces_) {
+            c.open(piece);
+            std::size_t k = 0;
+            if (!c.single_ && wire::countVarints(c.p_, c.e_, k)) {
+                n += k;
+                continue;
+            }
+            for (std::uint64_t v = 0; c.p_ < c.e_ && wire::varint(c.p_, c.e_, v);) {
+                ++n;
+                if (c.single_) break;
+            }
+        }
         return n;
     }
 
@@ -180,17 +193,26 @@ void restrictOrder(std::string_view payload, const LayerParts& parts, const Runs
                    std::vector<std::uint64_t>& keptKinds, std::vector<std::uint64_t>& keptIndices) {
     ValueCursor indices(payload, parts.indices);
     const bool explicitIndex = !parts.indices.empty() && indices.count() == ValueCursor(payload, parts.kinds).count();
-    // Per kind: the next implied index, and the window of its runs.
+    // Per kind: the next implied index, the window of its runs and, with order_index (indices
+    // in any order, where windows would be searched at most entries), a bit per cell up to the
+    // last one of its runs: set for the cells of the runs.
     struct PerValue {
         std::uint64_t next = 0;
         Window w;
         const std::vector<Run>* runs = nullptr;
+        std::vector<std::uint64_t> decoded;
+        bool has(std::uint64_t idx) const { return idx / 64 < decoded.size() && (decoded[idx / 64] >> (idx % 64) & 1); }
     };
     PerKind<PerValue> kinds;
     for (CellKind k : kCellKinds) {
         PerValue& v = kinds[k];
         v.runs = &runs[static_cast<std::size_t>(kindSlot(k))];
         locate(*v.runs, 0, v.w);
+        if (!explicitIndex || v.runs->empty()) continue;
+        v.decoded.assign((v.runs->back().global + v.runs->back().count + 63) / 64, 0);
+        for (const Run& r : *v.runs)
+            for (std::uint64_t i = r.global; i < r.global + r.count; ++i)
+                v.decoded[i / 64] |= std::uint64_t{1} << (i % 64);
     }
     // Without order_index, a block of one-byte kinds none of whose implied indices is in a run
     // only moves the counters on: a range's cells are a small part of a long layer.
@@ -217,6 +239,7 @@ void restrictOrder(std::string_view payload, const LayerParts& parts, const Runs
             if (kind > 6 || !isCellKind(static_cast<CellKind>(kind))) return;
             PerValue& v = kinds[static_cast<CellKind>(kind)];
             if (!explicitIndex) idx = v.next++;
+            else if (!v.has(idx)) return;
             if (idx >= v.w.hi && idx < v.w.next) return;  // between two runs
             if (idx < v.w.lo || idx >= v.w.hi) locate(*v.runs, idx, v.w);
             if (idx < v.w.lo || idx >= v.w.hi) return;
