@@ -109,6 +109,14 @@ if(TARGET vac_binary)
   set_tests_properties(cli.binary_validate_time_index PROPERTIES FIXTURES_REQUIRED cli_binary_indexed)
   vac_cli_test(binary_time_index_not_compressed EXIT 2 MATCH "--time-index applies to the uncompressed binary"
     COMMAND $<TARGET_FILE:vac-convert> --time-index --compress zlib ${SRC} ${BIN}/never.vacb)
+  # --threads: the bytes do not depend on it (WriteOptions::threads).
+  vac_cli_test(binary_convert_threads EXIT 0 COMMAND $<TARGET_FILE:vac-convert> --threads 3 ${SRC} ${BIN}/threads.vacb)
+  set_tests_properties(cli.binary_convert_threads PROPERTIES FIXTURES_SETUP cli_binary_threads)
+  vac_cli_test(binary_threads_same_bytes EXIT 0
+    COMMAND ${CMAKE_COMMAND} -E compare_files ${BIN}/threads.vacb ${BIN}/plain.vacb)
+  set_tests_properties(cli.binary_threads_same_bytes PROPERTIES FIXTURES_REQUIRED "cli_binary;cli_binary_threads")
+  vac_cli_test(convert_threads_bad EXIT 2 MATCH "--threads needs an integer in 0..1024"
+    COMMAND $<TARGET_FILE:vac-convert> --threads -1 ${SRC} ${BIN}/never.vacb)
 endif()
 
 # VPaint .vec import and export (issue 7, spec/interop-vpaint.md).

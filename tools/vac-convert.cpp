@@ -41,6 +41,9 @@ const char* kUsage =
     "                       off whole frames, winding rules, meta entries, curve samples\n"
     "                       VPaint would thin, ...) instead of refusing; each loss is\n"
     "                       printed as a warning (spec A.3.2)\n"
+    "  --threads N          threads validating and encoding each large layer (binary)\n"
+    "                       (default 0: one per core for layers of 16384 cells or more);\n"
+    "                       the output does not depend on it\n"
     "  --force              write even when the input has errors\n"
     "  --no-validate        do not run the validator before writing\n"
     "  --version, --help\n"
@@ -101,6 +104,12 @@ int main(int argc, char** argv) {
             wopt.level = static_cast<int>(n);
         } else if (a == "--time-index") {
             wopt.timeIndex = true;
+        } else if (a == "--threads") {
+            char* end = nullptr;
+            if (++i >= argc) return usage("--threads needs a value");
+            long n = std::strtol(argv[i], &end, 10);
+            if (!*argv[i] || *end || n < 0 || n > 1024) return usage("--threads needs an integer in 0..1024");
+            wopt.threads = static_cast<unsigned>(n);
         } else if (a == "--lossy") {
             wopt.lossy = true;
         } else if (a == "--force") {
@@ -165,7 +174,11 @@ int convert(const std::string& in, const std::string& out, const vac::WriteOptio
             bool check) {
     vac::Diagnostics diags;
     vac::ReadResult r = vac::readDocumentFile(in, vac::ReadOptions{}, diags);
-    if (r.ok() && check) vac::validate(r.document, vac::ValidateOptions{}, diags, &r.sourceMap);
+    if (r.ok() && check) {
+        vac::ValidateOptions vopt;
+        vopt.threads = wopt.threads;  // 0: the same automatic rule
+        vac::validate(r.document, vopt, diags, &r.sourceMap);
+    }
     for (const vac::Diagnostic& d : diags.items())
         if (d.severity != vac::Severity::Info) std::fprintf(stderr, "%s\n", vac::formatDiagnostic(in, d).c_str());
     if (!r.ok()) return 2;
