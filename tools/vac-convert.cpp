@@ -57,6 +57,13 @@ int usage(const char* msg) {
     return 2;
 }
 
+// The integer an option's value spells, within [lo, hi]; false when it is none.
+bool integerIn(const char* s, long lo, long hi, long& n) {
+    char* end = nullptr;
+    n = std::strtol(s, &end, 10);
+    return *s && !*end && n >= lo && n <= hi;
+}
+
 bool endsWith(const std::string& s, const char* suffix) {
     std::size_t n = std::strlen(suffix);
     return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
@@ -97,18 +104,16 @@ int main(int argc, char** argv) {
             if (++i >= argc || std::strcmp(argv[i], "zlib") != 0) return usage("--compress takes zlib");
             wopt.compress = true;
         } else if (a == "--level") {
-            char* end = nullptr;
+            long n = 0;
             if (++i >= argc) return usage("--level needs a value");
-            long n = std::strtol(argv[i], &end, 10);
-            if (!*argv[i] || *end || n < 0 || n > 9) return usage("--level must be 0-9");
+            if (!integerIn(argv[i], 0, 9, n)) return usage("--level must be 0-9");
             wopt.level = static_cast<int>(n);
         } else if (a == "--time-index") {
             wopt.timeIndex = true;
         } else if (a == "--threads") {
-            char* end = nullptr;
+            long n = 0;
             if (++i >= argc) return usage("--threads needs a value");
-            long n = std::strtol(argv[i], &end, 10);
-            if (!*argv[i] || *end || n < 0 || n > 1024) return usage("--threads needs an integer in 0..1024");
+            if (!integerIn(argv[i], 0, 1024, n)) return usage("--threads needs an integer in 0..1024");
             wopt.threads = static_cast<unsigned>(n);
         } else if (a == "--lossy") {
             wopt.lossy = true;

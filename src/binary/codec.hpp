@@ -12,7 +12,7 @@ namespace vac::binary {
 /// Model -> payload (encode.cpp): the wire bytes of spec 10.4 written directly, in the
 /// canonical order of spec 10.5.6, appended to `out`; with indexChunkCells > 0, in chunks of
 /// about that many cells with a time index (spec 10.9). False (with a message) only for a
-/// model the format cannot express. `threads`: WriteOptions::threads (encoderThreads()).
+/// model the format cannot express. `threads`: WriteOptions::threads.
 bool encodePayload(const Document& doc, std::size_t indexChunkCells, unsigned threads, std::string& out,
                    std::string& error);
 

@@ -6,6 +6,8 @@
 
 #include <zlib.h>
 
+#include "binary/wire.hpp"
+
 namespace vac::binary {
 
 namespace {
@@ -14,13 +16,6 @@ std::uint64_t getLE(const char* p, int n) {
     std::uint64_t v = 0;
     for (int i = n - 1; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(p[i]);
     return v;
-}
-
-void putLE(char* p, std::uint64_t v, int n) {
-    for (int i = 0; i < n; ++i) {
-        p[i] = static_cast<char>(v & 0xFF);
-        v >>= 8;
-    }
 }
 
 // Ends a zlib stream however the function leaves, std::bad_alloc included (zlib's state is
@@ -47,13 +42,13 @@ Header decodeHeader(const char* b) {
 
 void encodeHeader(const Header& h, char* out) {
     std::memcpy(out, kMagic, sizeof kMagic);
-    putLE(out + kOffVersionMajor, h.versionMajor, 2);
-    putLE(out + kOffVersionMinor, h.versionMinor, 2);
-    putLE(out + kOffFlags, h.flags, 4);
-    putLE(out + kOffCompression, h.compression, 4);
-    putLE(out + kOffCrc, h.crc, 4);
-    putLE(out + kOffStoredLength, h.storedLength, 8);
-    putLE(out + kOffPayloadLength, h.payloadLength, 8);
+    wire::storeLittle(out + kOffVersionMajor, h.versionMajor, 2);
+    wire::storeLittle(out + kOffVersionMinor, h.versionMinor, 2);
+    wire::storeLittle(out + kOffFlags, h.flags, 4);
+    wire::storeLittle(out + kOffCompression, h.compression, 4);
+    wire::storeLittle(out + kOffCrc, h.crc, 4);
+    wire::storeLittle(out + kOffStoredLength, h.storedLength, 8);
+    wire::storeLittle(out + kOffPayloadLength, h.payloadLength, 8);
 }
 
 bool deflateBytes(std::string_view in, int level, std::string& out, std::string& error) {

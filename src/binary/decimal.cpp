@@ -48,13 +48,8 @@ std::uint64_t scalarCode(std::int64_t n, unsigned k) {
 }  // namespace
 
 bool encodeScalar(double v, std::uint64_t& code) {
-    std::int64_t n = 0;
-    for (unsigned k = 0; k <= kMaxScale; ++k)
-        if (exactAt(v, k, n)) {
-            code = scalarCode(n, k);
-            return true;
-        }
-    return false;
+    unsigned guess = 0;  // no guess: the search from scale 0
+    return encodeScalar(v, code, guess);
 }
 
 bool encodeScalar(double v, std::uint64_t& code, unsigned& guess) {
@@ -234,7 +229,7 @@ bool costAt(unsigned k, const double* values, std::size_t count, std::size_t str
             if (!(std::fabs(scaled) < 9007199254740992.0)) return false;
             n = std::llround(scaled);
             if (!(n <= kMaxMantissa && n >= -kMaxMantissa)) return false;
-            const std::uint64_t code = (zigzag(ownN[i]) << 5) | ki;  // encodeScalar's code
+            const std::uint64_t code = scalarCode(ownN[i], ki);
             cost.exceptionBytes += codeSize(i - (exceptions ? last + 1 : 0)) + codeSize(code);
             last = i;
             ++exceptions;
@@ -257,7 +252,7 @@ void exceptionsOf(const std::int64_t* ownN, const std::int64_t* ownK, std::size_
     for (std::size_t i = 0, previous = 0; i < count; ++i)
         if (static_cast<unsigned>(ownK[i]) > out.scale) {
             out.exceptionIndex.push_back(out.exceptionIndex.empty() ? i : i - previous - 1);
-            out.exceptionValue.push_back((zigzag(ownN[i]) << 5) | static_cast<std::uint64_t>(ownK[i]));
+            out.exceptionValue.push_back(scalarCode(ownN[i], static_cast<unsigned>(ownK[i])));
             previous = i;
         }
 }

@@ -359,9 +359,9 @@ std::vector<CellRange> splitCells(const Layer& l, unsigned parts) {
     std::vector<CellRange> ranges(parts);
     std::size_t done = 0;
     unsigned part = 0;
+    // Every range starts as [0, 0) in each kind: empty, and the current part takes a kind from
+    // its first cell.
     for (int kind = 0; kind < 6; ++kind) {
-        for (unsigned p = part; p < parts; ++p) ranges[p].from[kind] = ranges[p].to[kind] = 0;
-        ranges[part].from[kind] = 0;
         for (std::size_t i = 0; i < all.to[kind]; ++i) {
             // Part p ends where the work done reaches (p + 1) / parts of the total.
             while (part + 1 < parts && done * parts >= (part + 1) * total) {
@@ -372,7 +372,6 @@ std::vector<CellRange> splitCells(const Layer& l, unsigned parts) {
             done += weight(kind, i);
         }
         ranges[part].to[kind] = all.to[kind];
-        for (unsigned p = part + 1; p < parts; ++p) ranges[p].from[kind] = ranges[p].to[kind] = all.to[kind];
     }
     return ranges;
 }
@@ -446,8 +445,12 @@ bool cellsInParallel(CellWriter& w, Encoder& deltas, const Layer& l, unsigned th
     return true;
 }
 
-}  // namespace
+// With WriteOptions::threads automatic (0), layers of fewer cells are encoded by the calling
+// thread alone: below it, starting threads costs about what they save.
+constexpr std::size_t kParallelMinCells = 16384;
 
+// The threads that encode the cells of `l` for WriteOptions::threads = `requested`: that many
+// (at most one a cell), or for 0 one per core on a layer of kParallelMinCells cells or more.
 unsigned encoderThreads(const Layer& l, unsigned requested) {
     if (requested != 0)
         return static_cast<unsigned>(std::min<std::size_t>(requested, std::max<std::size_t>(l.cellCount(), 1)));
@@ -455,6 +458,8 @@ unsigned encoderThreads(const Layer& l, unsigned requested) {
     const unsigned cores = std::thread::hardware_concurrency();
     return cores ? cores : 1;
 }
+
+}  // namespace
 
 bool encodeLayer(Encoder& e, const Layer& l, const std::vector<CellRange>* chunks, std::vector<EncodedChunk>* placed,
                  std::string& error, unsigned threads) {

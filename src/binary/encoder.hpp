@@ -155,9 +155,7 @@ private:
         out_.resize(std::min(out_.capacity(), std::max(want, out_.size() + kStep)));
     }
     static char* putDouble(char* p, double v) {
-        std::uint64_t bits;
-        std::memcpy(&bits, &v, sizeof bits);
-        for (int i = 0; i < 8; ++i) p[i] = static_cast<char>(bits >> (8 * i));
+        wire::storeLittle(p, wire::bitsOf(v), 8);
         return p + 8;
     }
     std::string& out_;
@@ -175,19 +173,11 @@ struct EncodedChunk {
     std::size_t begin = 0, end = 0;
 };
 
-/// With WriteOptions::threads automatic (0), layers of fewer cells are encoded by the calling
-/// thread alone: below it, starting threads costs about what they save.
-inline constexpr std::size_t kParallelMinCells = 16384;
-
-/// The threads that encode the cells of `l` for WriteOptions::threads = `requested`: that many
-/// (at most one a cell), or for 0 one per core on a layer of kParallelMinCells cells or more.
-unsigned encoderThreads(const Layer& l, unsigned requested);
-
 /// The parts of the payload, for writers that place an index between them (encode.cpp).
 void encodeDocumentHead(Encoder& e, const Document& doc);
 /// One Layer field; with `chunks`, its cells in those ranges (each closed by its curve
-/// deltas), their places appended to `placed`. Without chunks, its cells are encoded by
-/// encoderThreads(l, threads) threads (the bytes do not depend on how many). False (with a
+/// deltas), their places appended to `placed`. Without chunks, its cells are encoded by the
+/// threads WriteOptions::threads = `threads` asks for (the bytes do not depend on how many). False (with a
 /// message) for a model the format cannot express.
 bool encodeLayer(Encoder& e, const Layer& l, const std::vector<CellRange>* chunks, std::vector<EncodedChunk>* placed,
                  std::string& error, unsigned threads);

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "binary/kinds.hpp"
+#include "binary/view.hpp"
 #include "binary/wire.hpp"
 #include "vac/query.hpp"
 
@@ -140,21 +141,6 @@ void planChunks(const Layer& l, std::size_t target, std::vector<CellRange>& rang
 
 namespace {
 
-void put32(std::string& s, std::size_t at, std::uint64_t v) {
-    for (int i = 0; i < 4; ++i) s[at + i] = static_cast<char>(v >> (8 * i) & 0xFF);
-}
-
-void put64(std::string& s, std::size_t at, std::uint64_t v) {
-    put32(s, at, v & 0xFFFFFFFFu);
-    put32(s, at + 4, v >> 32);
-}
-
-std::uint64_t bitsOf(double v) {
-    std::uint64_t bits;
-    std::memcpy(&bits, &v, sizeof bits);
-    return bits;
-}
-
 // Table 10.5: where each field of a record is.
 enum RecordAt : std::size_t {
     kOffsetAt = 0,
@@ -172,19 +158,19 @@ enum RecordAt : std::size_t {
 void encodeTable(Encoder& e, const std::vector<IndexEntry>& entries) {
     if (entries.empty()) return;
     std::string t(kTableHeaderSize + kTableRecordSize * entries.size(), '\0');
-    put32(t, 0, kTableRecordSize);
-    put32(t, 4, entries.size());
+    wire::storeLittle(&t[0], kTableRecordSize, 4);
+    wire::storeLittle(&t[4], entries.size(), 4);
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const IndexEntry& x = entries[i];
-        const std::size_t r = kTableHeaderSize + kTableRecordSize * i;
-        put64(t, r + kOffsetAt, x.offset);
-        put32(t, r + kLengthAt, x.length);
-        put32(t, r + kLayerAt, x.layer);
-        put64(t, r + kStartAt, bitsOf(x.start));
-        put64(t, r + kEndAt, bitsOf(x.end));
-        put32(t, r + kMinIdAt, x.minId);
-        put32(t, r + kMaxIdAt, x.maxId);
-        for (std::size_t k = 0; k < 6; ++k) put32(t, r + kCellsAt + 4 * k, x.cells[k]);
+        char* r = &t[kTableHeaderSize + kTableRecordSize * i];
+        wire::storeLittle(r + kOffsetAt, x.offset, 8);
+        wire::storeLittle(r + kLengthAt, x.length, 4);
+        wire::storeLittle(r + kLayerAt, x.layer, 4);
+        wire::storeLittle(r + kStartAt, wire::bitsOf(x.start), 8);
+        wire::storeLittle(r + kEndAt, wire::bitsOf(x.end), 8);
+        wire::storeLittle(r + kMinIdAt, x.minId, 4);
+        wire::storeLittle(r + kMaxIdAt, x.maxId, 4);
+        for (std::size_t k = 0; k < 6; ++k) wire::storeLittle(r + kCellsAt + 4 * k, x.cells[k], 4);
     }
     e.bytesField(kTimeTableField, t);
 }
@@ -212,18 +198,6 @@ namespace {
 
 using Byte = unsigned char;
 
-double doubleOf(const Byte* p) {
-    const std::uint64_t bits = wire::loadLittle64(p);
-    double v;
-    std::memcpy(&v, &bits, sizeof v);
-    return v;
-}
-
-std::uint32_t load32(const Byte* p) {
-    return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-           static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-}
-
 // One field of a TimeChunk (table 10.4) into x; fields of another wire type are skipped.
 void entryField(IndexEntry& x, std::uint64_t field, unsigned type, const Byte* b, const Byte* e) {
     std::uint64_t v = 0;
@@ -245,10 +219,10 @@ void entryField(IndexEntry& x, std::uint64_t field, unsigned type, const Byte* b
             if (varint) x.length = v;
             break;
         case 4:
-            if (fixed) x.start = doubleOf(b);
+            if (fixed) x.start = view::fixed64(b);
             break;
         case 5:
-            if (fixed) x.end = doubleOf(b);
+            if (fixed) x.end = view::fixed64(b);
             break;
         case 6:
             if (varint) count(v);
@@ -289,8 +263,8 @@ std::vector<IndexEntry> parseIndex(std::string_view bytes) {
 Entries Entries::ofTable(std::string_view table) {
     Entries x;
     x.table_ = reinterpret_cast<const Byte*>(table.data()) + kTableHeaderSize;
-    x.stride_ = load32(x.table_ - kTableHeaderSize);
-    x.count_ = load32(x.table_ - kTableHeaderSize + 4);
+    x.stride_ = wire::loadLittle32(x.table_ - kTableHeaderSize);
+    x.count_ = wire::loadLittle32(x.table_ - kTableHeaderSize + 4);
     return x;
 }
 
@@ -298,13 +272,13 @@ IndexEntry Entries::record(std::size_t i) const {
     const Byte* r = table_ + stride_ * i;
     IndexEntry x;
     x.offset = wire::loadLittle64(r + kOffsetAt);
-    x.length = load32(r + kLengthAt);
-    x.layer = load32(r + kLayerAt);
-    x.start = doubleOf(r + kStartAt);
-    x.end = doubleOf(r + kEndAt);
-    x.minId = load32(r + kMinIdAt);
-    x.maxId = load32(r + kMaxIdAt);
-    for (std::size_t k = 0; k < 6; ++k) x.cells[k] = load32(r + kCellsAt + 4 * k);
+    x.length = wire::loadLittle32(r + kLengthAt);
+    x.layer = wire::loadLittle32(r + kLayerAt);
+    x.start = view::fixed64(r + kStartAt);
+    x.end = view::fixed64(r + kEndAt);
+    x.minId = wire::loadLittle32(r + kMinIdAt);
+    x.maxId = wire::loadLittle32(r + kMaxIdAt);
+    for (std::size_t k = 0; k < 6; ++k) x.cells[k] = wire::loadLittle32(r + kCellsAt + 4 * k);
     x.cellCounts = 6;
     return x;
 }
@@ -312,7 +286,7 @@ IndexEntry Entries::record(std::size_t i) const {
 TimeSpan Entries::span(std::size_t i) const {
     if (!table_) return TimeSpan{parsed_[i].start, parsed_[i].end};
     const Byte* r = table_ + stride_ * i;
-    return TimeSpan{doubleOf(r + kStartAt), doubleOf(r + kEndAt)};
+    return TimeSpan{view::fixed64(r + kStartAt), view::fixed64(r + kEndAt)};
 }
 
 bool checkTable(std::string_view table, std::string& why) {
@@ -321,7 +295,7 @@ bool checkTable(std::string_view table, std::string& why) {
         why = "the entry table has " + std::to_string(table.size()) + " bytes, less than its header";
         return false;
     }
-    const std::uint64_t stride = load32(p), count = load32(p + 4);
+    const std::uint64_t stride = wire::loadLittle32(p), count = wire::loadLittle32(p + 4);
     if (stride < kTableRecordSize) {
         why = "the entry table's records have " + std::to_string(stride) + " bytes, fewer than the " +
               std::to_string(kTableRecordSize) + " of their fields";

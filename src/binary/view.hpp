@@ -84,11 +84,7 @@ void Msg::each(F&& f) const {
 }
 
 inline std::uint64_t load64(const Byte* p) { return wire::loadLittle64(p); }  // little-endian on every host
-inline double asDouble(std::uint64_t bits) {
-    double d;
-    std::memcpy(&d, &bits, sizeof d);
-    return d;
-}
+using wire::asDouble;
 inline double fixed64(const Byte* p) { return asDouble(load64(p)); }
 
 /// Unknown fields of a message, in wire order (the first 8 numbers are named).

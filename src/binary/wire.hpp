@@ -57,6 +57,29 @@ inline std::uint64_t loadLittle64(const unsigned char* p) {
     return w;
 }
 
+/// Four bytes as a little-endian integer.
+inline std::uint32_t loadLittle32(const unsigned char* p) {
+    return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
+           static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
+}
+
+/// The n low bytes of v at p, little-endian.
+inline void storeLittle(char* p, std::uint64_t v, int n) {
+    for (int i = 0; i < n; ++i) p[i] = static_cast<char>(v >> (8 * i) & 0xFF);
+}
+
+/// A double's IEEE 754 bits, and the double of such bits.
+inline std::uint64_t bitsOf(double v) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    return bits;
+}
+inline double asDouble(std::uint64_t bits) {
+    double d;
+    std::memcpy(&d, &bits, sizeof d);
+    return d;
+}
+
 /// Counts the varints of a packed array; false when one is longer than 10 bytes or the
 /// last one is cut. Eight bytes at a time: `run` is the number of continuation bytes (high
 /// bit set) that reach the end of the bytes seen so far.
